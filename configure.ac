@@ -1,0 +1,64 @@
+AC_PREREQ([2.69])
+AC_INIT([nimbus], [0.1.0], [], [nimbus])
+AC_CONFIG_SRCDIR([src/cli/main.c])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_REQUIRE_AUX_FILE([tap-driver.sh])
+AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror parallel-tests])
+AM_SILENT_RULES([yes])
+AM_PROG_AR
+LT_INIT([disable-static])
+AC_PROG_CC
+AC_PROG_CXX
+AC_PROG_AWK
+PKG_PROG_PKG_CONFIG
+
+AC_CHECK_LIB([m], [sqrt])
+AC_SEARCH_LIBS([pthread_create], [pthread])
+
+PKG_CHECK_MODULES([SPNG], [spng])
+PKG_CHECK_MODULES([OPENEXR], [OpenEXR >= 3.1], [have_openexr=yes], [have_openexr=no])
+AS_IF([test "x$have_openexr" = xyes], [
+  AC_DEFINE([HAVE_OPENEXR], [1], [Define to 1 if the OpenEXR C API is available.])
+  # Only the C core is needed; pkg-config's OpenEXR lists the C++ libraries too.
+  OPENEXR_LIBS="-lOpenEXRCore-3_1"
+  OPENEXR_CFLAGS=`$PKG_CONFIG --cflags-only-I OpenEXR`
+])
+AM_CONDITIONAL([HAVE_OPENEXR], [test "x$have_openexr" = xyes])
+
+# GLM (headers only) for the C++ cross-check of the vector and matrix maths.
+AC_LANG_PUSH([C++])
+AC_CHECK_HEADER([glm/glm.hpp], [have_glm=yes], [have_glm=no])
+AC_LANG_POP([C++])
+AM_CONDITIONAL([HAVE_GLM], [test "x$have_glm" = xyes])
+
+AC_PATH_PROG([POVRAY], [povray], [])
+AC_SUBST([POVRAY])
+
+AC_ARG_ENABLE([werror], [AS_HELP_STRING([--enable-werror], [treat warnings as errors])],
+  [], [enable_werror=no])
+AC_ARG_ENABLE([sanitizers], [AS_HELP_STRING([--enable-sanitizers],
+  [build with AddressSanitizer and UndefinedBehaviorSanitizer])], [], [enable_sanitizers=no])
+AC_ARG_ENABLE([fuzzing], [AS_HELP_STRING([--enable-fuzzing],
+  [build the libFuzzer harness in tests/fuzz (needs clang)])], [], [enable_fuzzing=no])
+AM_CONDITIONAL([ENABLE_FUZZING], [test "x$enable_fuzzing" = xyes])
+
+NB_WARN="-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith -Wvla -Wformat=2 -Wno-unused-parameter"
+NB_CXXWARN="-Wall -Wextra -Wshadow"
+AS_IF([test "x$enable_werror" = xyes], [NB_WARN="$NB_WARN -Werror"; NB_CXXWARN="$NB_CXXWARN -Werror"])
+# Reproducible floating point: no FMA contraction, no -march=native.
+NB_CFLAGS="-std=gnu11 -ffp-contract=off $NB_WARN"
+NB_CXXFLAGS="-ffp-contract=off $NB_CXXWARN"
+NB_LDFLAGS=""
+AS_IF([test "x$enable_sanitizers" = xyes], [
+  NB_CFLAGS="$NB_CFLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  NB_CXXFLAGS="$NB_CXXFLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  NB_LDFLAGS="-fsanitize=address,undefined"
+])
+AC_SUBST([NB_CFLAGS])
+AC_SUBST([NB_CXXFLAGS])
+AC_SUBST([NB_LDFLAGS])
+
+AC_CONFIG_HEADERS([config.h])
+AC_CONFIG_FILES([Makefile nimbus.pc])
+AC_OUTPUT

@@ -1,0 +1,80 @@
+/* image.h: float images and the files nimbus reads and writes (PNG, OpenEXR).
+ *
+ * An nb_image holds linear-light RGBA in single precision, row 0 at the top, plus an optional
+ * depth channel (distance along the camera ray to the first hit, +inf where nothing was hit).
+ * Writers always write to a temporary file beside the target and rename it on success, so a
+ * failed write never leaves a partial file at `path`.
+ */
+#ifndef NIMBUS_IMAGE_H
+#define NIMBUS_IMAGE_H
+
+#include <stddef.h>
+#include "nimbus/nimbus.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+struct nb_image {
+	int width;
+	int height;
+	float *rgba;  /* width*height*4 floats, RGBA interleaved; owned by the image */
+	float *depth; /* width*height floats or NULL; owned by the image */
+};
+
+/* Allocates a width x height image cleared to 0 (with a depth channel when with_depth).
+ * Returns NULL when out of memory or when the size is not positive. Free with nb_image_free. */
+struct nb_image *nb_image_new(int width, int height, int with_depth);
+void nb_image_free(struct nb_image *img);
+
+/* How working-space values become file values for integer formats, as POV-Ray 3.7 does it
+ * (see docs: working value v is first decoded to linear light with `assumed_gamma`, then
+ * encoded with the file gamma). */
+enum nb_gamma_mode {
+	NB_GAMMA_NONE = 0, /* pre-3.7 scene without assumed_gamma: values written unchanged */
+	NB_GAMMA_POWER,    /* linear = v^assumed_gamma, file = linear^(1/file_gamma) */
+	NB_GAMMA_SRGB      /* linear = v^assumed_gamma, file = sRGB transfer curve (the default) */
+};
+
+struct nb_encoding {
+	enum nb_gamma_mode mode;
+	double assumed_gamma; /* 1.0 for a linear working space */
+	double file_gamma;    /* used by NB_GAMMA_POWER only */
+};
+
+/* The encoding a 3.7 scene gets by default: linear working space, sRGB file. */
+struct nb_encoding nb_encoding_default(void);
+
+/* Encodes one working-space channel value to [0,1] file space (clipped). */
+double nb_encoding_apply(const struct nb_encoding *enc, double v);
+
+/* Writes `img` as PNG with 8 or 16 bits per channel, RGB or (with_alpha) RGBA, encoded with
+ * `enc`, with gAMA/sRGB chunks as POV-Ray writes them. Integer rounding is to nearest. */
+int nb_image_write_png(const struct nb_image *img, const char *path, int bits, int with_alpha,
+		       const struct nb_encoding *enc, struct nb_error *err);
+
+/* Writes `img` as OpenEXR, linear RGBA (+ Z when img->depth), half (use_float = 0) or float
+ * channels, ZIP compressed. Returns NB_ERR_UNSUPPORTED if built without OpenEXR. */
+int nb_image_write_exr(const struct nb_image *img, const char *path, int use_float,
+		       struct nb_error *err);
+
+/* Reads a PNG (any bit depth/colour type) into *out as file-space values in [0,1] (no
+ * gamma decoding) with alpha 1 where the file has none. The caller frees *out. */
+int nb_image_read_png(const char *path, struct nb_image **out, struct nb_error *err);
+
+/* Reads an OpenEXR file's R, G, B, A (A = 1 if absent) and Z (if present) channels. */
+int nb_image_read_exr(const char *path, struct nb_image **out, struct nb_error *err);
+
+/* Writes by file extension (".png" or ".exr", case-insensitive). */
+int nb_image_write(const struct nb_image *img, const char *path, int bits, int with_alpha,
+		   const struct nb_encoding *enc, struct nb_error *err);
+
+/* Peak signal-to-noise ratio in dB between the RGB channels of two images of equal size,
+ * for values quantised to `bits` (peak = 1.0). Returns INFINITY for identical images and a
+ * negative value when the sizes differ. */
+double nb_image_psnr(const struct nb_image *a, const struct nb_image *b);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,93 @@
+/* scene.c: scene lifecycle and POV-Ray's defaults for the plain scene structures. */
+#include "scene/scene.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "scene/shape.h"
+
+void nb_finish_init(struct nb_finish *f)
+{
+	*f = (struct nb_finish){0};
+	f->ambient = nb_rgb_make(0.1, 0.1, 0.1);
+	f->diffuse = 0.6;
+	f->brilliance = 1.0;
+	f->phong_size = 40.0;
+	f->roughness = 0.05;
+	f->reflection_falloff = 1.0;
+}
+
+void nb_interior_init(struct nb_interior *in)
+{
+	*in = (struct nb_interior){0};
+	in->ior = 1.0;
+}
+
+struct nb_scene *nb_scene_new(void)
+{
+	struct nb_scene *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	nb_arena_init(&s->arena);
+	s->language_version = 3.7;
+	s->camera.kind = NB_CAMERA_PERSPECTIVE;
+	s->camera.location = nb_v3(0, 0, 0);
+	s->camera.direction = nb_v3(0, 0, 1);
+	s->camera.up = nb_v3(0, 1, 0);
+	s->camera.right = nb_v3(1.33, 0, 0);
+	s->background = (struct nb_color){0, 0, 0, 0, 1};
+	s->global.assumed_gamma = 1.0;
+	s->global.max_trace_level = 5;
+	s->global.ambient_light = nb_rgb_make(1, 1, 1);
+	s->global.adc_bailout = 1.0 / 255.0;
+	s->global.noise_generator = 2;
+
+	struct nb_texture *t = nb_arena_alloc(&s->arena, sizeof *t);
+	struct nb_pigment *p = nb_arena_alloc(&s->arena, sizeof *p);
+	struct nb_finish *f = nb_arena_alloc(&s->arena, sizeof *f);
+	if (!t || !p || !f) {
+		nb_scene_free(s);
+		return NULL;
+	}
+	p->kind = NB_PIGMENT_SOLID;
+	nb_finish_init(f);
+	t->pigment = p;
+	t->finish = f;
+	s->default_texture = t;
+	return s;
+}
+
+int nb_scene_prepare(struct nb_scene *scene, struct nb_error *err)
+{
+	for (int i = 0; i < scene->n_objects; i++)
+		nb_object_update_bbox(scene->objects[i]);
+	nb_bvh_free(scene->bvh);
+	scene->bvh = nb_bvh_build(scene->objects, scene->n_objects);
+	if (!scene->bvh) {
+		if (err) {
+			err->status = NB_ERR_NOMEM;
+			snprintf(err->message, sizeof err->message, "out of memory building the BVH");
+		}
+		return NB_ERR_NOMEM;
+	}
+	return NB_OK;
+}
+
+void nb_scene_free(struct nb_scene *scene)
+{
+	if (!scene)
+		return;
+	nb_bvh_free(scene->bvh);
+	nb_arena_release(&scene->arena);
+	free(scene);
+}
+
+struct nb_encoding nb_scene_encoding(const struct nb_scene *scene)
+{
+	struct nb_encoding e = nb_encoding_default();
+	if (scene->global.have_assumed_gamma)
+		e.assumed_gamma = scene->global.assumed_gamma;
+	else if (scene->language_version < 3.7)
+		e.mode = NB_GAMMA_NONE;
+	return e;
+}

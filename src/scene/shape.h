@@ -1,0 +1,61 @@
+/* shape.h (internal): ray intersection, inside tests, normals and bounds for every object
+ * kind, CSG included, and the bounding hierarchy over a scene's objects.
+ *
+ * Intersections are collected on a caller-owned stack so no allocation happens per ray once
+ * the stack has grown to its working size. All functions are safe to call from many threads
+ * at once on the same objects.
+ */
+#ifndef NB_SHAPE_H
+#define NB_SHAPE_H
+
+#include "scene/scene.h"
+
+/* Intersections closer than this along a ray are ignored (POV-Ray's depth tolerance). */
+#define NB_DEPTH_TOLERANCE 1e-6
+
+struct nb_isect {
+	double t;                    /* distance along the ray (world units for unit rays) */
+	nb_vec3 p;                   /* world-space point */
+	const struct nb_object *obj; /* the primitive hit (never a CSG node) */
+	int part;                    /* which face or part of the primitive, for its normal */
+};
+
+struct nb_isect_stack {
+	struct nb_isect *v;
+	int n, cap;
+};
+
+void nb_isect_stack_init(struct nb_isect_stack *s);
+void nb_isect_stack_release(struct nb_isect_stack *s);
+/* Returns 0, or -1 when out of memory. */
+int nb_isect_stack_push(struct nb_isect_stack *s, const struct nb_isect *i);
+
+/* Pushes every intersection of `ray` with `obj` with NB_DEPTH_TOLERANCE < t < tmax onto
+ * `st`, in no particular order; CSG nodes push only the surviving surfaces of their children.
+ * Returns the number pushed, or -1 when out of memory. */
+int nb_object_intersect(const struct nb_object *obj, const struct nb_ray *ray, double tmax,
+			struct nb_isect_stack *st);
+
+/* Whether world point p is inside obj (honouring `inverse` and CSG). */
+int nb_object_inside(const struct nb_object *obj, nb_vec3 p);
+
+/* Unit world-space surface normal at an intersection, pointing out of the primitive (into
+ * the primitive when it is `inverse`). */
+nb_vec3 nb_object_normal(const struct nb_isect *hit);
+
+/* Recomputes obj->bbox (and its children's) in world space; infinite objects (planes, and
+ * CSG that contains them unbounded) get an infinite box. */
+void nb_object_update_bbox(struct nb_object *obj);
+
+/* Bounding volume hierarchy over a scene's top-level objects. Objects with infinite bounds
+ * are kept in a separate list and always tested. */
+struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n);
+void nb_bvh_free(struct nb_bvh *bvh);
+
+/* Closest intersection with t in (NB_DEPTH_TOLERANCE, tmax). With `shadow_ray` set, objects
+ * marked no_shadow are skipped. Returns 1 and fills *hit when found, 0 when not, -1 when out
+ * of memory. `st` is scratch. */
+int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double tmax,
+		     int shadow_ray, struct nb_isect *hit, struct nb_isect_stack *st);
+
+#endif

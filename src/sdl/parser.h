@@ -1,0 +1,137 @@
+/* parser.h (internal to src/sdl/): the contract between the SDL core (lexer, directives,
+ * expressions, symbols: lexer.c, directive.c, expr.c, symtab.c, sdl.c) and the scene grammar
+ * (objects, textures, camera, lights, settings: parse_object.c, parse_texture.c,
+ * parse_camera.c).
+ *
+ * The core hands the grammar a stream of tokens with every directive already carried out
+ * (#declare, #if, #while, #include, ...). The grammar turns tokens into the plain scene
+ * structures of scene/scene.h. Both report errors through nb_parser_error, which records
+ * file, line, column and the source line in p->err and returns NB_ERR_PARSE.
+ */
+#ifndef NB_SDL_PARSER_H
+#define NB_SDL_PARSER_H
+
+#include "scene/scene.h"
+
+struct nb_parser;
+
+struct nb_srcpos {
+	const char *file; /* interned; lives as long as the parser */
+	int line, column; /* 1-based */
+};
+
+enum nb_tok_kind {
+	NB_TOK_EOF,
+	NB_TOK_NUMBER,  /* a numeric literal: `number` */
+	NB_TOK_STRING,  /* a string literal, escapes decoded: `text` */
+	NB_TOK_KEYWORD, /* a POV-Ray reserved word: `text` is the word */
+	NB_TOK_IDENT,   /* an identifier: `text`; `value` is its current value or NULL if undeclared */
+	NB_TOK_PUNCT    /* punctuation: `punct` is the character ({ } < > ( ) [ ] , ; = + - * / ? : ! . & |),
+	                   or one of NB_PUNCT_* for two-character operators */
+};
+
+enum { NB_PUNCT_LE = 256, NB_PUNCT_GE, NB_PUNCT_NE };
+
+/* What a declared identifier holds. Expression kinds (float, vector, colour, string) are
+ * the core's; the scene kinds hold a pointer built by the grammar into the scene arena. */
+enum nb_value_kind {
+	NB_VAL_FLOAT,
+	NB_VAL_VECTOR, /* `dim` components, 2..5 (uv, 3-D, 4-D, 5-D vectors) */
+	NB_VAL_COLOR,  /* v[0..4] = r, g, b, filter, transmit */
+	NB_VAL_STRING, /* `str`, NUL-terminated, in the parser's arena */
+	NB_VAL_OBJECT,   /* struct nb_object * */
+	NB_VAL_TEXTURE,  /* struct nb_texture * */
+	NB_VAL_PIGMENT,  /* struct nb_pigment * */
+	NB_VAL_FINISH,   /* struct nb_finish * */
+	NB_VAL_INTERIOR, /* struct nb_interior * */
+	NB_VAL_CAMERA,   /* struct nb_camera_decl * (the grammar's own camera record) */
+	NB_VAL_LIGHT,    /* struct nb_light * */
+	NB_VAL_TRANSFORM /* struct nb_transform * */
+	/* arrays, macros, functions and the rest arrive with the scene-language issue */
+};
+
+struct nb_value {
+	enum nb_value_kind kind;
+	int dim;
+	double v[5];
+	const char *str;
+	void *ptr;
+};
+
+struct nb_token {
+	enum nb_tok_kind kind;
+	int punct;
+	double number;
+	const char *text;           /* interned, lives as long as the parser */
+	const struct nb_value *value; /* NB_TOK_IDENT only */
+	struct nb_srcpos pos;
+};
+
+struct nb_parser {
+	struct nb_scene *scene;  /* the scene being built */
+	struct nb_arena *arena;  /* == &scene->arena: allocate scene data here */
+	struct nb_error *err;    /* the caller's error record, never NULL */
+	void *core;              /* the core's private state */
+};
+
+/* ---- provided by the core ---- */
+
+/* The next token, after directives. Returns NB_OK (EOF is a token), or an error status. */
+int nb_parser_next(struct nb_parser *p, struct nb_token *t);
+/* Puts back one token so the next nb_parser_next returns it again (depth 1). */
+void nb_parser_unget(struct nb_parser *p, const struct nb_token *t);
+/* Peeks without consuming (next + unget). */
+int nb_parser_peek(struct nb_parser *p, struct nb_token *t);
+
+/* Convenience matchers. accept_* consume the token and return 1 when it matches, otherwise
+ * leave it and return 0 (or a negative status on a lexing error). expect_* fail with
+ * POV-Ray's wording ("Expected '{', found 'foo'"). */
+int nb_parser_accept_punct(struct nb_parser *p, int punct);
+int nb_parser_expect_punct(struct nb_parser *p, int punct);
+int nb_parser_accept_kw(struct nb_parser *p, const char *kw);
+int nb_parser_expect_kw(struct nb_parser *p, const char *kw);
+int nb_tok_is_kw(const struct nb_token *t, const char *kw);
+int nb_tok_is_punct(const struct nb_token *t, int punct);
+
+/* Expressions with POV-Ray's precedence and promotion rules. A float where a vector is
+ * expected is promoted to <f,f,f>; a vector where a colour is expected gives its rgb (and
+ * filter/transmit for 4/5-D), and colour keywords (rgb, rgbf, rgbt, rgbft, red, green,
+ * blue, filter, transmit, color/colour) are handled here. */
+int nb_expr_float(struct nb_parser *p, double *out);
+int nb_expr_vector(struct nb_parser *p, nb_vec3 *out);
+int nb_expr_vector_n(struct nb_parser *p, int dim, double *out); /* uv (2) or 4-D vectors */
+int nb_expr_color(struct nb_parser *p, struct nb_color *out);
+int nb_expr_string(struct nb_parser *p, const char **out);
+/* Whether `t` can start a float/vector/colour expression (number, '<', '(', unary +/-/!,
+ * float or vector identifier, a built-in function such as sin or vlength, pi, x, ...). */
+int nb_tok_starts_expr(struct nb_parser *p, const struct nb_token *t);
+
+/* Reports an error at `at` (or at the current token when NULL) and returns NB_ERR_PARSE.
+ * `status` may also be NB_ERR_UNSUPPORTED (for "X is not supported yet"). */
+int nb_parser_error(struct nb_parser *p, const struct nb_token *at, int status, const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+/* Passes a warning to the caller's message callback, with file and line. */
+void nb_parser_warning(struct nb_parser *p, const struct nb_token *at, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+/* The scene's language version as set by #version so far (3.7 by default). */
+double nb_parser_version(struct nb_parser *p);
+
+/* ---- provided by the grammar ---- */
+
+/* Parses one top-level statement that begins with `t` (already consumed): an object,
+ * camera, light_source, global_settings, background, sky_sphere, fog, media, ... adding it
+ * to p->scene. Keywords it does not know must fail with NB_ERR_UNSUPPORTED ("X is not
+ * supported yet") when they are POV-Ray features, NB_ERR_PARSE otherwise. */
+int nb_grammar_statement(struct nb_parser *p, const struct nb_token *t);
+
+/* Parses the right-hand side of #declare/#local that begins with `t` (already consumed)
+ * when it is not a float/vector/colour/string expression: an object, texture, pigment,
+ * finish, interior, camera, light_source, transform, or an identifier of such a kind.
+ * Fills *out. Returns NB_ERR_PARSE if `t` cannot start such a value. */
+int nb_grammar_declare_value(struct nb_parser *p, const struct nb_token *t, struct nb_value *out);
+
+/* Called once after the last token: final checks and defaults (e.g. no camera given). */
+int nb_grammar_finish(struct nb_parser *p);
+
+#endif
