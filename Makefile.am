@@ -47,9 +47,11 @@ TEST_LIBS = libnimbus_core.la -lm
 include src/core/local.mk
 include src/math/local.mk
 include src/sdl/local.mk
+include src/sdl/grammar.mk
 include src/scene/local.mk
 include src/render/local.mk
 include src/io/local.mk
 include src/cli/local.mk
 include tests/local.mk
+include tests/sdl_grammar.mk
 include bench/local.mk
