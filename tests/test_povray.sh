@@ -1,0 +1,135 @@
+#!/bin/sh
+# test_povray.sh: renders every comparison scene with POV-Ray 3.7 and with nimbus at 160x120
+# and checks that the two 8-bit PNGs agree to a PSNR of at least 40 dB (TAP output).
+#
+# Scenes: tests/pov/*.pov and scenes/*.pov. Images and the table of measured values go to
+# $top_builddir/tests/out/povray/ and $top_builddir/tests/out/psnr.md, and are kept so a
+# failure can be looked at. Every test is skipped when POV-Ray is not installed.
+#
+# Environment (set by `make check`; defaults allow running it by hand from a build folder):
+#   top_srcdir, top_builddir, POVRAY (path to povray), NIMBUS (path to the nimbus binary),
+#   NB_POV_MIN_PSNR (threshold, default 40), NB_POV_SCENES (space-separated list of scene
+#   files to use instead of all of them), NB_POV_TIMEOUT (seconds per render, default 600).
+
+here=$(cd "$(dirname "$0")" && pwd)
+: "${top_srcdir:=$(dirname "$here")}"
+: "${top_builddir:=$(pwd)}"
+: "${POVRAY:=$(command -v povray 2>/dev/null)}"
+: "${NIMBUS:=$top_builddir/nimbus}"
+: "${NB_POV_MIN_PSNR:=40}"
+: "${NB_POV_TIMEOUT:=600}"
+W=160
+H=120
+top_srcdir=$(cd "$top_srcdir" && pwd)
+top_builddir=$(cd "$top_builddir" && pwd)
+
+if [ -n "$NB_POV_SCENES" ]; then
+	# POV-Ray runs in the output folder, so every scene path must be absolute.
+	scenes=
+	for s in $NB_POV_SCENES; do
+		scenes="$scenes $(cd "$(dirname "$s")" && pwd)/$(basename "$s")"
+	done
+else
+	scenes=$(ls "$top_srcdir"/tests/pov/*.pov "$top_srcdir"/scenes/*.pov 2>/dev/null)
+fi
+n=$(echo $scenes | wc -w)
+echo "1..$n"
+
+# A scene's label: tests/pov/x.pov is "x", scenes/x.pov is "scenes/x".
+label() {
+	case $1 in
+	*/scenes/*) echo "scenes/$(basename "$1" .pov)" ;;
+	*) basename "$1" .pov ;;
+	esac
+}
+
+# Prints a file as TAP comments (at most 20 lines), so a failure's cause shows in the log.
+comment_file() {
+	[ -s "$1" ] && head -n 20 "$1" | sed 's/^/#   /'
+}
+
+if [ -z "$POVRAY" ] || ! [ -x "$POVRAY" ]; then
+	i=0
+	for s in $scenes; do
+		i=$((i + 1))
+		echo "ok $i - $(label "$s") # SKIP povray is not installed"
+	done
+	exit 0
+fi
+
+out=$top_builddir/tests/out/povray
+mkdir -p "$out" || { echo "Bail out! cannot create $out"; exit 1; }
+table=$top_builddir/tests/out/psnr.md
+tmp_table=$out/psnr.md.tmp
+{
+	echo "| scene | PSNR (dB) | result |"
+	echo "|---|---:|---|"
+} > "$tmp_table"
+
+run_timeout() {
+	if command -v timeout >/dev/null 2>&1; then
+		timeout "$NB_POV_TIMEOUT" "$@"
+	else
+		"$@"
+	fi
+}
+
+i=0
+failed=0
+for s in $scenes; do
+	i=$((i + 1))
+	name=$(label "$s")
+	base=$(echo "$name" | tr / _)
+	pov_png=$base.povray.png
+	nb_png=$base.nimbus.png
+	rm -f "$out/$pov_png" "$out/$nb_png"
+
+	# POV-Ray may only write into its permitted folders; "." always is, so run it there.
+	if ! (cd "$out" && run_timeout "$POVRAY" -D "+I$s" "+O$pov_png" +W$W +H$H +FN8 -GA +WT2 \
+		>/dev/null 2>"$base.povray.log") || ! [ -s "$out/$pov_png" ]; then
+		echo "not ok $i - $name: povray failed"
+		comment_file "$out/$base.povray.log"
+		echo "| $name | - | povray failed |" >> "$tmp_table"
+		failed=$((failed + 1))
+		continue
+	fi
+	if ! run_timeout "$NIMBUS" render "$s" -o "$out/$nb_png" -W $W -H $H --quiet \
+		>/dev/null 2>"$out/$base.nimbus.log" || ! [ -s "$out/$nb_png" ]; then
+		echo "not ok $i - $name: nimbus render failed"
+		comment_file "$out/$base.nimbus.log"
+		echo "| $name | - | nimbus failed |" >> "$tmp_table"
+		failed=$((failed + 1))
+		continue
+	fi
+	line=$("$NIMBUS" compare "$out/$pov_png" "$out/$nb_png" 2>"$out/$base.compare.log")
+	psnr=$(echo "$line" | sed -n 's/^PSNR \([^ ]*\) dB.*/\1/p' | head -n 1)
+	if [ -z "$psnr" ]; then
+		echo "not ok $i - $name: nimbus compare printed no PSNR"
+		echo "$line" | sed 's/^/#   /'
+		comment_file "$out/$base.compare.log"
+		echo "| $name | - | compare failed |" >> "$tmp_table"
+		failed=$((failed + 1))
+		continue
+	fi
+	echo "# $name: PSNR $psnr dB"
+	# awk reads "inf" (identical images) as a number larger than any threshold.
+	if awk -v p="$psnr" -v t="$NB_POV_MIN_PSNR" \
+		'BEGIN { if (p == "inf" || p == "+inf" || p + 0 >= t + 0) exit 0; exit 1 }'; then
+		echo "ok $i - $name: PSNR $psnr dB >= $NB_POV_MIN_PSNR"
+		echo "| $name | $psnr | pass |" >> "$tmp_table"
+	else
+		echo "not ok $i - $name: PSNR $psnr dB < $NB_POV_MIN_PSNR"
+		echo "#   images: $out/$pov_png $out/$nb_png"
+		echo "| $name | $psnr | FAIL |" >> "$tmp_table"
+		failed=$((failed + 1))
+	fi
+done
+
+{
+	echo "POV-Ray 3.7 versus nimbus, ${W}x${H}, 8-bit PNG, no antialiasing; pass at"
+	echo "PSNR >= $NB_POV_MIN_PSNR dB. Written by tests/test_povray.sh."
+	echo
+	cat "$tmp_table"
+} > "$table"
+rm -f "$tmp_table"
+exit 0
