@@ -1,0 +1,143 @@
+/* atomic.c: temporary file beside the target, renamed into place on success (atomic.h). */
+#include "io/atomic.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+static int fail(struct nb_error *err, int status, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static int fail(struct nb_error *err, int status, const char *fmt, ...)
+{
+	if (err) {
+		va_list ap;
+		nb_error_clear(err);
+		err->status = status;
+		va_start(ap, fmt);
+		vsnprintf(err->message, sizeof err->message, fmt, ap);
+		va_end(ap);
+	}
+	return status;
+}
+
+/* The folder part of `path` for messages: "." when it has none. */
+static void folder_of(const char *path, char *out, size_t n)
+{
+	const char *slash = strrchr(path, '/');
+	if (!slash)
+		snprintf(out, n, ".");
+	else if (slash == path)
+		snprintf(out, n, "/");
+	else
+		snprintf(out, n, "%.*s", (int)(slash - path), path);
+}
+
+/* "dir/.name.tmp-PID-N" beside "dir/name": hidden, so a half-written file does not show up
+ * in a listing of rendered images, and unique per process and attempt. */
+static char *temp_name(const char *path, unsigned long salt)
+{
+	const char *slash = strrchr(path, '/');
+	size_t dir_len = slash ? (size_t)(slash - path) + 1 : 0;
+	size_t n = strlen(path) + 64;
+	char *tmp = malloc(n);
+	if (tmp)
+		snprintf(tmp, n, "%.*s.%s.tmp-%ld-%lx", (int)dir_len, path, path + dir_len,
+			 (long)getpid(), salt);
+	return tmp;
+}
+
+static unsigned long make_salt(const void *obj, int attempt)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_REALTIME, &ts);
+	return (unsigned long)ts.tv_nsec ^ ((unsigned long)(uintptr_t)obj << 8) ^
+	       ((unsigned long)attempt * 2654435761u);
+}
+
+int nb_atomic_open(struct nb_atomic *a, const char *path, struct nb_error *err)
+{
+	memset(a, 0, sizeof *a);
+	if (!path || !*path)
+		return fail(err, NB_ERR_INVALID, "no output file name given");
+	if (path[strlen(path) - 1] == '/')
+		return fail(err, NB_ERR_INVALID, "'%s' names a folder, not a file", path);
+	a->path = strdup(path);
+	if (!a->path)
+		return fail(err, NB_ERR_NOMEM, "out of memory");
+	int fd = -1;
+	for (int attempt = 0; attempt < 100 && fd < 0; attempt++) {
+		free(a->tmp);
+		a->tmp = temp_name(path, make_salt(a, attempt));
+		if (!a->tmp)
+			break;
+		fd = open(a->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+		if (fd < 0 && errno != EEXIST)
+			break;
+	}
+	if (fd < 0) {
+		int e = errno;
+		char dir[512];
+		folder_of(path, dir, sizeof dir);
+		int status = a->tmp ? NB_ERR_IO : NB_ERR_NOMEM;
+		free(a->tmp);
+		free(a->path);
+		memset(a, 0, sizeof *a);
+		if (status == NB_ERR_NOMEM)
+			return fail(err, status, "out of memory");
+		return fail(err, status, "cannot write to folder '%s': %s", dir, strerror(e));
+	}
+	a->fp = fdopen(fd, "wb");
+	if (!a->fp) {
+		int e = errno;
+		close(fd);
+		nb_atomic_abort(a);
+		return fail(err, NB_ERR_IO, "cannot write '%s': %s", path, strerror(e));
+	}
+	return NB_OK;
+}
+
+static void release(struct nb_atomic *a)
+{
+	free(a->tmp);
+	free(a->path);
+	memset(a, 0, sizeof *a);
+}
+
+int nb_atomic_commit(struct nb_atomic *a, struct nb_error *err)
+{
+	int e = 0;
+	if (a->fp) {
+		/* A full disk often shows only at flush, fsync or close time, so each is checked. */
+		if (fflush(a->fp) != 0 || ferror(a->fp))
+			e = errno ? errno : EIO;
+		else if (fsync(fileno(a->fp)) != 0 && errno != EINVAL && errno != EROFS)
+			e = errno;
+		if (fclose(a->fp) != 0 && !e)
+			e = errno ? errno : EIO;
+		a->fp = NULL;
+	}
+	if (!e && rename(a->tmp, a->path) != 0)
+		e = errno;
+	if (e) {
+		int status = fail(err, NB_ERR_IO, "cannot write '%s': %s", a->path, strerror(e));
+		unlink(a->tmp);
+		release(a);
+		return status;
+	}
+	release(a);
+	return NB_OK;
+}
+
+void nb_atomic_abort(struct nb_atomic *a)
+{
+	if (a->fp)
+		fclose(a->fp);
+	if (a->tmp)
+		unlink(a->tmp);
+	release(a);
+}

@@ -1,0 +1,228 @@
+/* png.c: PNG files through libspng, written the way POV-Ray 3.7 writes them.
+ *
+ * Measured from povray's own files (tests/test_png.c holds the numbers):
+ * - a channel is encoded with nb_encoding_apply and quantised as floor(e*max + 0.5) in
+ *   float, no dithering;
+ * - with alpha, the file holds straight (unassociated) colour: the premultiplied film value
+ *   is divided by alpha before encoding, and alpha itself is quantised linearly;
+ * - chunks: gAMA 45455 plus sRGB (intent 0) for the sRGB curve, gAMA 100000/file_gamma
+ *   for a power curve, and sBIT. POV-Ray also writes tIME, oFFs and a Comment with the
+ *   render date; nimbus leaves those out so that the same render gives the same bytes.
+ */
+#include "nimbus/image.h"
+#include "io/atomic.h"
+
+#include <errno.h>
+#include <math.h>
+#include <spng.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* POV-Ray's stand-in for alpha 0 when un-premultiplying, so a fully transparent pixel
+ * with some colour still gets a defined (clipped) value. */
+#define ALPHA_EPSILON 1.0e-6f
+
+/* Largest PNG accepted for reading: 2^28 pixels (1 GiB of 16-bit RGBA before decoding). */
+#define PNG_MAX_PIXELS (1ull << 28)
+
+static int fail(struct nb_error *err, int status, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static int fail(struct nb_error *err, int status, const char *fmt, ...)
+{
+	if (err) {
+		va_list ap;
+		nb_error_clear(err);
+		err->status = status;
+		va_start(ap, fmt);
+		vsnprintf(err->message, sizeof err->message, fmt, ap);
+		va_end(ap);
+	}
+	return status;
+}
+
+static unsigned quantise(float e, unsigned max)
+{
+	return (unsigned)floorf(e * (float)max + 0.5f);
+}
+
+static float clip01(float v)
+{
+	if (!(v > 0.0f))
+		return 0.0f;
+	return v < 1.0f ? v : 1.0f;
+}
+
+/* Fills `out` with the file's samples (row-major, `nch` channels, 8 or 16 bits in host
+ * order as libspng wants them). */
+static void encode_pixels(const struct nb_image *img, int bits, int with_alpha,
+			  const struct nb_encoding *enc, void *out)
+{
+	unsigned max = bits == 16 ? 65535u : 255u;
+	int nch = with_alpha ? 4 : 3;
+	size_t n = (size_t)img->width * (size_t)img->height;
+	for (size_t i = 0; i < n; i++) {
+		const float *p = img->rgba + 4 * i;
+		unsigned q[4];
+		float a = clip01(p[3]);
+		float scale = 1.0f;
+		if (with_alpha && a < 1.0f)
+			scale = a > 0.0f ? a : ALPHA_EPSILON;
+		for (int c = 0; c < 3; c++)
+			q[c] = quantise((float)nb_encoding_apply(enc, p[c] / scale), max);
+		q[3] = quantise(a, max);
+		for (int c = 0; c < nch; c++) {
+			if (bits == 16)
+				((uint16_t *)out)[i * nch + c] = (uint16_t)q[c];
+			else
+				((uint8_t *)out)[i * nch + c] = (uint8_t)q[c];
+		}
+	}
+}
+
+/* The colour-space chunks POV-Ray writes for this encoding. */
+static int set_gamma_chunks(spng_ctx *ctx, const struct nb_encoding *enc)
+{
+	int r;
+	if (enc->mode == NB_GAMMA_POWER && enc->file_gamma > 0.0) {
+		return spng_set_gama_int(ctx, (uint32_t)floor(100000.0 / enc->file_gamma + 0.5));
+	}
+	/* NB_GAMMA_NONE too: POV-Ray's file gamma is still the default sRGB there; only the
+	 * working space is taken to be the file's. */
+	r = spng_set_gama_int(ctx, 45455);
+	if (r == 0)
+		r = spng_set_srgb(ctx, 0);
+	return r;
+}
+
+static int encode_png(FILE *fp, const struct nb_image *img, int bits, int with_alpha,
+		      const struct nb_encoding *enc, const void *pixels, size_t size)
+{
+	spng_ctx *ctx = spng_ctx_new(SPNG_CTX_ENCODER);
+	if (!ctx)
+		return SPNG_EMEM;
+	struct spng_ihdr ihdr = { 0 };
+	ihdr.width = (uint32_t)img->width;
+	ihdr.height = (uint32_t)img->height;
+	ihdr.bit_depth = (uint8_t)bits;
+	ihdr.color_type = with_alpha ? SPNG_COLOR_TYPE_TRUECOLOR_ALPHA : SPNG_COLOR_TYPE_TRUECOLOR;
+	struct spng_sbit sbit = { 0, (uint8_t)bits, (uint8_t)bits, (uint8_t)bits,
+				  (uint8_t)(with_alpha ? bits : 0) };
+	char software[] = "nimbus " NB_VERSION_STRING;
+	struct spng_text text = { .keyword = "Software", .type = SPNG_TEXT,
+				  .length = sizeof software - 1, .text = software };
+	int r = spng_set_png_file(ctx, fp);
+	if (r == 0)
+		r = spng_set_ihdr(ctx, &ihdr);
+	if (r == 0)
+		r = set_gamma_chunks(ctx, enc);
+	if (r == 0)
+		r = spng_set_sbit(ctx, &sbit);
+	if (r == 0)
+		r = spng_set_text(ctx, &text, 1);
+	if (r == 0)
+		r = spng_encode_image(ctx, pixels, size, SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
+	spng_ctx_free(ctx);
+	return r;
+}
+
+int nb_image_write_png(const struct nb_image *img, const char *path, int bits, int with_alpha,
+		       const struct nb_encoding *enc, struct nb_error *err)
+{
+	if (!img || !img->rgba || img->width < 1 || img->height < 1)
+		return fail(err, NB_ERR_INVALID, "no image to write");
+	if (bits != 8 && bits != 16)
+		return fail(err, NB_ERR_INVALID, "PNG files have 8 or 16 bits per channel, not %d",
+			    bits);
+	struct nb_encoding def = nb_encoding_default();
+	if (!enc)
+		enc = &def;
+	size_t nch = with_alpha ? 4 : 3;
+	size_t size = (size_t)img->width * (size_t)img->height * nch * (size_t)(bits / 8);
+	void *pixels = malloc(size);
+	if (!pixels)
+		return fail(err, NB_ERR_NOMEM, "out of memory for a %dx%d PNG", img->width,
+			    img->height);
+	encode_pixels(img, bits, with_alpha, enc, pixels);
+
+	struct nb_atomic out;
+	int status = nb_atomic_open(&out, path, err);
+	if (status == NB_OK) {
+		int r = encode_png(out.fp, img, bits, with_alpha, enc, pixels, size);
+		if (r != 0) {
+			nb_atomic_abort(&out);
+			status = fail(err, r == SPNG_EMEM ? NB_ERR_NOMEM : NB_ERR_IO,
+				      "cannot write '%s': %s", path, spng_strerror(r));
+		} else {
+			status = nb_atomic_commit(&out, err);
+		}
+	}
+	free(pixels);
+	return status;
+}
+
+/* Decodes into an RGBA16 buffer; returns a libspng code and fills *w, *h. */
+static int decode_png(FILE *fp, uint16_t **pixels, uint32_t *w, uint32_t *h)
+{
+	spng_ctx *ctx = spng_ctx_new(0);
+	if (!ctx)
+		return SPNG_EMEM;
+	struct spng_ihdr ihdr;
+	size_t size = 0;
+	*pixels = NULL;
+	/* Bounds on what a hostile file can make us allocate. */
+	int r = spng_set_image_limits(ctx, 1u << 20, 1u << 20);
+	if (r == 0)
+		r = spng_set_chunk_limits(ctx, 1u << 26, 1u << 26);
+	if (r == 0)
+		r = spng_set_png_file(ctx, fp);
+	if (r == 0)
+		r = spng_get_ihdr(ctx, &ihdr);
+	if (r == 0 && (uint64_t)ihdr.width * ihdr.height > PNG_MAX_PIXELS)
+		r = SPNG_EWIDTH;
+	if (r == 0)
+		r = spng_decoded_image_size(ctx, SPNG_FMT_RGBA16, &size);
+	if (r == 0 && !(*pixels = malloc(size)))
+		r = SPNG_EMEM;
+	if (r == 0)
+		r = spng_decode_image(ctx, *pixels, size, SPNG_FMT_RGBA16, SPNG_DECODE_TRNS);
+	if (r == 0) {
+		*w = ihdr.width;
+		*h = ihdr.height;
+	} else {
+		free(*pixels);
+		*pixels = NULL;
+	}
+	spng_ctx_free(ctx);
+	return r;
+}
+
+int nb_image_read_png(const char *path, struct nb_image **out, struct nb_error *err)
+{
+	*out = NULL;
+	FILE *fp = fopen(path, "rb");
+	if (!fp)
+		return fail(err, NB_ERR_IO, "cannot open '%s': %s", path, strerror(errno));
+	uint16_t *pixels;
+	uint32_t w = 0, h = 0;
+	int r = decode_png(fp, &pixels, &w, &h);
+	fclose(fp);
+	if (r != 0)
+		return fail(err, r == SPNG_EMEM ? NB_ERR_NOMEM : NB_ERR_FORMAT,
+			    "cannot read PNG '%s': %s", path, spng_strerror(r));
+	struct nb_image *img = nb_image_new((int)w, (int)h, 0);
+	if (!img) {
+		free(pixels);
+		return fail(err, NB_ERR_NOMEM, "out of memory for a %ux%u image", w, h);
+	}
+	/* libspng widens every depth to 16 bits by bit replication (v*257 for 8 bits), so
+	 * v16/65535 equals v/(2^bits - 1) exactly, for any bit depth. */
+	size_t n = (size_t)w * h * 4;
+	for (size_t i = 0; i < n; i++)
+		img->rgba[i] = (float)pixels[i] / 65535.0f;
+	free(pixels);
+	*out = img;
+	return NB_OK;
+}
