@@ -74,14 +74,16 @@ void nb_transform_translate(struct nb_transform *t, nb_vec3 v)
 
 void nb_transform_scale(struct nb_transform *t, nb_vec3 v)
 {
+	/* POV-Ray treats a zero scale factor as 1 with a warning left to the parser; both
+	 * matrices must agree on that, or m * inv is not the identity. */
+	double x = v.x != 0 ? v.x : 1.0, y = v.y != 0 ? v.y : 1.0, z = v.z != 0 ? v.z : 1.0;
 	nb_transform_identity(t);
-	t->m[0][0] = v.x;
-	t->m[1][1] = v.y;
-	t->m[2][2] = v.z;
-	/* POV-Ray treats a zero scale factor as 1 with a warning left to the parser. */
-	t->inv[0][0] = v.x != 0 ? 1.0 / v.x : 1.0;
-	t->inv[1][1] = v.y != 0 ? 1.0 / v.y : 1.0;
-	t->inv[2][2] = v.z != 0 ? 1.0 / v.z : 1.0;
+	t->m[0][0] = x;
+	t->m[1][1] = y;
+	t->m[2][2] = z;
+	t->inv[0][0] = 1.0 / x;
+	t->inv[1][1] = 1.0 / y;
+	t->inv[2][2] = 1.0 / z;
 }
 
 /* Rotation by `deg` degrees about one axis; i, j are the two other axes in cyclic order. */
