@@ -1,0 +1,122 @@
+/* box.c: axis-aligned boxes in local space (slab test).
+ *
+ * Faces are numbered x-low, x-high, y-low, y-high, z-low, z-high (0..5). Where two slab
+ * crossings are within CLOSE_TOLERANCE of each other (a ray through an edge), POV-Ray picks
+ * the face the ray meets most head-on instead of whichever slab came last, which keeps
+ * box corners free of wrong normals; that rule is reproduced here. A ray starting inside
+ * gives one hit (the exit); a ray whose direction component is within EPSILON of zero is
+ * tested against that slab by its origin alone.
+ */
+#include "scene/shape_int.h"
+
+#define CLOSE_TOLERANCE 1.0e-6
+#define BOUND_HUGE 2.0e10
+
+enum { X0, X1, Y0, Y1, Z0, Z1 };
+
+struct slab_state {
+	double tmin, tmax;
+	int smin, smax;
+};
+
+/* How squarely the ray meets the face chosen so far, measured by the direction component
+ * along that face's axis. */
+static double along(int side, nb_vec3 d)
+{
+	return fabs(nb_v3_get(d, side / 2));
+}
+
+/* Intersects one slab; returns 0 when the ray misses the box. `axis` > 0 enables the
+ * tie-break with faces of earlier axes. */
+static int slab(struct slab_state *s, int axis, double lo, double hi, double p, double dd,
+		nb_vec3 d)
+{
+	if (!(fabs(dd) > NB_EPSILON))
+		return p >= lo && p <= hi;
+	/* Entering through `near`, leaving through `far`. */
+	double t_far = ((dd < 0 ? lo : hi) - p) / dd;
+	double t_near = ((dd < 0 ? hi : lo) - p) / dd;
+	int far_side = 2 * axis + (dd < 0 ? 0 : 1);
+	int near_side = 2 * axis + (dd < 0 ? 1 : 0);
+	double close = axis > 0 ? CLOSE_TOLERANCE : 0.0;
+	double head_on = fabs(dd);
+
+	if (t_far < s->tmin)
+		return 0;
+	if (t_far <= s->tmax - close) {
+		s->smax = far_side;
+		s->tmax = t_far;
+	} else if (axis > 0 && t_far <= s->tmax + close && head_on > along(s->smax, d)) {
+		s->smax = far_side;
+	}
+	if (t_near >= s->tmin + close) {
+		if (t_near > s->tmax)
+			return 0;
+		s->smin = near_side;
+		s->tmin = t_near;
+	} else if (axis > 0 && t_near >= s->tmin - close && head_on > along(s->smin, d)) {
+		s->smin = near_side;
+	}
+	return 1;
+}
+
+int nb_box_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		     int inv, struct nb_isect_stack *st)
+{
+	nb_vec3 p, d;
+	nb_shape_local_ray(o, r, &p, &d);
+	nb_vec3 lo = o->u.box.lo, hi = o->u.box.hi;
+	struct slab_state s = {0.0, BOUND_HUGE, X0, X0};
+	if (!slab(&s, 0, lo.x, hi.x, p.x, d.x, d) || !slab(&s, 1, lo.y, hi.y, p.y, d.y, d) ||
+	    !slab(&s, 2, lo.z, hi.z, p.z, d.z, d))
+		return 0;
+	if (s.tmax < NB_DEPTH_TOLERANCE)
+		return 0;
+	int flag = inv ? NB_PART_INVERTED : 0, n = 0;
+	int k = nb_shape_push(st, o, r, s.tmin, tmax, s.smin | flag);
+	if (k < 0)
+		return -1;
+	n += k;
+	k = nb_shape_push(st, o, r, s.tmax, tmax, s.smax | flag);
+	if (k < 0)
+		return -1;
+	return n + k;
+}
+
+int nb_box_inside(const struct nb_object *o, nb_vec3 p, int inv)
+{
+	nb_vec3 q = nb_shape_local_point(o, p);
+	const nb_vec3 lo = o->u.box.lo, hi = o->u.box.hi;
+	/* The surface counts as inside. */
+	int in = q.x >= lo.x && q.x <= hi.x && q.y >= lo.y && q.y <= hi.y && q.z >= lo.z &&
+		 q.z <= hi.z;
+	return in != inv;
+}
+
+nb_vec3 nb_box_normal(const struct nb_object *o, const struct nb_isect *h)
+{
+	int side = NB_PART_FACE(h->part);
+	double s = (side & 1) ? 1.0 : -1.0;
+	nb_vec3 n = nb_v3(0, 0, 0);
+	if (side / 2 == 0)
+		n.x = s;
+	else if (side / 2 == 1)
+		n.y = s;
+	else
+		n.z = s;
+	return o->trans ? nb_shape_world_normal(o, n) : n;
+}
+
+struct nb_bbox nb_box_bbox(const struct nb_object *o)
+{
+	struct nb_bbox b = {o->u.box.lo, o->u.box.hi};
+	if (o->trans)
+		b = nb_transform_bbox(o->trans, b);
+	/* Widen by a hair, as the other shapes are, for flat boxes and rounding. */
+	double e = 1e-9 * (1.0 + fmax(fmax(fabs(b.lo.x), fabs(b.hi.x)),
+				      fmax(fmax(fabs(b.lo.y), fabs(b.hi.y)),
+					   fmax(fabs(b.lo.z), fabs(b.hi.z)))));
+	b.lo = nb_v3(b.lo.x - e, b.lo.y - e, b.lo.z - e);
+	b.hi = nb_v3(b.hi.x + e, b.hi.y + e, b.hi.z + e);
+	return b;
+}

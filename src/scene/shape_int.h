@@ -1,0 +1,174 @@
+/* shape_int.h (private to src/scene's geometry files): what shape.c's dispatch needs from
+ * each primitive file, POV-Ray's tolerances, and small helpers shared by the primitives.
+ *
+ * Every primitive answers four questions in the same shape:
+ *   nb_<kind>_intersect  pushes its hits with NB_DEPTH_TOLERANCE < t < tmax (world t along
+ *                        the ray as given) and returns how many it pushed, or -1 (no memory);
+ *   nb_<kind>_inside     whether a world point is inside, with `inv` the effective `inverse`
+ *                        (the object's own flag combined with inversions of enclosing CSG);
+ *                        POV-Ray's inverted tests are not always the exact negation (a
+ *                        sphere's surface is inside neither way), hence the flag, not a `!`;
+ *   nb_<kind>_normal     unit world normal pointing out of the un-inverted primitive;
+ *   nb_<kind>_bbox       world bounds of the surface.
+ * The `part` of a hit holds the face (box side, cone side/cap/base) in its low bits and
+ * NB_PART_INVERTED when the hit came from an effectively inverted primitive, so
+ * nb_object_normal can orient the normal without knowing the CSG path.
+ */
+#ifndef NB_SHAPE_INT_H
+#define NB_SHAPE_INT_H
+
+#include <math.h>
+
+#include "scene/shape.h"
+
+/* POV-Ray's constants (frame.h / configcore.h of 3.7): a "small value", the largest distance
+ * that counts as a hit, and the depth below which the closest hit of an object is ignored
+ * (SMALL_TOLERANCE is that floor for shadow rays). */
+#define NB_EPSILON 1.0e-10
+#define NB_MAX_DISTANCE 1.0e7
+#define NB_MIN_ISECT_DEPTH 1.0e-4
+#define NB_SMALL_TOLERANCE 1.0e-3
+/* Bounds larger than this on any axis are treated as infinite (POV's CRITICAL_LENGTH). */
+#define NB_CRITICAL_LENGTH 1.0e6
+
+#define NB_PART_INVERTED 0x100
+#define NB_PART_FACE(part) ((part) & 0xff)
+
+int nb_sphere_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			int inv, struct nb_isect_stack *st);
+int nb_sphere_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_sphere_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_sphere_bbox(const struct nb_object *o);
+
+int nb_box_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		     int inv, struct nb_isect_stack *st);
+int nb_box_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_box_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_box_bbox(const struct nb_object *o);
+
+int nb_plane_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		       int inv, struct nb_isect_stack *st);
+int nb_plane_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_plane_normal(const struct nb_object *o, const struct nb_isect *h);
+
+/* Cylinders and cones share one file and one canonical frame. */
+int nb_cone_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		      int inv, struct nb_isect_stack *st);
+int nb_cone_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_cone_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_cone_bbox(const struct nb_object *o);
+
+int nb_disc_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		      int inv, struct nb_isect_stack *st);
+int nb_disc_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_disc_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_disc_bbox(const struct nb_object *o);
+
+int nb_torus_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		       int inv, struct nb_isect_stack *st);
+int nb_torus_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_torus_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_torus_bbox(const struct nb_object *o);
+
+/* CSG (csg.c). `flip` is the inversion inherited from enclosing CSG nodes. */
+int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		     int flip, struct nb_isect_stack *st);
+int nb_csg_inside(const struct nb_object *o, nb_vec3 p, int flip);
+void nb_csg_update_bbox(struct nb_object *o);
+
+/* shape.c: dispatch with an inherited inversion, used by csg.c. */
+int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *ray,
+			     double tmax, int flip, struct nb_isect_stack *st);
+int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip);
+
+/* ---- helpers shared by the primitives (shape.c) ---- */
+
+/* Pushes one hit at t along the ray, when NB_DEPTH_TOLERANCE < t < tmax. Returns 1 when
+ * pushed, 0 when out of range, -1 when out of memory. */
+int nb_shape_push(struct nb_isect_stack *st, const struct nb_object *o, const struct nb_ray *r,
+		  double t, double tmax, int part);
+
+/* The ray in the object's local space (trans applied inversely; the direction is not
+ * renormalised, so t is shared with the world ray). */
+static inline void nb_shape_local_ray(const struct nb_object *o, const struct nb_ray *r,
+				      nb_vec3 *p, nb_vec3 *d)
+{
+	if (o->trans) {
+		*p = nb_transform_inv_point(o->trans, r->o);
+		*d = nb_transform_inv_direction(o->trans, r->d);
+	} else {
+		*p = r->o;
+		*d = r->d;
+	}
+}
+
+static inline nb_vec3 nb_shape_local_point(const struct nb_object *o, nb_vec3 p)
+{
+	return o->trans ? nb_transform_inv_point(o->trans, p) : p;
+}
+
+/* A local-space normal taken to world space and normalised. */
+static inline nb_vec3 nb_shape_world_normal(const struct nb_object *o, nb_vec3 n)
+{
+	return nb_v3_norm(o->trans ? nb_transform_normal(o->trans, n) : n);
+}
+
+/* Exact world bounds of shapes under an optional transform t (NULL = identity):
+ * an ellipsoid (the image of a local sphere), a disc of radius r around `axis` (unit), and
+ * a torus-like sweep (a circle of radius big around unit `axis` thickened by a ball of
+ * radius small). */
+struct nb_bbox nb_shape_sphere_bounds(const struct nb_transform *t, nb_vec3 c, double r);
+struct nb_bbox nb_shape_disc_bounds(const struct nb_transform *t, nb_vec3 c, nb_vec3 axis,
+				    double r);
+struct nb_bbox nb_shape_sweep_bounds(const struct nb_transform *t, nb_vec3 c, nb_vec3 axis,
+				     double big, double small);
+
+/* Bounds of the half-space n . x <= d of local space (the other side with inv) in world
+ * space: unbounded except on one side of one axis when the world normal lies along it. */
+struct nb_bbox nb_shape_half_space_bounds(const struct nb_transform *t, nb_vec3 n, double d,
+					  int inv);
+
+struct nb_bbox nb_bbox_infinite(void);
+struct nb_bbox nb_bbox_empty(void);
+struct nb_bbox nb_bbox_union(struct nb_bbox a, struct nb_bbox b);
+struct nb_bbox nb_bbox_intersect(struct nb_bbox a, struct nb_bbox b);
+int nb_bbox_is_empty(struct nb_bbox b);
+/* Unbounded on some axis, or larger than NB_CRITICAL_LENGTH. */
+int nb_bbox_is_infinite(struct nb_bbox b);
+
+/* One slab of the ray-box test: narrows [*tmin, *tmax] to where the ray is between lo and
+ * hi on this axis. A zero direction component (inv = inf) would give 0 * inf = NaN for an
+ * origin on a face plane, so that case is decided by the origin alone (inclusive). */
+static inline int nb_slab(double lo, double hi, double o, double inv, double *tmin, double *tmax)
+{
+	if (isinf(inv))
+		return o >= lo && o <= hi;
+	double t0 = (lo - o) * inv, t1 = (hi - o) * inv;
+	/* Ordered by the direction's sign, not by value, so an empty box (lo > hi) misses. */
+	if (inv < 0) {
+		double s = t0;
+		t0 = t1;
+		t1 = s;
+	}
+	if (t0 > *tmin)
+		*tmin = t0;
+	if (t1 < *tmax)
+		*tmax = t1;
+	return *tmin <= *tmax;
+}
+
+/* Whether the ray meets box b with some t in [tmin, tmax]; inv_d is 1/d per component. */
+static inline int nb_bbox_hit(const struct nb_bbox *b, nb_vec3 o, nb_vec3 inv_d,
+			      double tmin, double tmax)
+{
+	return nb_slab(b->lo.x, b->hi.x, o.x, inv_d.x, &tmin, &tmax) &&
+	       nb_slab(b->lo.y, b->hi.y, o.y, inv_d.y, &tmin, &tmax) &&
+	       nb_slab(b->lo.z, b->hi.z, o.z, inv_d.z, &tmin, &tmax);
+}
+
+static inline nb_vec3 nb_shape_inv_dir(nb_vec3 d)
+{
+	return nb_v3(1.0 / d.x, 1.0 / d.y, 1.0 / d.z);
+}
+
+#endif
