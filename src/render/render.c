@@ -1,0 +1,245 @@
+/* render.c: the public rendering API (nimbus/render.h): option checks, the tile queue, worker
+ * threads, progress reporting and statistics. */
+#include "nimbus/render.h"
+
+#include <pthread.h>
+#include <stdarg.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "render/render_int.h"
+
+#define DEFAULT_TILE_SIZE 32
+#define MAX_THREADS 1024
+
+static int fail(struct nb_error *err, int status, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static int fail(struct nb_error *err, int status, const char *fmt, ...)
+{
+	if (err) {
+		va_list ap;
+		nb_error_clear(err);
+		err->status = status;
+		va_start(ap, fmt);
+		vsnprintf(err->message, sizeof err->message, fmt, ap);
+		va_end(ap);
+	}
+	return status;
+}
+
+void nb_render_options_init(struct nb_render_options *opts)
+{
+	memset(opts, 0, sizeof *opts);
+	opts->width = 160;
+	opts->height = 120;
+}
+
+int nb_render_check(const struct nb_render_options *opts, struct nb_error *err)
+{
+	if (!opts)
+		return fail(err, NB_ERR_INVALID, "no render options given");
+	if (opts->width < 1 || opts->height < 1)
+		return fail(err, NB_ERR_INVALID,
+			    "image size %dx%d: width and height must be at least 1 pixel",
+			    opts->width, opts->height);
+	if (opts->width > NB_MAX_IMAGE_EDGE || opts->height > NB_MAX_IMAGE_EDGE)
+		return fail(err, NB_ERR_INVALID,
+			    "image size %dx%d: width and height may be at most %d pixels",
+			    opts->width, opts->height, NB_MAX_IMAGE_EDGE);
+	if ((long long)opts->width * opts->height > NB_MAX_IMAGE_PIXELS)
+		return fail(err, NB_ERR_INVALID, "image size %dx%d: more than %lld pixels",
+			    opts->width, opts->height, (long long)NB_MAX_IMAGE_PIXELS);
+	if (opts->threads < 0 || opts->threads > MAX_THREADS)
+		return fail(err, NB_ERR_INVALID,
+			    "thread count %d: must be 0 (one per core) up to %d", opts->threads,
+			    MAX_THREADS);
+	if (opts->tile_size < 0)
+		return fail(err, NB_ERR_INVALID, "tile size %d: must be 0 (default %d) or more",
+			    opts->tile_size, DEFAULT_TILE_SIZE);
+	return NB_OK;
+}
+
+/* What all workers share. Only next_tile and the progress fields change while rendering;
+ * tiles are disjoint, so workers write the image without locking. */
+struct job {
+	const struct nb_scene *scene;
+	const struct nb_render_options *opts;
+	struct nb_image *img;
+	int tile_size, tiles_x, n_tiles;
+	/* Interiors containing the camera, found once for perspective cameras whose rays all
+	 * start at the same point; NULL when each ray needs its own (orthographic). */
+	const struct nb_interiors *camera_inside;
+	atomic_int next_tile;
+	pthread_mutex_t progress_lock; /* serialises the progress callback and `done` */
+	int64_t done, total;
+};
+
+struct worker {
+	struct job *job;
+	struct nb_tracer tracer;
+	pthread_t thread;
+};
+
+static void render_pixel(struct job *job, struct nb_tracer *t, int x, int y)
+{
+	const struct nb_scene *sc = job->scene;
+	struct nb_image *img = job->img;
+	struct nb_path path;
+	struct nb_rgb c;
+	double transm;
+
+	nb_camera_ray(&sc->camera, img->width, img->height, x, y, &path.ray);
+	if (job->camera_inside)
+		path.inside = *job->camera_inside;
+	else
+		nb_interiors_at(sc, path.ray.o, &path.inside);
+	path.below_reflection = 0;
+
+	double depth = nb_trace_ray(t, &path, 1.0, 0, &c, &transm);
+	size_t i = (size_t)y * img->width + x;
+	img->rgba[4 * i + 0] = (float)c.r;
+	img->rgba[4 * i + 1] = (float)c.g;
+	img->rgba[4 * i + 2] = (float)c.b;
+	img->rgba[4 * i + 3] = (float)(1.0 - transm);
+	if (img->depth)
+		img->depth[i] = (float)depth;
+}
+
+static void render_tile(struct job *job, struct nb_tracer *t, int tile)
+{
+	int x0 = (tile % job->tiles_x) * job->tile_size;
+	int y0 = (tile / job->tiles_x) * job->tile_size;
+	int x1 = x0 + job->tile_size < job->img->width ? x0 + job->tile_size : job->img->width;
+	int y1 = y0 + job->tile_size < job->img->height ? y0 + job->tile_size : job->img->height;
+
+	for (int y = y0; y < y1; y++)
+		for (int x = x0; x < x1; x++)
+			render_pixel(job, t, x, y);
+
+	pthread_mutex_lock(&job->progress_lock);
+	job->done += (int64_t)(x1 - x0) * (y1 - y0);
+	if (job->opts->progress)
+		job->opts->progress(job->opts->progress_user, job->done, job->total);
+	pthread_mutex_unlock(&job->progress_lock);
+}
+
+static void *work(void *arg)
+{
+	struct worker *w = arg;
+	struct job *job = w->job;
+	for (;;) {
+		int tile = atomic_fetch_add(&job->next_tile, 1);
+		if (tile >= job->n_tiles || w->tracer.status != NB_OK)
+			break;
+		render_tile(job, &w->tracer, tile);
+	}
+	return NULL;
+}
+
+static int core_count(void)
+{
+	long n = sysconf(_SC_NPROCESSORS_ONLN);
+	return n < 1 ? 1 : n > MAX_THREADS ? MAX_THREADS : (int)n;
+}
+
+static double now_seconds(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+/* Runs the job on up to n_threads threads, the calling thread being one of them. Threads
+ * that cannot be started are simply not used: the tile queue serves whoever is there. */
+static int run_workers(struct job *job, int n_threads, struct nb_render_stats *stats)
+{
+	struct worker *workers = calloc((size_t)n_threads, sizeof *workers);
+	if (!workers)
+		return NB_ERR_NOMEM;
+	int started = 1;
+	for (int i = 0; i < n_threads; i++) {
+		workers[i].job = job;
+		nb_tracer_init(&workers[i].tracer, job->scene);
+	}
+	for (int i = 1; i < n_threads; i++) {
+		if (pthread_create(&workers[i].thread, NULL, work, &workers[i]) != 0)
+			break;
+		started++;
+	}
+	work(&workers[0]);
+	for (int i = 1; i < started; i++)
+		pthread_join(workers[i].thread, NULL);
+
+	int status = NB_OK;
+	int64_t rays = 0;
+	for (int i = 0; i < n_threads; i++) {
+		rays += workers[i].tracer.rays;
+		if (workers[i].tracer.status != NB_OK)
+			status = workers[i].tracer.status;
+		nb_tracer_release(&workers[i].tracer);
+	}
+	free(workers);
+	if (stats) {
+		stats->rays = rays;
+		stats->threads = started;
+	}
+	return status;
+}
+
+int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts,
+	      struct nb_image **out, struct nb_render_stats *stats, struct nb_error *err)
+{
+	if (!out)
+		return fail(err, NB_ERR_INVALID, "no place to store the rendered image");
+	*out = NULL;
+	int status = nb_render_check(opts, err);
+	if (status != NB_OK)
+		return status;
+	if (!scene)
+		return fail(err, NB_ERR_INVALID, "no scene to render");
+	if (scene->n_objects > 0 && !scene->bvh)
+		return fail(err, NB_ERR_INVALID, "the scene was not prepared (nb_scene_prepare)");
+
+	double start = now_seconds();
+	struct job job;
+	memset(&job, 0, sizeof job);
+	job.scene = scene;
+	job.opts = opts;
+	job.img = nb_image_new(opts->width, opts->height, 1);
+	if (!job.img)
+		return fail(err, NB_ERR_NOMEM, "out of memory for a %dx%d image", opts->width,
+			    opts->height);
+	job.tile_size = opts->tile_size > 0 ? opts->tile_size : DEFAULT_TILE_SIZE;
+	job.tiles_x = (opts->width + job.tile_size - 1) / job.tile_size;
+	int tiles_y = (opts->height + job.tile_size - 1) / job.tile_size;
+	job.n_tiles = job.tiles_x * tiles_y;
+	job.total = (int64_t)opts->width * opts->height;
+	atomic_init(&job.next_tile, 0);
+	pthread_mutex_init(&job.progress_lock, NULL);
+
+	struct nb_interiors camera_inside;
+	if (scene->camera.kind == NB_CAMERA_PERSPECTIVE) {
+		nb_interiors_at(scene, scene->camera.location, &camera_inside);
+		job.camera_inside = &camera_inside;
+	}
+
+	int n_threads = opts->threads > 0 ? opts->threads : core_count();
+	if (n_threads > job.n_tiles)
+		n_threads = job.n_tiles;
+	status = run_workers(&job, n_threads, stats);
+	pthread_mutex_destroy(&job.progress_lock);
+	if (status != NB_OK) {
+		nb_image_free(job.img);
+		return fail(err, status, "out of memory while tracing rays");
+	}
+	if (stats) {
+		stats->seconds = now_seconds() - start;
+		stats->pixels = job.total;
+	}
+	*out = job.img;
+	return NB_OK;
+}

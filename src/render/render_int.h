@@ -1,0 +1,116 @@
+/* render_int.h (private to src/render/): the state shared by the camera, the tracer, the
+ * surface shader and the tile scheduler.
+ *
+ * Tracing follows POV-Ray 3.7's recursive ray tracer: a ray carries the list of interiors it
+ * is inside (for refraction, fade and the relative index of refraction), a trace level bounded
+ * by max_trace_level and a weight compared with adc_bailout. All state that changes while
+ * tracing lives in struct nb_tracer, one per thread; the scene is only read, so many tracers
+ * may share one scene.
+ */
+#ifndef NB_RENDER_INT_H
+#define NB_RENDER_INT_H
+
+#include <stdint.h>
+
+#include "scene/scene.h"
+#include "scene/shape.h"
+
+/* POV-Ray's distance tolerances: intersections nearer than NB_MIN_ISECT_DEPTH are ignored on
+ * camera, reflected and refracted rays; shadow rays ignore hits nearer than
+ * NB_SHADOW_TOLERANCE to either end. NB_EPSILON is POV-Ray's general "is zero" threshold. */
+#define NB_MIN_ISECT_DEPTH 1.0e-4
+#define NB_SHADOW_TOLERANCE 1.0e-3
+#define NB_EPSILON 1.0e-10
+/* No intersection is farther than this (POV-Ray's BOUND_HUGE). */
+#define NB_BOUND_HUGE 2.0e10
+
+/* Interiors a ray is inside, innermost last. Deeper nesting than this is not tracked (the
+ * extra interiors are dropped, as if the ray had not entered them). */
+#define NB_MAX_INTERIORS 32
+
+struct nb_interior_ref {
+	const void *key;                /* identity: the nb_interior, or the object when it has none */
+	const struct nb_interior *in;   /* never NULL */
+};
+
+struct nb_interiors {
+	int n;
+	struct nb_interior_ref v[NB_MAX_INTERIORS];
+};
+
+/* A ray being traced: its geometry, the interiors it is inside, and whether it descends from
+ * a reflection (POV-Ray then ignores the background's filter and transmit for alpha). */
+struct nb_path {
+	struct nb_ray ray;
+	struct nb_interiors inside;
+	int below_reflection;
+};
+
+/* Per-thread tracing state. No allocation happens per ray: the intersection stack grows to
+ * its working size and is then reused. */
+struct nb_tracer {
+	const struct nb_scene *scene;
+	struct nb_isect_stack stack;
+	int64_t rays;       /* camera, reflected, refracted and shadow rays traced */
+	int level;          /* current trace level (POV-Ray's ticket.traceLevel) */
+	int max_level;      /* max_trace_level */
+	double adc_bailout;
+	int status;         /* NB_OK, or NB_ERR_NOMEM once the stack could not grow */
+};
+
+/* ---- camera.c ---- */
+
+/* The camera ray for image position (x, y) of a width x height image, row 0 at the top:
+ * integer x, y give the ray through the centre of that pixel, as POV-Ray shoots it without
+ * anti-aliasing (fractional values address sub-pixel positions). The direction is unit
+ * length; for orthographic cameras the origin moves across the image plane instead. */
+void nb_camera_ray(const struct nb_camera *cam, int width, int height, double x, double y,
+		   struct nb_ray *out);
+
+/* ---- trace.c ---- */
+
+void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene);
+void nb_tracer_release(struct nb_tracer *t);
+
+/* Traces `path` and returns the distance to the first hit (INFINITY when it misses). *col is
+ * the working-space colour seen along the ray, *transm the fraction of the background seen
+ * through it (POV-Ray's transmittance, used for alpha). A `continued` ray (straight through
+ * a surface with no change of index) does not raise the trace level. */
+double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weight, int continued,
+		    struct nb_rgb *col, double *transm);
+
+/* Nearest hit with tmin < t < tmax (world units along the unit ray). `shadow` skips
+ * no_shadow objects. Returns 1 and fills *hit (hit->t measured from ray->o), else 0. */
+int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmin, double tmax,
+		 int shadow, struct nb_isect *hit);
+
+/* Traces the mirror ray at p for the incident `path`, about `normal` (kept on the side of
+ * `raw`, the geometric normal facing the incident ray), into *col. */
+void nb_trace_reflect(struct nb_tracer *t, const struct nb_path *path, nb_vec3 p, nb_vec3 normal,
+		      nb_vec3 raw, double weight, struct nb_rgb *col);
+
+/* Traces the transmitted ray at a surface of the object whose interior is `ref`: straight
+ * on when both sides have the same index, refracted otherwise. Returns 1 when total internal
+ * reflection happened (then *col holds the reflected colour and *transm is 0). */
+int nb_trace_refract(struct nb_tracer *t, const struct nb_path *path, struct nb_interior_ref ref,
+		     nb_vec3 p, nb_vec3 normal, nb_vec3 raw, double weight, struct nb_rgb *col,
+		     double *transm);
+
+/* Interior lists (POV-Ray's ray container state). */
+int nb_interiors_has(const struct nb_interiors *list, const void *key);
+void nb_interiors_append(struct nb_interiors *list, struct nb_interior_ref ref);
+/* Removes the innermost occurrence of key; returns 1 when it was there. */
+int nb_interiors_remove(struct nb_interiors *list, const void *key);
+/* The interiors of every top-level object that contains p, in scene order. */
+void nb_interiors_at(const struct nb_scene *scene, nb_vec3 p, struct nb_interiors *out);
+/* The interior of a hit primitive (the default interior when it has none). */
+struct nb_interior_ref nb_interior_of(const struct nb_object *obj);
+
+/* ---- shade.c ---- */
+
+/* Colour of the surface hit by `path` (POV-Ray's ComputeTextureColour and
+ * ComputeLightedTexture): ambient, emission, lights, reflection and transmission. */
+void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const struct nb_isect *hit,
+		      double weight, struct nb_rgb *col, double *transm);
+
+#endif

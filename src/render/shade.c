@@ -1,0 +1,366 @@
+/* shade.c: the colour of a surface point as POV-Ray 3.7 computes it: light sources and their
+ * attenuation (point, spot, parallel, fade), shadow rays through transparent objects, the
+ * classic finish (ambient, emission, diffuse with brilliance, phong, specular, metallic) and
+ * the reflected and transmitted contributions of each texture layer
+ * (Trace::ComputeLightedTexture and the functions it calls, lightsource Attenuate_Light). */
+#include "render/render_int.h"
+
+#include <math.h>
+
+#include "render/pigment.h"
+
+/* Texture layers beyond this many are ignored (their reflections need remembering until the
+ * transmitted ray has been traced). */
+#define MAX_LAYERS 32
+
+static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
+static double max3(double a, double b, double c) { return fmax(a, fmax(b, c)); }
+static struct nb_rgb rgb_mul(struct nb_rgb a, struct nb_rgb b)
+{
+	return nb_rgb_make(a.r * b.r, a.g * b.g, a.b * b.b);
+}
+static struct nb_rgb rgb_scale(struct nb_rgb a, double s) { return nb_rgb_make(a.r * s, a.g * s, a.b * s); }
+static void rgb_add_to(struct nb_rgb *a, struct nb_rgb b)
+{
+	a->r += b.r;
+	a->g += b.g;
+	a->b += b.b;
+}
+static int rgb_near_zero(struct nb_rgb c)
+{
+	return fabs(c.r) < NB_EPSILON && fabs(c.g) < NB_EPSILON && fabs(c.b) < NB_EPSILON;
+}
+static struct nb_rgb color_rgb(struct nb_color c) { return nb_rgb_make(c.r, c.g, c.b); }
+/* What a pigment colour lets through: rgb*filter + transmit. */
+static struct nb_rgb color_through(struct nb_color c)
+{
+	return nb_rgb_make(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t);
+}
+
+/* POV-Ray's empirical Fresnel-like weight for metallic highlights and reflection, from the
+ * cosine between the normal and the light (or the eye). */
+static double metallic_fresnel(double cosine)
+{
+	double x = fabs(acos(fmax(-1.0, fmin(1.0, cosine)))) / (M_PI / 2.0);
+	double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+	return fmin(1.0, fmax(0.0, f));
+}
+
+/* Light colour tinted towards the surface colour for metallic finishes. */
+static struct nb_rgb metallic_tint(struct nb_rgb light, struct nb_rgb surface, double metallic,
+				   double ndotl)
+{
+	double k = metallic * (1.0 - metallic_fresnel(ndotl));
+	return nb_rgb_make(light.r * (1.0 + k * (surface.r - 1.0)),
+			   light.g * (1.0 + k * (surface.g - 1.0)),
+			   light.b * (1.0 + k * (surface.b - 1.0)));
+}
+
+static const struct nb_texture *texture_of(const struct nb_scene *sc, const struct nb_object *obj)
+{
+	return obj->texture ? obj->texture : sc->default_texture;
+}
+
+static const struct nb_finish *finish_of(const struct nb_scene *sc, const struct nb_texture *layer)
+{
+	return layer->finish ? layer->finish : sc->default_texture->finish;
+}
+
+/* ---- light sources ---- */
+
+/* Unit direction from p towards the light and the length of the shadow ray. A parallel light
+ * shines along point_at - location everywhere; its shadow ray ends at the plane through the
+ * light perpendicular to that direction (POV-Ray 3.7's ComputeOneWhiteLightRay). */
+static void light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *depth)
+{
+	nb_vec3 to = nb_v3_sub(light->location, p);
+	*depth = nb_v3_len(to);
+	*dir = nb_v3_scale(to, 1.0 / *depth);
+	if (light->kind == NB_LIGHT_PARALLEL) {
+		nb_vec3 axis = nb_v3_norm(nb_v3_sub(light->point_at, light->location));
+		*depth *= -nb_v3_dot(axis, *dir);
+		*dir = nb_v3_neg(axis);
+	}
+}
+
+/* 0 below low, 1 above high, a smooth cubic in between (POV-Ray's cubic_spline). */
+static double cubic_spline(double low, double high, double pos)
+{
+	if (pos < low)
+		return 0.0;
+	if (pos >= high)
+		return 1.0;
+	pos = (pos - low) / (high - low);
+	return (3.0 - 2.0 * pos) * pos * pos;
+}
+
+/* Spotlight cone and distance fade (POV-Ray's Attenuate_Light). The spot's radius and
+ * falloff are half-angles in degrees; fade uses POV-Ray's formula with its factor 2, so a
+ * light is at full strength at fade_distance, not at the light. */
+static double light_attenuation(const struct nb_light *light, nb_vec3 dir, double depth)
+{
+	double att = 1.0;
+	if (light->kind == NB_LIGHT_SPOT) {
+		nb_vec3 axis = nb_v3_norm(nb_v3_sub(light->point_at, light->location));
+		double c = nb_v3_dot(dir, axis);
+		if (depth > 0.0)
+			c = -c;
+		if (c <= 0.0)
+			return 0.0;
+		att = pow(c, light->tightness);
+		double cos_radius = cos(light->radius * M_PI / 180.0);
+		double cos_falloff = cos(light->falloff * M_PI / 180.0);
+		if (cos_radius > 0.0 && c < cos_radius)
+			att *= cubic_spline(cos_falloff, cos_radius, c);
+	}
+	if (att > 0.0 && light->fade_power > 0.0) {
+		if (fabs(light->fade_distance) >= NB_EPSILON)
+			att *= 2.0 / (1.0 + pow(depth / light->fade_distance, light->fade_power));
+		else
+			att *= pow(depth, -light->fade_power);
+	}
+	return att;
+}
+
+/* Colour change of light crossing an interior over `dist` (POV-Ray's fade_distance,
+ * fade_power and fade_color; a power of 1000 or more means exponential absorption). */
+static struct nb_rgb interior_fade(const struct nb_interior *in, double dist)
+{
+	const struct nb_rgb fc = in->fade_color;
+	if (in->fade_power >= 1000.0) {
+		double k = dist / in->fade_distance;
+		return nb_rgb_make(exp(-(1.0 - fc.r) * k), exp(-(1.0 - fc.g) * k),
+				   exp(-(1.0 - fc.b) * k));
+	}
+	double k = 1.0 + pow(dist / in->fade_distance, in->fade_power);
+	return nb_rgb_make(fc.r + (1.0 - fc.r) / k, fc.g + (1.0 - fc.g) / k, fc.b + (1.0 - fc.b) / k);
+}
+
+/* Filters *light by everything between p and the light. The shadow ray walks from surface to
+ * surface: each surface multiplies the light by what its pigment lets through (rgb*filter +
+ * transmit, over all layers) and, when the ray travelled inside that object, by its fade; an
+ * opaque surface ends the walk in full shadow (POV-Ray's TracePointLightShadowRay and
+ * ComputeShadowColour). The shadow ray starts inside the interiors of the eye ray. */
+static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 dir,
+			  double depth, struct nb_rgb *light)
+{
+	const struct nb_scene *sc = t->scene;
+	struct nb_interiors inside = eye->inside;
+	struct nb_ray ray = {p, dir};
+	struct nb_isect hit;
+
+	t->rays++;
+	while (nb_trace_hit(t, &ray, NB_SHADOW_TOLERANCE, depth - NB_SHADOW_TOLERANCE, 1, &hit)) {
+		struct nb_rgb through = nb_rgb_make(1, 1, 1);
+		for (const struct nb_texture *layer = texture_of(sc, hit.obj); layer; layer = layer->next)
+			through = rgb_mul(through, color_through(nb_pigment_eval(layer->pigment, hit.p)));
+
+		struct nb_interior_ref ref = nb_interior_of(hit.obj);
+		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&
+		    fabs(ref.in->fade_distance) > NB_EPSILON)
+			through = rgb_mul(through, interior_fade(ref.in, hit.t));
+		*light = rgb_mul(*light, through);
+		if (rgb_near_zero(*light)) {
+			*light = nb_rgb_make(0, 0, 0);
+			return;
+		}
+		if (inside.n == 0 || !nb_interiors_remove(&inside, ref.key))
+			nb_interiors_append(&inside, ref);
+		depth -= hit.t;
+		ray.o = hit.p;
+	}
+}
+
+/* Diffuse, phong and specular light from every light source onto a surface point
+ * (POV-Ray's ComputeDiffuseLight). `n` faces the viewer; `att` is the layer's opacity, which
+ * dims diffuse light but not highlights. */
+static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 n,
+		       const struct nb_finish *f, struct nb_rgb pigment, double att,
+		       struct nb_rgb *out)
+{
+	const struct nb_scene *sc = t->scene;
+	nb_vec3 d = eye->ray.d;
+	double roughness_exp = f->roughness != 0.0 ? 1.0 / f->roughness : 0.0;
+
+	for (int i = 0; i < sc->n_lights; i++) {
+		const struct nb_light *light = sc->lights[i];
+		nb_vec3 dir;
+		double depth;
+		light_ray(light, p, &dir, &depth);
+		struct nb_rgb lc = rgb_scale(light->color, light_attenuation(light, dir, depth));
+		if (rgb_near_zero(lc))
+			continue;
+		double ndotl = nb_v3_dot(n, dir);
+		if (ndotl < NB_EPSILON)
+			continue; /* the light is behind the surface as seen from the eye */
+		if (!light->shadowless)
+			filter_shadow(t, eye, p, dir, depth, &lc);
+		if (rgb_near_zero(lc))
+			continue;
+
+		if (f->diffuse > 0.0) {
+			double k = f->brilliance != 1.0 ? pow(fabs(ndotl), f->brilliance) : fabs(ndotl);
+			rgb_add_to(out, rgb_scale(rgb_mul(pigment, lc), k * f->diffuse * att));
+		}
+		/* POV-Ray gives shadowless (fill) lights no highlights. */
+		if (light->shadowless)
+			continue;
+		struct nb_rgb hl = f->metallic > 0.0 ? metallic_tint(lc, pigment, f->metallic, ndotl) : lc;
+		if (f->phong > 0.0) {
+			nb_vec3 r = nb_v3_madd(d, n, -2.0 * nb_v3_dot(d, n));
+			double c = nb_v3_dot(r, dir);
+			/* Tight highlights are cut off where they are too faint to matter. */
+			if (c > 0.0 && (f->phong_size < 60.0 || c > 0.0008))
+				rgb_add_to(out, rgb_scale(hl, f->phong * pow(c, f->phong_size)));
+		}
+		if (f->specular > 0.0) {
+			nb_vec3 h = nb_v3_scale(nb_v3_sub(dir, d), 0.5);
+			double hlen = nb_v3_len(h);
+			if (hlen > 0.0) {
+				double c = nb_v3_dot(h, n) / hlen;
+				if (c > 0.0)
+					rgb_add_to(out, rgb_scale(hl, f->specular * pow(c, roughness_exp)));
+			}
+		}
+	}
+}
+
+/* ---- reflection and transmission ---- */
+
+/* Index ratio used by fresnel reflection (POV-Ray's ComputeRelativeIOR, asymmetries
+ * included). */
+static double relative_ior(const struct nb_path *path, struct nb_interior_ref ref)
+{
+	const struct nb_interiors *in = &path->inside;
+	if (in->n == 0)
+		return ref.in->ior;
+	if (nb_interiors_has(in, ref.key))
+		return in->n == 1 ? 1.0 / ref.in->ior : in->v[in->n - 1].in->ior / ref.in->ior;
+	return ref.in->ior / in->v[in->n - 1].in->ior;
+}
+
+/* How much a layer reflects at this angle, and the weight of its reflected ray
+ * (POV-Ray's ComputeReflectivity and the metallic reflection tint). */
+static struct nb_rgb reflectivity(const struct nb_finish *f, struct nb_rgb pigment, double cosine,
+				  double ior, double *weight)
+{
+	struct nb_rgb mx = f->reflection_max, mn = f->reflection_min, r;
+	if (f->reflection_fresnel) {
+		double sq = ior * ior + cosine * cosine - 1.0;
+		if (sq > 0.0) {
+			double g = sqrt(sq);
+			double a = (g - cosine) / (g + cosine);
+			double b = (cosine * (g + cosine) - 1.0) / (cosine * (g - cosine) + 1.0);
+			double k = fmin(1.0, fmax(0.0, 0.5 * a * a * (1.0 + b * b)));
+			r = nb_rgb_make(k * mx.r + (1 - k) * mn.r, k * mx.g + (1 - k) * mn.g,
+					k * mx.b + (1 - k) * mn.b);
+		} else {
+			r = mx;
+		}
+		*weight *= max3(r.r, r.g, r.b);
+	} else {
+		*weight *= fmax(max3(mx.r, mx.g, mx.b), max3(mn.r, mn.g, mn.b));
+		double k = fabs(f->reflection_falloff - 1.0) > NB_EPSILON
+				   ? pow(1.0 - cosine, f->reflection_falloff)
+				   : 1.0 - cosine;
+		if (fabs(k) < NB_EPSILON)
+			r = mn;
+		else if (fabs(k - 1.0) < NB_EPSILON)
+			r = mx;
+		else
+			r = nb_rgb_make(k * mx.r + (1 - k) * mn.r, k * mx.g + (1 - k) * mn.g,
+					k * mx.b + (1 - k) * mn.b);
+	}
+	if (f->reflection_metallic != 0.0) {
+		double k = f->reflection_metallic * (1.0 - metallic_fresnel(cosine));
+		r.r *= 1.0 + k * (pigment.r - 1.0);
+		r.g *= 1.0 + k * (pigment.g - 1.0);
+		r.b *= 1.0 + k * (pigment.b - 1.0);
+	}
+	return r;
+}
+
+struct layer_reflection {
+	double weight;
+	struct nb_rgb reflec;
+};
+
+void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const struct nb_isect *hit,
+		      double weight, struct nb_rgb *col, double *transm)
+{
+	const struct nb_scene *sc = t->scene;
+	const nb_vec3 d = path->ray.d;
+	const int legacy = lround(sc->language_version * 100.0) < 370;
+	const struct nb_interior_ref ref = nb_interior_of(hit->obj);
+	const double ior = relative_ior(path, ref);
+
+	/* Shading happens on the side the ray arrives from. */
+	nb_vec3 n = nb_object_normal(hit);
+	if (nb_v3_dot(n, d) > 0.0)
+		n = nb_v3_neg(n);
+	const double cos_incidence = -nb_v3_dot(d, n);
+
+	struct layer_reflection refl[MAX_LAYERS];
+	int n_layers = 0;
+	struct nb_rgb result = nb_rgb_make(0, 0, 0);
+	/* What the layers so far let through to the layers below and to the transmitted ray. */
+	struct nb_rgb filter = nb_rgb_make(1, 1, 1);
+	double trans = 1.0;
+
+	for (const struct nb_texture *layer = texture_of(sc, hit->obj);
+	     layer && trans > t->adc_bailout && n_layers < MAX_LAYERS; layer = layer->next) {
+		const struct nb_finish *f = finish_of(sc, layer);
+		struct nb_color pc = nb_pigment_eval(layer->pigment, hit->p);
+		struct nb_rgb pig = color_rgb(pc);
+
+		struct layer_reflection *lr = &refl[n_layers++];
+		lr->weight = weight * trans;
+		lr->reflec = reflectivity(f, pig, cos_incidence, ior, &lr->weight);
+
+		/* A transparent layer's own light is dimmed by its opacity (3.7: 1 - f - t). */
+		double att = legacy ? 1.0 - (pc.f * max3(pc.r, pc.g, pc.b) + pc.t) : 1.0 - pc.f - pc.t;
+		struct nb_rgb own = rgb_scale(rgb_mul(rgb_mul(pig, f->ambient), sc->global.ambient_light), att);
+		rgb_add_to(&own, rgb_scale(rgb_mul(pig, f->emission), att));
+		if (f->diffuse != 0.0 || f->specular != 0.0 || f->phong != 0.0)
+			add_lights(t, path, hit->p, n, f, pig, att, &own);
+		rgb_add_to(&result, rgb_mul(own, filter));
+
+		filter = rgb_mul(filter, color_through(pc));
+		if (f->conserve_energy)
+			filter = rgb_mul(filter, nb_rgb_make(fmin(1.0, 1.0 - lr->reflec.r),
+							     fmin(1.0, 1.0 - lr->reflec.g),
+							     fmin(1.0, 1.0 - lr->reflec.b)));
+		trans = fmin(1.0, fabs(grey(filter)));
+	}
+
+	*transm = 0.0;
+	int tir = 0;
+	if (trans > t->adc_bailout) {
+		double w = weight * max3(fabs(filter.r), fabs(filter.g), fabs(filter.b));
+		struct nb_rgb through;
+		double through_t;
+		tir = nb_trace_refract(t, path, ref, hit->p, n, n, w, &through, &through_t);
+
+		struct nb_rgb fade = nb_rgb_make(1, 1, 1);
+		if (nb_interiors_has(&path->inside, ref.key) && fabs(ref.in->fade_distance) > NB_EPSILON)
+			fade = interior_fade(ref.in, hit->t);
+		if (tir) {
+			/* Totally reflected light is not filtered by the surface. */
+			rgb_add_to(&result, rgb_mul(fade, through));
+		} else {
+			rgb_add_to(&result, rgb_mul(rgb_mul(fade, through), filter));
+			*transm = grey(fade) * through_t * trans;
+		}
+	}
+
+	/* After total internal reflection the mirror ray has been traced already. */
+	for (int i = 0; i < n_layers && !tir; i++) {
+		const struct nb_rgb k = refl[i].reflec;
+		if (k.r == 0.0 && k.g == 0.0 && k.b == 0.0)
+			continue;
+		struct nb_rgb mirror;
+		nb_trace_reflect(t, path, hit->p, n, n, refl[i].weight, &mirror);
+		rgb_add_to(&result, rgb_mul(k, mirror));
+	}
+	*col = result;
+}

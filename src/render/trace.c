@@ -1,0 +1,254 @@
+/* trace.c: POV-Ray 3.7's ray tracing recursion (Trace::TraceRay, ComputeReflection,
+ * ComputeRefraction, ComputeSky) and the interior lists rays carry. */
+#include "render/render_int.h"
+
+#include <math.h>
+
+#include "render/pigment.h"
+
+/* The interior of objects that have none; read-only, so sharing it between threads is safe. */
+static const struct nb_interior default_interior = {1.0, 0.0, 0.0, {0.0, 0.0, 0.0}};
+
+/* POV-Ray's greyscale weights (colour.h), used for transmittance. */
+static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
+
+void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene)
+{
+	t->scene = scene;
+	nb_isect_stack_init(&t->stack);
+	t->rays = 0;
+	t->level = 0;
+	t->max_level = scene->global.max_trace_level;
+	t->adc_bailout = scene->global.adc_bailout;
+	t->status = NB_OK;
+}
+
+void nb_tracer_release(struct nb_tracer *t)
+{
+	nb_isect_stack_release(&t->stack);
+}
+
+/* ---- interior lists ---- */
+
+struct nb_interior_ref nb_interior_of(const struct nb_object *obj)
+{
+	struct nb_interior_ref r;
+	/* Objects without an interior still need an identity of their own, so that entering
+	 * and leaving them pair up; the object itself serves. */
+	r.key = obj->interior ? (const void *)obj->interior : (const void *)obj;
+	r.in = obj->interior ? obj->interior : &default_interior;
+	return r;
+}
+
+int nb_interiors_has(const struct nb_interiors *list, const void *key)
+{
+	for (int i = 0; i < list->n; i++)
+		if (list->v[i].key == key)
+			return 1;
+	return 0;
+}
+
+void nb_interiors_append(struct nb_interiors *list, struct nb_interior_ref ref)
+{
+	if (list->n < NB_MAX_INTERIORS)
+		list->v[list->n++] = ref;
+}
+
+int nb_interiors_remove(struct nb_interiors *list, const void *key)
+{
+	for (int i = list->n - 1; i >= 0; i--) {
+		if (list->v[i].key == key) {
+			for (int j = i + 1; j < list->n; j++)
+				list->v[j - 1] = list->v[j];
+			list->n--;
+			return 1;
+		}
+	}
+	return 0;
+}
+
+/* POV-Ray's INFINITE_FLAG: planes and anything whose bounds exceed its critical length. */
+static int is_unbounded(const struct nb_object *obj)
+{
+	const double critical = 1.0e6;
+	const struct nb_bbox *b = &obj->bbox;
+	return !(b->hi.x - b->lo.x <= critical && b->hi.y - b->lo.y <= critical &&
+		 b->hi.z - b->lo.z <= critical);
+}
+
+static void append_containing(const struct nb_scene *scene, nb_vec3 p, int pass,
+			      struct nb_interiors *out)
+{
+	for (int i = 0; i < scene->n_objects; i++) {
+		const struct nb_object *obj = scene->objects[i];
+		if (pass >= 0 && is_unbounded(obj) != pass)
+			continue;
+		if (nb_object_inside(obj, p))
+			nb_interiors_append(out, nb_interior_of(obj));
+	}
+}
+
+void nb_interiors_at(const struct nb_scene *scene, nb_vec3 p, struct nb_interiors *out)
+{
+	/* The order matters for nested interiors (which one is innermost). POV-Ray collects them
+	 * in the order of its bounding hierarchy, which puts unbounded objects first; below its
+	 * bounding threshold (3 objects, light sources included) it uses scene order. Measured:
+	 * a camera inside both a glass sphere and plane{z,2} refracts as if the plane were
+	 * outermost. Bounded objects keep scene order here, which can differ from POV-Ray's
+	 * sorted tree when the camera is inside several of them. */
+	out->n = 0;
+	if (scene->n_objects + scene->n_lights < 3) {
+		append_containing(scene, p, -1, out);
+	} else {
+		append_containing(scene, p, 1, out);
+		append_containing(scene, p, 0, out);
+	}
+}
+
+/* ---- intersection ---- */
+
+int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmin, double tmax,
+		 int shadow, struct nb_isect *hit)
+{
+	if (!t->scene->bvh || tmax <= tmin)
+		return 0;
+	/* The geometry ignores hits nearer than its own small tolerance; moving the origin
+	 * forward by tmin gives POV-Ray's larger minimum distance without a second
+	 * parameter, and the distances are shifted back afterwards. */
+	struct nb_ray shifted = {nb_ray_at(ray, tmin), ray->d};
+	int found = nb_bvh_first_hit(t->scene->bvh, &shifted, tmax - tmin, shadow, hit, &t->stack);
+	if (found < 0) {
+		t->status = NB_ERR_NOMEM;
+		return 0;
+	}
+	if (found)
+		hit->t += tmin;
+	return found;
+}
+
+/* ---- background ---- */
+
+/* The background, as measured with POV-Ray 3.7 (no sky_sphere), with and without +UA:
+ * - #version 3.7: the colour seen is the background's rgb scaled by (1 - transmit), its
+ *   filter playing no part; with +UA a camera or transmitted ray sees the transmittance
+ *   greyscale(rgb*filter + transmit), and rays below a reflection see none.
+ * - older versions: the colour is the background's rgb unscaled; with +UA camera and
+ *   transmitted rays see full transmittance, reflected rays the background's transmit. */
+static void sky(const struct nb_tracer *t, const struct nb_path *path, struct nb_rgb *col,
+		double *transm)
+{
+	const struct nb_color *bg = &t->scene->background;
+	if (lround(t->scene->language_version * 100.0) < 370) {
+		*col = nb_rgb_make(bg->r, bg->g, bg->b);
+		*transm = path->below_reflection ? bg->t : 1.0;
+		return;
+	}
+	double k = 1.0 - bg->t;
+	*col = nb_rgb_make(bg->r * k, bg->g * k, bg->b * k);
+	if (path->below_reflection) {
+		*transm = 0.0;
+	} else {
+		struct nb_rgb through = nb_rgb_make(bg->r * bg->f + bg->t, bg->g * bg->f + bg->t,
+						    bg->b * bg->f + bg->t);
+		*transm = fmin(1.0, fabs(grey(through)));
+	}
+}
+
+/* ---- the recursion ---- */
+
+double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weight, int continued,
+		    struct nb_rgb *col, double *transm)
+{
+	*col = nb_rgb_make(0, 0, 0);
+	*transm = 0.0;
+	t->rays++;
+	if (t->level >= t->max_level || weight < t->adc_bailout)
+		return INFINITY;
+
+	struct nb_isect hit;
+	int found = nb_trace_hit(t, &path->ray, NB_MIN_ISECT_DEPTH, NB_BOUND_HUGE, 0, &hit);
+	if (!continued)
+		t->level++;
+	if (found)
+		nb_shade_surface(t, path, &hit, weight, col, transm);
+	else
+		sky(t, path, col, transm);
+	if (!continued)
+		t->level--;
+	return found ? hit.t : INFINITY;
+}
+
+void nb_trace_reflect(struct nb_tracer *t, const struct nb_path *path, nb_vec3 p, nb_vec3 normal,
+		      nb_vec3 raw, double weight, struct nb_rgb *col)
+{
+	nb_vec3 d = path->ray.d;
+	nb_vec3 r = nb_v3_madd(d, normal, -2.0 * nb_v3_dot(d, normal));
+
+	/* A perturbed normal can send the mirror ray below the true surface; POV-Ray then
+	 * reflects about the geometric normal, or reflects the ray back up across it. */
+	double below = nb_v3_dot(r, raw);
+	if (below < 0.0) {
+		if (nb_v3_dot(r, normal) < 0.0)
+			r = nb_v3_madd(d, raw, -2.0 * nb_v3_dot(d, raw));
+		else
+			r = nb_v3_madd(r, raw, -2.0 * below);
+	}
+
+	struct nb_path next = *path;
+	next.ray.o = p;
+	next.ray.d = nb_v3_norm(r);
+	next.below_reflection = 1;
+	double transm;
+	nb_trace_ray(t, &next, weight, 0, col, &transm);
+}
+
+int nb_trace_refract(struct nb_tracer *t, const struct nb_path *path, struct nb_interior_ref ref,
+		     nb_vec3 p, nb_vec3 normal, nb_vec3 raw, double weight, struct nb_rgb *col,
+		     double *transm)
+{
+	struct nb_path next = *path;
+	struct nb_interiors *in = &next.inside;
+	double ior; /* index on the incoming side over the index on the outgoing side */
+
+	/* POV-Ray's nesting rules: an object inside another is treated as if the ray left the
+	 * outer one on entering it, and where objects overlap the last one entered wins. */
+	if (in->n == 0) {
+		nb_interiors_append(in, ref);
+		ior = 1.0 / ref.in->ior;
+	} else if (in->v[in->n - 1].key == ref.key) {
+		nb_interiors_remove(in, ref.key);
+		ior = in->n == 0 ? ref.in->ior : ref.in->ior / in->v[in->n - 1].in->ior;
+	} else if (nb_interiors_remove(in, ref.key)) {
+		ior = 1.0;
+	} else {
+		ior = in->v[in->n - 1].in->ior / ref.in->ior;
+		nb_interiors_append(in, ref);
+	}
+	next.ray.o = p;
+
+	if (fabs(ior - 1.0) < NB_EPSILON) {
+		nb_trace_ray(t, &next, weight, 1, col, transm);
+		return 0;
+	}
+
+	nb_vec3 d = path->ray.d;
+	double n = nb_v3_dot(d, normal);
+	nb_vec3 local = normal;
+	if (n <= 0.0)
+		n = -n;
+	else
+		local = nb_v3_neg(normal);
+
+	/* Heckbert's refraction: k < 0 means total internal reflection. */
+	double k = 1.0 + ior * ior * (n * n - 1.0);
+	if (k < 0.0) {
+		nb_trace_reflect(t, path, p, normal, raw, weight, col);
+		*transm = 0.0;
+		return 1;
+	}
+	double b = ior * n - sqrt(k);
+	/* Unit length up to rounding; normalised because the geometry expects unit rays. */
+	next.ray.d = nb_v3_norm(nb_v3_add(nb_v3_scale(d, ior), nb_v3_scale(local, b)));
+	nb_trace_ray(t, &next, weight, 0, col, transm);
+	return 0;
+}

@@ -1,0 +1,593 @@
+/* test_render.c: the renderer on scenes built directly from the scene structures, checked
+ * pixel by pixel against POV-Ray 3.7's formulas worked out by hand (ambient + diffuse cos,
+ * phong and specular peaks, shadows, transmission, mirrors, spotlight and fade attenuation),
+ * plus determinism across thread counts, progress and statistics, and option checks.
+ *
+ * The analytic scenes use a 9x9 orthographic camera looking along +z from z = -5 over a 2x2
+ * window, so pixel (4,4) looks straight at the origin and pixel (i,j) starts at
+ * x = (i - 4) * 2/9, y = (4 - j) * 2/9. The same scenes rendered by POV-Ray 3.7 with
+ * +FN16 File_Gamma=1.0 agree with these values to the 16-bit quantisation step. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "math/transform.h"
+#include "nimbus/render.h"
+#include "scene/scene.h"
+#include "tap.h"
+
+#define EDGE 9
+
+/* ---- building scenes ---- */
+
+static struct nb_scene *sc;
+static struct nb_object *objects[32];
+static struct nb_light *lights[8];
+
+static void *alloc(size_t n) { return nb_arena_alloc(&sc->arena, n); }
+
+static void scene_begin(void)
+{
+	sc = nb_scene_new();
+	sc->objects = objects;
+	sc->lights = lights;
+	sc->background = (struct nb_color){0, 0, 0, 0, 0};
+	sc->camera.kind = NB_CAMERA_ORTHOGRAPHIC;
+	sc->camera.location = nb_v3(0, 0, -5);
+	sc->camera.direction = nb_v3(0, 0, 1);
+	sc->camera.right = nb_v3(2, 0, 0);
+	sc->camera.up = nb_v3(0, 2, 0);
+}
+
+static struct nb_pigment *solid(double r, double g, double b, double f, double t)
+{
+	struct nb_pigment *p = alloc(sizeof *p);
+	p->kind = NB_PIGMENT_SOLID;
+	p->color = (struct nb_color){r, g, b, f, t};
+	return p;
+}
+
+static struct nb_finish *finish(void)
+{
+	struct nb_finish *f = alloc(sizeof *f);
+	nb_finish_init(f);
+	return f;
+}
+
+static struct nb_texture *texture(struct nb_pigment *p, struct nb_finish *f)
+{
+	struct nb_texture *t = alloc(sizeof *t);
+	t->pigment = p;
+	t->finish = f ? f : finish();
+	return t;
+}
+
+static struct nb_object *add_object(enum nb_shape_kind kind, struct nb_texture *t)
+{
+	struct nb_object *o = alloc(sizeof *o);
+	o->kind = kind;
+	o->texture = t;
+	objects[sc->n_objects++] = o;
+	return o;
+}
+
+static struct nb_object *sphere(nb_vec3 c, double r, struct nb_texture *t)
+{
+	struct nb_object *o = add_object(NB_SHAPE_SPHERE, t);
+	o->u.sphere.center = c;
+	o->u.sphere.radius = r;
+	return o;
+}
+
+static struct nb_object *plane(nb_vec3 n, double d, struct nb_texture *t)
+{
+	struct nb_object *o = add_object(NB_SHAPE_PLANE, t);
+	o->u.plane.normal = n;
+	o->u.plane.distance = d;
+	return o;
+}
+
+static struct nb_light *light(nb_vec3 at, struct nb_rgb color)
+{
+	struct nb_light *l = alloc(sizeof *l);
+	l->kind = NB_LIGHT_POINT;
+	l->location = at;
+	l->point_at = nb_v3(0, 0, 1);
+	l->color = color;
+	l->radius = 30;
+	l->falloff = 45;
+	l->media_interaction = 1;
+	lights[sc->n_lights++] = l;
+	return l;
+}
+
+/* Renders the current scene (then frees it) and returns the image. */
+static struct nb_image *render_with(int width, int height, int threads, int tile)
+{
+	struct nb_error err;
+	struct nb_render_options opts;
+	struct nb_image *img = NULL;
+	if (nb_scene_prepare(sc, &err) != NB_OK) {
+		tap_ok(0, "scene prepares: %s", err.message);
+		return NULL;
+	}
+	nb_render_options_init(&opts);
+	opts.width = width;
+	opts.height = height;
+	opts.threads = threads;
+	opts.tile_size = tile;
+	if (nb_render(sc, &opts, &img, NULL, &err) != NB_OK)
+		tap_ok(0, "render succeeds: %s", err.message);
+	return img;
+}
+
+static struct nb_image *render_scene(void)
+{
+	struct nb_image *img = render_with(EDGE, EDGE, 1, 0);
+	nb_scene_free(sc);
+	sc = NULL;
+	return img;
+}
+
+static const float *pixel(const struct nb_image *img, int x, int y)
+{
+	return img->rgba + 4 * ((size_t)y * img->width + x);
+}
+
+static void check_rgb(const struct nb_image *img, int x, int y, struct nb_rgb want, double tol,
+		      const char *what)
+{
+	const float *p = pixel(img, x, y);
+	int ok = fabs(p[0] - want.r) <= tol && fabs(p[1] - want.g) <= tol &&
+		 fabs(p[2] - want.b) <= tol;
+	if (!tap_ok(ok, "%s", what))
+		printf("# pixel (%d,%d): got %.9g %.9g %.9g, want %.9g %.9g %.9g\n", x, y, p[0],
+		       p[1], p[2], want.r, want.g, want.b);
+}
+
+/* Film values are floats: compare to about their precision. */
+#define FTOL 2e-6
+
+/* ---- analytic lighting ---- */
+
+/* A red sphere lit from the upper left: the centre pixel sees the point (0,0,-1), normal
+ * (0,0,-1), so the colour is pigment * (ambient + diffuse * cos). */
+static void test_diffuse(void)
+{
+	scene_begin();
+	light(nb_v3(10, 10, -10), nb_rgb_make(1, 1, 1));
+	sphere(nb_v3(0, 0, 0), 1, texture(solid(0.8, 0.3, 0.2, 0, 0), NULL));
+	struct nb_image *img = render_scene();
+	if (!img)
+		return;
+	double c = 9.0 / sqrt(10 * 10 + 10 * 10 + 9 * 9);
+	double k = 0.1 + 0.6 * c;
+	check_rgb(img, 4, 4, nb_rgb_make(0.8 * k, 0.3 * k, 0.2 * k), FTOL,
+		  "diffuse: centre pixel = pigment * (0.1 + 0.6 cos)");
+	tap_near(pixel(img, 4, 4)[3], 1.0, 0, "diffuse: alpha is 1 on an opaque hit");
+	tap_near(img->depth[4 * EDGE + 4], 4.0, 1e-6, "diffuse: depth is the distance to the hit");
+
+	/* Pixel (6,2) hits the sphere at x = y = 4/9: the cosine comes from the sphere normal. */
+	double x = 4.0 / 9.0, z = -sqrt(1 - 2 * x * x);
+	nb_vec3 p = nb_v3(x, x, z);
+	nb_vec3 l = nb_v3_norm(nb_v3_sub(nb_v3(10, 10, -10), p));
+	k = 0.1 + 0.6 * nb_v3_dot(p, l);
+	check_rgb(img, 6, 2, nb_rgb_make(0.8 * k, 0.3 * k, 0.2 * k), FTOL,
+		  "diffuse: off-centre pixel uses the sphere normal");
+
+	tap_near(pixel(img, 0, 0)[0], 0.0, 0, "diffuse: a miss shows the black background");
+	tap_ok(isinf(img->depth[0]) && img->depth[0] > 0, "diffuse: depth is +inf on a miss");
+	nb_image_free(img);
+}
+
+/* With the light behind the camera the mirror direction meets the light: phong and specular
+ * reach their peak values phong * light and specular * light; brilliance and a global
+ * ambient_light scale their terms. */
+static void test_highlights(void)
+{
+	scene_begin();
+	sc->global.ambient_light = nb_rgb_make(0.5, 1, 2);
+	light(nb_v3(0, 0, -10), nb_rgb_make(1, 1, 1));
+	struct nb_finish *f = finish();
+	f->phong = 0.7;
+	f->phong_size = 30;
+	sphere(nb_v3(-0.6, 0, 0), 0.5, texture(solid(0.2, 0.4, 0.6, 0, 0), f));
+	f = finish();
+	f->specular = 0.5;
+	f->roughness = 0.02;
+	f->brilliance = 3;
+	sphere(nb_v3(0.6, 0, 0), 0.5, texture(solid(0.2, 0.4, 0.6, 0, 0), f));
+	struct nb_image *img = render_scene();
+	if (!img)
+		return;
+
+	/* Pixel (1,4) starts at x = -2/3 and hits the left sphere off-centre; (7,4) the right
+	 * one mirror-symmetrically. The normal there is (x - cx, 0, z) / r. */
+	double dx = -2.0 / 3.0 + 0.6, z = -sqrt(0.25 - dx * dx);
+	nb_vec3 n = nb_v3(dx / 0.5, 0, z / 0.5);
+	nb_vec3 p = nb_v3(-2.0 / 3.0, 0, z);
+	nb_vec3 l = nb_v3_norm(nb_v3_sub(nb_v3(0, 0, -10), p));
+	nb_vec3 d = nb_v3(0, 0, 1);
+	nb_vec3 r = nb_v3_madd(d, n, -2 * nb_v3_dot(d, n));
+	double cosl = nb_v3_dot(n, l);
+	double ph = 0.7 * pow(nb_v3_dot(r, l), 30);
+	struct nb_rgb amb = nb_rgb_make(0.1 * 0.5, 0.1 * 1, 0.1 * 2);
+	check_rgb(img, 1, 4,
+		  nb_rgb_make(0.2 * (amb.r + 0.6 * cosl) + ph, 0.4 * (amb.g + 0.6 * cosl) + ph,
+			      0.6 * (amb.b + 0.6 * cosl) + ph),
+		  FTOL, "phong: reflected-light cosine to the phong_size, added in light colour");
+
+	nb_vec3 h = nb_v3_scale(nb_v3_add(nb_v3_neg(d), l), 0.5);
+	double sp = 0.5 * pow(nb_v3_dot(h, n) / nb_v3_len(h), 1 / 0.02);
+	double br = 0.6 * pow(cosl, 3);
+	check_rgb(img, 7, 4,
+		  nb_rgb_make(0.2 * (amb.r + br) + sp, 0.4 * (amb.g + br) + sp, 0.6 * (amb.b + br) + sp),
+		  FTOL, "specular: half-vector cosine to 1/roughness; brilliance powers diffuse");
+	nb_image_free(img);
+
+	/* The same spheres seen head-on: exactly at the peak. */
+	scene_begin();
+	light(nb_v3(0, 0, -10), nb_rgb_make(1, 0.5, 0.25));
+	f = finish();
+	f->phong = 0.7;
+	f->ambient = nb_rgb_make(0, 0, 0);
+	f->diffuse = 0;
+	sphere(nb_v3(0, 0, 0), 1, texture(solid(0.2, 0.4, 0.6, 0, 0), f));
+	img = render_scene();
+	if (!img)
+		return;
+	check_rgb(img, 4, 4, nb_rgb_make(0.7, 0.35, 0.175), FTOL,
+		  "phong peak: phong * light colour");
+	nb_image_free(img);
+
+	/* metallic tints the highlight with the pigment: at normal incidence POV-Ray's
+	 * Fresnel term is 0.014567225/1.12^2 - 0.011612903. */
+	scene_begin();
+	light(nb_v3(0, 0, -10), nb_rgb_make(1, 1, 1));
+	f = finish();
+	f->specular = 0.8;
+	f->metallic = 1;
+	f->ambient = nb_rgb_make(0, 0, 0);
+	f->diffuse = 0;
+	sphere(nb_v3(0, 0, 0), 1, texture(solid(0.2, 0.4, 0.6, 0, 0), f));
+	img = render_scene();
+	if (!img)
+		return;
+	double fr = fmax(0.0, 0.014567225 / (1.12 * 1.12) - 0.011612903);
+	double k = 1 - fr;
+	check_rgb(img, 4, 4,
+		  nb_rgb_make(0.8 * (1 + k * (0.2 - 1)), 0.8 * (1 + k * (0.4 - 1)),
+			      0.8 * (1 + k * (0.6 - 1))),
+		  FTOL, "specular peak with metallic: light tinted by the pigment");
+	nb_image_free(img);
+}
+
+/* Seen from above: a plane y = -1 under a ball, lit from the side at (10,10,0). Pixel (i,j)
+ * starts at x = 4((i + 0.5)/9 - 0.5), z = -4((j + 0.5)/9 - 0.5); pixel (2,4) sees the plane
+ * at x = -8/9, inside the ball's shadow, pixel (6,4) the lit plane at x = +8/9. */
+static void shadow_scene(struct nb_color ball)
+{
+	scene_begin();
+	sc->camera.location = nb_v3(0, 5, 0);
+	sc->camera.direction = nb_v3(0, -1, 0);
+	sc->camera.right = nb_v3(4, 0, 0);
+	sc->camera.up = nb_v3(0, 0, 4);
+	light(nb_v3(10, 10, 0), nb_rgb_make(1, 1, 1));
+	plane(nb_v3(0, 1, 0), -1, texture(solid(0.5, 0.5, 0.5, 0, 0), NULL));
+	sphere(nb_v3(0, 0, 0), 0.5, texture(solid(ball.r, ball.g, ball.b, ball.f, ball.t), NULL));
+}
+
+static double lit_plane(double x)
+{
+	nb_vec3 l = nb_v3_norm(nb_v3_sub(nb_v3(10, 10, 0), nb_v3(x, -1, 0)));
+	return 0.5 * (0.1 + 0.6 * l.y);
+}
+
+static void test_shadow(void)
+{
+	const double x = 8.0 / 9.0;
+	shadow_scene((struct nb_color){1, 0, 0, 0, 0});
+	struct nb_image *img = render_scene();
+	if (!img)
+		return;
+	check_rgb(img, 2, 4, nb_rgb_make(0.05, 0.05, 0.05), FTOL, "shadow: ambient only in the shadow");
+	double k = lit_plane(x);
+	check_rgb(img, 6, 4, nb_rgb_make(k, k, k), FTOL, "shadow: lit plane outside the shadow");
+	nb_image_free(img);
+
+	/* no_shadow objects are skipped by shadow rays. */
+	shadow_scene((struct nb_color){1, 0, 0, 0, 0});
+	objects[1]->no_shadow = 1;
+	img = render_scene();
+	if (!img)
+		return;
+	k = lit_plane(-x);
+	check_rgb(img, 2, 4, nb_rgb_make(k, k, k), FTOL, "shadow: a no_shadow ball casts none");
+	nb_image_free(img);
+
+	/* A shadowless light is never blocked. */
+	shadow_scene((struct nb_color){1, 0, 0, 0, 0});
+	lights[0]->shadowless = 1;
+	img = render_scene();
+	if (!img)
+		return;
+	check_rgb(img, 2, 4, nb_rgb_make(k, k, k), FTOL, "shadow: a shadowless light is not blocked");
+	nb_image_free(img);
+
+	/* Light crossing a filtering ball is multiplied by rgb*filter + transmit at each of its
+	 * two surfaces. */
+	shadow_scene((struct nb_color){1, 0.5, 0.25, 0.8, 0.2});
+	img = render_scene();
+	if (!img)
+		return;
+	struct nb_rgb thr = nb_rgb_make(1 * 0.8 + 0.2, 0.5 * 0.8 + 0.2, 0.25 * 0.8 + 0.2);
+	double diff = 0.5 * 0.6 * nb_v3_norm(nb_v3_sub(nb_v3(10, 10, 0), nb_v3(-x, -1, 0))).y;
+	check_rgb(img, 2, 4,
+		  nb_rgb_make(0.05 + diff * thr.r * thr.r, 0.05 + diff * thr.g * thr.g,
+			      0.05 + diff * thr.b * thr.b),
+		  FTOL, "shadow: filtered by a transparent ball's two surfaces");
+	nb_image_free(img);
+}
+
+/* Transparent spheres in front of the background: transmit 1 shows the background unchanged,
+ * filter 1 tints it by the pigment at both surfaces; alpha follows the background. */
+static void test_transparency(void)
+{
+	scene_begin();
+	sc->background = (struct nb_color){0.2, 0.4, 0.6, 0, 0};
+	light(nb_v3(10, 10, -10), nb_rgb_make(1, 1, 1));
+	sphere(nb_v3(-0.5, 0, 0), 0.45, texture(solid(0.3, 0.3, 0.3, 0, 1), NULL));
+	sphere(nb_v3(0.5, 0, 0), 0.45, texture(solid(1, 0.5, 0.25, 1, 0), NULL));
+	struct nb_image *img = render_scene();
+	if (!img)
+		return;
+	/* Pixel (2,4) starts at x = -4/9 and (6,4) at +4/9, both inside a sphere's outline. */
+	check_rgb(img, 2, 4, nb_rgb_make(0.2, 0.4, 0.6), FTOL, "transmit 1: background unchanged");
+	tap_near(pixel(img, 2, 4)[3], 1.0, FTOL, "transmit 1: alpha of an opaque background is 1");
+	check_rgb(img, 6, 4, nb_rgb_make(0.2, 0.4 * 0.25, 0.6 * 0.0625), FTOL,
+		  "filter 1: background times the pigment, twice");
+	nb_image_free(img);
+
+	/* POV-Ray's default background, black with transmit 1: alpha 0 through the sphere. */
+	scene_begin();
+	sphere(nb_v3(-0.5, 0, 0), 0.45, texture(solid(0.3, 0.3, 0.3, 0, 1), NULL));
+	sc->background = (struct nb_color){0, 0, 0, 0, 1};
+	img = render_scene();
+	if (!img)
+		return;
+	tap_near(pixel(img, 2, 4)[3], 0.0, FTOL, "transmit 1 over a transparent background: alpha 0");
+	tap_near(pixel(img, 8, 8)[3], 0.0, FTOL, "transparent background: alpha 0");
+	nb_image_free(img);
+}
+
+/* A half-silvered mirror facing the camera reflects the background back; with
+ * max_trace_level 1 the reflected ray is not traced and comes back black. */
+static void test_mirror(void)
+{
+	for (int level = 1; level <= 2; level++) {
+		scene_begin();
+		sc->global.max_trace_level = level;
+		sc->background = (struct nb_color){0.2, 0.4, 0.6, 0, 0};
+		struct nb_finish *f = finish();
+		f->ambient = nb_rgb_make(0, 0, 0);
+		f->diffuse = 0;
+		f->reflection_min = f->reflection_max = nb_rgb_make(0.5, 0.5, 0.5);
+		plane(nb_v3(0, 0, -1), 0, texture(solid(0, 0, 0, 0, 0), f));
+		struct nb_image *img = render_scene();
+		if (!img)
+			return;
+		if (level == 2)
+			check_rgb(img, 3, 5, nb_rgb_make(0.1, 0.2, 0.3), FTOL,
+				  "mirror: reflection 0.5 of the background colour");
+		else
+			check_rgb(img, 3, 5, nb_rgb_make(0, 0, 0), 0,
+				  "mirror: max_trace_level 1 stops the reflected ray");
+		nb_image_free(img);
+	}
+}
+
+/* A spotlight straight above a plane, seen from above over an 8x8 window: pixel (4,4) is on
+ * the axis, (6,4) at 16.5 degrees between radius 10 and falloff 20, (8,4) outside the cone.
+ * The light also fades with distance: 2 / (1 + (d / 2)^2). */
+static void test_spotlight(void)
+{
+	scene_begin();
+	sc->camera.location = nb_v3(0, 5, 0);
+	sc->camera.direction = nb_v3(0, -1, 0);
+	sc->camera.right = nb_v3(8, 0, 0);
+	sc->camera.up = nb_v3(0, 0, 8);
+	struct nb_light *l = light(nb_v3(0, 5, 0), nb_rgb_make(1, 1, 1));
+	l->kind = NB_LIGHT_SPOT;
+	l->point_at = nb_v3(0, -1, 0);
+	l->radius = 10;
+	l->falloff = 20;
+	l->fade_distance = 2;
+	l->fade_power = 2;
+	struct nb_finish *f = finish();
+	f->ambient = nb_rgb_make(0, 0, 0);
+	f->diffuse = 1;
+	plane(nb_v3(0, 1, 0), -1, texture(solid(1, 1, 1, 0, 0), f));
+	struct nb_image *img = render_scene();
+	if (!img)
+		return;
+	check_rgb(img, 4, 4, nb_rgb_make(0.2, 0.2, 0.2), FTOL, "spot: on axis, faded by 2/(1+3^2)");
+
+	double x = 8 * (6.5 / 9 - 0.5), d = sqrt(x * x + 36), c = 6 / d;
+	double lo = cos(20 * M_PI / 180), hi = cos(10 * M_PI / 180), s = (c - lo) / (hi - lo);
+	double k = c * (3 - 2 * s) * s * s * 2 / (1 + d * d / 4);
+	check_rgb(img, 6, 4, nb_rgb_make(k, k, k), FTOL, "spot: cubic falloff between radius and falloff");
+	check_rgb(img, 8, 4, nb_rgb_make(0, 0, 0), 0, "spot: no light outside the falloff cone");
+	nb_image_free(img);
+}
+
+/* A parallel light shines along point_at - location everywhere. */
+static void test_parallel(void)
+{
+	scene_begin();
+	struct nb_light *l = light(nb_v3(0, 10, -10), nb_rgb_make(1, 1, 1));
+	l->kind = NB_LIGHT_PARALLEL;
+	l->point_at = nb_v3(0, 0, 0);
+	sphere(nb_v3(0, 0, 0), 1, texture(solid(0.8, 0.8, 0.8, 0, 0), NULL));
+	struct nb_image *img = render_scene();
+	if (!img)
+		return;
+	double k = 0.8 * (0.1 + 0.6 * sqrt(0.5));
+	check_rgb(img, 4, 4, nb_rgb_make(k, k, k), FTOL, "parallel: cosine with the light direction");
+	nb_image_free(img);
+}
+
+/* ---- threads, progress, statistics ---- */
+
+struct progress_log {
+	int calls;
+	int64_t last, total;
+	int monotonic;
+};
+
+static void on_progress(void *user, int64_t done, int64_t total)
+{
+	struct progress_log *p = user;
+	if (done < p->last)
+		p->monotonic = 0;
+	p->calls++;
+	p->last = done;
+	p->total = total;
+}
+
+static void busy_scene(void)
+{
+	scene_begin();
+	sc->camera.kind = NB_CAMERA_PERSPECTIVE;
+	sc->camera.location = nb_v3(0, 1, -5);
+	sc->camera.direction = nb_v3(0, 0, 1.5);
+	sc->camera.right = nb_v3(4.0 / 3, 0, 0);
+	sc->camera.up = nb_v3(0, 1, 0);
+	sc->background = (struct nb_color){0.2, 0.3, 0.4, 0, 0};
+	light(nb_v3(-4, 8, -6), nb_rgb_make(1, 1, 1));
+	light(nb_v3(5, 4, -5), nb_rgb_make(0.3, 0.3, 0.3))->shadowless = 1;
+	struct nb_pigment *ck = alloc(sizeof *ck);
+	struct nb_transform *scale = alloc(sizeof *scale);
+	nb_transform_scale(scale, nb_v3(0.5, 0.5, 0.5));
+	ck->kind = NB_PIGMENT_CHECKER;
+	ck->sub[0] = solid(0.9, 0.9, 0.9, 0, 0);
+	ck->sub[1] = solid(0.2, 0.3, 0.5, 0, 0);
+	ck->trans = scale;
+	struct nb_finish *f = finish();
+	f->reflection_min = f->reflection_max = nb_rgb_make(0.2, 0.2, 0.2);
+	plane(nb_v3(0, 1, 0), -1, texture(ck, f));
+	f = finish();
+	f->phong = 0.8;
+	f->reflection_min = f->reflection_max = nb_rgb_make(0.1, 0.1, 0.1);
+	struct nb_object *glass = sphere(nb_v3(-1, 0, 0), 1, texture(solid(1, 1, 1, 0.9, 0), f));
+	struct nb_interior *in = alloc(sizeof *in);
+	nb_interior_init(in);
+	in->ior = 1.5;
+	glass->interior = in;
+	f = finish();
+	f->specular = 0.6;
+	sphere(nb_v3(1.2, 0, 0.5), 1, texture(solid(0.8, 0.3, 0.2, 0, 0), f));
+}
+
+static void test_threads(void)
+{
+	struct nb_image *img[3] = {NULL, NULL, NULL};
+	const int threads[3] = {1, 2, 7};
+	busy_scene();
+	for (int i = 0; i < 3; i++)
+		img[i] = render_with(64, 48, threads[i], 8);
+	for (int i = 1; i < 3; i++) {
+		int same = img[0] && img[i] &&
+			   !memcmp(img[0]->rgba, img[i]->rgba, sizeof(float) * 4 * 64 * 48) &&
+			   !memcmp(img[0]->depth, img[i]->depth, sizeof(float) * 64 * 48);
+		tap_ok(same, "threads: %d threads give the same bits as 1", threads[i]);
+	}
+	for (int i = 0; i < 3; i++)
+		nb_image_free(img[i]);
+
+	/* Progress after every tile, serialised; statistics summed over threads. */
+	struct nb_render_options opts;
+	struct nb_render_stats stats;
+	struct progress_log log = {0, 0, 0, 1};
+	struct nb_error err;
+	struct nb_image *out = NULL;
+	nb_render_options_init(&opts);
+	opts.width = 50;
+	opts.height = 30;
+	opts.threads = 3;
+	opts.tile_size = 16;
+	opts.progress = on_progress;
+	opts.progress_user = &log;
+	int st = nb_render(sc, &opts, &out, &stats, &err);
+	tap_ok(st == NB_OK && out, "threads: render with progress succeeds");
+	tap_ok(log.calls == 4 * 2, "progress: one call per tile (%d calls for 8 tiles)", log.calls);
+	tap_ok(log.monotonic && log.last == 1500 && log.total == 1500,
+	       "progress: counts grow to the pixel total (%lld of %lld)", (long long)log.last,
+	       (long long)log.total);
+	tap_ok(stats.pixels == 1500 && stats.threads == 3 && stats.rays > 1500 && stats.seconds >= 0,
+	       "stats: %lld pixels, %d threads, %lld rays", (long long)stats.pixels, stats.threads,
+	       (long long)stats.rays);
+	nb_image_free(out);
+	nb_scene_free(sc);
+	sc = NULL;
+}
+
+/* ---- option checks ---- */
+
+static void expect_invalid(struct nb_render_options o, const char *what)
+{
+	struct nb_error err;
+	nb_error_clear(&err);
+	int st = nb_render_check(&o, &err);
+	tap_ok(st == NB_ERR_INVALID && err.status == NB_ERR_INVALID && err.message[0],
+	       "check rejects %s: \"%s\"", what, err.message);
+}
+
+static void test_check(void)
+{
+	struct nb_render_options o, bad;
+	struct nb_error err;
+	nb_render_options_init(&o);
+	tap_ok(o.width == 160 && o.height == 120 && o.threads == 0 && o.tile_size == 0 &&
+		       !o.progress,
+	       "options default to 160x120, one thread per core, default tiles");
+	tap_ok(nb_render_check(&o, &err) == NB_OK, "check accepts the defaults");
+
+	bad = o, bad.width = 0;
+	expect_invalid(bad, "width 0");
+	bad = o, bad.height = -3;
+	expect_invalid(bad, "a negative height");
+	bad = o, bad.width = NB_MAX_IMAGE_EDGE + 1;
+	expect_invalid(bad, "an edge beyond NB_MAX_IMAGE_EDGE");
+	bad = o, bad.width = 20000, bad.height = 20000;
+	expect_invalid(bad, "more than NB_MAX_IMAGE_PIXELS");
+	bad = o, bad.threads = -1;
+	expect_invalid(bad, "a negative thread count");
+	bad = o, bad.threads = 1025;
+	expect_invalid(bad, "more than 1024 threads");
+	bad = o, bad.tile_size = -8;
+	expect_invalid(bad, "a negative tile size");
+	bad = o, bad.width = NB_MAX_IMAGE_EDGE, bad.height = 1, bad.threads = 1024;
+	tap_ok(nb_render_check(&bad, &err) == NB_OK, "check accepts the largest edge and 1024 threads");
+
+	struct nb_image *img = (struct nb_image *)&o; /* must be reset to NULL on failure */
+	scene_begin();
+	bad = o, bad.width = 0;
+	tap_ok(nb_render(sc, &bad, &img, NULL, &err) == NB_ERR_INVALID && img == NULL,
+	       "render refuses bad options and returns no image");
+	nb_scene_free(sc);
+	sc = NULL;
+}
+
+int main(void)
+{
+	test_diffuse();
+	test_highlights();
+	test_shadow();
+	test_transparency();
+	test_mirror();
+	test_spotlight();
+	test_parallel();
+	test_threads();
+	test_check();
+	return tap_done();
+}
