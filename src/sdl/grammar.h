@@ -1,0 +1,148 @@
+/* grammar.h (private to parse_object.c, parse_texture.c, parse_camera.c): what the three
+ * grammar files share.
+ *
+ * The grammar follows POV-Ray 3.7's own parser closely, because the SDL's meaning lives in
+ * its order rules: a transform applies to whatever texture is already attached, a CSG's
+ * texture goes to children without one, `inverse` on a CSG rewrites it by De Morgan, and so
+ * on. Everything the grammar builds lives in the scene arena (p->arena); nothing is freed
+ * on its own.
+ *
+ * Conventions: functions return an nb_status (NB_OK = 0) and report through
+ * nb_grammar_error, which records the position. "kw" arguments are the already consumed
+ * keyword token that opened a block; its text names the block in POV-Ray's messages
+ * ("No matching } in 'sphere', ...").
+ */
+#ifndef NB_SDL_GRAMMAR_H
+#define NB_SDL_GRAMMAR_H
+
+#include <stddef.h>
+
+#include "sdl/parser.h"
+
+/* POV-Ray's EPSILON for degenerate-input checks (plane normals, cone axes, ...). */
+#define NB_GRAMMAR_EPSILON 1e-10
+
+/* An object under construction. Every struct nb_object the grammar allocates is the first
+ * member of one of these, so a CSG child pointer may be cast back. */
+struct nb_grammar_object {
+	struct nb_object obj;
+	int hollow_set;   /* `hollow` was given (POV's HOLLOW_SET_FLAG): a CSG's hollow skips it */
+	int split_union;  /* `split_union` (default on): a top-level union is split into children */
+	int cap;          /* capacity of obj.u.csg.children */
+	/* Light sources among the CSG's children, nested CSGs' included. They are transformed
+	 * with the CSG and join the scene when the object reaches the top level. */
+	struct nb_light **lights;
+	int n_lights, lights_cap;
+};
+
+/* A camera as POV-Ray keeps it between statements (#declare, `camera { ID ... }`): the
+ * final vectors plus what later modifiers may still read. */
+struct nb_camera_decl {
+	struct nb_camera cam;
+	nb_vec3 sky, look_at;
+	double angle;
+};
+
+/* ---- tokens and errors (parse_texture.c) ---- */
+
+/* Formats the message and calls nb_parser_error; returns `status`. */
+int nb_grammar_error(struct nb_parser *p, const struct nb_token *at, int status, const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+/* "X is not supported yet" at t, NB_ERR_UNSUPPORTED. */
+int nb_grammar_unsupported(struct nb_parser *p, const struct nb_token *t);
+/* Out of memory while building the scene. */
+int nb_grammar_nomem(struct nb_parser *p);
+/* POV-Ray's name of a token in "found instead" messages ("undeclared identifier 'foo'",
+ * "float function 'float constant'", "End of File", ...). */
+void nb_grammar_describe(const struct nb_token *t, char *buf, size_t n);
+/* Whether `t` is the keyword `kw` and `kw` is in the NULL-terminated list. */
+int nb_grammar_kw_in(const struct nb_token *t, const char *const *list);
+
+/* Reads the '{' after kw ("Missing { after 'kw', X found instead"). */
+int nb_grammar_begin(struct nb_parser *p, const struct nb_token *kw);
+/* Reads the '}' closing kw ("No matching } in 'kw', X found instead"). */
+int nb_grammar_end(struct nb_parser *p, const struct nb_token *kw);
+/* The "No matching }" error for an unexpected token `found` inside kw's block. */
+int nb_grammar_end_error(struct nb_parser *p, const struct nb_token *kw, const struct nb_token *found);
+/* "Expected 'what', X found instead" at `found`. */
+int nb_grammar_expected(struct nb_parser *p, const char *what, const struct nb_token *found);
+
+/* An optional ',' (POV-Ray's Parse_Comma). */
+int nb_grammar_comma(struct nb_parser *p);
+/* Whether the next token can start a float/vector/colour expression (POV's CASE_EXPRESS);
+ * the token is not consumed. */
+int nb_grammar_peek_expr(struct nb_parser *p, int *yes);
+/* Like nb_grammar_peek_expr for a float expression only (CASE_FLOAT: no '<', no vector or
+ * colour identifier, no colour keyword). */
+int nb_grammar_peek_float(struct nb_parser *p, int *yes);
+/* POV-Ray's Allow_Float: a float when one follows, else `def`. */
+int nb_grammar_allow_float(struct nb_parser *p, double def, double *out);
+/* Whether t starts a colour (POV's CASE_COLOUR: colour keywords, colour identifiers). */
+int nb_grammar_is_color_start(const struct nb_token *t);
+
+/* ---- transforms (parse_camera.c) ---- */
+
+/* If t is translate, rotate, scale, matrix or transform, parses its argument into *out and
+ * sets *hit = 1; otherwise *hit = 0 and nothing is consumed beyond t. */
+int nb_grammar_transform_mod(struct nb_parser *p, const struct nb_token *t, struct nb_transform *out,
+			     int *hit);
+/* After the keyword `transform`: an identifier or a { ... } block (with `inverse`). */
+int nb_grammar_parse_transform(struct nb_parser *p, const struct nb_token *kw, struct nb_transform *out);
+/* A new arena transform: `t` applied after `prev` (prev NULL = identity). NULL when out of
+ * memory. */
+const struct nb_transform *nb_grammar_compose(struct nb_parser *p, const struct nb_transform *prev,
+					      const struct nb_transform *t);
+
+/* ---- surfaces (parse_texture.c) ---- */
+
+/* Fresh copies of POV-Ray's defaults (black pigment, default finish, default texture). NULL
+ * when out of memory. */
+struct nb_pigment *nb_grammar_pigment_new(struct nb_parser *p);
+struct nb_finish *nb_grammar_finish_new(struct nb_parser *p);
+struct nb_texture *nb_grammar_texture_new(struct nb_parser *p);
+struct nb_interior *nb_grammar_interior_new(struct nb_parser *p);
+
+/* Deep copies (every layer and sub-pigment). NULL in gives NULL out; out of memory sets
+ * *rc (when rc != NULL) and returns NULL. */
+struct nb_pigment *nb_grammar_pigment_copy(struct nb_parser *p, const struct nb_pigment *src, int *rc);
+struct nb_texture *nb_grammar_texture_copy(struct nb_parser *p, const struct nb_texture *src, int *rc);
+struct nb_interior *nb_grammar_interior_copy(struct nb_parser *p, const struct nb_interior *src, int *rc);
+
+/* Applies `t` after the pigment's (and its sub-pigments') current transforms. Pigment
+ * transforms are kept absolute (pattern space from world) so the renderer needs no nesting.
+ * The pigment must be owned by the caller. */
+int nb_grammar_pigment_transform(struct nb_parser *p, struct nb_pigment *pig, const struct nb_transform *t);
+/* The same for every layer of a texture. */
+int nb_grammar_texture_transform(struct nb_parser *p, struct nb_texture *tex, const struct nb_transform *t);
+
+/* After `pigment` (kw): parses { ... } into *pig, which holds the pigment being modified
+ * (a pigment identifier replaces it). `fresh` says *pig is an untouched default, for POV's
+ * "Pigment type unspecified" warning. */
+int nb_grammar_parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			     int fresh);
+/* After `finish`: parses { ... } into *f (modified in place or replaced by an identifier). */
+int nb_grammar_parse_finish(struct nb_parser *p, const struct nb_token *kw, struct nb_finish **f);
+/* After `texture`: parses { ... } and returns a new texture (possibly several layers). */
+int nb_grammar_parse_texture(struct nb_parser *p, const struct nb_token *kw, struct nb_texture **out);
+/* After `interior`: parses { ... } into *in (created when NULL). */
+int nb_grammar_parse_interior(struct nb_parser *p, const struct nb_token *kw, struct nb_interior **in);
+/* Puts `top` (a new texture, possibly layered) over *old, as POV-Ray's Link_Textures. */
+void nb_grammar_texture_link(struct nb_texture **old, struct nb_texture *top);
+
+/* ---- camera, lights, settings (parse_camera.c) ---- */
+
+void nb_grammar_camera_default(struct nb_camera_decl *c);
+/* After `camera`: parses { ... } into *c, which starts as the camera to modify. */
+int nb_grammar_parse_camera(struct nb_parser *p, const struct nb_token *kw, struct nb_camera_decl *c);
+/* After `light_source`, with the `{` already read and no identifier following: the body. */
+int nb_grammar_parse_light_body(struct nb_parser *p, const struct nb_token *kw, struct nb_light **out);
+struct nb_light *nb_grammar_light_copy(struct nb_parser *p, const struct nb_light *src);
+void nb_grammar_light_transform(struct nb_light *l, const struct nb_transform *t);
+int nb_grammar_parse_global_settings(struct nb_parser *p, const struct nb_token *kw);
+int nb_grammar_parse_background(struct nb_parser *p, const struct nb_token *kw);
+/* Top-level max_trace_level (POV-Ray accepts it outside global_settings with a warning). */
+int nb_grammar_parse_max_trace_level(struct nb_parser *p, const struct nb_token *kw);
+/* Finishing touches on the settings (the version-dependent noise_generator default). */
+void nb_grammar_settings_finish(struct nb_parser *p);
+
+#endif

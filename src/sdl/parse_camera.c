@@ -1,0 +1,763 @@
+/* parse_camera.c: camera, light_source, global_settings and background (POV-Ray's
+ * Parse_Camera, Parse_Light_Source, Parse_Global_Settings and the background statement),
+ * and the transform modifiers every block shares (translate, rotate, scale, matrix,
+ * transform).
+ *
+ * The camera follows POV-Ray 3.7 exactly: from #version 3.5 on, the modifiers in a camera
+ * block are collected first and applied in a fixed order (up, right, angle, look_at, the
+ * orthographic resize, then the transforms), so their order in the file does not matter;
+ * older versions apply each modifier where it stands.
+ */
+#include <string.h>
+
+#include "sdl/grammar.h"
+
+/* POV-Ray caps max_trace_level here. */
+#define MAX_TRACE_LEVEL_LIMIT 256
+
+static const char *const camera_types_unsupported[] = {
+	"cylinder", "fisheye", "mesh_camera", "omnimax", "panoramic", "spherical",
+	"ultra_wide_angle", NULL
+};
+
+static const char *const light_unsupported[] = {
+	"adaptive", "area_illumination", "area_light", "circular", "color_map", "colour_map",
+	"cylinder", "jitter", "looks_like", "orient", "photons", "projected_through", NULL
+};
+
+static const char *const settings_unsupported[] = {
+	"photons", "radiosity", "subsurface", NULL
+};
+
+/* ---- transforms ---- */
+
+const struct nb_transform *nb_grammar_compose(struct nb_parser *p, const struct nb_transform *prev,
+					      const struct nb_transform *t)
+{
+	struct nb_transform *r = nb_arena_alloc(p->arena, sizeof *r);
+	if (!r)
+		return NULL;
+	if (prev)
+		nb_transform_compose(r, prev, t);
+	else
+		*r = *t;
+	return r;
+}
+
+/* POV-Ray's Parse_Scale_Vector: a zero factor becomes 1, with a warning. */
+static int parse_scale_vector(struct nb_parser *p, const struct nb_token *kw, nb_vec3 *v)
+{
+	int rc = nb_expr_vector(p, v);
+	double *c[3] = { &v->x, &v->y, &v->z };
+	for (int i = 0; rc == NB_OK && i < 3; i++) {
+		if (*c[i] == 0) {
+			nb_parser_warning(p, kw, "Illegal Value: Scale %c by 0.0. Changed to 1.0.", "XYZ"[i]);
+			*c[i] = 1;
+		}
+	}
+	return rc;
+}
+
+static int parse_matrix(struct nb_parser *p, const struct nb_token *kw, struct nb_transform *out)
+{
+	struct nb_token t;
+	double v[12];
+	int rc = nb_parser_next(p, &t);
+	if (rc)
+		return rc;
+	if (!nb_tok_is_punct(&t, '<'))
+		return nb_grammar_expected(p, "<", &t);
+	for (int i = 0; i < 12; i++) {
+		if ((i > 0 && (rc = nb_grammar_comma(p))) || (rc = nb_expr_float(p, &v[i])))
+			return rc;
+	}
+	if ((rc = nb_parser_next(p, &t)))
+		return rc;
+	if (!nb_tok_is_punct(&t, '>'))
+		return nb_grammar_expected(p, ">", &t);
+	/* A column of the 3x3 part that is all zero would scale by 0. */
+	for (int c = 0; c < 3; c++) {
+		if (fabs(v[c]) < NB_GRAMMAR_EPSILON && fabs(v[3 + c]) < NB_GRAMMAR_EPSILON &&
+		    fabs(v[6 + c]) < NB_GRAMMAR_EPSILON) {
+			nb_parser_warning(p, kw, "Illegal matrix column: Scale by 0.0. Changed to 1.0.");
+			v[c * 3 + c] = 1;
+		}
+	}
+	if (nb_transform_matrix(out, v) != 0)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Singular matrix.");
+	return NB_OK;
+}
+
+int nb_grammar_transform_mod(struct nb_parser *p, const struct nb_token *t, struct nb_transform *out,
+			     int *hit)
+{
+	nb_vec3 v;
+	int rc = NB_OK;
+	*hit = 1;
+	if (nb_tok_is_kw(t, "translate")) {
+		if (!(rc = nb_expr_vector(p, &v)))
+			nb_transform_translate(out, v);
+	} else if (nb_tok_is_kw(t, "rotate")) {
+		if (!(rc = nb_expr_vector(p, &v)))
+			nb_transform_rotate(out, v);
+	} else if (nb_tok_is_kw(t, "scale")) {
+		if (!(rc = parse_scale_vector(p, t, &v)))
+			nb_transform_scale(out, v);
+	} else if (nb_tok_is_kw(t, "matrix")) {
+		rc = parse_matrix(p, t, out);
+	} else if (nb_tok_is_kw(t, "transform")) {
+		rc = nb_grammar_parse_transform(p, t, out);
+	} else {
+		*hit = 0;
+	}
+	return rc;
+}
+
+static int is_transform_ident(const struct nb_token *t)
+{
+	return t->kind == NB_TOK_IDENT && t->value && t->value->kind == NB_VAL_TRANSFORM;
+}
+
+int nb_grammar_parse_transform(struct nb_parser *p, const struct nb_token *kw, struct nb_transform *out)
+{
+	struct nb_token t;
+	int rc, inverse = 0;
+
+	if ((rc = nb_parser_next(p, &t)))
+		return rc;
+	if (is_transform_ident(&t)) {
+		*out = *(const struct nb_transform *)t.value->ptr;
+		return NB_OK;
+	}
+	nb_parser_unget(p, &t);
+	if ((rc = nb_grammar_begin(p, kw)))
+		return rc;
+	nb_transform_identity(out);
+	for (;;) {
+		struct nb_transform tr;
+		int hit;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			break;
+		if (nb_tok_is_kw(&t, "inverse")) {
+			inverse = 1; /* applies to the whole block, wherever it appears */
+			continue;
+		}
+		if (is_transform_ident(&t)) {
+			tr = *(const struct nb_transform *)t.value->ptr;
+		} else {
+			if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+				return rc;
+			if (!hit)
+				return nb_grammar_end_error(p, kw, &t);
+		}
+		nb_transform_compose(out, out, &tr);
+	}
+	if (inverse)
+		nb_transform_invert(out);
+	return NB_OK;
+}
+
+/* ---- camera ---- */
+
+void nb_grammar_camera_default(struct nb_camera_decl *c)
+{
+	memset(c, 0, sizeof *c);
+	c->cam.kind = NB_CAMERA_PERSPECTIVE;
+	c->cam.location = nb_v3(0, 0, 0);
+	c->cam.direction = nb_v3(0, 0, 1);
+	c->cam.up = nb_v3(0, 1, 0);
+	/* POV-Ray 3.7 keeps 1.33 whatever the image's aspect ratio (checked with a 1600x1200
+	 * render: an edge at x = 6.6 on the plane z = 10 lands on column 1594, not 1592). */
+	c->cam.right = nb_v3(1.33, 0, 0);
+	c->sky = nb_v3(0, 1, 0);
+	c->look_at = nb_v3(0, 0, 1);
+	c->angle = 90;
+}
+
+static void camera_apply(struct nb_camera *c, const struct nb_transform *t)
+{
+	c->location = nb_transform_point(t, c->location);
+	c->direction = nb_transform_direction(t, c->direction);
+	c->up = nb_transform_direction(t, c->up);
+	c->right = nb_transform_direction(t, c->right);
+}
+
+/* angle sets the direction's length from the right vector's: |right| / (2 tan(angle/2)). */
+static void camera_angle(struct nb_camera *c, double angle)
+{
+	double rl = nb_v3_len(c->right);
+	c->direction = nb_v3_scale(nb_v3_norm(c->direction), rl / tan(angle * M_PI / 360.0) / 2.0);
+}
+
+/* look_at turns direction, up and right towards the point, keeping their lengths and the
+ * handedness of right. `warn` is the 3.5+ behaviour on a degenerate sky. */
+static int camera_look_at(struct nb_parser *p, const struct nb_token *at, struct nb_camera_decl *c, int warn)
+{
+	struct nb_camera *k = &c->cam;
+	double dl = nb_v3_len(k->direction), ul = nb_v3_len(k->up), rl = nb_v3_len(k->right);
+	double hand = nb_v3_dot(nb_v3_cross(k->up, k->direction), k->right);
+	nb_vec3 d = nb_v3_sub(c->look_at, k->location), saved = k->right;
+
+	if (nb_v3_dot(d, d) < NB_GRAMMAR_EPSILON)
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Camera location and look_at point must be different.");
+	d = nb_v3_norm(d);
+	k->right = nb_v3_cross(c->sky, d);
+	if (fabs(k->right.x) < NB_GRAMMAR_EPSILON && fabs(k->right.y) < NB_GRAMMAR_EPSILON &&
+	    fabs(k->right.z) < NB_GRAMMAR_EPSILON) {
+		if (warn)
+			nb_parser_warning(p, at, "Camera location to look_at direction and sky direction should "
+					  "be different. Using default/supplied right vector instead.");
+		k->right = saved;
+	}
+	k->right = nb_v3_norm(k->right);
+	k->up = nb_v3_cross(d, k->right);
+	k->direction = nb_v3_scale(d, dl);
+	k->right = nb_v3_scale(k->right, hand > 0 ? rl : -rl);
+	k->up = nb_v3_scale(k->up, ul);
+	return NB_OK;
+}
+
+/* The orthographic camera sees the area the perspective one would at the look_at point. */
+static void camera_ortho_resize(struct nb_camera_decl *c)
+{
+	double k1 = nb_v3_len(nb_v3_sub(c->look_at, c->cam.location));
+	double k2 = nb_v3_len(c->cam.direction);
+	if (k1 > NB_GRAMMAR_EPSILON && k2 > NB_GRAMMAR_EPSILON) {
+		c->cam.right = nb_v3_scale(c->cam.right, k1 / k2);
+		c->cam.up = nb_v3_scale(c->cam.up, k1 / k2);
+	}
+}
+
+/* Modifiers shared by both syntaxes; *hit = 0 when t is none of them. */
+struct camera_extra {
+	double aperture;
+	struct nb_token aperture_at;
+};
+
+static int camera_vector_mod(struct nb_parser *p, const struct nb_token *t, struct nb_camera_decl *c,
+			     int *which, int *hit)
+{
+	static const char *const names[] = { "location", "direction", "up", "right", "sky", "look_at" };
+	nb_vec3 *dst[] = { &c->cam.location, &c->cam.direction, &c->cam.up, &c->cam.right, &c->sky,
+			   &c->look_at };
+	for (int i = 0; i < 6; i++) {
+		if (nb_tok_is_kw(t, names[i])) {
+			*hit = 1;
+			*which = i;
+			return nb_expr_vector(p, dst[i]);
+		}
+	}
+	*hit = 0;
+	return NB_OK;
+}
+
+static int camera_blur_mod(struct nb_parser *p, const struct nb_token *t, struct camera_extra *x, int modern,
+			   int *hit)
+{
+	double v;
+	nb_vec3 fp;
+	int rc = NB_OK;
+	*hit = 1;
+	/* Focal blur needs a non-zero aperture; the other settings alone change nothing. */
+	if (nb_tok_is_kw(t, "blur_samples")) {
+		if (!(rc = nb_expr_float(p, &v)) && modern && !(rc = nb_grammar_comma(p)))
+			rc = nb_grammar_allow_float(p, 0, &v);
+	} else if (nb_tok_is_kw(t, "confidence") || nb_tok_is_kw(t, "variance")) {
+		rc = nb_expr_float(p, &v);
+	} else if (nb_tok_is_kw(t, "aperture")) {
+		x->aperture_at = *t;
+		rc = nb_expr_float(p, &x->aperture);
+	} else if (nb_tok_is_kw(t, "focal_point")) {
+		rc = nb_expr_vector(p, &fp);
+	} else if (nb_tok_is_kw(t, "normal") || nb_tok_is_kw(t, "bokeh")) {
+		return nb_grammar_unsupported(p, t);
+	} else {
+		*hit = 0;
+	}
+	return rc;
+}
+
+static int camera_type(struct nb_parser *p, const struct nb_token *t, struct nb_camera_decl *c, int *hit)
+{
+	*hit = 1;
+	if (nb_tok_is_kw(t, "perspective")) {
+		c->cam.kind = NB_CAMERA_PERSPECTIVE;
+	} else if (nb_tok_is_kw(t, "orthographic")) {
+		c->cam.kind = NB_CAMERA_ORTHOGRAPHIC;
+	} else if (nb_grammar_kw_in(t, camera_types_unsupported)) {
+		return nb_grammar_unsupported(p, t);
+	} else {
+		*hit = 0;
+	}
+	return NB_OK;
+}
+
+/* #version 3.5 and later. */
+static int camera_modern(struct nb_parser *p, const struct nb_token *kw, struct nb_camera_decl *c,
+			 struct camera_extra *x)
+{
+	struct nb_token t, look_at_tok = *kw, angle_tok = *kw;
+	struct nb_transform trans;
+	int rc, hit, which, had_up = 0, had_right = 0, had_angle = 0, had_look_at = 0;
+	double angle = c->angle;
+
+	nb_transform_identity(&trans);
+	for (;;) { /* camera types come first */
+		if ((rc = nb_parser_next(p, &t)) || (rc = camera_type(p, &t, c, &hit)))
+			return rc;
+		if (!hit)
+			break;
+	}
+	for (;; rc = nb_parser_next(p, &t)) {
+		struct nb_transform tr;
+		if (rc)
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			break;
+		if (nb_tok_is_kw(&t, "angle")) {
+			angle_tok = t;
+			had_angle = 1;
+			if (c->cam.kind == NB_CAMERA_ORTHOGRAPHIC)
+				rc = nb_grammar_allow_float(p, 0, &angle);
+			else
+				rc = nb_expr_float(p, &angle);
+			if (rc)
+				return rc;
+			if (angle < 0)
+				return nb_grammar_error(p, &t, NB_ERR_PARSE, "Negative viewing angle.");
+			continue;
+		}
+		if ((rc = camera_type(p, &t, c, &hit)))
+			return rc;
+		if (hit)
+			return nb_grammar_expected(p, c->cam.kind == NB_CAMERA_ORTHOGRAPHIC ?
+						   "orthographic camera modifier" :
+						   "perspective camera modifier", &t);
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (hit) {
+			nb_transform_compose(&trans, &trans, &tr);
+			continue;
+		}
+		if ((rc = camera_vector_mod(p, &t, c, &which, &hit)))
+			return rc;
+		if (hit) {
+			had_up |= which == 2;
+			had_right |= which == 3;
+			if (which == 5) {
+				had_look_at = 1;
+				look_at_tok = t;
+			}
+			continue;
+		}
+		if ((rc = camera_blur_mod(p, &t, x, 1, &hit)))
+			return rc;
+		if (!hit)
+			return nb_grammar_end_error(p, kw, &t);
+	}
+	if (had_angle) {
+		if (angle >= 180)
+			return nb_grammar_error(p, &angle_tok, NB_ERR_PARSE,
+						"Viewing angle has to be smaller than 180 degrees.");
+		if (angle > 0)
+			camera_angle(&c->cam, angle);
+		c->angle = angle;
+	}
+	if (had_look_at && (rc = camera_look_at(p, &look_at_tok, c, 1)))
+		return rc;
+	if (c->cam.kind == NB_CAMERA_ORTHOGRAPHIC && ((!had_up && !had_right) || had_angle))
+		camera_ortho_resize(c);
+	camera_apply(&c->cam, &trans);
+	return NB_OK;
+}
+
+/* Before #version 3.5: every modifier takes effect where it stands. */
+static int camera_legacy(struct nb_parser *p, const struct nb_token *kw, struct nb_camera_decl *c,
+			 struct camera_extra *x)
+{
+	for (;;) {
+		struct nb_token t;
+		struct nb_transform tr;
+		int hit, which, rc = nb_parser_next(p, &t);
+		if (rc)
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			return NB_OK;
+		if ((rc = camera_type(p, &t, c, &hit)))
+			return rc;
+		if (hit) {
+			if (c->cam.kind == NB_CAMERA_ORTHOGRAPHIC)
+				camera_ortho_resize(c);
+			continue;
+		}
+		if (nb_tok_is_kw(&t, "angle")) {
+			double angle;
+			if ((rc = nb_expr_float(p, &angle)))
+				return rc;
+			if (angle < 0)
+				return nb_grammar_error(p, &t, NB_ERR_PARSE, "Negative viewing angle.");
+			if (c->cam.kind == NB_CAMERA_PERSPECTIVE) {
+				if (angle >= 180)
+					return nb_grammar_error(p, &t, NB_ERR_PARSE,
+								"Viewing angle has to be smaller than 180 degrees.");
+				camera_angle(&c->cam, angle);
+			}
+			c->angle = angle;
+			continue;
+		}
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (hit) {
+			camera_apply(&c->cam, &tr);
+			continue;
+		}
+		if ((rc = camera_vector_mod(p, &t, c, &which, &hit)))
+			return rc;
+		if (hit) {
+			if (which == 5 && (rc = camera_look_at(p, &t, c, 0)))
+				return rc;
+			continue;
+		}
+		if ((rc = camera_blur_mod(p, &t, x, 0, &hit)))
+			return rc;
+		if (!hit)
+			return nb_grammar_end_error(p, kw, &t);
+	}
+}
+
+/* `camera { CAMERA_ID transforms }` from 3.5 on: the copy's vectors are final already. */
+static int camera_only_mods(struct nb_parser *p, const struct nb_token *kw, struct nb_camera_decl *c)
+{
+	struct nb_transform trans;
+	nb_transform_identity(&trans);
+	for (;;) {
+		struct nb_token t;
+		struct nb_transform tr;
+		int hit, rc = nb_parser_next(p, &t);
+		if (rc)
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			break;
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (!hit)
+			return nb_grammar_end_error(p, kw, &t);
+		nb_transform_compose(&trans, &trans, &tr);
+	}
+	camera_apply(&c->cam, &trans);
+	return NB_OK;
+}
+
+int nb_grammar_parse_camera(struct nb_parser *p, const struct nb_token *kw, struct nb_camera_decl *c)
+{
+	struct camera_extra x = { 0 };
+	struct nb_token t;
+	int rc, modern = nb_parser_version(p) >= 3.5, only_mods = 0;
+
+	if ((rc = nb_grammar_begin(p, kw)) || (rc = nb_parser_next(p, &t)))
+		return rc;
+	if (t.kind == NB_TOK_IDENT && t.value && t.value->kind == NB_VAL_CAMERA) {
+		*c = *(const struct nb_camera_decl *)t.value->ptr;
+		only_mods = modern;
+	} else {
+		nb_parser_unget(p, &t);
+	}
+	if (only_mods)
+		rc = camera_only_mods(p, kw, c);
+	else if (modern)
+		rc = camera_modern(p, kw, c, &x);
+	else
+		rc = camera_legacy(p, kw, c, &x);
+	if (rc)
+		return rc;
+	if (x.aperture != 0)
+		return nb_grammar_error(p, &x.aperture_at, NB_ERR_UNSUPPORTED,
+					"focal blur (aperture) is not supported yet");
+	const struct nb_camera *k = &c->cam;
+	if (fabs(nb_v3_dot(k->right, k->up)) > NB_GRAMMAR_EPSILON ||
+	    fabs(nb_v3_dot(k->right, k->direction)) > NB_GRAMMAR_EPSILON ||
+	    fabs(nb_v3_dot(k->up, k->direction)) > NB_GRAMMAR_EPSILON)
+		nb_parser_warning(p, kw, "Camera vectors are not perpendicular. "
+				  "Making look_at the last statement may help.");
+	return NB_OK;
+}
+
+/* ---- light_source ---- */
+
+struct nb_light *nb_grammar_light_copy(struct nb_parser *p, const struct nb_light *src)
+{
+	return nb_arena_dup(p->arena, src, sizeof *src);
+}
+
+void nb_grammar_light_transform(struct nb_light *l, const struct nb_transform *t)
+{
+	l->location = nb_transform_point(t, l->location);
+	l->point_at = nb_transform_point(t, l->point_at);
+}
+
+static int light_spot_mod(struct nb_parser *p, const struct nb_token *t, struct nb_light *l, int parallel,
+			  int *hit)
+{
+	double *dst = NULL;
+	*hit = 1;
+	if (nb_tok_is_kw(t, "point_at")) {
+		if (l->kind != NB_LIGHT_SPOT && !parallel)
+			return nb_grammar_error(p, t, NB_ERR_PARSE,
+						"Keyword 'point_at' cannot be used with standard light source.");
+		return nb_expr_vector(p, &l->point_at);
+	}
+	if (nb_tok_is_kw(t, "radius"))
+		dst = &l->radius;
+	else if (nb_tok_is_kw(t, "falloff"))
+		dst = &l->falloff;
+	else if (nb_tok_is_kw(t, "tightness"))
+		dst = &l->tightness;
+	if (!dst) {
+		*hit = 0;
+		return NB_OK;
+	}
+	if (l->kind != NB_LIGHT_SPOT)
+		return nb_grammar_error(p, t, NB_ERR_PARSE, "Keyword '%s' cannot be used with standard light source.",
+					t->text);
+	return nb_expr_float(p, dst);
+}
+
+static int light_mod(struct nb_parser *p, const struct nb_token *t, struct nb_light *l, int *parallel,
+		     int *hit)
+{
+	double v;
+	int rc = NB_OK;
+	*hit = 1;
+	if (nb_tok_is_kw(t, "spotlight")) {
+		/* POV-Ray's defaults, reset whenever the keyword appears. */
+		l->kind = NB_LIGHT_SPOT;
+		l->radius = 30;
+		l->falloff = 45;
+		l->tightness = 0;
+	} else if (nb_tok_is_kw(t, "parallel")) {
+		*parallel = 1;
+	} else if (nb_tok_is_kw(t, "shadowless")) {
+		l->shadowless = 1;
+	} else if (nb_tok_is_kw(t, "fade_distance")) {
+		rc = nb_expr_float(p, &l->fade_distance);
+	} else if (nb_tok_is_kw(t, "fade_power")) {
+		rc = nb_expr_float(p, &l->fade_power);
+	} else if (nb_tok_is_kw(t, "media_interaction")) {
+		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
+			l->media_interaction = v > 0;
+	} else if (nb_tok_is_kw(t, "media_attenuation")) {
+		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
+			l->media_attenuation = v > 0;
+	} else {
+		return light_spot_mod(p, t, l, *parallel, hit);
+	}
+	return rc;
+}
+
+int nb_grammar_parse_light_body(struct nb_parser *p, const struct nb_token *kw, struct nb_light **out)
+{
+	struct nb_light *l = nb_arena_alloc(p->arena, sizeof *l);
+	struct nb_color c;
+	struct nb_token t, parallel_at = *kw;
+	int rc, parallel = 0;
+
+	if (!l)
+		return nb_grammar_nomem(p);
+	l->kind = NB_LIGHT_POINT;
+	l->point_at = nb_v3(0, 0, 1);
+	l->media_interaction = 1;
+	if ((rc = nb_expr_vector(p, &l->location)) || (rc = nb_grammar_comma(p)) ||
+	    (rc = nb_expr_color(p, &c)))
+		return rc;
+	l->color = nb_rgb_make(c.r, c.g, c.b);
+	for (;;) {
+		struct nb_transform tr;
+		int hit;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			break;
+		if (nb_tok_is_kw(&t, "parallel"))
+			parallel_at = t;
+		if ((rc = light_mod(p, &t, l, &parallel, &hit)))
+			return rc;
+		if (hit)
+			continue;
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (hit) {
+			nb_grammar_light_transform(l, &tr);
+			continue;
+		}
+		if (nb_grammar_kw_in(&t, light_unsupported))
+			return nb_grammar_unsupported(p, &t);
+		return nb_grammar_end_error(p, kw, &t);
+	}
+	if (parallel) {
+		if (l->kind == NB_LIGHT_SPOT)
+			return nb_grammar_error(p, &parallel_at, NB_ERR_UNSUPPORTED,
+						"parallel spotlight is not supported yet");
+		l->kind = NB_LIGHT_PARALLEL;
+	}
+	*out = l;
+	return NB_OK;
+}
+
+/* ---- global_settings, background ---- */
+
+static int read_max_trace_level(struct nb_parser *p, const struct nb_token *t)
+{
+	double v;
+	int rc = nb_expr_float(p, &v);
+	if (rc)
+		return rc;
+	int level = (int)v < 1 ? 1 : (int)v;
+	if (level > MAX_TRACE_LEVEL_LIMIT) {
+		nb_parser_warning(p, t, "Maximum max_trace_level is %d but %d was specified. "
+				  "Going to use max_trace_level %d.", MAX_TRACE_LEVEL_LIMIT, level,
+				  MAX_TRACE_LEVEL_LIMIT);
+		level = MAX_TRACE_LEVEL_LIMIT;
+	}
+	p->scene->global.max_trace_level = level;
+	return NB_OK;
+}
+
+int nb_grammar_parse_max_trace_level(struct nb_parser *p, const struct nb_token *kw)
+{
+	if (nb_parser_version(p) >= 3.5)
+		nb_parser_warning(p, kw, "'max_trace_level' should be in global_settings block. Future "
+				  "versions may not support 'max_trace_level' outside global_settings.");
+	return read_max_trace_level(p, kw);
+}
+
+static int read_assumed_gamma(struct nb_parser *p, const struct nb_token *t)
+{
+	struct nb_global_settings *g = &p->scene->global;
+	struct nb_token next;
+	double v;
+	int rc = nb_parser_peek(p, &next);
+	if (rc)
+		return rc;
+	if (next.kind == NB_TOK_KEYWORD && !nb_tok_starts_expr(p, &next))
+		return nb_grammar_unsupported(p, &next); /* srgb, bt709, ... */
+	if ((rc = nb_expr_float(p, &v)))
+		return rc;
+	if (g->have_assumed_gamma) {
+		nb_parser_warning(p, t, "New instance of assumed_gamma ignored");
+		return NB_OK;
+	}
+	g->assumed_gamma = v;
+	g->have_assumed_gamma = 1;
+	return NB_OK;
+}
+
+/* Settings that only matter for features nimbus lacks: read, then ignored as POV-Ray
+ * would ignore them in a scene without those features. */
+static int read_ignored_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
+{
+	struct nb_color c;
+	struct nb_token next;
+	double v;
+	int rc = NB_OK;
+	*hit = 1;
+	if (nb_tok_is_kw(t, "irid_wavelength")) {
+		rc = nb_expr_color(p, &c);
+	} else if (nb_tok_is_kw(t, "number_of_waves") || nb_tok_is_kw(t, "mm_per_unit")) {
+		rc = nb_expr_float(p, &v);
+	} else if (nb_tok_is_kw(t, "max_intersections")) {
+		if (!(rc = nb_expr_float(p, &v)))
+			nb_parser_warning(p, t, "'max_intersections' is no longer needed and has no effect "
+					  "in POV-Ray 3.7 or later.");
+	} else if (nb_tok_is_kw(t, "hf_gray_16")) {
+		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
+			nb_parser_warning(p, t, "In POV-Ray 3.7 and later 'hf_gray_16' has to be specified as "
+					  "an option on the command-line. The 'hf_gray_16' setting here is ignored.");
+	} else if (nb_tok_is_kw(t, "charset")) {
+		/* Only text objects care about the character set. */
+		if ((rc = nb_parser_next(p, &next)))
+			return rc;
+		if (!nb_tok_is_kw(&next, "ascii") && !nb_tok_is_kw(&next, "utf8") && !nb_tok_is_kw(&next, "sys"))
+			return nb_grammar_expected(p, "charset type", &next);
+	} else {
+		*hit = 0;
+	}
+	return rc;
+}
+
+static int read_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
+{
+	struct nb_global_settings *g = &p->scene->global;
+	struct nb_color c;
+	double v;
+	int rc = NB_OK;
+	*hit = 1;
+	if (nb_tok_is_kw(t, "assumed_gamma")) {
+		rc = read_assumed_gamma(p, t);
+	} else if (nb_tok_is_kw(t, "max_trace_level")) {
+		rc = read_max_trace_level(p, t);
+	} else if (nb_tok_is_kw(t, "adc_bailout")) {
+		rc = nb_expr_float(p, &g->adc_bailout);
+	} else if (nb_tok_is_kw(t, "ambient_light")) {
+		if (!(rc = nb_expr_color(p, &c)))
+			g->ambient_light = nb_rgb_make(c.r, c.g, c.b);
+	} else if (nb_tok_is_kw(t, "noise_generator")) {
+		if ((rc = nb_expr_float(p, &v)))
+			return rc;
+		if ((int)v < 1 || (int)v > 3)
+			return nb_grammar_error(p, t, NB_ERR_PARSE,
+						"Value for noise_generator in global_settings must be 1, 2, or 3.");
+		/* Negative while parsing marks an explicit choice; nb_grammar_settings_finish
+		 * restores the sign after settling the version-dependent default. */
+		g->noise_generator = -(int)v;
+	} else {
+		return read_ignored_setting(p, t, hit);
+	}
+	return rc;
+}
+
+int nb_grammar_parse_global_settings(struct nb_parser *p, const struct nb_token *kw)
+{
+	int rc = nb_grammar_begin(p, kw);
+	if (rc)
+		return rc;
+	for (;;) {
+		struct nb_token t;
+		int hit;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			return NB_OK;
+		if ((rc = read_setting(p, &t, &hit)))
+			return rc;
+		if (hit)
+			continue;
+		if (nb_grammar_kw_in(&t, settings_unsupported))
+			return nb_grammar_unsupported(p, &t);
+		return nb_grammar_end_error(p, kw, &t);
+	}
+}
+
+void nb_grammar_settings_finish(struct nb_parser *p)
+{
+	struct nb_global_settings *g = &p->scene->global;
+	if (g->noise_generator < 0)
+		g->noise_generator = -g->noise_generator;
+	else
+		g->noise_generator = nb_parser_version(p) < 3.5 ? 1 : 2;
+}
+
+int nb_grammar_parse_background(struct nb_parser *p, const struct nb_token *kw)
+{
+	struct nb_color c;
+	int rc = nb_grammar_begin(p, kw);
+	if (rc || (rc = nb_expr_color(p, &c)) || (rc = nb_grammar_end(p, kw)))
+		return rc;
+	/* Before 3.7 POV-Ray dropped the background's filter and transmit (it made the
+	 * background transparent only for alpha output, which nimbus decides later). */
+	if (nb_parser_version(p) < 3.7)
+		c.f = c.t = 0;
+	p->scene->background = c;
+	return NB_OK;
+}
