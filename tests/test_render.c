@@ -13,6 +13,7 @@
 
 #include "math/transform.h"
 #include "nimbus/render.h"
+#include "render/pigment.h"
 #include "scene/scene.h"
 #include "tap.h"
 
@@ -436,6 +437,120 @@ static void test_parallel(void)
 	nb_image_free(img);
 }
 
+/* A parallel light shining along (1,0,1) onto a wall z = 0: a ball between the light's plane
+ * (through its location, perpendicular to that direction) and the wall shadows the wall
+ * point seen by pixel (2,2), (-4/9, 4/9, 0); the same ball moved along the light direction
+ * behind that plane casts no shadow, as POV-Ray's shadow ray ends at the plane. */
+static void test_parallel_shadow(void)
+{
+	for (int behind = 0; behind <= 1; behind++) {
+		scene_begin();
+		sc->camera.location = nb_v3(0, 0, -2);
+		struct nb_light *l = light(nb_v3(-3, 0, -3), nb_rgb_make(1, 1, 1));
+		l->kind = NB_LIGHT_PARALLEL;
+		l->point_at = nb_v3(0, 0, 0);
+		plane(nb_v3(0, 0, -1), 0, texture(solid(0.5, 0.5, 0.5, 0, 0), NULL));
+		nb_vec3 at = behind ? nb_v3(-3.5 - 4.0 / 9, 4.0 / 9, -3.5) : nb_v3(-1, 4.0 / 9, -0.5);
+		sphere(at, 0.2, texture(solid(1, 1, 1, 0, 0), NULL));
+		struct nb_image *img = render_scene();
+		if (!img)
+			return;
+		double k = behind ? 0.5 * (0.1 + 0.6 * sqrt(0.5)) : 0.05;
+		check_rgb(img, 2, 2, nb_rgb_make(k, k, k), FTOL,
+			  behind ? "parallel: a ball behind the light's plane casts no shadow"
+				 : "parallel: a ball in front of the light's plane casts a shadow");
+		nb_image_free(img);
+	}
+}
+
+/* A clear glass ball (ior 1.5, filter 1) in front of a red and blue checker wall: the ray
+ * through pixel (5,4) bends by Snell's law at both surfaces and shows the block where the
+ * bent ray lands, not the one straight behind. */
+static nb_vec3 snell(nb_vec3 d, nb_vec3 n, double eta)
+{
+	double c = -nb_v3_dot(d, n);
+	return nb_v3_norm(nb_v3_add(nb_v3_scale(d, eta), nb_v3_scale(n, eta * c - sqrt(1 - eta * eta * (1 - c * c)))));
+}
+
+static void test_refraction(void)
+{
+	scene_begin();
+	struct nb_finish *f = finish();
+	f->ambient = nb_rgb_make(0, 0, 0);
+	f->diffuse = 0;
+	struct nb_object *glass = sphere(nb_v3(0, 0, 0), 1, texture(solid(1, 1, 1, 1, 0), f));
+	struct nb_interior *in = alloc(sizeof *in);
+	nb_interior_init(in);
+	in->ior = 1.5;
+	glass->interior = in;
+	struct nb_pigment *ck = alloc(sizeof *ck);
+	struct nb_transform *scale = alloc(sizeof *scale);
+	nb_transform_scale(scale, nb_v3(0.25, 0.25, 0.25));
+	ck->kind = NB_PIGMENT_CHECKER;
+	ck->sub[0] = solid(1, 0, 0, 0, 0);
+	ck->sub[1] = solid(0, 0, 1, 0, 0);
+	ck->trans = scale;
+	f = finish();
+	f->ambient = nb_rgb_make(1, 1, 1);
+	f->diffuse = 0;
+	plane(nb_v3(0, 0, -1), -3.1, texture(ck, f));
+	struct nb_image *img = render_scene();
+	if (!img)
+		return;
+
+	double x = 2.0 / 9.0;
+	nb_vec3 d = nb_v3(0, 0, 1), p = nb_v3(x, 0, -sqrt(1 - x * x));
+	d = snell(d, p, 1 / 1.5);
+	double b = nb_v3_dot(p, d); /* second root of |p + t d| = 1 */
+	nb_vec3 q = nb_v3_madd(p, d, -2 * b);
+	d = snell(d, nb_v3_neg(q), 1.5);
+	nb_vec3 land = nb_v3_madd(q, d, (3.1 - q.z) / d.z);
+	int bent = nb_pigment_checker(nb_v3_scale(land, 4));
+	int straight = nb_pigment_checker(nb_v3(x * 4, 0, 3.1 * 4));
+	tap_ok(bent != straight, "refraction: the test ray lands on another block than straight on");
+	check_rgb(img, 5, 4, bent ? nb_rgb_make(0, 0, 1) : nb_rgb_make(1, 0, 0), FTOL,
+		  "refraction: the wall block where Snell's law sends the ray");
+	nb_image_free(img);
+}
+
+/* POV-Ray's checker: floor(x + 1e-10) + ... odd selects the second block (values measured
+ * with function { pattern { checker } } in POV-Ray 3.7); a checker's blocks are evaluated in
+ * its pattern space, their own transforms applying on top. */
+static void test_pigment(void)
+{
+	tap_ok(nb_pigment_checker(nb_v3(0.5, 0.5, 0.5)) == 0, "checker: the origin block is the first");
+	tap_ok(nb_pigment_checker(nb_v3(-0.0005, 0, 0)) == 1, "checker: -0.0005 is in the next block");
+	tap_ok(nb_pigment_checker(nb_v3(-1.1e-10, 0, 0)) == 1, "checker: -1.1e-10 stays below 0");
+	tap_ok(nb_pigment_checker(nb_v3(-0.9e-10, 0, 0)) == 0, "checker: -0.9e-10 is nudged to 0");
+	tap_ok(nb_pigment_checker(nb_v3(-3.5, 2.5, 6.5)) == 0, "checker: floor(-3.5) + 2 + 6 is even");
+	tap_ok(nb_pigment_checker(nb_v3(-3.5, 2.5, 7.5)) == 1, "checker: floor(-3.5) + 2 + 7 is odd");
+
+	scene_begin();
+	struct nb_transform *t2 = alloc(sizeof *t2), *t3 = alloc(sizeof *t3);
+	nb_transform_scale(t2, nb_v3(2, 2, 2));
+	nb_transform_translate(t3, nb_v3(0.5, 0, 0));
+	struct nb_pigment *inner = alloc(sizeof *inner), *outer = alloc(sizeof *outer);
+	inner->kind = NB_PIGMENT_CHECKER;
+	inner->sub[0] = solid(1, 0, 0, 0, 0);
+	inner->sub[1] = solid(0, 1, 0, 0, 0);
+	inner->trans = t3;
+	outer->kind = NB_PIGMENT_CHECKER;
+	outer->sub[0] = inner;
+	outer->sub[1] = solid(0, 0, 1, 0.5, 0.25);
+	outer->trans = t2;
+	/* World (1.2,0,0) is outer point (0.6,0,0): block 0, the inner checker, at inner
+	 * point 0.1 (block 0, red); world (0.8,0,0) is inner point -0.1 (green); world
+	 * (2.2,0,0) is outer block 1. */
+	struct nb_color c = nb_pigment_eval(outer, nb_v3(1.2, 0.1, 0.1));
+	tap_ok(c.r == 1 && c.g == 0, "pigment: nested checker, first block of both");
+	c = nb_pigment_eval(outer, nb_v3(0.8, 0.1, 0.1));
+	tap_ok(c.g == 1 && c.r == 0, "pigment: the inner transform applies in the outer pattern space");
+	c = nb_pigment_eval(outer, nb_v3(2.2, 0.1, 0.1));
+	tap_ok(c.b == 1 && c.f == 0.5 && c.t == 0.25, "pigment: second block keeps filter and transmit");
+	nb_scene_free(sc);
+	sc = NULL;
+}
+
 /* ---- threads, progress, statistics ---- */
 
 struct progress_log {
@@ -587,6 +702,9 @@ int main(void)
 	test_mirror();
 	test_spotlight();
 	test_parallel();
+	test_parallel_shadow();
+	test_refraction();
+	test_pigment();
 	test_threads();
 	test_check();
 	return tap_done();

@@ -68,19 +68,23 @@ static const struct nb_finish *finish_of(const struct nb_scene *sc, const struct
 
 /* ---- light sources ---- */
 
-/* Unit direction from p towards the light and the length of the shadow ray. A parallel light
- * shines along point_at - location everywhere; its shadow ray ends at the plane through the
- * light perpendicular to that direction (POV-Ray 3.7's ComputeOneWhiteLightRay). */
-static void light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *depth)
+/* Unit direction from p towards the light and the length of the shadow ray; returns 0 when
+ * there is no direction. A parallel light shines along point_at - location everywhere; its
+ * shadow ray ends at the plane through the light perpendicular to that direction (POV-Ray
+ * 3.7's ComputeOneWhiteLightRay), so objects behind that plane cast no shadow. */
+static int light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *depth)
 {
 	nb_vec3 to = nb_v3_sub(light->location, p);
 	*depth = nb_v3_len(to);
+	if (!(*depth > 0.0))
+		return 0; /* a surface point exactly at the light has no direction to it */
 	*dir = nb_v3_scale(to, 1.0 / *depth);
 	if (light->kind == NB_LIGHT_PARALLEL) {
 		nb_vec3 axis = nb_v3_norm(nb_v3_sub(light->point_at, light->location));
 		*depth *= -nb_v3_dot(axis, *dir);
 		*dir = nb_v3_neg(axis);
 	}
+	return 1;
 }
 
 /* 0 below low, 1 above high, a smooth cubic in between (POV-Ray's cubic_spline). */
@@ -186,7 +190,8 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 		const struct nb_light *light = sc->lights[i];
 		nb_vec3 dir;
 		double depth;
-		light_ray(light, p, &dir, &depth);
+		if (!light_ray(light, p, &dir, &depth))
+			continue;
 		struct nb_rgb lc = rgb_scale(light->color, light_attenuation(light, dir, depth));
 		if (rgb_near_zero(lc))
 			continue;
