@@ -469,7 +469,8 @@ static void test_parallel_shadow(void)
 static nb_vec3 snell(nb_vec3 d, nb_vec3 n, double eta)
 {
 	double c = -nb_v3_dot(d, n);
-	return nb_v3_norm(nb_v3_add(nb_v3_scale(d, eta), nb_v3_scale(n, eta * c - sqrt(1 - eta * eta * (1 - c * c)))));
+	double k = eta * c - sqrt(1 - eta * eta * (1 - c * c));
+	return nb_v3_norm(nb_v3_add(nb_v3_scale(d, eta), nb_v3_scale(n, k)));
 }
 
 static void test_refraction(void)

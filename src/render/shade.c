@@ -19,7 +19,10 @@ static struct nb_rgb rgb_mul(struct nb_rgb a, struct nb_rgb b)
 {
 	return nb_rgb_make(a.r * b.r, a.g * b.g, a.b * b.b);
 }
-static struct nb_rgb rgb_scale(struct nb_rgb a, double s) { return nb_rgb_make(a.r * s, a.g * s, a.b * s); }
+static struct nb_rgb rgb_scale(struct nb_rgb a, double s)
+{
+	return nb_rgb_make(a.r * s, a.g * s, a.b * s);
+}
 static void rgb_add_to(struct nb_rgb *a, struct nb_rgb b)
 {
 	a->r += b.r;

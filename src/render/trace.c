@@ -4,10 +4,8 @@
 
 #include <math.h>
 
-#include "render/pigment.h"
-
 /* The interior of objects that have none; read-only, so sharing it between threads is safe. */
-static const struct nb_interior default_interior = {1.0, 0.0, 0.0, {0.0, 0.0, 0.0}};
+static const struct nb_interior default_interior = {.ior = 1.0};
 
 /* POV-Ray's greyscale weights (colour.h), used for transmittance. */
 static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
