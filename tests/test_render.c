@@ -515,8 +515,8 @@ static void test_refraction(void)
 }
 
 /* POV-Ray's checker: floor(x + 1e-10) + ... odd selects the second block (values measured
- * with function { pattern { checker } } in POV-Ray 3.7); a checker's blocks are evaluated in
- * its pattern space, their own transforms applying on top. */
+ * with function { pattern { checker } } in POV-Ray 3.7). Block pigments carry their own
+ * transform composed with the checker's, as the parser stores them (world-relative). */
 static void test_pigment(void)
 {
 	tap_ok(nb_pigment_checker(nb_v3(0.5, 0.5, 0.5)) == 0, "checker: the origin block is the first");
@@ -527,9 +527,10 @@ static void test_pigment(void)
 	tap_ok(nb_pigment_checker(nb_v3(-3.5, 2.5, 7.5)) == 1, "checker: floor(-3.5) + 2 + 7 is odd");
 
 	scene_begin();
-	struct nb_transform *t2 = alloc(sizeof *t2), *t3 = alloc(sizeof *t3);
+	struct nb_transform *t2 = alloc(sizeof *t2), *t3 = alloc(sizeof *t3), own;
 	nb_transform_scale(t2, nb_v3(2, 2, 2));
-	nb_transform_translate(t3, nb_v3(0.5, 0, 0));
+	nb_transform_translate(&own, nb_v3(0.5, 0, 0));
+	nb_transform_compose(t3, &own, t2); /* the block's own translate, then the checker's scale */
 	struct nb_pigment *inner = alloc(sizeof *inner), *outer = alloc(sizeof *outer);
 	inner->kind = NB_PIGMENT_CHECKER;
 	inner->sub[0] = solid(1, 0, 0, 0, 0);
@@ -545,7 +546,7 @@ static void test_pigment(void)
 	struct nb_color c = nb_pigment_eval(outer, nb_v3(1.2, 0.1, 0.1));
 	tap_ok(c.r == 1 && c.g == 0, "pigment: nested checker, first block of both");
 	c = nb_pigment_eval(outer, nb_v3(0.8, 0.1, 0.1));
-	tap_ok(c.g == 1 && c.r == 0, "pigment: the inner transform applies in the outer pattern space");
+	tap_ok(c.g == 1 && c.r == 0, "pigment: the block pigment uses its own composed transform");
 	c = nb_pigment_eval(outer, nb_v3(2.2, 0.1, 0.1));
 	tap_ok(c.b == 1 && c.f == 0.5 && c.t == 0.25, "pigment: second block keeps filter and transmit");
 	nb_scene_free(sc);

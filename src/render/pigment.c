@@ -19,15 +19,14 @@ int nb_pigment_checker(nb_vec3 p)
 	return fabs(fmod(sum, 2.0)) == 1.0;
 }
 
-static struct nb_color eval_at(const struct nb_pigment *pg, nb_vec3 p)
+static struct nb_color eval_at(const struct nb_pigment *pg, nb_vec3 world)
 {
-	if (pg->trans)
-		p = nb_transform_inv_point(pg->trans, p);
+	nb_vec3 p = pg->trans ? nb_transform_inv_point(pg->trans, world) : world;
 	switch (pg->kind) {
 	case NB_PIGMENT_CHECKER: {
 		const struct nb_pigment *sub = pg->sub[nb_pigment_checker(p)];
 		if (sub)
-			return eval_at(sub, p);
+			return eval_at(sub, world);
 		return (struct nb_color){0, 0, 0, 0, 0};
 	}
 	case NB_PIGMENT_SOLID:

@@ -1,9 +1,9 @@
 /* pigment.h (private to src/render/): the colour of a pigment at a point.
  *
- * A top-level pigment's `trans` maps its pattern space from world space. The block pigments
- * of a checker are evaluated, as in POV-Ray, at the checker's pattern-space point, so their
- * own `trans` is relative to the checker's pattern space: a transform written after the
- * checker moves the whole checker, its blocks included, and is stored on the checker only.
+ * Every pigment's `trans`, a checker's block pigments included, maps its pattern space from
+ * world space (scene/scene.h): the parser composes a checker's transforms into its blocks,
+ * which gives POV-Ray's rule that blocks are evaluated in the checker's pattern space with
+ * their own transforms on top.
  */
 #ifndef NB_RENDER_PIGMENT_H
 #define NB_RENDER_PIGMENT_H
