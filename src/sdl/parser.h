@@ -134,4 +134,11 @@ int nb_grammar_declare_value(struct nb_parser *p, const struct nb_token *t, stru
 /* Called once after the last token: final checks and defaults (e.g. no camera given). */
 int nb_grammar_finish(struct nb_parser *p);
 
+/* ---- added by the core ---- */
+
+/* Reports "Expected 'what', <t> found instead" in POV-Ray's wording at t, naming t as
+ * POV-Ray does ("undeclared identifier 'foo'", "float function 'sin'", "}", "End of
+ * File"), and returns NB_ERR_PARSE. */
+int nb_parser_expected(struct nb_parser *p, const struct nb_token *t, const char *what);
+
 #endif

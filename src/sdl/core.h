@@ -1,0 +1,126 @@
+/* core.h (private to the SDL core: sdl.c, directive.c, expr.c and their tests): the state
+ * of one parse behind nb_parser.core, and the functions the core's files share.
+ *
+ * Token flow: the lexer reads raw tokens from the innermost open file; next_token() takes
+ * them from a small put-back stack first, resolves identifiers, and (unless asked not to)
+ * carries out a directive whenever it meets '#'. Expressions look ahead for operators
+ * without carrying out directives, so `#declare A = 1 #declare B = A;` assigns A before
+ * the second #declare runs, as in POV-Ray.
+ */
+#ifndef NB_SDL_CORE_H
+#define NB_SDL_CORE_H
+
+#include "sdl/lexer.h"
+#include "sdl/parser.h"
+#include "sdl/symtab.h"
+
+enum {
+	NB_MAX_INCLUDE_DEPTH = 32, /* files open at once, the scene included (POV-Ray: 32) */
+	NB_MAX_CONDS = 200,        /* open #if/#while (POV-Ray's conditional stack size) */
+	NB_MAX_NESTING = 256,      /* expression and directive recursion */
+	NB_MAX_PENDING = 4         /* put-back tokens */
+};
+
+/* A #while loop may run this many times each time it is entered: far more than a scene
+ * needs, few enough that `#while (1) #end` fails in seconds instead of hanging. */
+#define NB_MAX_LOOP_ITERATIONS 2000000L
+
+enum nb_cond_kind {
+	NB_COND_IF,   /* running the taken branch of #if/#ifdef/#ifndef/#elseif */
+	NB_COND_ELSE, /* running the #else branch */
+	NB_COND_WHILE /* running a #while body */
+};
+
+struct nb_cond {
+	enum nb_cond_kind kind;
+	int file;               /* index in files[] of the file it started in */
+	struct nb_lexer loop;   /* NB_COND_WHILE: where its condition starts */
+	long iterations;
+	struct nb_srcpos pos;   /* of the directive, for messages */
+};
+
+struct nb_core {
+	struct nb_arena arena;  /* the parse's own memory: tokens, strings, symbols */
+	struct nb_strtab strs;
+	struct nb_symtab syms;
+	struct nb_parse_options opts;
+	const char *scene_dir;  /* folder of the scene file */
+
+	struct nb_source **sources; /* every text read, kept to the end of the parse */
+	int n_sources, cap_sources;
+
+	struct nb_lexer files[NB_MAX_INCLUDE_DEPTH]; /* files[n_files-1] is being read */
+	int n_files;
+
+	struct nb_cond conds[NB_MAX_CONDS];
+	int n_conds;
+
+	struct nb_token pending[NB_MAX_PENDING]; /* put-back stack, top last */
+	int n_pending;
+	struct nb_token last;   /* the last token handed out, for "current token" errors */
+
+	double version;         /* language version, e.g. 3.7 (a whole number of hundredths) */
+	int version_given;      /* a #version was seen */
+	int no_directives;      /* >0: '#' is returned as a token (inside #if (...) etc.) */
+	int nesting;
+};
+
+static inline struct nb_core *nb_core_of(struct nb_parser *p) { return p->core; }
+
+/* ---- parser lifetime (sdl.c); also used by the tests to drive the core directly ---- */
+
+/* Sets up `p` to read `text` (copied) named `name` into `scene`. `opts` may be NULL. The
+ * scene is not owned. Returns NB_OK or an error status with err filled. */
+int nb_parser_init(struct nb_parser *p, struct nb_scene *scene, const char *text, size_t len,
+		   const char *name, const struct nb_parse_options *opts, struct nb_error *err);
+void nb_parser_release(struct nb_parser *p);
+
+/* ---- tokens (sdl.c) ---- */
+
+/* Next token; `directives` 0 returns '#' as a token, still pending, so the directive is
+ * carried out by the next call that allows directives. */
+int nb_core_next(struct nb_parser *p, struct nb_token *t, int directives);
+/* Looks at the next token without carrying out a directive. */
+int nb_core_peek_raw(struct nb_parser *p, struct nb_token *t);
+/* Reads the next token straight from the innermost file, in `mode`, bypassing the
+ * put-back stack (which must be empty); identifiers are not resolved. */
+int nb_core_lex(struct nb_parser *p, struct nb_token *t, enum nb_lex_mode mode);
+/* Pops finished include files while skipping; 1 if a file was closed, 0 at the scene's
+ * end. */
+int nb_core_pop_file(struct nb_parser *p);
+/* Sets t->value from the symbol table when t is an identifier. */
+void nb_core_resolve(struct nb_parser *p, struct nb_token *t);
+/* Opens `name` as an include file (searched as scene.h describes). */
+int nb_core_include(struct nb_parser *p, const char *name, const struct nb_token *at);
+/* Whether `name` would be found by the include search (file_exists()). */
+int nb_core_file_exists(struct nb_parser *p, const char *name);
+
+/* "Expected 'what', <t> found instead" (POV-Ray's wording) at t; returns NB_ERR_PARSE. */
+int nb_core_expected(struct nb_parser *p, const struct nb_token *t, const char *what);
+/* POV-Ray's name for a token in messages ("float function 'sin'", "} ", ...). */
+void nb_core_describe(const struct nb_token *t, char *buf, size_t n);
+/* Sends text to the message callback. */
+void nb_core_message(struct nb_parser *p, enum nb_message_kind kind, const char *text);
+
+/* Sets the language version (rounded to hundredths) and the scene's copy of it. */
+void nb_core_set_version(struct nb_parser *p, double v);
+
+/* ---- directives (directive.c) ---- */
+
+/* Carries out the directive whose '#' was just read. */
+int nb_directive(struct nb_parser *p, const struct nb_token *hash);
+/* Parses `( IDENT )` and sets *defined (for #ifdef and defined()). */
+int nb_directive_ifdef_param(struct nb_parser *p, int *defined);
+
+/* ---- expressions (expr.c) ---- */
+
+/* `( expression )` as #if, #elseif and #while take it. */
+int nb_expr_cond(struct nb_parser *p, double *out);
+/* A string expression; the result lives in the parse arena (not the scene's). */
+int nb_expr_string_tmp(struct nb_parser *p, const char **out);
+/* The right-hand side of #declare/#local starting at `first` (already read). Sets *semi
+ * when POV-Ray requires a ';' after it (float, vector and colour values). */
+int nb_expr_rvalue(struct nb_parser *p, const struct nb_token *first, struct nb_value *out,
+		   int *semi);
+
+#endif

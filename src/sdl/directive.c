@@ -1,0 +1,439 @@
+/* directive.c: the language directives, carried out inside the token stream (core.h).
+ *
+ * Conditionals follow POV-Ray 3.7: a false branch is skipped token by token (strings must
+ * still be closed, nothing is evaluated or declared), counting nested #if/#ifdef/#ifndef/
+ * #while/#for/#switch/#macro so that only the matching #else/#elseif/#end ends it; a
+ * #while body is re-read from the saved position of its condition. Messages are POV-Ray's.
+ */
+#include "sdl/core.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* ---- small helpers ---- */
+
+/* Consumes the next token if it is `punct`, without carrying out directives. */
+static int accept_raw(struct nb_parser *p, int punct, int *found)
+{
+	struct nb_core *c = nb_core_of(p);
+	struct nb_token t;
+	int s = nb_core_peek_raw(p, &t);
+	*found = 0;
+	if (s)
+		return s;
+	if (nb_tok_is_punct(&t, punct)) {
+		c->n_pending--;
+		c->last = t;
+		*found = 1;
+	}
+	return NB_OK;
+}
+
+static int expect_raw(struct nb_parser *p, int punct, const char *what)
+{
+	struct nb_token t;
+	int s = nb_core_next(p, &t, 0);
+	if (s)
+		return s;
+	return nb_tok_is_punct(&t, punct) ? NB_OK : nb_core_expected(p, &t, what);
+}
+
+/* POV-Ray shortens long user messages this way. */
+static void shorten(char *s, size_t limit, size_t keep)
+{
+	if (strlen(s) > limit)
+		strcpy(s + keep, "...");
+}
+
+/* ---- skipping ---- */
+
+enum skip_stop { STOP_END, STOP_ELSE, STOP_ELSEIF };
+
+/* The next token of a skipped region, leaving finished include files as POV-Ray does. */
+static int skip_token(struct nb_parser *p, struct nb_token *t)
+{
+	for (;;) {
+		int s = nb_core_lex(p, t, NB_LEX_SKIP);
+		if (s || t->kind != NB_TOK_EOF)
+			return s;
+		if (!nb_core_pop_file(p))
+			return nb_parser_error(p, t, NB_ERR_PARSE,
+					       "End of file reached but #end expected.");
+	}
+}
+
+/* Skips to the #end that closes the innermost conditional, or (when `branch`) to an
+ * #else or to an #elseif whose condition holds, whichever comes first at this level. */
+static int skip(struct nb_parser *p, int branch, enum skip_stop *stop)
+{
+	struct nb_core *c = nb_core_of(p);
+	int depth = 0;
+	c->n_pending = 0; /* nothing is read ahead of a condition's ')' */
+	for (;;) {
+		struct nb_token t;
+		int s = skip_token(p, &t);
+		if (s)
+			return s;
+		if (!nb_tok_is_punct(&t, '#'))
+			continue;
+		do
+			s = skip_token(p, &t);
+		while (!s && nb_tok_is_punct(&t, '#'));
+		if (s)
+			return s;
+		switch (nb_tok_kw(&t)) {
+		case NB_KW_IF: case NB_KW_IFDEF: case NB_KW_IFNDEF: case NB_KW_WHILE:
+		case NB_KW_FOR: case NB_KW_SWITCH: case NB_KW_MACRO:
+			depth++;
+			break;
+		case NB_KW_END:
+			if (depth == 0) {
+				*stop = STOP_END;
+				return NB_OK;
+			}
+			depth--;
+			break;
+		case NB_KW_ELSE:
+			if (depth == 0 && branch) {
+				*stop = STOP_ELSE;
+				return NB_OK;
+			}
+			break;
+		case NB_KW_ELSEIF:
+			if (depth == 0 && branch) {
+				double v = 0;
+				s = nb_expr_cond(p, &v);
+				if (s)
+					return s;
+				if (v != 0) {
+					*stop = STOP_ELSEIF;
+					return NB_OK;
+				}
+			}
+			break;
+		default:
+			break;
+		}
+	}
+}
+
+/* ---- conditionals ---- */
+
+static int push_cond(struct nb_parser *p, enum nb_cond_kind kind, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	if (c->n_conds >= NB_MAX_CONDS)
+		return nb_parser_error(p, at, NB_ERR_PARSE, "Too many nested conditionals or macros.");
+	struct nb_cond *k = &c->conds[c->n_conds++];
+	*k = (struct nb_cond){.kind = kind, .file = c->n_files - 1, .pos = at->pos};
+	k->loop = c->files[c->n_files - 1];
+	return NB_OK;
+}
+
+/* After a false condition: skips to the branch that runs, or past #end. */
+static int skip_false_branch(struct nb_parser *p)
+{
+	struct nb_core *c = nb_core_of(p);
+	enum skip_stop stop;
+	int s = skip(p, 1, &stop);
+	if (s)
+		return s;
+	if (stop == STOP_END)
+		c->n_conds--;
+	else
+		c->conds[c->n_conds - 1].kind = stop == STOP_ELSE ? NB_COND_ELSE : NB_COND_IF;
+	return NB_OK;
+}
+
+/* Skips the rest of the innermost conditional and closes it. */
+static int skip_to_end(struct nb_parser *p)
+{
+	enum skip_stop stop;
+	int s = skip(p, 0, &stop);
+	if (!s)
+		nb_core_of(p)->n_conds--;
+	return s;
+}
+
+int nb_directive_ifdef_param(struct nb_parser *p, int *defined)
+{
+	struct nb_token t;
+	int s = expect_raw(p, '(', "(");
+	if (!s)
+		s = nb_core_next(p, &t, 0);
+	if (s)
+		return s;
+	/* POV-Ray looks up whatever word is there; only a declared identifier is defined. */
+	*defined = t.kind == NB_TOK_IDENT && t.value != NULL;
+	return expect_raw(p, ')', ")");
+}
+
+static int do_if(struct nb_parser *p, enum nb_kw kw, const struct nb_token *at)
+{
+	double v = 0;
+	int defined = 0, s;
+	if (kw == NB_KW_IF)
+		s = nb_expr_cond(p, &v);
+	else
+		s = nb_directive_ifdef_param(p, &defined);
+	if (s)
+		return s;
+	int take = kw == NB_KW_IF ? v != 0 : kw == NB_KW_IFDEF ? defined : !defined;
+	s = push_cond(p, NB_COND_IF, at);
+	if (s || take)
+		return s;
+	return skip_false_branch(p);
+}
+
+static int do_else(struct nb_parser *p, enum nb_kw kw, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	if (c->n_conds == 0 || c->conds[c->n_conds - 1].kind != NB_COND_IF)
+		return nb_parser_error(p, at, NB_ERR_PARSE, kw == NB_KW_ELSE ? "Mis-matched '#else'."
+									    : "Mis-matched '#elseif'.");
+	/* The branch that ran is over; an #elseif's condition is not even evaluated. */
+	return skip_to_end(p);
+}
+
+static int do_while(struct nb_parser *p, const struct nb_token *at)
+{
+	int s = push_cond(p, NB_COND_WHILE, at);
+	double v = 0;
+	if (!s)
+		s = nb_expr_cond(p, &v);
+	if (s || v != 0)
+		return s;
+	return skip_to_end(p);
+}
+
+static int do_end(struct nb_parser *p, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	if (c->n_conds == 0)
+		return nb_parser_error(p, at, NB_ERR_PARSE, "Mis-matched '#end'.");
+	struct nb_cond *k = &c->conds[c->n_conds - 1];
+	if (k->kind != NB_COND_WHILE) {
+		c->n_conds--;
+		return NB_OK;
+	}
+	if (k->file != c->n_files - 1 || c->files[k->file].src != k->loop.src)
+		return nb_parser_error(p, at, NB_ERR_PARSE,
+				       "#while loop did not end in file where it started.");
+	if (++k->iterations >= NB_MAX_LOOP_ITERATIONS) {
+		struct nb_token w = {.pos = k->pos};
+		return nb_parser_error(p, &w, NB_ERR_PARSE,
+				       "#while loop ran %ld times; stopped as a runaway loop.",
+				       k->iterations);
+	}
+	c->n_pending = 0;
+	c->files[k->file] = k->loop;
+	double v = 0;
+	int s = nb_expr_cond(p, &v);
+	if (s || v != 0)
+		return s;
+	return skip_to_end(p);
+}
+
+/* ---- #declare, #local, #undef ---- */
+
+static int require_semicolon(struct nb_parser *p)
+{
+	struct nb_core *c = nb_core_of(p);
+	int found, s = accept_raw(p, ';', &found);
+	if (s || found)
+		return s;
+	if (c->version >= 3.5 - 1e-9)
+		return nb_parser_error(p, NULL, NB_ERR_PARSE,
+				       "All #declares of float, vector, and color require semi-colon ';' "
+				       "at end if the language version is set to 3.5 or higher. Either "
+				       "add the semi-colon or set the language version to 3.1 or lower.");
+	if (c->version >= 3.1 - 1e-9)
+		nb_parser_warning(p, NULL, "All #version and #declares of float, vector, and color "
+					   "require semi-colon ';' at end.");
+	return NB_OK;
+}
+
+static int do_declare(struct nb_parser *p, int local)
+{
+	struct nb_core *c = nb_core_of(p);
+	struct nb_token name, first;
+	int s = nb_core_next(p, &name, 0);
+	if (s)
+		return s;
+	if (name.kind != NB_TOK_IDENT)
+		return nb_core_expected(p, &name, "undeclared identifier");
+	if ((s = expect_raw(p, '=', "=")))
+		return s;
+	/* POV-Ray carries out directives met where the value starts. */
+	if ((s = nb_core_next(p, &first, 1)))
+		return s;
+	struct nb_value v;
+	int semi = 0, found;
+	if ((s = nb_expr_rvalue(p, &first, &v, &semi)))
+		return s;
+	if (semi && (s = require_semicolon(p)))
+		return s;
+	if ((s = accept_raw(p, ';', &found)))
+		return s;
+	int level = local ? nb_symtab_level(&c->syms) : 0;
+	struct nb_symbol *sym = nb_symtab_find(&c->syms, name.text);
+	/* #declare changes the innermost visible identifier, or makes a global one;
+	 * #local changes one of the current scope or makes it there. */
+	if (!sym || (local && sym->level != level))
+		sym = nb_symtab_add(&c->syms, level, name.text);
+	if (!sym)
+		return nb_parser_error(p, &name, NB_ERR_NOMEM, "out of memory");
+	sym->value = v;
+	return NB_OK;
+}
+
+static int do_undef(struct nb_parser *p)
+{
+	struct nb_core *c = nb_core_of(p);
+	struct nb_token t;
+	int s = nb_core_next(p, &t, 0);
+	if (s)
+		return s;
+	if (t.kind != NB_TOK_IDENT)
+		return nb_core_expected(p, &t, "undeclared identifier");
+	struct nb_symbol *sym = nb_symtab_find(&c->syms, t.text);
+	if (sym)
+		nb_symtab_remove(&c->syms, sym);
+	else
+		nb_parser_warning(p, &t, "Attempt to undef unknown identifier");
+	return NB_OK;
+}
+
+/* ---- #include, #version ---- */
+
+static int do_include(struct nb_parser *p)
+{
+	struct nb_core *c = nb_core_of(p);
+	struct nb_token t;
+	const char *name;
+	int s;
+	if (c->n_pending == 0) {
+		/* A literal file name keeps its backslashes (POV-Ray reads it as a path). */
+		if ((s = nb_core_lex(p, &t, NB_LEX_PATH)))
+			return s;
+		nb_core_resolve(p, &t);
+		if (t.kind == NB_TOK_STRING)
+			return nb_core_include(p, t.text, &t);
+		if (t.kind == NB_TOK_EOF)
+			return nb_parser_error(p, &t, NB_ERR_PARSE, "Expecting a string after INCLUDE.");
+		nb_parser_unget(p, &t);
+	}
+	if ((s = nb_core_peek_raw(p, &t)) || (s = nb_expr_string_tmp(p, &name)))
+		return s;
+	return nb_core_include(p, name, &t);
+}
+
+static int do_version(struct nb_parser *p, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	double v = 0;
+	c->no_directives++;
+	int s = nb_expr_float(p, &v);
+	c->no_directives--;
+	if (s)
+		return s;
+	nb_core_set_version(p, v);
+	int found;
+	if ((s = accept_raw(p, ';', &found)))
+		return s;
+	if (!found && c->version >= 3.1 - 1e-9)
+		nb_parser_warning(p, NULL, "All #version and #declares of float, vector, and color "
+					   "require semi-colon ';' at end.");
+	if (c->version > 3.70 + 1e-9)
+		return nb_parser_error(p, at, NB_ERR_PARSE,
+				       "Your scene file requires POV-Ray version %g or later!",
+				       c->version);
+	return NB_OK;
+}
+
+/* ---- #debug, #warning, #error ---- */
+
+static int do_message(struct nb_parser *p, enum nb_kw kw, const struct nb_token *at)
+{
+	const char *text;
+	int s = nb_expr_string_tmp(p, &text);
+	if (s)
+		return s;
+	char buf[1024];
+	snprintf(buf, sizeof buf, "%s", text);
+	switch (kw) {
+	case NB_KW_WARNING:
+		shorten(buf, 160, 124);
+		nb_parser_warning(p, at, "%s", buf);
+		return NB_OK;
+	case NB_KW_ERROR:
+		shorten(buf, 160, 124);
+		return nb_parser_error(p, at, NB_ERR_USER, "Parse halted by #error directive: %s", buf);
+	default:
+		shorten(buf, 200, 156);
+		nb_core_message(p, NB_MSG_DEBUG, buf);
+		return NB_OK;
+	}
+}
+
+/* ---- dispatch ---- */
+
+static int run_directive(struct nb_parser *p)
+{
+	struct nb_token w;
+	int s = nb_core_next(p, &w, 0);
+	if (s)
+		return s;
+	enum nb_kw kw = nb_tok_kw(&w);
+	switch (kw) {
+	case NB_KW_DECLARE:
+	case NB_KW_LOCAL:
+		return do_declare(p, kw == NB_KW_LOCAL);
+	case NB_KW_UNDEF:
+		return do_undef(p);
+	case NB_KW_INCLUDE:
+		return do_include(p);
+	case NB_KW_VERSION:
+		return do_version(p, &w);
+	case NB_KW_IF:
+	case NB_KW_IFDEF:
+	case NB_KW_IFNDEF:
+		return do_if(p, kw, &w);
+	case NB_KW_ELSE:
+	case NB_KW_ELSEIF:
+		return do_else(p, kw, &w);
+	case NB_KW_WHILE:
+		return do_while(p, &w);
+	case NB_KW_END:
+		return do_end(p, &w);
+	case NB_KW_RENDER:
+	case NB_KW_STATISTICS:
+		nb_parser_warning(p, &w, "#render and #statistics streams are no longer available. "
+					 "Redirecting output to #debug stream.");
+		return do_message(p, NB_KW_DEBUG, &w);
+	case NB_KW_DEBUG:
+	case NB_KW_WARNING:
+	case NB_KW_ERROR:
+		return do_message(p, kw, &w);
+	case NB_KW_MACRO: case NB_KW_FOR: case NB_KW_SWITCH: case NB_KW_CASE: case NB_KW_RANGE:
+	case NB_KW_BREAK: case NB_KW_FOPEN: case NB_KW_FCLOSE: case NB_KW_READ: case NB_KW_WRITE:
+	case NB_KW_DEFAULT:
+		return nb_parser_error(p, &w, NB_ERR_UNSUPPORTED, "#%s is not supported yet", w.text);
+	default:
+		/* Not a directive: POV-Ray drops the '#' and reads the word as usual. */
+		if (!nb_tok_is_punct(&w, '#'))
+			nb_parser_unget(p, &w);
+		return NB_OK;
+	}
+}
+
+int nb_directive(struct nb_parser *p, const struct nb_token *hash)
+{
+	struct nb_core *c = nb_core_of(p);
+	if (c->nesting >= NB_MAX_NESTING)
+		return nb_parser_error(p, hash, NB_ERR_PARSE, "Directives nested too deeply.");
+	c->nesting++;
+	int s = run_directive(p);
+	c->nesting--;
+	return s;
+}

@@ -1,0 +1,1205 @@
+/* expr.c: float, vector, colour and string expressions, as POV-Ray 3.7 evaluates them.
+ *
+ * Every numeric value is up to five terms (float 1, uv 2, vector 3, 4-D 4, colour 5).
+ * A factor is evaluated in the term count its context expects, so a float in a vector
+ * context is spread over all terms (2 in <1,2,3> + 2 is <2,2,2>); in a binary operation
+ * the operand with fewer terms is promoted, a float by repetition and a vector by
+ * padding with zeros. The levels, lowest first, are: ?: ; & and | (one level, left to
+ * right); < <= = != >= > ; + - ; * / ; unary + - ! and a factor's .x/.red suffix.
+ * Plain float and vector arguments are parsed at the + - level, so comparisons and ?:
+ * need parentheses there, as in POV-Ray: `#declare A = 1 < 2;` is an error.
+ * Equality and truth use POV-Ray's tolerance 1e-10; x/0 warns and gives +infinity.
+ */
+#include "sdl/core.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "math/transform.h"
+
+#define EPS 1e-10
+
+struct xv {
+	double v[5];
+	int n; /* terms: on entry the count the context expects, on exit the value's */
+};
+
+static int ftrue(double f) { return fabs(f) > EPS; }
+
+static int express(struct nb_parser *p, struct xv *x);
+static int rel_factor(struct nb_parser *p, struct xv *x);
+static int string_expr(struct nb_parser *p, const char **out);
+
+/* ---- tokens ---- */
+
+static int next(struct nb_parser *p, struct nb_token *t) { return nb_parser_next(p, t); }
+
+/* The next token without carrying out a directive: operators are looked for this way. */
+static int peek(struct nb_parser *p, struct nb_token *t) { return nb_core_peek_raw(p, t); }
+
+static void drop(struct nb_parser *p)
+{
+	struct nb_token t;
+	nb_core_next(p, &t, 0);
+}
+
+static int accept(struct nb_parser *p, int punct, int *found)
+{
+	struct nb_token t;
+	int s = peek(p, &t);
+	*found = !s && nb_tok_is_punct(&t, punct);
+	if (*found)
+		drop(p);
+	return s;
+}
+
+/* POV-Ray's commas between arguments are optional. */
+static int comma(struct nb_parser *p)
+{
+	int found;
+	return accept(p, ',', &found);
+}
+
+static int expect(struct nb_parser *p, int punct)
+{
+	return nb_parser_expect_punct(p, punct);
+}
+
+static int numeric_expected(struct nb_parser *p, const struct nb_token *t)
+{
+	return nb_core_expected(p, t, "numeric expression");
+}
+
+/* ---- term arithmetic ---- */
+
+static void fill(struct xv *x, double v)
+{
+	for (int i = 0; i < x->n; i++)
+		x->v[i] = v;
+}
+
+static void promote(struct xv *x, int n)
+{
+	if (x->n >= n)
+		return;
+	for (int i = x->n; i < n; i++)
+		x->v[i] = x->n == 1 ? x->v[0] : 0.0;
+	x->n = n;
+}
+
+static void balance(struct xv *a, struct xv *b)
+{
+	if (b->n > a->n)
+		promote(a, b->n);
+	else
+		promote(b, a->n);
+}
+
+/* (int) as POV-Ray computes it on x86: out of range (and NaN) gives INT_MIN. */
+static double to_int(double v)
+{
+	if (v > -2147483649.0 && v < 2147483648.0)
+		return (double)(int)v;
+	return -2147483648.0;
+}
+
+/* ---- what starts what ---- */
+
+int nb_tok_starts_expr(struct nb_parser *p, const struct nb_token *t)
+{
+	(void)p;
+	switch (t->kind) {
+	case NB_TOK_NUMBER:
+		return 1;
+	case NB_TOK_PUNCT:
+		return t->punct == '(' || t->punct == '<' || t->punct == '+' || t->punct == '-' ||
+		       t->punct == '!';
+	case NB_TOK_KEYWORD: {
+		const struct nb_keyword *k = nb_keyword_find(t->text, strlen(t->text));
+		return k && (k->cls == NB_KWC_FLOAT_FN || k->cls == NB_KWC_VECTOR_FN ||
+			     k->id == NB_KW_U || k->id == NB_KW_V);
+	}
+	case NB_TOK_IDENT:
+		return t->value && (t->value->kind == NB_VAL_FLOAT || t->value->kind == NB_VAL_VECTOR ||
+				    t->value->kind == NB_VAL_COLOR);
+	default:
+		return 0;
+	}
+}
+
+static int starts_string(const struct nb_token *t)
+{
+	if (t->kind == NB_TOK_STRING)
+		return 1;
+	if (t->kind == NB_TOK_IDENT)
+		return t->value && t->value->kind == NB_VAL_STRING;
+	switch (nb_tok_kw(t)) {
+	case NB_KW_STR: case NB_KW_VSTR: case NB_KW_CONCAT: case NB_KW_CHR: case NB_KW_SUBSTR:
+	case NB_KW_STRUPR: case NB_KW_STRLWR: case NB_KW_DATETIME:
+		return 1;
+	default:
+		return 0;
+	}
+}
+
+/* ---- argument forms ---- */
+
+/* A float argument: the + - level, which must give one term. */
+static int plain_float(struct nb_parser *p, double *out)
+{
+	struct xv x = {.n = 1};
+	int s = rel_factor(p, &x);
+	if (s)
+		return s;
+	if (x.n > 1)
+		return nb_parser_error(p, NULL, NB_ERR_PARSE,
+				       "Float expected but vector or color expression found.");
+	*out = x.v[0];
+	return NB_OK;
+}
+
+static int plain_vector(struct nb_parser *p, nb_vec3 *out)
+{
+	struct xv x = {.n = 3};
+	int s = rel_factor(p, &x);
+	if (s)
+		return s;
+	if (x.n > 3)
+		return nb_parser_error(p, NULL, NB_ERR_PARSE, "Vector expected but color expression found.");
+	*out = nb_v3(x.v[0], x.v[1], x.v[2]);
+	return NB_OK;
+}
+
+/* ( expression ), which must be a float. */
+static int float_param(struct nb_parser *p, double *out)
+{
+	struct xv x = {.n = 1};
+	int s = expect(p, '(');
+	if (!s)
+		s = express(p, &x);
+	if (s)
+		return s;
+	if (x.n > 1)
+		return nb_parser_error(p, NULL, NB_ERR_PARSE,
+				       "Float expected but vector or color expression found.");
+	*out = x.v[0];
+	return expect(p, ')');
+}
+
+static int float_param2(struct nb_parser *p, double *a, double *b)
+{
+	int s = expect(p, '(');
+	if (!s)
+		s = plain_float(p, a);
+	if (!s)
+		s = comma(p);
+	if (!s)
+		s = plain_float(p, b);
+	return s ? s : expect(p, ')');
+}
+
+static int vector_params(struct nb_parser *p, int n, nb_vec3 *v, double *f)
+{
+	int s = expect(p, '(');
+	for (int i = 0; i < n && !s; i++) {
+		if (i > 0)
+			s = comma(p);
+		if (!s)
+			s = plain_vector(p, &v[i]);
+	}
+	if (!s && f) {
+		s = comma(p);
+		if (!s)
+			s = plain_float(p, f);
+	}
+	return s ? s : expect(p, ')');
+}
+
+static int string_param(struct nb_parser *p, const char **out)
+{
+	int s = expect(p, '(');
+	if (!s)
+		s = string_expr(p, out);
+	return s ? s : expect(p, ')');
+}
+
+/* min, max, bitwise_*: ( f {, f} ) */
+static int float_list(struct nb_parser *p, enum nb_kw kw, double *out)
+{
+	double v = 0, w = 0;
+	int s = expect(p, '(');
+	if (!s)
+		s = plain_float(p, &v);
+	if (kw >= NB_KW_BITWISE_AND && kw <= NB_KW_BITWISE_XOR)
+		v = to_int(v);
+	for (int more = 1; !s && more;) {
+		s = accept(p, ',', &more);
+		if (s || !more)
+			break;
+		if ((s = plain_float(p, &w)))
+			break;
+		if (kw == NB_KW_MAX) {
+			v = v > w ? v : w;
+		} else if (kw == NB_KW_MIN) {
+			v = v < w ? v : w;
+		} else {
+			int a = (int)v, b = (int)to_int(w);
+			v = kw == NB_KW_BITWISE_AND ? a & b : kw == NB_KW_BITWISE_OR ? a | b : a ^ b;
+		}
+	}
+	*out = v;
+	return s ? s : expect(p, ')');
+}
+
+static int select_fn(struct nb_parser *p, double *out)
+{
+	double c = 0, lt = 0, eq = 0, gt = 0;
+	int s = expect(p, '('), four = 0;
+	if (!s) s = plain_float(p, &c);
+	if (!s) s = comma(p);
+	if (!s) s = plain_float(p, &lt);
+	if (!s) s = comma(p);
+	if (!s) s = plain_float(p, &eq);
+	if (!s) s = accept(p, ',', &four);
+	if (!s && four) s = plain_float(p, &gt);
+	if (s)
+		return s;
+	*out = c < 0 ? lt : (!four || c == 0) ? eq : gt;
+	return expect(p, ')');
+}
+
+/* ---- built-in functions ---- */
+
+static double days_since_2000(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_REALTIME, &ts);
+	return ((double)ts.tv_sec - 946684800.0 + ts.tv_nsec * 1e-9) / 86400.0;
+}
+
+/* Built-ins of POV-Ray's "float function" class; *out is their value. */
+static int float_function(struct nb_parser *p, const struct nb_token *t, double *out)
+{
+	struct nb_core *c = nb_core_of(p);
+	enum nb_kw kw = nb_tok_kw(t);
+	double a = 0, b = 0;
+	const char *s1, *s2;
+	nb_vec3 v[2];
+	int s = NB_OK, d;
+	switch (kw) {
+	case NB_KW_ABS: s = float_param(p, &a); *out = fabs(a); break;
+	case NB_KW_ACOS:
+	case NB_KW_ASIN:
+		s = float_param(p, &a);
+		if (!s && (a > 1 || a < -1)) {
+			nb_parser_warning(p, t, "Domain error in %s.", t->text);
+			a = a > 1 ? 1 : -1;
+		}
+		*out = kw == NB_KW_ACOS ? acos(a) : asin(a);
+		break;
+	case NB_KW_ATAN: s = float_param(p, &a); *out = atan(a); break;
+	case NB_KW_ATAN2:
+		s = float_param2(p, &a, &b);
+		if (!s && !ftrue(a) && !ftrue(b))
+			return nb_parser_error(p, t, NB_ERR_PARSE, "Domain error in atan2!");
+		*out = atan2(a, b);
+		break;
+	case NB_KW_COSH: s = float_param(p, &a); *out = cosh(a); break;
+	case NB_KW_SINH: s = float_param(p, &a); *out = sinh(a); break;
+	case NB_KW_TANH: s = float_param(p, &a); *out = tanh(a); break;
+	case NB_KW_ACOSH: s = float_param(p, &a); *out = acosh(a); break;
+	case NB_KW_ASINH: s = float_param(p, &a); *out = asinh(a); break;
+	case NB_KW_ATANH: s = float_param(p, &a); *out = atanh(a); break;
+	case NB_KW_CEIL: s = float_param(p, &a); *out = ceil(a); break;
+	case NB_KW_FLOOR: s = float_param(p, &a); *out = floor(a); break;
+	case NB_KW_COS: s = float_param(p, &a); *out = cos(a); break;
+	case NB_KW_SIN: s = float_param(p, &a); *out = sin(a); break;
+	case NB_KW_TAN: s = float_param(p, &a); *out = tan(a); break;
+	case NB_KW_EXP: s = float_param(p, &a); *out = exp(a); break;
+	case NB_KW_INT: s = float_param(p, &a); *out = to_int(a); break;
+	case NB_KW_DEGREES: s = float_param(p, &a); *out = a / (M_PI / 180.0); break;
+	case NB_KW_RADIANS: s = float_param(p, &a); *out = a * (M_PI / 180.0); break;
+	case NB_KW_SQRT:
+		s = float_param(p, &a);
+		if (!s && a < 0)
+			return nb_parser_error(p, t, NB_ERR_PARSE, "sqrt of negative number %lf", a);
+		*out = sqrt(a);
+		break;
+	case NB_KW_LN:
+	case NB_KW_LOG:
+		s = float_param(p, &a);
+		if (!s && a <= 0)
+			return nb_parser_error(p, t, NB_ERR_PARSE, "%s of negative number %lf",
+					       t->text, a);
+		*out = kw == NB_KW_LN ? log(a) : log10(a);
+		break;
+	case NB_KW_DIV: s = float_param2(p, &a, &b); *out = to_int(a / b); break;
+	case NB_KW_MOD: s = float_param2(p, &a, &b); *out = fmod(a, b); break;
+	case NB_KW_POW:
+		s = float_param2(p, &a, &b);
+		if (!s && a == 0 && b == 0)
+			return nb_parser_error(p, t, NB_ERR_PARSE, "Domain error.");
+		*out = pow(a, b);
+		break;
+	case NB_KW_MAX: case NB_KW_MIN:
+	case NB_KW_BITWISE_AND: case NB_KW_BITWISE_OR: case NB_KW_BITWISE_XOR:
+		s = float_list(p, kw, out);
+		break;
+	case NB_KW_SELECT: s = select_fn(p, out); break;
+	case NB_KW_PI: *out = M_PI; break;
+	case NB_KW_TRUE: case NB_KW_YES: case NB_KW_ON: *out = 1; break;
+	case NB_KW_FALSE: case NB_KW_NO: case NB_KW_OFF: *out = 0; break;
+	case NB_KW_CLOCK: *out = c->opts.clock; break;
+	case NB_KW_CLOCK_ON: *out = 0; break; /* nimbus renders stills */
+	case NB_KW_VERSION: *out = c->version; break;
+	case NB_KW_NOW: *out = days_since_2000(); break;
+	case NB_KW_DEFINED: s = nb_directive_ifdef_param(p, &d); *out = d; break;
+	case NB_KW_VDOT: s = vector_params(p, 2, v, NULL); *out = nb_v3_dot(v[0], v[1]); break;
+	case NB_KW_VLENGTH: s = vector_params(p, 1, v, NULL); *out = nb_v3_len(v[0]); break;
+	case NB_KW_STRLEN: s = string_param(p, &s1); *out = s ? 0 : (double)strlen(s1); break;
+	case NB_KW_ASC: s = string_param(p, &s1); *out = s ? 0 : (unsigned char)s1[0]; break;
+	case NB_KW_VAL: s = string_param(p, &s1); *out = s ? 0 : strtod(s1, NULL); break;
+	case NB_KW_FILE_EXISTS:
+		s = string_param(p, &s1);
+		*out = !s && nb_core_file_exists(p, s1);
+		break;
+	case NB_KW_STRCMP:
+		s = expect(p, '(');
+		if (!s) s = string_expr(p, &s1);
+		if (!s) s = comma(p);
+		if (!s) s = string_expr(p, &s2);
+		if (!s) s = expect(p, ')');
+		if (!s) {
+			size_t i = 0;
+			while (s1[i] && s1[i] == s2[i])
+				i++;
+			*out = (double)((unsigned char)s1[i] - (unsigned char)s2[i]);
+		}
+		break;
+	case NB_KW_DIMENSIONS: case NB_KW_DIMENSION_SIZE: case NB_KW_INSIDE: case NB_KW_RAND:
+	case NB_KW_SEED:
+		return nb_parser_error(p, t, NB_ERR_UNSUPPORTED, "%s is not supported yet", t->text);
+	default: /* prod and sum belong in function { } bodies only */
+		return numeric_expected(p, t);
+	}
+	return s;
+}
+
+static int vector_function(struct nb_parser *p, const struct nb_token *t, nb_vec3 *out)
+{
+	struct nb_core *c = nb_core_of(p);
+	nb_vec3 v[2];
+	double deg = 0;
+	struct nb_transform tr;
+	int s = NB_OK;
+	switch (nb_tok_kw(t)) {
+	case NB_KW_X: *out = nb_v3(1, 0, 0); break;
+	case NB_KW_Y: *out = nb_v3(0, 1, 0); break;
+	case NB_KW_Z: *out = nb_v3(0, 0, 1); break;
+	case NB_KW_VCROSS: s = vector_params(p, 2, v, NULL); *out = nb_v3_cross(v[0], v[1]); break;
+	case NB_KW_VNORMALIZE:
+		s = vector_params(p, 1, v, NULL);
+		if (!s && v[0].x == 0 && v[0].y == 0 && v[0].z == 0 && c->version >= 3.5 - 1e-9)
+			nb_parser_warning(p, t, "Normalizing zero-length vector.");
+		*out = nb_v3_norm(v[0]);
+		break;
+	case NB_KW_VROTATE:
+		if ((s = vector_params(p, 2, v, NULL)))
+			return s;
+		nb_transform_rotate(&tr, v[1]);
+		*out = nb_transform_point(&tr, v[0]);
+		break;
+	case NB_KW_VAXIS_ROTATE:
+		if ((s = vector_params(p, 2, v, &deg)))
+			return s;
+		nb_transform_axis_rotate(&tr, v[1], deg);
+		*out = nb_transform_point(&tr, v[0]);
+		break;
+	default: /* vturbulence, trace, min_extent, max_extent */
+		return nb_parser_error(p, t, NB_ERR_UNSUPPORTED, "%s is not supported yet", t->text);
+	}
+	return s;
+}
+
+/* ---- factors ---- */
+
+static int vector_literal(struct nb_parser *p, struct xv *x)
+{
+	double v[5];
+	int n = 0, s = NB_OK;
+	for (;;) {
+		if ((s = plain_float(p, &v[n])))
+			return s;
+		n++;
+		if (n == 5)
+			break;
+		if ((s = comma(p)))
+			return s;
+		if (n >= 2) {
+			struct nb_token t;
+			if ((s = peek(p, &t)))
+				return s;
+			if (!nb_tok_starts_expr(p, &t))
+				break;
+		}
+	}
+	if ((s = expect(p, '>')))
+		return s;
+	x->n = n;
+	memcpy(x->v, v, sizeof(double) * (size_t)n);
+	return NB_OK;
+}
+
+static int identifier(struct nb_parser *p, const struct nb_token *t, struct xv *x)
+{
+	const struct nb_value *v = t->value;
+	if (!v || (v->kind != NB_VAL_FLOAT && v->kind != NB_VAL_VECTOR && v->kind != NB_VAL_COLOR))
+		return numeric_expected(p, t);
+	if (v->kind == NB_VAL_FLOAT) {
+		fill(x, v->v[0]);
+		return NB_OK;
+	}
+	int n = v->kind == NB_VAL_COLOR ? 5 : v->dim < 2 ? 2 : v->dim > 5 ? 5 : v->dim;
+	if (n == 3) {
+		/* POV-Ray's vector identifiers keep any extra terms of the context. */
+		if (x->n < 3)
+			x->n = 3;
+	} else {
+		x->n = n;
+	}
+	memcpy(x->v, v->v, sizeof(double) * (size_t)n);
+	return NB_OK;
+}
+
+static int keyword_factor(struct nb_parser *p, const struct nb_token *t, struct xv *x)
+{
+	const struct nb_keyword *k = nb_keyword_find(t->text, strlen(t->text));
+	int s;
+	if (k && k->cls == NB_KWC_FLOAT_FN) {
+		double v = 0;
+		if ((s = float_function(p, t, &v)))
+			return s;
+		fill(x, v);
+		return NB_OK;
+	}
+	if (k && k->cls == NB_KWC_VECTOR_FN) {
+		nb_vec3 v = {0, 0, 0};
+		if ((s = vector_function(p, t, &v)))
+			return s;
+		if (x->n < 3)
+			x->n = 3;
+		x->v[0] = v.x;
+		x->v[1] = v.y;
+		x->v[2] = v.z;
+		return NB_OK;
+	}
+	switch (k ? k->id : NB_KW_NONE) {
+	case NB_KW_U: *x = (struct xv){{1, 0}, 2}; return NB_OK;
+	case NB_KW_V: *x = (struct xv){{0, 1}, 2}; return NB_OK;
+	case NB_KW_T: *x = (struct xv){{0, 0, 0, 1}, 4}; return NB_OK;
+	default: return numeric_expected(p, t);
+	}
+}
+
+/* `.x`, `.red`, ... after a factor: picks one term. */
+static int dot_suffix(struct nb_parser *p, struct xv *x)
+{
+	struct nb_token t;
+	int found, s = accept(p, '.', &found);
+	if (s || !found)
+		return s;
+	if ((s = next(p, &t)))
+		return s;
+	const struct nb_keyword *k = t.kind == NB_TOK_KEYWORD ? nb_keyword_find(t.text, strlen(t.text)) : NULL;
+	int i;
+	switch (k ? k->id : NB_KW_NONE) {
+	case NB_KW_X: case NB_KW_RED: case NB_KW_U: i = 0; break;
+	case NB_KW_Y: case NB_KW_GREEN: case NB_KW_V: i = 1; break;
+	case NB_KW_Z: case NB_KW_BLUE: i = 2; break;
+	case NB_KW_FILTER: case NB_KW_T: i = 3; break;
+	case NB_KW_TRANSMIT: i = 4; break;
+	case NB_KW_GRAY:
+		/* POV-Ray 3.7's luminance weights. */
+		x->v[0] = 0.297 * x->v[0] + 0.589 * x->v[1] + 0.114 * x->v[2];
+		x->n = 1;
+		return NB_OK;
+	default:
+		if (k && k->cls == NB_KWC_VECTOR_FN)
+			return nb_core_expected(p, &t, "x, y, or z");
+		if (k && k->cls == NB_KWC_COLOR)
+			return nb_core_expected(p, &t, "red, green, blue, filter, or transmit");
+		return nb_core_expected(p, &t, "x, y, z or color component");
+	}
+	if (i >= x->n)
+		return nb_parser_error(p, &t, NB_ERR_PARSE, "Bad operands for period operator.");
+	x->v[0] = x->v[i];
+	x->n = 1;
+	return NB_OK;
+}
+
+static int factor_body(struct nb_parser *p, struct xv *x)
+{
+	struct nb_token t;
+	int s = next(p, &t);
+	if (s)
+		return s;
+	switch (t.kind) {
+	case NB_TOK_NUMBER:
+		fill(x, t.number);
+		break;
+	case NB_TOK_IDENT:
+		s = identifier(p, &t, x);
+		break;
+	case NB_TOK_KEYWORD:
+		s = keyword_factor(p, &t, x);
+		break;
+	case NB_TOK_PUNCT:
+		if (t.punct == '+' || t.punct == '-' || t.punct == '!') {
+			/* A unary operator applies to the whole next factor, suffix included. */
+			struct nb_core *c = nb_core_of(p);
+			if (c->nesting >= NB_MAX_NESTING)
+				return nb_parser_error(p, &t, NB_ERR_PARSE, "Expression nested too deeply.");
+			c->nesting++;
+			s = factor_body(p, x);
+			c->nesting--;
+			for (int i = 0; !s && i < x->n && t.punct != '+'; i++)
+				x->v[i] = t.punct == '-' ? -x->v[i] : ftrue(x->v[i]) ? 0.0 : 1.0;
+			if (s)
+				return s;
+			break;
+		}
+		if (t.punct == '(') {
+			s = express(p, x);
+			if (!s)
+				s = expect(p, ')');
+			break;
+		}
+		if (t.punct == '<') {
+			s = vector_literal(p, x);
+			break;
+		}
+		return numeric_expected(p, &t);
+	default:
+		return numeric_expected(p, &t);
+	}
+	return s ? s : dot_suffix(p, x);
+}
+
+static int factor(struct nb_parser *p, struct xv *x)
+{
+	struct nb_core *c = nb_core_of(p);
+	if (c->nesting >= NB_MAX_NESTING)
+		return nb_parser_error(p, NULL, NB_ERR_PARSE, "Expression nested too deeply.");
+	c->nesting++;
+	int s = factor_body(p, x);
+	c->nesting--;
+	return s;
+}
+
+/* ---- binary levels ---- */
+
+static int term(struct nb_parser *p, struct xv *x)
+{
+	int s = factor(p, x);
+	while (!s) {
+		struct nb_token t;
+		if ((s = peek(p, &t)) || !(nb_tok_is_punct(&t, '*') || nb_tok_is_punct(&t, '/')))
+			break;
+		drop(p);
+		struct xv y = {.n = x->n};
+		if ((s = factor(p, &y)))
+			break;
+		balance(x, &y);
+		for (int i = 0; i < x->n; i++) {
+			if (t.punct == '*') {
+				x->v[i] *= y.v[i];
+			} else if (y.v[i] == 0.0) {
+				x->v[i] = HUGE_VAL;
+				nb_parser_warning(p, &t, "Divide by zero.");
+			} else {
+				x->v[i] /= y.v[i];
+			}
+		}
+	}
+	return s;
+}
+
+static int rel_factor(struct nb_parser *p, struct xv *x)
+{
+	int s = term(p, x);
+	while (!s) {
+		struct nb_token t;
+		if ((s = peek(p, &t)) || !(nb_tok_is_punct(&t, '+') || nb_tok_is_punct(&t, '-')))
+			break;
+		drop(p);
+		struct xv y = {.n = x->n};
+		if ((s = term(p, &y)))
+			break;
+		balance(x, &y);
+		for (int i = 0; i < x->n; i++)
+			x->v[i] += t.punct == '+' ? y.v[i] : -y.v[i];
+	}
+	return s;
+}
+
+static int is_rel_op(const struct nb_token *t)
+{
+	return t->kind == NB_TOK_PUNCT && (t->punct == '<' || t->punct == '>' || t->punct == '=' ||
+					   t->punct == NB_PUNCT_LE || t->punct == NB_PUNCT_GE ||
+					   t->punct == NB_PUNCT_NE);
+}
+
+static double compare(int op, double a, double b)
+{
+	switch (op) {
+	case '<': return a < b;
+	case '>': return a > b;
+	case '=': return !ftrue(a - b);
+	case NB_PUNCT_NE: return ftrue(a - b);
+	case NB_PUNCT_LE: return a <= b || !ftrue(a - b);
+	default: return a >= b || !ftrue(a - b);
+	}
+}
+
+/* "abc" < "abd" and friends: one comparison, giving a float in every term. */
+static int string_comparison(struct nb_parser *p, struct xv *x)
+{
+	const char *a, *b;
+	struct nb_token op;
+	int s = string_expr(p, &a);
+	if (!s)
+		s = next(p, &op);
+	if (s)
+		return s;
+	if (!is_rel_op(&op))
+		return nb_core_expected(p, &op, "string comparison operator");
+	if ((s = string_expr(p, &b)))
+		return s;
+	int cmp = strcmp(a, b);
+	fill(x, compare(op.punct, cmp, 0));
+	return NB_OK;
+}
+
+static int rel_term(struct nb_parser *p, struct xv *x)
+{
+	struct nb_token t;
+	int s = peek(p, &t);
+	if (s)
+		return s;
+	if (starts_string(&t))
+		return string_comparison(p, x);
+	s = rel_factor(p, x);
+	while (!s) {
+		if ((s = peek(p, &t)) || !is_rel_op(&t))
+			break;
+		drop(p);
+		struct xv y = {.n = x->n};
+		if ((s = rel_factor(p, &y)))
+			break;
+		balance(x, &y);
+		for (int i = 0; i < x->n; i++)
+			x->v[i] = compare(t.punct, x->v[i], y.v[i]);
+	}
+	return s;
+}
+
+static int logical(struct nb_parser *p, struct xv *x)
+{
+	int s = rel_term(p, x);
+	while (!s) {
+		struct nb_token t;
+		if ((s = peek(p, &t)) || !(nb_tok_is_punct(&t, '&') || nb_tok_is_punct(&t, '|')))
+			break;
+		drop(p);
+		struct xv y = {.n = x->n};
+		if ((s = rel_term(p, &y)))
+			break;
+		balance(x, &y);
+		for (int i = 0; i < x->n; i++)
+			x->v[i] = t.punct == '&' ? (ftrue(x->v[i]) && ftrue(y.v[i]))
+						 : (ftrue(x->v[i]) || ftrue(y.v[i]));
+	}
+	return s;
+}
+
+static int express(struct nb_parser *p, struct xv *x)
+{
+	struct xv a = {.n = 1};
+	struct nb_token t;
+	int s = logical(p, &a);
+	if (!s)
+		s = peek(p, &t);
+	if (s)
+		return s;
+	if (!nb_tok_is_punct(&t, '?')) {
+		promote(&a, x->n);
+		*x = a;
+		return NB_OK;
+	}
+	drop(p);
+	if (a.n != 1)
+		return nb_parser_error(p, &t, NB_ERR_PARSE, "Conditional must evaluate to a float.");
+	struct xv yes = {.n = x->n}, no = {.n = x->n};
+	s = express(p, &yes);
+	if (!s)
+		s = expect(p, ':');
+	if (!s)
+		s = express(p, &no);
+	if (!s)
+		*x = ftrue(a.v[0]) ? yes : no;
+	return s;
+}
+
+/* ---- colours ---- */
+
+static double srgb_to_working(double c, double gamma)
+{
+	double lin = fabs(c) <= 0.04045 ? c / 12.92 : copysign(pow((fabs(c) + 0.055) / 1.055, 2.4), c);
+	return copysign(pow(fabs(lin), 1.0 / gamma), lin);
+}
+
+/* POV-Ray's Parse_Colour: [color] then colour keywords, an rgb-family vector, or one
+ * colour/vector expression, in any order, each setting the channels it names. */
+static int colour(struct nb_parser *p, double out[5])
+{
+	struct nb_token t;
+	int s, started = 0;
+	memset(out, 0, 5 * sizeof *out);
+	if ((s = next(p, &t)))
+		return s;
+	if (nb_tok_kw(&t) != NB_KW_COLOR && nb_tok_kw(&t) != NB_KW_COLOUR)
+		nb_parser_unget(p, &t);
+	for (;;) {
+		if ((s = next(p, &t)))
+			return s;
+		enum nb_kw kw = nb_tok_kw(&t);
+		int ch = -1, want = 0, srgb = 0;
+		switch (kw) {
+		case NB_KW_ALPHA:
+			nb_parser_warning(p, &t, "Keyword ALPHA discontinued. Use FILTER instead.");
+			ch = 3;
+			break;
+		case NB_KW_RED: ch = 0; break;
+		case NB_KW_GREEN: ch = 1; break;
+		case NB_KW_BLUE: ch = 2; break;
+		case NB_KW_FILTER: ch = 3; break;
+		case NB_KW_TRANSMIT: ch = 4; break;
+		case NB_KW_GRAY: started = 1; continue; /* POV-Ray reads it and does nothing */
+		case NB_KW_SRGB: srgb = 1; /* fall through */
+		case NB_KW_RGB: want = 3; break;
+		case NB_KW_SRGBF: srgb = 1; /* fall through */
+		case NB_KW_RGBF: want = 4; break;
+		case NB_KW_SRGBT: srgb = 1; /* fall through */
+		case NB_KW_RGBT: want = 4; break;
+		case NB_KW_SRGBFT: srgb = 1; /* fall through */
+		case NB_KW_RGBFT: want = 5; break;
+		default:
+			if (started || !nb_tok_starts_expr(p, &t)) {
+				nb_parser_unget(p, &t);
+				return NB_OK;
+			}
+			nb_parser_unget(p, &t);
+			struct xv x = {.n = 5};
+			if ((s = express(p, &x)))
+				return s;
+			memcpy(out, x.v, 5 * sizeof *out);
+			started = 1;
+			continue;
+		}
+		if (ch >= 0) {
+			if ((s = plain_float(p, &out[ch])))
+				return s;
+			started = 1;
+			continue;
+		}
+		if (started) {
+			nb_parser_unget(p, &t);
+			return NB_OK;
+		}
+		const struct nb_global_settings *g = p->scene ? &p->scene->global : NULL;
+		if (srgb && (!g || !g->have_assumed_gamma))
+			return nb_parser_error(p, &t, NB_ERR_PARSE,
+					       "Cannot parse sRGB colors before assumed_gamma has been set.");
+		struct xv x = {.n = want};
+		if ((s = express(p, &x)))
+			return s;
+		if (x.n != want)
+			nb_parser_warning(p, &t, "Suspicious expression after %s.", t.text);
+		memcpy(out, x.v, (size_t)(x.n > 5 ? 5 : x.n) * sizeof *out);
+		if (kw == NB_KW_RGBT || kw == NB_KW_SRGBT) {
+			out[4] = out[3];
+			out[3] = 0;
+		}
+		for (int i = 0; srgb && i < 3; i++)
+			out[i] = srgb_to_working(out[i], g->assumed_gamma);
+		started = 1;
+	}
+}
+
+/* ---- strings ---- */
+
+static const char *intern(struct nb_parser *p, const char *s, size_t n)
+{
+	return nb_strtab_intern(&nb_core_of(p)->strs, s, n);
+}
+
+/* POV-Ray's str() format: width l (zero-padded when negative), d decimals (all when
+ * negative); %g when %f would not fit its 255-character buffer. */
+/* The format is built at run time from the scene's width and precision. */
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+static void format_float(char *buf, size_t n, double v, int l, int d)
+{
+	char fmt[64];
+	if (l >= 255 || l <= -255) {
+		snprintf(buf, n, "<invalid>");
+		return;
+	}
+	int k = snprintf(fmt, sizeof fmt, "%%%s%d", l < 0 ? "0" : "", l < 0 ? -l : l);
+	if (l == 0)
+		k = snprintf(fmt, sizeof fmt, "%%");
+	if (d >= 0)
+		snprintf(fmt + k, sizeof fmt - (size_t)k, ".%df", d > 1100 ? 1100 : d);
+	else
+		snprintf(fmt + k, sizeof fmt - (size_t)k, "f");
+	int w = d < 255 ? snprintf(buf, n, fmt, v) : 255;
+	if (w >= 255 || w < 0) {
+		fmt[strlen(fmt) - 1] = 'g';
+		w = snprintf(buf, n, fmt, v);
+		if (w >= 255 || w < 0)
+			snprintf(buf, n, "<invalid>");
+	}
+}
+#pragma GCC diagnostic pop
+
+static int int_arg(struct nb_parser *p, int *out)
+{
+	double v = 0;
+	int s = plain_float(p, &v);
+	*out = (int)to_int(v);
+	return s;
+}
+
+static int str_fn(struct nb_parser *p, const char **out)
+{
+	double v = 0;
+	int l, d, s = expect(p, '(');
+	if (!s) s = plain_float(p, &v);
+	if (!s) s = comma(p);
+	if (!s) s = int_arg(p, &l);
+	if (!s) s = comma(p);
+	if (!s) s = int_arg(p, &d);
+	if (!s) s = expect(p, ')');
+	if (s)
+		return s;
+	char buf[256];
+	format_float(buf, sizeof buf, v, l, d);
+	*out = intern(p, buf, strlen(buf));
+	return NB_OK;
+}
+
+static int vstr_fn(struct nb_parser *p, const char **out)
+{
+	int dim, l, d, s = expect(p, '(');
+	struct xv x = {.n = 1};
+	const char *sep = "";
+	if (!s) s = int_arg(p, &dim);
+	if (!s) s = comma(p);
+	if (!s) s = rel_factor(p, &x); /* not promoted: vstr(3, 7, ...) gives 7,0,0 */
+	if (!s) s = comma(p);
+	if (!s) s = string_expr(p, &sep);
+	if (!s) s = comma(p);
+	if (!s) s = int_arg(p, &l);
+	if (!s) s = comma(p);
+	if (!s) s = int_arg(p, &d);
+	if (!s) s = expect(p, ')');
+	if (s)
+		return s;
+	dim = dim < 2 ? 2 : dim > 5 ? 5 : dim;
+	size_t seplen = strlen(sep), cap = 5 * (256 + seplen) + 1, k = 0;
+	char *buf = malloc(cap);
+	if (!buf)
+		return nb_parser_error(p, NULL, NB_ERR_NOMEM, "out of memory");
+	for (int i = 0; i < dim; i++) {
+		if (i > 0) {
+			memcpy(buf + k, sep, seplen);
+			k += seplen;
+		}
+		format_float(buf + k, 256, i < x.n ? x.v[i] : 0.0, l, d);
+		k += strlen(buf + k);
+	}
+	*out = intern(p, buf, k);
+	free(buf);
+	return NB_OK;
+}
+
+static int concat_fn(struct nb_parser *p, const char **out)
+{
+	const char *part;
+	int s = expect(p, '(');
+	if (!s)
+		s = string_expr(p, &part);
+	size_t cap = 256, n = 0;
+	char *buf = s ? NULL : malloc(cap);
+	if (!s && !buf)
+		return nb_parser_error(p, NULL, NB_ERR_NOMEM, "out of memory");
+	for (int closed = 0; !s;) {
+		size_t k = strlen(part);
+		if (n + k + 1 > cap) {
+			while (n + k + 1 > cap)
+				cap *= 2;
+			char *b = realloc(buf, cap);
+			if (!b) {
+				s = nb_parser_error(p, NULL, NB_ERR_NOMEM, "out of memory");
+				break;
+			}
+			buf = b;
+		}
+		memcpy(buf + n, part, k);
+		n += k;
+		if ((s = accept(p, ')', &closed)) || closed)
+			break;
+		if (!(s = comma(p)))
+			s = string_expr(p, &part);
+	}
+	if (!s)
+		*out = intern(p, buf, n);
+	free(buf);
+	return s;
+}
+
+static int chr_fn(struct nb_parser *p, const struct nb_token *t, const char **out)
+{
+	double v = 0;
+	int s = float_param(p, &v);
+	if (s)
+		return s;
+	int d = (int)to_int(v);
+	if (d < 0 || d > 65535)
+		return nb_parser_error(p, t, NB_ERR_PARSE, "Value %d cannot be used in chr(...).", d);
+	char buf[4];
+	size_t n = 0;
+	unsigned u = (unsigned)d;
+	if (u < 0x80) {
+		buf[n++] = (char)u;
+	} else if (u < 0x800) {
+		buf[n++] = (char)(0xC0 | (u >> 6));
+		buf[n++] = (char)(0x80 | (u & 0x3F));
+	} else {
+		buf[n++] = (char)(0xE0 | (u >> 12));
+		buf[n++] = (char)(0x80 | ((u >> 6) & 0x3F));
+		buf[n++] = (char)(0x80 | (u & 0x3F));
+	}
+	*out = intern(p, buf, u == 0 ? 0 : n);
+	return NB_OK;
+}
+
+static int substr_fn(struct nb_parser *p, const struct nb_token *t, const char **out)
+{
+	const char *str;
+	int l, d, s = expect(p, '(');
+	if (!s) s = string_expr(p, &str);
+	if (!s) s = comma(p);
+	if (!s) s = int_arg(p, &l);
+	if (!s) s = comma(p);
+	if (!s) s = int_arg(p, &d);
+	if (!s) s = expect(p, ')');
+	if (s)
+		return s;
+	long len = (long)strlen(str);
+	if ((long)l + d - 1 > len || l < 0 || d < 0 || (l < 1 && d > 0))
+		return nb_parser_error(p, t, NB_ERR_PARSE, "Illegal parameters in substr.");
+	*out = intern(p, d ? str + l - 1 : "", (size_t)d);
+	return NB_OK;
+}
+
+static int case_fn(struct nb_parser *p, int upper, const char **out)
+{
+	const char *str;
+	int s = string_param(p, &str);
+	if (s)
+		return s;
+	size_t n = strlen(str);
+	char *buf = malloc(n + 1);
+	if (!buf)
+		return nb_parser_error(p, NULL, NB_ERR_NOMEM, "out of memory");
+	for (size_t i = 0; i < n; i++) {
+		unsigned char ch = (unsigned char)str[i];
+		buf[i] = (char)(ch < 128 ? (upper ? toupper(ch) : tolower(ch)) : ch);
+	}
+	*out = intern(p, buf, n);
+	free(buf);
+	return NB_OK;
+}
+
+static int datetime_fn(struct nb_parser *p, const struct nb_token *t, const char **out)
+{
+	double days = 0;
+	const char *fmt = "%Y-%m-%d %H:%M:%SZ";
+	int closed, s = expect(p, '(');
+	if (!s) s = plain_float(p, &days);
+	if (!s) s = comma(p);
+	if (!s) s = accept(p, ')', &closed);
+	if (!s && !closed) {
+		if (!(s = string_expr(p, &fmt)))
+			s = expect(p, ')');
+		if (!s && !fmt[0])
+			return nb_parser_error(p, t, NB_ERR_PARSE, "Empty format string.");
+		if (!s && strlen(fmt) > 200)
+			return nb_parser_error(p, t, NB_ERR_PARSE, "Format string too long.");
+	}
+	if (s)
+		return s;
+	/* Days since 2000-01-01 UTC, as `now` counts them. */
+	double secs = floor((days + (365 * 30 + 7)) * 86400.0 + 0.5);
+	if (!(secs > -1e15 && secs < 1e15))
+		secs = 0;
+	time_t ts = (time_t)secs;
+	struct tm tm;
+	char buf[201];
+	size_t n = 0;
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral" /* the scene's own format string */
+	if (gmtime_r(&ts, &tm))
+		n = strftime(buf, sizeof buf - 1, fmt, &tm);
+#pragma GCC diagnostic pop
+	if (n == 0)
+		return nb_parser_error(p, t, NB_ERR_PARSE, "Invalid formatting code in format string, "
+							   "or resulting string too long.");
+	*out = intern(p, buf, n);
+	return NB_OK;
+}
+
+static int string_expr(struct nb_parser *p, const char **out)
+{
+	struct nb_token t;
+	int s = next(p, &t);
+	if (s)
+		return s;
+	if (t.kind == NB_TOK_STRING)
+		s = (*out = t.text) ? NB_OK : NB_ERR_NOMEM;
+	else if (t.kind == NB_TOK_IDENT && t.value && t.value->kind == NB_VAL_STRING)
+		*out = t.value->str;
+	else
+		switch (nb_tok_kw(&t)) {
+		case NB_KW_STR: s = str_fn(p, out); break;
+		case NB_KW_VSTR: s = vstr_fn(p, out); break;
+		case NB_KW_CONCAT: s = concat_fn(p, out); break;
+		case NB_KW_CHR: s = chr_fn(p, &t, out); break;
+		case NB_KW_SUBSTR: s = substr_fn(p, &t, out); break;
+		case NB_KW_STRUPR: s = case_fn(p, 1, out); break;
+		case NB_KW_STRLWR: s = case_fn(p, 0, out); break;
+		case NB_KW_DATETIME: s = datetime_fn(p, &t, out); break;
+		default: return nb_core_expected(p, &t, "string expression");
+		}
+	if (!s && !*out)
+		return nb_parser_error(p, &t, NB_ERR_NOMEM, "out of memory");
+	return s;
+}
+
+/* ---- entry points ---- */
+
+int nb_expr_float(struct nb_parser *p, double *out)
+{
+	return plain_float(p, out);
+}
+
+int nb_expr_vector(struct nb_parser *p, nb_vec3 *out)
+{
+	return plain_vector(p, out);
+}
+
+int nb_expr_vector_n(struct nb_parser *p, int dim, double *out)
+{
+	if (dim < 1 || dim > 5)
+		return nb_parser_error(p, NULL, NB_ERR_INVALID, "vectors have 1 to 5 terms, not %d", dim);
+	struct xv x = {.n = dim};
+	int s = rel_factor(p, &x);
+	if (s)
+		return s;
+	if (x.n > dim)
+		return nb_parser_error(p, NULL, NB_ERR_PARSE, dim == 2
+			? "UV_Vector expected but vector or color expression found."
+			: "Vector expected but color expression found.");
+	memcpy(out, x.v, sizeof(double) * (size_t)dim);
+	return NB_OK;
+}
+
+int nb_expr_color(struct nb_parser *p, struct nb_color *out)
+{
+	double c[5];
+	int s = colour(p, c);
+	if (!s)
+		*out = (struct nb_color){c[0], c[1], c[2], c[3], c[4]};
+	return s;
+}
+
+int nb_expr_string_tmp(struct nb_parser *p, const char **out)
+{
+	return string_expr(p, out);
+}
+
+int nb_expr_string(struct nb_parser *p, const char **out)
+{
+	const char *s;
+	int st = string_expr(p, &s);
+	if (st)
+		return st;
+	/* The grammar keeps strings in the scene: copy out of the parse's own arena. */
+	*out = p->arena ? nb_arena_strdup(p->arena, s) : s;
+	return *out ? NB_OK : nb_parser_error(p, NULL, NB_ERR_NOMEM, "out of memory");
+}
+
+int nb_expr_cond(struct nb_parser *p, double *out)
+{
+	struct nb_core *c = nb_core_of(p);
+	c->no_directives++;
+	int s = float_param(p, out);
+	c->no_directives--;
+	return s;
+}
+
+int nb_expr_rvalue(struct nb_parser *p, const struct nb_token *first, struct nb_value *out,
+		   int *semi)
+{
+	*out = (struct nb_value){0};
+	*semi = 0;
+	enum nb_kw kw = nb_tok_kw(first);
+	const struct nb_keyword *k = first->kind == NB_TOK_KEYWORD
+		? nb_keyword_find(first->text, strlen(first->text)) : NULL;
+	int s;
+	if (starts_string(first)) {
+		nb_parser_unget(p, first);
+		out->kind = NB_VAL_STRING;
+		return string_expr(p, &out->str);
+	}
+	if (kw == NB_KW_COLOR || kw == NB_KW_COLOUR || (k && k->cls == NB_KWC_COLOR)) {
+		nb_parser_unget(p, first);
+		*semi = 1;
+		out->kind = NB_VAL_COLOR;
+		out->dim = 5;
+		return colour(p, out->v);
+	}
+	if (nb_tok_starts_expr(p, first)) {
+		nb_parser_unget(p, first);
+		struct xv x = {.n = 1};
+		if ((s = rel_factor(p, &x)))
+			return s;
+		*semi = 1;
+		out->kind = x.n == 1 ? NB_VAL_FLOAT : x.n == 5 ? NB_VAL_COLOR : NB_VAL_VECTOR;
+		out->dim = x.n;
+		memcpy(out->v, x.v, sizeof x.v);
+		return NB_OK;
+	}
+	if (first->kind == NB_TOK_IDENT && !first->value)
+		return nb_parser_error(p, first, NB_ERR_PARSE, "Cannot assign uninitialized identifier.");
+	p->err->message[0] = '\0';
+	s = nb_grammar_declare_value(p, first, out);
+	if (s == NB_ERR_PARSE && !p->err->message[0])
+		return nb_core_expected(p, first, "RValue to declare");
+	return s;
+}
