@@ -1,1 +1,339 @@
-int main(void) { return 0; }
+/* main.c: the nimbus command. A thin layer over the library: parse options, check them,
+ * nb_scene_load, nb_render, nb_image_write. Every message the user sees is printed here.
+ *
+ * Exit status: 0 success; 1 the scene, the render or the write failed (or compare found
+ * the images too different); 2 the command line was wrong or impossible, found before any
+ * parsing or rendering work.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "nimbus/image.h"
+#include "nimbus/nimbus.h"
+#include "nimbus/render.h"
+#include "nimbus/scene.h"
+
+#include "cli/options.h"
+#include "cli/progress.h"
+
+enum { EXIT_FAILED = 1, EXIT_USAGE = 2 };
+
+static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int usage_error(const char *fmt, ...)
+{
+	va_list ap;
+	fputs("nimbus: ", stderr);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputs("\nTry 'nimbus --help' for more information.\n", stderr);
+	return EXIT_USAGE;
+}
+
+/* "file:line:column: error: message", then the source line and a caret under the column,
+ * copying tabs so the caret lines up however the terminal expands them. */
+static void print_error(const struct nb_error *err)
+{
+	const char *msg = err->message[0] ? err->message : nb_status_string(err->status);
+	if (err->file[0] && err->line > 0 && err->column > 0)
+		fprintf(stderr, "%s:%d:%d: error: %s\n", err->file, err->line, err->column, msg);
+	else if (err->file[0] && err->line > 0)
+		fprintf(stderr, "%s:%d: error: %s\n", err->file, err->line, msg);
+	else if (err->file[0])
+		fprintf(stderr, "%s: error: %s\n", err->file, msg);
+	else
+		fprintf(stderr, "nimbus: error: %s\n", msg);
+	if (err->source_line[0] && err->column > 0) {
+		fprintf(stderr, "%s\n", err->source_line);
+		size_t len = strlen(err->source_line);
+		for (int i = 0; i < err->column - 1; i++)
+			fputc((size_t)i < len && err->source_line[i] == '\t' ? '\t' : ' ', stderr);
+		fputs("^\n", stderr);
+	}
+}
+
+static const char *extension_of(const char *path)
+{
+	const char *base = strrchr(path, '/');
+	const char *dot = strrchr(base ? base + 1 : path, '.');
+	return dot && dot != (base ? base + 1 : path) ? dot : NULL;
+}
+
+/* The scene's base name without folder or extension ("scenes/a.pov" -> "a"). */
+static void scene_stem(const char *scene, char *out, size_t n)
+{
+	const char *base = strrchr(scene, '/');
+	base = base ? base + 1 : scene;
+	const char *ext = extension_of(base);
+	snprintf(out, n, "%.*s", (int)(ext ? (size_t)(ext - base) : strlen(base)), base);
+}
+
+static int is_directory(const char *path)
+{
+	struct stat st;
+	return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/* Where the image goes and in which format, the way POV-Ray picks it: no name means the
+ * scene's base name in the current folder; a folder means that name inside it; a name
+ * without extension gets the format's. Returns 0, or EXIT_USAGE after printing why. */
+static int resolve_output(const struct nb_cli_options *o, char *out, size_t n, int *exr,
+			  int *bits)
+{
+	char stem[512];
+	const char *default_ext = o->format == NB_CLI_FORMAT_EXR ? ".exr" : ".png";
+	scene_stem(o->scene, stem, sizeof stem);
+	if (!o->output)
+		snprintf(out, n, "%s%s", stem, default_ext);
+	else if (is_directory(o->output) || o->output[strlen(o->output) - 1] == '/')
+		snprintf(out, n, "%s%s%s%s", o->output,
+			 o->output[strlen(o->output) - 1] == '/' ? "" : "/", stem, default_ext);
+	else if (!extension_of(o->output))
+		snprintf(out, n, "%s%s", o->output, default_ext);
+	else
+		snprintf(out, n, "%s", o->output);
+
+	const char *ext = extension_of(out);
+	*exr = ext && !strcasecmp(ext, ".exr");
+	if (!ext || (!*exr && strcasecmp(ext, ".png")))
+		return usage_error("unknown output file extension in '%s' (use .png or .exr)", out);
+	if (o->format == NB_CLI_FORMAT_PNG && *exr)
+		return usage_error("output '%s' is an OpenEXR name but PNG output was asked "
+				   "for (+FN)", out);
+	if (o->format == NB_CLI_FORMAT_EXR && !*exr)
+		return usage_error("output '%s' is not an OpenEXR name but OpenEXR output was "
+				   "asked for (+FE)", out);
+	if (*exr) {
+		if (o->bits == 8)
+			return usage_error("OpenEXR output has 16 (half) or 32 (float) bits per "
+					   "channel, not 8");
+		*bits = o->exr_float || o->bits == 32 ? 32 : 16;
+	} else {
+		if (o->bits == 32 || o->exr_float)
+			return usage_error("PNG output has 8 or 16 bits per channel (32-bit "
+					   "float needs .exr)");
+		*bits = o->bits ? o->bits : 8;
+	}
+	return 0;
+}
+
+/* Creates and removes a file in the output's folder, so an unwritable folder is reported
+ * before minutes of rendering rather than after. */
+static int check_writable(const char *path)
+{
+	char dir[1024], probe[1100];
+	const char *slash = strrchr(path, '/');
+	if (!slash)
+		snprintf(dir, sizeof dir, ".");
+	else
+		snprintf(dir, sizeof dir, "%.*s", slash == path ? 1 : (int)(slash - path), path);
+	snprintf(probe, sizeof probe, "%s/.nimbus-probe-XXXXXX", dir);
+	int fd = mkstemp(probe);
+	if (fd < 0) {
+		fprintf(stderr, "nimbus: cannot write to output folder '%s': %s\n", dir,
+			strerror(errno));
+		return EXIT_USAGE;
+	}
+	close(fd);
+	unlink(probe);
+	return 0;
+}
+
+static int check_scene(const char *path)
+{
+	struct stat st;
+	if (stat(path, &st) != 0 || access(path, R_OK) != 0) {
+		fprintf(stderr, "nimbus: cannot open scene '%s': %s\n", path, strerror(errno));
+		return EXIT_USAGE;
+	}
+	if (S_ISDIR(st.st_mode)) {
+		fprintf(stderr, "nimbus: cannot open scene '%s': it is a folder\n", path);
+		return EXIT_USAGE;
+	}
+	return 0;
+}
+
+/* #debug text is printed exactly as the scene wrote it; warnings get a label and a line
+ * of their own. */
+static void on_message(void *user, enum nb_message_kind kind, const char *text)
+{
+	const struct nb_cli_options *o = user;
+	size_t len = strlen(text);
+	int newline = len > 0 && text[len - 1] == '\n';
+	switch (kind) {
+	case NB_MSG_DEBUG:
+		fputs(text, stderr);
+		break;
+	case NB_MSG_WARNING:
+		fprintf(stderr, "%s%s%s", strstr(text, "warning") ? "" : "warning: ", text,
+			newline ? "" : "\n");
+		break;
+	case NB_MSG_STATUS:
+		if (!o->quiet)
+			fprintf(stderr, "%s%s", text, newline ? "" : "\n");
+		break;
+	}
+}
+
+static void print_summary(const struct nb_render_stats *st, const struct nb_render_options *ro,
+			  const char *path)
+{
+	double rate = st->seconds > 0 ? (double)st->rays / st->seconds : 0.0;
+	fprintf(stderr, "nimbus: %dx%d, %lld pixels in %.2f s, %.3g M rays/s, %d thread%s; "
+		"wrote %s\n", ro->width, ro->height, (long long)st->pixels, st->seconds,
+		rate / 1e6, st->threads, st->threads == 1 ? "" : "s", path);
+}
+
+/* Checks everything that can be checked without parsing: size, threads, scene file,
+ * output name and folder. */
+static int check_render(const struct nb_cli_options *o, struct nb_render_options *ro,
+			char *out, size_t n, int *exr, int *bits)
+{
+	struct nb_error err;
+	nb_render_options_init(ro);
+	ro->width = o->width;
+	ro->height = o->height;
+	ro->threads = o->threads;
+	if (nb_render_check(ro, &err) != NB_OK) {
+		fprintf(stderr, "nimbus: %s\n", err.message[0] ? err.message : "bad render options");
+		return EXIT_USAGE;
+	}
+	int r = resolve_output(o, out, n, exr, bits);
+	if (r == 0)
+		r = check_scene(o->scene);
+	if (r == 0)
+		r = check_writable(out);
+	return r;
+}
+
+static int render(const struct nb_cli_options *o)
+{
+	struct nb_render_options ro;
+	char out[1100];
+	int exr = 0, bits = 8;
+	int r = check_render(o, &ro, out, sizeof out, &exr, &bits);
+	if (r != 0)
+		return r;
+
+	struct nb_parse_options po;
+	nb_parse_options_init(&po);
+	po.include_dirs = o->include_dirs;
+	po.n_include_dirs = o->n_include_dirs;
+	po.declares = o->declares;
+	po.n_declares = o->n_declares;
+	po.clock = o->clock;
+	po.image_width = o->width;
+	po.image_height = o->height;
+	po.message = on_message;
+	po.message_user = (void *)o;
+
+	struct nb_error err;
+	struct nb_scene *scene = NULL;
+	nb_error_clear(&err);
+	if (nb_scene_load(o->scene, &po, &scene, &err) != NB_OK) {
+		print_error(&err);
+		return EXIT_FAILED;
+	}
+
+	struct nb_cli_progress bar;
+	nb_cli_progress_init(&bar, stderr);
+	if (!o->quiet && isatty(STDERR_FILENO)) {
+		ro.progress = nb_cli_progress_update;
+		ro.progress_user = &bar;
+	}
+	struct nb_image *img = NULL;
+	struct nb_render_stats stats;
+	memset(&stats, 0, sizeof stats);
+	int status = nb_render(scene, &ro, &img, &stats, &err);
+	nb_cli_progress_finish(&bar);
+	if (status == NB_OK) {
+		struct nb_encoding enc = nb_scene_encoding(scene);
+		status = nb_image_write(img, out, bits, o->alpha, &enc, &err);
+	}
+	nb_image_free(img);
+	nb_scene_free(scene);
+	if (status != NB_OK) {
+		print_error(&err);
+		return EXIT_FAILED;
+	}
+	if (!o->quiet)
+		print_summary(&stats, &ro, out);
+	return 0;
+}
+
+static int read_image(const char *path, struct nb_image **img)
+{
+	struct nb_error err;
+	const char *ext = extension_of(path);
+	int st = ext && !strcasecmp(ext, ".exr") ? nb_image_read_exr(path, img, &err)
+						 : nb_image_read_png(path, img, &err);
+	if (st != NB_OK)
+		fprintf(stderr, "nimbus: %s\n", err.message);
+	return st;
+}
+
+static int compare(const struct nb_cli_options *o)
+{
+	struct nb_image *a = NULL, *b = NULL;
+	int r = EXIT_USAGE;
+	if (read_image(o->compare_a, &a) != NB_OK || read_image(o->compare_b, &b) != NB_OK)
+		goto done;
+	r = EXIT_FAILED;
+	if (a->width != b->width || a->height != b->height) {
+		fprintf(stderr, "nimbus: the images differ in size: %dx%d and %dx%d\n", a->width,
+			a->height, b->width, b->height);
+		goto done;
+	}
+	double psnr = nb_image_psnr(a, b);
+	if (isinf(psnr))
+		printf("PSNR inf dB\n");
+	else
+		printf("PSNR %.2f dB\n", psnr);
+	fflush(stdout);
+	r = 0;
+	if (o->have_min_psnr && !(psnr >= o->min_psnr)) {
+		fprintf(stderr, "nimbus: PSNR is below %g dB\n", o->min_psnr);
+		r = EXIT_FAILED;
+	}
+done:
+	nb_image_free(a);
+	nb_image_free(b);
+	return r;
+}
+
+int main(int argc, char **argv)
+{
+	struct nb_cli_options o;
+	char msg[1024];
+	int r;
+	if (nb_cli_options_parse(&o, argc, argv, msg, sizeof msg) != 0) {
+		r = usage_error("%s", msg);
+		nb_cli_options_release(&o);
+		return r;
+	}
+	switch (o.command) {
+	case NB_CLI_HELP:
+		nb_cli_usage(stdout);
+		r = 0;
+		break;
+	case NB_CLI_VERSION:
+		printf("nimbus %s\n", nb_version());
+		r = 0;
+		break;
+	case NB_CLI_COMPARE:
+		r = compare(&o);
+		break;
+	default:
+		r = render(&o);
+		break;
+	}
+	nb_cli_options_release(&o);
+	return r;
+}

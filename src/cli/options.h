@@ -1,0 +1,63 @@
+/* options.h (internal to src/cli/): the command line, in nimbus's own words and in
+ * POV-Ray's.
+ *
+ *   nimbus render SCENE [-o OUT] [-W w] [-H h] [--threads N] [-L DIR] [--declare N=V] ...
+ *   nimbus +Iscene.pov +Oout.png +W320 +H240 +FN16 +UA -D +WT2 Declare=N=V
+ *   nimbus compare A B [--min-psnr X]
+ *
+ * Parsing only reads argv: it never touches files, so every check that needs the file
+ * system (scene exists, output folder writable) is main.c's.
+ */
+#ifndef NB_CLI_OPTIONS_H
+#define NB_CLI_OPTIONS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+enum nb_cli_command { NB_CLI_RENDER, NB_CLI_COMPARE, NB_CLI_HELP, NB_CLI_VERSION };
+
+enum nb_cli_format {
+	NB_CLI_FORMAT_AUTO, /* from the output extension, PNG when there is none */
+	NB_CLI_FORMAT_PNG,  /* +FN */
+	NB_CLI_FORMAT_EXR   /* +FE */
+};
+
+/* Image size used when neither -W/-H nor +W/+H is given: POV-Ray's built-in default (a
+ * povray.ini may say otherwise; nimbus reads none). */
+#define NB_CLI_DEFAULT_WIDTH 160
+#define NB_CLI_DEFAULT_HEIGHT 120
+
+struct nb_cli_options {
+	enum nb_cli_command command;
+	/* render */
+	const char *scene;  /* points into argv */
+	const char *output; /* points into argv; NULL = scene base name in the current folder */
+	int width, height;  /* as given; NB_CLI_DEFAULT_* when absent */
+	int threads;        /* 0 = one per core */
+	enum nb_cli_format format;
+	int bits;           /* 0 = the format's default (8 for PNG, half for EXR) */
+	int exr_float;      /* --exr-float: 32-bit float EXR channels */
+	int alpha;          /* +UA */
+	int quiet;
+	double clock;       /* +K */
+	const char **include_dirs; /* owned array of pointers into argv */
+	int n_include_dirs;
+	const char **declares;     /* owned array of "NAME=VALUE" pointers into argv */
+	int n_declares;
+	/* compare */
+	const char *compare_a, *compare_b;
+	double min_psnr;
+	int have_min_psnr;
+};
+
+/* Parses argv. Returns 0 on success; on a usage error returns -1 with a one-line reason in
+ * `msg` (without the program name or a newline). Release with nb_cli_options_release
+ * either way. */
+int nb_cli_options_parse(struct nb_cli_options *o, int argc, char **argv, char *msg, size_t n);
+
+void nb_cli_options_release(struct nb_cli_options *o);
+
+/* Prints the --help text to `out`. */
+void nb_cli_usage(FILE *out);
+
+#endif

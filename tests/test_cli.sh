@@ -1,0 +1,148 @@
+#!/bin/sh
+# test_cli.sh: the nimbus command line (src/cli): --help, --version, every rejected option
+# with its exit status and message, POV-Ray switches giving the same bytes as nimbus's own
+# options, output names and formats, parse errors, and `nimbus compare`. TAP output.
+#
+# Environment: NIMBUS (the binary), top_srcdir (set by the test harness in Makefile.am).
+
+: "${top_srcdir:=$(cd "$(dirname "$0")/.." && pwd)}"
+: "${NIMBUS:=${top_builddir:-.}/nimbus}"
+data="$top_srcdir/tests/data/io"
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/test_cli.XXXXXX") || { echo "Bail out! no temporary folder"; exit 1; }
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp" || exit 1
+
+n=0
+failed=0
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+not_ok() {
+	n=$((n + 1)); failed=$((failed + 1)); echo "not ok $n - $1"
+	[ -f err ] && sed 's/^/#   stderr: /' err | head -n 8
+	[ -f out ] && sed 's/^/#   stdout: /' out | head -n 4
+}
+check() { if eval "$2"; then ok "$1"; else not_ok "$1"; fi; }
+
+# Runs nimbus with the given arguments; leaves stdout in ./out, stderr in ./err, status in $rc.
+run() { "$NIMBUS" "$@" >out 2>err; rc=$?; }
+
+# `expect_fail STATUS PATTERN DESCRIPTION ARGS...`: exit status and a message on stderr.
+expect_fail() {
+	want=$1; pattern=$2; what=$3; shift 3
+	run "$@"
+	if [ "$rc" -eq "$want" ] && grep -q -- "$pattern" err; then ok "$what (exit $rc)"
+	else not_ok "$what: exit $rc, want $want and /$pattern/"; fi
+}
+
+# Bytes 16..25 of a PNG: width, height (big-endian), bit depth, colour type.
+ihdr() { od -An -tu1 -j16 -N10 "$1" | tr -s ' ' | sed 's/^ //'; }
+
+cat >scene.pov <<'EOF'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#ifndef (V) #declare V = 0.2; #end
+camera { location <0, 0, -4> look_at <0, 0, 0> }
+light_source { <-3, 4, -5> color rgb 1 }
+background { rgb <V, 0.3, 0.4> }
+sphere { <0, 0, 0>, 1 pigment { rgb <0.9, 0.5, 0.2> } }
+#debug "hello from the scene\n"
+EOF
+# The undeclared identifier starts at line 3, column 33.
+cat >bad.pov <<'EOF'
+#version 3.7;
+camera { location <0, 0, -4> look_at <0, 0, 0> }
+sphere { <0, 0, 0>, 1 pigment { undeclared_thing } }
+EOF
+
+# ---- help and version ----
+run --help
+check "--help exits 0 and shows the usage" '[ $rc -eq 0 ] && grep -q "^Usage: nimbus render SCENE" out'
+check "--help documents the 160x120 default" 'grep -q "160x120" out'
+run --version
+check "--version prints 'nimbus X.Y.Z'" '[ $rc -eq 0 ] && grep -Eq "^nimbus [0-9]+\.[0-9]+\.[0-9]+$" out'
+
+# ---- impossible options: exit 2, before any parsing (bad.pov would give exit 1) ----
+expect_fail 2 "image size 0x120" "-W 0 rejected" render bad.pov -W 0
+expect_fail 2 "image size -5x120" "-W -5 rejected" render bad.pov -W -5
+expect_fail 2 "image size 1000000x1000000" "10^6 x 10^6 image rejected" \
+	render bad.pov -W 1000000 -H 1000000
+expect_fail 2 "image size 160x0" "+H0 rejected" +Ibad.pov +H0
+expect_fail 2 "thread count -1" "--threads -1 rejected" render bad.pov --threads -1
+expect_fail 2 "unknown option '--frobnicate'" "unknown option rejected" render bad.pov --frobnicate
+expect_fail 2 "unknown option '+Zfoo'" "unknown POV-Ray switch rejected" +Ibad.pov +Zfoo
+expect_fail 2 "not a whole number" "-W with a non-number rejected" render bad.pov -W 12x
+expect_fail 2 "no scene file given" "missing scene argument rejected" render -W 10
+expect_fail 2 "cannot open scene 'nope.pov'" "missing scene file rejected" render nope.pov
+expect_fail 2 "cannot write to output folder '/proc'" "unwritable output folder rejected" \
+	render bad.pov -o /proc/out.png
+expect_fail 2 "cannot write to output folder '$tmp/no/such'" "missing output folder rejected" \
+	render bad.pov -o "$tmp/no/such/out.png"
+expect_fail 2 "unknown output file extension in 'out.jpg'" "unknown extension rejected" \
+	render bad.pov -o out.jpg
+expect_fail 2 "PNG output has 8 or 16 bits" "+FN12 rejected" +Ibad.pov +FN12
+expect_fail 2 "bad declaration '1x=2'" "malformed --declare rejected" render bad.pov --declare 1x=2
+expect_fail 2 "compare needs two images" "compare with one image rejected" compare a.png
+check "nothing was written by the rejected commands" '[ -z "$(ls -A | grep -v -x -e scene.pov -e bad.pov -e out -e err)" ]'
+
+# ---- parse errors: exit 1, file:line:column, source line, caret, no image ----
+run render bad.pov -o bad.png
+check "parse error exits 1" '[ $rc -eq 1 ]'
+# Parser warnings may come first; the error line is followed by the source line and caret.
+at=$(grep -n "^bad.pov:3:33: error: ." err | head -n 1 | cut -d: -f1)
+check "parse error message is 'bad.pov:3:33: error: ...'" '[ -n "$at" ]'
+check "the offending source line follows" 'sed -n "$((${at:-0} + 1))p" err | grep -qxF "sphere { <0, 0, 0>, 1 pigment { undeclared_thing } }"'
+check "a caret sits under column 33" '[ "$(sed -n "$((${at:-0} + 2))p" err)" = "$(printf "%32s^" "")" ]'
+check "no image after a parse error" '[ ! -e bad.png ] && [ -z "$(ls -A | grep "^\.bad")" ]'
+
+# ---- rendering: POV-Ray switches give the same bytes as nimbus's own options ----
+run render scene.pov -o own.png -W 40 -H 30
+check "render with -o -W -H exits 0" '[ $rc -eq 0 ] && [ -s own.png ]'
+check "summary line on stderr: pixels, time, rays/s and 'wrote own.png'" \
+	'grep -q "1200 pixels in .* s, .* M rays/s.*wrote own.png" err'
+check "#debug text from the scene goes to stderr" 'grep -q "^hello from the scene" err'
+check "own.png is a 40x30 8-bit RGB PNG" '[ "$(ihdr own.png)" = "0 0 0 40 0 0 0 30 8 2" ]'
+run +Iscene.pov +Opov.png +W40 +H30
+check "+I +O +W +H exits 0" '[ $rc -eq 0 ]'
+check "+I +O +W +H: same bytes as -o -W -H" 'cmp -s own.png pov.png'
+run Input_File_Name=scene.pov Output_File_Name=ini.png Width=40 Height=30 -D -GA +WT1
+check "INI keys Width= Height= ...: same bytes" '[ $rc -eq 0 ] && cmp -s own.png ini.png'
+run render scene.pov --output=long.png --width=40 --height=30 --threads 2 --quiet
+check "--output= --width= --height= --threads: same bytes" '[ $rc -eq 0 ] && cmp -s own.png long.png'
+check "--quiet prints nothing but the scene's own #debug text" '[ -z "$(grep -v "^hello from the scene" err)" ]'
+run render scene.pov -o v1.png -W 40 -H 30 --declare V=0.7 --quiet
+run +Iscene.pov +Ov2.png +W40 +H30 Declare=V=0.7
+check "--declare V=0.7 and Declare=V=0.7: same bytes" '[ $rc -eq 0 ] && cmp -s v1.png v2.png'
+check "the declaration changes the image" '! cmp -s v1.png own.png'
+
+# ---- output names and formats ----
+mkdir sub
+run render "$tmp/scene.pov" -W 16 -H 12 --quiet
+check "default output: the scene's base name with .png in the current folder" '[ $rc -eq 0 ] && [ -s scene.png ]'
+rm -f scene.png
+(cd sub && "$NIMBUS" render ../scene.pov --quiet 2>/dev/null)
+check "default size is 160x120" '[ "$(ihdr sub/scene.png)" = "0 0 0 160 0 0 0 120 8 2" ]'
+run +Iscene.pov +Osub +W16 +H12 -GA
+check "+O with a folder writes FOLDER/scene.png" '[ $rc -eq 0 ] && [ -s sub/scene.png ] && [ "$(ihdr sub/scene.png)" = "0 0 0 16 0 0 0 12 8 2" ]'
+run +Iscene.pov +Onoext +W16 +H12 +FN16 +UA
+check "+FN16 +UA: name without extension gets .png, 16-bit RGBA" '[ $rc -eq 0 ] && [ "$(ihdr noext.png)" = "0 0 0 16 0 0 0 12 16 6" ]'
+run +Iscene.pov +W16 +H12 +FE --quiet
+check "+FE: OpenEXR scene.exr" '[ $rc -eq 0 ] && [ "$(od -An -tx1 -N4 scene.exr | tr -d " ")" = "762f3101" ]'
+run render scene.pov -o f32.exr -W 16 -H 12 --exr-float --quiet
+check "-o x.exr --exr-float writes OpenEXR" '[ $rc -eq 0 ] && [ -s f32.exr ]'
+expect_fail 2 "is an OpenEXR name but PNG output" "+FN with a .exr name rejected" +Iscene.pov +FN -ox.exr
+
+# ---- compare ----
+run compare "$data/ramp16.png" "$data/ramp16.png"
+check "compare identical images: 'PSNR inf dB', exit 0" '[ $rc -eq 0 ] && [ "$(cat out)" = "PSNR inf dB" ]'
+run compare "$data/ramp8.png" "$data/ramp16.png" --min-psnr 40
+# 58.92 dB computed independently (Python, double precision) from the two files.
+check "compare 8-bit vs 16-bit ramp: PSNR 58.92 dB" '[ $rc -eq 0 ] && [ "$(cat out)" = "PSNR 58.92 dB" ]'
+run compare "$data/ramp16.png" "$data/ramp16_ag22.png" --min-psnr 40
+check "compare below --min-psnr: PSNR 13.41 dB, exit 1" '[ $rc -eq 1 ] && [ "$(cat out)" = "PSNR 13.41 dB" ]'
+run compare f32.exr f32.exr --min-psnr=100
+check "compare reads OpenEXR" '[ $rc -eq 0 ] && [ "$(cat out)" = "PSNR inf dB" ]'
+expect_fail 1 "differ in size" "compare images of different sizes" compare "$data/ramp8.png" "$data/grey8.png"
+expect_fail 2 "cannot open" "compare a missing file" compare "$data/ramp8.png" missing.png
+
+echo "1..$n"
+[ "$failed" -eq 0 ]
