@@ -6,6 +6,10 @@
  * box corners free of wrong normals; that rule is reproduced here. A ray starting inside
  * gives one hit (the exit); a ray whose direction component is within EPSILON of zero is
  * tested against that slab by its origin alone.
+ *
+ * POV-Ray moves and scales a box's corners instead of keeping a transform, so a box whose
+ * transform only scales and translates (a diagonal linear part) is intersected in world
+ * space with transformed corners, which keeps edge pixels the same as POV-Ray's.
  */
 #include "scene/shape_int.h"
 
@@ -60,12 +64,41 @@ static int slab(struct slab_state *s, int axis, double lo, double hi, double p, 
 	return 1;
 }
 
+/* Whether trans only scales and translates along the axes. */
+static int axis_aligned(const struct nb_transform *t)
+{
+	return t->m[0][1] == 0 && t->m[0][2] == 0 && t->m[1][0] == 0 && t->m[1][2] == 0 &&
+	       t->m[2][0] == 0 && t->m[2][1] == 0;
+}
+
+/* The box to intersect and the ray in its frame: world corners when the transform is
+ * axis-aligned (or absent), local ones otherwise. Returns whether the frame is world. */
+static int frame(const struct nb_object *o, nb_vec3 *lo, nb_vec3 *hi)
+{
+	*lo = o->u.box.lo;
+	*hi = o->u.box.hi;
+	if (!o->trans)
+		return 1;
+	if (!axis_aligned(o->trans))
+		return 0;
+	double a[3] = {lo->x, lo->y, lo->z}, b[3] = {hi->x, hi->y, hi->z};
+	for (int k = 0; k < 3; k++) {
+		double s = o->trans->m[k][k], t = o->trans->m[k][3];
+		double p = a[k] * s + t, q = b[k] * s + t;
+		a[k] = p < q ? p : q;
+		b[k] = p < q ? q : p;
+	}
+	*lo = nb_v3(a[0], a[1], a[2]);
+	*hi = nb_v3(b[0], b[1], b[2]);
+	return 1;
+}
+
 int nb_box_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		     int inv, struct nb_isect_stack *st)
 {
-	nb_vec3 p, d;
-	nb_shape_local_ray(o, r, &p, &d);
-	nb_vec3 lo = o->u.box.lo, hi = o->u.box.hi;
+	nb_vec3 p = r->o, d = r->d, lo, hi;
+	if (!frame(o, &lo, &hi))
+		nb_shape_local_ray(o, r, &p, &d);
 	struct slab_state s = {0.0, BOUND_HUGE, X0, X0};
 	if (!slab(&s, 0, lo.x, hi.x, p.x, d.x, d) || !slab(&s, 1, lo.y, hi.y, p.y, d.y, d) ||
 	    !slab(&s, 2, lo.z, hi.z, p.z, d.z, d))
@@ -85,8 +118,9 @@ int nb_box_intersect(const struct nb_object *o, const struct nb_ray *r, double t
 
 int nb_box_inside(const struct nb_object *o, nb_vec3 p, int inv)
 {
-	nb_vec3 q = nb_shape_local_point(o, p);
-	const nb_vec3 lo = o->u.box.lo, hi = o->u.box.hi;
+	nb_vec3 q = p, lo, hi;
+	if (!frame(o, &lo, &hi))
+		q = nb_shape_local_point(o, p);
 	/* The surface counts as inside. */
 	int in = q.x >= lo.x && q.x <= hi.x && q.y >= lo.y && q.y <= hi.y && q.z >= lo.z &&
 		 q.z <= hi.z;
@@ -104,7 +138,9 @@ nb_vec3 nb_box_normal(const struct nb_object *o, const struct nb_isect *h)
 		n.y = s;
 	else
 		n.z = s;
-	return o->trans ? nb_shape_world_normal(o, n) : n;
+	nb_vec3 lo, hi;
+	/* Faces of world-frame boxes are already world faces. */
+	return frame(o, &lo, &hi) ? n : nb_shape_world_normal(o, n);
 }
 
 struct nb_bbox nb_box_bbox(const struct nb_object *o)

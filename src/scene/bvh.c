@@ -267,6 +267,9 @@ static int test_entry(struct query *q, const struct entry *e)
 {
 	if (q->shadow && e->no_shadow)
 		return 0;
+	/* Leaves hold several objects; their own boxes spare the costlier tests. */
+	if (!nb_bbox_hit(&e->box, q->ray->o, q->inv_d, 0.0, q->best))
+		return 0;
 	struct nb_isect_stack *st = q->st;
 	int base = st->n;
 	if (nb_object_intersect(e->obj, q->ray, q->best, st) < 0) {

@@ -4,8 +4,9 @@
  * is intersected in world space with its centre and radius; any other transform switches
  * it to "ellipsoid mode": the ray goes to the unit sphere's space, its direction is
  * normalised there, and the depths are scaled back by that length. Both modes are
- * reproduced (trans == NULL is the first), with their tolerances: a half chord squared
- * must exceed EPSILON, and a depth must exceed 1e-6 in the space where it was found.
+ * reproduced, with their tolerances: a half chord squared must exceed EPSILON, and a depth
+ * must exceed 1e-6 in the space where it was found. Sphere mode is used when trans is
+ * absent or a similarity (its linear part a rotation or mirror times a uniform scale).
  */
 #include "scene/shape_int.h"
 
@@ -44,15 +45,37 @@ static int push_pair(struct nb_isect_stack *st, const struct nb_object *o, const
 	return n;
 }
 
+/* The world centre and radius when o->trans is absent or a similarity; 0 otherwise. */
+static int world_sphere(const struct nb_object *o, nb_vec3 *c, double *r)
+{
+	*c = o->u.sphere.center;
+	*r = o->u.sphere.radius;
+	const struct nb_transform *t = o->trans;
+	if (!t)
+		return 1;
+	nb_vec3 col[3];
+	for (int k = 0; k < 3; k++)
+		col[k] = nb_v3(t->m[0][k], t->m[1][k], t->m[2][k]);
+	double s2 = nb_v3_dot(col[0], col[0]), tol = 1e-12 * s2;
+	if (!(s2 > 0) || fabs(nb_v3_dot(col[1], col[1]) - s2) > tol ||
+	    fabs(nb_v3_dot(col[2], col[2]) - s2) > tol || fabs(nb_v3_dot(col[0], col[1])) > tol ||
+	    fabs(nb_v3_dot(col[0], col[2])) > tol || fabs(nb_v3_dot(col[1], col[2])) > tol)
+		return 0;
+	*c = nb_transform_point(t, *c);
+	*r = fabs(*r) * sqrt(s2);
+	return 1;
+}
+
 int nb_sphere_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 			int inv, struct nb_isect_stack *st)
 {
 	int part = inv ? NB_PART_INVERTED : 0;
-	double rad = o->u.sphere.radius, t1, t2;
-	if (!o->trans) {
+	double rad, t1, t2;
+	nb_vec3 c;
+	if (world_sphere(o, &c, &rad)) {
 		double a = nb_v3_dot(r->d, r->d);
 		if (a == 1.0) {
-			if (!unit_roots(r->o, r->d, o->u.sphere.center, rad * rad, &t1, &t2))
+			if (!unit_roots(r->o, r->d, c, rad * rad, &t1, &t2))
 				return 0;
 			return push_pair(st, o, r, t1, t2, 1.0, tmax, part);
 		}
@@ -61,10 +84,11 @@ int nb_sphere_intersect(const struct nb_object *o, const struct nb_ray *r, doubl
 		if (!(len > 0))
 			return 0;
 		nb_vec3 d = nb_v3_scale(r->d, 1.0 / len);
-		if (!unit_roots(r->o, d, o->u.sphere.center, rad * rad, &t1, &t2))
+		if (!unit_roots(r->o, d, c, rad * rad, &t1, &t2))
 			return 0;
 		return push_pair(st, o, r, t1, t2, len, tmax, part);
 	}
+	rad = o->u.sphere.radius;
 	if (!(rad != 0))
 		return 0;
 	/* Ellipsoid mode: the unit sphere's space is the local space shifted by the centre and
@@ -84,8 +108,16 @@ int nb_sphere_intersect(const struct nb_object *o, const struct nb_ray *r, doubl
 
 int nb_sphere_inside(const struct nb_object *o, nb_vec3 p, int inv)
 {
-	nb_vec3 q = nb_v3_sub(nb_shape_local_point(o, p), o->u.sphere.center);
-	double d2 = nb_v3_dot(q, q), r2 = o->u.sphere.radius * o->u.sphere.radius;
+	nb_vec3 c, q;
+	double rad;
+	if (world_sphere(o, &c, &rad)) {
+		q = nb_v3_sub(p, c);
+	} else {
+		c = o->u.sphere.center;
+		rad = o->u.sphere.radius;
+		q = nb_v3_sub(nb_shape_local_point(o, p), c);
+	}
+	double d2 = nb_v3_dot(q, q), r2 = rad * rad;
 	/* Strict both ways: a point on the surface is inside neither the sphere nor its
 	 * inverse, as in POV-Ray. */
 	return inv ? d2 > r2 : d2 < r2;
@@ -93,6 +125,10 @@ int nb_sphere_inside(const struct nb_object *o, nb_vec3 p, int inv)
 
 nb_vec3 nb_sphere_normal(const struct nb_object *o, const struct nb_isect *h)
 {
+	nb_vec3 c;
+	double rad;
+	if (world_sphere(o, &c, &rad))
+		return nb_v3_norm(nb_v3_sub(h->p, c));
 	nb_vec3 q = nb_v3_sub(nb_shape_local_point(o, h->p), o->u.sphere.center);
 	return nb_shape_world_normal(o, q);
 }
