@@ -12,6 +12,8 @@
 
 #include "sdl/grammar.h"
 
+/* Bounds transform-in-transform recursion on hostile input. */
+#define MAX_TRANSFORM_DEPTH 100
 /* POV-Ray caps max_trace_level here. */
 #define MAX_TRACE_LEVEL_LIMIT 256
 
@@ -88,8 +90,11 @@ static int parse_matrix(struct nb_parser *p, const struct nb_token *kw, struct n
 	return NB_OK;
 }
 
-int nb_grammar_transform_mod(struct nb_parser *p, const struct nb_token *t, struct nb_transform *out,
-			     int *hit)
+static int parse_transform(struct nb_parser *p, const struct nb_token *kw, struct nb_transform *out,
+			   int depth);
+
+static int transform_mod(struct nb_parser *p, const struct nb_token *t, struct nb_transform *out, int *hit,
+			 int depth)
 {
 	nb_vec3 v;
 	int rc = NB_OK;
@@ -106,11 +111,17 @@ int nb_grammar_transform_mod(struct nb_parser *p, const struct nb_token *t, stru
 	} else if (nb_tok_is_kw(t, "matrix")) {
 		rc = parse_matrix(p, t, out);
 	} else if (nb_tok_is_kw(t, "transform")) {
-		rc = nb_grammar_parse_transform(p, t, out);
+		rc = parse_transform(p, t, out, depth);
 	} else {
 		*hit = 0;
 	}
 	return rc;
+}
+
+int nb_grammar_transform_mod(struct nb_parser *p, const struct nb_token *t, struct nb_transform *out,
+			     int *hit)
+{
+	return transform_mod(p, t, out, hit, 0);
 }
 
 static int is_transform_ident(const struct nb_token *t)
@@ -118,11 +129,14 @@ static int is_transform_ident(const struct nb_token *t)
 	return t->kind == NB_TOK_IDENT && t->value && t->value->kind == NB_VAL_TRANSFORM;
 }
 
-int nb_grammar_parse_transform(struct nb_parser *p, const struct nb_token *kw, struct nb_transform *out)
+static int parse_transform(struct nb_parser *p, const struct nb_token *kw, struct nb_transform *out,
+			   int depth)
 {
 	struct nb_token t;
 	int rc, inverse = 0;
 
+	if (depth > MAX_TRANSFORM_DEPTH)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Transforms nested too deeply.");
 	if ((rc = nb_parser_next(p, &t)))
 		return rc;
 	if (is_transform_ident(&t)) {
@@ -147,7 +161,7 @@ int nb_grammar_parse_transform(struct nb_parser *p, const struct nb_token *kw, s
 		if (is_transform_ident(&t)) {
 			tr = *(const struct nb_transform *)t.value->ptr;
 		} else {
-			if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			if ((rc = transform_mod(p, &t, &tr, &hit, depth + 1)))
 				return rc;
 			if (!hit)
 				return nb_grammar_end_error(p, kw, &t);
@@ -157,6 +171,11 @@ int nb_grammar_parse_transform(struct nb_parser *p, const struct nb_token *kw, s
 	if (inverse)
 		nb_transform_invert(out);
 	return NB_OK;
+}
+
+int nb_grammar_parse_transform(struct nb_parser *p, const struct nb_token *kw, struct nb_transform *out)
+{
+	return parse_transform(p, kw, out, 0);
 }
 
 /* ---- camera ---- */
@@ -329,10 +348,11 @@ static int camera_modern(struct nb_parser *p, const struct nb_token *kw, struct 
 				return nb_grammar_error(p, &t, NB_ERR_PARSE, "Negative viewing angle.");
 			continue;
 		}
+		enum nb_camera_kind kind = c->cam.kind; /* the type the modifiers belong to */
 		if ((rc = camera_type(p, &t, c, &hit)))
 			return rc;
 		if (hit)
-			return nb_grammar_expected(p, c->cam.kind == NB_CAMERA_ORTHOGRAPHIC ?
+			return nb_grammar_expected(p, kind == NB_CAMERA_ORTHOGRAPHIC ?
 						   "orthographic camera modifier" :
 						   "perspective camera modifier", &t);
 		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))

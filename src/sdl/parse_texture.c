@@ -13,6 +13,9 @@
 
 #include "sdl/grammar.h"
 
+/* Bounds checker-in-checker recursion on hostile input. */
+#define MAX_PIGMENT_DEPTH 100
+
 /* Patterns POV-Ray accepts in a pigment (or texture) besides colours and checker. */
 static const char *const pattern_keywords[] = {
 	"agate", "aoi", "average", "boxed", "brick", "bozo", "bump_map", "bumps", "cells",
@@ -384,7 +387,10 @@ static int ident_of(const struct nb_token *t, enum nb_value_kind kind)
 
 /* `checker` list: up to two colours (any expression) or two `pigment { }` blocks, missing
  * ones taken from POV-Ray's defaults (blue then green; the default pigment). */
-static int parse_checker(struct nb_parser *p, struct nb_pigment *pig)
+static int parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			 int fresh, int depth);
+
+static int parse_checker(struct nb_parser *p, struct nb_pigment *pig, int depth)
 {
 	static const struct nb_color defaults[2] = { {0, 0, 1, 0, 0}, {0, 1, 0, 0, 0} };
 	struct nb_token t;
@@ -404,7 +410,7 @@ static int parse_checker(struct nb_parser *p, struct nb_pigment *pig)
 			}
 			if (!(sub[n] = nb_grammar_pigment_new(p)))
 				return nb_grammar_nomem(p);
-			if ((rc = nb_grammar_parse_pigment(p, &t, &sub[n], 1)))
+			if ((rc = parse_pigment(p, &t, &sub[n], 1, depth + 1)))
 				return rc;
 		} else {
 			int yes;
@@ -439,7 +445,7 @@ static int parse_checker(struct nb_parser *p, struct nb_pigment *pig)
 }
 
 /* The pattern part of Parse_Pattern: at most one pattern keyword or colour. */
-static int parse_pattern(struct nb_parser *p, struct nb_pigment *pig, int *had_pattern)
+static int parse_pattern(struct nb_parser *p, struct nb_pigment *pig, int *had_pattern, int depth)
 {
 	struct nb_token t;
 	int rc = nb_parser_next(p, &t);
@@ -454,7 +460,7 @@ static int parse_pattern(struct nb_parser *p, struct nb_pigment *pig, int *had_p
 	}
 	if (nb_tok_is_kw(&t, "checker")) {
 		*had_pattern = 1;
-		return parse_checker(p, pig);
+		return parse_checker(p, pig, depth);
 	}
 	if (nb_grammar_kw_in(&t, pattern_keywords))
 		return nb_grammar_unsupported(p, &t);
@@ -490,12 +496,14 @@ static int parse_pigment_mods(struct nb_parser *p, const struct nb_token *kw, st
 	}
 }
 
-int nb_grammar_parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
-			     int fresh)
+static int parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			 int fresh, int depth)
 {
 	struct nb_token t;
 	int rc, had_pattern = 0;
 
+	if (depth > MAX_PIGMENT_DEPTH)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Pigments nested too deeply.");
 	if ((rc = nb_grammar_begin(p, kw)) || (rc = nb_parser_next(p, &t)))
 		return rc;
 	if (ident_of(&t, NB_VAL_PIGMENT)) {
@@ -505,11 +513,17 @@ int nb_grammar_parse_pigment(struct nb_parser *p, const struct nb_token *kw, str
 	} else {
 		nb_parser_unget(p, &t);
 	}
-	if ((rc = parse_pattern(p, *pig, &had_pattern)))
+	if ((rc = parse_pattern(p, *pig, &had_pattern, depth)))
 		return rc;
 	if (fresh && !had_pattern)
 		nb_parser_warning(p, kw, "Pigment type unspecified or not 1st item.");
 	return parse_pigment_mods(p, kw, *pig);
+}
+
+int nb_grammar_parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			     int fresh)
+{
+	return parse_pigment(p, kw, pig, fresh, 0);
 }
 
 /* ---- finish ---- */
