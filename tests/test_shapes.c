@@ -561,6 +561,61 @@ static void test_parity(void)
 	tap_ok(bad_normal == 0, "parity: normals point out of the solid (%d wrong)", bad_normal);
 }
 
+/* Degenerate shapes and axis-parallel rays from face planes: never a NaN or an infinite
+ * hit, never a non-finite normal. */
+static void test_degenerate(void)
+{
+	struct nb_object d[10];
+	for (int i = 0; i < 10; i++)
+		d[i] = obj(NB_SHAPE_SPHERE);
+	d[1] = obj(NB_SHAPE_BOX); /* flat box */
+	d[1].u.box.lo = nb_v3(-1, 0, -1);
+	d[1].u.box.hi = nb_v3(1, 0, 1);
+	d[2] = obj(NB_SHAPE_CYLINDER); /* zero length */
+	d[2].u.cylinder.radius = 1;
+	d[3] = obj(NB_SHAPE_CONE); /* apex only */
+	d[3].u.cone.cap = nb_v3(0, 1, 0);
+	d[4] = obj(NB_SHAPE_TORUS); /* no tube */
+	d[4].u.torus.major = 1;
+	d[5] = obj(NB_SHAPE_TORUS); /* no hole: a spindle torus */
+	d[5].u.torus.minor = 1;
+	d[6] = obj(NB_SHAPE_DISC); /* zero normal, zero radius */
+	d[7] = obj(NB_SHAPE_PLANE); /* zero normal */
+	d[8] = obj(NB_SHAPE_BOX); /* a point */
+	d[9] = obj(NB_SHAPE_CONE); /* nearly a cylinder */
+	d[9].u.cone.cap = nb_v3(0, 1, 0);
+	d[9].u.cone.base_radius = 1;
+	d[9].u.cone.cap_radius = 1 + 1e-12;
+	int bad = 0, total = 0;
+	double coords[5] = {-1, 0, 1, 0.5, 2};
+	for (int i = 0; i < 10; i++) {
+		nb_object_update_bbox(&d[i]);
+		bad += !(d[i].bbox.lo.x == d[i].bbox.lo.x && d[i].bbox.hi.z == d[i].bbox.hi.z);
+		for (int a = 0; a < 125; a++)
+			for (int axis = 0; axis < 6; axis++) {
+				nb_vec3 o = nb_v3(coords[a % 5], coords[a / 5 % 5], coords[a / 25]);
+				nb_vec3 dir = nb_v3(0, 0, 0);
+				double sgn = axis & 1 ? -1 : 1;
+				if (axis / 2 == 0)
+					dir.x = sgn;
+				else if (axis / 2 == 1)
+					dir.y = sgn;
+				else
+					dir.z = sgn;
+				struct nb_ray r = {nb_v3_sub(o, nb_v3_scale(dir, 5)), dir};
+				int n = hits(&d[i], r);
+				for (int h = 0; h < n; h++) {
+					nb_vec3 nn = nb_object_normal(&st.v[h]);
+					total++;
+					bad += !isfinite(st.v[h].t) || !isfinite(nn.x) || !isfinite(nn.y) ||
+					       !isfinite(nn.z);
+				}
+				(void)nb_object_inside(&d[i], o);
+			}
+	}
+	tap_ok(bad == 0, "degenerate shapes, axis rays: %d hits, all finite (%d bad)", total, bad);
+}
+
 static void test_stack(void)
 {
 	struct nb_isect_stack s;
@@ -590,6 +645,7 @@ int main(void)
 	test_torus();
 	test_bounds_and_points();
 	test_parity();
+	test_degenerate();
 	nb_isect_stack_release(&st);
 	return tap_done();
 }
