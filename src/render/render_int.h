@@ -15,10 +15,10 @@
 #include "scene/scene.h"
 #include "scene/shape.h"
 
-/* POV-Ray's distance tolerances: intersections nearer than NB_MIN_ISECT_DEPTH are ignored on
- * camera, reflected and refracted rays; shadow rays ignore hits nearer than
- * NB_SHADOW_TOLERANCE to either end. NB_EPSILON is POV-Ray's general "is zero" threshold. */
-#define NB_MIN_ISECT_DEPTH 1.0e-4
+/* POV-Ray's distance tolerances. The geometry (nb_bvh_first_hit) already ignores hits nearer
+ * than MIN_ISECT_DEPTH (1e-4) on camera, reflected and refracted rays and nearer than
+ * SMALL_TOLERANCE (1e-3) on shadow rays; shadow rays also ignore hits within
+ * NB_SHADOW_TOLERANCE of the light. NB_EPSILON is POV-Ray's general "is zero" threshold. */
 #define NB_SHADOW_TOLERANCE 1.0e-3
 #define NB_EPSILON 1.0e-10
 /* No intersection is farther than this (POV-Ray's BOUND_HUGE). */
@@ -79,10 +79,11 @@ void nb_tracer_release(struct nb_tracer *t);
 double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weight, int continued,
 		    struct nb_rgb *col, double *transm);
 
-/* Nearest hit with tmin < t < tmax (world units along the unit ray). `shadow` skips
- * no_shadow objects. Returns 1 and fills *hit (hit->t measured from ray->o), else 0. */
-int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmin, double tmax,
-		 int shadow, struct nb_isect *hit);
+/* Nearest hit before tmax (world units along the unit ray) beyond POV-Ray's minimum depth
+ * for the ray kind; `shadow` selects shadow-ray rules (no_shadow objects skipped). Returns 1
+ * and fills *hit, else 0 (also when out of memory, which sets t->status). */
+int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmax, int shadow,
+		 struct nb_isect *hit);
 
 /* Traces the mirror ray at p for the incident `path`, about `normal` (kept on the side of
  * `raw`, the geometric normal facing the incident ray), into *col. */

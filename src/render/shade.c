@@ -157,7 +157,9 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, nb_vec
 	struct nb_isect hit;
 
 	t->rays++;
-	while (nb_trace_hit(t, &ray, NB_SHADOW_TOLERANCE, depth - NB_SHADOW_TOLERANCE, 1, &hit)) {
+	/* Hits within NB_SHADOW_TOLERANCE of the light do not shadow (POV-Ray); the geometry
+	 * ignores those within it of the start. */
+	while (nb_trace_hit(t, &ray, depth - NB_SHADOW_TOLERANCE, 1, &hit)) {
 		struct nb_rgb through = nb_rgb_make(1, 1, 1);
 		for (const struct nb_texture *layer = texture_of(sc, hit.obj); layer; layer = layer->next)
 			through = rgb_mul(through, color_through(nb_pigment_eval(layer->pigment, hit.p)));

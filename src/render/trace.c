@@ -105,22 +105,16 @@ void nb_interiors_at(const struct nb_scene *scene, nb_vec3 p, struct nb_interior
 
 /* ---- intersection ---- */
 
-int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmin, double tmax,
-		 int shadow, struct nb_isect *hit)
+int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmax, int shadow,
+		 struct nb_isect *hit)
 {
-	if (!t->scene->bvh || tmax <= tmin)
+	if (!t->scene->bvh || !(tmax > 0.0))
 		return 0;
-	/* The geometry ignores hits nearer than its own small tolerance; moving the origin
-	 * forward by tmin gives POV-Ray's larger minimum distance without a second
-	 * parameter, and the distances are shifted back afterwards. */
-	struct nb_ray shifted = {nb_ray_at(ray, tmin), ray->d};
-	int found = nb_bvh_first_hit(t->scene->bvh, &shifted, tmax - tmin, shadow, hit, &t->stack);
+	int found = nb_bvh_first_hit(t->scene->bvh, ray, tmax, shadow, hit, &t->stack);
 	if (found < 0) {
 		t->status = NB_ERR_NOMEM;
 		return 0;
 	}
-	if (found)
-		hit->t += tmin;
 	return found;
 }
 
@@ -164,7 +158,7 @@ double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weig
 		return INFINITY;
 
 	struct nb_isect hit;
-	int found = nb_trace_hit(t, &path->ray, NB_MIN_ISECT_DEPTH, NB_BOUND_HUGE, 0, &hit);
+	int found = nb_trace_hit(t, &path->ray, NB_BOUND_HUGE, 0, &hit);
 	if (!continued)
 		t->level++;
 	if (found)
