@@ -490,22 +490,24 @@ static void test_include(void)
 		printf("# %s:%d:%d: %s\n", err.file, err.line, err.column, err.message);
 	if (!s)
 		return;
-	tap_ok(s->n_lights == 1 && s->n_objects == 2, "one light, two objects");
+	tap_ok(s->n_lights == 1 && s->n_objects == 3, "one light, three objects");
 	vec_is(s->camera.location, V(0, 1, -4), 0, "declared camera used");
-	if (s->n_objects == 2) {
-		struct nb_object *a = s->objects[0], *b = s->objects[1];
+	if (s->n_objects == 3) {
+		struct nb_object *a = s->objects[0], *c = s->objects[1], *b = s->objects[2];
 		vec_is(image(a, V(0, 0, 0)), V(0, 1, 0), 1e-12, "transform identifier on a copy");
-		/* POV-Ray's Link_Textures puts each new layer on top: Layered is B over A, and it
-		 * goes over the checker texture Ball already had. */
+		/* POV-Ray's Link_Textures puts each new texture on top of the ones before, the
+		 * checker texture Ball already had included. */
 		const struct nb_texture *t = a->texture;
 		tap_ok(t && t->next && t->next->next && !t->next->next->next, "three texture layers");
 		if (t && t->next && t->next->next) {
 			tap_ok(t->pigment->color.b == 1 && t->pigment->color.t == 0.5 && t->finish->phong == 0.9,
-			       "top layer: the last texture of the declaration, with its finish");
+			       "top layer: the last texture given, with its finish");
 			tap_ok(t->next->pigment->color.r == 1, "then the first one");
 			tap_ok(t->next->next->pigment->kind == NB_PIGMENT_CHECKER, "then the object's own texture");
 		}
 		tap_ok(a->interior && a->interior->ior == 1.5, "declared interior");
+		tap_ok(c->texture && c->texture->pigment->color.t == 0.5,
+		       "a #declare right after a texture's sees the texture");
 		tap_ok(b->kind == NB_SHAPE_SPHERE && b->texture->pigment->color.r == 1 &&
 		       b->texture->finish->phong_size == 60, "sphere { Ball ... } copies and modifies Ball");
 		vec_is(image(b, V(1, 0, 0)), V(2, 0, 0), 1e-12, "and scales it");

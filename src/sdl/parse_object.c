@@ -747,26 +747,18 @@ int nb_grammar_statement(struct nb_parser *p, const struct nb_token *t)
 	return add_item(p, &it);
 }
 
-static int declare_layered_texture(struct nb_parser *p, const struct nb_token *kw, struct nb_value *out)
+/* `#declare T = texture { A } texture { B }` stacks layers in POV-Ray. Seeing whether a
+ * second `texture` follows needs a look-ahead that does not carry out the next directive
+ * (POV-Ray holds #declare back while it parses a value): with nb_parser_peek the next
+ * `#declare` would run before T exists. Until parser.h offers such a peek, a declared
+ * texture has one layer and a second `texture` is reported where it stands. */
+static int declare_texture(struct nb_parser *p, const struct nb_token *kw, struct nb_value *out)
 {
-	struct nb_texture *tex = NULL, *layer;
-	struct nb_token t = *kw;
-	int rc;
-	/* `#declare T = texture { } texture { }` stacks layers like an object's textures. */
-	for (;;) {
-		if ((rc = nb_grammar_parse_texture(p, &t, &layer)))
-			return rc;
-		nb_grammar_texture_link(&tex, layer);
-		if ((rc = nb_parser_next(p, &t)))
-			return rc;
-		if (!nb_tok_is_kw(&t, "texture")) {
-			nb_parser_unget(p, &t);
-			break;
-		}
-	}
+	struct nb_texture *tex;
+	int rc = nb_grammar_parse_texture(p, kw, &tex);
 	out->kind = NB_VAL_TEXTURE;
 	out->ptr = tex;
-	return NB_OK;
+	return rc;
 }
 
 static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct nb_value *out, int *hit)
@@ -788,7 +780,7 @@ static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct
 		rc = nb_grammar_parse_finish(p, t, &f);
 		out->ptr = f;
 	} else if (nb_tok_is_kw(t, "texture")) {
-		rc = declare_layered_texture(p, t, out);
+		rc = declare_texture(p, t, out);
 	} else if (nb_tok_is_kw(t, "interior")) {
 		struct nb_interior *in = NULL;
 		out->kind = NB_VAL_INTERIOR;

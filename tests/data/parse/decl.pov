@@ -4,5 +4,6 @@ global_settings { assumed_gamma 1.0 }
 #include "objects.inc"
 camera { Cam }
 Lamp
-object { Ball transform Up texture { Layered } interior { Glassy } }
+object { Ball transform Up texture { Bottom } texture { Top } interior { Glassy } }
+object { Topped }
 sphere { Ball pigment { Red } finish { Shiny } scale 2 }
