@@ -96,6 +96,7 @@ check "no image after a parse error" '[ ! -e bad.png ] && [ -z "$(ls -A | grep "
 
 # ---- rendering: POV-Ray switches give the same bytes as nimbus's own options ----
 run render scene.pov -o own.png -W 40 -H 30
+cp err own.err
 check "render with -o -W -H exits 0" '[ $rc -eq 0 ] && [ -s own.png ]'
 check "summary line on stderr: pixels, time, rays/s and 'wrote own.png'" \
 	'grep -q "1200 pixels in .* s, .* M rays/s.*wrote own.png" err'
@@ -113,6 +114,18 @@ run render scene.pov -o v1.png -W 40 -H 30 --declare V=0.7 --quiet
 run +Iscene.pov +Ov2.png +W40 +H30 Declare=V=0.7
 check "--declare V=0.7 and Declare=V=0.7: same bytes" '[ $rc -eq 0 ] && cmp -s v1.png v2.png'
 check "the declaration changes the image" '! cmp -s v1.png own.png'
+
+# ---- progress bar: only on a terminal (script(1) provides one) ----
+if command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>&1; then
+	script -qec "'$NIMBUS' render scene.pov -o tty.png -W 64 -H 48" /dev/null >tty.log 2>&1
+	check "on a terminal: a progress bar reaching 100% on stderr" 'grep -q "\[=*\] 100%" tty.log'
+	check "on a terminal: the summary line after the bar" 'grep -q "wrote tty.png" tty.log'
+	script -qec "'$NIMBUS' render scene.pov -o tty.png -W 64 -H 48 --quiet" /dev/null >tty.log 2>&1
+	check "on a terminal with --quiet: no bar" '! grep -q "100%" tty.log'
+else
+	for t in 1 2 3; do n=$((n + 1)); echo "ok $n - progress bar # SKIP script(1) not available"; done
+fi
+check "off a terminal: no bar, just the summary" '! grep -q "%" own.err && [ "$(grep -c "" own.err)" -eq 2 ]'
 
 # ---- output names and formats ----
 mkdir sub
