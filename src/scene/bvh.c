@@ -244,23 +244,40 @@ void nb_bvh_free(struct nb_bvh *bvh)
 
 struct query {
 	const struct nb_ray *ray;
-	nb_vec3 inv_d;
+	nb_vec3 inv_d;   /* 1/d, with zero components replaced by +-1e300 */
+	int neg[3];      /* direction component negative: enter through the high face */
 	double best, min_depth;
 	int shadow, found;
 	struct nb_isect *hit;
 	struct nb_isect_stack *st;
 };
 
-/* Entry distance of the ray into b within [0, q->best], or INFINITY when it misses. */
+/* A finite stand-in for 1/0: with it a box face exactly through the origin of an
+ * axis-parallel ray gives t = 0 instead of NaN. Boxes here are padded, so such a face is
+ * never the exact boundary of a shape. */
+static double safe_inverse(double d)
+{
+	double inv = 1.0 / d;
+	return isinf(inv) ? copysign(1e300, inv) : inv;
+}
+
+static double max2(double a, double b) { return a > b ? a : b; }
+static double min2(double a, double b) { return a < b ? a : b; }
+
+/* Entry distance of the ray into b within [0, q->best], or INFINITY when it misses: the
+ * slab test with each axis's near face chosen by the direction's sign. */
 static double enter(const struct query *q, const struct nb_bbox *b)
 {
-	double tmin = 0.0, tmax = q->best;
 	const nb_vec3 o = q->ray->o, id = q->inv_d;
-	if (!nb_slab(b->lo.x, b->hi.x, o.x, id.x, &tmin, &tmax) ||
-	    !nb_slab(b->lo.y, b->hi.y, o.y, id.y, &tmin, &tmax) ||
-	    !nb_slab(b->lo.z, b->hi.z, o.z, id.z, &tmin, &tmax))
-		return INFINITY;
-	return tmin;
+	double nx = ((q->neg[0] ? b->hi.x : b->lo.x) - o.x) * id.x;
+	double fx = ((q->neg[0] ? b->lo.x : b->hi.x) - o.x) * id.x;
+	double ny = ((q->neg[1] ? b->hi.y : b->lo.y) - o.y) * id.y;
+	double fy = ((q->neg[1] ? b->lo.y : b->hi.y) - o.y) * id.y;
+	double nz = ((q->neg[2] ? b->hi.z : b->lo.z) - o.z) * id.z;
+	double fz = ((q->neg[2] ? b->lo.z : b->hi.z) - o.z) * id.z;
+	double tmin = max2(max2(nx, ny), max2(nz, 0.0));
+	double tmax = min2(min2(fx, fy), min2(fz, q->best));
+	return tmin <= tmax ? tmin : INFINITY;
 }
 
 static int test_entry(struct query *q, const struct entry *e)
@@ -268,7 +285,7 @@ static int test_entry(struct query *q, const struct entry *e)
 	if (q->shadow && e->no_shadow)
 		return 0;
 	/* Leaves hold several objects; their own boxes spare the costlier tests. */
-	if (!nb_bbox_hit(&e->box, q->ray->o, q->inv_d, 0.0, q->best))
+	if (enter(q, &e->box) == INFINITY)
 		return 0;
 	struct nb_isect_stack *st = q->st;
 	int base = st->n;
@@ -338,7 +355,7 @@ int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double 
 {
 	struct query q = {
 		.ray = ray,
-		.inv_d = nb_shape_inv_dir(ray->d),
+		.inv_d = nb_v3(safe_inverse(ray->d.x), safe_inverse(ray->d.y), safe_inverse(ray->d.z)),
 		.best = tmax,
 		.min_depth = shadow_ray ? NB_SMALL_TOLERANCE : NB_MIN_ISECT_DEPTH,
 		.shadow = shadow_ray,
@@ -346,6 +363,9 @@ int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double 
 		.hit = hit,
 		.st = st,
 	};
+	q.neg[0] = q.inv_d.x < 0;
+	q.neg[1] = q.inv_d.y < 0;
+	q.neg[2] = q.inv_d.z < 0;
 	/* Unbounded objects first: a plane under the scene often bounds the search. */
 	for (int i = 0; i < bvh->n_infinite; i++)
 		if (test_entry(&q, &bvh->infinite[i]) < 0)
