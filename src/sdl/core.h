@@ -22,8 +22,8 @@ enum {
 };
 
 /* A #while loop may run this many times each time it is entered: far more than a scene
- * needs, few enough that `#while (1) #end` fails in seconds instead of hanging. */
-#define NB_MAX_LOOP_ITERATIONS 2000000L
+ * needs, few enough that `#while (1) #end` fails in about a second instead of hanging. */
+#define NB_MAX_LOOP_ITERATIONS 1000000L
 
 enum nb_cond_kind {
 	NB_COND_IF,   /* running the taken branch of #if/#ifdef/#ifndef/#elseif */
@@ -62,6 +62,7 @@ struct nb_core {
 	double version;         /* language version, e.g. 3.7 (a whole number of hundredths) */
 	int version_given;      /* a #version was seen */
 	int no_directives;      /* >0: '#' is returned as a token (inside #if (...) etc.) */
+	long max_iterations;    /* per #while entry; NB_MAX_LOOP_ITERATIONS (tests lower it) */
 	int nesting;
 };
 

@@ -219,7 +219,7 @@ static int do_end(struct nb_parser *p, const struct nb_token *at)
 	if (k->file != c->n_files - 1 || c->files[k->file].src != k->loop.src)
 		return nb_parser_error(p, at, NB_ERR_PARSE,
 				       "#while loop did not end in file where it started.");
-	if (++k->iterations >= NB_MAX_LOOP_ITERATIONS) {
+	if (++k->iterations >= c->max_iterations) {
 		struct nb_token w = {.pos = k->pos};
 		return nb_parser_error(p, &w, NB_ERR_PARSE,
 				       "#while loop ran %ld times; stopped as a runaway loop.",

@@ -244,6 +244,7 @@ int nb_parser_init(struct nb_parser *p, struct nb_scene *scene, const char *text
 	else
 		nb_parse_options_init(&c->opts);
 	c->version = 3.7;
+	c->max_iterations = NB_MAX_LOOP_ITERATIONS;
 	if (nb_strtab_init(&c->strs, &c->arena) || nb_symtab_init(&c->syms, &c->arena))
 		return nomem(p);
 	char *copy = copy_text(text, len);
@@ -439,6 +440,8 @@ static int take_token(struct nb_parser *p, struct nb_token *t)
 	struct nb_core *c = nb_core_of(p);
 	if (c->n_pending > 0) {
 		*t = c->pending[--c->n_pending];
+		/* Looked up again: a #declare may have run since it was read ahead. */
+		nb_core_resolve(p, t);
 		return NB_OK;
 	}
 	int s = nb_core_lex(p, t, NB_LEX_NORMAL);
