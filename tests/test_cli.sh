@@ -142,6 +142,14 @@ run +Iscene.pov +W16 +H12 +FE --quiet
 check "+FE: OpenEXR scene.exr" '[ $rc -eq 0 ] && [ "$(od -An -tx1 -N4 scene.exr | tr -d " ")" = "762f3101" ]'
 run render scene.pov -o f32.exr -W 16 -H 12 --exr-float --quiet
 check "-o x.exr --exr-float writes OpenEXR" '[ $rc -eq 0 ] && [ -s f32.exr ]'
+# gAMA chunk: 100000/File_Gamma, the sRGB default being 45455 with an sRGB chunk.
+gama() { od -An -tx1 -v "$1" | tr -d ' \n' | grep -o "67414d41........" | cut -c9-; }
+run +Iscene.pov +Olin.png +W16 +H12 +FN16 File_Gamma=1.0 --quiet
+check "File_Gamma=1.0: linear file, gAMA 100000" '[ $rc -eq 0 ] && [ "$(gama lin.png)" = "000186a0" ]'
+run render scene.pov -o g18.png -W 16 -H 12 --file-gamma 1.8 --quiet
+check "--file-gamma 1.8: gAMA 55556" '[ $rc -eq 0 ] && [ "$(gama g18.png)" = "0000d904" ]'
+check "default: gAMA 45455" '[ "$(gama own.png)" = "0000b18f" ]'
+expect_fail 2 "File_Gamma: '-1' is not a positive number" "File_Gamma=-1 rejected" +Iscene.pov File_Gamma=-1
 expect_fail 2 "is an OpenEXR name but PNG output" "+FN with a .exr name rejected" +Iscene.pov +FN -ox.exr
 
 # ---- compare ----

@@ -213,6 +213,20 @@ static int check_render(const struct nb_cli_options *o, struct nb_render_options
 	return r;
 }
 
+/* POV-Ray's File_Gamma replaces the file curve but keeps the working space; a pre-3.7
+ * scene without assumed_gamma ignores it (measured: its values are written unchanged). */
+static void apply_file_gamma(struct nb_encoding *enc, double file_gamma)
+{
+	if (file_gamma == 0.0 || enc->mode == NB_GAMMA_NONE)
+		return;
+	if (file_gamma < 0.0) {
+		enc->mode = NB_GAMMA_SRGB;
+	} else {
+		enc->mode = NB_GAMMA_POWER;
+		enc->file_gamma = file_gamma;
+	}
+}
+
 static int render(const struct nb_cli_options *o)
 {
 	struct nb_render_options ro;
@@ -255,6 +269,7 @@ static int render(const struct nb_cli_options *o)
 	nb_cli_progress_finish(&bar);
 	if (status == NB_OK) {
 		struct nb_encoding enc = nb_scene_encoding(scene);
+		apply_file_gamma(&enc, o->file_gamma);
 		status = nb_image_write(img, out, bits, o->alpha, &enc, &err);
 	}
 	nb_image_free(img);

@@ -111,6 +111,20 @@ static int set_format(struct parser *p, const char *spec)
 		    "OpenEXR)", spec, spec[0]);
 }
 
+/* File_Gamma=x: a positive number or "sRGB". */
+static int set_file_gamma(struct parser *p, const char *v)
+{
+	double g;
+	if (!strcasecmp(v, "srgb")) {
+		p->o->file_gamma = -1.0;
+		return 0;
+	}
+	if (parse_double(v, &g) != 0 || !(g > 0.0))
+		return fail(p, "File_Gamma: '%s' is not a positive number or sRGB", v);
+	p->o->file_gamma = g;
+	return 0;
+}
+
 static int is_on(const char *v)
 {
 	return !strcasecmp(v, "on") || !strcasecmp(v, "true") || !strcasecmp(v, "yes") ||
@@ -205,6 +219,8 @@ static int ini_option(struct parser *p, const char *arg, const char *eq)
 		return set_format(p, v);
 	if (KEY("Bits_Per_Color"))
 		return set_int(p, "Bits_Per_Color", v, &o->bits);
+	if (KEY("File_Gamma"))
+		return set_file_gamma(p, v);
 	if (KEY("Clock"))
 		return parse_double(v, &o->clock) == 0 ? 0 : fail(p, "Clock: bad value '%s'", v);
 	if (KEY("Display") || KEY("Pause_When_Done") || KEY("Verbose") || KEY("All_Console"))
@@ -275,6 +291,8 @@ static int own_option(struct parser *p, const char *arg)
 		return set_int(p, "--threads", v, &o->threads) == 0 ? 1 : -1;
 	if (WITH_VALUE("--bits"))
 		return set_int(p, "--bits", v, &o->bits) == 0 ? 1 : -1;
+	if (WITH_VALUE("--file-gamma"))
+		return set_file_gamma(p, v) == 0 ? 1 : -1;
 	if (WITH_VALUE("--clock"))
 		return parse_double(v, &o->clock) == 0 ? 1 : fail(p, "--clock: bad value '%s'", v);
 	if (matches(arg, "-L") || matches(arg, "--include")) {
@@ -416,13 +434,16 @@ void nb_cli_usage(FILE *out)
 		"      --bits N         8 or 16 for PNG (+FN8, +FN16); 16 or 32 for EXR\n"
 		"      --alpha          write an alpha channel (+UA; -UA turns it off)\n"
 		"      --exr-float      32-bit float EXR channels instead of half (+FE32)\n"
+		"      --file-gamma G   encode PNG with gamma G or sRGB (File_Gamma=G); default:\n"
+		"                       sRGB; 1.0 writes linear values\n"
 		"      --clock T        value of `clock` (+KT); default 0\n"
 		"  -q, --quiet          no progress bar and no summary line\n"
 		"  -h, --help           this help\n"
 		"  -V, --version        the version\n"
 		"\n"
-		"POV-Ray switches: +I +O +W +H +L +WT +K +UA/-UA +FN[8|16] +FE, INI keys such\n"
-		"as Width=N or Declare=N=V; +D/-D, -A, +GA/-GA, +P/-P are accepted and ignored.\n"
+		"POV-Ray switches: +I +O +W +H +L +WT +K +UA/-UA +FN[8|16] +FE, and INI keys\n"
+		"such as Width=N, File_Gamma=G or Declare=N=V; +D/-D, -A, +GA/-GA and +P/-P\n"
+		"are accepted and ignored.\n"
 		"The image is %dx%d unless a size is given (nimbus reads no povray.ini).\n"
 		"\n"
 		"compare prints `PSNR <dB> dB` over the RGB channels of two PNG or EXR images and\n"

@@ -40,6 +40,10 @@ struct nb_cli_options {
 	int alpha;          /* +UA */
 	int quiet;
 	double clock;       /* +K */
+	/* File_Gamma: 0 = the scene's own (sRGB by default), < 0 = the sRGB curve, > 0 = a
+	 * power curve with that gamma. Like POV-Ray, it does not apply to pre-3.7 scenes
+	 * without assumed_gamma, whose values are written unchanged. */
+	double file_gamma;
 	const char **include_dirs; /* owned array of pointers into argv */
 	int n_include_dirs;
 	const char **declares;     /* owned array of "NAME=VALUE" pointers into argv */
