@@ -31,7 +31,7 @@ void nb_isect_stack_release(struct nb_isect_stack *s);
 int nb_isect_stack_push(struct nb_isect_stack *s, const struct nb_isect *i);
 
 /* Pushes every intersection of `ray` with `obj` with NB_DEPTH_TOLERANCE < t < tmax onto
- * `st`, in no particular order; CSG nodes push only the surviving surfaces of their children.
+ * `st`, in no particular order (the torus drops depths below 1e-4, as POV-Ray does); CSG nodes push only the surviving surfaces of their children.
  * Returns the number pushed, or -1 when out of memory. */
 int nb_object_intersect(const struct nb_object *obj, const struct nb_ray *ray, double tmax,
 			struct nb_isect_stack *st);
@@ -40,7 +40,8 @@ int nb_object_intersect(const struct nb_object *obj, const struct nb_ray *ray, d
 int nb_object_inside(const struct nb_object *obj, nb_vec3 p);
 
 /* Unit world-space surface normal at an intersection, pointing out of the primitive (into
- * the primitive when it is `inverse`). */
+ * the primitive when it is effectively inverted: its own `inverse`, or a subtracted child of
+ * a difference). */
 nb_vec3 nb_object_normal(const struct nb_isect *hit);
 
 /* Recomputes obj->bbox (and its children's) in world space; infinite objects (planes, and
@@ -52,8 +53,14 @@ void nb_object_update_bbox(struct nb_object *obj);
 struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n);
 void nb_bvh_free(struct nb_bvh *bvh);
 
-/* Closest intersection with t in (NB_DEPTH_TOLERANCE, tmax). With `shadow_ray` set, objects
- * marked no_shadow are skipped. Returns 1 and fills *hit when found, 0 when not, -1 when out
+/* POV-Ray's floors for the first hit: camera, reflected and refracted rays take the closest
+ * t >= NB_MIN_ISECT_DEPTH; shadow rays take t > NB_SMALL_TOLERANCE. */
+#define NB_MIN_ISECT_DEPTH 1e-4
+#define NB_SMALL_TOLERANCE 1e-3
+
+/* Closest intersection with t < tmax above the floor above (NB_SMALL_TOLERANCE when
+ * `shadow_ray`, else NB_MIN_ISECT_DEPTH). With `shadow_ray` set, objects marked no_shadow
+ * are skipped. Returns 1 and fills *hit when found, 0 when not, -1 when out
  * of memory. `st` is scratch. */
 int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double tmax,
 		     int shadow_ray, struct nb_isect *hit, struct nb_isect_stack *st);
