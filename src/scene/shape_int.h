@@ -21,13 +21,10 @@
 
 #include "scene/shape.h"
 
-/* POV-Ray's constants (frame.h / configcore.h of 3.7): a "small value", the largest distance
- * that counts as a hit, and the depth below which the closest hit of an object is ignored
- * (SMALL_TOLERANCE is that floor for shadow rays). */
+/* POV-Ray's constants (frame.h / configcore.h of 3.7): a "small value" and the largest
+ * distance that counts as a hit. The first-hit floors are in shape.h. */
 #define NB_EPSILON 1.0e-10
 #define NB_MAX_DISTANCE 1.0e7
-#define NB_MIN_ISECT_DEPTH 1.0e-4
-#define NB_SMALL_TOLERANCE 1.0e-3
 /* Bounds larger than this on any axis are treated as infinite (POV's CRITICAL_LENGTH). */
 #define NB_CRITICAL_LENGTH 1.0e6
 
