@@ -56,6 +56,7 @@ struct nb_tracer {
 	int max_level;      /* max_trace_level */
 	double adc_bailout;
 	int status;         /* NB_OK, or NB_ERR_NOMEM once the stack could not grow */
+	int alpha;          /* colours as POV-Ray computes them with +UA (see trace.c, sky) */
 };
 
 /* ---- camera.c ---- */
@@ -69,7 +70,9 @@ void nb_camera_ray(const struct nb_camera *cam, int width, int height, double x,
 
 /* ---- trace.c ---- */
 
-void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene);
+/* `alpha` selects POV-Ray's +UA colours, which differ only where the background has filter
+ * or transmit; the transmittance (film alpha) is the +UA one either way. */
+void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene, int alpha);
 void nb_tracer_release(struct nb_tracer *t);
 
 /* Traces `path` and returns the distance to the first hit (INFINITY when it misses). *col is

@@ -10,9 +10,10 @@ static const struct nb_interior default_interior = {.ior = 1.0};
 /* POV-Ray's greyscale weights (colour.h), used for transmittance. */
 static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
 
-void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene)
+void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene, int alpha)
 {
 	t->scene = scene;
+	t->alpha = alpha;
 	nb_isect_stack_init(&t->stack);
 	t->rays = 0;
 	t->level = 0;
@@ -120,29 +121,37 @@ int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmax, int
 
 /* ---- background ---- */
 
-/* The background, as measured with POV-Ray 3.7 (no sky_sphere), with and without +UA:
- * - #version 3.7: the colour seen is the background's rgb scaled by (1 - transmit), its
- *   filter playing no part; with +UA a camera or transmitted ray sees the transmittance
- *   greyscale(rgb*filter + transmit), and rays below a reflection see none.
- * - older versions: the colour is the background's rgb unscaled; with +UA camera and
- *   transmitted rays see full transmittance, reflected rays the background's transmit. */
+/* The background, as measured with POV-Ray 3.7 (no sky_sphere), with and without +UA.
+ * #version 3.7:
+ * - without +UA the colour is the background's rgb scaled by (1 - transmit), its filter
+ *   playing no part, on every ray;
+ * - with +UA camera and transmitted rays see rgb * (1 - filter - transmit) and the
+ *   transmittance greyscale(rgb*filter + transmit); rays below a reflection see the plain rgb
+ *   and no transmittance.
+ * Older versions: the rgb unscaled; with +UA camera and transmitted rays see black and full
+ * transmittance, reflected rays the rgb and the background's transmit.
+ * Without +UA the transmittance returned is still the +UA one, so the film's alpha is what
+ * POV-Ray would write. */
 static void sky(const struct nb_tracer *t, const struct nb_path *path, struct nb_rgb *col,
 		double *transm)
 {
 	const struct nb_color *bg = &t->scene->background;
+	const int direct = !path->below_reflection;
 	if (lround(t->scene->language_version * 100.0) < 370) {
 		*col = nb_rgb_make(bg->r, bg->g, bg->b);
-		*transm = path->below_reflection ? bg->t : 1.0;
+		*transm = direct ? 1.0 : bg->t;
+		if (t->alpha && direct)
+			*col = nb_rgb_make(0, 0, 0);
 		return;
 	}
-	double k = 1.0 - bg->t;
+	double k = t->alpha ? (direct ? 1.0 - bg->f - bg->t : 1.0) : 1.0 - bg->t;
 	*col = nb_rgb_make(bg->r * k, bg->g * k, bg->b * k);
-	if (path->below_reflection) {
-		*transm = 0.0;
-	} else {
+	if (direct) {
 		struct nb_rgb through = nb_rgb_make(bg->r * bg->f + bg->t, bg->g * bg->f + bg->t,
 						    bg->b * bg->f + bg->t);
 		*transm = fmin(1.0, fabs(grey(through)));
+	} else {
+		*transm = 0.0;
 	}
 }
 
