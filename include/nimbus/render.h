@@ -24,6 +24,8 @@ struct nb_render_options {
 	int width, height; /* image size in pixels, >= 1 */
 	int threads;       /* 0 = one per core */
 	int tile_size;     /* edge of a square tile in pixels, 0 = default (32) */
+	int alpha;         /* compute colours as POV-Ray does with +UA (alpha written): the
+	                      background and see-through pixels then keep their filter part */
 	nb_progress_fn progress; /* may be NULL */
 	void *progress_user;
 };

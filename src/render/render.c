@@ -164,7 +164,7 @@ static int run_workers(struct job *job, int n_threads, struct nb_render_stats *s
 	for (int i = 0; i < n_threads; i++) {
 		workers[i].job = job;
 		/* nimbus/render.h has no alpha option yet: colours are POV-Ray's without +UA. */
-		nb_tracer_init(&workers[i].tracer, job->scene, 0);
+		nb_tracer_init(&workers[i].tracer, job->scene, job->opts->alpha);
 	}
 	for (int i = 1; i < n_threads; i++) {
 		if (pthread_create(&workers[i].thread, NULL, work, &workers[i]) != 0)

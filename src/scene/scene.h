@@ -25,7 +25,9 @@ struct nb_pigment {
 	enum nb_pigment_kind kind;
 	struct nb_color color;            /* NB_PIGMENT_SOLID */
 	struct nb_pigment *sub[2];        /* NB_PIGMENT_CHECKER: the two block pigments */
-	const struct nb_transform *trans; /* pattern space from world: apply inverse; NULL = none */
+	const struct nb_transform *trans; /* pattern space from world: apply inverse; NULL = none.
+	                                     A checker's block pigments are world-relative too,
+	                                     with the checker's transforms composed in. */
 };
 
 struct nb_finish {
@@ -36,7 +38,8 @@ struct nb_finish {
 	double phong;            /* default 0 */
 	double phong_size;       /* default 40 */
 	double specular;         /* default 0 */
-	double roughness;        /* default 0.05 */
+	double roughness;        /* default 0.05, as written; the renderer uses 1/roughness and
+	                            0 gives exponent 0, as in POV-Ray */
 	double metallic;         /* 0..1, default 0 */
 	struct nb_rgb reflection_min; /* `reflection c` sets min = max = c; default 0 */
 	struct nb_rgb reflection_max;
