@@ -201,6 +201,7 @@ static int check_render(const struct nb_cli_options *o, struct nb_render_options
 	ro->width = o->width;
 	ro->height = o->height;
 	ro->threads = o->threads;
+	ro->alpha = o->alpha; /* +UA changes the colours too, not only the file's channels */
 	if (nb_render_check(ro, &err) != NB_OK) {
 		fprintf(stderr, "nimbus: %s\n", err.message[0] ? err.message : "bad render options");
 		return EXIT_USAGE;
