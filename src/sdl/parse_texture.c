@@ -154,6 +154,10 @@ void nb_grammar_describe(const struct nb_token *t, char *buf, size_t n)
 			snprintf(buf, n, ">=");
 		else if (t->punct == NB_PUNCT_NE)
 			snprintf(buf, n, "!=");
+		else if (t->punct == ',')
+			snprintf(buf, n, ", "); /* POV-Ray's own spelling */
+		else if (t->punct == '.')
+			snprintf(buf, n, ". (period)");
 		else
 			snprintf(buf, n, "%c", t->punct);
 		break;
@@ -191,9 +195,7 @@ int nb_grammar_end(struct nb_parser *p, const struct nb_token *kw)
 
 int nb_grammar_expected(struct nb_parser *p, const char *what, const struct nb_token *found)
 {
-	char desc[128];
-	nb_grammar_describe(found, desc, sizeof desc);
-	return nb_grammar_error(p, found, NB_ERR_PARSE, "Expected '%s', %s found instead", what, desc);
+	return nb_parser_expected(p, found, what);
 }
 
 int nb_grammar_comma(struct nb_parser *p)
