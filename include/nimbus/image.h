@@ -18,7 +18,8 @@ extern "C" {
 struct nb_image {
 	int width;
 	int height;
-	float *rgba;  /* width*height*4 floats, RGBA interleaved; owned by the image */
+	float *rgba;  /* width*height*4 floats, RGBA interleaved, colour premultiplied by alpha
+	                 (as POV-Ray's film and OpenEXR hold it); owned by the image */
 	float *depth; /* width*height floats or NULL; owned by the image */
 };
 
@@ -45,16 +46,19 @@ struct nb_encoding {
 /* The encoding a 3.7 scene gets by default: linear working space, sRGB file. */
 struct nb_encoding nb_encoding_default(void);
 
-/* Encodes one working-space channel value to [0,1] file space (clipped). */
+/* Encodes one working-space channel value to [0,1] file space (clipped). Computed in single
+ * precision, as POV-Ray does, so 16-bit codes match its files exactly. */
 double nb_encoding_apply(const struct nb_encoding *enc, double v);
 
 /* Writes `img` as PNG with 8 or 16 bits per channel, RGB or (with_alpha) RGBA, encoded with
- * `enc`, with gAMA/sRGB chunks as POV-Ray writes them. Integer rounding is to nearest. */
+ * `enc`, with gAMA/sRGB chunks as POV-Ray writes them. Integer rounding is to nearest.
+ * With alpha the file holds rgb/alpha (alpha 0 taken as 1e-6) and alpha itself unencoded,
+ * as POV-Ray's +UA; without alpha, rgb is written as it is (POV-Ray's -UA). */
 int nb_image_write_png(const struct nb_image *img, const char *path, int bits, int with_alpha,
 		       const struct nb_encoding *enc, struct nb_error *err);
 
-/* Writes `img` as OpenEXR, linear RGBA (+ Z when img->depth), half (use_float = 0) or float
- * channels, ZIP compressed. Returns NB_ERR_UNSUPPORTED if built without OpenEXR. */
+/* Writes `img` as OpenEXR, linear RGBA (+ Z when img->depth, always float), half
+ * (use_float = 0) or float channels, ZIP compressed. Returns NB_ERR_UNSUPPORTED if built without OpenEXR. */
 int nb_image_write_exr(const struct nb_image *img, const char *path, int use_float,
 		       struct nb_error *err);
 
@@ -65,13 +69,15 @@ int nb_image_read_png(const char *path, struct nb_image **out, struct nb_error *
 /* Reads an OpenEXR file's R, G, B, A (A = 1 if absent) and Z (if present) channels. */
 int nb_image_read_exr(const char *path, struct nb_image **out, struct nb_error *err);
 
-/* Writes by file extension (".png" or ".exr", case-insensitive). */
+/* Writes by file extension (".png" or ".exr", case-insensitive). bits 0 means the default
+ * (8 for PNG, half for EXR); for EXR 16 means half and 32 float, and with_alpha is ignored
+ * (EXR always holds RGBA). */
 int nb_image_write(const struct nb_image *img, const char *path, int bits, int with_alpha,
 		   const struct nb_encoding *enc, struct nb_error *err);
 
 /* Peak signal-to-noise ratio in dB between the RGB channels of two images of equal size,
- * for values quantised to `bits` (peak = 1.0). Returns INFINITY for identical images and a
- * negative value when the sizes differ. */
+ * over the stored values (file values for a PNG read back), peak 1.0. Returns INFINITY for
+ * identical images, NaN if an input is NaN, and a negative value when the sizes differ. */
 double nb_image_psnr(const struct nb_image *a, const struct nb_image *b);
 
 #ifdef __cplusplus
