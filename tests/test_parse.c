@@ -247,6 +247,35 @@ out:
 	nb_scene_free(s);
 }
 
+/* POV-Ray's Parse_Object_Id: any object block may start with an object identifier, and a
+ * declared light is an object too. */
+static void test_identifiers(void)
+{
+	struct nb_scene *s = ok_scene(
+		"#declare B = box { -1, 1 }\n"
+		"#declare L = light_source { <0,5,0>, rgb 1 spotlight point_at 0 }\n"
+		"sphere { B translate x }\n"
+		"object { L translate <1,0,0> }\n"
+		"light_source { L rotate z*90 }\n"
+		"L\n"
+		"union { object { B } L scale 2 }\n", "identifiers as objects");
+	if (!s)
+		return;
+	tap_ok(s->n_objects == 2 && s->n_lights == 4, "two objects, four lights (got %d, %d)", s->n_objects,
+	       s->n_lights);
+	if (s->n_objects == 2 && s->n_lights == 4) {
+		tap_ok(s->objects[0]->kind == NB_SHAPE_BOX, "sphere { B ... } is a copy of the box B");
+		vec_is(image(s->objects[0], V(0, 0, 0)), V(1, 0, 0), 1e-12, "modified by what follows");
+		vec_is(s->lights[0]->location, V(1, 5, 0), 1e-12, "object { L translate x }");
+		vec_is(s->lights[0]->point_at, V(1, 0, 0), 1e-12, "point_at moves with it");
+		vec_is(s->lights[1]->location, V(-5, 0, 0), 1e-12, "light_source { L rotate z*90 }");
+		vec_is(s->lights[2]->location, V(0, 5, 0), 1e-12, "bare L is a copy, unmodified");
+		vec_is(s->lights[3]->location, V(0, 10, 0), 1e-12, "L in a union scaled with it");
+		tap_ok(s->lights[3]->kind == NB_LIGHT_SPOT, "copies keep the spotlight");
+	}
+	nb_scene_free(s);
+}
+
 static void test_flags(void)
 {
 	struct nb_scene *s = ok_scene(
@@ -476,6 +505,9 @@ static void test_errors(void)
 	fails("global_settings { noise_generator 4 }\n", NB_ERR_PARSE, 1, 19,
 	      "Value for noise_generator in global_settings must be 1, 2, or 3.");
 	fails("object { }\n", NB_ERR_PARSE, 1, 10, "Expected 'object', } found instead");
+	/* povray 3.7.0 agrees: an identifier first in a CSG is the object being modified. */
+	fails("#declare B = box { -1, 1 }\n#declare L = light_source { 0, 1 }\nunion { B L }\n", NB_ERR_PARSE, 3, 11,
+	      "No matching } in 'union', object identifier found instead");
 }
 
 /* Declarations from an include file (tests/data/parse/objects.inc), used and modified. */
@@ -531,6 +563,7 @@ int main(void)
 	test_pigment_order();
 	test_csg();
 	test_declare_copy();
+	test_identifiers();
 	test_flags();
 	test_finish();
 	test_camera();
