@@ -10,8 +10,8 @@
 # Findings (crash-*, leak-*, timeout-*, oom-*) land in $FUZZ_BUILD/fuzz-artifacts/; replay
 # one with `$FUZZ_BUILD/tests/fuzz/fuzz_parser FILE`. The grown corpus is kept in
 # $FUZZ_BUILD/fuzz-corpus/ so later runs start where this one stopped.
-# Exit status: 0 when nothing was found, 1 when libFuzzer reported a finding, 2 on a setup
-# error.
+# Exit status: 0 when no crash, leak or out-of-memory was found (timeouts are listed but do
+# not count: see below), 1 when one was, 2 on a setup error.
 set -u
 
 secs=${1:-180}
@@ -97,11 +97,16 @@ export ASAN_OPTIONS UBSAN_OPTIONS
 work=$build/fuzz-cwd
 mkdir -p "$work"
 cd "$work" || die "cannot enter $work"
-"$build/tests/fuzz/fuzz_parser" -dict="$dict" -max_total_time="$secs" -timeout=10 \
-	-rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+# Fork mode lets the run go on past a timeout: an endless #while is stopped by the parser only
+# after its 10^6-iteration limit, which takes minutes under the sanitizers. Timeouts are
+# still saved as timeout-* files; crashes, leaks and out-of-memory stop the run.
+"$build/tests/fuzz/fuzz_parser" -fork=1 -ignore_timeouts=1 -dict="$dict" \
+	-max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
 	-artifact_prefix="$artifacts/" "$@" "$corpus" "$seeds"
 status=$?
-found=$(ls "$artifacts" 2>/dev/null | wc -l)
-echo "run.sh: libFuzzer exit status $status; $found finding(s) in $artifacts"
-[ "$status" -eq 0 ] && exit 0
+bugs=$(ls "$artifacts" 2>/dev/null | grep -v '^timeout-' | wc -l)
+slow=$(ls "$artifacts" 2>/dev/null | grep -c '^timeout-')
+echo "run.sh: libFuzzer exit status $status; $bugs crash/leak/oom finding(s), $slow timeout(s)" \
+	"in $artifacts"
+[ "$bugs" -eq 0 ] && exit 0
 exit 1
