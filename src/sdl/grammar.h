@@ -28,11 +28,11 @@ struct nb_grammar_object {
 	struct nb_object obj;
 	int hollow_set;   /* `hollow` was given (POV's HOLLOW_SET_FLAG): a CSG's hollow skips it */
 	int split_union;  /* `split_union` (default on): a top-level union is split into children */
-	int cap;          /* capacity of obj.u.csg.children */
 	/* Light sources among the CSG's children, nested CSGs' included. They are transformed
-	 * with the CSG and join the scene when the object reaches the top level. */
+	 * with the CSG and join the scene when the object reaches the top level. Arrays here
+	 * (and obj.u.csg.children) grow by doubling with no stored capacity: see grow_array. */
 	struct nb_light **lights;
-	int n_lights, lights_cap;
+	int n_lights;
 };
 
 /* A camera as POV-Ray keeps it between statements (#declare, `camera { ID ... }`): the

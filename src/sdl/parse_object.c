@@ -387,7 +387,6 @@ static int parse_open(struct nb_parser *p, int *open)
 
 static int sphere_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
 {
-	(void)kw;
 	int rc = nb_expr_vector(p, &o->u.sphere.center);
 	if (!rc && !(rc = nb_grammar_comma(p)))
 		rc = nb_expr_float(p, &o->u.sphere.radius);
@@ -396,7 +395,6 @@ static int sphere_params(struct nb_parser *p, const struct nb_token *kw, struct 
 
 static int box_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
 {
-	(void)kw;
 	nb_vec3 a, b;
 	int rc = nb_expr_vector(p, &a);
 	if (rc || (rc = nb_grammar_comma(p)) || (rc = nb_expr_vector(p, &b)))
@@ -464,7 +462,6 @@ static int cone_params(struct nb_parser *p, const struct nb_token *kw, struct nb
 
 static int disc_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
 {
-	(void)kw;
 	int yes, rc = nb_expr_vector(p, &o->u.disc.center);
 	if (rc || (rc = nb_grammar_comma(p)) || (rc = nb_expr_vector(p, &o->u.disc.normal)) ||
 	    (rc = nb_grammar_comma(p)) || (rc = nb_expr_float(p, &o->u.disc.radius)) ||
@@ -476,7 +473,6 @@ static int disc_params(struct nb_parser *p, const struct nb_token *kw, struct nb
 
 static int torus_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
 {
-	(void)kw;
 	/* Stored as written: POV-Ray 3.7.0 accepts negative radii without comment. */
 	int rc = nb_expr_float(p, &o->u.torus.major);
 	if (!rc && !(rc = nb_grammar_comma(p)))
