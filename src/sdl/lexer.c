@@ -151,9 +151,9 @@ void nb_lexer_init(struct nb_lexer *lx, const struct nb_source *src)
 	lx->pos = 0;
 	lx->line = 1;
 	lx->col = 1;
-	/* A UTF-8 byte-order mark is not part of the scene (POV-Ray skips it too). */
-	if (src->len >= 3 && memcmp(src->text, "\xEF\xBB\xBF", 3) == 0)
-		lx->pos = 3;
+	/* POV-Ray skips bytes above 127 at the very start (a UTF-8 byte-order mark). */
+	while (lx->pos < src->len && (unsigned char)src->text[lx->pos] > 127)
+		lx->pos++;
 }
 
 static int lex_error(struct nb_lexer *lx, struct nb_error *err, int line, int col,
