@@ -369,6 +369,54 @@ static void test_starts_expr(void)
 	tap_ok(ok, "nb_tok_starts_expr as POV-Ray's expression starts");
 }
 
+static void test_token_api(void)
+{
+	struct nb_token t;
+	open_text("{ sphere <1,2,3> foo");
+	int ok = nb_parser_accept_punct(&P, '{') == 1 && nb_parser_accept_punct(&P, '}') == 0 &&
+		 nb_parser_accept_kw(&P, "box") == 0 && nb_parser_peek(&P, &t) == NB_OK &&
+		 nb_tok_is_kw(&t, "sphere") && nb_parser_expect_kw(&P, "sphere") == NB_OK;
+	tap_ok(ok, "accept, peek and expect");
+	nb_vec3 v;
+	ok = nb_expr_vector(&P, &v) == NB_OK && v.z == 3 && nb_parser_next(&P, &t) == NB_OK;
+	nb_parser_unget(&P, &t);
+	struct nb_token u;
+	ok = ok && nb_parser_next(&P, &u) == NB_OK && u.kind == NB_TOK_IDENT && !strcmp(u.text, "foo") &&
+	     u.pos.column == 18;
+	tap_ok(ok, "unget gives the same token back");
+	int s = nb_parser_expect_punct(&P, '}');
+	tap_ok(s == NB_ERR_PARSE && !strcmp(E.message, "Expected '}', End of File found instead"),
+	       "expect_punct wording");
+	s = nb_parser_expected(&P, &u, "object or directive");
+	tap_ok(s == NB_ERR_PARSE && !strcmp(E.message, "Expected 'object or directive', undeclared "
+						       "identifier 'foo' found instead") &&
+	       E.line == 1 && E.column == 18 && !strcmp(E.source_line, "{ sphere <1,2,3> foo"),
+	       "nb_parser_expected names the token as POV-Ray does, at its position");
+	s = nb_parser_error(&P, NULL, NB_ERR_UNSUPPORTED, "%s is not supported yet", "isosurface");
+	tap_ok(s == NB_ERR_UNSUPPORTED && E.status == NB_ERR_UNSUPPORTED && E.column == 21,
+	       "nb_parser_error at the current token (the end of file just read)");
+	tap_ok(nb_parser_version(&P) == 3.7, "version 3.7 by default");
+	static const struct { const char *text, *want; } names[] = {
+		{"1.5", "float function 'float constant'"}, {"sin", "float function 'sin'"},
+		{"x", "vector function 'x'"}, {"rgb", "color keyword 'rgb'"}, {"sphere", "sphere"},
+		{",", ", "}, {".", ". (period)"}, {"<=", "<="}, {"\"s\"", "string literal"},
+		{"clock_delta", "float function 'float identifier'"}, {"", "End of File"},
+		{"input_file_name", "string identifier"},
+	};
+	ok = 1;
+	for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+		char buf[128];
+		open_text(names[i].text);
+		nb_parser_next(&P, &t);
+		nb_core_describe(&t, buf, sizeof buf);
+		if (strcmp(buf, names[i].want)) {
+			printf("# %s: got \"%s\"\n", names[i].text, buf);
+			ok = 0;
+		}
+	}
+	tap_ok(ok, "tokens are named as POV-Ray names them in messages");
+}
+
 int main(void)
 {
 	test_operators();
@@ -378,6 +426,7 @@ int main(void)
 	test_strings();
 	test_errors();
 	test_starts_expr();
+	test_token_api();
 	close_text();
 	return tap_done();
 }

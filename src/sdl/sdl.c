@@ -113,11 +113,11 @@ static int read_file(const char *path, char **text, size_t *len)
 		buf[n++] = (char)ch;
 		cap *= 2;
 	}
-	int bad = !buf || ferror(f);
+	int err = !buf ? ENOMEM : ferror(f) ? EIO : 0;
 	fclose(f);
-	if (bad) {
+	if (err) {
 		free(buf);
-		errno = buf ? EIO : ENOMEM;
+		errno = err;
 		return -1;
 	}
 	buf[n] = '\0';
