@@ -2,13 +2,16 @@
 
 POV_SCENES = \
 	tests/pov/camera_tilt.pov \
+	tests/pov/colour_forms.pov \
 	tests/pov/csg.pov \
 	tests/pov/finishes.pov \
 	tests/pov/glass.pov \
+	tests/pov/inside_glass.pov \
 	tests/pov/isometric.pov \
 	tests/pov/lights.pov \
 	tests/pov/mirrors.pov \
 	tests/pov/open_shapes.pov \
+	tests/pov/ortho_angle.pov \
 	tests/pov/primitives.pov \
 	tests/pov/spotlights.pov \
 	tests/pov/transforms.pov
