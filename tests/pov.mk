@@ -20,7 +20,8 @@ TESTS += tests/test_povray.sh
 EXTRA_DIST += tests/test_povray.sh tests/pov/README $(POV_SCENES) \
 	tests/fuzz/README tests/fuzz/run.sh tests/fuzz/fuzz_parser.c
 # The showcase scenes are compared with POV-Ray by the same test.
-EXTRA_DIST += scenes/README scenes/default.pov scenes/pawns.pov scenes/desk_lamp.pov
+EXTRA_DIST += scenes/README scenes/default.pov scenes/pawns.pov scenes/desk_lamp.pov \
+	scenes/marbles.pov
 
 # libFuzzer harness for the parser. Configure with CC=clang --enable-fuzzing (and give the
 # library coverage instrumentation through CFLAGS=-fsanitize=fuzzer-no-link,...):
