@@ -125,18 +125,28 @@ static void test_while(void)
 	double secs = (double)(clock() - t0) / CLOCKS_PER_SEC;
 	tap_ok(secs < 1.0, "... in %.3f s", secs);
 
-	/* The runaway guard, with the limit lowered through the core. */
+	/* A loop whose body changes nothing can never end: stopped after one iteration. */
+	fails("#while (1)\n#end\n", NB_ERR_PARSE, "#while loop never ends: its body changes no "
+	      "identifier, so its condition stays true.", 1, 2);
+	fails("#declare S = 0; #while (S < 4) sphere { } #declare S = S + 0; #end", NB_ERR_PARSE,
+	      "#while loop never ends: its body changes no identifier, so its condition stays true.",
+	      1, 18);
+	fails("#declare I = 0; #while (I < 4) #declare N = I + 1; #end", NB_ERR_PARSE,
+	      "#while loop never ends: its body changes no identifier, so its condition stays true.",
+	      1, 18);
+
+	/* The iteration limit, lowered through the core. */
 	struct nb_parser p;
-	static const char text[] = "#while (1)\n#end\n";
+	static const char text[] = "#declare I = 0;\n#while (I >= 0)\n#declare I = I + 1;\n#end\n";
 	int s = nb_parser_init(&p, NULL, text, strlen(text), "r.pov", &opts, &E);
 	nb_core_of(&p)->max_iterations = 1000;
 	struct nb_token t;
 	while (!s && !(s = nb_parser_next(&p, &t)) && t.kind != NB_TOK_EOF)
 		;
 	tap_ok(s == NB_ERR_PARSE && !strcmp(E.message, "#while loop ran 1000 times; stopped as a runaway loop.")
-	       && E.line == 1 && E.column == 2, "runaway #while stopped with a clear message");
+	       && E.line == 2 && E.column == 2, "a runaway #while is stopped with a clear message");
 	nb_parser_release(&p);
-	tap_ok(nb_core_of(&p) == NULL && NB_MAX_LOOP_ITERATIONS >= 1000000, "the real limit is 10^6 per loop");
+	tap_ok(NB_MAX_LOOP_ITERATIONS >= 1000000, "the real limit is 10^6 iterations per loop");
 }
 
 static void test_declare(void)

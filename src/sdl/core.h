@@ -36,6 +36,7 @@ struct nb_cond {
 	int file;               /* index in files[] of the file it started in */
 	struct nb_lexer loop;   /* NB_COND_WHILE: where its condition starts */
 	long iterations;
+	unsigned long mark;     /* NB_COND_WHILE: `changes` when the iteration began */
 	struct nb_srcpos pos;   /* of the directive, for messages */
 };
 
@@ -63,6 +64,7 @@ struct nb_core {
 	int version_given;      /* a #version was seen */
 	int no_directives;      /* >0: '#' is returned as a token (inside #if (...) etc.) */
 	long max_iterations;    /* per #while entry; NB_MAX_LOOP_ITERATIONS (tests lower it) */
+	unsigned long changes;  /* counts every change to an identifier or the version */
 	int nesting;
 };
 

@@ -125,7 +125,8 @@ static int push_cond(struct nb_parser *p, enum nb_cond_kind kind, const struct n
 	if (c->n_conds >= NB_MAX_CONDS)
 		return nb_parser_error(p, at, NB_ERR_PARSE, "Too many nested conditionals or macros.");
 	struct nb_cond *k = &c->conds[c->n_conds++];
-	*k = (struct nb_cond){.kind = kind, .file = c->n_files - 1, .pos = at->pos};
+	*k = (struct nb_cond){.kind = kind, .file = c->n_files - 1, .pos = at->pos,
+			      .mark = c->changes};
 	k->loop = c->files[c->n_files - 1];
 	return NB_OK;
 }
@@ -219,12 +220,18 @@ static int do_end(struct nb_parser *p, const struct nb_token *at)
 	if (k->file != c->n_files - 1 || c->files[k->file].src != k->loop.src)
 		return nb_parser_error(p, at, NB_ERR_PARSE,
 				       "#while loop did not end in file where it started.");
-	if (++k->iterations >= c->max_iterations) {
-		struct nb_token w = {.pos = k->pos};
+	struct nb_token w = {.pos = k->pos};
+	/* Conditions depend only on identifiers and the version: if an iteration changed
+	 * none of them, the condition still holds and the loop can never end. */
+	if (c->changes == k->mark)
+		return nb_parser_error(p, &w, NB_ERR_PARSE,
+				       "#while loop never ends: its body changes no identifier, so its "
+				       "condition stays true.");
+	if (++k->iterations >= c->max_iterations)
 		return nb_parser_error(p, &w, NB_ERR_PARSE,
 				       "#while loop ran %ld times; stopped as a runaway loop.",
 				       k->iterations);
-	}
+	k->mark = c->changes;
 	c->n_pending = 0;
 	c->files[k->file] = k->loop;
 	double v = 0;
@@ -253,6 +260,12 @@ static int require_semicolon(struct nb_parser *p)
 	return NB_OK;
 }
 
+static int same_value(const struct nb_value *a, const struct nb_value *b)
+{
+	return a->kind == b->kind && a->dim == b->dim && a->str == b->str && a->ptr == b->ptr &&
+	       memcmp(a->v, b->v, sizeof a->v) == 0;
+}
+
 static int do_declare(struct nb_parser *p, int local)
 {
 	struct nb_core *c = nb_core_of(p);
@@ -279,10 +292,14 @@ static int do_declare(struct nb_parser *p, int local)
 	struct nb_symbol *sym = nb_symtab_find(&c->syms, name.text);
 	/* #declare changes the innermost visible identifier, or makes a global one;
 	 * #local changes one of the current scope or makes it there. */
-	if (!sym || (local && sym->level != level))
+	if (!sym || (local && sym->level != level)) {
 		sym = nb_symtab_add(&c->syms, level, name.text);
-	if (!sym)
-		return nb_parser_error(p, &name, NB_ERR_NOMEM, "out of memory");
+		if (!sym)
+			return nb_parser_error(p, &name, NB_ERR_NOMEM, "out of memory");
+		c->changes++;
+	} else if (!same_value(&sym->value, &v)) {
+		c->changes++;
+	}
 	sym->value = v;
 	return NB_OK;
 }
@@ -297,9 +314,10 @@ static int do_undef(struct nb_parser *p)
 	if (t.kind != NB_TOK_IDENT)
 		return nb_core_expected(p, &t, "undeclared identifier");
 	struct nb_symbol *sym = nb_symtab_find(&c->syms, t.text);
-	if (sym)
+	if (sym) {
 		nb_symtab_remove(&c->syms, sym);
-	else
+		c->changes++;
+	} else
 		nb_parser_warning(p, &t, "Attempt to undef unknown identifier");
 	return NB_OK;
 }
