@@ -82,7 +82,7 @@ static void test_conditionals(void)
 {
 	log_is("#if (0) a #elseif (0) b #elseif (1) c #else d #end e", "c e", "#if/#elseif chain");
 	log_is("#if (1) a #elseif (1/0) b #else d #end", "a", "branch taken: the rest is skipped");
-	tap_ok(warning_text[0] == '\0', "an #elseif after the taken branch is not evaluated");
+	tap_ok(!strstr(warning_text, "Divide by zero"), "an #elseif after the taken branch is not evaluated");
 	log_is("#if (0) a #else b #end #if (2 > 1) c #end", "b c", "#else, and a condition in parentheses");
 	log_is("#if (0)\n #while (1) \"str\" #if (1) #else #end #declare Q = 1; #end\n"
 	       "#elseif (1) ok #else no #end #ifdef (Q) q #end",
@@ -206,7 +206,8 @@ static void test_version(void)
 	log_is("#version 3.1; #declare V = version; V", "V=3.1", "#version sets version");
 	tap_ok(last_version == 3.1, "... and the scene's language_version");
 	log_is("x", "x", "no #version");
-	tap_ok(last_version == 3.7, "... means 3.7");
+	tap_ok(last_version == 3.7 && strstr(warning_text, "did not contain a #version directive"),
+	       "... means 3.7, with POV-Ray's warning");
 	log_is("#declare A = version; #version 3.1; #version A; #declare V = version; V", "V=3.7",
 	       "#version A restores a saved version (as colors.inc does)");
 	log_is("#version 3.704; #declare V = version; V", "V=3.7", "versions round to hundredths");
@@ -222,7 +223,7 @@ static void test_messages(void)
 	log_is("#debug \"dbg\\n\" #warning \"careful\" #debug concat(\"a\", str(1,0,0), \"\\n\")", "",
 	       "#debug and #warning");
 	tap_ok(!strcmp(debug_text, "dbg\na1\n"), "#debug text reaches the callback as written");
-	tap_ok(!strcmp(warning_text, "File 'd.pov' line 1: careful\n"), "#warning with file and line");
+	tap_ok(!strncmp(warning_text, "File 'd.pov' line 1: careful\n", 29), "#warning with file and line");
 	fails("x\n  #error \"stop here\"", NB_ERR_USER, "Parse halted by #error directive: stop here", 2, 4);
 	fails("#debug 5", NB_ERR_PARSE,
 	      "Expected 'string expression', float function 'float constant' found instead", 1, 8);

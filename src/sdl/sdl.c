@@ -710,6 +710,11 @@ static int load(const char *text, size_t len, const char *name,
 			break;
 		s = nb_grammar_statement(&p, &t);
 	}
+	if (!s && !nb_core_of(&p)->version_given)
+		nb_core_message(&p, NB_MSG_WARNING,
+				"This scene did not contain a #version directive. Please be aware that "
+				"as of POV-Ray 3.7, unless already specified via an INI option, a "
+				"#version is expected as the first declaration in a scene file.");
 	if (!s)
 		s = nb_grammar_finish(&p);
 	if (!s)
