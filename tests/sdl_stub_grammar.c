@@ -10,16 +10,13 @@
  *   pigment C        -> "pigment(r,g,b,f,t)"  (nb_expr_color)
  *   text S           -> "text(S)"             (nb_expr_string)
  *   sphere { ... }   -> "sphere{}"            (any tokens up to the matching brace)
- * `#declare X = sphere { ... }` declares an object (a dummy pointer).
- *
- * The weak shape and BVH functions let the tests link before src/scene/ has them; the
- * stub grammar makes no objects, so they are never asked to do real work.
+ * `#declare X = sphere { ... }` declares an object (a dummy pointer); no object is ever
+ * added to the scene.
  */
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "scene/shape.h"
 #include "sdl/parser.h"
 
 /* The tests declare these too. */
@@ -149,17 +146,3 @@ int nb_grammar_finish(struct nb_parser *p)
 	(void)p;
 	return NB_OK;
 }
-
-/* ---- stand-ins for src/scene/ (weak: the real ones win when they are linked) ---- */
-
-__attribute__((weak)) void nb_object_update_bbox(struct nb_object *obj) { (void)obj; }
-
-__attribute__((weak)) struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n)
-{
-	static char bvh;
-	(void)objects;
-	(void)n;
-	return (struct nb_bvh *)(void *)&bvh;
-}
-
-__attribute__((weak)) void nb_bvh_free(struct nb_bvh *bvh) { (void)bvh; }
