@@ -104,9 +104,9 @@ cd "$work" || die "cannot enter $work"
 	-max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
 	-artifact_prefix="$artifacts/" "$@" "$corpus" "$seeds"
 status=$?
-bugs=$(ls "$artifacts" 2>/dev/null | grep -v '^timeout-' | wc -l)
-slow=$(ls "$artifacts" 2>/dev/null | grep -c '^timeout-')
-echo "run.sh: libFuzzer exit status $status; $bugs crash/leak/oom finding(s), $slow timeout(s)" \
+bugs=$(ls "$artifacts" 2>/dev/null | grep -v -e '^timeout-' -e '^slow-unit-' | wc -l)
+slow=$(ls "$artifacts" 2>/dev/null | grep -c -e '^timeout-' -e '^slow-unit-')
+echo "run.sh: libFuzzer exit status $status; $bugs crash/leak/oom finding(s), $slow timeout(s) or slow unit(s)" \
 	"in $artifacts"
 [ "$bugs" -eq 0 ] && exit 0
 exit 1
