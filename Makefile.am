@@ -55,3 +55,7 @@ include src/cli/local.mk
 include tests/local.mk
 include tests/sdl_grammar.mk
 include bench/local.mk
+
+# Test and benchmark output (renders, logs, the PSNR table) lives under these folders.
+clean-local:
+	-rm -rf tests/out bench/out
