@@ -126,14 +126,21 @@ static void test_while(void)
 	tap_ok(secs < 1.0, "... in %.3f s", secs);
 
 	/* A loop whose body changes nothing can never end: stopped after one iteration. */
-	fails("#while (1)\n#end\n", NB_ERR_PARSE, "#while loop never ends: its body changes no "
-	      "identifier, so its condition stays true.", 1, 2);
+	fails("#while (1)\n#end\n", NB_ERR_PARSE, "#while loop never ends: its body changes nothing "
+	      "its condition reads.", 1, 2);
 	fails("#declare S = 0; #while (S < 4) sphere { } #declare S = S + 0; #end", NB_ERR_PARSE,
-	      "#while loop never ends: its body changes no identifier, so its condition stays true.",
+	      "#while loop never ends: its body changes nothing its condition reads.",
 	      1, 18);
 	fails("#declare I = 0; #while (I < 4) #declare N = I + 1; #end", NB_ERR_PARSE,
-	      "#while loop never ends: its body changes no identifier, so its condition stays true.",
+	      "#while loop never ends: its body changes nothing its condition reads.",
 	      1, 18);
+	fails("#declare I = 0; #while (I < 5) #declare J = 0; #while (J < 2) #declare J = J + 1; "
+	      "#end #declare I = I + 0; #end", NB_ERR_PARSE,
+	      "#while loop never ends: its body changes nothing its condition reads.", 1, 18);
+	log_is("#declare I = 0; #while (I < 3) #declare I = I + 1; #undef I #declare I = 3; #end I",
+	       "I=3", "a condition's identifier declared anew counts as a change");
+	log_is("#declare A = 0; #declare B = 5; #while (A + B < 8) #declare B = B + 1; #end B", "B=8",
+	       "any identifier the condition reads counts");
 
 	/* The iteration limit, lowered through the core. */
 	struct nb_parser p;

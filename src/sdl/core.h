@@ -25,6 +25,19 @@ enum {
  * needs, few enough that `#while (1) #end` fails in about a second instead of hanging. */
 #define NB_MAX_LOOP_ITERATIONS 1000000L
 
+/* What a #while condition read, so that #end can tell a loop that cannot end: if none
+ * of these identifiers (nor the version) changed during an iteration, the condition
+ * still holds. */
+enum { NB_WATCH_MAX = 8 };
+struct nb_watch {
+	int n;
+	int unknown; /* too many names, or `now`: no verdict */
+	double version;
+	const char *name[NB_WATCH_MAX];
+	const struct nb_value *ref[NB_WATCH_MAX]; /* the value the name resolved to, or NULL */
+	struct nb_value val[NB_WATCH_MAX];
+};
+
 enum nb_cond_kind {
 	NB_COND_IF,   /* running the taken branch of #if/#ifdef/#ifndef/#elseif */
 	NB_COND_ELSE, /* running the #else branch */
@@ -36,7 +49,7 @@ struct nb_cond {
 	int file;               /* index in files[] of the file it started in */
 	struct nb_lexer loop;   /* NB_COND_WHILE: where its condition starts */
 	long iterations;
-	unsigned long mark;     /* NB_COND_WHILE: `changes` when the iteration began */
+	struct nb_watch watch;  /* NB_COND_WHILE: what its condition read */
 	struct nb_srcpos pos;   /* of the directive, for messages */
 };
 
@@ -64,7 +77,7 @@ struct nb_core {
 	int version_given;      /* a #version was seen */
 	int no_directives;      /* >0: '#' is returned as a token (inside #if (...) etc.) */
 	long max_iterations;    /* per #while entry; NB_MAX_LOOP_ITERATIONS (tests lower it) */
-	unsigned long changes;  /* counts every change to an identifier or the version */
+	struct nb_watch *watching; /* set while a #while condition is read */
 	int nesting;
 };
 
@@ -112,6 +125,8 @@ void nb_core_set_version(struct nb_parser *p, double v);
 
 /* Carries out the directive whose '#' was just read. */
 int nb_directive(struct nb_parser *p, const struct nb_token *hash);
+/* Notes a token a #while condition reads (called for every token while c->watching). */
+void nb_directive_watch(struct nb_core *c, const struct nb_token *t);
 /* Parses `( IDENT )` and sets *defined (for #ifdef and defined()). */
 int nb_directive_ifdef_param(struct nb_parser *p, int *defined);
 

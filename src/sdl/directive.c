@@ -119,14 +119,65 @@ static int skip(struct nb_parser *p, int branch, enum skip_stop *stop)
 
 /* ---- conditionals ---- */
 
+static int same_value(const struct nb_value *a, const struct nb_value *b)
+{
+	return a->kind == b->kind && a->dim == b->dim && a->str == b->str && a->ptr == b->ptr &&
+	       memcmp(a->v, b->v, sizeof a->v) == 0;
+}
+
+void nb_directive_watch(struct nb_core *c, const struct nb_token *t)
+{
+	struct nb_watch *w = c->watching;
+	if (nb_tok_kw(t) == NB_KW_NOW)
+		w->unknown = 1;
+	if (t->kind != NB_TOK_IDENT)
+		return;
+	for (int i = 0; i < w->n; i++)
+		if (w->name[i] == t->text)
+			return;
+	if (w->n == NB_WATCH_MAX) {
+		w->unknown = 1;
+		return;
+	}
+	w->name[w->n] = t->text;
+	w->ref[w->n] = t->value;
+	if (t->value)
+		w->val[w->n] = *t->value;
+	w->n++;
+}
+
+/* Whether anything the condition read may have changed since it was read. */
+static int watch_changed(struct nb_core *c, const struct nb_watch *w)
+{
+	if (w->unknown || w->version != c->version)
+		return 1;
+	for (int i = 0; i < w->n; i++) {
+		struct nb_symbol *s = nb_symtab_find(&c->syms, w->name[i]);
+		const struct nb_value *now = s ? &s->value : NULL;
+		if (now != w->ref[i] || (now && !same_value(now, &w->val[i])))
+			return 1;
+	}
+	return 0;
+}
+
+/* Evaluates a #while condition, noting what it reads. */
+static int while_cond(struct nb_parser *p, struct nb_cond *k, double *v)
+{
+	struct nb_core *c = nb_core_of(p);
+	k->watch = (struct nb_watch){.version = c->version};
+	c->watching = &k->watch;
+	int s = nb_expr_cond(p, v);
+	c->watching = NULL;
+	return s;
+}
+
 static int push_cond(struct nb_parser *p, enum nb_cond_kind kind, const struct nb_token *at)
 {
 	struct nb_core *c = nb_core_of(p);
 	if (c->n_conds >= NB_MAX_CONDS)
 		return nb_parser_error(p, at, NB_ERR_PARSE, "Too many nested conditionals or macros.");
 	struct nb_cond *k = &c->conds[c->n_conds++];
-	*k = (struct nb_cond){.kind = kind, .file = c->n_files - 1, .pos = at->pos,
-			      .mark = c->changes};
+	*k = (struct nb_cond){.kind = kind, .file = c->n_files - 1, .pos = at->pos};
 	k->loop = c->files[c->n_files - 1];
 	return NB_OK;
 }
@@ -198,10 +249,11 @@ static int do_else(struct nb_parser *p, enum nb_kw kw, const struct nb_token *at
 
 static int do_while(struct nb_parser *p, const struct nb_token *at)
 {
+	struct nb_core *c = nb_core_of(p);
 	int s = push_cond(p, NB_COND_WHILE, at);
 	double v = 0;
 	if (!s)
-		s = nb_expr_cond(p, &v);
+		s = while_cond(p, &c->conds[c->n_conds - 1], &v);
 	if (s || v != 0)
 		return s;
 	return skip_to_end(p);
@@ -221,21 +273,20 @@ static int do_end(struct nb_parser *p, const struct nb_token *at)
 		return nb_parser_error(p, at, NB_ERR_PARSE,
 				       "#while loop did not end in file where it started.");
 	struct nb_token w = {.pos = k->pos};
-	/* Conditions depend only on identifiers and the version: if an iteration changed
-	 * none of them, the condition still holds and the loop can never end. */
-	if (c->changes == k->mark)
+	/* A condition depends only on the identifiers it reads and the version: if the
+	 * iteration changed none of them, it still holds and the loop can never end. */
+	if (!watch_changed(c, &k->watch))
 		return nb_parser_error(p, &w, NB_ERR_PARSE,
-				       "#while loop never ends: its body changes no identifier, so its "
-				       "condition stays true.");
+				       "#while loop never ends: its body changes nothing its condition "
+				       "reads.");
 	if (++k->iterations >= c->max_iterations)
 		return nb_parser_error(p, &w, NB_ERR_PARSE,
 				       "#while loop ran %ld times; stopped as a runaway loop.",
 				       k->iterations);
-	k->mark = c->changes;
 	c->n_pending = 0;
 	c->files[k->file] = k->loop;
 	double v = 0;
-	int s = nb_expr_cond(p, &v);
+	int s = while_cond(p, k, &v);
 	if (s || v != 0)
 		return s;
 	return skip_to_end(p);
@@ -258,12 +309,6 @@ static int require_semicolon(struct nb_parser *p)
 		nb_parser_warning(p, NULL, "All #version and #declares of float, vector, and color "
 					   "require semi-colon ';' at end.");
 	return NB_OK;
-}
-
-static int same_value(const struct nb_value *a, const struct nb_value *b)
-{
-	return a->kind == b->kind && a->dim == b->dim && a->str == b->str && a->ptr == b->ptr &&
-	       memcmp(a->v, b->v, sizeof a->v) == 0;
 }
 
 static int do_declare(struct nb_parser *p, int local)
@@ -292,14 +337,10 @@ static int do_declare(struct nb_parser *p, int local)
 	struct nb_symbol *sym = nb_symtab_find(&c->syms, name.text);
 	/* #declare changes the innermost visible identifier, or makes a global one;
 	 * #local changes one of the current scope or makes it there. */
-	if (!sym || (local && sym->level != level)) {
+	if (!sym || (local && sym->level != level))
 		sym = nb_symtab_add(&c->syms, level, name.text);
-		if (!sym)
-			return nb_parser_error(p, &name, NB_ERR_NOMEM, "out of memory");
-		c->changes++;
-	} else if (!same_value(&sym->value, &v)) {
-		c->changes++;
-	}
+	if (!sym)
+		return nb_parser_error(p, &name, NB_ERR_NOMEM, "out of memory");
 	sym->value = v;
 	return NB_OK;
 }
@@ -314,10 +355,9 @@ static int do_undef(struct nb_parser *p)
 	if (t.kind != NB_TOK_IDENT)
 		return nb_core_expected(p, &t, "undeclared identifier");
 	struct nb_symbol *sym = nb_symtab_find(&c->syms, t.text);
-	if (sym) {
+	if (sym)
 		nb_symtab_remove(&c->syms, sym);
-		c->changes++;
-	} else
+	else
 		nb_parser_warning(p, &t, "Attempt to undef unknown identifier");
 	return NB_OK;
 }

@@ -395,8 +395,6 @@ void nb_core_set_version(struct nb_parser *p, double v)
 	double h = floor(v * 100.0 + 0.5);
 	if (!(h > -1e9 && h < 1e9))
 		h = h > 0 ? 1e9 : -1e9;
-	if (c->version != h / 100.0)
-		c->changes++;
 	c->version = h / 100.0;
 	c->version_given = 1;
 	if (p->scene)
@@ -422,7 +420,6 @@ int nb_core_pop_file(struct nb_parser *p)
 		return 0;
 	c->n_files--;
 	nb_symtab_pop(&c->syms); /* the include file's #local identifiers */
-	c->changes++;
 	return 1;
 }
 
@@ -478,10 +475,13 @@ int nb_core_next(struct nb_parser *p, struct nb_token *t, int directives)
 				return s;
 			continue;
 		}
-		if (nb_tok_is_punct(t, '#'))
+		if (nb_tok_is_punct(t, '#')) {
 			put_back(c, t); /* still to be carried out */
-		else
-			c->last = *t;
+			return NB_OK;
+		}
+		c->last = *t;
+		if (c->watching)
+			nb_directive_watch(c, t);
 		return NB_OK;
 	}
 }
