@@ -6,7 +6,9 @@
 #   tests/fuzz/run.sh [SECONDS] [extra libFuzzer options...]
 #
 # Environment: FUZZ_BUILD (build folder, default /tmp/build-fuzz), CC (default clang),
-# FUZZ_JOBS (parallel make jobs, default 2).
+# FUZZ_JOBS (parallel make jobs, default 2), FUZZ_CFLAGS (extra compiler flags, read when
+# the folder is first configured; e.g. -fno-sanitize=float-cast-overflow to fuzz past a
+# known finding, in a folder of its own).
 # Findings (crash-*, leak-*, timeout-*, oom-*) land in $FUZZ_BUILD/fuzz-artifacts/; replay
 # one with `$FUZZ_BUILD/tests/fuzz/fuzz_parser FILE`. The grown corpus is kept in
 # $FUZZ_BUILD/fuzz-corpus/ so later runs start where this one stopped.
@@ -35,7 +37,7 @@ cd "$build" || die "cannot enter $build"
 # itself adds -fsanitize=fuzzer (tests/pov.mk).
 if ! [ -f Makefile ] || ! grep -q 'enable-fuzzing' config.status 2>/dev/null; then
 	"$src/configure" -q CC="$CC" --enable-fuzzing --enable-sanitizers \
-		CFLAGS="-g -O1 -fsanitize=fuzzer-no-link" || die "configure failed"
+		CFLAGS="-g -O1 -fsanitize=fuzzer-no-link ${FUZZ_CFLAGS:-}" || die "configure failed"
 fi
 make -j"$jobs" tests/fuzz/fuzz_parser >make.log 2>&1 || {
 	tail -n 30 make.log >&2
