@@ -4,6 +4,8 @@
  * still be closed, nothing is evaluated or declared), counting nested #if/#ifdef/#ifndef/
  * #while/#for/#switch/#macro so that only the matching #else/#elseif/#end ends it; a
  * #while body is re-read from the saved position of its condition. Messages are POV-Ray's.
+ * POV-Ray loops forever where a scene does; nimbus stops a #while as soon as an iteration
+ * changes nothing its condition reads, or after NB_MAX_LOOP_ITERATIONS iterations.
  */
 #include "sdl/core.h"
 
