@@ -87,7 +87,7 @@ struct nb_encoding nb_scene_encoding(const struct nb_scene *scene)
 	struct nb_encoding e = nb_encoding_default();
 	if (scene->global.have_assumed_gamma)
 		e.assumed_gamma = scene->global.assumed_gamma;
-	else if (scene->language_version < 3.7)
+	else if (!scene->version_given || scene->language_version < 3.7)
 		e.mode = NB_GAMMA_NONE;
 	return e;
 }

@@ -144,6 +144,8 @@ struct nb_global_settings {
 struct nb_scene {
 	struct nb_arena arena;
 	double language_version; /* from #version; 3.7 when absent (with a warning) */
+	int version_given;       /* a #version was seen: without one, POV-Ray applies no
+	                            output gamma unless assumed_gamma is set */
 	struct nb_object **objects; /* top-level objects, in scene order */
 	int n_objects;
 	struct nb_light **lights;

@@ -397,8 +397,10 @@ void nb_core_set_version(struct nb_parser *p, double v)
 		h = h > 0 ? 1e9 : -1e9;
 	c->version = h / 100.0;
 	c->version_given = 1;
-	if (p->scene)
+	if (p->scene) {
 		p->scene->language_version = c->version;
+		p->scene->version_given = 1;
+	}
 }
 
 double nb_parser_version(struct nb_parser *p) { return nb_core_of(p)->version; }
