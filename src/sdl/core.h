@@ -1,5 +1,6 @@
-/* core.h (private to the SDL core: sdl.c, directive.c, expr.c and their tests): the state
- * of one parse behind nb_parser.core, and the functions the core's files share.
+/* core.h (private to the SDL core: sdl.c, directive.c, expr.c, strings.c and their
+ * tests): the state of one parse behind nb_parser.core, and the functions the core's files
+ * share.
  *
  * Token flow: the lexer reads raw tokens from the innermost open file; next_token() takes
  * them from a small put-back stack first, resolves identifiers, and (unless asked not to)
@@ -132,13 +133,34 @@ int nb_directive_ifdef_param(struct nb_parser *p, int *defined);
 
 /* ---- expressions (expr.c) ---- */
 
+/* Argument helpers that strings.c shares. Tokens are looked at without carrying out a
+ * directive, as for every operator. */
+/* Consumes `punct` if it comes next: *found says whether it did. */
+int nb_expr_accept(struct nb_parser *p, int punct, int *found);
+/* An optional ',' between arguments. */
+int nb_expr_comma(struct nb_parser *p);
+/* (int) as POV-Ray computes it on x86: out of range and NaN give INT_MIN. */
+double nb_expr_to_int(double v);
+/* `( expression )`, which must be a float. */
+int nb_expr_float_param(struct nb_parser *p, double *out);
+/* A value at the + - level in a float context, not promoted: v[0..*n-1], *n in 1..5. */
+int nb_expr_terms(struct nb_parser *p, double v[5], int *n);
+
 /* `( expression )` as #if, #elseif and #while take it. */
 int nb_expr_cond(struct nb_parser *p, double *out);
-/* A string expression; the result lives in the parse arena (not the scene's). */
-int nb_expr_string_tmp(struct nb_parser *p, const char **out);
 /* The right-hand side of #declare/#local starting at `first` (already read). Sets *semi
  * when POV-Ray requires a ';' after it (float, vector and colour values). */
 int nb_expr_rvalue(struct nb_parser *p, const struct nb_token *first, struct nb_value *out,
 		   int *semi);
+
+/* ---- strings (strings.c) ---- */
+
+/* Whether `t` starts a string expression (a literal, a string identifier, str, concat, ...). */
+int nb_expr_starts_string(const struct nb_token *t);
+/* A string expression; the result lives in the parse arena (not the scene's). */
+int nb_expr_string_tmp(struct nb_parser *p, const char **out);
+/* The float built-ins that read strings (strlen, asc, val, strcmp, file_exists), `t`
+ * already read: *out is their value. */
+int nb_expr_string_float(struct nb_parser *p, const struct nb_token *t, double *out);
 
 #endif
