@@ -556,6 +556,124 @@ static void test_warnings(void)
 	nb_scene_free(s);
 }
 
+/* `#declare T = texture { } texture { }` keeps every layer, the last one on top (POV-Ray's
+ * Parse_RValue links each texture over the ones before). */
+static void test_declare_layers(void)
+{
+	struct nb_scene *s = ok_scene(
+		"#declare T = texture { pigment { rgb <1,0,0> } }\n"
+		"  texture { pigment { rgbt <0,1,0,0.5> } }\n"
+		"  texture { pigment { rgbt <0,0,1,0.75> } finish { phong 1 } }\n"
+		"sphere { 0, 1 texture { T } }\n", "layered texture declaration");
+	if (s && tap_ok(s->n_objects == 1, "one object")) {
+		const struct nb_texture *t = s->objects[0]->texture;
+		tap_ok(t && t->next && t->next->next && !t->next->next->next, "three layers kept");
+		if (t && t->next && t->next->next) {
+			tap_ok(t->pigment->color.b == 1 && t->pigment->color.t == 0.75 && t->finish->phong == 1,
+			       "top layer: the last texture");
+			tap_ok(t->next->pigment->color.g == 1, "then the second");
+			tap_ok(t->next->next->pigment->color.r == 1 && t->next->next->finish->phong == 0,
+			       "the first at the bottom");
+		}
+	}
+	nb_scene_free(s);
+
+	/* tests/pov/mirrors.pov: a texture declaration followed by another #declare. The
+	 * look-ahead for a second `texture` must not run that #declare before Mirror exists. */
+	s = ok_scene(
+		"#declare Mirror = texture {\n  pigment { rgb 0.02 }\n  finish { reflection 0.92 }\n}\n"
+		"#declare Wood = texture { Mirror pigment { rgb <0.45,0.25,0.12> } }\n"
+		"#declare N = 2;\n"
+		"box { -1, 1 texture { Mirror } }\n"
+		"box { -1, 1 texture { Wood } }\n", "texture declaration followed by #declare");
+	if (s && tap_ok(s->n_objects == 2, "two objects")) {
+		const struct nb_texture *m = s->objects[0]->texture, *w = s->objects[1]->texture;
+		tap_ok(m && !m->next && m->pigment->color.r == 0.02 && m->finish->reflection_max.r == 0.92,
+		       "Mirror: one layer");
+		tap_ok(w && !w->next && w->pigment->color.r == 0.45 && w->finish->reflection_max.r == 0.92,
+		       "Wood sees Mirror: the next #declare ran after it");
+	}
+	nb_scene_free(s);
+
+	/* Two layers, then a #declare that reads the layered texture and a float. */
+	s = ok_scene(
+		"#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt <1,0,0,0.5> } }\n"
+		"#declare U = T\n"
+		"#declare K = 0.5;\n"
+		"sphere { 0, 1 texture { U } scale K }\n", "layered texture then #declare");
+	if (s && tap_ok(s->n_objects == 1, "one object")) {
+		const struct nb_texture *t = s->objects[0]->texture;
+		tap_ok(t && t->next && !t->next->next && t->pigment->color.t == 0.5 && t->next->pigment->color.g == 1,
+		       "the copy has both layers, in order");
+	}
+	nb_scene_free(s);
+	fails("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgb 0 } bogus }\n", NB_ERR_PARSE, 1, 72,
+	      "No matching } in 'texture', undeclared identifier 'bogus' found instead");
+}
+
+/* POV-Ray 3.7.0 warns from the second camera statement on, from #version 3.5 (checked
+ * with povray: `camera { } camera { }` warns; a camera under #version 3.1 is not counted). */
+static int count(const char *hay, const char *needle)
+{
+	int n = 0;
+	for (const char *q = strstr(hay, needle); q; q = strstr(q + 1, needle))
+		n++;
+	return n;
+}
+
+static void test_camera_count(void)
+{
+	static const char warning[] = "More than one camera in scene. Ignoring previous camera(s).";
+	static const struct {
+		const char *text;
+		int warnings;
+	} cases[] = {
+		{"camera { location <0,1,-3> }\n", 0},
+		{"camera { }\ncamera { }\n", 1},
+		{"camera { location <0,1,-3> }\ncamera { }\n", 1},
+		{"camera { }\ncamera { location <0,1,-3> }\ncamera { location <0,2,-3> }\n", 2},
+		{"#declare C = camera { location 1 }\ncamera { C }\n", 0},
+		{"#version 3.1;\ncamera { }\ncamera { }\n", 0},
+		{"#version 3.1;\ncamera { }\n#version 3.7;\ncamera { }\n", 0},
+		{"camera { }\n#version 3.1;\ncamera { }\n#version 3.7;\ncamera { }\n", 1},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		struct nb_scene *s = ok_scene(cases[i].text, "cameras");
+		int n = count(messages, warning);
+		if (!tap_ok(s && n == cases[i].warnings, "%d camera warning(s) for case %zu", cases[i].warnings, i))
+			printf("# got %d\n", n);
+		nb_scene_free(s);
+	}
+	struct nb_scene *s = ok_scene("camera { location <0,1,-3> }\ncamera { location <0,2,-3> }\n", "two cameras");
+	if (s)
+		vec_is(s->camera.location, V(0, 2, -3), 0, "the last camera wins");
+	nb_scene_free(s);
+}
+
+/* An explicit noise_generator survives the version default, whatever the version. */
+static void test_noise_generator(void)
+{
+	static const struct {
+		const char *text;
+		int want;
+	} cases[] = {
+		{"global_settings { noise_generator 1 }\n", 1},
+		{"#version 3.1;\nglobal_settings { noise_generator 2 }\n", 2},
+		{"#version 3.1;\nglobal_settings { noise_generator 3 }\n", 3},
+		{"global_settings { noise_generator 3 }\nglobal_settings { noise_generator 1 }\n", 1},
+		{"global_settings { noise_generator 1 }\nglobal_settings { max_trace_level 3 }\n", 1},
+		{"global_settings { max_trace_level 3 }\n", 2},
+		{"#version 3.1;\nglobal_settings { max_trace_level 3 }\n", 1},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		struct nb_scene *s = ok_scene(cases[i].text, "noise_generator");
+		if (!tap_ok(s && s->global.noise_generator == cases[i].want, "noise_generator %d (case %zu)",
+			    cases[i].want, i) && s)
+			printf("# got %d\n", s->global.noise_generator);
+		nb_scene_free(s);
+	}
+}
+
 int main(void)
 {
 	test_shapes();
@@ -563,12 +681,15 @@ int main(void)
 	test_pigment_order();
 	test_csg();
 	test_declare_copy();
+	test_declare_layers();
 	test_identifiers();
 	test_flags();
 	test_finish();
 	test_camera();
+	test_camera_count();
 	test_lights();
 	test_settings();
+	test_noise_generator();
 	test_errors();
 	test_include();
 	test_warnings();

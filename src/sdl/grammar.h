@@ -43,6 +43,15 @@ struct nb_camera_decl {
 	double angle;
 };
 
+/* What the grammar remembers from one statement to the next, behind p->grammar. */
+struct nb_grammar_state {
+	int camera_seen;         /* a camera statement was read at #version 3.5 or later */
+	int noise_generator_set; /* global_settings chose a noise_generator */
+};
+
+/* The parse's grammar state, made in p->arena on first use; NULL when out of memory. */
+struct nb_grammar_state *nb_grammar_state_of(struct nb_parser *p);
+
 /* ---- tokens and errors (parse_texture.c) ---- */
 
 /* Formats the message and calls nb_parser_error; returns `status`. */
@@ -64,8 +73,6 @@ int nb_grammar_begin(struct nb_parser *p, const struct nb_token *kw);
 int nb_grammar_end(struct nb_parser *p, const struct nb_token *kw);
 /* The "No matching }" error for an unexpected token `found` inside kw's block. */
 int nb_grammar_end_error(struct nb_parser *p, const struct nb_token *kw, const struct nb_token *found);
-/* "Expected 'what', X found instead" at `found`. */
-int nb_grammar_expected(struct nb_parser *p, const char *what, const struct nb_token *found);
 
 /* An optional ',' (POV-Ray's Parse_Comma). */
 int nb_grammar_comma(struct nb_parser *p);

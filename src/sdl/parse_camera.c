@@ -68,7 +68,7 @@ static int parse_matrix(struct nb_parser *p, const struct nb_token *kw, struct n
 	if (rc)
 		return rc;
 	if (!nb_tok_is_punct(&t, '<'))
-		return nb_grammar_expected(p, "<", &t);
+		return nb_parser_expected(p, &t, "<");
 	for (int i = 0; i < 12; i++) {
 		if ((i > 0 && (rc = nb_grammar_comma(p))) || (rc = nb_expr_float(p, &v[i])))
 			return rc;
@@ -76,7 +76,7 @@ static int parse_matrix(struct nb_parser *p, const struct nb_token *kw, struct n
 	if ((rc = nb_parser_next(p, &t)))
 		return rc;
 	if (!nb_tok_is_punct(&t, '>'))
-		return nb_grammar_expected(p, ">", &t);
+		return nb_parser_expected(p, &t, ">");
 	/* A column of the 3x3 part that is all zero would scale by 0. */
 	for (int c = 0; c < 3; c++) {
 		if (fabs(v[c]) < NB_GRAMMAR_EPSILON && fabs(v[3 + c]) < NB_GRAMMAR_EPSILON &&
@@ -352,9 +352,9 @@ static int camera_modern(struct nb_parser *p, const struct nb_token *kw, struct 
 		if ((rc = camera_type(p, &t, c, &hit)))
 			return rc;
 		if (hit)
-			return nb_grammar_expected(p, kind == NB_CAMERA_ORTHOGRAPHIC ?
-						   "orthographic camera modifier" :
-						   "perspective camera modifier", &t);
+			return nb_parser_expected(p, &t, kind == NB_CAMERA_ORTHOGRAPHIC ?
+							 "orthographic camera modifier" :
+							 "perspective camera modifier");
 		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
 			return rc;
 		if (hit) {
@@ -699,7 +699,7 @@ static int read_ignored_setting(struct nb_parser *p, const struct nb_token *t, i
 		if ((rc = nb_parser_next(p, &next)))
 			return rc;
 		if (!nb_tok_is_kw(&next, "ascii") && !nb_tok_is_kw(&next, "utf8") && !nb_tok_is_kw(&next, "sys"))
-			return nb_grammar_expected(p, "charset type", &next);
+			return nb_parser_expected(p, &next, "charset type");
 	} else {
 		*hit = 0;
 	}
@@ -728,9 +728,12 @@ static int read_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
 		if ((int)v < 1 || (int)v > 3)
 			return nb_grammar_error(p, t, NB_ERR_PARSE,
 						"Value for noise_generator in global_settings must be 1, 2, or 3.");
-		/* Negative while parsing marks an explicit choice; nb_grammar_settings_finish
-		 * restores the sign after settling the version-dependent default. */
-		g->noise_generator = -(int)v;
+		struct nb_grammar_state *st = nb_grammar_state_of(p);
+		if (!st)
+			return nb_grammar_nomem(p);
+		/* Kept over the version-dependent default nb_grammar_settings_finish sets. */
+		st->noise_generator_set = 1;
+		g->noise_generator = (int)v;
 	} else {
 		return read_ignored_setting(p, t, hit);
 	}
@@ -761,11 +764,9 @@ int nb_grammar_parse_global_settings(struct nb_parser *p, const struct nb_token 
 
 void nb_grammar_settings_finish(struct nb_parser *p)
 {
-	struct nb_global_settings *g = &p->scene->global;
-	if (g->noise_generator < 0)
-		g->noise_generator = -g->noise_generator;
-	else
-		g->noise_generator = nb_parser_version(p) < 3.5 ? 1 : 2;
+	const struct nb_grammar_state *st = p->grammar;
+	if (!st || !st->noise_generator_set)
+		p->scene->global.noise_generator = nb_parser_version(p) < 3.5 ? 1 : 2;
 }
 
 int nb_grammar_parse_background(struct nb_parser *p, const struct nb_token *kw)

@@ -556,7 +556,7 @@ static int parse_object_block(struct nb_parser *p, const struct nb_token *kw, st
 	if (rc || (rc = nb_parser_next(p, &t)) || (rc = parse_item(p, &t, it, &hit, depth + 1)))
 		return rc;
 	if (!hit)
-		return nb_grammar_expected(p, "object", &t);
+		return nb_parser_expected(p, &t, "object");
 	return item_mods(p, kw, it);
 }
 
@@ -690,23 +690,30 @@ static int add_item(struct nb_parser *p, struct item *it)
 
 /* ---- entry points ---- */
 
-static int camera_is_default(const struct nb_camera *c)
+struct nb_grammar_state *nb_grammar_state_of(struct nb_parser *p)
 {
-	struct nb_camera_decl d;
-	nb_grammar_camera_default(&d);
-	return memcmp(c, &d.cam, sizeof *c) == 0;
+	if (!p->grammar)
+		p->grammar = nb_arena_alloc(p->arena, sizeof(struct nb_grammar_state));
+	return p->grammar;
 }
 
 static int parse_camera_statement(struct nb_parser *p, const struct nb_token *kw)
 {
+	struct nb_grammar_state *g = nb_grammar_state_of(p);
 	struct nb_camera_decl c;
 	int rc;
-	/* Since 3.5 each camera statement starts again from the default camera. */
+	if (!g)
+		return nb_grammar_nomem(p);
+	/* Since 3.5 each camera statement starts again from the default camera, and POV-Ray
+	 * warns from the second such statement on (povray 3.7.0: also for `camera { }` twice;
+	 * a camera read under #version 3.1 is not counted). */
 	nb_grammar_camera_default(&c);
 	if (nb_parser_version(p) < 3.5) {
 		c.cam = p->scene->camera;
-	} else if (!camera_is_default(&p->scene->camera)) {
-		nb_parser_warning(p, kw, "More than one camera in scene. Ignoring previous camera(s).");
+	} else {
+		if (g->camera_seen)
+			nb_parser_warning(p, kw, "More than one camera in scene. Ignoring previous camera(s).");
+		g->camera_seen = 1;
 	}
 	if ((rc = nb_grammar_parse_camera(p, kw, &c)))
 		return rc;
@@ -739,22 +746,33 @@ int nb_grammar_statement(struct nb_parser *p, const struct nb_token *t)
 	if ((rc = parse_item(p, t, &it, &hit, 0)))
 		return rc;
 	if (!hit)
-		return nb_grammar_expected(p, "object or directive", t);
+		return nb_parser_expected(p, t, "object or directive");
 	return add_item(p, &it);
 }
 
-/* `#declare T = texture { A } texture { B }` stacks layers in POV-Ray. Seeing whether a
- * second `texture` follows needs a look-ahead that does not carry out the next directive
- * (POV-Ray holds #declare back while it parses a value): with nb_parser_peek the next
- * `#declare` would run before T exists. Until parser.h offers such a peek, a declared
- * texture has one layer and a second `texture` is reported where it stands. */
+/* `#declare T = texture { A } texture { B }` stacks layers, B on top, as POV-Ray does
+ * (its include files have many such declarations). The look-ahead for another `texture`
+ * must not carry out a directive: POV-Ray holds the next #declare back until this one is
+ * done, so `#declare T = texture { } #declare U = T` sees T. A directive between two
+ * textures therefore ends the declaration. */
 static int declare_texture(struct nb_parser *p, const struct nb_token *kw, struct nb_value *out)
 {
-	struct nb_texture *tex;
-	int rc = nb_grammar_parse_texture(p, kw, &tex);
+	struct nb_texture *tex = NULL, *layer;
+	struct nb_token t = *kw;
+	int rc;
 	out->kind = NB_VAL_TEXTURE;
-	out->ptr = tex;
-	return rc;
+	for (;;) {
+		if ((rc = nb_grammar_parse_texture(p, &t, &layer)))
+			return rc;
+		nb_grammar_texture_link(&tex, layer);
+		out->ptr = tex;
+		if ((rc = nb_parser_peek_raw(p, &t)))
+			return rc;
+		if (!nb_tok_is_kw(&t, "texture"))
+			return NB_OK;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+	}
 }
 
 static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct nb_value *out, int *hit)
@@ -846,7 +864,7 @@ int nb_grammar_declare_value(struct nb_parser *p, const struct nb_token *t, stru
 	if ((rc = parse_item(p, t, &it, &hit, 0)))
 		return rc;
 	if (!hit)
-		return nb_grammar_expected(p, "RValue to declare", t);
+		return nb_parser_expected(p, t, "RValue to declare");
 	if (it.light) {
 		out->kind = NB_VAL_LIGHT;
 		out->ptr = it.light;

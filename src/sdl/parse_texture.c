@@ -193,11 +193,6 @@ int nb_grammar_end(struct nb_parser *p, const struct nb_token *kw)
 	return nb_grammar_end_error(p, kw, &t);
 }
 
-int nb_grammar_expected(struct nb_parser *p, const char *what, const struct nb_token *found)
-{
-	return nb_parser_expected(p, found, what);
-}
-
 int nb_grammar_comma(struct nb_parser *p)
 {
 	struct nb_token t;

@@ -72,6 +72,8 @@ struct nb_parser {
 	struct nb_arena *arena;  /* == &scene->arena: allocate scene data here */
 	struct nb_error *err;    /* the caller's error record, never NULL */
 	void *core;              /* the core's private state */
+	void *grammar;           /* the grammar's per-parse state: NULL at creation, then the
+	                            grammar's to set (in p->arena, so nothing frees it) */
 };
 
 /* ---- provided by the core ---- */
@@ -140,5 +142,11 @@ int nb_grammar_finish(struct nb_parser *p);
  * POV-Ray does ("undeclared identifier 'foo'", "float function 'sin'", "}", "End of
  * File"), and returns NB_ERR_PARSE. */
 int nb_parser_expected(struct nb_parser *p, const struct nb_token *t, const char *what);
+
+/* Peeks without carrying out a directive: a '#' comes back as a punctuation token and the
+ * directive runs when a later nb_parser_next reaches it. For a look-ahead past the end of
+ * a value (`texture { } texture { }` in a #declare) that must not run the next #declare
+ * before the current one is done. */
+int nb_parser_peek_raw(struct nb_parser *p, struct nb_token *t);
 
 #endif

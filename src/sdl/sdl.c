@@ -496,6 +496,8 @@ int nb_core_peek_raw(struct nb_parser *p, struct nb_token *t)
 	return s;
 }
 
+int nb_parser_peek_raw(struct nb_parser *p, struct nb_token *t) { return nb_core_peek_raw(p, t); }
+
 int nb_parser_next(struct nb_parser *p, struct nb_token *t) { return nb_core_next(p, t, 1); }
 
 void nb_parser_unget(struct nb_parser *p, const struct nb_token *t)
