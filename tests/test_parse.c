@@ -674,6 +674,44 @@ static void test_noise_generator(void)
 	}
 }
 
+/* nb_scene_encoding: output gamma follows #version and assumed_gamma as in POV-Ray 3.7.
+ * `code` is the 8-bit PNG value povray 3.7.0 writes for `background { rgb 0.5 }` in that
+ * scene. */
+static void test_encoding(void)
+{
+	static const struct {
+		const char *text;
+		enum nb_gamma_mode mode;
+		double assumed_gamma;
+		int code;
+	} cases[] = {
+		{"sphere { 0, 1 }\n", NB_GAMMA_NONE, 0, 128},
+		{"#version 3.7;\nsphere { 0, 1 }\n", NB_GAMMA_SRGB, 1, 188},
+		{"#version 3.6;\nsphere { 0, 1 }\n", NB_GAMMA_NONE, 0, 128},
+		{"#version 3.1;\nsphere { 0, 1 }\n", NB_GAMMA_NONE, 0, 128},
+		{"global_settings { assumed_gamma 2.2 }\nsphere { 0, 1 }\n", NB_GAMMA_SRGB, 2.2, 128},
+		{"#version 3.6;\nglobal_settings { assumed_gamma 2.2 }\nsphere { 0, 1 }\n", NB_GAMMA_SRGB, 2.2, 128},
+		{"#version 3.7;\nglobal_settings { assumed_gamma 2.2 }\nsphere { 0, 1 }\n", NB_GAMMA_SRGB, 2.2, 128},
+		{"#version 3.7;\nglobal_settings { assumed_gamma 1 }\nsphere { 0, 1 }\n", NB_GAMMA_SRGB, 1, 188},
+	};
+	static const char *const names[] = {"none", "power", "srgb"};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		struct nb_scene *s = ok_scene(cases[i].text, "encoding");
+		if (!s)
+			continue;
+		struct nb_encoding e = nb_scene_encoding(s);
+		int ok = e.mode == cases[i].mode &&
+			 (cases[i].mode == NB_GAMMA_NONE || e.assumed_gamma == cases[i].assumed_gamma);
+		if (!tap_ok(ok, "encoding %s, assumed_gamma %g (case %zu)", names[cases[i].mode],
+			    cases[i].assumed_gamma, i))
+			printf("# got %s, assumed_gamma %g\n", names[e.mode], e.assumed_gamma);
+		int code = (int)floor(nb_encoding_apply(&e, 0.5) * 255 + 0.5);
+		tap_ok(code == cases[i].code, "rgb 0.5 written as %d, as povray (case %zu; got %d)",
+		       cases[i].code, i, code);
+		nb_scene_free(s);
+	}
+}
+
 int main(void)
 {
 	test_shapes();
@@ -690,6 +728,7 @@ int main(void)
 	test_lights();
 	test_settings();
 	test_noise_generator();
+	test_encoding();
 	test_errors();
 	test_include();
 	test_warnings();
