@@ -51,9 +51,9 @@ NB_CFLAGS="-std=gnu11 -ffp-contract=off $NB_WARN"
 NB_CXXFLAGS="-ffp-contract=off $NB_CXXWARN"
 NB_LDFLAGS=""
 AS_IF([test "x$enable_sanitizers" = xyes], [
-  NB_CFLAGS="$NB_CFLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-  NB_CXXFLAGS="$NB_CXXFLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-  NB_LDFLAGS="-fsanitize=address,undefined"
+  NB_CFLAGS="$NB_CFLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  NB_CXXFLAGS="$NB_CXXFLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  NB_LDFLAGS="-fsanitize=address,undefined,float-cast-overflow"
 ])
 AC_SUBST([NB_CFLAGS])
 AC_SUBST([NB_CXXFLAGS])

@@ -467,6 +467,17 @@ static void test_settings(void)
 		tap_ok(s->global.noise_generator == 2, "noise_generator defaults to 2 from 3.5");
 		nb_scene_free(s);
 	}
+	/* Out-of-range integers truncate as POV-Ray's x86 build does (INT_MIN, so level 1);
+	 * the fuzzer found these as undefined float-to-int casts, which UBSan now checks. */
+	s = ok_scene("global_settings { max_trace_level 1e10 }\n"
+		     "union { sphere { 0, 1 } sphere { 1, 1 } split_union -1e400 }\n"
+		     "sphere { 0, 1 finish { reflection { fresnel 1e300 } } }\n", "huge integers");
+	if (s) {
+		tap_ok(s->global.max_trace_level == 1, "max_trace_level 1e10 behaves as 1, as in POV-Ray");
+		nb_scene_free(s);
+	}
+	fails("global_settings { noise_generator 1e400 }\n", NB_ERR_PARSE, 1, 19,
+	      "must be 1, 2, or 3");
 }
 
 static void test_errors(void)

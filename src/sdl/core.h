@@ -24,7 +24,9 @@ enum {
 
 /* A #while loop may run this many times each time it is entered: far more than a scene
  * needs, few enough that `#while (1) #end` fails in about a second instead of hanging. */
+#ifndef NB_MAX_LOOP_ITERATIONS /* fuzz builds lower it with -D */
 #define NB_MAX_LOOP_ITERATIONS 1000000L
+#endif
 
 /* What a #while condition read, so that #end can tell a loop that cannot end: if none
  * of these identifiers (nor the version) changed during an iteration, the condition

@@ -110,6 +110,15 @@ static double to_int(double v)
 
 double nb_expr_to_int(double v) { return to_int(v); }
 
+int nb_expr_int(struct nb_parser *p, int *out)
+{
+	double v;
+	int rc = nb_expr_float(p, &v);
+	if (rc == NB_OK)
+		*out = (int)to_int(v);
+	return rc;
+}
+
 /* ---- what starts what ---- */
 
 int nb_tok_starts_expr(struct nb_parser *p, const struct nb_token *t)

@@ -629,11 +629,12 @@ int nb_grammar_parse_light_body(struct nb_parser *p, const struct nb_token *kw, 
 
 static int read_max_trace_level(struct nb_parser *p, const struct nb_token *t)
 {
-	double v;
-	int rc = nb_expr_float(p, &v);
+	int level;
+	int rc = nb_expr_int(p, &level);
 	if (rc)
 		return rc;
-	int level = (int)v < 1 ? 1 : (int)v;
+	if (level < 1)
+		level = 1;
 	if (level > MAX_TRACE_LEVEL_LIMIT) {
 		nb_parser_warning(p, t, "Maximum max_trace_level is %d but %d was specified. "
 				  "Going to use max_trace_level %d.", MAX_TRACE_LEVEL_LIMIT, level,
@@ -710,7 +711,6 @@ static int read_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
 {
 	struct nb_global_settings *g = &p->scene->global;
 	struct nb_color c;
-	double v;
 	int rc = NB_OK;
 	*hit = 1;
 	if (nb_tok_is_kw(t, "assumed_gamma")) {
@@ -723,9 +723,10 @@ static int read_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
 		if (!(rc = nb_expr_color(p, &c)))
 			g->ambient_light = nb_rgb_make(c.r, c.g, c.b);
 	} else if (nb_tok_is_kw(t, "noise_generator")) {
-		if ((rc = nb_expr_float(p, &v)))
+		int gen;
+		if ((rc = nb_expr_int(p, &gen)))
 			return rc;
-		if ((int)v < 1 || (int)v > 3)
+		if (gen < 1 || gen > 3)
 			return nb_grammar_error(p, t, NB_ERR_PARSE,
 						"Value for noise_generator in global_settings must be 1, 2, or 3.");
 		struct nb_grammar_state *st = nb_grammar_state_of(p);
@@ -733,7 +734,7 @@ static int read_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
 			return nb_grammar_nomem(p);
 		/* Kept over the version-dependent default nb_grammar_settings_finish sets. */
 		st->noise_generator_set = 1;
-		g->noise_generator = (int)v;
+		g->noise_generator = gen;
 	} else {
 		return read_ignored_setting(p, t, hit);
 	}

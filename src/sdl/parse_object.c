@@ -245,8 +245,9 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 	} else if (nb_tok_is_kw(t, "split_union")) {
 		if (o->obj.kind != NB_SHAPE_UNION)
 			return nb_grammar_error(p, t, NB_ERR_PARSE, "split_union found in non-union object.");
-		if (!(rc = nb_expr_float(p, &v)))
-			o->split_union = (int)v != 0;
+		int on;
+		if (!(rc = nb_expr_int(p, &on)))
+			o->split_union = on != 0;
 	} else {
 		*hit = 0;
 	}

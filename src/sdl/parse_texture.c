@@ -563,7 +563,8 @@ static int parse_reflection(struct nb_parser *p, const struct nb_token *kw, stru
 		if (nb_tok_is_kw(&t, "fresnel")) {
 			if ((rc = nb_grammar_allow_float(p, 1, &v)))
 				return rc;
-			f->reflection_fresnel = (int)v != 0;
+			/* (int)v != 0 without the undefined cast: NaN and huge values are on. */
+			f->reflection_fresnel = !(fabs(v) < 1.0);
 			/* Without an explicit second colour, fresnel reflection starts from 0. */
 			if (!second && f->reflection_fresnel)
 				f->reflection_min = nb_rgb_make(0, 0, 0);

@@ -100,6 +100,9 @@ int nb_tok_is_punct(const struct nb_token *t, int punct);
  * filter/transmit for 4/5-D), and colour keywords (rgb, rgbf, rgbt, rgbft, red, green,
  * blue, filter, transmit, color/colour) are handled here. */
 int nb_expr_float(struct nb_parser *p, double *out);
+/* A float expression truncated to int as POV-Ray does it on x86: out of range and NaN give
+ * INT_MIN (so `max_trace_level 1e10` behaves as POV-Ray's, with no undefined cast). */
+int nb_expr_int(struct nb_parser *p, int *out);
 int nb_expr_vector(struct nb_parser *p, nb_vec3 *out);
 int nb_expr_vector_n(struct nb_parser *p, int dim, double *out); /* uv (2) or 4-D vectors */
 int nb_expr_color(struct nb_parser *p, struct nb_color *out);
