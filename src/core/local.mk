@@ -1,3 +1,3 @@
 libnimbus_core_la_SOURCES += src/core/arena.c src/core/status.c
-noinst_HEADERS += src/core/arena.h
+noinst_HEADERS += src/core/arena.h src/core/error.h
 EXTRA_DIST += src/core/README

@@ -1,6 +1,8 @@
 /* status.c: status names and error records (see nimbus/nimbus.h). */
-#include "nimbus/nimbus.h"
+#include "core/error.h"
 
+#include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 
 const char *nb_status_string(int status)
@@ -25,3 +27,16 @@ void nb_error_clear(struct nb_error *err)
 }
 
 const char *nb_version(void) { return NB_VERSION_STRING; }
+
+int nb_error_set(struct nb_error *err, int status, const char *fmt, ...)
+{
+	if (err) {
+		va_list ap;
+		nb_error_clear(err);
+		err->status = status;
+		va_start(ap, fmt);
+		vsnprintf(err->message, sizeof err->message, fmt, ap);
+		va_end(ap);
+	}
+	return status;
+}

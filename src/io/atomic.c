@@ -1,5 +1,6 @@
 /* atomic.c: temporary file beside the target, renamed into place on success (atomic.h). */
 #include "io/atomic.h"
+#include "core/error.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -10,20 +11,6 @@
 #include <time.h>
 #include <unistd.h>
 
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-{
-	if (err) {
-		va_list ap;
-		nb_error_clear(err);
-		err->status = status;
-		va_start(ap, fmt);
-		vsnprintf(err->message, sizeof err->message, fmt, ap);
-		va_end(ap);
-	}
-	return status;
-}
 
 /* The folder part of `path` for messages: "." when it has none. */
 static void folder_of(const char *path, char *out, size_t n)
@@ -63,12 +50,12 @@ int nb_atomic_open(struct nb_atomic *a, const char *path, struct nb_error *err)
 {
 	memset(a, 0, sizeof *a);
 	if (!path || !*path)
-		return fail(err, NB_ERR_INVALID, "no output file name given");
+		return nb_error_set(err, NB_ERR_INVALID, "no output file name given");
 	if (path[strlen(path) - 1] == '/')
-		return fail(err, NB_ERR_INVALID, "'%s' names a folder, not a file", path);
+		return nb_error_set(err, NB_ERR_INVALID, "'%s' names a folder, not a file", path);
 	a->path = strdup(path);
 	if (!a->path)
-		return fail(err, NB_ERR_NOMEM, "out of memory");
+		return nb_error_set(err, NB_ERR_NOMEM, "out of memory");
 	int fd = -1;
 	for (int attempt = 0; attempt < 100 && fd < 0; attempt++) {
 		free(a->tmp);
@@ -88,15 +75,15 @@ int nb_atomic_open(struct nb_atomic *a, const char *path, struct nb_error *err)
 		free(a->path);
 		memset(a, 0, sizeof *a);
 		if (status == NB_ERR_NOMEM)
-			return fail(err, status, "out of memory");
-		return fail(err, status, "cannot write to folder '%s': %s", dir, strerror(e));
+			return nb_error_set(err, status, "out of memory");
+		return nb_error_set(err, status, "cannot write to folder '%s': %s", dir, strerror(e));
 	}
 	a->fp = fdopen(fd, "wb");
 	if (!a->fp) {
 		int e = errno;
 		close(fd);
 		nb_atomic_abort(a);
-		return fail(err, NB_ERR_IO, "cannot write '%s': %s", path, strerror(e));
+		return nb_error_set(err, NB_ERR_IO, "cannot write '%s': %s", path, strerror(e));
 	}
 	return NB_OK;
 }
@@ -124,7 +111,7 @@ int nb_atomic_commit(struct nb_atomic *a, struct nb_error *err)
 	if (!e && rename(a->tmp, a->path) != 0)
 		e = errno;
 	if (e) {
-		int status = fail(err, NB_ERR_IO, "cannot write '%s': %s", a->path, strerror(e));
+		int status = nb_error_set(err, NB_ERR_IO, "cannot write '%s': %s", a->path, strerror(e));
 		unlink(a->tmp);
 		release(a);
 		return status;

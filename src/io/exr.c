@@ -12,6 +12,7 @@
  * Built without OpenEXR, the same functions exist and return NB_ERR_UNSUPPORTED.
  */
 #include "config.h"
+#include "core/error.h"
 #include "nimbus/image.h"
 
 #include <errno.h>
@@ -19,20 +20,6 @@
 #include <stdio.h>
 #include <string.h>
 
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-{
-	if (err) {
-		va_list ap;
-		nb_error_clear(err);
-		err->status = status;
-		va_start(ap, fmt);
-		vsnprintf(err->message, sizeof err->message, fmt, ap);
-		va_end(ap);
-	}
-	return status;
-}
 
 #ifdef HAVE_OPENEXR
 
@@ -108,7 +95,7 @@ static int64_t write_cb(exr_const_context_t ctx, void *user, const void *buf, ui
 static int exr_fail(struct nb_error *err, int status, const char *what, const char *path,
 		    const struct stream *s, exr_result_t r)
 {
-	return fail(err, status, "cannot %s OpenEXR '%s': %s", what, path,
+	return nb_error_set(err, status, "cannot %s OpenEXR '%s': %s", what, path,
 		    s->message[0] ? s->message : exr_get_default_error_message(r));
 }
 
@@ -198,7 +185,7 @@ int nb_image_write_exr(const struct nb_image *img, const char *path, int use_flo
 		       struct nb_error *err)
 {
 	if (!img || !img->rgba || img->width < 1 || img->height < 1)
-		return fail(err, NB_ERR_INVALID, "no image to write");
+		return nb_error_set(err, NB_ERR_INVALID, "no image to write");
 	struct nb_atomic out;
 	int status = nb_atomic_open(&out, path, err);
 	if (status != NB_OK)
@@ -290,7 +277,7 @@ static int read_file(exr_context_t ctx, const char *path, const struct stream *s
 	const exr_attr_chlist_t *list;
 	exr_result_t r = exr_get_storage(ctx, 0, &storage);
 	if (r == EXR_ERR_SUCCESS && storage != EXR_STORAGE_SCANLINE)
-		return fail(err, NB_ERR_UNSUPPORTED,
+		return nb_error_set(err, NB_ERR_UNSUPPORTED,
 			    "cannot read '%s': only scanline OpenEXR files are supported", path);
 	if (r == EXR_ERR_SUCCESS)
 		r = exr_get_data_window(ctx, 0, &dw);
@@ -301,11 +288,11 @@ static int read_file(exr_context_t ctx, const char *path, const struct stream *s
 	int mask = channel_mask(list);
 	int64_t w = (int64_t)dw.max.x - dw.min.x + 1, h = (int64_t)dw.max.y - dw.min.y + 1;
 	if (w < 1 || h < 1 || w > (1 << 20) || h > (1 << 20))
-		return fail(err, NB_ERR_FORMAT, "cannot read '%s': bad data window %lldx%lld",
+		return nb_error_set(err, NB_ERR_FORMAT, "cannot read '%s': bad data window %lldx%lld",
 			    path, (long long)w, (long long)h);
 	struct nb_image *img = nb_image_new((int)w, (int)h, (mask & 16) != 0);
 	if (!img)
-		return fail(err, NB_ERR_NOMEM, "out of memory for a %lldx%lld image", (long long)w,
+		return nb_error_set(err, NB_ERR_NOMEM, "out of memory for a %lldx%lld image", (long long)w,
 			    (long long)h);
 	r = read_chunks(ctx, &dw, img);
 	if (r != EXR_ERR_SUCCESS) {
@@ -323,7 +310,7 @@ int nb_image_read_exr(const char *path, struct nb_image **out, struct nb_error *
 	*out = NULL;
 	struct stream s = { open(path, O_RDONLY | O_CLOEXEC), "" };
 	if (s.fd < 0)
-		return fail(err, NB_ERR_IO, "cannot open '%s': %s", path, strerror(errno));
+		return nb_error_set(err, NB_ERR_IO, "cannot open '%s': %s", path, strerror(errno));
 	exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
 	init.error_handler_fn = on_error;
 	init.user_data = &s;
@@ -344,14 +331,14 @@ int nb_image_read_exr(const char *path, struct nb_image **out, struct nb_error *
 int nb_image_write_exr(const struct nb_image *img, const char *path, int use_float,
 		       struct nb_error *err)
 {
-	return fail(err, NB_ERR_UNSUPPORTED, "cannot write '%s': nimbus was built without OpenEXR",
+	return nb_error_set(err, NB_ERR_UNSUPPORTED, "cannot write '%s': nimbus was built without OpenEXR",
 		    path);
 }
 
 int nb_image_read_exr(const char *path, struct nb_image **out, struct nb_error *err)
 {
 	*out = NULL;
-	return fail(err, NB_ERR_UNSUPPORTED, "cannot read '%s': nimbus was built without OpenEXR",
+	return nb_error_set(err, NB_ERR_UNSUPPORTED, "cannot read '%s': nimbus was built without OpenEXR",
 		    path);
 }
 

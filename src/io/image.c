@@ -6,6 +6,7 @@
  * (measured against povray's own +FN16 files, see tests/test_png.c).
  */
 #include "nimbus/image.h"
+#include "core/error.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -87,20 +88,6 @@ double nb_encoding_apply(const struct nb_encoding *enc, double v)
 	return x < 1.0f ? x : 1.0;
 }
 
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-{
-	if (err) {
-		va_list ap;
-		nb_error_clear(err);
-		err->status = status;
-		va_start(ap, fmt);
-		vsnprintf(err->message, sizeof err->message, fmt, ap);
-		va_end(ap);
-	}
-	return status;
-}
 
 static int has_extension(const char *path, const char *ext)
 {
@@ -112,16 +99,16 @@ int nb_image_write(const struct nb_image *img, const char *path, int bits, int w
 		   const struct nb_encoding *enc, struct nb_error *err)
 {
 	if (!path)
-		return fail(err, NB_ERR_INVALID, "no output file name given");
+		return nb_error_set(err, NB_ERR_INVALID, "no output file name given");
 	if (has_extension(path, ".png"))
 		return nb_image_write_png(img, path, bits ? bits : 8, with_alpha, enc, err);
 	if (has_extension(path, ".exr")) {
 		if (bits != 0 && bits != 16 && bits != 32)
-			return fail(err, NB_ERR_INVALID,
+			return nb_error_set(err, NB_ERR_INVALID,
 				    "OpenEXR channels are 16 (half) or 32 (float) bits, not %d", bits);
 		return nb_image_write_exr(img, path, bits == 32, err);
 	}
-	return fail(err, NB_ERR_INVALID,
+	return nb_error_set(err, NB_ERR_INVALID,
 		    "unknown output file extension in '%s' (use .png or .exr)", path);
 }
 

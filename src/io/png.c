@@ -10,6 +10,7 @@
  *   render date; nimbus leaves those out so that the same render gives the same bytes.
  */
 #include "nimbus/image.h"
+#include "core/error.h"
 #include "io/atomic.h"
 
 #include <errno.h>
@@ -28,20 +29,6 @@
 /* Largest PNG accepted for reading: 2^28 pixels (1 GiB of 16-bit RGBA before decoding). */
 #define PNG_MAX_PIXELS (1ull << 28)
 
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-{
-	if (err) {
-		va_list ap;
-		nb_error_clear(err);
-		err->status = status;
-		va_start(ap, fmt);
-		vsnprintf(err->message, sizeof err->message, fmt, ap);
-		va_end(ap);
-	}
-	return status;
-}
 
 static unsigned quantise(float e, unsigned max)
 {
@@ -132,9 +119,9 @@ int nb_image_write_png(const struct nb_image *img, const char *path, int bits, i
 		       const struct nb_encoding *enc, struct nb_error *err)
 {
 	if (!img || !img->rgba || img->width < 1 || img->height < 1)
-		return fail(err, NB_ERR_INVALID, "no image to write");
+		return nb_error_set(err, NB_ERR_INVALID, "no image to write");
 	if (bits != 8 && bits != 16)
-		return fail(err, NB_ERR_INVALID, "PNG files have 8 or 16 bits per channel, not %d",
+		return nb_error_set(err, NB_ERR_INVALID, "PNG files have 8 or 16 bits per channel, not %d",
 			    bits);
 	struct nb_encoding def = nb_encoding_default();
 	if (!enc)
@@ -143,7 +130,7 @@ int nb_image_write_png(const struct nb_image *img, const char *path, int bits, i
 	size_t size = (size_t)img->width * (size_t)img->height * nch * (size_t)(bits / 8);
 	void *pixels = malloc(size);
 	if (!pixels)
-		return fail(err, NB_ERR_NOMEM, "out of memory for a %dx%d PNG", img->width,
+		return nb_error_set(err, NB_ERR_NOMEM, "out of memory for a %dx%d PNG", img->width,
 			    img->height);
 	encode_pixels(img, bits, with_alpha, enc, pixels);
 
@@ -153,7 +140,7 @@ int nb_image_write_png(const struct nb_image *img, const char *path, int bits, i
 		int r = encode_png(out.fp, img, bits, with_alpha, enc, pixels, size);
 		if (r != 0) {
 			nb_atomic_abort(&out);
-			status = fail(err, r == SPNG_EMEM ? NB_ERR_NOMEM : NB_ERR_IO,
+			status = nb_error_set(err, r == SPNG_EMEM ? NB_ERR_NOMEM : NB_ERR_IO,
 				      "cannot write '%s': %s", path, spng_strerror(r));
 		} else {
 			status = nb_atomic_commit(&out, err);
@@ -204,18 +191,18 @@ int nb_image_read_png(const char *path, struct nb_image **out, struct nb_error *
 	*out = NULL;
 	FILE *fp = fopen(path, "rb");
 	if (!fp)
-		return fail(err, NB_ERR_IO, "cannot open '%s': %s", path, strerror(errno));
+		return nb_error_set(err, NB_ERR_IO, "cannot open '%s': %s", path, strerror(errno));
 	uint16_t *pixels;
 	uint32_t w = 0, h = 0;
 	int r = decode_png(fp, &pixels, &w, &h);
 	fclose(fp);
 	if (r != 0)
-		return fail(err, r == SPNG_EMEM ? NB_ERR_NOMEM : NB_ERR_FORMAT,
+		return nb_error_set(err, r == SPNG_EMEM ? NB_ERR_NOMEM : NB_ERR_FORMAT,
 			    "cannot read PNG '%s': %s", path, spng_strerror(r));
 	struct nb_image *img = nb_image_new((int)w, (int)h, 0);
 	if (!img) {
 		free(pixels);
-		return fail(err, NB_ERR_NOMEM, "out of memory for a %ux%u image", w, h);
+		return nb_error_set(err, NB_ERR_NOMEM, "out of memory for a %ux%u image", w, h);
 	}
 	/* libspng widens every depth to 16 bits by bit replication (v*257 for 8 bits), so
 	 * v16/65535 equals v/(2^bits - 1) exactly, for any bit depth. */

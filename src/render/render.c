@@ -1,6 +1,7 @@
 /* render.c: the public rendering API (nimbus/render.h): option checks, the tile queue, worker
  * threads, progress reporting and statistics. */
 #include "nimbus/render.h"
+#include "core/error.h"
 
 #include <pthread.h>
 #include <stdarg.h>
@@ -16,20 +17,6 @@
 #define DEFAULT_TILE_SIZE 32
 #define MAX_THREADS 1024
 
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-	__attribute__((format(printf, 3, 4)));
-static int fail(struct nb_error *err, int status, const char *fmt, ...)
-{
-	if (err) {
-		va_list ap;
-		nb_error_clear(err);
-		err->status = status;
-		va_start(ap, fmt);
-		vsnprintf(err->message, sizeof err->message, fmt, ap);
-		va_end(ap);
-	}
-	return status;
-}
 
 void nb_render_options_init(struct nb_render_options *opts)
 {
@@ -41,24 +28,24 @@ void nb_render_options_init(struct nb_render_options *opts)
 int nb_render_check(const struct nb_render_options *opts, struct nb_error *err)
 {
 	if (!opts)
-		return fail(err, NB_ERR_INVALID, "no render options given");
+		return nb_error_set(err, NB_ERR_INVALID, "no render options given");
 	if (opts->width < 1 || opts->height < 1)
-		return fail(err, NB_ERR_INVALID,
+		return nb_error_set(err, NB_ERR_INVALID,
 			    "image size %dx%d: width and height must be at least 1 pixel",
 			    opts->width, opts->height);
 	if (opts->width > NB_MAX_IMAGE_EDGE || opts->height > NB_MAX_IMAGE_EDGE)
-		return fail(err, NB_ERR_INVALID,
+		return nb_error_set(err, NB_ERR_INVALID,
 			    "image size %dx%d: width and height may be at most %d pixels",
 			    opts->width, opts->height, NB_MAX_IMAGE_EDGE);
 	if ((long long)opts->width * opts->height > NB_MAX_IMAGE_PIXELS)
-		return fail(err, NB_ERR_INVALID, "image size %dx%d: more than %lld pixels",
+		return nb_error_set(err, NB_ERR_INVALID, "image size %dx%d: more than %lld pixels",
 			    opts->width, opts->height, (long long)NB_MAX_IMAGE_PIXELS);
 	if (opts->threads < 0 || opts->threads > MAX_THREADS)
-		return fail(err, NB_ERR_INVALID,
+		return nb_error_set(err, NB_ERR_INVALID,
 			    "thread count %d: must be 0 (one per core) up to %d", opts->threads,
 			    MAX_THREADS);
 	if (opts->tile_size < 0)
-		return fail(err, NB_ERR_INVALID, "tile size %d: must be 0 (default %d) or more",
+		return nb_error_set(err, NB_ERR_INVALID, "tile size %d: must be 0 (default %d) or more",
 			    opts->tile_size, DEFAULT_TILE_SIZE);
 	return NB_OK;
 }
@@ -195,15 +182,15 @@ int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts
 	      struct nb_image **out, struct nb_render_stats *stats, struct nb_error *err)
 {
 	if (!out)
-		return fail(err, NB_ERR_INVALID, "no place to store the rendered image");
+		return nb_error_set(err, NB_ERR_INVALID, "no place to store the rendered image");
 	*out = NULL;
 	int status = nb_render_check(opts, err);
 	if (status != NB_OK)
 		return status;
 	if (!scene)
-		return fail(err, NB_ERR_INVALID, "no scene to render");
+		return nb_error_set(err, NB_ERR_INVALID, "no scene to render");
 	if (scene->n_objects > 0 && !scene->bvh)
-		return fail(err, NB_ERR_INVALID, "the scene was not prepared (nb_scene_prepare)");
+		return nb_error_set(err, NB_ERR_INVALID, "the scene was not prepared (nb_scene_prepare)");
 
 	double start = now_seconds();
 	struct job job;
@@ -212,7 +199,7 @@ int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts
 	job.opts = opts;
 	job.img = nb_image_new(opts->width, opts->height, 1);
 	if (!job.img)
-		return fail(err, NB_ERR_NOMEM, "out of memory for a %dx%d image", opts->width,
+		return nb_error_set(err, NB_ERR_NOMEM, "out of memory for a %dx%d image", opts->width,
 			    opts->height);
 	job.tile_size = opts->tile_size > 0 ? opts->tile_size : DEFAULT_TILE_SIZE;
 	job.tiles_x = (opts->width + job.tile_size - 1) / job.tile_size;
@@ -235,7 +222,7 @@ int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts
 	pthread_mutex_destroy(&job.progress_lock);
 	if (status != NB_OK) {
 		nb_image_free(job.img);
-		return fail(err, status, "out of memory while tracing rays");
+		return nb_error_set(err, status, "out of memory while tracing rays");
 	}
 	if (stats) {
 		stats->seconds = now_seconds() - start;
