@@ -280,7 +280,7 @@ static void test_flags(void)
 {
 	struct nb_scene *s = ok_scene(
 		"merge { sphere { 0, 1 hollow off } sphere { x, 1 } union { sphere { 0, 1 } sphere { y, 1 } } hollow }\n"
-		"sphere { 0, 1 hollow no_image no_reflection off }\n"
+		"sphere { 0, 1 hollow no_image off no_reflection off }\n"
 		"sphere { 0, 1 interior { ior 1.5 fade_distance 2 } interior { fade_power 3 } }\n"
 		"sphere { 0, 1 interior { } }\n", "flags");
 	if (!s)
@@ -293,7 +293,7 @@ static void test_flags(void)
 	tap_ok(!inner->hollow && inner->u.csg.children[0]->hollow && inner->u.csg.children[1]->hollow,
 	       "nested CSG passes hollow on to its children");
 	struct nb_object *o1 = s->objects[1];
-	tap_ok(o1->hollow && o1->no_image && !o1->no_reflection, "hollow, no_image, no_reflection off");
+	tap_ok(o1->hollow && !o1->no_image && !o1->no_reflection, "hollow, no_image off, no_reflection off");
 	struct nb_interior *in = s->objects[2]->interior;
 	tap_ok(in && in->ior == 1.5 && in->fade_distance == 2 && in->fade_power == 3,
 	       "second interior block modifies the first");
@@ -306,7 +306,7 @@ static void test_finish(void)
 	struct nb_scene *s = ok_scene(
 		"sphere { 0, 1 pigment { rgb 1 } }\n"
 		"sphere { 0, 1 finish { ambient 0.2 diffuse 0.7 brilliance 2 phong 0.5 phong_size 20 specular 0.3 "
-		"roughness 0.01 metallic crand 0.1 emission <0.1,0.2,0.3> conserve_energy } }\n"
+		"roughness 0.01 metallic crand 0 emission <0.1,0.2,0.3> conserve_energy } }\n"
 		"sphere { 0, 1 finish { reflection 0.3 } }\n"
 		"sphere { 0, 1 finish { reflection { 0.1, 0.6 falloff 2 metallic 0.5 } } }\n"
 		"sphere { 0, 1 finish { reflection { 0.6 fresnel } } }\n"
@@ -323,7 +323,7 @@ static void test_finish(void)
 	const struct nb_finish *f1 = s->objects[1]->texture->finish;
 	tap_ok(f1->ambient.g == 0.2 && f1->diffuse == 0.7 && f1->brilliance == 2 && f1->phong == 0.5 &&
 	       f1->phong_size == 20 && f1->specular == 0.3 && f1->roughness == 0.01 && f1->metallic == 1 &&
-	       f1->crand == 0.1 && f1->emission.b == 0.3 && f1->conserve_energy, "finish values");
+	       f1->crand == 0 && f1->emission.b == 0.3 && f1->conserve_energy, "finish values");
 	const struct nb_finish *f2 = s->objects[2]->texture->finish;
 	tap_ok(f2->reflection_min.r == 0.3 && f2->reflection_max.g == 0.3, "reflection f sets min and max");
 	const struct nb_finish *f3 = s->objects[3]->texture->finish;
@@ -478,6 +478,12 @@ static void test_settings(void)
 	}
 	fails("global_settings { noise_generator 1e400 }\n", NB_ERR_PARSE, 1, 19,
 	      "must be 1, 2, or 3");
+	/* Flags and finishes the renderer does not honour yet are refused, never ignored. */
+	fails("sphere { 0, 1 no_image }\n", NB_ERR_UNSUPPORTED, 1, 15, "no_image is not supported yet");
+	fails("sphere { 0, 1 no_reflection }\n", NB_ERR_UNSUPPORTED, 1, 15,
+	      "no_reflection is not supported yet");
+	fails("sphere { 0, 1 finish { crand 0.2 } }\n", NB_ERR_UNSUPPORTED, 1, 24,
+	      "crand is not supported yet");
 }
 
 static void test_errors(void)

@@ -225,12 +225,10 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 			set_children_hollow(o, o->obj.hollow);
 	} else if (nb_tok_is_kw(t, "no_shadow")) {
 		o->obj.no_shadow = 1; /* takes no boolean in POV-Ray */
-	} else if (nb_tok_is_kw(t, "no_image")) {
-		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
-			o->obj.no_image = v > 0;
-	} else if (nb_tok_is_kw(t, "no_reflection")) {
-		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
-			o->obj.no_reflection = v > 0;
+	} else if (nb_tok_is_kw(t, "no_image") || nb_tok_is_kw(t, "no_reflection")) {
+		/* The renderer does not honour these flags yet: refuse rather than ignore them. */
+		if (!(rc = nb_grammar_allow_float(p, 1, &v)) && v > 0)
+			rc = nb_grammar_unsupported(p, t);
 	} else if (nb_tok_is_kw(t, "no_radiosity")) {
 		rc = nb_grammar_allow_float(p, 1, &v); /* no radiosity in nimbus: nothing to skip */
 	} else if (nb_tok_is_kw(t, "sturm")) {

@@ -648,7 +648,9 @@ static int parse_finish_item(struct nb_parser *p, const struct nb_token *t, stru
 	} else if (nb_tok_is_kw(t, "conserve_energy")) {
 		f->conserve_energy = 1;
 	} else if (nb_tok_is_kw(t, "crand")) {
-		rc = nb_expr_float(p, &f->crand);
+		/* crand's random grain is not rendered yet: only crand 0 is accepted. */
+		if (!(rc = nb_expr_float(p, &f->crand)) && f->crand != 0)
+			rc = nb_grammar_unsupported(p, t);
 	} else {
 		*hit = 0;
 	}
