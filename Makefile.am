@@ -55,6 +55,8 @@ include src/cli/local.mk
 include tests/local.mk
 include tests/sdl_grammar.mk
 include bench/local.mk
+include src/volume/local.mk
+include tests/volume.mk
 
 # Test and benchmark output (renders, logs, the PSNR table) lives under these folders.
 clean-local:

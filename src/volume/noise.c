@@ -1,0 +1,384 @@
+/* noise.c: POV-Ray 3.7's noise generators rebuilt from their algorithms (MEDIA.md 4.3, 4.4).
+ *
+ * Bit-exactness with POV-Ray is the point of this file, so the arithmetic keeps POV-Ray's
+ * order of operations (corner order, lerp form, when the half value-table entry is formed):
+ * reordering a sum changes the last bits, and turbulence feeds them back into the lattice. */
+#include "volume/noise.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define HASH_SIZE 4096
+#define R_SIZE 267
+#define GRAD_SIZE 2048
+#define PR_SIZE 32768
+
+struct tables {
+	unsigned short hash[2 * HASH_SIZE];
+	double r[R_SIZE];
+	double r_half[R_SIZE];
+	int perm[2 * GRAD_SIZE + 2];
+	double grad[2 * GRAD_SIZE + 2][3];
+	double pr[PR_SIZE];
+};
+
+static struct tables tab;
+static pthread_once_t tab_once = PTHREAD_ONCE_INIT;
+
+/* The LCG POV-Ray uses for all its noise tables; returns 15 bits. */
+static int lcg_next(uint32_t *s)
+{
+	*s = *s * 1812433253u + 12345u;
+	return (int)((*s >> 16) & 32767u);
+}
+
+static void build_hash(void)
+{
+	uint32_t s = 0;
+	for (int i = 0; i < HASH_SIZE; i++)
+		tab.hash[i] = (unsigned short)i;
+	for (int i = HASH_SIZE - 1; i >= 0; i--) {
+		int j = lcg_next(&s) % HASH_SIZE;
+		unsigned short t = tab.hash[i];
+		tab.hash[i] = tab.hash[j];
+		tab.hash[j] = t;
+	}
+	for (int i = 0; i < HASH_SIZE; i++)
+		tab.hash[HASH_SIZE + i] = tab.hash[i];
+}
+
+/* CRC-16/ARC: reflected polynomial 0xA001, initial value 0, no final XOR. */
+static unsigned crc16_arc(const unsigned char *b, size_t n)
+{
+	unsigned crc = 0;
+	for (size_t i = 0; i < n; i++) {
+		crc ^= b[i];
+		for (int k = 0; k < 8; k++)
+			crc = (crc & 1) ? (crc >> 1) ^ 0xA001u : crc >> 1;
+	}
+	return crc & 0xFFFFu;
+}
+
+/* POV-Ray's value table was printed once with 6 significant digits; the CRC of three
+ * big-endian copies of 0.12345 i regenerates it, and %g does the same rounding. */
+static void build_values(void)
+{
+	for (int i = 0; i < R_SIZE; i++) {
+		double v = 0.12345 * i;
+		uint64_t bits;
+		unsigned char bytes[24];
+		char text[32];
+		memcpy(&bits, &v, sizeof bits);
+		for (int c = 0; c < 3; c++)
+			for (int k = 0; k < 8; k++)
+				bytes[8 * c + k] = (unsigned char)(bits >> (56 - 8 * k));
+		snprintf(text, sizeof text, "%g", crc16_arc(bytes, sizeof bytes) * 2.0 / 65535.0 - 1.0);
+		tab.r[i] = strtod(text, NULL);
+		tab.r_half[i] = tab.r[i] * 0.5;
+	}
+}
+
+static void build_gradients(void)
+{
+	uint32_t s = 1;
+	for (int i = 0; i < GRAD_SIZE; i++) {
+		double v[3], l2;
+		do {
+			for (int c = 0; c < 3; c++)
+				v[c] = (double)(lcg_next(&s) % (2 * GRAD_SIZE) - GRAD_SIZE) / GRAD_SIZE;
+			l2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+		} while (l2 > 1.0 || l2 < 1.0e-5);
+		double l = sqrt(l2);
+		for (int c = 0; c < 3; c++)
+			tab.grad[i][c] = v[c] / l;
+	}
+	/* The permutation continues the same LCG stream, swapping every other entry. */
+	for (int i = 0; i < GRAD_SIZE; i++)
+		tab.perm[i] = i;
+	tab.perm[GRAD_SIZE] = 0;
+	for (int i = GRAD_SIZE; i > 0; i -= 2) {
+		int k = tab.perm[i];
+		int j = lcg_next(&s) % GRAD_SIZE;
+		tab.perm[i] = tab.perm[j];
+		tab.perm[j] = k;
+	}
+	for (int i = 0; i < GRAD_SIZE + 2; i++) {
+		tab.perm[GRAD_SIZE + i] = tab.perm[i];
+		for (int c = 0; c < 3; c++)
+			tab.grad[GRAD_SIZE + i][c] = tab.grad[i][c];
+	}
+}
+
+/* Standard MT19937 with its default seed. */
+static void build_pattern_random(void)
+{
+	uint32_t mt[624];
+	int idx = 624;
+	mt[0] = 5489u;
+	for (int i = 1; i < 624; i++)
+		mt[i] = 1812433253u * (mt[i - 1] ^ (mt[i - 1] >> 30)) + (uint32_t)i;
+	for (int n = 0; n < PR_SIZE; n++) {
+		if (idx == 624) {
+			for (int i = 0; i < 624; i++) {
+				uint32_t y = (mt[i] & 0x80000000u) | (mt[(i + 1) % 624] & 0x7fffffffu);
+				mt[i] = mt[(i + 397) % 624] ^ (y >> 1) ^ ((y & 1u) ? 0x9908b0dfu : 0u);
+			}
+			idx = 0;
+		}
+		uint32_t y = mt[idx++];
+		y ^= y >> 11;
+		y ^= (y << 7) & 0x9d2c5680u;
+		y ^= (y << 15) & 0xefc60000u;
+		y ^= y >> 18;
+		tab.pr[n] = y / 4294967296.0;
+	}
+}
+
+static void build_tables(void)
+{
+	build_hash();
+	build_values();
+	build_gradients();
+	build_pattern_random();
+}
+
+static const struct tables *tables(void)
+{
+	pthread_once(&tab_once, build_tables);
+	return &tab;
+}
+
+void nb_turbulence_init(struct nb_turbulence *t)
+{
+	t->octaves = 6;
+	t->omega = 0.5f;
+	t->lambda = 2.0f;
+}
+
+/* One axis of the value lattice: the lattice index and the fraction. The cell is floor(x)
+ * computed POV-Ray's way (1e-10 below an integer still counts as that integer's cell). */
+static int lattice(double x, double *frac)
+{
+	int t = x >= 0 ? (int)x : (int)(x - (1 - 1e-10));
+	*frac = x - t;
+	return (t + 10000) & 0xFFF;
+}
+
+static double scurve(double a)
+{
+	return a * a * (3.0 - 2.0 * a);
+}
+
+/* The contribution of one corner; r_half[k] is the constant term POV-Ray stores pre-halved. */
+static double corner(const struct tables *t, int k, double w, double x, double y, double z)
+{
+	return w * (t->r_half[k] + t->r[k + 1] * x + t->r[k + 2] * y + t->r[k + 3] * z);
+}
+
+/* The raw sum of generators 1 and 2, in POV-Ray's corner order. */
+static double value_sum(const struct tables *t, nb_vec3 p)
+{
+	double fx, fy, fz;
+	int ix = lattice(p.x, &fx), iy = lattice(p.y, &fy), iz = lattice(p.z, &fz);
+	double gx = fx - 1, gy = fy - 1, gz = fz - 1;
+	double sx = scurve(fx), sy = scurve(fy), sz = scurve(fz);
+	double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
+	double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
+	const unsigned short *h = t->hash;
+	int h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
+	int h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
+	double sum;
+	sum = corner(t, h[h00 ^ iz] & 0xFF, txty * tz, fx, fy, fz);
+	sum += corner(t, h[h10 ^ iz] & 0xFF, sxty * tz, gx, fy, fz);
+	sum += corner(t, h[h01 ^ iz] & 0xFF, txsy * tz, fx, gy, fz);
+	sum += corner(t, h[h11 ^ iz] & 0xFF, sxsy * tz, gx, gy, fz);
+	sum += corner(t, h[h00 ^ (iz + 1)] & 0xFF, txty * sz, fx, fy, gz);
+	sum += corner(t, h[h10 ^ (iz + 1)] & 0xFF, sxty * sz, gx, fy, gz);
+	sum += corner(t, h[h01 ^ (iz + 1)] & 0xFF, txsy * sz, fx, gy, gz);
+	sum += corner(t, h[h11 ^ (iz + 1)] & 0xFF, sxsy * sz, gx, gy, gz);
+	return sum;
+}
+
+static void solid_axis(double x, int *b0, int *b1, double *r0, double *r1)
+{
+	/* The offset moves the lattice away from the origin; adding it in double is part of the
+	 * result (it shifts the lattice by about 0.0232). */
+	double t = x + 10000000.023157213;
+	int it = (int)floor(t);
+	*b0 = it & (GRAD_SIZE - 1);
+	*b1 = (*b0 + 1) & (GRAD_SIZE - 1);
+	*r0 = t - it;
+	*r1 = *r0 - 1.0;
+}
+
+static double lerp(double s, double a, double b)
+{
+	return a + s * (b - a);
+}
+
+static double grad_dot(const struct tables *t, int g, double x, double y, double z)
+{
+	return x * t->grad[g][0] + y * t->grad[g][1] + z * t->grad[g][2];
+}
+
+static double solid_noise(const struct tables *t, nb_vec3 p)
+{
+	int bx0, bx1, by0, by1, bz0, bz1;
+	double rx0, rx1, ry0, ry1, rz0, rz1;
+	solid_axis(p.x, &bx0, &bx1, &rx0, &rx1);
+	solid_axis(p.y, &by0, &by1, &ry0, &ry1);
+	solid_axis(p.z, &bz0, &bz1, &rz0, &rz1);
+	int i = t->perm[bx0], j = t->perm[bx1];
+	int b00 = t->perm[i + by0], b10 = t->perm[j + by0];
+	int b01 = t->perm[i + by1], b11 = t->perm[j + by1];
+	double sx = scurve(rx0), sy = scurve(ry0), sz = scurve(rz0);
+	double a, b, c, d;
+	a = lerp(sx, grad_dot(t, b00 + bz0, rx0, ry0, rz0), grad_dot(t, b10 + bz0, rx1, ry0, rz0));
+	b = lerp(sx, grad_dot(t, b01 + bz0, rx0, ry1, rz0), grad_dot(t, b11 + bz0, rx1, ry1, rz0));
+	c = lerp(sy, a, b);
+	a = lerp(sx, grad_dot(t, b00 + bz1, rx0, ry0, rz1), grad_dot(t, b10 + bz1, rx1, ry0, rz1));
+	b = lerp(sx, grad_dot(t, b01 + bz1, rx0, ry1, rz1), grad_dot(t, b11 + bz1, rx1, ry1, rz1));
+	d = lerp(sy, a, b);
+	return lerp(sz, c, d);
+}
+
+static double clamp01(double v)
+{
+	if (v < 0.0)
+		v = 0.0;
+	if (v > 1.0)
+		v = 1.0;
+	return v;
+}
+
+static double eval_one(const struct tables *t, int gen, nb_vec3 p)
+{
+	switch (gen) {
+	case NB_NOISE_PERLIN:
+		return clamp01(0.5 * (1.59 * solid_noise(t, p) + 0.985));
+	case NB_NOISE_RANGE_CORRECTED:
+		return clamp01((value_sum(t, p) + 1.05242) * 0.48985582);
+	default:
+		return clamp01(value_sum(t, p) + 0.5);
+	}
+}
+
+double nb_noise_eval(int gen, nb_vec3 p)
+{
+	return eval_one(tables(), gen, p);
+}
+
+void nb_noise_eval_n(int gen, size_t n, const double *xs, const double *ys, const double *zs,
+		     double *out)
+{
+	const struct tables *t = tables();
+	/* One dispatch per batch: the switch sits outside the loop. */
+	switch (gen) {
+	case NB_NOISE_PERLIN:
+		for (size_t i = 0; i < n; i++)
+			out[i] = clamp01(0.5 * (1.59 * solid_noise(t, nb_v3(xs[i], ys[i], zs[i])) + 0.985));
+		break;
+	case NB_NOISE_RANGE_CORRECTED:
+		for (size_t i = 0; i < n; i++)
+			out[i] = clamp01((value_sum(t, nb_v3(xs[i], ys[i], zs[i])) + 1.05242) * 0.48985582);
+		break;
+	default:
+		for (size_t i = 0; i < n; i++)
+			out[i] = clamp01(value_sum(t, nb_v3(xs[i], ys[i], zs[i])) + 0.5);
+		break;
+	}
+}
+
+/* Adds one corner's three components; the vector components use value-table entries 4 and 8
+ * further on. */
+static void dcorner(const struct tables *t, double r[3], int k, double w, double x, double y,
+		    double z)
+{
+	for (int c = 0; c < 3; c++)
+		r[c] += corner(t, k + 4 * c, w, x, y, z);
+}
+
+nb_vec3 nb_noise_dnoise(nb_vec3 p)
+{
+	const struct tables *t = tables();
+	double fx, fy, fz;
+	int ix = lattice(p.x, &fx), iy = lattice(p.y, &fy), iz = lattice(p.z, &fz);
+	double gx = fx - 1, gy = fy - 1, gz = fz - 1;
+	double sx = scurve(fx), sy = scurve(fy), sz = scurve(fz);
+	double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
+	double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
+	const unsigned short *h = t->hash;
+	int h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
+	int h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
+	double r[3] = {0.0, 0.0, 0.0};
+	/* POV-Ray visits the corners of DNoise in a different order from Noise; kept so the
+	 * sums round the same way. The first corner's value is assigned, not added to 0, which
+	 * is the same in IEEE arithmetic (0 + v == v). */
+	dcorner(t, r, h[h00 ^ iz] & 0xFF, txty * tz, fx, fy, fz);
+	dcorner(t, r, h[h10 ^ iz] & 0xFF, sxty * tz, gx, fy, fz);
+	dcorner(t, r, h[h11 ^ iz] & 0xFF, sxsy * tz, gx, gy, fz);
+	dcorner(t, r, h[h01 ^ iz] & 0xFF, txsy * tz, fx, gy, fz);
+	dcorner(t, r, h[h01 ^ (iz + 1)] & 0xFF, txsy * sz, fx, gy, gz);
+	dcorner(t, r, h[h11 ^ (iz + 1)] & 0xFF, sxsy * sz, gx, gy, gz);
+	dcorner(t, r, h[h10 ^ (iz + 1)] & 0xFF, sxty * sz, gx, fy, gz);
+	dcorner(t, r, h[h00 ^ (iz + 1)] & 0xFF, txty * sz, fx, fy, gz);
+	return nb_v3(r[0], r[1], r[2]);
+}
+
+static int clamp_octaves(int o)
+{
+	return o < 1 ? 1 : o > 10 ? 10 : o;
+}
+
+nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t)
+{
+	int octaves = clamp_octaves(t->octaves);
+	double lambda = t->lambda, omega = t->omega;
+	double l = lambda, o = omega;
+	nb_vec3 r = nb_noise_dnoise(p);
+	for (int i = 2; i <= octaves; i++) {
+		nb_vec3 v = nb_noise_dnoise(nb_v3(p.x * l, p.y * l, p.z * l));
+		r = nb_v3(r.x + o * v.x, r.y + o * v.y, r.z + o * v.z);
+		if (i < octaves) {
+			l *= lambda;
+			o *= omega;
+		}
+	}
+	return r;
+}
+
+double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t)
+{
+	const struct tables *tb = tables();
+	int octaves = clamp_octaves(t->octaves);
+	double lambda = t->lambda, omega = t->omega;
+	double l = lambda, o = omega;
+	int original = gen != NB_NOISE_RANGE_CORRECTED && gen != NB_NOISE_PERLIN;
+	/* Generators 2 and 3 are stretched to 2N - 0.5; only the first octave is clamped, as
+	 * POV-Ray does. */
+	double v = original ? eval_one(tb, gen, p) : clamp01(2.0 * eval_one(tb, gen, p) - 0.5);
+	for (int i = 2; i <= octaves; i++) {
+		double n = eval_one(tb, gen, nb_v3(p.x * l, p.y * l, p.z * l));
+		v += original ? o * n : o * (2.0 * n - 0.5);
+		if (i < octaves) {
+			l *= lambda;
+			o *= omega;
+		}
+	}
+	return v;
+}
+
+unsigned nb_noise_hash3(int a, int b, int c)
+{
+	const unsigned short *h = tables()->hash;
+	return h[h[h[a & 0xFFF] ^ (b & 0xFFF)] ^ (c & 0xFFF)];
+}
+
+double nb_noise_pattern_random(unsigned i)
+{
+	return tables()->pr[i % PR_SIZE];
+}

@@ -1,0 +1,59 @@
+/* noise.h: POV-Ray 3.7's noise generators, vector noise and turbulence, reproduced exactly.
+ *
+ * Every table is rebuilt from its algorithm (docs: MEDIA.md 4.3 and 4.4) the first time any
+ * function here is called; the build is guarded by a once-flag, so all functions are safe to
+ * call from any number of threads and hold no other state. Points are in pattern space
+ * (after the warp chain). */
+#ifndef NB_VOLUME_NOISE_H
+#define NB_VOLUME_NOISE_H
+
+#include <stddef.h>
+
+#include "math/vec.h"
+
+/* Generator numbers as written in SDL (`noise_generator n`); 0 means generator 1 here, as in
+ * f_noise_generator. The caller resolves "0 = use global_settings" before calling. */
+enum nb_noise_gen {
+	NB_NOISE_ORIGINAL = 1,        /* lattice value-gradient noise, clipped to [0,1] */
+	NB_NOISE_RANGE_CORRECTED = 2, /* the same lattice rescaled to [0,1]; SDL 3.5+ default */
+	NB_NOISE_PERLIN = 3           /* POV-Ray's own gradient noise (not Perlin's 2002 noise) */
+};
+
+/* Turbulence parameters. Omega and lambda are floats because POV-Ray stores them as floats,
+ * which shows at the 1e-7 level. Octaves outside 1..10 are clamped, as POV-Ray's parser does. */
+struct nb_turbulence {
+	int octaves;  /* default 6 */
+	float omega;  /* amplitude factor per octave, default 0.5 */
+	float lambda; /* frequency factor per octave, default 2 */
+};
+
+/* Fills `t` with POV-Ray's defaults (6, 0.5, 2). */
+void nb_turbulence_init(struct nb_turbulence *t);
+
+/* Scalar noise in [0,1] of generator `gen` (0..3; other values act as 1) at p. */
+double nb_noise_eval(int gen, nb_vec3 p);
+
+/* nb_noise_eval over n points given as structure of arrays; out[i] is bit for bit
+ * nb_noise_eval(gen, (xs[i], ys[i], zs[i])). `out` may not alias the inputs. */
+void nb_noise_eval_n(int gen, size_t n, const double *xs, const double *ys, const double *zs,
+		     double *out);
+
+/* POV-Ray's vector noise DNoise at p: each component centred on 0, roughly in [-1,1]. Used
+ * by all turbulence displacement whatever the noise generator. */
+nb_vec3 nb_noise_dnoise(nb_vec3 p);
+
+/* Vector turbulence DT(p) = sum over octaves of omega^i DNoise(lambda^i p). A turbulence
+ * warp moves p to p + T * DT(p) (per component). */
+nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t);
+
+/* Scalar turbulence of generator `gen` (used by marble and agate); see MEDIA.md 4.4. */
+double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t);
+
+/* POV-Ray's lattice hash of three integer cell coordinates, in 0..4095 (cells, crackle). */
+unsigned nb_noise_hash3(int a, int b, int c);
+
+/* Entry i (taken modulo 32768) of the pattern random table: the i-th output of MT19937 with
+ * its default seed 5489, divided by 2^32, so in [0,1). */
+double nb_noise_pattern_random(unsigned i);
+
+#endif
