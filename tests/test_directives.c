@@ -243,7 +243,7 @@ static void test_messages(void)
 	snprintf(want, sizeof want, "%.156s...", big);
 	tap_ok(!strcmp(debug_text, want), "long #debug text is cut as POV-Ray cuts it");
 
-	static const char *const unsupported[] = {"macro M() #end", "for (I, 1, 3) #end", "switch (1) #end",
+	static const char *const unsupported[] = {"for (I, 1, 3) #end", "switch (1) #end",
 						  "fopen F \"x\" read", "default { }", "break"};
 	for (size_t i = 0; i < sizeof unsupported / sizeof unsupported[0]; i++) {
 		char scene[64], msg[64], word[16];
@@ -380,10 +380,9 @@ static void test_includes(void)
 		       "POV-Ray's consts.inc is found and parses; its #version is undone");
 		if (s)
 			printf("# %s:%d:%d: %s\n", E.file, E.line, E.column, E.message);
-		/* colors.inc defines macros, which arrive with a later issue. */
-		s = run_named("#include \"colors.inc\"", name);
-		tap_ok(s == NB_ERR_UNSUPPORTED && strstr(E.file, "colors.inc") &&
-		       !strcmp(E.message, "#macro is not supported yet"), "colors.inc stops at its first #macro");
+		/* colors.inc defines macros; their bodies use #switch, which is not run here. */
+		s = run_named("#include \"colors.inc\" Red", name);
+		tap_ok(s == NB_OK && !strncmp(stub_log(), "Red=", 4), "colors.inc parses");
 	} else {
 		tap_ok(1, "# SKIP POV-Ray's include folder is not installed");
 		tap_ok(1, "# SKIP POV-Ray's include folder is not installed");

@@ -17,6 +17,10 @@
 
 enum {
 	NB_MAX_INCLUDE_DEPTH = 32, /* files open at once, the scene included (POV-Ray: 32) */
+	NB_MAX_FRAMES = 128,       /* files and macro invocations being read at once */
+	/* Scopes open at once besides the global one: POV-Ray 3.7 stops a recursion 56 macro
+	 * calls deep with "Too many nested symbol tables" (measured). */
+	NB_MAX_SCOPES = 56,
 	NB_MAX_CONDS = 200,        /* open #if/#while (POV-Ray's conditional stack size) */
 	NB_MAX_NESTING = 256,      /* expression and directive recursion */
 	NB_MAX_PENDING = 4         /* put-back tokens */
@@ -44,7 +48,17 @@ struct nb_watch {
 enum nb_cond_kind {
 	NB_COND_IF,   /* running the taken branch of #if/#ifdef/#ifndef/#elseif */
 	NB_COND_ELSE, /* running the #else branch */
-	NB_COND_WHILE /* running a #while body */
+	NB_COND_WHILE, /* running a #while body */
+	NB_COND_MACRO  /* running a macro body; its #end returns to the caller */
+};
+
+/* A #macro: where its body starts (just after the parameter list) and its parameters.
+ * Lives in the parse arena. */
+struct nb_macro {
+	const char *name;       /* interned */
+	struct nb_lexer body;
+	int n_params;
+	const char **params;    /* interned names */
 };
 
 struct nb_cond {
@@ -54,6 +68,9 @@ struct nb_cond {
 	long iterations;
 	struct nb_watch watch;  /* NB_COND_WHILE: what its condition read */
 	struct nb_srcpos pos;   /* of the directive, for messages */
+	/* NB_COND_MACRO: tokens read ahead past the call, handed out again after the body */
+	struct nb_token saved[NB_MAX_PENDING];
+	int n_saved;
 };
 
 struct nb_core {
@@ -66,8 +83,11 @@ struct nb_core {
 	struct nb_source **sources; /* every text read, kept to the end of the parse */
 	int n_sources, cap_sources;
 
-	struct nb_lexer files[NB_MAX_INCLUDE_DEPTH]; /* files[n_files-1] is being read */
+	struct nb_lexer files[NB_MAX_FRAMES]; /* files[n_files-1] is being read; a macro call
+	                                          adds a frame reading its body */
 	int n_files;
+	int n_includes;         /* frames that are files (the scene included) */
+	int no_expand;          /* >0: a macro's name is returned as a token, not invoked */
 
 	struct nb_cond conds[NB_MAX_CONDS];
 	int n_conds;
@@ -130,6 +150,13 @@ void nb_core_set_version(struct nb_parser *p, double v);
 int nb_directive(struct nb_parser *p, const struct nb_token *hash);
 /* Notes a token a #while condition reads (called for every token while c->watching). */
 void nb_directive_watch(struct nb_core *c, const struct nb_token *t);
+/* Invokes the macro `name` (its identifier just read): reads the arguments and starts
+ * reading its body. */
+int nb_directive_call(struct nb_parser *p, const struct nb_token *name);
+/* Called for a '#' just read from the innermost frame: if it and the word after it are the
+ * #end of the macro being run, returns to the caller and sets *ended; otherwise leaves the
+ * frame as it was. */
+int nb_directive_macro_end(struct nb_parser *p, int *ended);
 /* Parses `( IDENT )` and sets *defined (for #ifdef and defined()). */
 int nb_directive_ifdef_param(struct nb_parser *p, int *defined);
 

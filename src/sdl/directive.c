@@ -10,6 +10,7 @@
 #include "sdl/core.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* ---- small helpers ---- */
@@ -212,9 +213,13 @@ static int skip_to_end(struct nb_parser *p)
 int nb_directive_ifdef_param(struct nb_parser *p, int *defined)
 {
 	struct nb_token t;
+	struct nb_core *c = nb_core_of(p);
 	int s = expect_raw(p, '(', "(");
-	if (!s)
+	if (!s) {
+		c->no_expand++;
 		s = nb_core_next(p, &t, 0);
+		c->no_expand--;
+	}
 	if (s)
 		return s;
 	/* POV-Ray looks up whatever word is there; only a declared identifier is defined. */
@@ -261,12 +266,199 @@ static int do_while(struct nb_parser *p, const struct nb_token *at)
 	return skip_to_end(p);
 }
 
+/* ---- #macro ---- */
+
+static int do_macro(struct nb_parser *p, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	struct nb_token name, t;
+	c->no_expand++;
+	int s = nb_core_next(p, &name, 0);
+	c->no_expand--;
+	if (s)
+		return s;
+	if (name.kind != NB_TOK_IDENT)
+		return nb_core_expected(p, &name, "undeclared identifier");
+	if ((s = expect_raw(p, '(', "(")))
+		return s;
+	struct nb_macro *m = nb_arena_alloc(&c->arena, sizeof *m);
+	if (!m)
+		return nb_parser_error(p, at, NB_ERR_NOMEM, "out of memory");
+	m->name = name.text;
+	int cap = 0;
+	for (;;) {
+		c->no_expand++;
+		s = nb_core_next(p, &t, 0);
+		c->no_expand--;
+		if (s)
+			return s;
+		if (nb_tok_is_punct(&t, ')'))
+			break;
+		if (nb_tok_is_punct(&t, ',') && m->n_params > 0)
+			continue;
+		if (t.kind != NB_TOK_IDENT)
+			return nb_core_expected(p, &t, "identifier");
+		if (m->n_params == cap) {
+			int ncap = cap ? cap * 2 : 4;
+			const char **np = nb_arena_alloc(&c->arena, (size_t)ncap * sizeof *np);
+			if (!np)
+				return nb_parser_error(p, at, NB_ERR_NOMEM, "out of memory");
+			if (cap)
+				memcpy(np, m->params, (size_t)cap * sizeof *np);
+			m->params = np;
+			cap = ncap;
+		}
+		m->params[m->n_params++] = t.text;
+	}
+	/* The body starts right after ')': nothing has been read beyond it. */
+	c->n_pending = 0;
+	m->body = c->files[c->n_files - 1];
+	if ((s = push_cond(p, NB_COND_IF, at)) || (s = skip_to_end(p)))
+		return s;
+	/* Macros are always global in POV-Ray. */
+	struct nb_symbol *sym = nb_symtab_find(&c->syms, name.text);
+	if (!sym || sym->level != 0)
+		sym = nb_symtab_add(&c->syms, 0, name.text);
+	if (!sym)
+		return nb_parser_error(p, at, NB_ERR_NOMEM, "out of memory");
+	sym->value = (struct nb_value){.kind = NB_VAL_MACRO, .ptr = m};
+	return NB_OK;
+}
+
+/* One argument of a call: a bare declared identifier is passed by reference (*ref), any
+ * other expression by value. */
+static int macro_arg(struct nb_parser *p, const struct nb_token *first, struct nb_value *val,
+		     struct nb_symbol **ref)
+{
+	struct nb_core *c = nb_core_of(p);
+	struct nb_token t;
+	int s, semi;
+	*ref = NULL;
+	if (first->kind == NB_TOK_IDENT && first->value) {
+		if ((s = nb_core_peek_raw(p, &t)))
+			return s;
+		if (nb_tok_is_punct(&t, ',') || nb_tok_is_punct(&t, ')')) {
+			*ref = nb_symtab_target(nb_symtab_find(&c->syms, first->text));
+			if (*ref) {
+				*val = (*ref)->value;
+				return NB_OK;
+			}
+		}
+	}
+	return nb_expr_rvalue(p, first, val, &semi);
+}
+
+int nb_directive_call(struct nb_parser *p, const struct nb_token *name)
+{
+	struct nb_core *c = nb_core_of(p);
+	const struct nb_macro *m = name->value->ptr;
+	struct nb_token t;
+	int s = expect_raw(p, '(', "(");
+	if (s)
+		return s;
+	struct nb_value *vals = NULL;
+	struct nb_symbol **refs = NULL;
+	if (m->n_params > 0) {
+		vals = calloc((size_t)m->n_params, sizeof *vals);
+		refs = calloc((size_t)m->n_params, sizeof *refs);
+		if (!vals || !refs) {
+			s = nb_parser_error(p, name, NB_ERR_NOMEM, "out of memory");
+			goto done;
+		}
+	}
+	for (int i = 0; i < m->n_params; i++) {
+		if ((s = nb_core_next(p, &t, 1)))
+			goto done;
+		if (nb_tok_is_punct(&t, ')')) {
+			s = nb_parser_error(p, &t, NB_ERR_PARSE,
+					    "Expected %d parameters but only %d found.", m->n_params, i);
+			goto done;
+		}
+		if ((s = macro_arg(p, &t, &vals[i], &refs[i])))
+			goto done;
+		if (i + 1 < m->n_params && (s = nb_expr_comma(p)))
+			goto done;
+	}
+	if ((s = expect_raw(p, ')', ")")))
+		goto done;
+	if (nb_symtab_level(&c->syms) >= NB_MAX_SCOPES) {
+		s = nb_parser_error(p, name, NB_ERR_PARSE, "Too many nested symbol tables");
+		goto done;
+	}
+	if (c->n_files >= NB_MAX_FRAMES) {
+		s = nb_parser_error(p, name, NB_ERR_PARSE, "Too many nested include files or macros.");
+		goto done;
+	}
+	if ((s = push_cond(p, NB_COND_MACRO, name)))
+		goto done;
+	struct nb_cond *k = &c->conds[c->n_conds - 1];
+	/* Tokens read ahead belong after the call. */
+	k->n_saved = c->n_pending;
+	memcpy(k->saved, c->pending, sizeof(struct nb_token) * (size_t)c->n_pending);
+	c->n_pending = 0;
+	if (nb_symtab_push(&c->syms)) {
+		s = nb_parser_error(p, name, NB_ERR_NOMEM, "out of memory");
+		goto done;
+	}
+	for (int i = 0; i < m->n_params; i++) {
+		struct nb_symbol *sym = nb_symtab_add(&c->syms, nb_symtab_level(&c->syms), m->params[i]);
+		if (!sym) {
+			s = nb_parser_error(p, name, NB_ERR_NOMEM, "out of memory");
+			goto done;
+		}
+		sym->value = vals[i];
+		sym->alias = refs[i];
+	}
+	c->files[c->n_files++] = m->body;
+	k->file = c->n_files - 1;
+done:
+	free(vals);
+	free(refs);
+	return s;
+}
+
+static void macro_return(struct nb_core *c)
+{
+	struct nb_cond *k = &c->conds[--c->n_conds];
+	c->n_files--;
+	nb_symtab_pop(&c->syms);
+	memcpy(c->pending, k->saved, sizeof(struct nb_token) * (size_t)k->n_saved);
+	c->n_pending = k->n_saved;
+}
+
+int nb_directive_macro_end(struct nb_parser *p, int *ended)
+{
+	struct nb_core *c = nb_core_of(p);
+	*ended = 0;
+	if (c->n_conds == 0)
+		return NB_OK;
+	struct nb_cond *k = &c->conds[c->n_conds - 1];
+	if (k->kind != NB_COND_MACRO || k->file != c->n_files - 1)
+		return NB_OK;
+	struct nb_lexer save = c->files[c->n_files - 1];
+	struct nb_token w;
+	int s = nb_core_lex(p, &w, NB_LEX_NORMAL);
+	if (s || nb_tok_kw(&w) != NB_KW_END) {
+		c->files[c->n_files - 1] = save;
+		return NB_OK; /* a lexing error is reported when the token is read again */
+	}
+	macro_return(c);
+	*ended = 1;
+	return NB_OK;
+}
+
 static int do_end(struct nb_parser *p, const struct nb_token *at)
 {
 	struct nb_core *c = nb_core_of(p);
 	if (c->n_conds == 0)
 		return nb_parser_error(p, at, NB_ERR_PARSE, "Mis-matched '#end'.");
 	struct nb_cond *k = &c->conds[c->n_conds - 1];
+	if (k->kind == NB_COND_MACRO) {
+		if (k->file != c->n_files - 1)
+			return nb_parser_error(p, at, NB_ERR_PARSE, "Mis-matched '#end'.");
+		macro_return(c);
+		return NB_OK;
+	}
 	if (k->kind != NB_COND_WHILE) {
 		c->n_conds--;
 		return NB_OK;
@@ -317,13 +509,24 @@ static int do_declare(struct nb_parser *p, int local)
 {
 	struct nb_core *c = nb_core_of(p);
 	struct nb_token name, first;
+	c->no_expand++;
 	int s = nb_core_next(p, &name, 0);
+	c->no_expand--;
 	if (s)
 		return s;
 	if (name.kind != NB_TOK_IDENT)
 		return nb_core_expected(p, &name, "undeclared identifier");
 	if ((s = expect_raw(p, '=', "=")))
 		return s;
+	/* Where the value goes is settled before it is read: reading past its end may return
+	 * from the macro the #declare is in, closing the macro's scope.
+	 * #declare changes the innermost visible identifier, or makes a global one;
+	 * #local changes one of the current scope or makes it there. */
+	int level = local ? nb_symtab_level(&c->syms) : 0;
+	struct nb_symbol *sym = nb_symtab_find(&c->syms, name.text);
+	if (sym && local && sym->level != level)
+		sym = NULL;
+	sym = nb_symtab_target(sym); /* a parameter passed by reference */
 	/* POV-Ray carries out directives met where the value starts. */
 	if ((s = nb_core_next(p, &first, 1)))
 		return s;
@@ -335,11 +538,9 @@ static int do_declare(struct nb_parser *p, int local)
 		return s;
 	if ((s = accept_raw(p, ';', &found)))
 		return s;
-	int level = local ? nb_symtab_level(&c->syms) : 0;
-	struct nb_symbol *sym = nb_symtab_find(&c->syms, name.text);
-	/* #declare changes the innermost visible identifier, or makes a global one;
-	 * #local changes one of the current scope or makes it there. */
-	if (!sym || (local && sym->level != level))
+	if (!sym && level > nb_symtab_level(&c->syms))
+		return NB_OK; /* a new #local of a macro that has returned: nobody can see it */
+	if (!sym)
 		sym = nb_symtab_add(&c->syms, level, name.text);
 	if (!sym)
 		return nb_parser_error(p, &name, NB_ERR_NOMEM, "out of memory");
@@ -351,7 +552,9 @@ static int do_undef(struct nb_parser *p)
 {
 	struct nb_core *c = nb_core_of(p);
 	struct nb_token t;
+	c->no_expand++;
 	int s = nb_core_next(p, &t, 0);
+	c->no_expand--;
 	if (s)
 		return s;
 	if (t.kind != NB_TOK_IDENT)
@@ -466,6 +669,8 @@ static int run_directive(struct nb_parser *p)
 		return do_while(p, &w);
 	case NB_KW_END:
 		return do_end(p, &w);
+	case NB_KW_MACRO:
+		return do_macro(p, &w);
 	case NB_KW_RENDER:
 	case NB_KW_STATISTICS:
 		nb_parser_warning(p, &w, "#render and #statistics streams are no longer available. "
@@ -475,7 +680,7 @@ static int run_directive(struct nb_parser *p)
 	case NB_KW_WARNING:
 	case NB_KW_ERROR:
 		return do_message(p, kw, &w);
-	case NB_KW_MACRO: case NB_KW_FOR: case NB_KW_SWITCH: case NB_KW_CASE: case NB_KW_RANGE:
+	case NB_KW_FOR: case NB_KW_SWITCH: case NB_KW_CASE: case NB_KW_RANGE:
 	case NB_KW_BREAK: case NB_KW_FOPEN: case NB_KW_FCLOSE: case NB_KW_READ: case NB_KW_WRITE:
 	case NB_KW_DEFAULT:
 		return nb_parser_error(p, &w, NB_ERR_UNSUPPORTED, "#%s is not supported yet", w.text);

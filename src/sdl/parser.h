@@ -46,8 +46,9 @@ enum nb_value_kind {
 	NB_VAL_INTERIOR, /* struct nb_interior * */
 	NB_VAL_CAMERA,   /* struct nb_camera_decl * (the grammar's own camera record) */
 	NB_VAL_LIGHT,    /* struct nb_light * */
-	NB_VAL_TRANSFORM /* struct nb_transform * */
-	/* arrays, macros, functions and the rest arrive with the scene-language issue */
+	NB_VAL_TRANSFORM, /* struct nb_transform * */
+	NB_VAL_MACRO      /* struct nb_macro * (the core's, core.h); never a value of an expression */
+	/* arrays, functions and the rest arrive with the scene-language issue */
 };
 
 struct nb_value {

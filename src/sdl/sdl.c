@@ -254,6 +254,7 @@ int nb_parser_init(struct nb_parser *p, struct nb_scene *scene, const char *text
 	c->scene_dir = src->dir;
 	nb_lexer_init(&c->files[0], src);
 	c->n_files = 1;
+	c->n_includes = 1;
 	if (scene)
 		scene->language_version = c->version;
 	return predeclare(p, name);
@@ -370,6 +371,7 @@ void nb_core_describe(const struct nb_token *t, char *buf, size_t n)
 	case NB_VAL_INTERIOR: what = "interior identifier"; break;
 	case NB_VAL_CAMERA: what = "camera identifier"; break;
 	case NB_VAL_TRANSFORM: what = "transform identifier"; break;
+	case NB_VAL_MACRO: what = "macro identifier"; break;
 	}
 	snprintf(buf, n, "%s", what);
 }
@@ -411,7 +413,7 @@ void nb_core_resolve(struct nb_parser *p, struct nb_token *t)
 {
 	if (t->kind != NB_TOK_IDENT)
 		return;
-	struct nb_symbol *s = nb_symtab_find(&nb_core_of(p)->syms, t->text);
+	struct nb_symbol *s = nb_symtab_target(nb_symtab_find(&nb_core_of(p)->syms, t->text));
 	t->value = s ? &s->value : NULL;
 }
 
@@ -421,6 +423,7 @@ int nb_core_pop_file(struct nb_parser *p)
 	if (c->n_files <= 1)
 		return 0;
 	c->n_files--;
+	c->n_includes--;
 	nb_symtab_pop(&c->syms); /* the include file's #local identifiers */
 	return 1;
 }
@@ -446,9 +449,21 @@ static int take_token(struct nb_parser *p, struct nb_token *t)
 		nb_core_resolve(p, t);
 		return NB_OK;
 	}
-	int s = nb_core_lex(p, t, NB_LEX_NORMAL);
-	if (s)
-		return s;
+	int s, ended;
+	do {
+		if ((s = nb_core_lex(p, t, NB_LEX_NORMAL)))
+			return s;
+		/* A macro's #end returns from it wherever it is met, even by a look-ahead for an
+		 * operator: `#declare A = M(1);` reads on to the ';' after the call. */
+		ended = 0;
+		if (nb_tok_is_punct(t, '#') && (s = nb_directive_macro_end(p, &ended)))
+			return s;
+		if (ended && c->n_pending > 0) {
+			*t = c->pending[--c->n_pending];
+			nb_core_resolve(p, t);
+			return NB_OK;
+		}
+	} while (ended);
 	if (t->kind == NB_TOK_EOF && c->n_conds > 0)
 		return nb_parser_error(p, t, NB_ERR_PARSE, "End of file reached but #end expected.");
 	nb_core_resolve(p, t);
@@ -471,6 +486,12 @@ int nb_core_next(struct nb_parser *p, struct nb_token *t, int directives)
 		int s = take_token(p, t);
 		if (s)
 			return s;
+		if (t->kind == NB_TOK_IDENT && t->value && t->value->kind == NB_VAL_MACRO &&
+		    !c->no_expand) {
+			if ((s = nb_directive_call(p, t)))
+				return s;
+			continue;
+		}
 		if (nb_tok_is_punct(t, '#') && directives && !c->no_directives) {
 			s = nb_directive(p, t);
 			if (s)
@@ -674,7 +695,7 @@ static int find_include(struct nb_parser *p, const char *name, const struct nb_s
 int nb_core_include(struct nb_parser *p, const char *name, const struct nb_token *at)
 {
 	struct nb_core *c = nb_core_of(p);
-	if (c->n_files >= NB_MAX_INCLUDE_DEPTH)
+	if (c->n_includes >= NB_MAX_INCLUDE_DEPTH || c->n_files >= NB_MAX_FRAMES)
 		return nb_parser_error(p, at, NB_ERR_PARSE, "Too many nested include files.");
 	const struct nb_source *src = NULL;
 	int r = name[0] ? find_include(p, name, &src) : 0;
@@ -685,6 +706,7 @@ int nb_core_include(struct nb_parser *p, const char *name, const struct nb_token
 	if (nb_symtab_push(&c->syms))
 		return nomem(p);
 	nb_lexer_init(&c->files[c->n_files++], src);
+	c->n_includes++;
 	return NB_OK;
 }
 

@@ -96,11 +96,19 @@ struct nb_symbol *nb_symtab_add(struct nb_symtab *st, int level, const char *nam
 	s->name = name;
 	s->level = level;
 	s->value.kind = NB_VAL_FLOAT;
+	s->alias = NULL;
 	s->next = st->buckets[b];
 	st->buckets[b] = s;
 	s->scope_next = st->scopes[level];
 	st->scopes[level] = s;
 	return s;
+}
+
+struct nb_symbol *nb_symtab_target(struct nb_symbol *sym)
+{
+	while (sym && sym->alias)
+		sym = sym->alias;
+	return sym;
 }
 
 void nb_symtab_remove(struct nb_symtab *st, struct nb_symbol *sym)

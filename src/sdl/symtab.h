@@ -19,6 +19,8 @@ struct nb_symbol {
 	int level;                     /* scope it belongs to, 0 = global */
 	struct nb_symbol *next;        /* hash chain */
 	struct nb_symbol *scope_next;  /* next symbol of the same scope */
+	struct nb_symbol *alias;       /* a macro parameter passed by reference: the caller's
+	                                  symbol, which reads and assignments go to */
 };
 
 struct nb_symtab {
@@ -45,6 +47,8 @@ struct nb_symbol *nb_symtab_find(const struct nb_symtab *st, const char *name);
 /* Adds a new symbol to scope `level` (which must be open), shadowing any other of that
  * name; its value is a float 0 until the caller sets it. NULL when out of memory. */
 struct nb_symbol *nb_symtab_add(struct nb_symtab *st, int level, const char *name);
+/* The symbol reads and assignments of `sym` reach: itself, or what its alias chain ends at. */
+struct nb_symbol *nb_symtab_target(struct nb_symbol *sym);
 /* Forgets one symbol (#undef). */
 void nb_symtab_remove(struct nb_symtab *st, struct nb_symbol *sym);
 

@@ -1,0 +1,131 @@
+/* test_macro.c: #macro definitions and calls (parameters by reference and by value, local
+ * scope, recursion and its limit, token-level expansion into expressions and statements,
+ * #ifdef of a macro), and later directives of the scene-language issue.
+ *
+ * Scenes go through nb_scene_load_string with the stub grammar (tests/sdl_stub_grammar.c),
+ * which logs every top-level token. Every expected #debug text and error message below is
+ * what POV-Ray 3.7.0 printed for the same scene.
+ */
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "scene/scene.h"
+#include "sdl/core.h"
+#include "tap.h"
+
+const char *stub_log(void);
+void stub_log_clear(void);
+
+static struct nb_parse_options opts;
+static struct nb_error E;
+static char debug_text[8192];
+
+static void on_message(void *user, enum nb_message_kind kind, const char *text)
+{
+	(void)user;
+	if (kind == NB_MSG_DEBUG && strlen(debug_text) + strlen(text) + 1 < sizeof debug_text)
+		strcat(debug_text, text);
+}
+
+static int run(const char *text)
+{
+	struct nb_scene *scene = NULL;
+	stub_log_clear();
+	debug_text[0] = '\0';
+	int s = nb_scene_load_string(text, "m.pov", &opts, &scene, &E);
+	nb_scene_free(scene);
+	return s;
+}
+
+/* The scene must parse and print `want` with #debug. */
+static void prints(const char *text, const char *want, const char *what)
+{
+	int s = run(text);
+	if (!tap_ok(s == NB_OK && !strcmp(debug_text, want), "%s", what))
+		printf("# status %d (%s), printed \"%s\", want \"%s\"\n", s, E.message, debug_text, want);
+}
+
+/* The scene's top-level token log must be `want`. */
+static void log_is(const char *text, const char *want, const char *what)
+{
+	int s = run(text);
+	if (!tap_ok(s == NB_OK && !strcmp(stub_log(), want), "%s", what))
+		printf("# status %d (%s), log \"%s\", want \"%s\"\n", s, E.message, stub_log(), want);
+}
+
+static void fails(const char *text, const char *message, int line, int column)
+{
+	int s = run(text);
+	int ok = s == NB_ERR_PARSE && !strcmp(E.message, message) && E.line == line &&
+		 (column == 0 || E.column == column);
+	if (!tap_ok(ok, "error: %s", message))
+		printf("# got status %d at %d:%d: %s\n", s, E.line, E.column, E.message);
+}
+
+#define SHOW(X) "#debug concat(\"" #X "=\", str(" #X ",0,0), \"\\n\")\n"
+
+static void test_macro(void)
+{
+	prints("#macro Inc(V) #declare V = V + 1; #end\n#declare A = 1;\nInc(A)\n" SHOW(A),
+	       "A=2\n", "a bare identifier is passed by reference: #declare changes the caller's");
+	prints("#macro IncL(V) #local V = V + 10; #end\n#declare A = 2;\nIncL(A)\n" SHOW(A),
+	       "A=12\n", "so does #local on the parameter");
+	prints("#macro Inc(V) #declare V = V + 1; #end\n#declare G = 1;\nInc(G+0)\n" SHOW(G),
+	       "G=1\n", "an expression is passed by value");
+	prints("#macro Twice(X) (X*2) #end\n#declare B = Twice(3) + 1;\n" SHOW(B)
+	       "#declare A = 12; #declare C = 1 + Twice(A);\n" SHOW(C),
+	       "B=7\nC=25\n", "a macro expands inside an expression, at either end");
+	prints("#macro Loc() #local Q = 5; " SHOW(Q) "#end\nLoc()\n"
+	       "#ifdef(Q) #debug \"Q defined\\n\" #else #debug \"Q undef\\n\" #end\n"
+	       "#macro Twice(X) (X*2) #end #ifdef(Twice) #debug \"Twice defined\\n\" #end\n",
+	       "Q=5\nQ undef\nTwice defined\n", "#local is local to the call; #ifdef sees a macro");
+	prints("#macro Fact(N) #if (N <= 1) #local R = 1; #else #local R = N*Fact(N-1); #end R #end\n"
+	       "#declare F = Fact(5);\n" SHOW(F),
+	       "F=120\n", "recursion");
+	prints("#macro Sum(A1, B1) (A1+B1) #end\n#declare S = Sum(<1,2,3>, 1);\n"
+	       "#debug concat(\"S=\", vstr(3,S,\",\",0,0), \"\\n\")\n",
+	       "S=2,3,4\n", "vector arguments");
+	prints("#declare D = 7;\n#macro Nest() D #end\n#macro Outer() #local D = 3; Nest() #end\n"
+	       "#declare E = Outer();\n" SHOW(E) SHOW(D),
+	       "E=3\nD=7\n", "a macro sees its caller's locals (dynamic scope)");
+	log_is("#macro Sp(R) sphere { 0, R } #end\nSp(2) x #macro Mv(V) translate V #end Mv(<1,2,3>)",
+	       "sphere{} x translate(1,2,3)", "a macro expands to a statement or part of one");
+	log_is("#macro M(A) A #end #declare K = 4; M(K) M(K*2) #undef M #ifdef (M) bad #end",
+	       "A=4 A=8", "the body's tokens replace the call; #undef forgets a macro");
+	log_is("#macro M() #if (1) a #end b #end M() M()", "a b a b",
+	       "an #if inside the body ends before the macro's #end");
+	log_is("#declare I = 0; #macro W() #while (I < 3) #declare I = I + 1; I #end #end W()",
+	       "I=1 I=2 I=3", "a #while inside a macro");
+	log_is("#if (0) #macro M() #end #end ok", "ok", "a #macro in a skipped branch");
+
+	/* POV-Ray 3.7 has no optional parameters: `optional` is just a parameter's name. */
+	fails("#macro M(optional A) #end\nM()", "Expected 2 parameters but only 0 found.", 2, 3);
+	fails("#macro M(A,B) #end\nM(1)", "Expected 2 parameters but only 1 found.", 2, 4);
+	/* POV-Ray printed 1..56 and then stopped at the 57th call. */
+	prints("#macro Deep(N) #if (N < 56) Deep(N+1) #else " SHOW(N) "#end #end\nDeep(1)",
+	       "N=56\n", "56 nested calls are allowed");
+	fails("#macro Deep(N) #if (N < 300) Deep(N+1) #end #end\nDeep(1)",
+	      "Too many nested symbol tables", 1, 30);
+}
+
+static void test_includes(void)
+{
+	struct stat st;
+	if (stat("/usr/share/povray-3.7/include/colors.inc", &st) != 0) {
+		tap_ok(1, "# SKIP POV-Ray's include folder is not installed");
+		return;
+	}
+	log_is("#version 3.7; #include \"colors.inc\"\n"
+	       "#ifdef (CH2RGB) m #end #ifdef (CHSV2RGB) n #end",
+	       "m n", "colors.inc parses and defines its macros");
+}
+
+int main(void)
+{
+	nb_parse_options_init(&opts);
+	opts.message = on_message;
+	test_macro();
+	test_includes();
+	return tap_done();
+}
