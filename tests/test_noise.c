@@ -120,6 +120,52 @@ static void test_turbulence(void)
 	}
 }
 
+/* Cells values from the same povray run style: function { pattern { cells } } at the same
+ * points, printed with str(v, 0, 15). Cells reads PR[Hash3(floor(p + 1e-10))], so these
+ * check the hash table and the MT19937 table through povray. Columns: x y z value. */
+static const double cells_rows[][4] = {
+	{0, 0, 0, 0.711818915326148},
+	{1, 2, 3, 0.030540943145752},
+	{-1, -2, -3, 0.405315419426188},
+	{-5, 0, 7, 0.399019964504987},
+	{0.5, 0.5, 0.5, 0.711818915326148},
+	{-0.5, -0.5, -0.5, 0.206389704486355},
+	{0.3, 0.4, 0.5, 0.711818915326148},
+	{-0.3, 0.7, -1.9, 0.805112415691838},
+	{1.25, -3.75, 2.125, 0.413484477670863},
+	{-7.1, -8.2, -9.3, 0.264779026387259},
+	{12.345, -6.789, 0.001, 0.091513170627877},
+	{-0.000001, 0.000001, -0.25, 0.772366211749613},
+	{-1e-11, 2, -3, 0.818809902993962},
+	{4095.5, -4096.25, 17.75, 0.737790819955990},
+	{1234.567, -5678.901, 99.99, 0.431413825601339},
+	{-10000.5, 3.3, -2.2, 0.833151986123994},
+	{0.999999, -0.999999, 1.000001, 0.539905095938593},
+	{2.5, -0.1, 3.7, 0.590973244747147},
+	{-2.5, 0.1, -3.7, 0.479484550189227},
+	{8.01, 8.02, -8.03, 0.539905095938593},
+	{0.123, -4.56, 7.89, 0.327797074569389},
+	{-15.5, 22.25, -31.125, 0.369246781803668},
+	{3.14159, 2.71828, -1.41421, 0.322510743979365},
+	{-0.7, -0.7, 0.7, 0.800879420712590},
+	{100, -100, 50, 0.784232597332448},
+	{-33.3, 44.4, -55.5, 0.620541625656188},
+	{0.05, 0.95, -0.45, 0.824241705471650},
+	{6.6, -7.7, 8.8, 0.196300341514871},
+	{-2, 3.5, -4, 0.884153055492789},
+	{9.99, -9.99, 0.5, 0.683188783936203},
+};
+
+static void test_cells(void)
+{
+	for (size_t i = 0; i < sizeof cells_rows / sizeof cells_rows[0]; i++) {
+		const double *q = cells_rows[i];
+		unsigned h = nb_noise_hash3((int)floor(q[0] + 1e-10), (int)floor(q[1] + 1e-10),
+					    (int)floor(q[2] + 1e-10));
+		check(fmin(nb_noise_pattern_random(h), 1.0), q[3], 0, "cells (hash3, PR)", q);
+	}
+}
+
 /* The batched form must give the very same bits as the single-point form. */
 static void test_batch(void)
 {
@@ -163,6 +209,7 @@ int main(void)
 	test_generators();
 	test_dnoise();
 	test_turbulence();
+	test_cells();
 	test_batch();
 	test_invariants();
 	printf("# largest difference from povray: %.3g\n", max_err);
