@@ -109,6 +109,32 @@ static void test_macro(void)
 	      "Too many nested symbol tables", 1, 30);
 }
 
+#define SAY(X, D) "#debug str(" #X ",0," #D ") #debug \" \" "
+
+static void test_for(void)
+{
+	prints("#for (I, 1, 3) " SAY(I, 1) "#end\n#debug concat(\"\\nafter=\", str(I,0,1), \"\\n\")",
+	       "1.0 2.0 3.0 \nafter=4.0\n", "#for counts to its end; the variable stays one step past");
+	prints("#for (J, 0, 1, 0.25) " SAY(J, 2) "#end", "0.00 0.25 0.50 0.75 1.00 ", "a step");
+	prints("#for (J, 3, 1, -1) " SAY(J, 0) "#end", "3 2 1 ", "a negative step");
+	prints("#for (J, 3, 1) " SAY(J, 0) "#end " SAY(J, 0), "3 ",
+	       "a loop that does not run sets its variable to the start");
+	prints("#declare E = 2; #for (K, 0, E) #declare E = 5; " SAY(K, 0) "#end", "0 1 2 ",
+	       "the end is read once");
+	prints("#for (K, 0, 6) #declare K = K + 1; " SAY(K, 0) "#end", "1 3 5 7 ",
+	       "the body may change the variable");
+	prints("#for (J, 0, 0.3, 0.1) " SAY(J, 17) "#end",
+	       "0.00000000000000000 0.10000000000000001 0.20000000000000001 0.30000000000000004 ",
+	       "the end is compared with POV-Ray's epsilon");
+	prints("#macro L() #for (Q, 1, 2) " SAY(Q, 0) "#end #end L()"
+	       "#ifdef (Q) #debug \"global\" #else #debug \"local\" #end", "1 2 local",
+	       "a #for in a macro declares its variable locally");
+	prints("#for (I, 1, 2) #for (J, 1, 2) #debug concat(str(I,0,0), str(J,0,0), \" \") #end #end",
+	       "11 12 21 22 ", "nested #for");
+	log_is("#if (0) #for (I, 1, 2) a #end #end b", "b", "a #for in a skipped branch");
+	fails("x\n#for (K, 0, 1, 0) #end", "#for loop increment must be non-zero.", 2, 2);
+}
+
 static void test_includes(void)
 {
 	struct stat st;
@@ -126,6 +152,7 @@ int main(void)
 	nb_parse_options_init(&opts);
 	opts.message = on_message;
 	test_macro();
+	test_for();
 	test_includes();
 	return tap_done();
 }

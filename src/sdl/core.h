@@ -49,7 +49,8 @@ enum nb_cond_kind {
 	NB_COND_IF,   /* running the taken branch of #if/#ifdef/#ifndef/#elseif */
 	NB_COND_ELSE, /* running the #else branch */
 	NB_COND_WHILE, /* running a #while body */
-	NB_COND_MACRO  /* running a macro body; its #end returns to the caller */
+	NB_COND_MACRO, /* running a macro body; its #end returns to the caller */
+	NB_COND_FOR    /* running a #for body */
 };
 
 /* A #macro: where its body starts (just after the parameter list) and its parameters.
@@ -64,7 +65,10 @@ struct nb_macro {
 struct nb_cond {
 	enum nb_cond_kind kind;
 	int file;               /* index in files[] of the file it started in */
-	struct nb_lexer loop;   /* NB_COND_WHILE: where its condition starts */
+	struct nb_lexer loop;   /* NB_COND_WHILE: where its condition starts; NB_COND_FOR:
+	                           where its body starts */
+	const char *var;        /* NB_COND_FOR: the loop variable, its end and step */
+	double end, step;
 	long iterations;
 	struct nb_watch watch;  /* NB_COND_WHILE: what its condition read */
 	struct nb_srcpos pos;   /* of the directive, for messages */

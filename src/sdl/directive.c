@@ -266,6 +266,95 @@ static int do_while(struct nb_parser *p, const struct nb_token *at)
 	return skip_to_end(p);
 }
 
+/* ---- #for ---- */
+
+/* POV-Ray's test, with its EPSILON, so that 0, 0.3, 0.1 runs four times as in POV-Ray. */
+static int for_runs(double cur, const struct nb_cond *k)
+{
+	const double eps = 1e-10;
+	return (k->step > 0 && cur < k->end + eps) || (k->step < 0 && cur > k->end - eps);
+}
+
+/* The loop variable, declared as #local declares (measured: a #for in a macro leaves no
+ * global behind). */
+static struct nb_symbol *for_var(struct nb_core *c, const char *name)
+{
+	int level = nb_symtab_level(&c->syms);
+	struct nb_symbol *sym = nb_symtab_find(&c->syms, name);
+	if (sym && sym->level == level)
+		return nb_symtab_target(sym);
+	return nb_symtab_add(&c->syms, level, name);
+}
+
+static int do_for(struct nb_parser *p, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	struct nb_token name, t;
+	double start = 0, end = 0, step = 1;
+	int s = expect_raw(p, '(', "(");
+	if (s)
+		return s;
+	c->no_expand++;
+	s = nb_core_next(p, &name, 0);
+	c->no_expand--;
+	if (s)
+		return s;
+	if (name.kind != NB_TOK_IDENT)
+		return nb_core_expected(p, &name, "identifier");
+	if ((s = nb_expr_comma(p)) || (s = nb_expr_float(p, &start)) || (s = nb_expr_comma(p)) ||
+	    (s = nb_expr_float(p, &end)) || (s = nb_expr_comma(p)) || (s = nb_core_peek_raw(p, &t)))
+		return s;
+	if (nb_tok_starts_expr(p, &t) && (s = nb_expr_float(p, &step)))
+		return s;
+	if (!(step >= 1e-10 || step <= -1e-10))
+		return nb_parser_error(p, at, NB_ERR_PARSE, "#for loop increment must be non-zero.");
+	if ((s = expect_raw(p, ')', ")")))
+		return s;
+	struct nb_symbol *sym = for_var(c, name.text);
+	if (!sym)
+		return nb_parser_error(p, at, NB_ERR_NOMEM, "out of memory");
+	sym->value = (struct nb_value){.kind = NB_VAL_FLOAT, .v = {start}};
+	if ((s = push_cond(p, NB_COND_FOR, at)))
+		return s;
+	struct nb_cond *k = &c->conds[c->n_conds - 1];
+	c->n_pending = 0; /* nothing is read beyond the ')' */
+	k->loop = c->files[c->n_files - 1];
+	k->var = name.text;
+	k->end = end;
+	k->step = step;
+	return for_runs(start, k) ? NB_OK : skip_to_end(p);
+}
+
+static int for_end(struct nb_parser *p, struct nb_cond *k, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	if (k->file != c->n_files - 1 || c->files[k->file].src != k->loop.src)
+		return nb_parser_error(p, at, NB_ERR_PARSE,
+				       "#for loop did not end in file where it started.");
+	/* The body may have changed the variable: POV-Ray steps on from what it holds. */
+	struct nb_symbol *sym = for_var(c, k->var);
+	if (!sym)
+		return nb_parser_error(p, at, NB_ERR_NOMEM, "out of memory");
+	if (sym->value.kind != NB_VAL_FLOAT) {
+		struct nb_token w = {.pos = k->pos};
+		return nb_parser_error(p, &w, NB_ERR_PARSE, "#for loop variable must remain a float.");
+	}
+	double cur = sym->value.v[0] + k->step;
+	sym->value.v[0] = cur;
+	if (!for_runs(cur, k)) {
+		c->n_conds--;
+		return NB_OK;
+	}
+	if (++k->iterations >= c->max_iterations) {
+		struct nb_token w = {.pos = k->pos};
+		return nb_parser_error(p, &w, NB_ERR_PARSE,
+				       "#for loop ran %ld times; stopped as a runaway loop.", k->iterations);
+	}
+	c->n_pending = 0;
+	c->files[k->file] = k->loop;
+	return NB_OK;
+}
+
 /* ---- #macro ---- */
 
 static int do_macro(struct nb_parser *p, const struct nb_token *at)
@@ -459,6 +548,8 @@ static int do_end(struct nb_parser *p, const struct nb_token *at)
 		macro_return(c);
 		return NB_OK;
 	}
+	if (k->kind == NB_COND_FOR)
+		return for_end(p, k, at);
 	if (k->kind != NB_COND_WHILE) {
 		c->n_conds--;
 		return NB_OK;
@@ -671,6 +762,8 @@ static int run_directive(struct nb_parser *p)
 		return do_end(p, &w);
 	case NB_KW_MACRO:
 		return do_macro(p, &w);
+	case NB_KW_FOR:
+		return do_for(p, &w);
 	case NB_KW_RENDER:
 	case NB_KW_STATISTICS:
 		nb_parser_warning(p, &w, "#render and #statistics streams are no longer available. "
@@ -680,7 +773,7 @@ static int run_directive(struct nb_parser *p)
 	case NB_KW_WARNING:
 	case NB_KW_ERROR:
 		return do_message(p, kw, &w);
-	case NB_KW_FOR: case NB_KW_SWITCH: case NB_KW_CASE: case NB_KW_RANGE:
+	case NB_KW_SWITCH: case NB_KW_CASE: case NB_KW_RANGE:
 	case NB_KW_BREAK: case NB_KW_FOPEN: case NB_KW_FCLOSE: case NB_KW_READ: case NB_KW_WRITE:
 	case NB_KW_DEFAULT:
 		return nb_parser_error(p, &w, NB_ERR_UNSUPPORTED, "#%s is not supported yet", w.text);
