@@ -135,6 +135,51 @@ static void test_for(void)
 	fails("x\n#for (K, 0, 1, 0) #end", "#for loop increment must be non-zero.", 2, 2);
 }
 
+static void test_switch(void)
+{
+	static const char *const t_macro =
+		"#macro T(V)\n#switch (V)\n"
+		"  #case (1) #debug \"one \"\n"
+		"  #case (2) #debug \"two \" #break\n"
+		"  #range (3, 5) #debug \"3-5 \"\n"
+		"  #case (4) #debug \"four \"\n"
+		"  #break\n"
+		"  #case (6) #if (1) #debug \"six \" #break #end #debug \"after-break \"\n"
+		"  #case (7) #debug \"seven \"\n"
+		"  #else #debug \"else \"\n"
+		"  #case (8) #debug \"eight \"\n"
+		"#end\n#debug \"|\\n\"\n#end\n";
+	static const struct { const char *call, *want, *what; } cases[] = {
+		{"T(1)", "one two |\n", "a #case falls through the next #case to #break"},
+		{"T(2)", "two |\n", "#case"},
+		{"T(3)", "3-5 four |\n", "#range, falling through a #case"},
+		{"T(4)", "3-5 four |\n", "the first clause that matches runs"},
+		{"T(6)", "six |\n", "#break inside an #if leaves the #switch"},
+		{"T(7)", "seven else eight |\n", "a clause falls through #else and #case"},
+		{"T(9)", "else eight |\n", "#else when nothing before it matched"},
+		{"T(8)", "else eight |\n", "#else is taken before a later matching #case"},
+		{"T(1.0000000001)", "else eight |\n", "#case compares within 1e-10 only"},
+		{"T(5.5)", "else eight |\n", "#range bounds"},
+	};
+	char scene[1024];
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		snprintf(scene, sizeof scene, "%s%s", t_macro, cases[i].call);
+		prints(scene, cases[i].want, cases[i].what);
+	}
+	prints("#macro T(V) #switch (V) #case (1) #debug \"one\" #break #range (2, 3) #debug \"r\" "
+	       "#break #else #debug \"else\" #end #debug \"|\" #end\n"
+	       "T(1.00000000001) T(1.0000000001) T(0.99999999999) T(1.9999999999) T(3.00000000001) "
+	       "T(3.0000001) T(2)",
+	       "one|else|one|else|else|else|r|", "#case epsilon; #range is exact");
+	prints("#switch (2) #case (1) #debug \"a\" #end #debug \"no match\"", "no match",
+	       "no clause matches");
+	log_is("#if (0) #switch (1) #case (1) a #break #end #end b", "b", "a #switch in a skipped branch");
+	prints("#switch (1) #case (1) #switch (2) #case (2) #debug \"in \" #break #end #debug \"out\" "
+	       "#break #end", "in out", "nested #switch: #break leaves the inner one");
+	fails("x\n#break", "Invalid context for #break", 2, 2);
+	fails("#switch (1) #else #debug \"only else\" #end", "Mis-matched '#else'.", 1, 14);
+}
+
 static void test_includes(void)
 {
 	struct stat st;
@@ -145,6 +190,13 @@ static void test_includes(void)
 	log_is("#version 3.7; #include \"colors.inc\"\n"
 	       "#ifdef (CH2RGB) m #end #ifdef (CHSV2RGB) n #end",
 	       "m n", "colors.inc parses and defines its macros");
+	/* Printed by POV-Ray for the same scene; CH2RGB runs a #switch. */
+	prints("#version 3.7; #include \"colors.inc\"\n"
+	       "#declare C = CH2RGB(120);\n"
+	       "#debug concat(vstr(3, C, \",\", 0, 3), \"\\n\")\n"
+	       "#declare D = CHSV2RGB(<60, 0.5, 0.5>);\n"
+	       "#debug concat(vstr(3, D, \",\", 0, 3), \"\\n\")\n",
+	       "0.000,1.000,0.000\n0.500,0.500,0.250\n", "colors.inc's colour macros give POV-Ray's values");
 }
 
 int main(void)
@@ -153,6 +205,7 @@ int main(void)
 	opts.message = on_message;
 	test_macro();
 	test_for();
+	test_switch();
 	test_includes();
 	return tap_done();
 }

@@ -50,7 +50,8 @@ enum nb_cond_kind {
 	NB_COND_ELSE, /* running the #else branch */
 	NB_COND_WHILE, /* running a #while body */
 	NB_COND_MACRO, /* running a macro body; its #end returns to the caller */
-	NB_COND_FOR    /* running a #for body */
+	NB_COND_FOR,   /* running a #for body */
+	NB_COND_SWITCH /* running a clause of a #switch (end: the switch's value) */
 };
 
 /* A #macro: where its body starts (just after the parameter list) and its parameters.

@@ -9,6 +9,7 @@
  */
 #include "sdl/core.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -247,6 +248,9 @@ static int do_if(struct nb_parser *p, enum nb_kw kw, const struct nb_token *at)
 static int do_else(struct nb_parser *p, enum nb_kw kw, const struct nb_token *at)
 {
 	struct nb_core *c = nb_core_of(p);
+	/* A running #switch clause falls through its #else. */
+	if (kw == NB_KW_ELSE && c->n_conds > 0 && c->conds[c->n_conds - 1].kind == NB_COND_SWITCH)
+		return NB_OK;
 	if (c->n_conds == 0 || c->conds[c->n_conds - 1].kind != NB_COND_IF)
 		return nb_parser_error(p, at, NB_ERR_PARSE, kw == NB_KW_ELSE ? "Mis-matched '#else'."
 									    : "Mis-matched '#elseif'.");
@@ -352,6 +356,127 @@ static int for_end(struct nb_parser *p, struct nb_cond *k, const struct nb_token
 	}
 	c->n_pending = 0;
 	c->files[k->file] = k->loop;
+	return NB_OK;
+}
+
+/* ---- #switch ---- */
+
+/* `( lo , hi )` of a #range. */
+static int range_param(struct nb_parser *p, double *lo, double *hi)
+{
+	struct nb_core *c = nb_core_of(p);
+	int s;
+	c->no_directives++;
+	if (!(s = expect_raw(p, '(', "(")) && !(s = nb_expr_float(p, lo)) &&
+	    !(s = nb_expr_comma(p)) && !(s = nb_expr_float(p, hi)))
+		s = expect_raw(p, ')', ")");
+	c->no_directives--;
+	return s;
+}
+
+/* Skips from a #switch to the clause that runs: a #case equal to its value (within POV-Ray's
+ * epsilon, measured), a #range holding it (bounds exact, measured), or the first #else; or
+ * to the #end, closing the switch. Nested directives are counted as skip() counts them. */
+static int skip_to_case(struct nb_parser *p)
+{
+	struct nb_core *c = nb_core_of(p);
+	double v = c->conds[c->n_conds - 1].end;
+	int depth = 0, seen_case = 0;
+	c->n_pending = 0;
+	for (;;) {
+		struct nb_token t;
+		int s = skip_token(p, &t);
+		if (s)
+			return s;
+		if (!nb_tok_is_punct(&t, '#'))
+			continue;
+		do
+			s = skip_token(p, &t);
+		while (!s && nb_tok_is_punct(&t, '#'));
+		if (s)
+			return s;
+		switch (nb_tok_kw(&t)) {
+		case NB_KW_IF: case NB_KW_IFDEF: case NB_KW_IFNDEF: case NB_KW_WHILE:
+		case NB_KW_FOR: case NB_KW_SWITCH: case NB_KW_MACRO:
+			depth++;
+			break;
+		case NB_KW_END:
+			if (depth-- == 0) {
+				c->n_conds--;
+				return NB_OK;
+			}
+			break;
+		case NB_KW_ELSE:
+			/* POV-Ray refuses an #else before any #case or #range (measured). */
+			if (depth == 0 && !seen_case)
+				return nb_parser_error(p, &t, NB_ERR_PARSE, "Mis-matched '#else'.");
+			if (depth == 0)
+				return NB_OK;
+			break;
+		case NB_KW_CASE:
+			if (depth == 0) {
+				double w = 0;
+				seen_case = 1;
+				if ((s = nb_expr_cond(p, &w)))
+					return s;
+				if (fabs(w - v) < 1e-10)
+					return NB_OK;
+			}
+			break;
+		case NB_KW_RANGE:
+			if (depth == 0) {
+				double lo = 0, hi = 0;
+				seen_case = 1;
+				if ((s = range_param(p, &lo, &hi)))
+					return s;
+				if (lo <= v && v <= hi)
+					return NB_OK;
+			}
+			break;
+		default:
+			break;
+		}
+	}
+}
+
+static int do_switch(struct nb_parser *p, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	double v = 0;
+	int s = nb_expr_cond(p, &v);
+	if (s || (s = push_cond(p, NB_COND_SWITCH, at)))
+		return s;
+	c->conds[c->n_conds - 1].end = v;
+	return skip_to_case(p);
+}
+
+/* #case and #range met while a clause runs: it falls through them, as POV-Ray does. */
+static int do_case(struct nb_parser *p, enum nb_kw kw, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	if (c->n_conds == 0 || c->conds[c->n_conds - 1].kind != NB_COND_SWITCH)
+		return nb_parser_error(p, at, NB_ERR_PARSE, kw == NB_KW_CASE ? "Mis-matched '#case'."
+									    : "Mis-matched '#range'.");
+	double a, b;
+	if (kw == NB_KW_CASE)
+		return nb_expr_cond(p, &a);
+	return range_param(p, &a, &b);
+}
+
+/* #break leaves the innermost #switch, closing the #if branches it is in. */
+static int do_break(struct nb_parser *p, const struct nb_token *at)
+{
+	struct nb_core *c = nb_core_of(p);
+	int i = c->n_conds - 1;
+	while (i >= 0 && (c->conds[i].kind == NB_COND_IF || c->conds[i].kind == NB_COND_ELSE))
+		i--;
+	if (i < 0 || c->conds[i].kind != NB_COND_SWITCH)
+		return nb_parser_error(p, at, NB_ERR_PARSE, "Invalid context for #break");
+	while (c->n_conds > i) {
+		int s = skip_to_end(p);
+		if (s)
+			return s;
+	}
 	return NB_OK;
 }
 
@@ -764,6 +889,13 @@ static int run_directive(struct nb_parser *p)
 		return do_macro(p, &w);
 	case NB_KW_FOR:
 		return do_for(p, &w);
+	case NB_KW_SWITCH:
+		return do_switch(p, &w);
+	case NB_KW_CASE:
+	case NB_KW_RANGE:
+		return do_case(p, kw, &w);
+	case NB_KW_BREAK:
+		return do_break(p, &w);
 	case NB_KW_RENDER:
 	case NB_KW_STATISTICS:
 		nb_parser_warning(p, &w, "#render and #statistics streams are no longer available. "
@@ -773,8 +905,7 @@ static int run_directive(struct nb_parser *p)
 	case NB_KW_WARNING:
 	case NB_KW_ERROR:
 		return do_message(p, kw, &w);
-	case NB_KW_SWITCH: case NB_KW_CASE: case NB_KW_RANGE:
-	case NB_KW_BREAK: case NB_KW_FOPEN: case NB_KW_FCLOSE: case NB_KW_READ: case NB_KW_WRITE:
+	case NB_KW_FOPEN: case NB_KW_FCLOSE: case NB_KW_READ: case NB_KW_WRITE:
 	case NB_KW_DEFAULT:
 		return nb_parser_error(p, &w, NB_ERR_UNSUPPORTED, "#%s is not supported yet", w.text);
 	default:
