@@ -180,6 +180,55 @@ static void test_switch(void)
 	fails("#switch (1) #else #debug \"only else\" #end", "Mis-matched '#else'.", 1, 14);
 }
 
+static void test_arrays(void)
+{
+	static const char *const decl = "#declare A = array[3];\n"
+					"#declare B = array[2][3] { {1,2,3}, {4,5,6} };\n";
+	char scene[512];
+	snprintf(scene, sizeof scene, "%s%s", decl,
+		 "#declare A[1] = 7;\n"
+		 "#debug concat(str(A[1],0,0), \" \", str(B[1][2],0,0), \" \", str(dimensions(B),0,0), "
+		 "\" \", str(dimension_size(B,2),0,0), \"\\n\")\n"
+		 "#ifdef (A[0]) #debug \"A0 def\\n\" #else #debug \"A0 undef\\n\" #end\n"
+		 "#ifdef (A[1]) #debug \"A1 def\\n\" #end\n"
+		 "#declare C = B; #declare C[0][0] = 9;\n"
+		 "#debug concat(str(B[0][0],0,0), \"\\n\")\n"
+		 "#declare I = 2;\n"
+		 "#debug concat(str(B[0][I],0,0), \" \", str(B[0][I-0.5],0,0), \"\\n\")\n");
+	prints(scene, "7 6 2 3\nA0 undef\nA1 def\n1\n3 2\n",
+	       "arrays: initialiser, element assignment, dimensions, #ifdef of an element, copies, "
+	       "subscripts truncated");
+	static const struct { const char *use, *msg; int col; } bad[] = {
+		{"A[3]", "Array subscript out of range", 16},
+		{"A[-1]", "Negative subscript", 16},
+		{"A[0]", "Attempt to access uninitialized array element.", 14},
+		{"B[2][0]", "Array subscript out of range", 16},
+	};
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+		snprintf(scene, sizeof scene, "%s#declare X = %s;\n", decl, bad[i].use);
+		fails(scene, bad[i].msg, 3, bad[i].col);
+	}
+	fails("#declare B = array[2] {1,2,3};", "No matching } in '{', float function 'float constant' "
+	      "found instead", 1, 0);
+	fails("#declare B = array[2];\n#declare B[2]=1;", "Array subscript out of range", 2, 0);
+	log_is("#declare A = array[2] {10, 20} translate A[1] #declare I = 0;"
+	       "#while (I < 2) #declare A[I] = I; #declare I = I + 1; #end A[0] A[1]",
+	       "translate(20,20,20) A=0 A=1", "elements in statements and loops");
+	log_is("#declare V = array[2] {<1,2,3>, <4,5,6>} translate V[1]", "translate(4,5,6)",
+	       "vector elements");
+	fails("#declare A = array[2] {1, <1,2,3>}",
+	      "Attempted to redefine float identifier as vector identifier.", 1, 0);
+	fails("#declare A = array[2] {\"a\", 1}",
+	      "Attempted to redefine string identifier as float identifier.", 1, 0);
+	fails("#declare A = array[2]; #declare A[0] = <1,2,3>; #declare A[1] = rgb 1;",
+	      "Attempted to redefine vector identifier as colour identifier.", 1, 0);
+	fails("#declare A = array[2]; #declare A[0] = 1; #declare A[1] = \"s\";",
+	      "Attempted to redefine float identifier as string identifier.", 1, 0);
+	prints("#declare A = array[3] {1, 2, 3} #declare S = 0;"
+	       "#for (I, 0, dimension_size(A, 1) - 1) #declare S = S + A[I]; #end " SHOW(S),
+	       "S=6\n", "an array walked by #for");
+}
+
 static void test_includes(void)
 {
 	struct stat st;
@@ -206,6 +255,7 @@ int main(void)
 	test_macro();
 	test_for();
 	test_switch();
+	test_arrays();
 	test_includes();
 	return tap_done();
 }

@@ -111,6 +111,34 @@ struct nb_core {
 
 static inline struct nb_core *nb_core_of(struct nb_parser *p) { return p->core; }
 
+/* An array: elements in row-major order, each set or not. */
+enum { NB_ARRAY_MAX_DIMS = 5 };
+struct nb_array {
+	int ndim;
+	int size[NB_ARRAY_MAX_DIMS];
+	long count;
+	struct nb_value *elem;
+	unsigned char *set;
+	int typed;              /* an element has been set: all must be of `kind` */
+	enum nb_value_kind kind;
+};
+
+/* ---- arrays (array.c) ---- */
+
+/* `[N]...[M] { ... }` after the word `array`. */
+int nb_array_parse(struct nb_parser *p, struct nb_value *out);
+/* A copy of array value v (#declare B = A copies). */
+int nb_array_copy(struct nb_parser *p, const struct nb_value *v, struct nb_value *out);
+/* Reads `[i]...[k]`, one per dimension, checked against the sizes: *index in elem[]. */
+int nb_array_index(struct nb_parser *p, const struct nb_array *a, long *index);
+/* t is an array identifier followed by '[': reads the subscripts and makes t the element. */
+int nb_array_element(struct nb_parser *p, struct nb_token *t);
+/* Stores v in element i, refusing a kind other than the array's as POV-Ray does. */
+int nb_array_store(struct nb_parser *p, struct nb_array *a, long i, const struct nb_value *v,
+		   const struct nb_token *at);
+/* dimensions(A) (size 0) or dimension_size(A, n) (size 1), the keyword already read. */
+int nb_array_dims_fn(struct nb_parser *p, int size, double *out);
+
 /* ---- parser lifetime (sdl.c); also used by the tests to drive the core directly ---- */
 
 /* Sets up `p` to read `text` (copied) named `name` into `scene`. `opts` may be NULL. The

@@ -136,6 +136,10 @@ void nb_directive_watch(struct nb_core *c, const struct nb_token *t)
 		w->unknown = 1;
 	if (t->kind != NB_TOK_IDENT)
 		return;
+	if (t->is_element) { /* its array's value does not show a changed element */
+		w->unknown = 1;
+		return;
+	}
 	for (int i = 0; i < w->n; i++)
 		if (w->name[i] == t->text)
 			return;
@@ -225,6 +229,18 @@ int nb_directive_ifdef_param(struct nb_parser *p, int *defined)
 		return s;
 	/* POV-Ray looks up whatever word is there; only a declared identifier is defined. */
 	*defined = t.kind == NB_TOK_IDENT && t.value != NULL;
+	if (*defined && t.value->kind == NB_VAL_ARRAY) {
+		struct nb_token b;
+		if ((s = nb_core_peek_raw(p, &b)))
+			return s;
+		if (nb_tok_is_punct(&b, '[')) {
+			const struct nb_array *a = t.value->ptr;
+			long i;
+			if ((s = nb_array_index(p, a, &i)))
+				return s;
+			*defined = a->set[i];
+		}
+	}
 	return expect_raw(p, ')', ")");
 }
 
@@ -732,6 +748,18 @@ static int do_declare(struct nb_parser *p, int local)
 		return s;
 	if (name.kind != NB_TOK_IDENT)
 		return nb_core_expected(p, &name, "undeclared identifier");
+	struct nb_array *arr = NULL;
+	long elem = -1;
+	if (name.value && name.value->kind == NB_VAL_ARRAY) {
+		struct nb_token b;
+		if ((s = nb_core_peek_raw(p, &b)))
+			return s;
+		if (nb_tok_is_punct(&b, '[')) {
+			arr = name.value->ptr;
+			if ((s = nb_array_index(p, arr, &elem)))
+				return s;
+		}
+	}
 	if ((s = expect_raw(p, '=', "=")))
 		return s;
 	/* Where the value goes is settled before it is read: reading past its end may return
@@ -748,12 +776,20 @@ static int do_declare(struct nb_parser *p, int local)
 		return s;
 	struct nb_value v;
 	int semi = 0, found;
-	if ((s = nb_expr_rvalue(p, &first, &v, &semi)))
+	if (nb_tok_is_kw(&first, "array"))
+		s = nb_array_parse(p, &v);
+	else if (first.kind == NB_TOK_IDENT && first.value && first.value->kind == NB_VAL_ARRAY)
+		s = nb_array_copy(p, first.value, &v);
+	else
+		s = nb_expr_rvalue(p, &first, &v, &semi);
+	if (s)
 		return s;
 	if (semi && (s = require_semicolon(p)))
 		return s;
 	if ((s = accept_raw(p, ';', &found)))
 		return s;
+	if (arr)
+		return nb_array_store(p, arr, elem, &v, &name);
 	if (!sym && level > nb_symtab_level(&c->syms))
 		return NB_OK; /* a new #local of a macro that has returned: nobody can see it */
 	if (!sym)

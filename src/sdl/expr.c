@@ -353,7 +353,9 @@ static int float_function(struct nb_parser *p, const struct nb_token *t, double 
 	case NB_KW_STRLEN: case NB_KW_ASC: case NB_KW_VAL: case NB_KW_FILE_EXISTS:
 	case NB_KW_STRCMP:
 		return nb_expr_string_float(p, t, out);
-	case NB_KW_DIMENSIONS: case NB_KW_DIMENSION_SIZE: case NB_KW_INSIDE: case NB_KW_RAND:
+	case NB_KW_DIMENSIONS: return nb_array_dims_fn(p, 0, out);
+	case NB_KW_DIMENSION_SIZE: return nb_array_dims_fn(p, 1, out);
+	case NB_KW_INSIDE: case NB_KW_RAND:
 	case NB_KW_SEED:
 		return nb_parser_error(p, t, NB_ERR_UNSUPPORTED, "%s is not supported yet", t->text);
 	default: /* prod and sum belong in function { } bodies only */

@@ -122,6 +122,7 @@ static const char *value_name(const struct nb_value *v)
 	case NB_VAL_CAMERA: return "camera identifier";
 	case NB_VAL_TRANSFORM: return "transform identifier";
 	case NB_VAL_MACRO: return "macro identifier";
+	case NB_VAL_ARRAY: return "array identifier";
 	}
 	return "identifier";
 }

@@ -47,8 +47,9 @@ enum nb_value_kind {
 	NB_VAL_CAMERA,   /* struct nb_camera_decl * (the grammar's own camera record) */
 	NB_VAL_LIGHT,    /* struct nb_light * */
 	NB_VAL_TRANSFORM, /* struct nb_transform * */
-	NB_VAL_MACRO      /* struct nb_macro * (the core's, core.h); never a value of an expression */
-	/* arrays, functions and the rest arrive with the scene-language issue */
+	NB_VAL_MACRO,     /* struct nb_macro * (the core's, core.h); never a value of an expression */
+	NB_VAL_ARRAY      /* struct nb_array * (the core's, core.h) */
+	/* functions and the rest arrive with the scene-language issue */
 };
 
 struct nb_value {
@@ -65,6 +66,7 @@ struct nb_token {
 	double number;
 	const char *text;           /* interned, lives as long as the parser */
 	const struct nb_value *value; /* NB_TOK_IDENT only */
+	int is_element;             /* value is the array element `text[...]` named, not text's */
 	struct nb_srcpos pos;
 };
 

@@ -372,6 +372,7 @@ void nb_core_describe(const struct nb_token *t, char *buf, size_t n)
 	case NB_VAL_CAMERA: what = "camera identifier"; break;
 	case NB_VAL_TRANSFORM: what = "transform identifier"; break;
 	case NB_VAL_MACRO: what = "macro identifier"; break;
+	case NB_VAL_ARRAY: what = "array identifier"; break;
 	}
 	snprintf(buf, n, "%s", what);
 }
@@ -411,7 +412,7 @@ double nb_parser_version(struct nb_parser *p) { return nb_core_of(p)->version; }
 
 void nb_core_resolve(struct nb_parser *p, struct nb_token *t)
 {
-	if (t->kind != NB_TOK_IDENT)
+	if (t->kind != NB_TOK_IDENT || t->is_element)
 		return;
 	struct nb_symbol *s = nb_symtab_target(nb_symtab_find(&nb_core_of(p)->syms, t->text));
 	t->value = s ? &s->value : NULL;
@@ -491,6 +492,15 @@ int nb_core_next(struct nb_parser *p, struct nb_token *t, int directives)
 			if ((s = nb_directive_call(p, t)))
 				return s;
 			continue;
+		}
+		if (t->kind == NB_TOK_IDENT && t->value && t->value->kind == NB_VAL_ARRAY &&
+		    !c->no_expand) {
+			struct nb_token b, a = *t;
+			if ((s = nb_core_peek_raw(p, &b)))
+				return s;
+			if (nb_tok_is_punct(&b, '[') && (s = nb_array_element(p, &a)))
+				return s;
+			*t = a;
 		}
 		if (nb_tok_is_punct(t, '#') && directives && !c->no_directives) {
 			s = nb_directive(p, t);
