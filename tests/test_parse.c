@@ -729,6 +729,44 @@ static void test_encoding(void)
 	}
 }
 
+/* Macros, #for, #switch and arrays with the real grammar: the core hands it tokens. */
+static void test_language(void)
+{
+	struct nb_scene *s = ok_scene(
+		"#version 3.7;\n"
+		"#macro Ball(P, R) sphere { P, R pigment { rgb 1 } } #end\n"
+		"#declare Rad = array[3] {0.5, 1, 1.5}\n"
+		"#for (I, 0, 2)\n"
+		"  #switch (I)\n"
+		"    #case (1) object { Ball(<I, 0, 0>, Rad[I]) translate y } #break\n"
+		"    #else Ball(<I, 0, 0>, Rad[I])\n"
+		"  #end\n"
+		"#end\n"
+		"camera { location -5*z look_at 0 }\n",
+		"macros, #for, #switch and arrays building objects");
+	if (!s)
+		return;
+	int ok = s->n_objects == 3;
+	for (int i = 0; ok && i < 3; i++) {
+		const struct nb_object *o = s->objects[i];
+		ok = o->kind == NB_SHAPE_SPHERE && o->u.sphere.radius == 0.5 * (i + 1);
+		nb_vec3 c = image(o, o->u.sphere.center);
+		ok = ok && near3(c, V(i, i == 1 ? 1 : 0, 0), 1e-12);
+	}
+	tap_ok(ok, "three spheres, radii from the array, the middle one moved up");
+	nb_scene_free(s);
+
+	/* The include files of POV-Ray that the core and grammar can read so far. */
+	static const char *const incs[] = {"colors.inc", "consts.inc", "strings.inc", "finish.inc"};
+	for (size_t i = 0; i < sizeof incs / sizeof incs[0]; i++) {
+		char text[160], what[64];
+		snprintf(text, sizeof text, "#version 3.7; #include \"%s\"\n"
+			 "camera { location -5*z look_at 0 }", incs[i]);
+		snprintf(what, sizeof what, "POV-Ray's %s", incs[i]);
+		nb_scene_free(ok_scene(text, what));
+	}
+}
+
 int main(void)
 {
 	test_shapes();
@@ -749,5 +787,6 @@ int main(void)
 	test_errors();
 	test_include();
 	test_warnings();
+	test_language();
 	return tap_done();
 }

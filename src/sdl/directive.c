@@ -564,7 +564,8 @@ static int macro_arg(struct nb_parser *p, const struct nb_token *first, struct n
 	struct nb_token t;
 	int s, semi;
 	*ref = NULL;
-	if (first->kind == NB_TOK_IDENT && first->value) {
+	/* An array element goes by value: its token names the array, not the element. */
+	if (first->kind == NB_TOK_IDENT && first->value && !first->is_element) {
 		if ((s = nb_core_peek_raw(p, &t)))
 			return s;
 		if (nb_tok_is_punct(&t, ',') || nb_tok_is_punct(&t, ')')) {
