@@ -102,6 +102,10 @@ static void test_macro(void)
 	/* POV-Ray 3.7 has no optional parameters: `optional` is just a parameter's name. */
 	fails("#macro M(optional A) #end\nM()", "Expected 2 parameters but only 0 found.", 2, 3);
 	fails("#macro M(A,B) #end\nM(1)", "Expected 2 parameters but only 1 found.", 2, 4);
+	fails("#macro M(A) #end\nM(1,2)", "Expected ')', float function 'float constant' found instead",
+	      2, 5);
+	/* POV-Ray names line 1 (the #macro); nimbus the end of the file. */
+	fails("#macro M(A) #end\nM", "Expected '(', End of File found instead", 2, 0);
 	/* POV-Ray printed 1..56 and then stopped at the 57th call. */
 	prints("#macro Deep(N) #if (N < 56) Deep(N+1) #else " SHOW(N) "#end #end\nDeep(1)",
 	       "N=56\n", "56 nested calls are allowed");

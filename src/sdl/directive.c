@@ -607,7 +607,8 @@ int nb_directive_call(struct nb_parser *p, const struct nb_token *name)
 		}
 		if ((s = macro_arg(p, &t, &vals[i], &refs[i])))
 			goto done;
-		if (i + 1 < m->n_params && (s = nb_expr_comma(p)))
+		/* After the last one too: POV-Ray then wants ')' where a surplus argument is. */
+		if ((s = nb_expr_comma(p)))
 			goto done;
 	}
 	if ((s = expect_raw(p, ')', ")")))
