@@ -6,7 +6,8 @@
  * them from a small put-back stack first, resolves identifiers, and (unless asked not to)
  * carries out a directive whenever it meets '#'. Expressions look ahead for operators
  * without carrying out directives, so `#declare A = 1 #declare B = A;` assigns A before
- * the second #declare runs, as in POV-Ray.
+ * the second #declare runs, as in POV-Ray. next_token() also invokes macros (their names,
+ * unless no_expand) and turns `Array[i]` into a token for that element.
  */
 #ifndef NB_SDL_CORE_H
 #define NB_SDL_CORE_H

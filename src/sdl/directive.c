@@ -6,6 +6,10 @@
  * #while body is re-read from the saved position of its condition. Messages are POV-Ray's.
  * POV-Ray loops forever where a scene does; nimbus stops a #while as soon as an iteration
  * changes nothing its condition reads, or after NB_MAX_LOOP_ITERATIONS iterations.
+ * A #for body is re-read from just after its ')'. A macro call is a frame of its own on
+ * the file stack, reading the body from where the #macro saved it, with a scope holding
+ * its parameters (a bare identifier argument aliases the caller's symbol); its #end is
+ * caught as soon as it is lexed (sdl.c), so that look-ahead continues after the call.
  */
 #include "sdl/core.h"
 
