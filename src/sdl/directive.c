@@ -72,6 +72,19 @@ static int skip_token(struct nb_parser *p, struct nb_token *t)
 
 /* Skips to the #end that closes the innermost conditional, or (when `branch`) to an
  * #else or to an #elseif whose condition holds, whichever comes first at this level. */
+/* Skips tokens in a branch that is not taken up to the next directive, and returns the
+ * word after its '#' (repeated '#'s are one). Both skippers below nest on what it returns. */
+static int next_directive(struct nb_parser *p, struct nb_token *t)
+{
+	int s;
+	do
+		s = skip_token(p, t);
+	while (!s && !nb_tok_is_punct(t, '#'));
+	while (!s && nb_tok_is_punct(t, '#'))
+		s = skip_token(p, t);
+	return s;
+}
+
 static int skip(struct nb_parser *p, int branch, enum skip_stop *stop)
 {
 	struct nb_core *c = nb_core_of(p);
@@ -79,14 +92,7 @@ static int skip(struct nb_parser *p, int branch, enum skip_stop *stop)
 	c->n_pending = 0; /* nothing is read ahead of a condition's ')' */
 	for (;;) {
 		struct nb_token t;
-		int s = skip_token(p, &t);
-		if (s)
-			return s;
-		if (!nb_tok_is_punct(&t, '#'))
-			continue;
-		do
-			s = skip_token(p, &t);
-		while (!s && nb_tok_is_punct(&t, '#'));
+		int s = next_directive(p, &t);
 		if (s)
 			return s;
 		switch (nb_tok_kw(&t)) {
@@ -405,14 +411,7 @@ static int skip_to_case(struct nb_parser *p)
 	c->n_pending = 0;
 	for (;;) {
 		struct nb_token t;
-		int s = skip_token(p, &t);
-		if (s)
-			return s;
-		if (!nb_tok_is_punct(&t, '#'))
-			continue;
-		do
-			s = skip_token(p, &t);
-		while (!s && nb_tok_is_punct(&t, '#'));
+		int s = next_directive(p, &t);
 		if (s)
 			return s;
 		switch (nb_tok_kw(&t)) {
