@@ -41,3 +41,17 @@ struct nb_color nb_pigment_eval(const struct nb_pigment *pg, nb_vec3 p)
 		return (struct nb_color){0, 0, 0, 0, 0};
 	return eval_at(pg, p);
 }
+
+struct nb_rgb nb_texture_through(const struct nb_scene *scene, const struct nb_object *obj,
+				 nb_vec3 p)
+{
+	struct nb_rgb through = nb_rgb_make(1, 1, 1);
+	const struct nb_texture *tex = obj->texture ? obj->texture : scene->default_texture;
+	for (const struct nb_texture *layer = tex; layer; layer = layer->next) {
+		struct nb_color c = nb_pigment_eval(layer->pigment, p);
+		through.r *= c.r * c.f + c.t;
+		through.g *= c.g * c.f + c.t;
+		through.b *= c.b * c.f + c.t;
+	}
+	return through;
+}

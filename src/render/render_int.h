@@ -110,6 +110,22 @@ void nb_interiors_at(const struct nb_scene *scene, nb_vec3 p, struct nb_interior
 /* The interior of a hit primitive (the default interior when it has none). */
 struct nb_interior_ref nb_interior_of(const struct nb_object *obj);
 
+/* ---- light.c ---- */
+
+/* Unit direction from p towards the light (its centre for area lights) and the length of
+ * the shadow ray; returns 0 when there is no direction. */
+int nb_light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *depth);
+/* Spotlight/cylinder cone and distance fade along `dir` at `depth` (Attenuate_Light). */
+double nb_light_attenuation(const struct nb_light *light, nb_vec3 dir, double depth);
+/* Filters *lc, the unshadowed light from `light` arriving at p along dir/depth (from
+ * nb_light_ray), by what lies between: one shadow ray for point-like lights, POV-Ray's
+ * grid of shadow rays (adaptive, jittered, circular, oriented) for area lights. The shadow
+ * rays start inside the interiors of the eye ray. */
+void nb_light_shadow(struct nb_tracer *t, const struct nb_path *eye, const struct nb_light *light,
+		     nb_vec3 p, nb_vec3 dir, double depth, struct nb_rgb *lc);
+/* Colour change of light crossing an interior over `dist` (fade_distance/power/color). */
+struct nb_rgb nb_interior_fade(const struct nb_interior *in, double dist);
+
 /* ---- shade.c ---- */
 
 /* Colour of the surface hit by `path` (POV-Ray's ComputeTextureColour and

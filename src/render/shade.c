@@ -71,115 +71,6 @@ static const struct nb_finish *finish_of(const struct nb_scene *sc, const struct
 
 /* ---- light sources ---- */
 
-/* Unit direction from p towards the light and the length of the shadow ray; returns 0 when
- * there is no direction. A parallel light shines along point_at - location everywhere; its
- * shadow ray ends at the plane through the light perpendicular to that direction (POV-Ray
- * 3.7's ComputeOneWhiteLightRay), so objects behind that plane cast no shadow. */
-static int light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *depth)
-{
-	nb_vec3 to = nb_v3_sub(light->location, p);
-	*depth = nb_v3_len(to);
-	if (!(*depth > 0.0))
-		return 0; /* a surface point exactly at the light has no direction to it */
-	*dir = nb_v3_scale(to, 1.0 / *depth);
-	if (light->kind == NB_LIGHT_PARALLEL) {
-		nb_vec3 axis = nb_v3_norm(nb_v3_sub(light->point_at, light->location));
-		*depth *= -nb_v3_dot(axis, *dir);
-		*dir = nb_v3_neg(axis);
-	}
-	return 1;
-}
-
-/* 0 below low, 1 above high, a smooth cubic in between (POV-Ray's cubic_spline). */
-static double cubic_spline(double low, double high, double pos)
-{
-	if (pos < low)
-		return 0.0;
-	if (pos >= high)
-		return 1.0;
-	pos = (pos - low) / (high - low);
-	return (3.0 - 2.0 * pos) * pos * pos;
-}
-
-/* Spotlight cone and distance fade (POV-Ray's Attenuate_Light). The spot's radius and
- * falloff are half-angles in degrees; fade uses POV-Ray's formula with its factor 2, so a
- * light is at full strength at fade_distance, not at the light. */
-static double light_attenuation(const struct nb_light *light, nb_vec3 dir, double depth)
-{
-	double att = 1.0;
-	if (light->kind == NB_LIGHT_SPOT) {
-		nb_vec3 axis = nb_v3_norm(nb_v3_sub(light->point_at, light->location));
-		double c = nb_v3_dot(dir, axis);
-		if (depth > 0.0)
-			c = -c;
-		if (c <= 0.0)
-			return 0.0;
-		att = pow(c, light->tightness);
-		double cos_radius = cos(light->radius * M_PI / 180.0);
-		double cos_falloff = cos(light->falloff * M_PI / 180.0);
-		if (cos_radius > 0.0 && c < cos_radius)
-			att *= cubic_spline(cos_falloff, cos_radius, c);
-	}
-	if (att > 0.0 && light->fade_power > 0.0) {
-		if (fabs(light->fade_distance) >= NB_EPSILON)
-			att *= 2.0 / (1.0 + pow(depth / light->fade_distance, light->fade_power));
-		else
-			att *= pow(depth, -light->fade_power);
-	}
-	return att;
-}
-
-/* Colour change of light crossing an interior over `dist` (POV-Ray's fade_distance,
- * fade_power and fade_color; a power of 1000 or more means exponential absorption). */
-static struct nb_rgb interior_fade(const struct nb_interior *in, double dist)
-{
-	const struct nb_rgb fc = in->fade_color;
-	if (in->fade_power >= 1000.0) {
-		double k = dist / in->fade_distance;
-		return nb_rgb_make(exp(-(1.0 - fc.r) * k), exp(-(1.0 - fc.g) * k),
-				   exp(-(1.0 - fc.b) * k));
-	}
-	double k = 1.0 + pow(dist / in->fade_distance, in->fade_power);
-	return nb_rgb_make(fc.r + (1.0 - fc.r) / k, fc.g + (1.0 - fc.g) / k, fc.b + (1.0 - fc.b) / k);
-}
-
-/* Filters *light by everything between p and the light. The shadow ray walks from surface to
- * surface: each surface multiplies the light by what its pigment lets through (rgb*filter +
- * transmit, over all layers) and, when the ray travelled inside that object, by its fade; an
- * opaque surface ends the walk in full shadow (POV-Ray's TracePointLightShadowRay and
- * ComputeShadowColour). The shadow ray starts inside the interiors of the eye ray. */
-static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 dir,
-			  double depth, struct nb_rgb *light)
-{
-	const struct nb_scene *sc = t->scene;
-	struct nb_interiors inside = eye->inside;
-	struct nb_ray ray = {p, dir};
-	struct nb_isect hit;
-
-	t->rays++;
-	/* Hits within NB_SHADOW_TOLERANCE of the light do not shadow (POV-Ray); the geometry
-	 * ignores those within it of the start. */
-	while (nb_trace_hit(t, &ray, depth - NB_SHADOW_TOLERANCE, 1, &hit)) {
-		struct nb_rgb through = nb_rgb_make(1, 1, 1);
-		for (const struct nb_texture *layer = texture_of(sc, hit.obj); layer; layer = layer->next)
-			through = rgb_mul(through, color_through(nb_pigment_eval(layer->pigment, hit.p)));
-
-		struct nb_interior_ref ref = nb_interior_of(hit.obj);
-		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&
-		    fabs(ref.in->fade_distance) > NB_EPSILON)
-			through = rgb_mul(through, interior_fade(ref.in, hit.t));
-		*light = rgb_mul(*light, through);
-		if (rgb_near_zero(*light)) {
-			*light = nb_rgb_make(0, 0, 0);
-			return;
-		}
-		if (inside.n == 0 || !nb_interiors_remove(&inside, ref.key))
-			nb_interiors_append(&inside, ref);
-		depth -= hit.t;
-		ray.o = hit.p;
-	}
-}
-
 /* Diffuse, phong and specular light from every light source onto a surface point
  * (POV-Ray's ComputeDiffuseLight). `n` faces the viewer; `att` is the layer's opacity, which
  * dims diffuse light but not highlights. */
@@ -195,16 +86,16 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 		const struct nb_light *light = sc->lights[i];
 		nb_vec3 dir;
 		double depth;
-		if (!light_ray(light, p, &dir, &depth))
+		if (!nb_light_ray(light, p, &dir, &depth))
 			continue;
-		struct nb_rgb lc = rgb_scale(light->color, light_attenuation(light, dir, depth));
+		struct nb_rgb lc = rgb_scale(light->color, nb_light_attenuation(light, dir, depth));
 		if (rgb_near_zero(lc))
 			continue;
 		double ndotl = nb_v3_dot(n, dir);
 		if (ndotl < NB_EPSILON)
 			continue; /* the light is behind the surface as seen from the eye */
 		if (!light->shadowless)
-			filter_shadow(t, eye, p, dir, depth, &lc);
+			nb_light_shadow(t, eye, light, p, dir, depth, &lc);
 		if (rgb_near_zero(lc))
 			continue;
 
@@ -353,7 +244,7 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 
 		struct nb_rgb fade = nb_rgb_make(1, 1, 1);
 		if (nb_interiors_has(&path->inside, ref.key) && fabs(ref.in->fade_distance) > NB_EPSILON)
-			fade = interior_fade(ref.in, hit->t);
+			fade = nb_interior_fade(ref.in, hit->t);
 		if (tir) {
 			/* Totally reflected light is not filtered by the surface. */
 			rgb_add_to(&result, rgb_mul(fade, through));

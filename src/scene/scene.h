@@ -13,23 +13,94 @@
 #include "math/vec.h"
 #include "nimbus/image.h"
 #include "nimbus/scene.h"
+#include "volume/pattern.h"
 
 /* ---- surfaces ---- */
 
+struct nb_pigment;
+struct nb_normal;
+struct nb_texture;
+struct nb_image;
+
+/* A map from pattern value to something (POV-Ray's blend map): `color_map`, `pigment_map`,
+ * `normal_map`, `slope_map`, `texture_map` (and `density_map` in the media issue), and the
+ * lists of block patterns (`checker pigment {A} pigment {B}` is a map with entries at 0 and
+ * 1). Entries are sorted by value, as written; values are 32-bit floats as in POV-Ray. A
+ * value below the first entry takes the first entry, at or above the last the last; in
+ * between the two neighbours are blended linearly (MEDIA.md 4.1 step 5). */
+enum nb_map_kind {
+	NB_MAP_COLOR,   /* entries carry `color` */
+	NB_MAP_PIGMENT, /* entries carry `pigment` */
+	NB_MAP_NORMAL,  /* entries carry `normal` */
+	NB_MAP_SLOPE,   /* entries carry `slope` (height, slope) */
+	NB_MAP_TEXTURE  /* entries carry `texture` */
+};
+
+struct nb_map_entry {
+	float value;
+	struct nb_color color;
+	double slope[2];
+	struct nb_pigment *pigment;
+	struct nb_normal *normal;
+	struct nb_texture *texture;
+};
+
+struct nb_map {
+	enum nb_map_kind kind;
+	int n;
+	struct nb_map_entry *entries;
+	int is_list; /* a block pattern's list or an `average`'s entries: no blending */
+};
+
+/* Sampled picture for image_map and image_pattern: premultiplied linear RGBA as read by
+ * nb_image_read, plus what POV-Ray keeps about the file. */
+struct nb_image_map {
+	const struct nb_image *image;
+	int map_type;          /* 0 planar (default), 1 spherical, 2 cylindrical, 5 torus */
+	int once;
+	int interpolate;       /* 0 none, 2 bilinear, 4 normalised distance */
+	int use_alpha;         /* the file's alpha channel becomes transmit */
+	float filter_all, transmit_all; /* `filter all f`, `transmit all t` */
+	float gamma;           /* 0 = the file's own / POV-Ray's default rule */
+};
+
 enum nb_pigment_kind {
 	NB_PIGMENT_SOLID,   /* `color` */
-	NB_PIGMENT_CHECKER  /* `checker`, two sub-pigments */
+	NB_PIGMENT_PATTERN, /* a pattern looked up in `map` (color_map/pigment_map/list/average) */
+	NB_PIGMENT_IMAGE,   /* `image_map` placed by `pattern`'s warps */
+	NB_PIGMENT_CHECKER  /* legacy form of the checker: sub[0], sub[1]; kept for the old
+	                       parser path until NB_PIGMENT_PATTERN with a list replaces it */
 };
 
 struct nb_pigment {
 	enum nb_pigment_kind kind;
 	struct nb_color color;            /* NB_PIGMENT_SOLID */
 	struct nb_pigment *sub[2];        /* NB_PIGMENT_CHECKER: the two block pigments */
-	const struct nb_transform *trans; /* pattern space from world: apply inverse; NULL = none.
-	                                     A checker's block pigments are world-relative too,
-	                                     with the checker's transforms composed in. */
+	const struct nb_transform *trans; /* NB_PIGMENT_SOLID/CHECKER: pattern space from world:
+	                                     apply inverse; NULL = none. A checker's block
+	                                     pigments are world-relative too, with the checker's
+	                                     transforms composed in. */
+	struct nb_pattern pattern;        /* NB_PIGMENT_PATTERN and NB_PIGMENT_IMAGE: the pattern
+	                                     and its warp chain (transforms are warps) */
+	const struct nb_map *map;         /* NB_PIGMENT_PATTERN; NULL = the pattern's default map
+	                                     (MEDIA.md 4.2) */
+	const struct nb_image_map *image; /* NB_PIGMENT_IMAGE */
+	float quick_color_set;            /* `quick_color` is parsed and ignored */
 };
 
+/* A surface normal perturbation. `pattern` gives the shape: bumps, dents, ripples, waves and
+ * wrinkles have POV-Ray's own normal formulas; every other pattern perturbs by the slope of
+ * its value (sampled at `accuracy`), through `map` when a slope_map or normal_map is given. */
+struct nb_normal {
+	struct nb_pattern pattern;
+	double amount;        /* bump_size / the float after the pattern keyword; default 0.5 */
+	float accuracy;       /* default 0.02 */
+	const struct nb_map *map; /* NB_MAP_NORMAL, NB_MAP_SLOPE or NULL */
+	int no_bump_scale;
+	int is_bump_map;      /* bump_map { png ... }: `image` holds the picture */
+	const struct nb_image_map *image;
+	int bump_use_index;   /* bump_map use_color/use_index */
+};
 struct nb_finish {
 	struct nb_rgb ambient;   /* default 0.1 */
 	struct nb_rgb emission;  /* default 0 */
@@ -50,10 +121,18 @@ struct nb_finish {
 	double crand;
 };
 
+/* A texture layer. Plain textures have pigment, normal and finish; a patterned texture
+ * (`texture { checker texture {A} texture {B} }`, `texture_map`, `average`) has `map` of
+ * NB_MAP_TEXTURE entries chosen by `pattern`, and its entries are full textures (layered
+ * themselves). Layered textures (`texture {A} texture {B}` on one object) chain through
+ * `next`: the first layer in the list is the topmost (the last written). */
 struct nb_texture {
-	struct nb_pigment *pigment; /* never NULL after parsing */
-	struct nb_finish *finish;   /* never NULL after parsing */
-	struct nb_texture *next;    /* next layer below (layered textures, later); NULL */
+	struct nb_pigment *pigment; /* never NULL after parsing for plain textures */
+	struct nb_normal *normal;   /* NULL = no perturbation */
+	struct nb_finish *finish;   /* never NULL after parsing for plain textures */
+	struct nb_pattern *pattern; /* non-NULL: a patterned texture */
+	const struct nb_map *map;   /* its NB_MAP_TEXTURE entries */
+	struct nb_texture *next;    /* next layer below; NULL */
 };
 
 struct nb_interior {
@@ -76,6 +155,7 @@ enum nb_shape_kind {
 	NB_SHAPE_UNION,
 	NB_SHAPE_MERGE,
 	NB_SHAPE_INTERSECTION
+	/* (the quadric, polygon and prism kinds join with their shape code) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -90,6 +170,20 @@ struct nb_object {
 		struct { nb_vec3 center, normal; double radius, hole_radius; } disc;
 		struct { double major, minor; int sturm; } torus; /* centred at 0, in the xz plane */
 		struct { struct nb_object **children; int n; } csg;
+		/* a x^2 + b y^2 + c z^2 + d xy + e xz + f yz + g x + h y + i z + j = 0, in
+		 * POV-Ray's order <a,b,c>, <d,e,f>, <g,h,i>, j */
+		struct { nb_vec3 sq, mixed, lin; double k; } quadric;
+		/* Points in the object's xy plane (POV-Ray projects the polygon there and keeps
+		 * the transform): n points, closed sub-polygons as written */
+		struct { double (*pts)[2]; int n; } polygon;
+		struct {
+			int spline;      /* 0 linear, 1 quadratic, 2 cubic, 3 bezier */
+			int sweep;       /* 0 linear, 1 conic */
+			double height1, height2;
+			double (*pts)[2]; int n;
+			int open, sturm;
+			void *data;      /* the shape module's precomputed spline segments */
+		} prism;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */
@@ -99,21 +193,45 @@ struct nb_object {
 	struct nb_texture *texture;   /* NULL means the default texture */
 	struct nb_interior *interior; /* NULL means the default interior (ior 1) */
 	struct nb_bbox bbox;          /* world-space bounds, set by nb_object_update_bbox */
+	/* `clipped_by { A B ... }`: only the parts of this object inside every clip object are
+	 * kept (the clip objects are in world space, their own transforms composed in).
+	 * `bounded_by` is a speed hint in POV-Ray; nimbus keeps it for `clipped_by
+	 * { bounded_by }` and otherwise relies on its own BVH. */
+	struct nb_object **clip;
+	int n_clip;
+	struct nb_object **bound;
+	int n_bound;
 };
 
 /* ---- lights and camera ---- */
 
-enum nb_light_kind { NB_LIGHT_POINT, NB_LIGHT_SPOT, NB_LIGHT_PARALLEL };
+enum nb_light_kind { NB_LIGHT_POINT, NB_LIGHT_SPOT, NB_LIGHT_PARALLEL, NB_LIGHT_CYLINDER };
 
 struct nb_light {
 	enum nb_light_kind kind;
 	nb_vec3 location;
-	nb_vec3 point_at;     /* spot and parallel; default <0,0,1> */
+	nb_vec3 point_at;     /* spot, cylinder and parallel; default <0,0,1> */
 	struct nb_rgb color;
-	double radius, falloff, tightness; /* spot: degrees, as written (defaults 30, 45, 0) */
+	double radius, falloff, tightness; /* spot: degrees, as written (defaults 30, 45, 0);
+	                                      cylinder: world units (defaults 0.75, 1, 0) */
+	int parallel;         /* `parallel` on a spot or cylinder light (kind NB_LIGHT_PARALLEL
+	                         is the plain parallel light) */
 	int shadowless;
 	double fade_distance, fade_power;  /* 0 = no fade */
 	int media_interaction, media_attenuation; /* defaults on, off */
+
+	/* area_light <axis1>, <axis2>, size1, size2 */
+	int area;
+	nb_vec3 axis1, axis2;
+	int size1, size2;
+	int adaptive;         /* default 0 */
+	int jitter;
+	int circular;
+	int orient;
+	int area_illumination;
+
+	struct nb_object *looks_like;  /* drawn at the light, no_shadow, moved with it */
+	struct nb_object *projected_through;
 };
 
 enum nb_camera_kind { NB_CAMERA_PERSPECTIVE, NB_CAMERA_ORTHOGRAPHIC };

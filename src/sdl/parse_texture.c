@@ -123,6 +123,12 @@ static const char *value_name(const struct nb_value *v)
 	case NB_VAL_TRANSFORM: return "transform identifier";
 	case NB_VAL_MACRO: return "macro identifier";
 	case NB_VAL_ARRAY: return "array identifier";
+	case NB_VAL_NORMAL: return "normal identifier";
+	case NB_VAL_MAP: return "map identifier";
+	case NB_VAL_MATERIAL: return "material identifier";
+	case NB_VAL_FUNCTION: return "function identifier";
+	case NB_VAL_SPLINE: return "spline identifier";
+	case NB_VAL_FILE: return "file identifier";
 	}
 	return "identifier";
 }

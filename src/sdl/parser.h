@@ -48,8 +48,14 @@ enum nb_value_kind {
 	NB_VAL_LIGHT,    /* struct nb_light * */
 	NB_VAL_TRANSFORM, /* struct nb_transform * */
 	NB_VAL_MACRO,     /* struct nb_macro * (the core's, core.h); never a value of an expression */
-	NB_VAL_ARRAY      /* struct nb_array * (the core's, core.h) */
-	/* functions and the rest arrive with the scene-language issue */
+	NB_VAL_ARRAY,     /* struct nb_array * (the core's, core.h) */
+	NB_VAL_NORMAL,    /* struct nb_normal * */
+	NB_VAL_MAP,       /* struct nb_map * (color_map, pigment_map, ... : map->kind says) */
+	NB_VAL_MATERIAL,  /* struct nb_grammar_material * (the grammar's: texture + interior) */
+	NB_VAL_FUNCTION,  /* struct nb_sdl_function * (parse_function.c): user function {} */
+	NB_VAL_SPLINE,    /* struct nb_spline * (the core's, spline.c) */
+	NB_VAL_FILE       /* struct nb_sdl_file * (the core's: an #fopen handle) */
+	/* media, density, fog and the rest arrive with the media issue */
 };
 
 struct nb_value {
@@ -141,6 +147,26 @@ int nb_grammar_declare_value(struct nb_parser *p, const struct nb_token *t, stru
 
 /* Called once after the last token: final checks and defaults (e.g. no camera given). */
 int nb_grammar_finish(struct nb_parser *p);
+
+/* ---- provided by parse_function.c (user functions) ---- */
+
+struct nb_sdl_function;
+
+/* Parses the `{ ... }` of `function` (kw, already consumed): a float function over x, y, z
+ * (or the named parameters of `function(a, b) { }`), a `pattern { }` or a `pigment { }`
+ * (vector-valued). The result lives in the scene arena and can be evaluated while rendering
+ * (thread-safe) and while parsing. */
+int nb_function_parse(struct nb_parser *p, const struct nb_token *kw, struct nb_sdl_function **out);
+
+/* Evaluates a call of the declared function `fn` in an SDL expression: reads `( args )` from
+ * the token stream (the function's identifier already consumed) and stores the result in
+ * out[0] (float functions, *dim = 1) or out[0..4] (pigment functions give a colour, *dim =
+ * 5; the caller's `.x`/`.red` suffix selects a component). */
+int nb_function_call(struct nb_parser *p, const struct nb_sdl_function *fn, double out[5], int *dim);
+
+/* A float function as a pattern value source (pigment { function { } }, density
+ * { function { } }): fills pattern->u.callback. */
+void nb_function_as_pattern(const struct nb_sdl_function *fn, struct nb_pattern *pattern);
 
 /* ---- added by the core ---- */
 

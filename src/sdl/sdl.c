@@ -373,6 +373,12 @@ void nb_core_describe(const struct nb_token *t, char *buf, size_t n)
 	case NB_VAL_TRANSFORM: what = "transform identifier"; break;
 	case NB_VAL_MACRO: what = "macro identifier"; break;
 	case NB_VAL_ARRAY: what = "array identifier"; break;
+	case NB_VAL_NORMAL: what = "normal identifier"; break;
+	case NB_VAL_MAP: what = "map identifier"; break;
+	case NB_VAL_MATERIAL: what = "material identifier"; break;
+	case NB_VAL_FUNCTION: what = "function identifier"; break;
+	case NB_VAL_SPLINE: what = "spline identifier"; break;
+	case NB_VAL_FILE: what = "file identifier"; break;
 	}
 	snprintf(buf, n, "%s", what);
 }

@@ -1,0 +1,160 @@
+/* pattern.h: POV-Ray 3.7's patterns, evaluated exactly as POV-Ray evaluates them.
+ *
+ * A pattern maps a point to a value in [0,1] (block patterns such as checker, brick and
+ * hexagon give a small integer that selects a map entry). The same pattern record serves
+ * pigments, normals, textures and, in the media issue, densities, so nothing here knows
+ * about colours: the caller looks the value up in its own map.
+ *
+ * Evaluation of one pattern at point x (MEDIA.md 4.1):
+ *   1. the warp chain: warps[n_warps-1] acts first on x, warps[0] last (the item declared
+ *      last acts first; consecutive transforms are merged into one by the parser);
+ *   2. the classic turbulence (`turbulence`, `octaves`, `omega`, `lambda` given directly in
+ *      the pattern), innermost, after every warp; marble, wood and agate do not displace the
+ *      point but use the turbulence in their formulas instead;
+ *   3. the raw pattern value (MEDIA.md 4.5);
+ *   4. frequency and phase, then the wave type (MEDIA.md 4.1 steps 3 and 4).
+ *
+ * Patterns are plain data: the parser fills a struct nb_pattern in the scene arena, the
+ * renderer only reads it, and evaluation is thread-safe and allocation-free.
+ */
+#ifndef NB_VOLUME_PATTERN_H
+#define NB_VOLUME_PATTERN_H
+
+#include <stddef.h>
+
+#include "math/transform.h"
+#include "math/vec.h"
+#include "volume/noise.h"
+
+enum nb_pattern_kind {
+	NB_PAT_NONE,        /* no pattern: the value is 0 */
+	/* noise family */
+	NB_PAT_BOZO, NB_PAT_SPOTTED, NB_PAT_BUMPS, NB_PAT_DENTS, NB_PAT_GRANITE, NB_PAT_WRINKLES,
+	NB_PAT_AGATE, NB_PAT_MARBLE, NB_PAT_WOOD, NB_PAT_LEOPARD, NB_PAT_ONION,
+	/* geometric */
+	NB_PAT_GRADIENT, NB_PAT_SPHERICAL, NB_PAT_CYLINDRICAL, NB_PAT_PLANAR, NB_PAT_BOXED,
+	NB_PAT_RADIAL, NB_PAT_SPIRAL1, NB_PAT_SPIRAL2, NB_PAT_RIPPLES, NB_PAT_WAVES,
+	NB_PAT_QUILTED,
+	/* cellular */
+	NB_PAT_CELLS, NB_PAT_CRACKLE,
+	/* fractals */
+	NB_PAT_MANDEL, NB_PAT_JULIA,
+	/* block patterns: the value is the index of the block (0, 1 or 2), frequency 0 */
+	NB_PAT_CHECKER, NB_PAT_BRICK, NB_PAT_HEXAGON,
+	/* user callbacks (below): function {}, object {}, image_pattern, density_file */
+	NB_PAT_CALLBACK,
+	/* `average`: not evaluated here; the pigment/normal/texture averages its map entries */
+	NB_PAT_AVERAGE
+};
+
+enum nb_wave_kind {
+	NB_WAVE_RAMP, NB_WAVE_SINE, NB_WAVE_TRIANGLE, NB_WAVE_SCALLOP, NB_WAVE_CUBIC, NB_WAVE_POLY
+};
+
+enum nb_warp_kind {
+	NB_WARP_TRANSFORM,   /* translate/rotate/scale/matrix/transform: p <- inverse(trans) p */
+	NB_WARP_TURBULENCE,  /* warp { turbulence <T> octaves omega lambda } */
+	NB_WARP_REPEAT,      /* warp { repeat <dir> offset <v> flip <v> } */
+	NB_WARP_BLACK_HOLE,  /* warp { black_hole <c>, r strength falloff inverse repeat turbulence } */
+	NB_WARP_CYLINDRICAL, /* warp { cylindrical orientation <v> dist_exp e } */
+	NB_WARP_SPHERICAL,
+	NB_WARP_TOROIDAL,    /* ... major_radius r */
+	NB_WARP_PLANAR       /* warp { planar <v>, offset } */
+};
+
+struct nb_warp {
+	enum nb_warp_kind kind;
+	union {
+		struct nb_transform trans;
+		struct { nb_vec3 amount; struct nb_turbulence t; } turb;
+		struct { nb_vec3 dir, offset, flip; double width; int axis; } repeat;
+		struct {
+			nb_vec3 center, repeat_dir, uncertainty;
+			double radius, strength, falloff;
+			int inverse, repeat;
+			nb_vec3 turb; int has_turb;
+		} black_hole;
+		struct { nb_vec3 orientation; double dist_exp, major_radius, offset; } mapping;
+	} u;
+};
+
+/* A user value source (function {}, object {}, image_pattern, density_file): returns the
+ * raw pattern value at pattern-space point p; the engine then applies POV-Ray's value rules
+ * for that source (function values > 1 wrap, MEDIA.md 5) as `callback_rules` says. */
+typedef double (*nb_pattern_fn)(const void *data, nb_vec3 p);
+
+enum nb_callback_rules {
+	NB_CALLBACK_FUNCTION, /* function {}: > 1 becomes fmod(v, 1), 1 stays 1 */
+	NB_CALLBACK_PLAIN     /* the value as returned (object, image, density_file) */
+};
+
+struct nb_pattern {
+	enum nb_pattern_kind kind;
+	int noise_generator;       /* 1..3, resolved by the parser from global_settings */
+
+	struct nb_warp *warps;     /* in declaration order; evaluation goes from the last */
+	int n_warps;
+
+	int has_turb;              /* classic turbulence given */
+	nb_vec3 turb;              /* its amount (a float t means <t,t,t>) */
+	struct nb_turbulence turb_params; /* octaves, omega, lambda (also used without turb) */
+
+	float frequency;           /* default 1; 0 for block patterns */
+	float phase;               /* default 0 */
+	enum nb_wave_kind wave;    /* default ramp; triangle for marble, wood, spiral1/2 */
+	float exponent;            /* poly_wave exponent, default 1 */
+
+	union {
+		nb_vec3 gradient;      /* NB_PAT_GRADIENT: as written (normalised when evaluated) */
+		double agate_turb;     /* NB_PAT_AGATE, default 1 */
+		struct {
+			nb_vec3 form;      /* default <-1,1,0> */
+			double metric;     /* default 2 */
+			double offset;     /* default 0 */
+			int solid;
+		} crackle;
+		struct { nb_vec3 size; double mortar; } brick; /* defaults <8,3,4.5>, 0.5 */
+		int arms;              /* spiral1/spiral2 (required) */
+		struct { float c0, c1; } quilted;              /* control0/1, default 1, 1 */
+		struct {
+			int iterations;            /* required */
+			int exponent;              /* mandel: 2..33, default 2 */
+			double complex_re, complex_im; /* julia */
+			int interior_type, exterior_type;  /* defaults 0 and 1 */
+			double interior_factor, exterior_factor; /* defaults 1, 1 */
+		} fractal;
+		struct {                   /* NB_PAT_CALLBACK */
+			nb_pattern_fn fn;
+			const void *data;
+			enum nb_callback_rules rules;
+		} callback;
+	} u;
+};
+
+/* Fills *pat with POV-Ray's defaults for `kind` (frequency, wave type, crackle form, brick
+ * size, ...) and noise generator `noise_generator`, no warps and no turbulence. */
+void nb_pattern_init(struct nb_pattern *pat, enum nb_pattern_kind kind, int noise_generator);
+
+/* The point the pattern sees after the warp chain and the classic turbulence (steps 1 and
+ * 2): what `function { pattern {} }` and normals evaluate at. */
+nb_vec3 nb_pattern_warp(const struct nb_pattern *pat, nb_vec3 p);
+
+/* The raw value (step 3) at a point already warped by nb_pattern_warp. */
+double nb_pattern_raw(const struct nb_pattern *pat, nb_vec3 q);
+
+/* The whole pipeline (steps 1 to 4) at world point p: the value a map is looked up with. */
+double nb_pattern_eval(const struct nb_pattern *pat, nb_vec3 p);
+
+/* nb_pattern_eval over n points as structure of arrays; out[i] equals
+ * nb_pattern_eval(pat, (xs[i], ys[i], zs[i])) bit for bit. `out` may not alias the inputs. */
+void nb_pattern_eval_n(const struct nb_pattern *pat, size_t n, const double *xs,
+		       const double *ys, const double *zs, double *out);
+
+/* Steps 3.frequency/phase and 4 alone: shapes a raw value v as `pat` says. */
+double nb_pattern_wave(const struct nb_pattern *pat, double v);
+
+/* The number of map entries a block pattern selects from (checker and brick 2, hexagon 3),
+ * 0 for patterns whose value is looked up in a continuous map. */
+int nb_pattern_blocks(enum nb_pattern_kind kind);
+
+#endif
