@@ -27,6 +27,17 @@ struct nb_parse_options {
 	const char *const *declares; /* "NAME=VALUE" strings, VALUE a float or a "string" */
 	int n_declares;
 	double clock;     /* value of `clock` (default 0) */
+	/* Animation values POV-Ray predeclares (clock_delta, clock_on, frame_number,
+	 * initial_frame, final_frame, initial_clock, final_clock); defaults are those of a
+	 * single still frame: 0, 0, 0, 1, 1, 0, 1 (clock_delta 0). */
+	double clock_delta, initial_clock, final_clock;
+	int clock_on, frame_number, initial_frame, final_frame;
+	/* #fopen: files may be read from the scene's folder and the include folders; written
+	 * (#write, #append) only inside the scene's folder, `output_dir` and the folders in
+	 * allow_write (nimbus --allow-write DIR). Anything else is refused with an error. */
+	const char *output_dir; /* NULL: none besides the scene's folder */
+	const char *const *allow_write;
+	int n_allow_write;
 	int image_width;  /* values of image_width/image_height (default 160x120) */
 	int image_height;
 	nb_message_fn message; /* may be NULL: messages are dropped */

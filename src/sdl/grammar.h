@@ -52,6 +52,16 @@ struct nb_grammar_state {
 /* The parse's grammar state, made in p->arena on first use; NULL when out of memory. */
 struct nb_grammar_state *nb_grammar_state_of(struct nb_parser *p);
 
+/* ---- patterns, maps, normals and defaults (parse_pattern.c, parse_texture.c) ---- */
+
+/* Parses `pattern { P modifiers }` as used inside function { } (kw = `pattern`, consumed):
+ * the pattern with its warps, frequency, phase and wave type. */
+int nb_grammar_parse_pattern_block(struct nb_parser *p, const struct nb_token *kw,
+				   struct nb_pattern *out);
+/* `#default { texture {} | pigment {} | normal {} | finish {} }` (the directive's keyword
+ * consumed, `{` next): changes what later textures start from, as POV-Ray does. */
+int nb_grammar_default(struct nb_parser *p, const struct nb_token *kw);
+
 /* ---- tokens and errors (parse_texture.c) ---- */
 
 /* Formats the message and calls nb_parser_error; returns `status`. */
