@@ -61,3 +61,11 @@ include tests/volume.mk
 # Test and benchmark output (renders, logs, the PSNR table) lives under these folders.
 clean-local:
 	-rm -rf tests/out bench/out
+
+# Renders POV-Ray's sample scenes with both renderers and rewrites docs/compatibility.md
+# (about half an hour on two cores; not part of `make check`).
+compatibility: nimbus$(EXEEXT)
+	NIMBUS=$(abs_top_builddir)/nimbus$(EXEEXT) POVRAY=$(POVRAY) \
+		NB_COMPAT_OUT=$(abs_top_builddir)/tests/out/compat \
+		sh $(top_srcdir)/docs/compatibility.sh
+.PHONY: compatibility
