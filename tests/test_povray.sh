@@ -2,6 +2,10 @@
 # test_povray.sh: renders every comparison scene with POV-Ray 3.7 and with nimbus at 160x120
 # and checks that the two 8-bit PNGs agree to a PSNR of at least 40 dB (TAP output).
 #
+# A scene may carry, anywhere in it, the comment lines
+#   // povray-options: +A0.1 +AM2 -J      switches given to both renderers (after +W/+H)
+#   // psnr-min: 30 (reason)              its own threshold instead of NB_POV_MIN_PSNR
+#
 # Scenes: tests/pov/*.pov and scenes/*.pov. Images and the table of measured values go to
 # $top_builddir/tests/out/povray/ and $top_builddir/tests/out/psnr.md, and are kept so a
 # failure can be looked at. Every test is skipped when POV-Ray is not installed.
@@ -83,9 +87,12 @@ for s in $scenes; do
 	pov_png=$base.povray.png
 	nb_png=$base.nimbus.png
 	rm -f "$out/$pov_png" "$out/$nb_png"
+	opts=$(sed -n 's|^[[:space:]]*//[[:space:]]*povray-options:[[:space:]]*||p' "$s" | tr '\n' ' ')
+	min=$(sed -n 's|^[[:space:]]*//[[:space:]]*psnr-min:[[:space:]]*\([0-9.]*\).*|\1|p' "$s" | head -n 1)
+	: "${min:=$NB_POV_MIN_PSNR}"
 
 	# POV-Ray may only write into its permitted folders; "." always is, so run it there.
-	if ! (cd "$out" && run_timeout "$POVRAY" -D "+I$s" "+O$pov_png" +W$W +H$H +FN8 -GA +WT2 \
+	if ! (cd "$out" && run_timeout "$POVRAY" -D "+I$s" "+O$pov_png" +W$W +H$H +FN8 -GA +WT2 $opts \
 		>/dev/null 2>"$base.povray.log") || ! [ -s "$out/$pov_png" ]; then
 		echo "not ok $i - $name: povray failed"
 		comment_file "$out/$base.povray.log"
@@ -93,7 +100,7 @@ for s in $scenes; do
 		failed=$((failed + 1))
 		continue
 	fi
-	if ! run_timeout "$NIMBUS" render "$s" -o "$out/$nb_png" -W $W -H $H --quiet \
+	if ! run_timeout "$NIMBUS" render "$s" -o "$out/$nb_png" -W $W -H $H --quiet $opts \
 		>/dev/null 2>"$out/$base.nimbus.log" || ! [ -s "$out/$nb_png" ]; then
 		echo "not ok $i - $name: nimbus render failed"
 		comment_file "$out/$base.nimbus.log"
@@ -111,14 +118,14 @@ for s in $scenes; do
 		failed=$((failed + 1))
 		continue
 	fi
-	echo "# $name: PSNR $psnr dB"
+	echo "# $name: PSNR $psnr dB${opts:+ (options: $opts)}"
 	# awk reads "inf" (identical images) as a number larger than any threshold.
-	if awk -v p="$psnr" -v t="$NB_POV_MIN_PSNR" \
+	if awk -v p="$psnr" -v t="$min" \
 		'BEGIN { if (p == "inf" || p == "+inf" || p + 0 >= t + 0) exit 0; exit 1 }'; then
-		echo "ok $i - $name: PSNR $psnr dB >= $NB_POV_MIN_PSNR"
-		echo "| $name | $psnr | pass |" >> "$tmp_table"
+		echo "ok $i - $name: PSNR $psnr dB >= $min"
+		echo "| $name | $psnr | pass (>= $min) |" >> "$tmp_table"
 	else
-		echo "not ok $i - $name: PSNR $psnr dB < $NB_POV_MIN_PSNR"
+		echo "not ok $i - $name: PSNR $psnr dB < $min"
 		echo "#   images: $out/$pov_png $out/$nb_png"
 		echo "| $name | $psnr | FAIL |" >> "$tmp_table"
 		failed=$((failed + 1))
@@ -126,8 +133,9 @@ for s in $scenes; do
 done
 
 {
-	echo "POV-Ray 3.7 versus nimbus, ${W}x${H}, 8-bit PNG, no antialiasing; pass at"
-	echo "PSNR >= $NB_POV_MIN_PSNR dB. Written by tests/test_povray.sh."
+	echo "POV-Ray 3.7 versus nimbus, ${W}x${H}, 8-bit PNG, no antialiasing unless the scene's"
+	echo "povray-options say otherwise; pass at PSNR >= $NB_POV_MIN_PSNR dB or the scene's"
+	echo "psnr-min. Written by tests/test_povray.sh."
 	echo
 	cat "$tmp_table"
 } > "$table"

@@ -1,7 +1,8 @@
 /* test_render.c: the renderer on scenes built directly from the scene structures, checked
  * pixel by pixel against POV-Ray 3.7's formulas worked out by hand (ambient + diffuse cos,
  * phong and specular peaks, shadows, transmission, mirrors, spotlight and fade attenuation),
- * plus determinism across thread counts, progress and statistics, and option checks.
+ * plus determinism across thread counts, progress and statistics, option checks, and
+ * anti-aliasing (supersample.c): what it refines, how many samples it takes, its jitter table.
  *
  * The analytic scenes use a 9x9 orthographic camera looking along +z from z = -5 over a 2x2
  * window, so pixel (4,4) looks straight at the origin and pixel (i,j) starts at
@@ -14,6 +15,7 @@
 #include "math/transform.h"
 #include "nimbus/render.h"
 #include "render/pigment.h"
+#include "render/supersample.h"
 #include "scene/scene.h"
 #include "tap.h"
 
@@ -648,6 +650,135 @@ static void test_threads(void)
 	sc = NULL;
 }
 
+/* ---- anti-aliasing ---- */
+
+/* Renders the current scene with anti-aliasing (method, depth, jitter) and keeps it. */
+static struct nb_image *render_aa(int w, int h, int method, int depth, int jitter, int threads,
+				  struct nb_render_stats *stats)
+{
+	struct nb_error err;
+	struct nb_render_options opts;
+	struct nb_image *img = NULL;
+	nb_render_options_init(&opts);
+	opts.width = w;
+	opts.height = h;
+	opts.threads = threads;
+	opts.antialias = 1;
+	opts.method = method;
+	opts.depth = depth;
+	opts.jitter = jitter;
+	if (nb_render(sc, &opts, &img, stats, &err) != NB_OK)
+		tap_ok(0, "anti-aliased render succeeds: %s", err.message);
+	return img;
+}
+
+/* A white disc of radius 0.5 (ambient 1, no diffuse) on black: its area is pi/16 of the
+ * 2x2 window. */
+static void disc_scene(void)
+{
+	struct nb_error err;
+	scene_begin();
+	struct nb_finish *f = finish();
+	f->ambient = nb_rgb_make(1, 1, 1);
+	f->diffuse = 0;
+	sphere(nb_v3(0.01, 0.02, 0), 0.5, texture(solid(1, 1, 1, 0, 0), f));
+	nb_scene_prepare(sc, &err);
+}
+
+static double mean_red(const struct nb_image *img)
+{
+	double sum = 0;
+	for (int i = 0; i < img->width * img->height; i++)
+		sum += img->rgba[4 * i];
+	return sum / (img->width * img->height);
+}
+
+static void test_antialias(void)
+{
+	struct nb_render_stats st;
+	struct nb_error err;
+
+	/* A flat image never supersamples. Method 1 still traces, per tile, the row above
+	 * and the column to the left (POV-Ray's frame), method 2 the (w+1) x (h+1) corners. */
+	scene_begin();
+	sc->background = (struct nb_color){0.2, 0.4, 0.6, 0, 0};
+	nb_scene_prepare(sc, &err);
+	struct nb_image *img = render_aa(32, 24, 1, 3, 1, 1, &st);
+	tap_ok(img && st.supersampled == 0 && st.samples == 32 * 24 + 32 + 24,
+	       "aa m1: a flat image is never supersampled (%lld refined, %lld samples, want 824)",
+	       (long long)st.supersampled, (long long)st.samples);
+	check_rgb(img, 5, 7, nb_rgb_make(0.2, 0.4, 0.6), 1e-6, "aa m1: flat colour kept");
+	nb_image_free(img);
+	img = render_aa(32, 24, 2, 3, 1, 1, &st);
+	tap_ok(img && st.supersampled == 0 && st.samples == 33 * 25,
+	       "aa m2: a flat image is never subdivided (%lld refined, %lld samples, want 825)",
+	       (long long)st.supersampled, (long long)st.samples);
+	check_rgb(img, 31, 23, nb_rgb_make(0.2, 0.4, 0.6), 1e-6, "aa m2: flat colour kept");
+	nb_image_free(img);
+	nb_scene_free(sc);
+
+	/* Edge pixels are refined, inside and outside pixels keep their single colour, and
+	 * the disc's mean coverage comes closer to pi/16. */
+	const double area = M_PI / 16;
+	disc_scene();
+	struct nb_image *plain = render_with(32, 32, 1, 0);
+	double err_plain = fabs(mean_red(plain) - area);
+	for (int method = 1; method <= 2; method++) {
+		img = render_aa(32, 32, method, 3, 0, 1, &st);
+		double err_aa = fabs(mean_red(img) - area);
+		const float *edge = pixel(img, 8, 16); /* the disc's left edge, x = -0.5 */
+		tap_ok(st.supersampled > 0 && st.supersampled < 32 * 32 / 2,
+		       "aa m%d: only edge pixels are refined (%lld of 1024)", method,
+		       (long long)st.supersampled);
+		tap_ok(edge[0] > 0.05f && edge[0] < 0.95f,
+		       "aa m%d: an edge pixel gets a partial colour (%.4f)", method, edge[0]);
+		tap_ok(pixel(img, 16, 16)[0] == 1.0f && pixel(img, 1, 1)[0] == 0.0f,
+		       "aa m%d: pixels far from the edge stay 1 and 0", method);
+		tap_ok(err_aa < err_plain && err_aa < 0.001,
+		       "aa m%d: disc coverage error %.5f (no anti-aliasing %.5f)", method, err_aa,
+		       err_plain);
+		nb_image_free(img);
+	}
+	/* Depth 1 in method 2 averages the four corners without ever subdividing. */
+	img = render_aa(32, 32, 2, 1, 0, 1, &st);
+	tap_ok(img && st.supersampled == 0 && st.samples == 33 * 33,
+	       "aa m2 +R1: corners only (%lld samples)", (long long)st.samples);
+	nb_image_free(img);
+	nb_image_free(plain);
+	nb_scene_free(sc);
+	sc = NULL;
+
+	/* Jittered anti-aliasing is bit-identical whatever the thread count. */
+	busy_scene();
+	nb_scene_prepare(sc, &err);
+	for (int method = 1; method <= 2; method++) {
+		struct nb_image *one = render_aa(64, 48, method, 3, 1, 1, NULL);
+		struct nb_image *two = render_aa(64, 48, method, 3, 1, 2, NULL);
+		struct nb_image *many = render_aa(64, 48, method, 3, 1, 7, NULL);
+		size_t bytes = sizeof(float) * 4 * 64 * 48;
+		tap_ok(one && two && many && !memcmp(one->rgba, two->rgba, bytes) &&
+			       !memcmp(one->rgba, many->rgba, bytes),
+		       "aa m%d with jitter: 1, 2 and 7 threads give the same bits", method);
+		nb_image_free(one);
+		nb_image_free(two);
+		nb_image_free(many);
+	}
+	nb_scene_free(sc);
+	sc = NULL;
+
+	/* POV-Ray's jitter table (backend/support/jitter.cpp): entries 0, 1, 3, 127, 252,
+	 * 255 as printed there. */
+	tap_ok(nb_aa_jitter_table(0) == -0.5f && nb_aa_jitter_table(1) == 0.005890f &&
+		       nb_aa_jitter_table(3) == -0.490234f && nb_aa_jitter_table(127) == 0.251984f &&
+		       nb_aa_jitter_table(252) == 0.007813f && nb_aa_jitter_table(255) == 0.001953f,
+	       "aa: the jitter table matches POV-Ray's entries");
+	double jx, jy, kx, ky;
+	nb_aa_jitter(10.25, -0.75, &jx, &jy);
+	nb_aa_jitter(10.25, -0.75, &kx, &ky);
+	tap_ok(jx == kx && jy == ky && fabs(jx) <= 0.5 && fabs(jy) <= 0.5 && jx != jy,
+	       "aa: jitter is a fixed function of the position (%.6f, %.6f)", jx, jy);
+}
+
 /* ---- option checks ---- */
 
 static void expect_invalid(struct nb_render_options o, const char *what)
@@ -683,6 +814,17 @@ static void test_check(void)
 	expect_invalid(bad, "more than 1024 threads");
 	bad = o, bad.tile_size = -8;
 	expect_invalid(bad, "a negative tile size");
+	tap_ok(!o.antialias && o.method == 1 && o.depth == 3 && o.threshold == 0.3 && o.jitter &&
+		       o.jitter_amount == 1.0 && o.antialias_gamma == 2.5 && o.quality == 9,
+	       "options default to POV-Ray's: AA off, +AM1 +R3 +A0.3, jitter 1, gamma 2.5, +Q9");
+	bad = o, bad.antialias = 1, bad.method = 3;
+	expect_invalid(bad, "anti-aliasing method 3");
+	bad = o, bad.antialias = 1, bad.depth = 10;
+	expect_invalid(bad, "anti-aliasing depth 10");
+	bad = o, bad.antialias = 1, bad.threshold = 1.5;
+	expect_invalid(bad, "threshold 1.5");
+	bad = o, bad.antialias = 1, bad.jitter_amount = -0.1;
+	expect_invalid(bad, "a negative jitter amount");
 	bad = o, bad.width = NB_MAX_IMAGE_EDGE, bad.height = 1, bad.threads = 1024;
 	tap_ok(nb_render_check(&bad, &err) == NB_OK, "check accepts the largest edge and 1024 threads");
 
@@ -708,6 +850,7 @@ int main(void)
 	test_refraction();
 	test_pigment();
 	test_threads();
+	test_antialias();
 	test_check();
 	return tap_done();
 }

@@ -28,6 +28,28 @@ struct nb_render_options {
 	                      background and see-through pixels then keep their filter part */
 	nb_progress_fn progress; /* may be NULL */
 	void *progress_user;
+
+	/* Anti-aliasing as POV-Ray 3.7 does it (+A, +AM, +R, +J, Antialias_Gamma). Off by
+	 * default. Method 1 (+AM1) traces each pixel centre and supersamples, on a depth x
+	 * depth grid, every pixel whose colour differs from its left or upper neighbour by
+	 * `threshold` or more; method 2 (+AM2) traces the pixel corners and subdivides each
+	 * pixel recursively, up to `depth` levels, where its corners differ. Differences are
+	 * the sum over red, green, blue and transmit of |a - b|, taken after encoding both
+	 * colours with the power 1/antialias_gamma (after undoing the scene's assumed_gamma).
+	 * As in POV-Ray, method 1 decides from the pixels of its own tile (tiles of 32 pixels
+	 * unless tile_size says otherwise), so the image depends on the tile size but never
+	 * on the thread count. */
+	int antialias;          /* 0 = one ray through each pixel centre */
+	double threshold;       /* 0.3; POV-Ray clips it to [0, 1] */
+	int method;             /* 1 or 2; default 1 */
+	int depth;              /* 1..9, default 3 */
+	int jitter;             /* default 1: sub-samples are moved by POV-Ray's fixed jitter
+	                           table (deterministic, the same on every run) */
+	double jitter_amount;   /* 0..1, default 1 */
+	double antialias_gamma; /* default 2.5; <= 0 compares values unencoded */
+	/* POV-Ray's +Q (0..11, default 9): lower levels skip shading features (nimbus(1)
+	 * lists POV-Ray's table and which levels nimbus honours). */
+	int quality;
 };
 
 struct nb_render_stats {
@@ -35,6 +57,9 @@ struct nb_render_stats {
 	int64_t pixels;
 	int64_t rays;         /* camera, reflected, refracted and shadow rays */
 	int threads;          /* threads actually used */
+	int64_t samples;      /* camera rays traced (more than pixels with anti-aliasing) */
+	int64_t supersampled; /* pixels that anti-aliasing refined (method 1: supersampled;
+	                         method 2: subdivided at least once) */
 };
 
 /* Largest accepted image edge and pixel count; larger requests fail with NB_ERR_INVALID. */

@@ -37,25 +37,91 @@ static int usage_error(const char *fmt, ...)
 	return EXIT_USAGE;
 }
 
+/* POV-Ray's message streams: each goes to the console (stderr) when on, and to its file
+ * when +G?file or X_File= named one. Streams naming the same file share one handle. */
+struct streams {
+	int console[NB_CLI_N_STREAMS];
+	FILE *file[NB_CLI_N_STREAMS];
+	int quiet; /* --quiet: no render status on the console */
+};
+
+static int streams_open(struct streams *st, const struct nb_cli_options *o)
+{
+	memset(st, 0, sizeof *st);
+	st->quiet = o->quiet;
+	for (int k = 0; k < NB_CLI_N_STREAMS; k++) {
+		st->console[k] = o->streams[k].console;
+		const char *name = o->streams[k].file;
+		if (!name)
+			continue;
+		for (int j = 0; j < k && !st->file[k]; j++)
+			if (o->streams[j].file && !strcmp(o->streams[j].file, name))
+				st->file[k] = st->file[j];
+		if (!st->file[k])
+			st->file[k] = fopen(name, o->append_streams ? "a" : "w");
+		if (!st->file[k]) {
+			fprintf(stderr, "nimbus: cannot write message file '%s': %s\n", name,
+				strerror(errno));
+			return EXIT_USAGE;
+		}
+	}
+	return 0;
+}
+
+static void streams_close(struct streams *st)
+{
+	for (int k = 0; k < NB_CLI_N_STREAMS; k++) {
+		if (!st->file[k])
+			continue;
+		for (int j = k + 1; j < NB_CLI_N_STREAMS; j++)
+			if (st->file[j] == st->file[k])
+				st->file[j] = NULL;
+		fclose(st->file[k]);
+		st->file[k] = NULL;
+	}
+}
+
+static void emit(struct streams *st, int kind, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static void emit(struct streams *st, int kind, const char *fmt, ...)
+{
+	va_list ap;
+	if (st->console[kind]) {
+		va_start(ap, fmt);
+		vfprintf(stderr, fmt, ap);
+		va_end(ap);
+	}
+	if (st->file[kind]) {
+		va_start(ap, fmt);
+		vfprintf(st->file[kind], fmt, ap);
+		va_end(ap);
+		fflush(st->file[kind]);
+	}
+}
+
 /* "file:line:column: error: message", then the source line and a caret under the column,
  * copying tabs so the caret lines up however the terminal expands them. */
-static void print_error(const struct nb_error *err)
+static void print_error(struct streams *st, const struct nb_error *err)
 {
+	const int F = NB_CLI_STREAM_FATAL;
 	const char *msg = err->message[0] ? err->message : nb_status_string(err->status);
 	if (err->file[0] && err->line > 0 && err->column > 0)
-		fprintf(stderr, "%s:%d:%d: error: %s\n", err->file, err->line, err->column, msg);
+		emit(st, F, "%s:%d:%d: error: %s\n", err->file, err->line, err->column, msg);
 	else if (err->file[0] && err->line > 0)
-		fprintf(stderr, "%s:%d: error: %s\n", err->file, err->line, msg);
+		emit(st, F, "%s:%d: error: %s\n", err->file, err->line, msg);
 	else if (err->file[0])
-		fprintf(stderr, "%s: error: %s\n", err->file, msg);
+		emit(st, F, "%s: error: %s\n", err->file, msg);
 	else
-		fprintf(stderr, "nimbus: error: %s\n", msg);
+		emit(st, F, "nimbus: error: %s\n", msg);
 	if (err->source_line[0] && err->column > 0) {
-		fprintf(stderr, "%s\n", err->source_line);
+		emit(st, F, "%s\n", err->source_line);
 		size_t len = strlen(err->source_line);
-		for (int i = 0; i < err->column - 1; i++)
-			fputc((size_t)i < len && err->source_line[i] == '\t' ? '\t' : ' ', stderr);
-		fputs("^\n", stderr);
+		char caret[sizeof err->source_line + 2];
+		int n = 0;
+		for (int i = 0; i < err->column - 1 && n < (int)sizeof caret - 2; i++)
+			caret[n++] = (size_t)i < len && err->source_line[i] == '\t' ? '\t' : ' ';
+		caret[n] = '\0';
+		emit(st, F, "%s^\n", caret);
 	}
 }
 
@@ -164,31 +230,36 @@ static int check_scene(const char *path)
  * of their own. */
 static void on_message(void *user, enum nb_message_kind kind, const char *text)
 {
-	const struct nb_cli_options *o = user;
+	struct streams *st = user;
 	size_t len = strlen(text);
 	int newline = len > 0 && text[len - 1] == '\n';
 	switch (kind) {
 	case NB_MSG_DEBUG:
-		fputs(text, stderr);
+		emit(st, NB_CLI_STREAM_DEBUG, "%s", text);
 		break;
 	case NB_MSG_WARNING:
-		fprintf(stderr, "%s%s%s", strstr(text, "warning") ? "" : "warning: ", text,
-			newline ? "" : "\n");
+		emit(st, NB_CLI_STREAM_WARNING, "%s%s%s", strstr(text, "warning") ? "" : "warning: ",
+		     text, newline ? "" : "\n");
 		break;
 	case NB_MSG_STATUS:
-		if (!o->quiet)
-			fprintf(stderr, "%s%s", text, newline ? "" : "\n");
+		if (!st->quiet)
+			emit(st, NB_CLI_STREAM_RENDER, "%s%s", text, newline ? "" : "\n");
 		break;
 	}
 }
 
-static void print_summary(const struct nb_render_stats *st, const struct nb_render_options *ro,
-			  const char *path)
+static void print_summary(struct streams *out, const struct nb_render_stats *st,
+			  const struct nb_render_options *ro, const char *path)
 {
 	double rate = st->seconds > 0 ? (double)st->rays / st->seconds : 0.0;
-	fprintf(stderr, "nimbus: %dx%d, %lld pixels in %.2f s, %.3g M rays/s, %d thread%s; "
-		"wrote %s\n", ro->width, ro->height, (long long)st->pixels, st->seconds,
-		rate / 1e6, st->threads, st->threads == 1 ? "" : "s", path);
+	char aa[96] = "";
+	if (ro->antialias)
+		snprintf(aa, sizeof aa, ", %lld supersampled (%.2f samples/pixel)",
+			 (long long)st->supersampled,
+			 st->pixels > 0 ? (double)st->samples / (double)st->pixels : 0.0);
+	emit(out, NB_CLI_STREAM_STATISTIC, "nimbus: %dx%d, %lld pixels%s in %.2f s, %.3g M rays/s, "
+	     "%d thread%s; wrote %s\n", ro->width, ro->height, (long long)st->pixels, aa,
+	     st->seconds, rate / 1e6, st->threads, st->threads == 1 ? "" : "s", path);
 }
 
 /* Checks everything that can be checked without parsing: size, threads, scene file,
@@ -202,6 +273,14 @@ static int check_render(const struct nb_cli_options *o, struct nb_render_options
 	ro->height = o->height;
 	ro->threads = o->threads;
 	ro->alpha = o->alpha; /* +UA changes the colours too, not only the file's channels */
+	ro->antialias = o->antialias;
+	ro->threshold = o->aa_threshold;
+	ro->method = o->aa_method;
+	ro->depth = o->aa_depth;
+	ro->jitter = o->jitter;
+	ro->jitter_amount = o->jitter_amount;
+	ro->antialias_gamma = o->aa_gamma;
+	ro->quality = o->quality;
 	if (nb_render_check(ro, &err) != NB_OK) {
 		fprintf(stderr, "nimbus: %s\n", err.message[0] ? err.message : "bad render options");
 		return EXIT_USAGE;
@@ -228,15 +307,59 @@ static void apply_file_gamma(struct nb_encoding *enc, double file_gamma)
 	}
 }
 
-static int render(const struct nb_cli_options *o)
-{
-	struct nb_render_options ro;
-	char out[1100];
-	int exr = 0, bits = 8;
-	int r = check_render(o, &ro, out, sizeof out, &exr, &bits);
-	if (r != 0)
-		return r;
+/* The frames to render: POV-Ray's animation clock (MEDIA.md 7). A still image is the one
+ * frame 0 with clock = +K. */
+struct frames {
+	int animated;
+	int first, last;  /* frame numbers rendered (subset) */
+	int digits;       /* frame number width in file names: that of the final frame */
+	double delta;     /* clock_delta */
+};
 
+static int plan_frames(const struct nb_cli_options *o, struct frames *f)
+{
+	memset(f, 0, sizeof *f);
+	f->animated = o->final_frame != o->initial_frame || o->subset_start || o->subset_end;
+	if (!f->animated)
+		return 0;
+	if (o->final_frame < o->initial_frame)
+		return usage_error("final frame %d is before the initial frame %d", o->final_frame,
+				   o->initial_frame);
+	f->first = o->subset_start ? o->subset_start : o->initial_frame;
+	f->last = o->subset_end ? o->subset_end : o->final_frame;
+	if (f->first < o->initial_frame || f->last > o->final_frame || f->first > f->last)
+		return usage_error("frames %d to %d (+SF/+EF) are not within %d to %d (+KFI/+KFF)",
+				   f->first, f->last, o->initial_frame, o->final_frame);
+	int span = o->final_frame - o->initial_frame + (o->cyclic ? 1 : 0);
+	f->delta = span > 0 ? (o->final_clock - o->initial_clock) / span : 0.0;
+	f->digits = snprintf(NULL, 0, "%d", o->final_frame);
+	return 0;
+}
+
+/* POV-Ray numbers animation frames before the extension: out.png -> out07.png. */
+static void frame_name(const char *base, int frame, int digits, char *out, size_t n)
+{
+	const char *ext = extension_of(base);
+	size_t stem = ext ? (size_t)(ext - base) : strlen(base);
+	snprintf(out, n, "%.*s%0*d%s", (int)stem, base, digits, frame, ext ? ext : "");
+}
+
+/* The folder of `path` ("." when it has none). */
+static void folder_of(const char *path, char *out, size_t n)
+{
+	const char *slash = strrchr(path, '/');
+	if (!slash)
+		snprintf(out, n, ".");
+	else
+		snprintf(out, n, "%.*s", slash == path ? 1 : (int)(slash - path), path);
+}
+
+static int render_frame(const struct nb_cli_options *o, struct nb_render_options *ro,
+			struct streams *st, const struct frames *fr, int frame, const char *out,
+			int bits)
+{
+	char out_dir[1100];
+	folder_of(out, out_dir, sizeof out_dir);
 	struct nb_parse_options po;
 	nb_parse_options_init(&po);
 	po.include_dirs = o->include_dirs;
@@ -244,29 +367,43 @@ static int render(const struct nb_cli_options *o)
 	po.declares = o->declares;
 	po.n_declares = o->n_declares;
 	po.clock = o->clock;
+	po.clock_on = o->have_clock;
+	po.initial_frame = o->initial_frame;
+	po.final_frame = o->final_frame;
+	po.initial_clock = o->initial_clock;
+	po.final_clock = o->final_clock;
+	if (fr->animated) {
+		po.frame_number = frame;
+		po.clock = o->initial_clock + (frame - o->initial_frame) * fr->delta;
+		po.clock_delta = fr->delta;
+	}
+	po.output_dir = out_dir;
+	po.allow_write = o->allow_write;
+	po.n_allow_write = o->n_allow_write;
 	po.image_width = o->width;
 	po.image_height = o->height;
 	po.message = on_message;
-	po.message_user = (void *)o;
+	po.message_user = st;
 
 	struct nb_error err;
 	struct nb_scene *scene = NULL;
 	nb_error_clear(&err);
 	if (nb_scene_load(o->scene, &po, &scene, &err) != NB_OK) {
-		print_error(&err);
+		print_error(st, &err);
 		return EXIT_FAILED;
 	}
 
 	struct nb_cli_progress bar;
 	nb_cli_progress_init(&bar, stderr);
-	if (!o->quiet && isatty(STDERR_FILENO)) {
-		ro.progress = nb_cli_progress_update;
-		ro.progress_user = &bar;
+	ro->progress = NULL;
+	if (!o->quiet && st->console[NB_CLI_STREAM_STATISTIC] && isatty(STDERR_FILENO)) {
+		ro->progress = nb_cli_progress_update;
+		ro->progress_user = &bar;
 	}
 	struct nb_image *img = NULL;
 	struct nb_render_stats stats;
 	memset(&stats, 0, sizeof stats);
-	int status = nb_render(scene, &ro, &img, &stats, &err);
+	int status = nb_render(scene, ro, &img, &stats, &err);
 	nb_cli_progress_finish(&bar);
 	if (status == NB_OK) {
 		struct nb_encoding enc = nb_scene_encoding(scene);
@@ -276,12 +413,37 @@ static int render(const struct nb_cli_options *o)
 	nb_image_free(img);
 	nb_scene_free(scene);
 	if (status != NB_OK) {
-		print_error(&err);
+		print_error(st, &err);
 		return EXIT_FAILED;
 	}
 	if (!o->quiet)
-		print_summary(&stats, &ro, out);
+		print_summary(st, &stats, ro, out);
 	return 0;
+}
+
+static int render(const struct nb_cli_options *o)
+{
+	struct nb_render_options ro;
+	struct frames fr;
+	char out[1100];
+	int exr = 0, bits = 8;
+	int r = check_render(o, &ro, out, sizeof out, &exr, &bits);
+	if (r == 0)
+		r = plan_frames(o, &fr);
+	if (r != 0)
+		return r;
+	struct streams st;
+	r = streams_open(&st, o);
+	for (int frame = fr.first; r == 0 && frame <= fr.last; frame++) {
+		char name[1200];
+		if (fr.animated)
+			frame_name(out, frame, fr.digits, name, sizeof name);
+		else
+			snprintf(name, sizeof name, "%s", out);
+		r = render_frame(o, &ro, &st, &fr, frame, name, bits);
+	}
+	streams_close(&st);
+	return r;
 }
 
 static int read_image(const char *path, struct nb_image **img)

@@ -19,6 +19,7 @@ struct parser {
 	char **argv;
 	char *msg;
 	size_t n;
+	int ini_depth; /* INI files being read (they may name others) */
 };
 
 static int fail(struct parser *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -61,6 +62,26 @@ static int push(struct parser *p, const char ***list, int *count, const char *va
 	grown[(*count)++] = value;
 	*list = grown;
 	return 0;
+}
+
+/* Keeps a copy of `len` bytes of `text` for the options' lifetime (values read from .ini
+ * files, whose buffers do not outlive the read). */
+static const char *own(struct parser *p, const char *text, size_t len)
+{
+	char **grown = realloc(p->o->owned, sizeof *grown * (size_t)(p->o->n_owned + 1));
+	char *copy = malloc(len + 1);
+	if (!grown || !copy) {
+		free(copy);
+		if (grown)
+			p->o->owned = grown;
+		fail(p, "out of memory");
+		return NULL;
+	}
+	memcpy(copy, text, len);
+	copy[len] = '\0';
+	p->o->owned = grown;
+	grown[p->o->n_owned++] = copy;
+	return copy;
 }
 
 /* "NAME=VALUE" with NAME an SDL identifier. */
@@ -125,10 +146,121 @@ static int set_file_gamma(struct parser *p, const char *v)
 	return 0;
 }
 
-static int is_on(const char *v)
+/* POV-Ray's booleans: on/off, true/false, yes/no, 1/0. */
+static int set_bool(struct parser *p, const char *what, const char *v, int *out)
 {
-	return !strcasecmp(v, "on") || !strcasecmp(v, "true") || !strcasecmp(v, "yes") ||
-	       !strcmp(v, "1");
+	if (!strcasecmp(v, "on") || !strcasecmp(v, "true") || !strcasecmp(v, "yes") ||
+	    !strcmp(v, "1"))
+		*out = 1;
+	else if (!strcasecmp(v, "off") || !strcasecmp(v, "false") || !strcasecmp(v, "no") ||
+		 !strcmp(v, "0"))
+		*out = 0;
+	else
+		return fail(p, "%s: '%s' is not on or off", what, v);
+	return 0;
+}
+
+static int set_double(struct parser *p, const char *what, const char *v, double *out)
+{
+	if (parse_double(v, out) != 0)
+		return fail(p, "%s: '%s' is not a number", what, v);
+	return 0;
+}
+
+/* A value glued to a switch may be empty ("+A" = on with the default threshold). */
+static int set_optional_double(struct parser *p, const char *what, const char *v, double *out)
+{
+	return *v ? set_double(p, what, v, out) : 0;
+}
+
+static int set_clock(struct parser *p, const char *what, const char *v, double *out)
+{
+	p->o->have_clock = 1;
+	return set_double(p, what, v, out);
+}
+
+static int set_frame(struct parser *p, const char *what, const char *v, int *out)
+{
+	p->o->have_clock = 1;
+	return set_int(p, what, v, out);
+}
+
+/* The stream a +G letter (or an INI key's prefix) names; NB_CLI_N_STREAMS for "all". */
+static int stream_of(char c)
+{
+	switch (toupper((unsigned char)c)) {
+	case 'D': return NB_CLI_STREAM_DEBUG;
+	case 'F': return NB_CLI_STREAM_FATAL;
+	case 'R': return NB_CLI_STREAM_RENDER;
+	case 'S': return NB_CLI_STREAM_STATISTIC;
+	case 'W': return NB_CLI_STREAM_WARNING;
+	case 'A': return NB_CLI_N_STREAMS;
+	}
+	return -1;
+}
+
+/* Turns a stream (or all of them) on or off on the console and, with a file name, copies
+ * it to that file. */
+static void set_stream(struct parser *p, int which, int console, const char *file)
+{
+	for (int k = 0; k < NB_CLI_N_STREAMS; k++) {
+		if (which != NB_CLI_N_STREAMS && which != k)
+			continue;
+		p->o->streams[k].console = console;
+		if (file)
+			p->o->streams[k].file = *file ? file : NULL;
+	}
+}
+
+/* +G?[file] / -G?[file]: console on or off; a file name also writes the stream there. */
+static int stream_switch(struct parser *p, const char *arg, int plus)
+{
+	const char *s = arg + 2;
+	if (toupper((unsigned char)s[0]) == 'P' && !s[1]) {
+		p->o->append_streams = plus;
+		return 0;
+	}
+	int which = stream_of(s[0]);
+	if (which < 0)
+		return fail(p, "unknown option '%s' (message streams are +GA, +GD, +GF, +GR, +GS, "
+			    "+GW)", arg);
+	set_stream(p, which, plus, s[1] ? s + 1 : NULL);
+	return 0;
+}
+
+/* +A[t], -A[t], +AMn, +AGg. */
+static int aa_switch(struct parser *p, const char *arg, int plus)
+{
+	struct nb_cli_options *o = p->o;
+	const char *s = arg + 2;
+	char c = (char)toupper((unsigned char)s[0]);
+	if (c == 'M')
+		return set_int(p, "+AM (sampling method)", s + 1, &o->aa_method);
+	if (c == 'G')
+		return set_double(p, "+AG (antialias gamma)", s + 1, &o->aa_gamma);
+	o->antialias = plus;
+	return set_optional_double(p, "+A (antialias threshold)", s, &o->aa_threshold);
+}
+
+/* +K, +KI, +KF, +KFI, +KFF, +KC. */
+static int clock_switch(struct parser *p, const char *arg, int plus)
+{
+	struct nb_cli_options *o = p->o;
+	const char *s = arg + 2;
+	if (!strncasecmp(s, "FI", 2))
+		return set_frame(p, "+KFI (initial frame)", s + 2, &o->initial_frame);
+	if (!strncasecmp(s, "FF", 2))
+		return set_frame(p, "+KFF (final frame)", s + 2, &o->final_frame);
+	if (toupper((unsigned char)s[0]) == 'I')
+		return set_clock(p, "+KI (initial clock)", s + 1, &o->initial_clock);
+	if (toupper((unsigned char)s[0]) == 'F')
+		return set_clock(p, "+KF (final clock)", s + 1, &o->final_clock);
+	if (toupper((unsigned char)s[0]) == 'C' && !s[1]) {
+		o->cyclic = plus;
+		o->have_clock = 1;
+		return 0;
+	}
+	return set_clock(p, "+K (clock)", s, &o->clock);
 }
 
 /* POV-Ray's switches: a sign, a letter code, a value glued on ("+W320"). Codes are
@@ -145,6 +277,10 @@ static int pov_switch(struct parser *p, const char *arg)
 		o->alpha = plus;
 		return 0;
 	}
+	if (!strncasecmp(s, "SF", 2))
+		return set_frame(p, "+SF (subset start frame)", s + 2, &o->subset_start);
+	if (!strncasecmp(s, "EF", 2))
+		return set_frame(p, "+EF (subset end frame)", s + 2, &o->subset_end);
 	switch (c) {
 	case 'I':
 		if (!s[1])
@@ -170,28 +306,90 @@ static int pov_switch(struct parser *p, const char *arg)
 				    "an image");
 		return set_format(p, s + 1);
 	case 'K':
-		if (parse_double(s + 1, &o->clock) != 0)
-			return fail(p, "%s: bad clock value", arg);
-		return 0;
+		return clock_switch(p, arg, plus);
+	case 'A':
+		return aa_switch(p, arg, plus);
+	case 'R':
+		return set_int(p, "+R (antialias depth)", s + 1, &o->aa_depth);
+	case 'J':
+		o->jitter = plus;
+		return set_optional_double(p, "+J (jitter amount)", s + 1, &o->jitter_amount);
+	case 'Q':
+		return set_int(p, "+Q (quality)", s + 1, &o->quality);
+	case 'G':
+		return stream_switch(p, arg, plus);
 	case 'D': /* display: there is none; accepted so povray command lines work */
-	case 'G': /* POV-Ray's message streams */
 	case 'P': /* pause when done */
 	case 'V': /* verbose */
 		return 0;
-	case 'A':
-		if (!plus)
-			return 0; /* antialiasing off: what nimbus does anyway */
-		return fail(p, "%s: antialiasing is not supported yet", arg);
 	}
 	return fail(p, "unknown option '%s' (see nimbus --help)", arg);
 }
 
-/* POV-Ray's INI keys given on the command line ("Width=320"). */
+/* INI keys POV-Ray knows that cannot change nimbus's image: accepted and ignored. */
+static const char *const ignored_keys[] = {
+	"Display", "Pause_When_Done", "Verbose", "Display_Gamma", "Bounding",
+	"Bounding_Threshold", "Bounding_Method", "Light_Buffer", "Vista_Buffer",
+	"Remove_Bounds", "Split_Unions", "Draw_Vistas", "Preview_Start_Size",
+	"Preview_End_Size", "Test_Abort", "Test_Abort_Count", "Create_Ini",
+	"Render_Block_Step", "Render_Pattern", "Histogram_Type", "Palette", "Video_Mode",
+	"Warning_Level", "Max_Image_Buffer_Memory", "High_Reproducibility", "Output_To_File",
+	"Compression", "Continue_Trace", "Field_Render", "Odd_Field", "Version",
+	"Clockless_Animation", "Frame_Step",
+};
+
+/* The stream an INI key such as Debug_Console or All_File is about, or -1. */
+static int stream_key(const char *key, size_t k, int *is_file)
+{
+	static const char *const names[] = { "Debug", "Fatal", "Render", "Statistic", "Warning",
+					     "All" };
+	static const int kinds[] = { NB_CLI_STREAM_DEBUG, NB_CLI_STREAM_FATAL,
+				     NB_CLI_STREAM_RENDER, NB_CLI_STREAM_STATISTIC,
+				     NB_CLI_STREAM_WARNING, NB_CLI_N_STREAMS };
+	for (int i = 0; i < 6; i++) {
+		size_t n = strlen(names[i]);
+		if (k <= n || strncasecmp(key, names[i], n) != 0)
+			continue;
+		if (k == n + 8 && !strncasecmp(key + n, "_Console", 8)) {
+			*is_file = 0;
+			return kinds[i];
+		}
+		if (k == n + 5 && !strncasecmp(key + n, "_File", 5)) {
+			*is_file = 1;
+			return kinds[i];
+		}
+	}
+	return -1;
+}
+
+/* Stream keys: X_Console=on/off, X_File=name (empty, off or false for none). */
+static int stream_option(struct parser *p, int which, int is_file, const char *key,
+			 size_t k, const char *v)
+{
+	char what[64];
+	snprintf(what, sizeof what, "%.*s", (int)k, key);
+	for (int s = 0; s < NB_CLI_N_STREAMS; s++) {
+		if (which != NB_CLI_N_STREAMS && which != s)
+			continue;
+		if (!is_file) {
+			if (set_bool(p, what, v, &p->o->streams[s].console) != 0)
+				return -1;
+			continue;
+		}
+		int none = !*v || !strcasecmp(v, "off") || !strcasecmp(v, "false") ||
+			   !strcasecmp(v, "no") || !strcmp(v, "0");
+		p->o->streams[s].file = none ? NULL : v;
+	}
+	return 0;
+}
+
+/* POV-Ray's INI keys, on the command line ("Width=320") or in an .ini file. */
 static int ini_option(struct parser *p, const char *arg, const char *eq)
 {
 	struct nb_cli_options *o = p->o;
 	size_t k = (size_t)(eq - arg);
 	const char *v = eq + 1;
+	int is_file;
 #define KEY(name) (k == sizeof(name) - 1 && !strncasecmp(arg, name, k))
 	if (KEY("Declare"))
 		return add_declare(p, v);
@@ -211,10 +409,8 @@ static int ini_option(struct parser *p, const char *arg, const char *eq)
 	}
 	if (KEY("Library_Path"))
 		return push(p, &o->include_dirs, &o->n_include_dirs, v);
-	if (KEY("Output_Alpha")) {
-		o->alpha = is_on(v);
-		return 0;
-	}
+	if (KEY("Output_Alpha"))
+		return set_bool(p, "Output_Alpha", v, &o->alpha);
 	if (KEY("Output_File_Type"))
 		return set_format(p, v);
 	if (KEY("Bits_Per_Color"))
@@ -222,9 +418,47 @@ static int ini_option(struct parser *p, const char *arg, const char *eq)
 	if (KEY("File_Gamma"))
 		return set_file_gamma(p, v);
 	if (KEY("Clock"))
-		return parse_double(v, &o->clock) == 0 ? 0 : fail(p, "Clock: bad value '%s'", v);
-	if (KEY("Display") || KEY("Pause_When_Done") || KEY("Verbose") || KEY("All_Console"))
-		return 0;
+		return set_clock(p, "Clock", v, &o->clock);
+	if (KEY("Initial_Frame"))
+		return set_frame(p, "Initial_Frame", v, &o->initial_frame);
+	if (KEY("Final_Frame"))
+		return set_frame(p, "Final_Frame", v, &o->final_frame);
+	if (KEY("Initial_Clock"))
+		return set_clock(p, "Initial_Clock", v, &o->initial_clock);
+	if (KEY("Final_Clock"))
+		return set_clock(p, "Final_Clock", v, &o->final_clock);
+	if (KEY("Subset_Start_Frame"))
+		return set_frame(p, "Subset_Start_Frame", v, &o->subset_start);
+	if (KEY("Subset_End_Frame"))
+		return set_frame(p, "Subset_End_Frame", v, &o->subset_end);
+	if (KEY("Cyclic_Animation")) {
+		o->have_clock = 1;
+		return set_bool(p, "Cyclic_Animation", v, &o->cyclic);
+	}
+	if (KEY("Antialias"))
+		return set_bool(p, "Antialias", v, &o->antialias);
+	if (KEY("Antialias_Threshold"))
+		return set_double(p, "Antialias_Threshold", v, &o->aa_threshold);
+	if (KEY("Sampling_Method"))
+		return set_int(p, "Sampling_Method", v, &o->aa_method);
+	if (KEY("Antialias_Depth"))
+		return set_int(p, "Antialias_Depth", v, &o->aa_depth);
+	if (KEY("Jitter"))
+		return set_bool(p, "Jitter", v, &o->jitter);
+	if (KEY("Jitter_Amount"))
+		return set_double(p, "Jitter_Amount", v, &o->jitter_amount);
+	if (KEY("Antialias_Gamma"))
+		return set_double(p, "Antialias_Gamma", v, &o->aa_gamma);
+	if (KEY("Quality"))
+		return set_int(p, "Quality", v, &o->quality);
+	if (KEY("Append_File"))
+		return set_bool(p, "Append_File", v, &o->append_streams);
+	int which = stream_key(arg, k, &is_file);
+	if (which >= 0)
+		return stream_option(p, which, is_file, arg, k, v);
+	for (size_t i = 0; i < sizeof ignored_keys / sizeof ignored_keys[0]; i++)
+		if (k == strlen(ignored_keys[i]) && !strncasecmp(arg, ignored_keys[i], k))
+			return 0;
 #undef KEY
 	return fail(p, "unknown option '%.*s' (see nimbus --help)", (int)k, arg);
 }
@@ -303,6 +537,8 @@ static int own_option(struct parser *p, const char *arg)
 	}
 	if (WITH_VALUE("--declare"))
 		return add_declare(p, v) == 0 ? 1 : -1;
+	if (WITH_VALUE("--allow-write"))
+		return push(p, &o->allow_write, &o->n_allow_write, v) == 0 ? 1 : -1;
 #undef WITH_VALUE
 	/* A value-taking option at the end of the line already failed in value_of. */
 	return p->msg[0] ? -1 : 0;
@@ -320,9 +556,130 @@ static int is_key(const char *arg, const char *eq)
 	return 1;
 }
 
+static int render_arg(struct parser *p, const char *arg);
+
+/* "x.ini" or "x.ini[section]": the length of the file name part, or 0 for other names. */
+static size_t ini_name_length(const char *arg)
+{
+	const char *bracket = strchr(arg, '[');
+	size_t n = bracket ? (size_t)(bracket - arg) : strlen(arg);
+	if (bracket && arg[strlen(arg) - 1] != ']')
+		return 0;
+	return n > 4 && !strncasecmp(arg + n - 4, ".ini", 4) ? n : 0;
+}
+
+static char *trim(char *s)
+{
+	while (isspace((unsigned char)*s))
+		s++;
+	size_t n = strlen(s);
+	while (n > 0 && isspace((unsigned char)s[n - 1]))
+		s[--n] = '\0';
+	return s;
+}
+
+/* Cuts a line at a `;` comment outside double quotes. */
+static void cut_comment(char *s)
+{
+	int quoted = 0;
+	for (; *s; s++) {
+		if (*s == '"')
+			quoted = !quoted;
+		else if (*s == ';' && !quoted) {
+			*s = '\0';
+			return;
+		}
+	}
+}
+
+/* One line of an INI file inside the active part: "Key = value" (the value may be quoted),
+ * or switches and file names separated by spaces, exactly as on the command line. */
+static int ini_line(struct parser *p, char *line)
+{
+	char *eq = strchr(line, '=');
+	if (eq && line[0] != '+' && line[0] != '-') {
+		*eq = '\0';
+		char *key = trim(line), *value = trim(eq + 1);
+		size_t vn = strlen(value);
+		if (vn >= 2 && value[0] == '"' && value[vn - 1] == '"') {
+			value[vn - 1] = '\0';
+			value++;
+		}
+		if (!*key || !is_key(key, key + strlen(key)))
+			return fail(p, "'%s' is not an option name", key);
+		size_t kn = strlen(key);
+		char *joined = malloc(kn + strlen(value) + 2);
+		if (!joined)
+			return fail(p, "out of memory");
+		sprintf(joined, "%s=%s", key, value);
+		const char *kept = own(p, joined, strlen(joined));
+		free(joined);
+		return kept ? ini_option(p, kept, kept + kn) : -1;
+	}
+	char *save = NULL;
+	for (char *tok = strtok_r(line, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
+		const char *kept = own(p, tok, strlen(tok));
+		if (!kept || render_arg(p, kept) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* Reads an INI file given as "x.ini" (the lines before its first [section]) or
+ * "x.ini[name]" (those lines and section [name]). Errors say "file:line: ...". */
+static int read_ini(struct parser *p, const char *arg, size_t name_len)
+{
+	char path[4096], section[256] = "";
+	if (name_len >= sizeof path)
+		return fail(p, "INI file name too long");
+	snprintf(path, sizeof path, "%.*s", (int)name_len, arg);
+	if (arg[name_len] == '[')
+		snprintf(section, sizeof section, "%.*s", (int)(strlen(arg) - name_len - 2),
+			 arg + name_len + 1);
+	if (++p->ini_depth > 8) {
+		p->ini_depth--;
+		return fail(p, "%s: INI files nested more than 8 deep", path);
+	}
+	FILE *f = fopen(path, "r");
+	if (!f) {
+		p->ini_depth--;
+		return fail(p, "cannot open INI file '%s': %s", path, strerror(errno));
+	}
+	char buf[4096];
+	int lineno = 0, active = 1, found = !section[0], r = 0;
+	while (r == 0 && fgets(buf, sizeof buf, f)) {
+		lineno++;
+		cut_comment(buf);
+		char *line = trim(buf);
+		size_t n = strlen(line);
+		if (n >= 2 && line[0] == '[' && line[n - 1] == ']') {
+			line[n - 1] = '\0';
+			active = section[0] && !strcasecmp(trim(line + 1), section);
+			found |= active;
+			continue;
+		}
+		if (!active || !*line)
+			continue;
+		if (ini_line(p, line) != 0) {
+			char why[512];
+			snprintf(why, sizeof why, "%s", p->msg);
+			fail(p, "%s:%d: %s", path, lineno, why);
+			r = -1;
+		}
+	}
+	fclose(f);
+	p->ini_depth--;
+	if (r == 0 && !found)
+		return fail(p, "%s: no section [%s]", path, section);
+	return r;
+}
+
 static int render_arg(struct parser *p, const char *arg)
 {
 	struct nb_cli_options *o = p->o;
+	size_t ini = ini_name_length(arg);
+	if (ini && arg[0] != '+' && arg[0] != '-')
+		return read_ini(p, arg, ini);
 	int r = own_option(p, arg);
 	if (r != 0)
 		return r < 0 ? -1 : 0;
@@ -368,7 +725,18 @@ int nb_cli_options_parse(struct nb_cli_options *o, int argc, char **argv, char *
 	o->command = NB_CLI_RENDER;
 	o->width = NB_CLI_DEFAULT_WIDTH;
 	o->height = NB_CLI_DEFAULT_HEIGHT;
-	struct parser p = { o, argc, 1, argv, msg, n };
+	o->initial_frame = o->final_frame = 1;
+	o->final_clock = 1.0;
+	o->aa_method = 1;
+	o->aa_depth = 3;
+	o->aa_threshold = 0.3;
+	o->jitter = 1;
+	o->jitter_amount = 1.0;
+	o->aa_gamma = 2.5;
+	o->quality = 9;
+	for (int k = 0; k < NB_CLI_N_STREAMS; k++)
+		o->streams[k].console = 1;
+	struct parser p = { o, argc, 1, argv, msg, n, 0 };
 	msg[0] = '\0';
 	if (argc > 1 && !strcmp(argv[1], "compare")) {
 		o->command = NB_CLI_COMPARE;
@@ -403,6 +771,8 @@ int nb_cli_options_parse(struct nb_cli_options *o, int argc, char **argv, char *
 		return fail(&p, "no scene file given (nimbus render SCENE, or +ISCENE)");
 	if (o->bits != 0 && o->bits != 8 && o->bits != 16 && o->bits != 32)
 		return fail(&p, "bits per channel: %d is not 8, 16 or 32", o->bits);
+	if (o->quality < 0 || o->quality > 11)
+		return fail(&p, "quality %d: must be 0 to 11 (+Q)", o->quality);
 	return 0;
 }
 
@@ -410,8 +780,13 @@ void nb_cli_options_release(struct nb_cli_options *o)
 {
 	free((void *)o->include_dirs);
 	free((void *)o->declares);
-	o->include_dirs = o->declares = NULL;
-	o->n_include_dirs = o->n_declares = 0;
+	free((void *)o->allow_write);
+	for (int i = 0; i < o->n_owned; i++)
+		free(o->owned[i]);
+	free(o->owned);
+	o->include_dirs = o->declares = o->allow_write = NULL;
+	o->owned = NULL;
+	o->n_include_dirs = o->n_declares = o->n_allow_write = o->n_owned = 0;
 }
 
 void nb_cli_usage(FILE *out)

@@ -5,8 +5,9 @@
  *   nimbus +Iscene.pov +Oout.png +W320 +H240 +FN16 +UA -D +WT2 Declare=N=V
  *   nimbus compare A B [--min-psnr X]
  *
- * Parsing only reads argv: it never touches files, so every check that needs the file
- * system (scene exists, output folder writable) is main.c's.
+ * Parsing reads argv and the .ini files it names (POV-Ray's INI syntax: key=value lines,
+ * switches, `;` comments, [sections] chosen with "file.ini[name]"); every other check that
+ * needs the file system (scene exists, output folder writable) is main.c's.
  */
 #ifndef NB_CLI_OPTIONS_H
 #define NB_CLI_OPTIONS_H
@@ -27,6 +28,16 @@ enum nb_cli_format {
 #define NB_CLI_DEFAULT_WIDTH 160
 #define NB_CLI_DEFAULT_HEIGHT 120
 
+/* POV-Ray's message streams, in the letters of its +G switches. */
+enum nb_cli_stream_kind {
+	NB_CLI_STREAM_DEBUG,     /* +GD: #debug text */
+	NB_CLI_STREAM_FATAL,     /* +GF: errors */
+	NB_CLI_STREAM_RENDER,    /* +GR: status messages */
+	NB_CLI_STREAM_STATISTIC, /* +GS: the summary line */
+	NB_CLI_STREAM_WARNING,   /* +GW: #warning text and parser warnings */
+	NB_CLI_N_STREAMS
+};
+
 struct nb_cli_options {
 	enum nb_cli_command command;
 	/* render */
@@ -40,6 +51,25 @@ struct nb_cli_options {
 	int alpha;          /* +UA */
 	int quiet;
 	double clock;       /* +K */
+	int have_clock;     /* any clock or animation option was given (POV-Ray's clock_on) */
+	/* Animation: frames initial_frame..final_frame, clock from initial_clock to
+	 * final_clock (+KFI +KFF +KI +KF, +KC cyclic); subset_start/end (+SF +EF) choose
+	 * frames, 0 = all. More than one frame renders one image per frame. */
+	int initial_frame, final_frame, subset_start, subset_end, cyclic;
+	double initial_clock, final_clock;
+	/* Anti-aliasing (+A[t] -A +AMn +Rn +J[n] -J Antialias_Gamma) and +Q */
+	int antialias, aa_method, aa_depth, jitter, quality;
+	double aa_threshold, jitter_amount, aa_gamma;
+	/* POV-Ray's message streams (+G?[file]): console on/off and an optional file */
+	struct nb_cli_stream {
+		int console;
+		const char *file; /* NULL = none */
+	} streams[NB_CLI_N_STREAMS];
+	int append_streams; /* +GP: append to the stream files instead of replacing them */
+	const char **allow_write; /* --allow-write DIR (owned array, strings not owned) */
+	int n_allow_write;
+	char **owned;             /* strings read from .ini files (owned) */
+	int n_owned;
 	/* File_Gamma: 0 = the scene's own (sRGB by default), < 0 = the sRGB curve, > 0 = a
 	 * power curve with that gamma. Like POV-Ray, it does not apply to pre-3.7 scenes
 	 * without assumed_gamma, whose values are written unchanged. */

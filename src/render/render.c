@@ -1,8 +1,10 @@
 /* render.c: the public rendering API (nimbus/render.h): option checks, the tile queue, worker
- * threads, progress reporting and statistics. */
+ * threads, progress reporting and statistics. What happens inside a tile (camera samples and
+ * anti-aliasing) is supersample.c's. */
 #include "nimbus/render.h"
 #include "core/error.h"
 
+#include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
 #include <stdatomic.h>
@@ -13,6 +15,7 @@
 #include <unistd.h>
 
 #include "render/render_int.h"
+#include "render/supersample.h"
 
 #define DEFAULT_TILE_SIZE 32
 #define MAX_THREADS 1024
@@ -23,6 +26,13 @@ void nb_render_options_init(struct nb_render_options *opts)
 	memset(opts, 0, sizeof *opts);
 	opts->width = 160;
 	opts->height = 120;
+	opts->threshold = 0.3;
+	opts->method = 1;
+	opts->depth = 3;
+	opts->jitter = 1;
+	opts->jitter_amount = 1.0;
+	opts->antialias_gamma = 2.5;
+	opts->quality = 9;
 }
 
 int nb_render_check(const struct nb_render_options *opts, struct nb_error *err)
@@ -44,9 +54,28 @@ int nb_render_check(const struct nb_render_options *opts, struct nb_error *err)
 		return nb_error_set(err, NB_ERR_INVALID,
 			    "thread count %d: must be 0 (one per core) up to %d", opts->threads,
 			    MAX_THREADS);
-	if (opts->tile_size < 0)
-		return nb_error_set(err, NB_ERR_INVALID, "tile size %d: must be 0 (default %d) or more",
-			    opts->tile_size, DEFAULT_TILE_SIZE);
+	if (opts->tile_size < 0 || opts->tile_size > NB_MAX_IMAGE_EDGE)
+		return nb_error_set(err, NB_ERR_INVALID,
+			    "tile size %d: must be 0 (default %d) up to %d", opts->tile_size,
+			    DEFAULT_TILE_SIZE, NB_MAX_IMAGE_EDGE);
+	if (!opts->antialias)
+		return NB_OK;
+	/* POV-Ray clips these silently; nimbus says so instead, since a value out of range
+	 * is almost always a typing error. */
+	if (opts->method < 1 || opts->method > 2)
+		return nb_error_set(err, NB_ERR_INVALID,
+			    "anti-aliasing method %d: must be 1 or 2 (+AM1, +AM2)", opts->method);
+	if (opts->depth < 1 || opts->depth > 9)
+		return nb_error_set(err, NB_ERR_INVALID,
+			    "anti-aliasing depth %d: must be 1 to 9 (+R)", opts->depth);
+	if (!(opts->threshold >= 0.0 && opts->threshold <= 1.0))
+		return nb_error_set(err, NB_ERR_INVALID,
+			    "anti-aliasing threshold %g: must be 0 to 1 (+A)", opts->threshold);
+	if (opts->jitter && !(opts->jitter_amount >= 0.0 && opts->jitter_amount <= 1.0))
+		return nb_error_set(err, NB_ERR_INVALID,
+			    "jitter amount %g: must be 0 to 1 (+J)", opts->jitter_amount);
+	if (!isfinite(opts->antialias_gamma))
+		return nb_error_set(err, NB_ERR_INVALID, "Antialias_Gamma must be a number");
 	return NB_OK;
 }
 
@@ -57,9 +86,7 @@ struct job {
 	const struct nb_render_options *opts;
 	struct nb_image *img;
 	int tile_size, tiles_x, n_tiles;
-	/* Interiors containing the camera, found once for perspective cameras whose rays all
-	 * start at the same point; NULL when each ray needs its own (orthographic). */
-	const struct nb_interiors *camera_inside;
+	struct nb_view view;
 	atomic_int next_tile;
 	pthread_mutex_t progress_lock; /* serialises the progress callback and `done` */
 	int64_t done, total;
@@ -68,44 +95,18 @@ struct job {
 struct worker {
 	struct job *job;
 	struct nb_tracer tracer;
+	struct nb_aa_scratch scratch;
 	pthread_t thread;
 };
 
-static void render_pixel(struct job *job, struct nb_tracer *t, int x, int y)
-{
-	const struct nb_scene *sc = job->scene;
-	struct nb_image *img = job->img;
-	struct nb_path path;
-	struct nb_rgb c;
-	double transm;
-
-	nb_camera_ray(&sc->camera, img->width, img->height, x, y, &path.ray);
-	if (job->camera_inside)
-		path.inside = *job->camera_inside;
-	else
-		nb_interiors_at(sc, path.ray.o, &path.inside);
-	path.below_reflection = 0;
-
-	double depth = nb_trace_ray(t, &path, 1.0, 0, &c, &transm);
-	size_t i = (size_t)y * img->width + x;
-	img->rgba[4 * i + 0] = (float)c.r;
-	img->rgba[4 * i + 1] = (float)c.g;
-	img->rgba[4 * i + 2] = (float)c.b;
-	img->rgba[4 * i + 3] = (float)(1.0 - transm);
-	if (img->depth)
-		img->depth[i] = (float)depth;
-}
-
-static void render_tile(struct job *job, struct nb_tracer *t, int tile)
+static void render_tile(struct job *job, struct worker *w, int tile)
 {
 	int x0 = (tile % job->tiles_x) * job->tile_size;
 	int y0 = (tile / job->tiles_x) * job->tile_size;
 	int x1 = x0 + job->tile_size < job->img->width ? x0 + job->tile_size : job->img->width;
 	int y1 = y0 + job->tile_size < job->img->height ? y0 + job->tile_size : job->img->height;
 
-	for (int y = y0; y < y1; y++)
-		for (int x = x0; x < x1; x++)
-			render_pixel(job, t, x, y);
+	nb_aa_render_tile(&job->view, &w->tracer, &w->scratch, job->img, x0, y0, x1, y1);
 
 	pthread_mutex_lock(&job->progress_lock);
 	job->done += (int64_t)(x1 - x0) * (y1 - y0);
@@ -122,7 +123,7 @@ static void *work(void *arg)
 		int tile = atomic_fetch_add(&job->next_tile, 1);
 		if (tile >= job->n_tiles || w->tracer.status != NB_OK)
 			break;
-		render_tile(job, &w->tracer, tile);
+		render_tile(job, w, tile);
 	}
 	return NULL;
 }
@@ -147,12 +148,16 @@ static int run_workers(struct job *job, int n_threads, struct nb_render_stats *s
 	struct worker *workers = calloc((size_t)n_threads, sizeof *workers);
 	if (!workers)
 		return NB_ERR_NOMEM;
-	int started = 1;
+	int started = 1, status = NB_OK;
 	for (int i = 0; i < n_threads; i++) {
 		workers[i].job = job;
-		/* nimbus/render.h has no alpha option yet: colours are POV-Ray's without +UA. */
 		nb_tracer_init(&workers[i].tracer, job->scene, job->opts->alpha);
+		workers[i].tracer.quality = job->opts->quality;
+		if (nb_aa_scratch_init(&workers[i].scratch, &job->view, job->tile_size) != NB_OK)
+			status = NB_ERR_NOMEM;
 	}
+	if (status != NB_OK)
+		goto release;
 	for (int i = 1; i < n_threads; i++) {
 		if (pthread_create(&workers[i].thread, NULL, work, &workers[i]) != 0)
 			break;
@@ -162,18 +167,23 @@ static int run_workers(struct job *job, int n_threads, struct nb_render_stats *s
 	for (int i = 1; i < started; i++)
 		pthread_join(workers[i].thread, NULL);
 
-	int status = NB_OK;
-	int64_t rays = 0;
+release:;
+	int64_t rays = 0, samples = 0, supersampled = 0;
 	for (int i = 0; i < n_threads; i++) {
 		rays += workers[i].tracer.rays;
+		samples += workers[i].scratch.samples;
+		supersampled += workers[i].scratch.supersampled;
 		if (workers[i].tracer.status != NB_OK)
 			status = workers[i].tracer.status;
 		nb_tracer_release(&workers[i].tracer);
+		nb_aa_scratch_release(&workers[i].scratch);
 	}
 	free(workers);
 	if (stats) {
 		stats->rays = rays;
 		stats->threads = started;
+		stats->samples = samples;
+		stats->supersampled = supersampled;
 	}
 	return status;
 }
@@ -210,10 +220,10 @@ int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts
 	pthread_mutex_init(&job.progress_lock, NULL);
 
 	struct nb_interiors camera_inside;
-	if (scene->camera.kind == NB_CAMERA_PERSPECTIVE) {
+	int shared_origin = scene->camera.kind == NB_CAMERA_PERSPECTIVE;
+	if (shared_origin)
 		nb_interiors_at(scene, scene->camera.location, &camera_inside);
-		job.camera_inside = &camera_inside;
-	}
+	nb_view_init(&job.view, scene, opts, shared_origin ? &camera_inside : NULL);
 
 	int n_threads = opts->threads > 0 ? opts->threads : core_count();
 	if (n_threads > job.n_tiles)

@@ -57,6 +57,8 @@ struct nb_tracer {
 	double adc_bailout;
 	int status;         /* NB_OK, or NB_ERR_NOMEM once the stack could not grow */
 	int alpha;          /* colours as POV-Ray computes them with +UA (see trace.c, sky) */
+	int quality;        /* POV-Ray's +Q, 0..11 (9 by default; set by render.c after
+	                       nb_tracer_init): what the shader may skip (see nimbus(1)) */
 };
 
 /* ---- camera.c ---- */
