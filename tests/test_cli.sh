@@ -152,6 +152,83 @@ check "default: gAMA 45455" '[ "$(gama own.png)" = "0000b18f" ]'
 expect_fail 2 "File_Gamma: '-1' is not a positive number" "File_Gamma=-1 rejected" +Iscene.pov File_Gamma=-1
 expect_fail 2 "is an OpenEXR name but PNG output" "+FN with a .exr name rejected" +Iscene.pov +FN -ox.exr
 
+# ---- anti-aliasing, quality, clock and animation ----
+cat >clock.pov <<'EOF2'
+#version 3.7;
+#debug concat("clock=", str(clock, 0, 3), " frame=", str(frame_number, 0, 0), " delta=", str(clock_delta, 0, 3), "\n")
+camera { location <0, 0, -4> look_at <0, 0, 0> }
+light_source { <-3, 4, -5> color rgb 1 }
+sphere { <clock, 0, 0>, 1 pigment { rgb <0.9, 0.5, 0.2> } }
+EOF2
+run render scene.pov -o aa.png -W 40 -H 30 +A0.1 +AM2 +R2 -J
+check "+A0.1 +AM2 +R2 -J renders and reports supersampled pixels" '[ $rc -eq 0 ] && grep -q "supersampled" err'
+check "anti-aliasing changes the image" '! cmp -s aa.png own.png'
+run render scene.pov -o aa_ini.png Width=40 Height=30 Antialias=on Antialias_Threshold=0.1 Sampling_Method=2 Antialias_Depth=2 Jitter=off
+check "the same with INI keys: same bytes" '[ $rc -eq 0 ] && cmp -s aa.png aa_ini.png'
+expect_fail 2 "anti-aliasing method 3" "+AM3 rejected" render scene.pov +A +AM3
+expect_fail 2 "anti-aliasing depth 12" "+R12 rejected" render scene.pov +A +R12
+expect_fail 2 "quality 12" "+Q12 rejected" render scene.pov +Q12
+expect_fail 2 "+A (antialias threshold): 'x' is not a number" "+Ax rejected" render scene.pov +Ax
+run render clock.pov -o k.png -W 16 -H 12 +K0.25
+check "+K0.25: clock is 0.25 in the scene" '[ $rc -eq 0 ] && grep -q "^clock=0.250 frame=0 delta=0.000" err'
+run render clock.pov -o k2.png -W 16 -H 12 Clock=0.25
+check "Clock=0.25: same bytes as +K0.25" '[ $rc -eq 0 ] && cmp -s k.png k2.png'
+run render clock.pov -o anim.png -W 16 -H 12 +KFI1 +KFF5 +SF3 +EF4
+# POV-Ray numbers the frames with the width of the final frame: anim3.png, anim4.png.
+check "+KFI1 +KFF5 +SF3 +EF4: frames 3 and 4 at clock 0.5 and 0.75" '[ $rc -eq 0 ] && grep -q "^clock=0.500 frame=3 delta=0.250" err && grep -q "^clock=0.750 frame=4" err'
+check "animation frames are written as anim3.png and anim4.png" '[ -s anim3.png ] && [ -s anim4.png ] && [ ! -e anim.png ]'
+run render clock.pov -o cyc.png -W 16 -H 12 +KFI1 +KFF12 +KC +KI0 +KF2 +SF2 +EF2
+check "+KC: cyclic clock 2/12, frame names with two digits" '[ $rc -eq 0 ] && grep -q "^clock=0.167 frame=2 delta=0.167" err && [ -s cyc02.png ]'
+expect_fail 2 "are not within 1 to 5" "+SF outside the frames rejected" render clock.pov +KFF5 +SF7 +EF8
+
+# ---- .ini files ----
+cat >a.ini <<'EOF2'
+; options for scene.pov
+Input_File_Name=scene.pov   ; a comment after a value
+Output_File_Name = "ini_a.png"
+Width=40
+Height=30
++WT1
+[small]
+Width=16
+Height=12
+Output_File_Name=ini_small.png
+[aa]
+Antialias=on
+Antialias_Threshold=0.1
+Sampling_Method=2
+Antialias_Depth=2
+Jitter=off
+Output_File_Name=ini_aa.png
+EOF2
+run a.ini
+check "nimbus a.ini: the part before the first section, same bytes as -W 40 -H 30" '[ $rc -eq 0 ] && cmp -s ini_a.png own.png'
+run render 'a.ini[small]'
+check "a.ini[small]: the section's keys win" '[ $rc -eq 0 ] && [ "$(ihdr ini_small.png)" = "0 0 0 16 0 0 0 12 8 2" ]'
+run render 'a.ini[aa]'
+check "a.ini[aa]: anti-aliasing from a section, same bytes as +A0.1 +AM2 +R2 -J" '[ $rc -eq 0 ] && cmp -s ini_aa.png aa.png'
+run render scene.pov a.ini -o ini_b.png
+check "nimbus scene.pov a.ini -o X: later options override the file's" '[ $rc -eq 0 ] && cmp -s ini_b.png own.png'
+printf 'Width=40\n; fine\nFrobnicate=3\n' >bad.ini
+expect_fail 2 "bad.ini:3: unknown option 'Frobnicate'" "unknown INI key: error with file:line" render scene.pov bad.ini
+printf 'Width=forty\n' >bad2.ini
+expect_fail 2 "bad2.ini:1: Width: 'forty' is not a whole number" "bad INI value: error with file:line" render scene.pov bad2.ini
+expect_fail 2 "no section \[nope\]" "missing INI section rejected" render scene.pov 'a.ini[nope]'
+expect_fail 2 "cannot open INI file 'missing.ini'" "missing INI file rejected" render scene.pov missing.ini
+
+# ---- message streams ----
+run render scene.pov -o g.png -W 16 -H 12 +GAall.log
+check "+GAfile: the debug text and the summary go to the file" '[ $rc -eq 0 ] && grep -q "^hello from the scene" all.log && grep -q "wrote g.png" all.log'
+check "+GAfile keeps the console" 'grep -q "^hello from the scene" err'
+run render scene.pov -o g.png -W 16 -H 12 -GA
+check "-GA: nothing on the console" '[ $rc -eq 0 ] && [ ! -s err ]'
+run render scene.pov -o g.png -W 16 -H 12 -GD
+check "-GD: no #debug text, the summary stays" '[ $rc -eq 0 ] && ! grep -q "hello" err && grep -q "wrote g.png" err'
+run render scene.pov -o g.png -W 16 -H 12 -GA -GDdebug.log
+check "-GA -GDfile: #debug text in the file only" '[ $rc -eq 0 ] && [ ! -s err ] && [ "$(cat debug.log)" = "hello from the scene" ]'
+run render bad.pov -o g.png -GFfatal.log -GA
+check "+GFfile: the parse error goes to the file" '[ $rc -eq 1 ] && grep -q "bad.pov:3:33: error" fatal.log && [ ! -s err ]'
+
 # ---- compare ----
 run compare "$data/ramp16.png" "$data/ramp16.png"
 check "compare identical images: 'PSNR inf dB', exit 0" '[ $rc -eq 0 ] && [ "$(cat out)" = "PSNR inf dB" ]'
