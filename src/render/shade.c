@@ -183,11 +183,17 @@ static struct nb_rgb reflectivity(const struct nb_finish *f, struct nb_rgb pigme
 
 struct layer_reflection {
 	double weight;
+	nb_vec3 normal;
 	struct nb_rgb reflec;
 };
 
-void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const struct nb_isect *hit,
-		      double weight, struct nb_rgb *col, double *transm)
+/* One plain texture (a leaf of the object's texture at this point) lit and traced as
+ * POV-Ray's ComputeLightedTexture does: each layer with its own perturbed normal for light,
+ * reflectivity and its mirror ray, the top layer's for the transmitted ray. Pigments are
+ * evaluated at the leaf's point, lights at the true hit point. */
+static void lighted_texture(struct nb_tracer *t, const struct nb_path *path,
+			    const struct nb_isect *hit, const struct nb_texture_leaf *leaf,
+			    nb_vec3 raw, double weight, struct nb_rgb *col, double *transm)
 {
 	const struct nb_scene *sc = t->scene;
 	const nb_vec3 d = path->ray.d;
@@ -195,28 +201,27 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 	const struct nb_interior_ref ref = nb_interior_of(hit->obj);
 	const double ior = relative_ior(path, ref);
 
-	/* Shading happens on the side the ray arrives from. */
-	nb_vec3 n = nb_object_normal(hit);
-	if (nb_v3_dot(n, d) > 0.0)
-		n = nb_v3_neg(n);
-	const double cos_incidence = -nb_v3_dot(d, n);
-
 	struct layer_reflection refl[MAX_LAYERS];
+	nb_vec3 top = raw;
 	int n_layers = 0;
 	struct nb_rgb result = nb_rgb_make(0, 0, 0);
 	/* What the layers so far let through to the layers below and to the transmitted ray. */
 	struct nb_rgb filter = nb_rgb_make(1, 1, 1);
 	double trans = 1.0;
 
-	for (const struct nb_texture *layer = texture_of(sc, hit->obj);
+	for (const struct nb_texture *layer = leaf->tex;
 	     layer && trans > t->adc_bailout && n_layers < MAX_LAYERS; layer = layer->next) {
 		const struct nb_finish *f = finish_of(sc, layer);
-		struct nb_color pc = nb_pigment_eval(layer->pigment, hit->p);
+		nb_vec3 n = nb_texture_layer_normal(leaf, layer, raw);
+		if (n_layers == 0)
+			top = n;
+		struct nb_color pc = nb_pigment_eval(layer->pigment, leaf->p);
 		struct nb_rgb pig = color_rgb(pc);
 
 		struct layer_reflection *lr = &refl[n_layers++];
 		lr->weight = weight * trans;
-		lr->reflec = reflectivity(f, pig, cos_incidence, ior, &lr->weight);
+		lr->normal = n;
+		lr->reflec = reflectivity(f, pig, -nb_v3_dot(d, n), ior, &lr->weight);
 
 		/* A transparent layer's own light is dimmed by its opacity (3.7: 1 - f - t). */
 		double att = legacy ? 1.0 - (pc.f * max3(pc.r, pc.g, pc.b) + pc.t) : 1.0 - pc.f - pc.t;
@@ -240,7 +245,7 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 		double w = weight * max3(fabs(filter.r), fabs(filter.g), fabs(filter.b));
 		struct nb_rgb through;
 		double through_t;
-		tir = nb_trace_refract(t, path, ref, hit->p, n, n, w, &through, &through_t);
+		tir = nb_trace_refract(t, path, ref, hit->p, top, raw, w, &through, &through_t);
 
 		struct nb_rgb fade = nb_rgb_make(1, 1, 1);
 		if (nb_interiors_has(&path->inside, ref.key) && fabs(ref.in->fade_distance) > NB_EPSILON)
@@ -260,8 +265,32 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 		if (k.r == 0.0 && k.g == 0.0 && k.b == 0.0)
 			continue;
 		struct nb_rgb mirror;
-		nb_trace_reflect(t, path, hit->p, n, n, refl[i].weight, &mirror);
+		nb_trace_reflect(t, path, hit->p, refl[i].normal, raw, refl[i].weight, &mirror);
 		rgb_add_to(&result, rgb_mul(k, mirror));
 	}
 	*col = result;
+}
+
+void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const struct nb_isect *hit,
+		      double weight, struct nb_rgb *col, double *transm)
+{
+	const struct nb_scene *sc = t->scene;
+
+	/* Shading happens on the side the ray arrives from. */
+	nb_vec3 n = nb_object_normal(hit);
+	if (nb_v3_dot(n, path->ray.d) > 0.0)
+		n = nb_v3_neg(n);
+
+	struct nb_texture_leaf leaves[NB_TEXTURE_MAX_LEAVES];
+	int n_leaves = nb_texture_leaves(texture_of(sc, hit->obj), hit->p, leaves,
+					 NB_TEXTURE_MAX_LEAVES);
+	*col = nb_rgb_make(0, 0, 0);
+	*transm = 0.0;
+	for (int i = 0; i < n_leaves; i++) {
+		struct nb_rgb c;
+		double tr;
+		lighted_texture(t, path, hit, &leaves[i], n, weight, &c, &tr);
+		rgb_add_to(col, rgb_scale(c, leaves[i].weight));
+		*transm += leaves[i].weight * tr;
+	}
 }

@@ -4,6 +4,8 @@
 
 #include <math.h>
 
+#include "render/pigment.h"
+
 /* The interior of objects that have none; read-only, so sharing it between threads is safe. */
 static const struct nb_interior default_interior = {.ior = 1.0};
 
@@ -132,11 +134,12 @@ int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmax, int
  * transmittance, reflected rays the rgb and the background's transmit.
  * Without +UA the transmittance returned is still the +UA one, so the film's alpha is what
  * POV-Ray would write. */
-static void sky(const struct nb_tracer *t, const struct nb_path *path, struct nb_rgb *col,
-		double *transm)
+static void background(const struct nb_tracer *t, const struct nb_path *path, struct nb_rgb *col,
+		       double *transm, struct nb_rgb *through)
 {
 	const struct nb_color *bg = &t->scene->background;
 	const int direct = !path->below_reflection;
+	*through = nb_rgb_make(bg->r * bg->f + bg->t, bg->g * bg->f + bg->t, bg->b * bg->f + bg->t);
 	if (lround(t->scene->language_version * 100.0) < 370) {
 		*col = nb_rgb_make(bg->r, bg->g, bg->b);
 		*transm = direct ? 1.0 : bg->t;
@@ -146,13 +149,73 @@ static void sky(const struct nb_tracer *t, const struct nb_path *path, struct nb
 	}
 	double k = t->alpha ? (direct ? 1.0 - bg->f - bg->t : 1.0) : 1.0 - bg->t;
 	*col = nb_rgb_make(bg->r * k, bg->g * k, bg->b * k);
-	if (direct) {
-		struct nb_rgb through = nb_rgb_make(bg->r * bg->f + bg->t, bg->g * bg->f + bg->t,
-						    bg->b * bg->f + bg->t);
-		*transm = fmin(1.0, fabs(grey(through)));
-	} else {
-		*transm = 0.0;
+	*transm = direct ? fmin(1.0, fabs(grey(*through))) : 0.0;
+}
+
+/* sky_sphere, #version 3.7 (Trace::ComputeSky): the pigments are layers seen from inside,
+ * the last written on top, each seen through the rgb*filter + transmit of those above it
+ * like the layers of a texture; the background lies below them all (measured: pigment
+ * {rgb red} pigment {rgbt <0,0,1,.5>} gives <.5,0,.5>; a background rgbt <0,1,0,.5> under
+ * rgbt <0,0,1,.5> gives green .25 without +UA and alpha .75 with it). */
+static void sky_sphere(const struct nb_tracer *t, const struct nb_path *path, struct nb_rgb *col,
+		       double *transm)
+{
+	const struct nb_scene *sc = t->scene;
+	struct nb_rgb sum = nb_rgb_make(0, 0, 0), fil = nb_rgb_make(1, 1, 1);
+	for (int i = sc->n_sky - 1; i >= 0; i--) {
+		struct nb_color c = nb_pigment_eval(sc->sky[i], path->ray.d);
+		double att = 1.0 - c.f - c.t;
+		sum.r += c.r * att * fil.r;
+		sum.g += c.g * att * fil.g;
+		sum.b += c.b * att * fil.b;
+		fil = nb_rgb_make(fil.r * (c.r * c.f + c.t), fil.g * (c.g * c.f + c.t),
+				  fil.b * (c.b * c.f + c.t));
 	}
+	struct nb_rgb bg, through;
+	background(t, path, &bg, transm, &through);
+	*col = nb_rgb_make(sum.r + bg.r * fil.r, sum.g + bg.g * fil.g, sum.b + bg.b * fil.b);
+	if (!path->below_reflection)
+		*transm = fmin(1.0, fabs(grey(nb_rgb_make(fil.r * through.r, fil.g * through.g,
+							  fil.b * through.b))));
+}
+
+/* sky_sphere before #version 3.7 (POV-Ray 3.6's rule): filter and transmit multiply through
+ * the layers on their own; with +UA camera rays see black and full transmittance. */
+static void sky_sphere_legacy(const struct nb_tracer *t, const struct nb_path *path,
+			      struct nb_rgb *col, double *transm)
+{
+	const struct nb_scene *sc = t->scene;
+	struct nb_rgb bg, through;
+	background(t, path, &bg, transm, &through);
+	if (t->alpha && !path->below_reflection)
+		return;
+	struct nb_rgb sum = nb_rgb_make(0, 0, 0);
+	struct nb_color fil = {1, 1, 1, 1, 1};
+	double trans = 1.0;
+	for (int i = sc->n_sky - 1; i >= 0; i--) {
+		struct nb_color c = nb_pigment_eval(sc->sky[i], path->ray.d);
+		double att = trans * (1.0 - c.f - c.t);
+		sum.r += c.r * att;
+		sum.g += c.g * att;
+		sum.b += c.b * att;
+		fil = (struct nb_color){fil.r * c.r, fil.g * c.g, fil.b * c.b, fil.f * c.f, fil.t * c.t};
+		trans = fabs(fil.f) + fabs(fil.t);
+	}
+	*col = nb_rgb_make(sum.r + bg.r * (fil.r * fil.f + fil.t), sum.g + bg.g * (fil.g * fil.f + fil.t),
+			   sum.b + bg.b * (fil.b * fil.f + fil.t));
+	*transm *= fil.t;
+}
+
+static void sky(const struct nb_tracer *t, const struct nb_path *path, struct nb_rgb *col,
+		double *transm)
+{
+	struct nb_rgb through;
+	if (t->scene->n_sky <= 0)
+		background(t, path, col, transm, &through);
+	else if (lround(t->scene->language_version * 100.0) < 370)
+		sky_sphere_legacy(t, path, col, transm);
+	else
+		sky_sphere(t, path, col, transm);
 }
 
 /* ---- the recursion ---- */

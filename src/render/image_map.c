@@ -1,0 +1,169 @@
+/* image_map.c: image_map pigments as POV-Ray 3.7 samples them (imageutil.cpp: map_pos and
+ * its planar, spherical, cylindrical and torus mappers, no interpolation, bilinear and
+ * normalised-distance interpolation). */
+#include "render/pigment.h"
+
+#include <math.h>
+
+/* POV-Ray adds this to image coordinates before wrapping them (its EPSILON). */
+#define IMAGE_EPSILON 1.0e-10
+#define TWO_PI (2.0 * M_PI)
+
+/* v wrapped into [0, size). */
+static double wrap(double v, double size)
+{
+	v = fmod(v, size);
+	if (v < 0.0)
+		v += size;
+	if (v >= size)
+		v = 0.0;
+	return v;
+}
+
+/* Angle of (x, z) from +x in the xz plane, counter-clockwise seen from +y, in [0, 2pi). */
+static double xz_angle(double x, double z, double len)
+{
+	if (z == 0.0)
+		return x > 0.0 ? 0.0 : M_PI;
+	double theta = acos(fmax(-1.0, fmin(1.0, x / len)));
+	return z < 0.0 ? TWO_PI - theta : theta;
+}
+
+/* Image coordinates (pixels, before wrapping) of q; returns 0 when q maps to no point. */
+static int map_coords(const struct nb_image_map *im, nb_vec3 q, double w, double h, double *u,
+		      double *v)
+{
+	double x = q.x, y = q.y, z = q.z, len;
+	switch (im->map_type) {
+	case 1: /* spherical */
+		len = sqrt(x * x + y * y + z * z);
+		if (len == 0.0)
+			return 0;
+		x /= len;
+		y /= len;
+		z /= len;
+		len = sqrt(x * x + z * z);
+		*u = (len == 0.0 ? 0.0 : xz_angle(x, z, len) / TWO_PI) * w;
+		*v = (0.5 + asin(fmax(-1.0, fmin(1.0, y))) / M_PI) * h;
+		return 1;
+	case 2: /* cylindrical */
+		if (im->once && (y < 0.0 || y > 1.0))
+			return 0;
+		*v = fmod(y * h, h);
+		len = sqrt(x * x + y * y + z * z);
+		if (len == 0.0)
+			return 0;
+		x /= len;
+		z /= len;
+		len = sqrt(x * x + z * z);
+		if (len == 0.0)
+			return 0;
+		*u = xz_angle(x, z, len) / TWO_PI * w;
+		return 1;
+	case 5: { /* torus, major radius 1 */
+		len = sqrt(x * x + z * z);
+		if (len == 0.0)
+			return 0;
+		double theta = -xz_angle(x, z, len);
+		x = len - 1.0;
+		len = sqrt(x * x + y * y);
+		double phi = len == 0.0 ? 0.0 : acos(fmax(-1.0, fmin(1.0, -x / len)));
+		if (y > 0.0)
+			phi = TWO_PI - phi;
+		*u = -theta / TWO_PI * w;
+		*v = phi / TWO_PI * h;
+		return 1;
+	}
+	default: /* planar: x across, y up */
+		if (im->once && (x < 0.0 || x > 1.0 || y < 0.0 || y > 1.0))
+			return 0;
+		*u = fmod(x * w, w);
+		*v = fmod(y * h, h);
+		return 1;
+	}
+}
+
+/* Pixel (ix, iy), row 0 at the top, not premultiplied, with alpha as transmit and the
+ * `filter all` / `transmit all` amounts added. Off-image indices wrap, or clamp to the
+ * edge for `once` images. */
+static struct nb_color pixel(const struct nb_image_map *im, int ix, int iy)
+{
+	const struct nb_image *img = im->image;
+	if (im->once) {
+		ix = ix < 0 ? 0 : ix >= img->width ? img->width - 1 : ix;
+		iy = iy < 0 ? 0 : iy >= img->height ? img->height - 1 : iy;
+	} else {
+		ix %= img->width;
+		iy %= img->height;
+		if (ix < 0)
+			ix += img->width;
+		if (iy < 0)
+			iy += img->height;
+	}
+	const float *px = img->rgba + 4 * ((size_t)iy * (size_t)img->width + (size_t)ix);
+	double a = px[3];
+	double k = a > 0.0 ? 1.0 / a : 0.0;
+	struct nb_color c = {px[0] * k, px[1] * k, px[2] * k, 0.0, 1.0 - a};
+	c.f += im->filter_all;
+	c.t += im->transmit_all;
+	return c;
+}
+
+static struct nb_color weighted(struct nb_color sum, struct nb_color c, double w)
+{
+	return (struct nb_color){sum.r + c.r * w, sum.g + c.g * w, sum.b + c.b * w,
+				 sum.f + c.f * w, sum.t + c.t * w};
+}
+
+/* POV-Ray's Interp: the four pixels around (x, y) shifted by half a pixel, weighted
+ * bilinearly (2) or by normalised inverse squared distance (4). */
+static struct nb_color interpolate(const struct nb_image_map *im, double x, double y)
+{
+	x += 0.5;
+	y += 0.5;
+	int ix = (int)x, iy = (int)y;
+	double p = x - ix, q = y - iy;
+	double f[4];
+	if (im->interpolate == 4) {
+		double w[4] = {1.0 / ((1 - p) * (1 - p) + (1 - q) * (1 - q)),
+			       1.0 / (p * p + (1 - q) * (1 - q)),
+			       1.0 / ((1 - p) * (1 - p) + q * q),
+			       1.0 / (p * p + q * q)};
+		double sum = w[0] + w[1] + w[2] + w[3];
+		for (int i = 0; i < 4; i++)
+			f[i] = w[i] / sum;
+	} else {
+		f[0] = p * q;
+		f[1] = (1 - p) * q;
+		f[2] = p * (1 - q);
+		f[3] = (1 - p) * (1 - q);
+	}
+	struct nb_color c = {0, 0, 0, 0, 0};
+	c = weighted(c, pixel(im, ix, iy), f[0]);
+	c = weighted(c, pixel(im, ix - 1, iy), f[1]);
+	c = weighted(c, pixel(im, ix, iy - 1), f[2]);
+	c = weighted(c, pixel(im, ix - 1, iy - 1), f[3]);
+	return c;
+}
+
+int nb_image_map_eval(const struct nb_image_map *im, nb_vec3 q, struct nb_color *out)
+{
+	const struct nb_image *img = im->image;
+	*out = (struct nb_color){1, 1, 1, 0, 1};
+	if (!img || img->width <= 0 || img->height <= 0)
+		return 0;
+	double w = img->width, h = img->height, u = 0.0, v = 0.0;
+	if (!map_coords(im, q, w, h, &u, &v))
+		return 0;
+	u += IMAGE_EPSILON;
+	v += IMAGE_EPSILON;
+	if (im->once && (u >= w || v >= h || u < 0.0 || v < 0.0))
+		return 0;
+	u = wrap(u, w);
+	v = wrap(-v, h); /* image rows run down, pattern y runs up */
+	if (im->interpolate == 2 || im->interpolate == 4)
+		*out = interpolate(im, u, v);
+	else
+		*out = pixel(im, (int)u, (int)v);
+	return 1;
+}

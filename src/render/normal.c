@@ -1,0 +1,258 @@
+/* normal.c: surface normal perturbation as POV-Ray 3.7's Perturb_Normal computes it (normal.cpp):
+ * the normal-only patterns with their own formulas (bumps, dents, wrinkles, ripples, waves,
+ * quilted), every other pattern by the slope of its value, normal_map and average. */
+#include "render/pigment.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+
+#include "volume/noise.h"
+
+/* Ripples and waves use global_settings { number_of_waves }, default 10. */
+#define NORMAL_WAVES 10
+
+/* POV-Ray samples slope normals at the corners of a regular tetrahedron around the point. */
+static const nb_vec3 pyramid[4] = {
+	{0.942809041, -0.333333333, 0.0},
+	{-0.471404521, -0.333333333, 0.816496581},
+	{-0.471404521, -0.333333333, -0.816496581},
+	{0.0, 1.0, 0.0}
+};
+
+/* ---- wave sources (POV-Ray's Initialize_Waves) ---- */
+
+static pthread_once_t waves_once = PTHREAD_ONCE_INIT;
+static nb_vec3 wave_src[NORMAL_WAVES];
+static double wave_freq[NORMAL_WAVES];
+
+static void build_waves(void)
+{
+	/* The LCG runs on a 32-bit int; unsigned arithmetic gives the same bits. */
+	uint32_t next = (uint32_t)-560851967;
+	for (int i = 0; i < NORMAL_WAVES; i++) {
+		wave_src[i] = nb_v3_norm(nb_noise_dnoise(nb_v3((double)i, 0.0, 0.0)));
+		next = next * 1812433253u + 12345u;
+		wave_freq[i] = (double)((next >> 16) & 0x7FFF) * 0.000030518509476 + 0.01;
+	}
+}
+
+/* sin(2 pi v) as POV-Ray's cycloidal computes it (the fraction of v only). */
+static double cycloidal(double v)
+{
+	if (v >= 0.0)
+		return sin((v - floor(v)) * 50000.0 / 50000.0 * 2.0 * M_PI);
+	return 0.0 - sin((0.0 - (v + floor(0.0 - v))) * 50000.0 / 50000.0 * 2.0 * M_PI);
+}
+
+/* ---- warping normals ---- */
+
+/* The transpose of t's linear part applied to n: a world normal in t's local space. */
+static nb_vec3 transpose_apply(const struct nb_transform *t, nb_vec3 n)
+{
+	return nb_v3(t->m[0][0] * n.x + t->m[1][0] * n.y + t->m[2][0] * n.z,
+		     t->m[0][1] * n.x + t->m[1][1] * n.y + t->m[2][1] * n.z,
+		     t->m[0][2] * n.x + t->m[1][2] * n.y + t->m[2][2] * n.z);
+}
+
+nb_vec3 nb_normal_warp(const struct nb_pattern *pat, nb_vec3 n, int raw)
+{
+	if (!raw)
+		n = nb_v3_norm(n);
+	/* The same order the point goes through (the last warp acts first). */
+	for (int i = pat->n_warps - 1; i >= 0; i--)
+		if (pat->warps[i].kind == NB_WARP_TRANSFORM)
+			n = transpose_apply(&pat->warps[i].u.trans, n);
+	return raw ? n : nb_v3_norm(n);
+}
+
+nb_vec3 nb_normal_unwarp(const struct nb_pattern *pat, nb_vec3 n, int raw)
+{
+	if (!raw)
+		n = nb_v3_norm(n);
+	for (int i = 0; i < pat->n_warps; i++)
+		if (pat->warps[i].kind == NB_WARP_TRANSFORM)
+			n = nb_transform_normal(&pat->warps[i].u.trans, n);
+	return raw ? n : nb_v3_norm(n);
+}
+
+/* ---- the normal-only patterns, at pattern-space point q ---- */
+
+static nb_vec3 wrinkles(nb_vec3 q)
+{
+	nb_vec3 r = nb_v3(0, 0, 0);
+	double scale = 1.0;
+	for (int i = 0; i < 10; i++, scale *= 2.0) {
+		nb_vec3 d = nb_noise_dnoise(nb_v3_scale(q, scale));
+		r.x += fabs(d.x / scale);
+		r.y += fabs(d.y / scale);
+		r.z += fabs(d.z / scale);
+	}
+	return r;
+}
+
+/* Ripples (waves: each source at its own frequency, damped by it) summed as a displacement
+ * along the direction from each source. */
+static nb_vec3 ripples(const struct nb_pattern *pat, nb_vec3 q, double amount, int waves)
+{
+	pthread_once(&waves_once, build_waves);
+	nb_vec3 sum = nb_v3(0, 0, 0);
+	for (int i = 0; i < NORMAL_WAVES; i++) {
+		nb_vec3 d = nb_v3_sub(q, wave_src[i]);
+		double len = nb_v3_len(d);
+		if (len == 0.0)
+			len = 1.0;
+		double scalar;
+		if (waves) {
+			double index = len * pat->frequency * wave_freq[i] + pat->phase;
+			scalar = cycloidal(index) * amount / wave_freq[i];
+		} else {
+			scalar = cycloidal(len * pat->frequency + pat->phase) * amount;
+		}
+		sum = nb_v3_madd(sum, d, scalar / (len * (double)NORMAL_WAVES));
+	}
+	return sum;
+}
+
+static double quilt_cubic(double t, double p1, double p2)
+{
+	double it = 1.0 - t;
+	return t * t * t + 3.0 * t * it * it * p1 + 3.0 * t * t * it * p2;
+}
+
+static nb_vec3 quilted(const struct nb_pattern *pat, nb_vec3 q)
+{
+	nb_vec3 v = nb_v3(q.x - floor(q.x) - 0.5, q.y - floor(q.y) - 0.5, q.z - floor(q.z) - 0.5);
+	double t = quilt_cubic(nb_v3_len(v), pat->u.quilted.c0, pat->u.quilted.c1);
+	return nb_v3_scale(v, t);
+}
+
+static int normal_only(enum nb_pattern_kind kind)
+{
+	switch (kind) {
+	case NB_PAT_BUMPS: case NB_PAT_DENTS: case NB_PAT_WRINKLES: case NB_PAT_RIPPLES:
+	case NB_PAT_WAVES: case NB_PAT_QUILTED: case NB_PAT_AVERAGE:
+		return 1;
+	default:
+		return 0;
+	}
+}
+
+/* ---- slope normals ---- */
+
+/* POV-Ray's Hermite cubic between slope_map entries (height, slope). */
+static double hermite(double t, const double *a, const double *b)
+{
+	double tt = t * t, ttt = tt * t;
+	return ttt * (a[1] + b[1] + 2.0 * (a[0] - b[0])) -
+	       tt * (2.0 * a[1] + b[1] + 3.0 * (a[0] - b[0])) + t * a[1] + a[0];
+}
+
+static double slope_value(const struct nb_map *map, double v)
+{
+	if (!map || map->kind != NB_MAP_SLOPE || map->n <= 0)
+		return v;
+	int i0, i1;
+	double w0, w1;
+	nb_map_search(map, v, &i0, &i1, &w0, &w1);
+	if (i0 == i1)
+		return map->entries[i1].slope[0];
+	return hermite(w1, map->entries[i0].slope, map->entries[i1].slope);
+}
+
+static double pattern_value(const struct nb_pattern *pat, nb_vec3 q)
+{
+	return nb_pattern_wave(pat, nb_pattern_raw(pat, q));
+}
+
+/* ---- Perturb_Normal ---- */
+
+static nb_vec3 perturb(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p);
+
+static nb_vec3 blend_normal_map(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p)
+{
+	const struct nb_pattern *pat = &nm->pattern;
+	const struct nb_map *map = nm->map;
+	nb_vec3 q = nb_pattern_warp(pat, p);
+	int i0, i1;
+	double w0, w1;
+	nb_map_search(map, pattern_value(pat, q), &i0, &i1, &w0, &w1);
+	nb_vec3 base = nb_normal_warp(pat, n, nm->no_bump_scale);
+	nb_vec3 r = perturb(map->entries[i1].normal, base, q);
+	if (i0 != i1) {
+		nb_vec3 a = perturb(map->entries[i0].normal, base, q);
+		r = nb_v3_add(nb_v3_scale(a, w0), nb_v3_scale(r, w1));
+	}
+	return nb_v3_norm(nb_normal_unwarp(pat, r, nm->no_bump_scale));
+}
+
+static nb_vec3 average_normals(const struct nb_map *map, nb_vec3 n, nb_vec3 q)
+{
+	nb_vec3 sum = nb_v3(0, 0, 0);
+	float total = 0.0f;
+	for (int i = 0; map && i < map->n; i++) {
+		nb_vec3 v = perturb(map->entries[i].normal, n, q);
+		sum = nb_v3_madd(sum, v, (double)map->entries[i].value);
+		total += map->entries[i].value;
+	}
+	return total != 0.0f ? nb_v3_scale(sum, 1.0 / (double)total) : n;
+}
+
+static nb_vec3 perturb(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p)
+{
+	if (!nm)
+		return n;
+	const struct nb_pattern *pat = &nm->pattern;
+	const int raw = nm->no_bump_scale;
+	if (nm->map && nm->map->kind == NB_MAP_NORMAL && nm->map->n > 0 &&
+	    pat->kind != NB_PAT_AVERAGE)
+		return blend_normal_map(nm, n, p);
+
+	nb_vec3 w = nb_normal_warp(pat, n, raw);
+	nb_vec3 q = nb_pattern_warp(pat, p);
+	const double amount = nm->amount;
+	if (normal_only(pat->kind)) {
+		switch (pat->kind) {
+		case NB_PAT_BUMPS:
+			w = nb_v3_madd(w, nb_noise_dnoise(q), amount);
+			break;
+		case NB_PAT_DENTS: {
+			double k = nb_noise_eval(pat->noise_generator, q);
+			w = nb_v3_madd(w, nb_noise_dnoise(q), k * k * k * amount);
+			break;
+		}
+		case NB_PAT_WRINKLES:
+			w = nb_v3_madd(w, wrinkles(q), amount);
+			break;
+		case NB_PAT_RIPPLES:
+		case NB_PAT_WAVES:
+			w = nb_v3_add(w, ripples(pat, q, amount, pat->kind == NB_PAT_WAVES));
+			break;
+		case NB_PAT_QUILTED:
+			w = nb_v3_madd(w, quilted(pat, q), amount);
+			break;
+		default: /* average */
+			w = average_normals(nm->map, w, q);
+			break;
+		}
+		return nb_normal_unwarp(pat, w, raw);
+	}
+
+	/* The slope of the pattern from four samples; POV-Ray's fudge factor -5 keeps the
+	 * strength comparable with bumps, and scaling by 0.02/accuracy keeps it independent of
+	 * the sampling distance. */
+	const double acc = nm->accuracy > 0.0f ? nm->accuracy : 0.02;
+	const double k = amount * -5.0 * (0.02 / acc);
+	const struct nb_map *slope = nm->map && nm->map->kind == NB_MAP_SLOPE ? nm->map : NULL;
+	for (int i = 0; i < 4; i++) {
+		nb_vec3 p1 = nb_v3_madd(q, pyramid[i], acc);
+		double v = slope_value(slope, pattern_value(pat, p1));
+		w = nb_v3_madd(w, pyramid[i], v * k);
+	}
+	return nb_normal_unwarp(pat, w, raw);
+}
+
+nb_vec3 nb_normal_perturb(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p)
+{
+	return perturb(nm, n, p);
+}
