@@ -814,6 +814,9 @@ static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct
 			return nb_grammar_nomem(p);
 		rc = nb_grammar_parse_transform(p, t, tr);
 		out->ptr = tr;
+	} else if (nb_tok_is_kw(t, "function")) { /* user functions: parse_function.c */
+		out->kind = NB_VAL_FUNCTION;
+		rc = nb_function_parse(p, t, (struct nb_sdl_function **)&out->ptr);
 	} else if (nb_grammar_kw_in(t, declare_unsupported)) {
 		return nb_grammar_unsupported(p, t);
 	} else {

@@ -1,0 +1,611 @@
+/* function.c: the user-function compiler and its block interpreter (see function.h).
+ *
+ * Registers are allotted as a stack: parameters first, then each sub-expression takes the
+ * next free register and gives back those of its operands, so the register file is as deep
+ * as the expression, not as long. The interpreter runs each instruction over every lane of
+ * a block before moving on; sum/prod loops jump as a whole block while any lane still has
+ * i <= hi, and a lane only accumulates while its own condition holds. */
+#include "volume/function.h"
+
+#include <limits.h>
+#include <math.h>
+#include <string.h>
+
+#include "core/error.h"
+
+enum op {
+	OP_CONST, OP_MOV, OP_NEG, OP_ADD, OP_SUB, OP_MUL, OP_DIV,
+	OP_LT, OP_LE, OP_GT, OP_GE, OP_EQ, OP_NE, OP_AND, OP_OR,
+	OP_ABS, OP_ACOS, OP_ACOSH, OP_ASIN, OP_ASINH, OP_ATAN, OP_ATANH, OP_CEIL, OP_COS,
+	OP_COSH, OP_DEGREES, OP_EXP, OP_FLOOR, OP_INT, OP_LN, OP_LOG, OP_RADIANS, OP_SIN,
+	OP_SINH, OP_SQRT, OP_TAN, OP_TANH,
+	OP_ATAN2, OP_MOD, OP_POW, OP_MIN, OP_MAX,
+	OP_SELECT3, OP_SELECT4,
+	OP_INTERNAL, /* dst <- internal u.ptr over registers a .. a+b-1 */
+	OP_PATTERN,  /* dst <- pattern u.ptr at (a, b, c) */
+	OP_VECTOR,   /* dst <- component d of vector function u.ptr at (a, b, c) */
+	OP_LOOP_TEST, /* no lane has a <= b: jump to u.target */
+	OP_LOOP_SUM,  /* lanes with a <= b: dst += c; then a += 1 everywhere; jump to u.target */
+	OP_LOOP_PROD
+};
+
+/* The first builtin opcode, in enum nb_fn_builtin order. */
+#define OP_BUILTIN0 OP_ABS
+
+/* ---- compiler ---- */
+
+struct compiler {
+	struct nb_function *fn;
+	struct nb_arena *arena;
+	struct nb_error *err;
+	struct nb_fn_insn *code;
+	int n, cap;
+	int next_reg, max_reg;
+	const struct nb_function *inlining[NB_FN_MAX_INLINE]; /* the call chain being inlined */
+	int depth;
+};
+
+/* Where one tree's PARAM and LOOPVAR nodes live while it is compiled. */
+struct scope {
+	const int *params;
+	int loopvars[64];
+	int n_loops;
+};
+
+static int emit(struct compiler *c, struct nb_fn_insn in)
+{
+	if (c->n == c->cap) {
+		int cap = c->cap ? 2 * c->cap : 64;
+		if (cap > NB_FN_MAX_CODE)
+			return nb_error_set(c->err, NB_ERR_PARSE, "function is too complex");
+		struct nb_fn_insn *code = nb_arena_alloc(c->arena, (size_t)cap * sizeof *code);
+		if (!code)
+			return nb_error_set(c->err, NB_ERR_NOMEM, "out of memory");
+		if (c->n)
+			memcpy(code, c->code, (size_t)c->n * sizeof *code);
+		c->code = code;
+		c->cap = cap;
+	}
+	c->code[c->n++] = in;
+	return NB_OK;
+}
+
+static int new_reg(struct compiler *c, int *r)
+{
+	*r = 0;
+	if (c->next_reg >= NB_FN_MAX_REGS)
+		return nb_error_set(c->err, NB_ERR_PARSE, "function is too complex");
+	*r = c->next_reg++;
+	if (c->next_reg > c->max_reg)
+		c->max_reg = c->next_reg;
+	return NB_OK;
+}
+
+static struct nb_fn_insn insn(int op, int dst, int a, int b)
+{
+	struct nb_fn_insn in;
+	memset(&in, 0, sizeof in);
+	in.op = (unsigned short)op;
+	in.dst = (unsigned short)dst;
+	in.a = (unsigned short)a;
+	in.b = (unsigned short)b;
+	return in;
+}
+
+static int int_of(double v)
+{
+	/* x86's cvttsd2si, which POV-Ray's (int) cast compiles to: out of range and NaN give
+	 * INT_MIN (measured: int(3e10) is -2147483648 in POV-Ray 3.7). */
+	if (!(v > -2147483649.0 && v < 2147483648.0))
+		return INT_MIN;
+	return (int)v;
+}
+
+static double builtin1(int op, double a)
+{
+	switch (op) {
+	case OP_NEG: return -a;
+	case OP_ABS: return fabs(a);
+	case OP_ACOS: return acos(a);
+	case OP_ACOSH: return acosh(a);
+	case OP_ASIN: return asin(a);
+	case OP_ASINH: return asinh(a);
+	case OP_ATAN: return atan(a);
+	case OP_ATANH: return atanh(a);
+	case OP_CEIL: return ceil(a);
+	case OP_COS: return cos(a);
+	case OP_COSH: return cosh(a);
+	case OP_DEGREES: return a * 180.0 / M_PI;
+	case OP_EXP: return exp(a);
+	case OP_FLOOR: return floor(a);
+	case OP_INT: return int_of(a);
+	case OP_LN: return log(a);
+	case OP_LOG: return log10(a);
+	case OP_RADIANS: return a * M_PI / 180.0;
+	case OP_SIN: return sin(a);
+	case OP_SINH: return sinh(a);
+	case OP_SQRT: return sqrt(a);
+	case OP_TAN: return tan(a);
+	case OP_TANH: return tanh(a);
+	default: return 0.0;
+	}
+}
+
+static double builtin2(int op, double a, double b)
+{
+	switch (op) {
+	case OP_ADD: return a + b;
+	case OP_SUB: return a - b;
+	case OP_MUL: return a * b;
+	case OP_DIV: return a / b;
+	case OP_LT: return a < b;
+	case OP_LE: return a <= b;
+	case OP_GT: return a > b;
+	case OP_GE: return a >= b;
+	case OP_EQ: return a == b;
+	case OP_NE: return a != b;
+	case OP_AND: return (double)(a != 0.0) * (double)(b != 0.0);
+	case OP_OR: return (double)(a != 0.0) + (double)(b != 0.0) != 0.0;
+	case OP_ATAN2: return atan2(a, b);
+	case OP_MOD: return fmod(a, b);
+	case OP_POW: return pow(a, b);
+	case OP_MIN: return a < b ? a : b;
+	case OP_MAX: return a > b ? a : b;
+	default: return 0.0;
+	}
+}
+
+static double select_of(double a, double b, double c, double d, int four)
+{
+	if (four)
+		return a < 0.0 ? b : a == 0.0 ? c : d;
+	return a < 0.0 ? b : c;
+}
+
+static int compile_node(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc, int *out);
+
+static int binary_op(enum nb_fn_kind k)
+{
+	static const int ops[] = {
+		[NB_FN_ADD] = OP_ADD, [NB_FN_SUB] = OP_SUB, [NB_FN_MUL] = OP_MUL, [NB_FN_DIV] = OP_DIV,
+		[NB_FN_LT] = OP_LT, [NB_FN_LE] = OP_LE, [NB_FN_GT] = OP_GT, [NB_FN_GE] = OP_GE,
+		[NB_FN_EQ] = OP_EQ, [NB_FN_NE] = OP_NE, [NB_FN_AND] = OP_AND, [NB_FN_OR] = OP_OR
+	};
+	return ops[k];
+}
+
+/* A node whose value is known at compile time (POV-Ray folds the same ones, with the same
+ * libm calls, so folding changes no result). */
+static int const_value(const struct nb_fn_node *nd, double *v)
+{
+	double k[2];
+	int op;
+	switch (nd->kind) {
+	case NB_FN_CONST:
+		*v = nd->value;
+		return 1;
+	case NB_FN_NEG:
+		op = OP_NEG;
+		break;
+	case NB_FN_BUILTIN:
+		if (nd->index >= NB_FNB_MIN)
+			return 0;
+		op = OP_BUILTIN0 + nd->index;
+		break;
+	case NB_FN_ADD: case NB_FN_SUB: case NB_FN_MUL: case NB_FN_DIV: case NB_FN_LT:
+	case NB_FN_LE: case NB_FN_GT: case NB_FN_GE: case NB_FN_EQ: case NB_FN_NE:
+	case NB_FN_AND: case NB_FN_OR:
+		op = binary_op(nd->kind);
+		break;
+	default:
+		return 0;
+	}
+	for (int i = 0; i < nd->n_args && i < 2; i++)
+		if (!const_value(nd->args[i], &k[i]))
+			return 0;
+	*v = nd->n_args == 1 ? builtin1(op, k[0]) : builtin2(op, k[0], k[1]);
+	return 1;
+}
+
+
+/* Compiles args[0..n) into consecutive fresh registers starting at *first. */
+static int compile_args(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc,
+			int *first)
+{
+	int s, r;
+	*first = c->next_reg;
+	for (int i = 0; i < nd->n_args; i++) {
+		int base = c->next_reg;
+		if ((s = compile_node(c, nd->args[i], sc, &r)))
+			return s;
+		/* keep the result in register base, whatever the argument's own stack did */
+		c->next_reg = base;
+		int dst;
+		if ((s = new_reg(c, &dst)))
+			return s;
+		if (r != dst && (s = emit(c, insn(OP_MOV, dst, r, 0))))
+			return s;
+	}
+	return NB_OK;
+}
+
+static int compile_const(struct compiler *c, double v, int *out)
+{
+	int s, r;
+	if ((s = new_reg(c, &r)))
+		return s;
+	struct nb_fn_insn in = insn(OP_CONST, r, 0, 0);
+	in.u.k = v;
+	*out = r;
+	return emit(c, in);
+}
+
+/* Compiles each argument into a register of its own (a parameter's is used in place) and
+ * keeps them live; regs[i] says where argument i is. */
+static int compile_operands(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc,
+			    int *regs)
+{
+	int s;
+	for (int i = 0; i < nd->n_args; i++)
+		if ((s = compile_node(c, nd->args[i], sc, &regs[i])))
+			return s;
+	return NB_OK;
+}
+
+/* Takes back the operands' registers and gives the result the first free one. Instructions
+ * read a lane's operands before writing its result, so the result may share a register
+ * with an operand. */
+static int result_reg(struct compiler *c, int base, int *dst)
+{
+	c->next_reg = base;
+	return new_reg(c, dst);
+}
+
+/* One- and two-operand operations, min/max chains and select. */
+static int compile_simple(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc,
+			  int op, int *out)
+{
+	int s, dst = 0, base = c->next_reg, regs[8] = {0};
+	double k;
+	if (const_value(nd, &k))
+		return compile_const(c, k, out);
+	if (op == OP_SELECT3 || nd->n_args <= 2) {
+		if ((s = compile_operands(c, nd, sc, regs)) || (s = result_reg(c, base, &dst)))
+			return s;
+		struct nb_fn_insn in = insn(op, dst, regs[0], nd->n_args > 1 ? regs[1] : 0);
+		if (op == OP_SELECT3) {
+			in.op = nd->n_args == 4 ? OP_SELECT4 : OP_SELECT3;
+			in.c = (unsigned short)regs[2];
+			in.d = (unsigned short)regs[nd->n_args == 4 ? 3 : 2];
+		}
+		*out = dst;
+		return emit(c, in);
+	}
+	/* min/max of several: a chain, left to right, accumulating in a register of its own */
+	int acc = 0, r = 0;
+	if ((s = compile_node(c, nd->args[0], sc, &r)) || (s = result_reg(c, base, &acc)) ||
+	    (s = emit(c, insn(OP_MOV, acc, r, 0))))
+		return s;
+	for (int i = 1; i < nd->n_args; i++) {
+		if ((s = compile_node(c, nd->args[i], sc, &r)) || (s = emit(c, insn(op, acc, acc, r))))
+			return s;
+		c->next_reg = acc + 1;
+	}
+	*out = acc;
+	return NB_OK;
+}
+
+static int compile_loop(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc, int *out)
+{
+	int s, r = 0, lo = 0, hi = 0, acc = 0, var = 0;
+	if (sc->n_loops >= (int)(sizeof sc->loopvars / sizeof sc->loopvars[0]))
+		return nb_error_set(c->err, NB_ERR_PARSE, "function is too complex");
+	if ((s = new_reg(c, &acc)) || (s = new_reg(c, &var)) || (s = new_reg(c, &hi)))
+		return s;
+	struct nb_fn_insn k = insn(OP_CONST, acc, 0, 0);
+	k.u.k = nd->kind == NB_FN_SUM ? 0.0 : 1.0;
+	if ((s = emit(c, k)))
+		return s;
+	if ((s = compile_node(c, nd->args[0], sc, &lo)) || (s = emit(c, insn(OP_MOV, var, lo, 0))))
+		return s;
+	c->next_reg = hi + 1;
+	if ((s = compile_node(c, nd->args[1], sc, &r)) || (s = emit(c, insn(OP_MOV, hi, r, 0))))
+		return s;
+	c->next_reg = hi + 1;
+	int top = c->n;
+	struct nb_fn_insn test = insn(OP_LOOP_TEST, 0, var, hi);
+	if ((s = emit(c, test)))
+		return s;
+	sc->loopvars[sc->n_loops++] = var;
+	s = compile_node(c, nd->args[2], sc, &r);
+	sc->n_loops--;
+	if (s)
+		return s;
+	struct nb_fn_insn step = insn(nd->kind == NB_FN_SUM ? OP_LOOP_SUM : OP_LOOP_PROD, acc, var, hi);
+	step.c = (unsigned short)r;
+	step.u.target = top;
+	if ((s = emit(c, step)))
+		return s;
+	c->code[top].u.target = c->n;
+	c->next_reg = acc + 1;
+	*out = acc;
+	return NB_OK;
+}
+
+/* Inlines a call: the arguments go to fresh registers that the callee's tree reads as its
+ * parameters. */
+static int compile_call(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc, int *out)
+{
+	const struct nb_function *callee = nd->callee;
+	int s, dst = 0, base = c->next_reg;
+	for (int i = 0; i < c->depth; i++)
+		if (c->inlining[i] == callee)
+			return nb_error_set(c->err, NB_ERR_PARSE, "Recursive function calls are not allowed!");
+	if (c->depth >= NB_FN_MAX_INLINE)
+		return nb_error_set(c->err, NB_ERR_PARSE, "function calls are nested too deeply");
+	if (callee->dim > 1) {
+		int regs[3] = {0};
+		if ((s = compile_operands(c, nd, sc, regs)) || (s = result_reg(c, base, &dst)))
+			return s;
+		struct nb_fn_insn in = insn(OP_VECTOR, dst, regs[0], regs[1]);
+		in.c = (unsigned short)regs[2];
+		in.d = (unsigned short)nd->component;
+		in.u.ptr = callee;
+		*out = dst;
+		return emit(c, in);
+	}
+	/* the callee only reads its parameters: they can be any registers */
+	int params[256] = {0};
+	if (nd->n_args > 256)
+		return nb_error_set(c->err, NB_ERR_PARSE, "function is too complex");
+	if ((s = compile_operands(c, nd, sc, params)))
+		return s;
+	struct scope inner = {.params = params};
+	c->inlining[c->depth++] = callee;
+	int r = 0;
+	s = compile_node(c, callee->body, &inner, &r);
+	c->depth--;
+	if (s)
+		return s;
+	if ((s = result_reg(c, base, &dst)))
+		return s;
+	if (r != dst && (s = emit(c, insn(OP_MOV, dst, r, 0))))
+		return s;
+	*out = dst;
+	return NB_OK;
+}
+
+static int compile_node(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc, int *out)
+{
+	int s, first = 0, base = c->next_reg, dst = 0;
+	*out = 0;
+	switch (nd->kind) {
+	case NB_FN_CONST: {
+		if ((s = new_reg(c, &dst)))
+			return s;
+		struct nb_fn_insn in = insn(OP_CONST, dst, 0, 0);
+		in.u.k = nd->value;
+		*out = dst;
+		return emit(c, in);
+	}
+	case NB_FN_PARAM:
+		*out = sc->params[nd->index];
+		return NB_OK;
+	case NB_FN_LOOPVAR:
+		*out = sc->loopvars[nd->index];
+		return NB_OK;
+	case NB_FN_NEG:
+		return compile_simple(c, nd, sc, OP_NEG, out);
+	case NB_FN_BUILTIN:
+		return compile_simple(c, nd, sc, OP_BUILTIN0 + nd->index, out);
+	case NB_FN_SELECT:
+		return compile_simple(c, nd, sc, OP_SELECT3, out);
+	case NB_FN_SUM:
+	case NB_FN_PROD:
+		return compile_loop(c, nd, sc, out);
+	case NB_FN_CALL:
+		return compile_call(c, nd, sc, out);
+	case NB_FN_INTERNAL: {
+		if ((s = compile_args(c, nd, sc, &first)) || (s = result_reg(c, base, &dst)))
+			return s;
+		struct nb_fn_insn in = insn(OP_INTERNAL, dst, first, nd->n_args);
+		in.u.ptr = nb_fn_internal_find(nd->index);
+		*out = dst;
+		return emit(c, in);
+	}
+	case NB_FN_PATTERN: {
+		/* the pattern engine's batch call may not write over its inputs: a fresh
+		 * register above them, moved down afterwards */
+		int regs[3] = {0}, tmp = 0;
+		if ((s = compile_operands(c, nd, sc, regs)) || (s = new_reg(c, &tmp)))
+			return s;
+		struct nb_fn_insn in = insn(OP_PATTERN, tmp, regs[0], regs[1]);
+		in.c = (unsigned short)regs[2];
+		in.u.ptr = nd->pattern;
+		if ((s = emit(c, in)) || (s = result_reg(c, base, &dst)))
+			return s;
+		*out = dst;
+		return emit(c, insn(OP_MOV, dst, tmp, 0));
+	}
+	default:
+		return compile_simple(c, nd, sc, binary_op(nd->kind), out);
+	}
+}
+
+int nb_function_compile(struct nb_function *fn, struct nb_arena *arena, struct nb_error *err)
+{
+	if (fn->dim > 1 || !fn->body)
+		return NB_OK;
+	if (fn->n_params > 256)
+		return nb_error_set(err, NB_ERR_PARSE, "function has too many parameters");
+	struct compiler c = {.fn = fn, .arena = arena, .err = err};
+	int params[256];
+	for (int i = 0; i < fn->n_params; i++)
+		params[i] = i;
+	c.next_reg = c.max_reg = fn->n_params;
+	c.inlining[c.depth++] = fn;
+	struct scope sc = {.params = params};
+	int r = 0, s = compile_node(&c, fn->body, &sc, &r);
+	if (s)
+		return s;
+	fn->code = c.code;
+	fn->n_code = c.n;
+	fn->n_regs = c.max_reg;
+	fn->result = r;
+	return NB_OK;
+}
+
+/* ---- interpreter ---- */
+
+/* Register file of one block: NB_FN_MAX_REGS registers of at least 8 lanes fit. */
+enum { FILE_DOUBLES = 8192, MAX_LANES = 64 };
+
+static int global_gen(const struct nb_function *fn)
+{
+	return fn->noise_generator ? *fn->noise_generator : 2;
+}
+
+static void run_internal(const struct nb_function *fn, const struct nb_fn_insn *in, double *R,
+			 int lanes, int stride)
+{
+	const struct nb_fn_internal *f = in->u.ptr;
+	double a[32];
+	int gen = global_gen(fn);
+	for (int i = 0; i < lanes; i++) {
+		for (int k = 0; k < in->b && k < 32; k++)
+			a[k] = R[(in->a + k) * stride + i];
+		R[in->dst * stride + i] = f->eval(a, gen);
+	}
+}
+
+static void run_vector(const struct nb_fn_insn *in, double *R, int lanes, int stride)
+{
+	const struct nb_function *callee = in->u.ptr;
+	for (int i = 0; i < lanes; i++) {
+		double v[5] = {0, 0, 0, 0, 0};
+		nb_vec3 p = nb_v3(R[in->a * stride + i], R[in->b * stride + i], R[in->c * stride + i]);
+		callee->vector(callee->vector_data, p, v);
+		R[in->dst * stride + i] = v[in->d];
+	}
+}
+
+static void run_pattern(const struct nb_fn_insn *in, double *R, int lanes, int stride)
+{
+	nb_pattern_eval_n(in->u.ptr, (size_t)lanes, R + in->a * stride, R + in->b * stride,
+			  R + in->c * stride, R + in->dst * stride);
+}
+
+/* Some lane still loops. */
+static int any_le(const double *a, const double *b, int lanes)
+{
+	for (int i = 0; i < lanes; i++)
+		if (a[i] <= b[i])
+			return 1;
+	return 0;
+}
+
+/* Runs fn's program over `lanes` lanes of register file R (register r, lane i at
+ * R[r*stride+i]); the parameters are already in place. */
+static void run(const struct nb_function *fn, double *R, int lanes, int stride)
+{
+	const struct nb_fn_insn *code = fn->code;
+	for (int pc = 0; pc < fn->n_code; pc++) {
+		const struct nb_fn_insn *in = &code[pc];
+		double *d = R + in->dst * stride;
+		const double *a = R + in->a * stride, *b = R + in->b * stride;
+		const double *c = R + in->c * stride, *e = R + in->d * stride;
+		int i;
+		switch (in->op) {
+		case OP_CONST: for (i = 0; i < lanes; i++) d[i] = in->u.k; break;
+		case OP_MOV: for (i = 0; i < lanes; i++) d[i] = a[i]; break;
+		case OP_ADD: for (i = 0; i < lanes; i++) d[i] = a[i] + b[i]; break;
+		case OP_SUB: for (i = 0; i < lanes; i++) d[i] = a[i] - b[i]; break;
+		case OP_MUL: for (i = 0; i < lanes; i++) d[i] = a[i] * b[i]; break;
+		case OP_DIV: for (i = 0; i < lanes; i++) d[i] = a[i] / b[i]; break;
+		case OP_NEG: for (i = 0; i < lanes; i++) d[i] = -a[i]; break;
+		case OP_SELECT3: for (i = 0; i < lanes; i++) d[i] = select_of(a[i], b[i], c[i], c[i], 0); break;
+		case OP_SELECT4: for (i = 0; i < lanes; i++) d[i] = select_of(a[i], b[i], c[i], e[i], 1); break;
+		case OP_INTERNAL: run_internal(fn, in, R, lanes, stride); break;
+		case OP_PATTERN: run_pattern(in, R, lanes, stride); break;
+		case OP_VECTOR: run_vector(in, R, lanes, stride); break;
+		case OP_LOOP_TEST:
+			if (!any_le(a, b, lanes))
+				pc = in->u.target - 1;
+			break;
+		case OP_LOOP_SUM:
+		case OP_LOOP_PROD: {
+			double *v = R + in->a * stride;
+			for (i = 0; i < lanes; i++) {
+				if (v[i] <= b[i])
+					d[i] = in->op == OP_LOOP_SUM ? d[i] + c[i] : d[i] * c[i];
+				v[i] += 1.0;
+			}
+			pc = in->u.target - 1;
+			break;
+		}
+		default:
+			if (in->op >= OP_ABS && in->op <= OP_TANH)
+				for (i = 0; i < lanes; i++) d[i] = builtin1(in->op, a[i]);
+			else
+				for (i = 0; i < lanes; i++) d[i] = builtin2(in->op, a[i], b[i]);
+			break;
+		}
+	}
+}
+
+static int lanes_for(const struct nb_function *fn)
+{
+	int l = fn->n_regs > 0 ? FILE_DOUBLES / fn->n_regs : MAX_LANES;
+	return l > MAX_LANES ? MAX_LANES : l < 1 ? 1 : l;
+}
+
+double nb_function_eval(const struct nb_function *fn, const double *args)
+{
+	double R[NB_FN_MAX_REGS];
+	if (fn->dim > 1) {
+		double v[5];
+		nb_function_eval_vector(fn, args, v);
+		return v[0];
+	}
+	memcpy(R, args, (size_t)fn->n_params * sizeof *R);
+	run(fn, R, 1, 1);
+	return R[fn->result];
+}
+
+void nb_function_eval_n(const struct nb_function *fn, size_t n, const double *const *args,
+			double *out)
+{
+	double R[FILE_DOUBLES];
+	if (fn->dim > 1) {
+		for (size_t i = 0; i < n; i++) {
+			double a[3] = {args[0][i], args[1][i], args[2][i]};
+			out[i] = nb_function_eval(fn, a);
+		}
+		return;
+	}
+	int stride = lanes_for(fn);
+	for (size_t start = 0; start < n; start += (size_t)stride) {
+		int lanes = n - start < (size_t)stride ? (int)(n - start) : stride;
+		for (int k = 0; k < fn->n_params; k++)
+			memcpy(R + k * stride, args[k] + start, (size_t)lanes * sizeof *R);
+		run(fn, R, lanes, stride);
+		memcpy(out + start, R + fn->result * stride, (size_t)lanes * sizeof *R);
+	}
+}
+
+void nb_function_eval_vector(const struct nb_function *fn, const double *args, double out[5])
+{
+	for (int i = 0; i < 5; i++)
+		out[i] = 0.0;
+	if (fn->dim > 1)
+		fn->vector(fn->vector_data, nb_v3(args[0], args[1], args[2]), out);
+	else
+		out[0] = nb_function_eval(fn, args);
+}
+
+double nb_function_pattern_value(const void *data, nb_vec3 p)
+{
+	const struct nb_function *fn = data;
+	double a[256] = {p.x, p.y, p.z};
+	return nb_function_eval(fn, a);
+}
