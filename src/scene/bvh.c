@@ -1,6 +1,6 @@
 /* bvh.c: the bounding volume hierarchy over a scene's top-level objects.
  *
- * Build: top-level unions that are not inverted are split into their children first, as
+ * Build: top-level unions that are not inverted, clipped or bounded are split into their children first, as
  * POV-Ray splits unions for bounding (a union's hits are exactly its children's hits);
  * a child inherits the union's no_shadow. Objects with infinite bounds go to a list that
  * every ray tests. The rest get a binned surface-area-heuristic tree (12 bins on the
@@ -74,7 +74,9 @@ static void add_entry(struct builder *b, const struct nb_object *o, int no_shado
 static void flatten(struct builder *b, const struct nb_object *o, int no_shadow)
 {
 	no_shadow |= o->no_shadow;
-	if (o->kind == NB_SHAPE_UNION && !o->inverse) {
+	/* Clipping and bounding act on the union as a whole. */
+	if (o->kind == NB_SHAPE_UNION && !o->inverse && o->n_clip == 0 && o->n_bound == 0 &&
+	    !o->bound_bbox_only) {
 		for (int i = 0; i < o->u.csg.n; i++)
 			flatten(b, o->u.csg.children[i], no_shadow);
 		return;

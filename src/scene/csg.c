@@ -85,7 +85,24 @@ int nb_csg_inside(const struct nb_object *o, nb_vec3 p, int flip)
  * half-spaces, a union with an inverted member is unbounded): POV-Ray's shortcut can cut
  * visible surfaces away, and bounds here must never do that since every CSG level culls
  * by them. */
-static struct nb_bbox solid_bounds(const struct nb_object *c, int flip)
+static struct nb_bbox own_solid_bounds(const struct nb_object *c, int flip);
+
+/* A clipped object is inside only where every clip object is (POV-Ray's Inside_Object);
+ * the clip objects keep their own inversion. A bounded object's bbox may have been shrunk
+ * to its bounds, which do not limit its inside, so it counts as unbounded. */
+struct nb_bbox nb_csg_solid_bounds(const struct nb_object *c, int flip)
+{
+	struct nb_bbox b = own_solid_bounds(c, flip);
+	if (c->n_bound > 0 || c->bound_bbox_only)
+		b = nb_bbox_infinite();
+	for (int i = 0; i < c->n_clip; i++)
+		b = nb_bbox_intersect(b, nb_csg_solid_bounds(c->clip[i], 0));
+	return b;
+}
+
+/* A polygon is never inside, but its surface still lies in its bbox, which is what an
+ * intersection's bounds need from it (the default case). */
+static struct nb_bbox own_solid_bounds(const struct nb_object *c, int flip)
 {
 	int inv = c->inverse ^ flip;
 	switch (c->kind) {
@@ -102,7 +119,7 @@ static struct nb_bbox solid_bounds(const struct nb_object *c, int flip)
 		int all = effective_kind(c->kind, inv) == NB_SHAPE_INTERSECTION;
 		struct nb_bbox b = all ? nb_bbox_infinite() : nb_bbox_empty();
 		for (int i = 0; i < c->u.csg.n; i++) {
-			struct nb_bbox k = solid_bounds(c->u.csg.children[i], inv);
+			struct nb_bbox k = nb_csg_solid_bounds(c->u.csg.children[i], inv);
 			b = all ? nb_bbox_intersect(b, k) : nb_bbox_union(b, k);
 		}
 		return b;
@@ -123,7 +140,7 @@ void nb_csg_update_bbox(struct nb_object *o)
 		nb_object_update_bbox(c);
 		surf = nb_bbox_union(surf, c->bbox);
 		if (o->kind == NB_SHAPE_INTERSECTION)
-			solid = nb_bbox_intersect(solid, solid_bounds(c, 0));
+			solid = nb_bbox_intersect(solid, nb_csg_solid_bounds(c, 0));
 	}
 	struct nb_bbox b = nb_bbox_intersect(surf, solid);
 	if (nb_bbox_is_empty(b))

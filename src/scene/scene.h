@@ -154,8 +154,10 @@ enum nb_shape_kind {
 	NB_SHAPE_TORUS,
 	NB_SHAPE_UNION,
 	NB_SHAPE_MERGE,
-	NB_SHAPE_INTERSECTION
-	/* (the quadric, polygon and prism kinds join with their shape code) */
+	NB_SHAPE_INTERSECTION,
+	NB_SHAPE_QUADRIC,
+	NB_SHAPE_POLYGON,
+	NB_SHAPE_PRISM
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -201,6 +203,10 @@ struct nb_object {
 	int n_clip;
 	struct nb_object **bound;
 	int n_bound;
+	/* POV-Ray's Link_To_Frame drops the bounding test of a top-level primitive ("Unnecessary
+	 * bounding object removed") but keeps the bounding box it took from the bounds: set
+	 * when `bound` now only shrinks bbox and rays are no longer tested against it. */
+	int bound_bbox_only;
 };
 
 /* ---- lights and camera ---- */

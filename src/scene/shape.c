@@ -1,6 +1,15 @@
 /* shape.c: the intersection stack, dispatch over object kinds, normals and bounds
  * (see shape.h; the per-kind maths lives in sphere.c, box.c, plane.c, cone.c, disc.c,
- * torus.c and csg.c). */
+ * torus.c, quadric.c, polygon.c, prism.c and csg.c), and the object modifiers every kind
+ * shares: clipped_by and bounded_by.
+ *
+ * Clipping and bounding are POV-Ray's: a hit of a clipped object survives only where it is
+ * inside every clip object (Point_In_Clip), and a clipped object is inside only where its
+ * clip objects are too (Inside_Object); clip objects keep their own inversion whatever
+ * happens to the object. A bounded object is tried only when the ray hits every bounding
+ * object at a depth >= NB_MIN_ISECT_DEPTH or starts inside it (Ray_In_Bound); its hits are
+ * not filtered. Bounds also replace the object's bbox when their box is smaller, and clip
+ * objects' solids shrink it. */
 #include "scene/shape.h"
 
 #include <stdlib.h>
@@ -65,8 +74,59 @@ static int is_csg(enum nb_shape_kind k)
 	return k == NB_SHAPE_UNION || k == NB_SHAPE_MERGE || k == NB_SHAPE_INTERSECTION;
 }
 
+/* POV-Ray's Ray_In_Bound. The bounding objects' hits go on top of `st` and are dropped. */
+static int ray_in_bound(const struct nb_object *obj, const struct nb_ray *ray,
+			struct nb_isect_stack *st)
+{
+	for (int i = 0; i < obj->n_bound; i++) {
+		const struct nb_object *b = obj->bound[i];
+		int base = st->n, hit = 0;
+		if (nb_object_intersect_flip(b, ray, INFINITY, 0, st) < 0) {
+			st->n = base;
+			return -1;
+		}
+		for (int h = base; h < st->n && !hit; h++)
+			hit = st->v[h].t >= NB_MIN_ISECT_DEPTH;
+		st->n = base;
+		if (!hit && !nb_object_inside(b, ray->o))
+			return 0;
+	}
+	return 1;
+}
+
+static int in_clip(const struct nb_object *obj, nb_vec3 p)
+{
+	for (int i = 0; i < obj->n_clip; i++)
+		if (!nb_object_inside(obj->clip[i], p))
+			return 0;
+	return 1;
+}
+
+static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray, double tmax,
+			  int flip, struct nb_isect_stack *st);
+
 int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *ray,
 			     double tmax, int flip, struct nb_isect_stack *st)
+{
+	if (obj->n_bound > 0 && !obj->bound_bbox_only) {
+		int in = ray_in_bound(obj, ray, st);
+		if (in <= 0)
+			return in;
+	}
+	int start = st->n;
+	int n = intersect_kind(obj, ray, tmax, flip, st);
+	if (n <= 0 || obj->n_clip == 0)
+		return n;
+	int keep = start;
+	for (int h = start; h < st->n; h++)
+		if (in_clip(obj, st->v[h].p))
+			st->v[keep++] = st->v[h];
+	st->n = keep;
+	return keep - start;
+}
+
+static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray, double tmax,
+			  int flip, struct nb_isect_stack *st)
 {
 	int inv = obj->inverse ^ flip;
 	switch (obj->kind) {
@@ -77,6 +137,9 @@ int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *r
 	case NB_SHAPE_CONE: return nb_cone_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_DISC: return nb_disc_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_TORUS: return nb_torus_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_QUADRIC: return nb_quadric_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_POLYGON: return nb_polygon_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_PRISM: return nb_prism_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -93,6 +156,8 @@ int nb_object_intersect(const struct nb_object *obj, const struct nb_ray *ray, d
 int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 {
 	int inv = obj->inverse ^ flip;
+	if (obj->n_clip > 0 && !in_clip(obj, p))
+		return 0;
 	switch (obj->kind) {
 	case NB_SHAPE_SPHERE: return nb_sphere_inside(obj, p, inv);
 	case NB_SHAPE_BOX: return nb_box_inside(obj, p, inv);
@@ -101,6 +166,9 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_CONE: return nb_cone_inside(obj, p, inv);
 	case NB_SHAPE_DISC: return nb_disc_inside(obj, p, inv);
 	case NB_SHAPE_TORUS: return nb_torus_inside(obj, p, inv);
+	case NB_SHAPE_QUADRIC: return nb_quadric_inside(obj, p, inv);
+	case NB_SHAPE_POLYGON: return nb_polygon_inside(obj, p, inv);
+	case NB_SHAPE_PRISM: return nb_prism_inside(obj, p, inv);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -125,6 +193,9 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_CONE: n = nb_cone_normal(o, hit); break;
 	case NB_SHAPE_DISC: n = nb_disc_normal(o, hit); break;
 	case NB_SHAPE_TORUS: n = nb_torus_normal(o, hit); break;
+	case NB_SHAPE_QUADRIC: n = nb_quadric_normal(o, hit); break;
+	case NB_SHAPE_POLYGON: n = nb_polygon_normal(o, hit); break;
+	case NB_SHAPE_PRISM: n = nb_prism_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -132,7 +203,48 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	return (hit->part & NB_PART_INVERTED) ? nb_v3_neg(n) : n;
 }
 
+static double volume(struct nb_bbox b)
+{
+	if (nb_bbox_is_empty(b))
+		return 0.0;
+	nb_vec3 d = nb_v3_sub(b.hi, b.lo);
+	return d.x * d.y * d.z;
+}
+
+static void update_kind_bbox(struct nb_object *obj);
+
+/* The object's bounds, then POV-Ray's rule for bounded_by (Parse_Object_Mods): the box of
+ * the non-inverted bounding objects replaces the object's when it is smaller. Clip objects
+ * shrink it to their solids (a hit survives only inside them). */
 void nb_object_update_bbox(struct nb_object *obj)
+{
+	update_kind_bbox(obj);
+	struct nb_bbox b = obj->bbox;
+	for (int i = 0; i < obj->n_clip; i++) {
+		nb_object_update_bbox(obj->clip[i]);
+		b = nb_bbox_intersect(b, nb_csg_solid_bounds(obj->clip[i], 0));
+	}
+	if (obj->n_bound > 0) {
+		struct nb_bbox bb = nb_bbox_infinite();
+		for (int i = 0; i < obj->n_bound; i++) {
+			struct nb_object *o = obj->bound[i];
+			nb_object_update_bbox(o);
+			if (!o->inverse)
+				bb = nb_bbox_intersect(bb, o->bbox);
+		}
+		double vb = nb_bbox_is_infinite(bb) ? INFINITY : volume(bb);
+		double vo = nb_bbox_is_infinite(b) ? INFINITY : volume(b);
+		if (vb < vo)
+			b = bb;
+	}
+	if (nb_bbox_is_empty(b))
+		b = nb_bbox_empty();
+	else if (nb_bbox_is_infinite(b))
+		b = nb_bbox_infinite();
+	obj->bbox = b;
+}
+
+static void update_kind_bbox(struct nb_object *obj)
 {
 	struct nb_bbox b;
 	switch (obj->kind) {
@@ -143,6 +255,9 @@ void nb_object_update_bbox(struct nb_object *obj)
 	case NB_SHAPE_CONE: b = nb_cone_bbox(obj); break;
 	case NB_SHAPE_DISC: b = nb_disc_bbox(obj); break;
 	case NB_SHAPE_TORUS: b = nb_torus_bbox(obj); break;
+	case NB_SHAPE_QUADRIC: b = nb_bbox_infinite(); break;
+	case NB_SHAPE_POLYGON: b = nb_polygon_bbox(obj); break;
+	case NB_SHAPE_PRISM: b = nb_prism_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

@@ -48,6 +48,13 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit);
  * CSG that contains them unbounded) get an infinite box. */
 void nb_object_update_bbox(struct nb_object *obj);
 
+/* Computes a prism's spline segments from o->u.prism (spline, sweep, heights, pts, n as
+ * parsed, with the closing point POV-Ray adds already appended) into o->u.prism.data,
+ * allocated in `arena`. A `degenerate` prism (an unclosed curve) is never hit. Returns 0, or -1 with *msg set to POV-Ray's message ("Too few
+ * points in prism.") or "out of memory". */
+struct nb_arena;
+int nb_prism_setup(struct nb_object *o, struct nb_arena *arena, int degenerate, const char **msg);
+
 /* Bounding volume hierarchy over a scene's top-level objects. Objects with infinite bounds
  * are kept in a separate list and always tested. */
 struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n);

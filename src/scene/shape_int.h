@@ -67,11 +67,35 @@ int nb_torus_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_torus_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_torus_bbox(const struct nb_object *o);
 
+int nb_quadric_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			 int inv, struct nb_isect_stack *st);
+int nb_quadric_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_quadric_normal(const struct nb_object *o, const struct nb_isect *h);
+
+int nb_polygon_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			 int inv, struct nb_isect_stack *st);
+int nb_polygon_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_polygon_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_polygon_bbox(const struct nb_object *o);
+/* POV-Ray's even-odd test of (u, v) against n 2-D points (sub-polygons closed by
+ * repeating their first point). */
+int nb_polygon_contains(const double (*pts)[2], int n, double u, double v);
+
+/* The prism's spline segments must have been computed with nb_prism_setup (shape.h). */
+int nb_prism_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		       int inv, struct nb_isect_stack *st);
+int nb_prism_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_prism_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_prism_bbox(const struct nb_object *o);
+
 /* CSG (csg.c). `flip` is the inversion inherited from enclosing CSG nodes. */
 int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		     int flip, struct nb_isect_stack *st);
 int nb_csg_inside(const struct nb_object *o, nb_vec3 p, int flip);
 void nb_csg_update_bbox(struct nb_object *o);
+/* Bounds of an object's solid (where its inside test can be true), with inversion flip;
+ * the object's own bbox must be up to date. Used for intersections and clipping. */
+struct nb_bbox nb_csg_solid_bounds(const struct nb_object *c, int flip);
 
 /* shape.c: dispatch with an inherited inversion, used by csg.c. */
 int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *ray,

@@ -35,6 +35,13 @@ struct nb_grammar_object {
 	int n_lights;
 };
 
+/* A material (`material { texture {} interior {} }`, NB_VAL_MATERIAL): what it gives an
+ * object. Either may be NULL. */
+struct nb_grammar_material {
+	struct nb_texture *texture;
+	struct nb_interior *interior;
+};
+
 /* A camera as POV-Ray keeps it between statements (#declare, `camera { ID ... }`): the
  * final vectors plus what later modifiers may still read. */
 struct nb_camera_decl {

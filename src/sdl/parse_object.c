@@ -10,6 +10,7 @@
  */
 #include <string.h>
 
+#include "scene/shape.h"
 #include "sdl/grammar.h"
 
 /* Bounds the recursion of nested objects and pigments on hostile input. */
@@ -18,8 +19,8 @@
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
 	"bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal",
-	"lathe", "light_group", "mesh", "mesh2", "ovus", "parametric", "poly", "polygon",
-	"polynom", "prism", "quadric", "quartic", "smooth_triangle", "sor", "sphere_sweep",
+	"lathe", "light_group", "mesh", "mesh2", "ovus", "parametric", "poly",
+	"polynom", "quartic", "smooth_triangle", "sor", "sphere_sweep",
 	"superellipsoid", "text", "triangle", NULL
 };
 
@@ -30,14 +31,14 @@ static const char *const statement_unsupported[] = {
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const modifier_unsupported[] = {
-	"bounded_by", "clipped_by", "cutaway_textures", "double_illuminate", "interior_texture",
-	"material", "normal", "photons", "radiosity", "uv_mapping", NULL
+	"cutaway_textures", "double_illuminate", "interior_texture",
+	"normal", "photons", "radiosity", "uv_mapping", NULL
 };
 
 /* Declarable values that nimbus does not implement yet. */
 static const char *const declare_unsupported[] = {
 	"array", "color_map", "colour_map", "density", "density_map", "fog", "function",
-	"material", "media", "normal", "normal_map", "pigment_map", "rainbow", "sky_sphere",
+	"media", "normal", "normal_map", "pigment_map", "rainbow", "sky_sphere",
 	"slope_map", "spline", "texture_map", NULL
 };
 
@@ -115,6 +116,42 @@ static struct nb_grammar_object *object_new(struct nb_parser *p, enum nb_shape_k
 }
 
 static struct nb_grammar_object *object_copy(struct nb_parser *p, const struct nb_grammar_object *src,
+					     int *rc);
+
+/* Deep copies of a list of clip or bound objects, with room to grow. */
+static struct nb_object **copy_list(struct nb_parser *p, struct nb_object *const *src, int n, int *rc)
+{
+	struct nb_object **a = nb_arena_alloc(p->arena, array_cap(n) * sizeof *a);
+	if (!a) {
+		*rc = nb_grammar_nomem(p);
+		return NULL;
+	}
+	for (int i = 0; i < n; i++) {
+		struct nb_grammar_object *c = object_copy(p, gobj(src[i]), rc);
+		if (!c)
+			return NULL;
+		a[i] = &c->obj;
+	}
+	return a;
+}
+
+/* The copy's clip and bound lists, shared again when the original's were linked
+ * (`clipped_by { bounded_by }`). */
+static int copy_clip_bound(struct nb_parser *p, struct nb_grammar_object *o,
+			   const struct nb_grammar_object *src)
+{
+	int rc = NB_OK;
+	if (src->obj.n_clip && !(o->obj.clip = copy_list(p, src->obj.clip, src->obj.n_clip, &rc)))
+		return rc;
+	if (src->obj.n_bound && src->obj.bound == src->obj.clip)
+		o->obj.bound = o->obj.clip;
+	else if (src->obj.n_bound &&
+		 !(o->obj.bound = copy_list(p, src->obj.bound, src->obj.n_bound, &rc)))
+		return rc;
+	return NB_OK;
+}
+
+static struct nb_grammar_object *object_copy(struct nb_parser *p, const struct nb_grammar_object *src,
 					     int *rc)
 {
 	struct nb_grammar_object *o = nb_arena_dup(p->arena, src, sizeof *src);
@@ -137,6 +174,8 @@ static struct nb_grammar_object *object_copy(struct nb_parser *p, const struct n
 			o->obj.u.csg.children[i] = &c->obj;
 		}
 	}
+	if ((*rc = copy_clip_bound(p, o, src)))
+		return NULL;
 	if (src->n_lights) {
 		o->lights = nb_arena_alloc(p->arena, array_cap(src->n_lights) * sizeof *o->lights);
 		if (!o->lights)
@@ -156,6 +195,14 @@ nomem:
 static int object_transform(struct nb_parser *p, struct nb_grammar_object *o, const struct nb_transform *t)
 {
 	int rc;
+	/* Clip and bound objects move with the object (POV-Ray's Transform_Object). */
+	for (int i = 0; i < o->obj.n_bound; i++)
+		if ((rc = object_transform(p, gobj(o->obj.bound[i]), t)))
+			return rc;
+	if (o->obj.clip != o->obj.bound)
+		for (int i = 0; i < o->obj.n_clip; i++)
+			if ((rc = object_transform(p, gobj(o->obj.clip[i]), t)))
+				return rc;
 	if (is_csg(&o->obj)) {
 		for (int i = 0; i < o->obj.u.csg.n; i++)
 			if ((rc = object_transform(p, gobj(o->obj.u.csg.children[i]), t)))
@@ -232,11 +279,15 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 	} else if (nb_tok_is_kw(t, "no_radiosity")) {
 		rc = nb_grammar_allow_float(p, 1, &v); /* no radiosity in nimbus: nothing to skip */
 	} else if (nb_tok_is_kw(t, "sturm")) {
-		if (o->obj.kind != NB_SHAPE_TORUS)
+		if (o->obj.kind != NB_SHAPE_TORUS && o->obj.kind != NB_SHAPE_PRISM)
 			return nb_grammar_error(p, t, NB_ERR_PARSE,
 						"Keyword 'sturm' cannot be used with this object.");
-		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
+		if ((rc = nb_grammar_allow_float(p, 1, &v)))
+			return rc;
+		if (o->obj.kind == NB_SHAPE_TORUS)
 			o->obj.u.torus.sturm = v > 0;
+		else
+			o->obj.u.prism.sturm = v > 0;
 	} else if (nb_tok_is_kw(t, "hierarchy")) {
 		return nb_grammar_error(p, t, NB_ERR_PARSE,
 					"Keyword 'hierarchy' cannot be used with this object.");
@@ -280,6 +331,132 @@ static int parse_surface_mod(struct nb_parser *p, const struct nb_token *t, stru
 	return rc;
 }
 
+/* POV-Ray's Parse_Bound_Clip: objects up to the block's '}', none of them textured. */
+static int parse_clip_objects(struct nb_parser *p, const struct nb_token *kw, struct nb_object ***arr,
+			      int *n, int depth)
+{
+	for (;;) {
+		struct nb_token t;
+		struct item it;
+		int hit, rc;
+		if ((rc = nb_parser_next(p, &t)) || (rc = parse_item(p, &t, &it, &hit, depth + 1)))
+			return rc;
+		if (!hit) {
+			nb_parser_unget(p, &t);
+			return nb_grammar_end(p, kw);
+		}
+		if (it.light)
+			return nb_grammar_error(p, &t, NB_ERR_PARSE, "Light source not allowed in clip or bound.");
+		if (it.obj->obj.texture)
+			return nb_grammar_error(p, &t, NB_ERR_PARSE,
+						"Illegal texture or patch in clip, bound or object pattern.");
+		if ((rc = push_object(p, arr, n, &it.obj->obj)))
+			return rc;
+	}
+}
+
+/* clipped_by { objects | bounded_by } and bounded_by { objects | clipped_by }, with
+ * POV-Ray's rules for linking the two lists (they then share one array). */
+static int parse_clip_mod(struct nb_parser *p, const struct nb_token *t, struct nb_grammar_object *o,
+			  int *hit)
+{
+	struct nb_object *ob = &o->obj;
+	int clip = nb_tok_is_kw(t, "clipped_by");
+	int linked = ob->clip == ob->bound && ob->n_clip > 0;
+	struct nb_token n;
+	int rc;
+	*hit = clip || nb_tok_is_kw(t, "bounded_by");
+	if (!*hit)
+		return NB_OK;
+	if ((rc = nb_grammar_begin(p, t)))
+		return rc;
+	if ((clip ? ob->n_clip : ob->n_bound) > 0 && linked)
+		return nb_grammar_error(p, t, NB_ERR_PARSE, clip ? "Cannot add clips after linking bounds and clips."
+								 : "Cannot add bounds after linking bounds and clips.");
+	if ((rc = nb_parser_next(p, &n)))
+		return rc;
+	if (nb_tok_is_kw(&n, clip ? "bounded_by" : "clipped_by")) {
+		if ((clip ? ob->n_clip : ob->n_bound) > 0)
+			return nb_grammar_error(p, &n, NB_ERR_PARSE, clip ? "Cannot link bounds with previous clips."
+									   : "Cannot link clips with previous bounds.");
+		if (clip) {
+			ob->clip = ob->bound;
+			ob->n_clip = ob->n_bound;
+		} else {
+			ob->bound = ob->clip;
+			ob->n_bound = ob->n_clip;
+		}
+		return nb_grammar_end(p, t);
+	}
+	nb_parser_unget(p, &n);
+	return clip ? parse_clip_objects(p, t, &ob->clip, &ob->n_clip, 0)
+		    : parse_clip_objects(p, t, &ob->bound, &ob->n_bound, 0);
+}
+
+/* ---- materials ---- */
+
+/* POV-Ray's Parse_Material: `material { [ID] texture {} interior {} transforms }` acting on
+ * the texture and interior it is given (an object's own, for `material` in an object):
+ * textures go on top as layers, an interior replaces the one so far, and transforms move
+ * everything textured so far. */
+static int parse_material(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_material *m)
+{
+	struct nb_token t;
+	int rc = nb_grammar_begin(p, kw);
+	if (rc || (rc = nb_parser_next(p, &t)))
+		return rc;
+	if (t.kind == NB_TOK_IDENT && t.value && t.value->kind == NB_VAL_MATERIAL) {
+		const struct nb_grammar_material *src = t.value->ptr;
+		if (src->texture) {
+			struct nb_texture *tex = nb_grammar_texture_copy(p, src->texture, &rc);
+			if (!tex)
+				return rc;
+			nb_grammar_texture_link(&m->texture, tex);
+		}
+		if (src->interior && !(m->interior = nb_grammar_interior_copy(p, src->interior, &rc)))
+			return rc;
+	} else {
+		nb_parser_unget(p, &t);
+	}
+	for (;;) {
+		struct nb_transform tr;
+		int hit;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			return NB_OK;
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (hit) {
+			if (m->texture && (rc = nb_grammar_texture_transform(p, m->texture, &tr)))
+				return rc;
+			continue;
+		}
+		if (nb_tok_is_kw(&t, "texture")) {
+			struct nb_texture *tex;
+			if ((rc = nb_grammar_parse_texture(p, &t, &tex)))
+				return rc;
+			nb_grammar_texture_link(&m->texture, tex);
+		} else if (nb_tok_is_kw(&t, "interior")) {
+			if ((rc = nb_grammar_parse_interior(p, &t, &m->interior)))
+				return rc;
+		} else if (nb_tok_is_kw(&t, "interior_texture")) {
+			return nb_grammar_unsupported(p, &t);
+		} else {
+			return nb_grammar_end_error(p, kw, &t);
+		}
+	}
+}
+
+static int parse_object_material(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_object *o)
+{
+	struct nb_grammar_material m = {o->obj.texture, o->obj.interior};
+	int rc = parse_material(p, kw, &m);
+	o->obj.texture = m.texture;
+	o->obj.interior = m.interior;
+	return rc;
+}
+
 /* Modifiers up to and including the closing '}' of kw's block. */
 static int parse_object_mods(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_object *o)
 {
@@ -308,6 +485,15 @@ static int parse_object_mods(struct nb_parser *p, const struct nb_token *kw, str
 			continue;
 		if (nb_tok_is_kw(&t, "inverse")) {
 			object_invert(o);
+			continue;
+		}
+		if ((rc = parse_clip_mod(p, &t, o, &hit)))
+			return rc;
+		if (hit)
+			continue;
+		if (nb_tok_is_kw(&t, "material")) {
+			if ((rc = parse_object_material(p, &t, o)))
+				return rc;
 			continue;
 		}
 		if (nb_tok_is_kw(&t, "light_source"))
@@ -479,6 +665,209 @@ static int torus_params(struct nb_parser *p, const struct nb_token *kw, struct n
 	return rc;
 }
 
+static int quadric_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
+{
+	int rc = nb_expr_vector(p, &o->u.quadric.sq);
+	if (rc || (rc = nb_grammar_comma(p)) || (rc = nb_expr_vector(p, &o->u.quadric.mixed)) ||
+	    (rc = nb_grammar_comma(p)) || (rc = nb_expr_vector(p, &o->u.quadric.lin)) ||
+	    (rc = nb_grammar_comma(p)))
+		return rc;
+	return nb_expr_float(p, &o->u.quadric.k);
+}
+
+/* `n, <p1>, ...` with n >= min: n + 1 slots (room for POV-Ray's closing point). */
+static int point_count(struct nb_parser *p, const struct nb_token *kw, int min, const char *msg, int *n)
+{
+	double v;
+	int rc = nb_expr_float(p, &v);
+	if (rc)
+		return rc;
+	*n = v > 1e6 ? 1000000 : v < 0 ? 0 : (int)v;
+	if (*n < min)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "%s", msg);
+	return NB_OK;
+}
+
+static int same3(nb_vec3 a, nb_vec3 b)
+{
+	return fabs(a.x - b.x) < NB_GRAMMAR_EPSILON && fabs(a.y - b.y) < NB_GRAMMAR_EPSILON &&
+	       fabs(a.z - b.z) < NB_GRAMMAR_EPSILON;
+}
+
+/* POV-Ray's Compute_Polygon: a frame (o; u, v, w) of the points' plane from the first
+ * point, the first point apart from it and the first point off that line; the points'
+ * (u, v) coordinates are kept and the frame becomes the object's transform. Colinear or
+ * non-planar points make a degenerate polygon, which POV-Ray ignores without a message. */
+static int polygon_project(struct nb_parser *p, struct nb_object *o, const nb_vec3 *pts, int n)
+{
+	nb_vec3 org = pts[0], u = nb_v3(0, 0, 0), v = u, w = u;
+	int i, degenerate = 0;
+	for (i = 1; i < n; i++) {
+		u = nb_v3_sub(pts[i], org);
+		if (nb_v3_dot(u, u) > NB_GRAMMAR_EPSILON)
+			break;
+	}
+	degenerate |= i == n;
+	for (i++; i < n; i++) {
+		v = nb_v3_sub(pts[i], org);
+		w = nb_v3_cross(u, v);
+		if (nb_v3_dot(v, v) > NB_GRAMMAR_EPSILON && nb_v3_dot(w, w) > NB_GRAMMAR_EPSILON)
+			break;
+	}
+	degenerate |= i >= n;
+	u = nb_v3_norm(nb_v3_cross(v, w));
+	v = nb_v3_norm(nb_v3_cross(w, u));
+	w = nb_v3_norm(w);
+	double (*q)[2] = nb_arena_alloc(p->arena, (size_t)n * sizeof *q);
+	struct nb_transform *t = nb_arena_alloc(p->arena, sizeof *t);
+	if (!q || !t)
+		return nb_grammar_nomem(p);
+	for (i = 0; i < n; i++) {
+		nb_vec3 d = nb_v3_sub(pts[i], org);
+		if (fabs(nb_v3_dot(d, w)) > 1e-10)
+			degenerate = 1;
+		q[i][0] = nb_v3_dot(d, u);
+		q[i][1] = nb_v3_dot(d, v);
+	}
+	double m[12] = {u.x, u.y, u.z, v.x, v.y, v.z, w.x, w.y, w.z, org.x, org.y, org.z};
+	if (degenerate || nb_transform_matrix(t, m) != 0) {
+		o->u.polygon.n = 0;
+		o->u.polygon.pts = q;
+		return NB_OK;
+	}
+	o->u.polygon.pts = q;
+	o->u.polygon.n = n;
+	o->trans = t;
+	return NB_OK;
+}
+
+static int polygon_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
+{
+	int n, rc = point_count(p, kw, 3, "Polygon needs at least three points.", &n);
+	if (rc)
+		return rc;
+	nb_vec3 *pts = nb_arena_alloc(p->arena, (size_t)(n + 1) * sizeof *pts);
+	if (!pts)
+		return nb_grammar_nomem(p);
+	for (int i = 0; i < n; i++)
+		if ((rc = nb_grammar_comma(p)) || (rc = nb_expr_vector(p, &pts[i])))
+			return rc;
+	/* A point (almost) equal to the current sub-polygon's first point closes it and the
+	 * next point starts another; when the last point does not close one, POV-Ray closes
+	 * the last sub-polygon with its first point. */
+	nb_vec3 first = pts[0];
+	int closed = 0;
+	for (int i = 1; i < n; i++) {
+		closed = same3(first, pts[i]);
+		if (closed && ++i < n)
+			first = pts[i];
+	}
+	if (!closed) {
+		nb_parser_warning(p, NULL, "Polygon not closed. Closing it.");
+		pts[n++] = first;
+	}
+	return polygon_project(p, o, pts, n);
+}
+
+static int prism_keywords(struct nb_parser *p, struct nb_object *o)
+{
+	static const char *const splines[] = {"linear_spline", "quadratic_spline", "cubic_spline",
+					      "bezier_spline"};
+	for (;;) {
+		struct nb_token t;
+		int rc = nb_parser_next(p, &t), hit = 0;
+		if (rc)
+			return rc;
+		for (int i = 0; i < 4; i++)
+			if (nb_tok_is_kw(&t, splines[i])) {
+				o->u.prism.spline = i;
+				hit = 1;
+			}
+		if (nb_tok_is_kw(&t, "linear_sweep") || nb_tok_is_kw(&t, "conic_sweep")) {
+			o->u.prism.sweep = nb_tok_is_kw(&t, "conic_sweep");
+			hit = 1;
+		}
+		if (!hit) {
+			nb_parser_unget(p, &t);
+			return NB_OK;
+		}
+	}
+}
+
+/* Whether the curve is closed as POV-Ray's Parse_Prism decides it: each sub-curve must come
+ * back to its first point (point 0 for linear splines, 1 for quadratic and cubic ones,
+ * after which the control points are skipped); a Bezier curve's segments must join.
+ * *first is the index of the last sub-curve's first point. */
+static int prism_closed(int sp, double (*pts)[2], int n, int *first)
+{
+	int closed = 0, i = sp == 0 ? 1 : 2;
+	*first = sp == 0 ? 0 : 1;
+	if (sp == 3) {
+		for (i = 0; i < n; i += 4) {
+			const double *q = pts[(i - 1 + n) % n];
+			if (fabs(pts[i][0] - q[0]) > NB_GRAMMAR_EPSILON || fabs(pts[i][1] - q[1]) > NB_GRAMMAR_EPSILON)
+				return 0;
+		}
+		return 1;
+	}
+	for (; i < n; i++) {
+		const double *f = pts[*first];
+		closed = fabs(f[0] - pts[i][0]) < NB_GRAMMAR_EPSILON && fabs(f[1] - pts[i][1]) < NB_GRAMMAR_EPSILON;
+		if (closed) {
+			i += sp == 0 ? 1 : sp == 1 ? 2 : 3;
+			if (i < n)
+				*first = i;
+		}
+	}
+	return closed;
+}
+
+/* POV-Ray's Parse_Prism: splines and sweeps, heights (sorted), the point count with its
+ * per-spline minimum, 2-D points, `open`; an open linear curve is closed with a warning. */
+static int prism_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
+{
+	static const int min_points[] = {3, 5, 6, 0};
+	static const char *const min_msg[] = {
+		"Prism with linear splines must have at least three points.",
+		"Prism with quadratic splines must have at least five points.",
+		"Prism with cubic splines must have at least six points.", ""};
+	double h1, h2;
+	int n, first, rc = prism_keywords(p, o);
+	if (rc || (rc = nb_expr_float(p, &h1)) || (rc = nb_grammar_comma(p)) ||
+	    (rc = nb_expr_float(p, &h2)) || (rc = nb_grammar_comma(p)))
+		return rc;
+	o->u.prism.height1 = fmin(h1, h2);
+	o->u.prism.height2 = fmax(h1, h2);
+	int sp = o->u.prism.spline;
+	if ((rc = point_count(p, kw, min_points[sp], min_msg[sp], &n)))
+		return rc;
+	if (sp == 3 && (n & 3) != 0)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Prism with Bezier splines must have four points per segment.");
+	double (*pts)[2] = nb_arena_alloc(p->arena, (size_t)(n + 1) * sizeof *pts);
+	if (!pts)
+		return nb_grammar_nomem(p);
+	for (int i = 0; i < n; i++)
+		if ((rc = nb_grammar_comma(p)) || (rc = nb_expr_vector_n(p, 2, pts[i])))
+			return rc;
+	if ((rc = parse_open(p, &o->u.prism.open)))
+		return rc;
+	int closed = prism_closed(sp, pts, n, &first);
+	if (!closed && sp == 0) {
+		nb_parser_warning(p, NULL, "Linear prism not closed. Closing it.");
+		pts[n][0] = pts[first][0];
+		pts[n][1] = pts[first][1];
+		n++;
+	} else if (!closed) {
+		nb_parser_warning(p, NULL, "Prism not closed. Ignoring it.");
+	}
+	o->u.prism.pts = pts;
+	o->u.prism.n = n;
+	const char *msg;
+	if (nb_prism_setup(o, p->arena, !closed && sp != 0, &msg) != 0)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "%s", msg);
+	return NB_OK;
+}
+
 typedef int (*params_fn)(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 
 static int parse_primitive(struct nb_parser *p, const struct nb_token *kw, enum nb_shape_kind kind,
@@ -579,6 +968,9 @@ static int parse_shape_kw(struct nb_parser *p, const struct nb_token *t, struct 
 		{ "cone", NB_SHAPE_CONE, cone_params },
 		{ "disc", NB_SHAPE_DISC, disc_params },
 		{ "torus", NB_SHAPE_TORUS, torus_params },
+		{ "quadric", NB_SHAPE_QUADRIC, quadric_params },
+		{ "polygon", NB_SHAPE_POLYGON, polygon_params },
+		{ "prism", NB_SHAPE_PRISM, prism_params },
 	};
 	*hit = 1;
 	for (size_t i = 0; i < sizeof prims / sizeof prims[0]; i++)
@@ -650,18 +1042,36 @@ static void post_process(struct nb_grammar_object *o, const struct nb_grammar_ob
 			post_process(gobj(ob->u.csg.children[i]), o);
 }
 
+/* Whether Link_To_Frame drops a top-level object's bounding test: POV-Ray keeps it only
+ * for CSG (and poly, text, and quadrics whose bounds it could not compute, which here
+ * means the unclipped ones). */
+static int bound_removable(const struct nb_object *o)
+{
+	if (is_csg(o))
+		return 0;
+	return o->kind != NB_SHAPE_QUADRIC || o->n_clip > 0;
+}
+
 /* POV-Ray's Link_To_Frame: a top-level union is replaced by its children (recursively)
- * unless `split_union off`; a union left whole casts no shadow when no child does. */
+ * unless `split_union off`, or it is clipped or bounded (POV-Ray's Split_Unions option is
+ * off by default); a union left whole casts no shadow when no child does. A primitive's
+ * bounding test is dropped, its bounding box kept. */
 static int link_object(struct nb_parser *p, struct nb_grammar_object *o)
 {
 	struct nb_object *ob = &o->obj;
+	if (ob->n_bound > 0 && bound_removable(ob)) {
+		ob->bound_bbox_only = 1;
+		nb_parser_warning(p, NULL, "Unnecessary bounding object removed.");
+	}
 	if (ob->kind == NB_SHAPE_UNION) {
 		int all_no_shadow = 1;
 		for (int i = 0; i < ob->u.csg.n; i++)
 			all_no_shadow &= ob->u.csg.children[i]->no_shadow != 0;
 		if (all_no_shadow)
 			ob->no_shadow = 1;
-		if (o->split_union) {
+		if (ob->n_bound > 0 && ob->n_clip == 0 && o->split_union)
+			nb_parser_warning(p, NULL, "CSG union unnecessarily bounded.");
+		if (o->split_union && ob->n_clip == 0 && ob->n_bound == 0) {
 			for (int i = 0; i < ob->u.csg.n; i++) {
 				int rc = link_object(p, gobj(ob->u.csg.children[i]));
 				if (rc)
@@ -814,6 +1224,13 @@ static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct
 			return nb_grammar_nomem(p);
 		rc = nb_grammar_parse_transform(p, t, tr);
 		out->ptr = tr;
+	} else if (nb_tok_is_kw(t, "material")) {
+		struct nb_grammar_material *m = nb_arena_alloc(p->arena, sizeof *m);
+		out->kind = NB_VAL_MATERIAL;
+		if (!m)
+			return nb_grammar_nomem(p);
+		rc = parse_material(p, t, m);
+		out->ptr = m;
 	} else if (nb_tok_is_kw(t, "function")) { /* user functions: parse_function.c */
 		out->kind = NB_VAL_FUNCTION;
 		rc = nb_function_parse(p, t, (struct nb_sdl_function **)&out->ptr);
@@ -823,6 +1240,20 @@ static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct
 		*hit = 0;
 	}
 	return rc;
+}
+
+static struct nb_grammar_material *material_copy(struct nb_parser *p, const struct nb_grammar_material *src,
+						 int *rc)
+{
+	struct nb_grammar_material *m = nb_arena_alloc(p->arena, sizeof *m);
+	*rc = NB_OK;
+	if (!m)
+		return NULL;
+	if (src->texture && !(m->texture = nb_grammar_texture_copy(p, src->texture, rc)))
+		return NULL;
+	if (src->interior && !(m->interior = nb_grammar_interior_copy(p, src->interior, rc)))
+		return NULL;
+	return m;
 }
 
 /* `#declare B = A` copies A, whatever kind of scene value it holds. */
@@ -844,6 +1275,7 @@ static int declare_copy(struct nb_parser *p, const struct nb_value *v, struct nb
 	case NB_VAL_INTERIOR: out->ptr = nb_grammar_interior_copy(p, v->ptr, &rc); break;
 	case NB_VAL_CAMERA: out->ptr = nb_arena_dup(p->arena, v->ptr, sizeof(struct nb_camera_decl)); break;
 	case NB_VAL_TRANSFORM: out->ptr = nb_arena_dup(p->arena, v->ptr, sizeof(struct nb_transform)); break;
+	case NB_VAL_MATERIAL: out->ptr = material_copy(p, v->ptr, &rc); break;
 	default: *hit = 0; return NB_OK;
 	}
 	if (rc)
