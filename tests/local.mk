@@ -5,3 +5,4 @@ include tests/io.mk
 include tests/cli.mk
 include tests/pov.mk
 EXTRA_DIST += tests/tap.h
+include tests/light.mk

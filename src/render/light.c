@@ -1,38 +1,94 @@
 /* light.c: light sources as POV-Ray 3.7 computes them: the direction and distance to a
- * light, spotlight and fade attenuation (Attenuate_Light), and the shadow rays that filter
- * light through transparent objects (TracePointLightShadowRay, ComputeShadowColour). */
+ * light (ComputeOneWhiteLightRay), spotlight, cylinder and fade attenuation
+ * (Attenuate_Light), and the shadow rays that filter light through transparent objects
+ * (TracePointLightShadowRay, ComputeShadowColour), one per point light and POV-Ray's
+ * adaptive grid of them per area light (TraceAreaLightShadowRay). */
 #include "render/render_int.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "render/pigment.h"
+
+/* Area-light grid points remembered per shadow test; larger grids recompute shared corners
+ * (the result is the same: jitter is a function of the point, not of the call order). */
+#define AREA_CACHE 1156
+/* POV-Ray subdivides a grid cell when neighbouring corners differ by more than this (sum of
+ * the absolute channel differences). */
+#define AREA_COLOUR_DISTANCE 0.1
 
 static struct nb_rgb rgb_mul(struct nb_rgb a, struct nb_rgb b)
 {
 	return nb_rgb_make(a.r * b.r, a.g * b.g, a.b * b.b);
 }
+static struct nb_rgb rgb_scale(struct nb_rgb a, double s)
+{
+	return nb_rgb_make(a.r * s, a.g * s, a.b * s);
+}
 static int rgb_near_zero(struct nb_rgb c)
 {
 	return fabs(c.r) < NB_EPSILON && fabs(c.g) < NB_EPSILON && fabs(c.b) < NB_EPSILON;
 }
-
-/* Unit direction from p towards the light and the length of the shadow ray; returns 0 when
- * there is no direction. A parallel light shines along point_at - location everywhere; its
- * shadow ray ends at the plane through the light perpendicular to that direction (POV-Ray
- * 3.7's ComputeOneWhiteLightRay), so objects behind that plane cast no shadow. */
-int nb_light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *depth)
+static double rgb_distance(struct nb_rgb a, struct nb_rgb b)
 {
-	nb_vec3 to = nb_v3_sub(light->location, p);
-	*depth = nb_v3_len(to);
-	if (!(*depth > 0.0))
-		return 0; /* a surface point exactly at the light has no direction to it */
-	*dir = nb_v3_scale(to, 1.0 / *depth);
-	if (light->kind == NB_LIGHT_PARALLEL) {
-		nb_vec3 axis = nb_v3_norm(nb_v3_sub(light->point_at, light->location));
-		*depth *= -nb_v3_dot(axis, *dir);
-		*dir = nb_v3_neg(axis);
+	return fabs(a.r - b.r) + fabs(a.g - b.g) + fabs(a.b - b.b);
+}
+
+static int is_parallel(const struct nb_light *light)
+{
+	return light->kind == NB_LIGHT_PARALLEL || light->parallel;
+}
+
+/* POV-Ray's Light->Direction: the unit axis from the light towards point_at. */
+static nb_vec3 light_axis(const struct nb_light *light)
+{
+	nb_vec3 d = nb_v3_sub(light->point_at, light->location);
+	double len = nb_v3_len(d);
+	return len > NB_EPSILON ? nb_v3_scale(d, 1.0 / len) : d;
+}
+
+int nb_light_ray_offset(const struct nb_light *light, nb_vec3 p, nb_vec3 offset, nb_vec3 *dir,
+			double *depth)
+{
+	nb_vec3 centre = nb_v3_add(light->location, offset);
+	if (light->kind == NB_LIGHT_CYLINDER) {
+		/* A cylinder's rays run along its axis; the shadow ray ends at the plane through
+		 * the light's centre, so its length is the projection onto the axis. */
+		nb_vec3 d = nb_v3_sub(centre, light->point_at);
+		double len = nb_v3_len(d);
+		if (!(len > 0.0))
+			return 0;
+		*dir = nb_v3_scale(d, 1.0 / len);
+		*depth = nb_v3_dot(nb_v3_sub(centre, p), *dir);
+	} else {
+		nb_vec3 to = nb_v3_sub(centre, p);
+		*depth = nb_v3_len(to);
+		if (!(*depth > 0.0))
+			return 0; /* a surface point exactly at the light has no direction to it */
+		*dir = nb_v3_scale(to, 1.0 / *depth);
+	}
+	if (is_parallel(light)) {
+		/* Parallel rays end at the plane through the light perpendicular to them, so
+		 * objects behind that plane cast no shadow. An area light's samples each shine
+		 * from their own point towards point_at. */
+		nb_vec3 axis = light->area ? nb_v3_norm(nb_v3_sub(centre, light->point_at))
+					   : nb_v3_neg(light_axis(light));
+		*depth *= nb_v3_dot(axis, *dir);
+		*dir = axis;
 	}
 	return 1;
+}
+
+/* Unit direction from p towards the light and the length of the shadow ray; returns 0 when
+ * there is no direction, and for a cylinder light when p lies outside its beam (behind the
+ * light or farther than `falloff` from the axis), which gives a shadowless cylinder its
+ * edge; the soft part of the beam is applied with the shadow (nb_light_beam). */
+int nb_light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *depth)
+{
+	if (light->kind == NB_LIGHT_CYLINDER && nb_light_beam(light, p) <= 0.0)
+		return 0;
+	return nb_light_ray_offset(light, p, nb_v3(0, 0, 0), dir, depth);
 }
 
 /* 0 below low, 1 above high, a smooth cubic in between (POV-Ray's cubic_spline). */
@@ -46,15 +102,37 @@ static double cubic_spline(double low, double high, double pos)
 	return (3.0 - 2.0 * pos) * pos * pos;
 }
 
+/* The cylinder light's cross-section at p (Attenuate_Light's CYLINDER_SOURCE case): 0
+ * behind the light or beyond `falloff` from the axis, (1 - r/falloff)^tightness inside,
+ * smoothed to 0 between `radius` and `falloff`. 1 for every other kind. */
+double nb_light_beam(const struct nb_light *light, nb_vec3 p)
+{
+	if (light->kind != NB_LIGHT_CYLINDER)
+		return 1.0;
+	nb_vec3 axis = light_axis(light);
+	nb_vec3 v = nb_v3_sub(p, light->location);
+	double k = nb_v3_dot(v, axis);
+	if (!(k > 0.0))
+		return 0.0;
+	double len = nb_v3_len(nb_v3_madd(v, axis, -k));
+	if (!(len < light->falloff))
+		return 0.0;
+	double dist = 1.0 - len / light->falloff;
+	double att = pow(dist, light->tightness);
+	if (light->radius > 0.0 && len > light->radius)
+		att *= cubic_spline(0.0, 1.0 - light->radius / light->falloff, dist);
+	return att;
+}
+
 /* Spotlight cone and distance fade (POV-Ray's Attenuate_Light). The spot's radius and
  * falloff are half-angles in degrees; fade uses POV-Ray's formula with its factor 2, so a
- * light is at full strength at fade_distance, not at the light. */
+ * light is at full strength at fade_distance, not at the light. A parallel spotlight's rays
+ * all run along its axis, so its cone never dims it (as in POV-Ray). */
 double nb_light_attenuation(const struct nb_light *light, nb_vec3 dir, double depth)
 {
 	double att = 1.0;
 	if (light->kind == NB_LIGHT_SPOT) {
-		nb_vec3 axis = nb_v3_norm(nb_v3_sub(light->point_at, light->location));
-		double c = nb_v3_dot(dir, axis);
+		double c = nb_v3_dot(dir, light_axis(light));
 		if (depth > 0.0)
 			c = -c;
 		if (c <= 0.0)
@@ -87,6 +165,155 @@ struct nb_rgb nb_interior_fade(const struct nb_interior *in, double dist)
 	double k = 1.0 + pow(dist / in->fade_distance, in->fade_power);
 	return nb_rgb_make(fc.r + (1.0 - fc.r) / k, fc.g + (1.0 - fc.g) / k, fc.b + (1.0 - fc.b) / k);
 }
+
+/* ---- area lights ---- */
+
+void nb_light_area_axes(const struct nb_light *light, nb_vec3 p, nb_vec3 *a1, nb_vec3 *a2)
+{
+	*a1 = light->axis1;
+	*a2 = light->axis2;
+	if (!light->orient)
+		return;
+	nb_vec3 dir;
+	double depth;
+	if (!nb_light_ray_offset(light, p, nb_v3(0, 0, 0), &dir, &depth))
+		return;
+	/* Turned to face p: axis1 across the ray (crossed with z, or with y when the ray is
+	 * nearly along z), axis2 across both; both get axis1's length, so the light is square. */
+	double len = nb_v3_len(light->axis1);
+	nb_vec3 helper = fabs(fabs(dir.z) - 1.0) < 0.01 ? nb_v3(0, 1, 0) : nb_v3(0, 0, 1);
+	nb_vec3 u = nb_v3_norm(nb_v3_cross(dir, helper));
+	nb_vec3 v = nb_v3_norm(nb_v3_cross(dir, u));
+	*a1 = nb_v3_scale(u, len);
+	*a2 = nb_v3_scale(v, len);
+}
+
+nb_vec3 nb_light_area_offset(const struct nb_light *light, nb_vec3 a1, nb_vec3 a2, double u, double v)
+{
+	/* POV-Ray 3.7.0 makes every oriented light circular (measured: `orient` renders as
+	 * `orient circular`, for square and oblong grids alike). */
+	if (light->circular || light->orient) {
+		/* The square grid is pushed out onto circles: each ring of the grid (its
+		 * Chebyshev radius) becomes a circle of that radius. POV-Ray's 0.001 keeps the
+		 * centre point away from 0/0. */
+		u = u / (light->size1 - 1) - 0.5 + 0.001;
+		v = v / (light->size2 - 1) - 0.5 + 0.001;
+		double k = fmax(fabs(u), fabs(v)) / sqrt(u * u + v * v);
+		return nb_v3_add(nb_v3_scale(a1, u * k), nb_v3_scale(a2, v * k));
+	}
+	nb_vec3 o = nb_v3(0, 0, 0);
+	if (light->size1 > 1)
+		o = nb_v3_scale(a1, u / (light->size1 - 1) - 0.5);
+	if (light->size2 > 1)
+		o = nb_v3_add(o, nb_v3_scale(a2, v / (light->size2 - 1) - 0.5));
+	return o;
+}
+
+/* A number in [0, 1) from the point, the grid point and the dimension: jitter depends only
+ * on what is being sampled, so threads and tile order do not change the image. */
+static double jitter_random(nb_vec3 p, int u, int v, int dim)
+{
+	uint64_t h = 0x9e3779b97f4a7c15u ^ ((uint64_t)(uint32_t)u << 32) ^ (uint32_t)v;
+	double c[3] = { p.x, p.y, p.z };
+	for (int i = 0; i < 3; i++) {
+		uint64_t bits;
+		memcpy(&bits, &c[i], sizeof bits);
+		h ^= bits + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
+	}
+	h ^= (uint64_t)dim * 0xbf58476d1ce4e5b9u;
+	/* splitmix64 finaliser */
+	h ^= h >> 30;
+	h *= 0xbf58476d1ce4e5b9u;
+	h ^= h >> 27;
+	h *= 0x94d049bb133111ebu;
+	h ^= h >> 31;
+	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
+}
+
+nb_vec3 nb_light_area_sample(const struct nb_light *light, nb_vec3 p, nb_vec3 a1, nb_vec3 a2, int u, int v)
+{
+	double ju = u, jv = v;
+	if (light->jitter) {
+		ju += jitter_random(p, u, v, 0) - 0.5;
+		jv += jitter_random(p, u, v, 1) - 0.5;
+	}
+	return nb_light_area_offset(light, a1, a2, ju, jv);
+}
+
+struct grid_point {
+	struct nb_rgb c;
+	int valid;
+};
+
+struct area_walk {
+	struct nb_tracer *t;
+	const struct nb_path *eye;
+	const struct nb_light *light;
+	nb_vec3 p, a1, a2;
+	struct nb_rgb lc;          /* unshadowed light arriving at p */
+	struct grid_point *cache;  /* size1 x size2, or NULL */
+};
+
+static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 dir,
+			  double depth, struct nb_rgb *light);
+
+static struct nb_rgb area_point(struct area_walk *w, int u, int v)
+{
+	struct grid_point *g = w->cache ? &w->cache[u * w->light->size2 + v] : NULL;
+	if (g && g->valid)
+		return g->c;
+	struct nb_rgb c = w->lc;
+	nb_vec3 off = nb_light_area_sample(w->light, w->p, w->a1, w->a2, u, v), dir;
+	double depth;
+	if (nb_light_ray_offset(w->light, w->p, off, &dir, &depth))
+		filter_shadow(w->t, w->eye, w->p, dir, depth, &c);
+	if (g) {
+		g->c = c;
+		g->valid = 1;
+	}
+	return c;
+}
+
+/* POV-Ray's TraceAreaLightSubsetShadowRay: the corners of the cell (u1,v1)-(u2,v2) first;
+ * the cell is split in four (the middle row and column shared when the cell is odd) while
+ * the level is below `adaptive` or neighbouring corners differ, and the result is the
+ * average of the four quarters (or corners). */
+static struct nb_rgb area_cell(struct area_walk *w, int u1, int v1, int u2, int v2, int level)
+{
+	struct nb_rgb c[4] = { area_point(w, u1, v1), area_point(w, u2, v1), area_point(w, u1, v2),
+			       area_point(w, u2, v2) };
+	if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+	    (level < w->light->adaptive || rgb_distance(c[0], c[1]) > AREA_COLOUR_DISTANCE ||
+	     rgb_distance(c[1], c[3]) > AREA_COLOUR_DISTANCE ||
+	     rgb_distance(c[3], c[2]) > AREA_COLOUR_DISTANCE ||
+	     rgb_distance(c[2], c[0]) > AREA_COLOUR_DISTANCE)) {
+		int ulo = (u1 + u2) / 2, uhi = (u1 + u2 + 1) / 2; /* floor and ceil, both >= 0 */
+		int vlo = (v1 + v2) / 2, vhi = (v1 + v2 + 1) / 2;
+		c[0] = area_cell(w, u1, v1, ulo, vlo, level + 1);
+		c[1] = area_cell(w, uhi, v1, u2, vlo, level + 1);
+		c[2] = area_cell(w, u1, vhi, ulo, v2, level + 1);
+		c[3] = area_cell(w, uhi, vhi, u2, v2, level + 1);
+	}
+	return nb_rgb_make(0.25 * (c[0].r + c[1].r + c[2].r + c[3].r),
+			   0.25 * (c[0].g + c[1].g + c[2].g + c[3].g),
+			   0.25 * (c[0].b + c[1].b + c[2].b + c[3].b));
+}
+
+static void area_shadow(struct nb_tracer *t, const struct nb_path *eye, const struct nb_light *light,
+			nb_vec3 p, struct nb_rgb *lc)
+{
+	struct grid_point cache[AREA_CACHE];
+	struct area_walk w = { t, eye, light, p, {0, 0, 0}, {0, 0, 0}, *lc, NULL };
+	long n = (long)light->size1 * light->size2;
+	if (n <= AREA_CACHE) {
+		memset(cache, 0, (size_t)n * sizeof cache[0]);
+		w.cache = cache;
+	}
+	nb_light_area_axes(light, p, &w.a1, &w.a2);
+	*lc = area_cell(&w, 0, 0, light->size1 - 1, light->size2 - 1, 0);
+}
+
+/* ---- shadow rays ---- */
 
 /* Filters *light by everything between p and the light. The shadow ray walks from surface to
  * surface: each surface multiplies the light by what its pigment lets through (rgb*filter +
@@ -123,10 +350,37 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, nb_vec
 	}
 }
 
-
 void nb_light_shadow(struct nb_tracer *t, const struct nb_path *eye, const struct nb_light *light,
 		     nb_vec3 p, nb_vec3 dir, double depth, struct nb_rgb *lc)
 {
-	(void)light;
-	filter_shadow(t, eye, p, dir, depth, lc);
+	if (light->kind == NB_LIGHT_CYLINDER) {
+		*lc = rgb_scale(*lc, nb_light_beam(light, p));
+		if (rgb_near_zero(*lc))
+			return;
+	}
+	if (light->area)
+		area_shadow(t, eye, light, p, lc);
+	else
+		filter_shadow(t, eye, p, dir, depth, lc);
+}
+
+/* ---- area_illumination ---- */
+
+int nb_light_lightlet(const struct nb_light *light, nb_vec3 p, int i, nb_vec3 *dir, double *depth,
+		      double *weight)
+{
+	nb_vec3 a1, a2;
+	int u = i % light->size1, v = i / light->size1;
+	double ju = u, jv = v;
+	nb_light_area_axes(light, p, &a1, &a2);
+	if (light->jitter) {
+		/* POV-Ray draws fresh jitter for the lightlets; so does nimbus (dimensions 2, 3). */
+		ju += jitter_random(p, u, v, 2) - 0.5;
+		jv += jitter_random(p, u, v, 3) - 0.5;
+	}
+	if (!nb_light_ray_offset(light, p, nb_light_area_offset(light, a1, a2, ju, jv), dir, depth))
+		return 0;
+	*weight = nb_light_attenuation(light, *dir, *depth) * nb_light_beam(light, p) /
+		  ((double)light->size1 * light->size2);
+	return 1;
 }

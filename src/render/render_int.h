@@ -115,10 +115,18 @@ struct nb_interior_ref nb_interior_of(const struct nb_object *obj);
 /* ---- light.c ---- */
 
 /* Unit direction from p towards the light (its centre for area lights) and the length of
- * the shadow ray; returns 0 when there is no direction. */
+ * the shadow ray; returns 0 when there is no direction (and, for a cylinder light, when p is
+ * outside its beam). Parallel lights, `parallel` spots and cylinders shine along their axis. */
 int nb_light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *depth);
-/* Spotlight/cylinder cone and distance fade along `dir` at `depth` (Attenuate_Light). */
+/* The same towards the light's centre moved by `offset` (POV-Ray's ComputeOneWhiteLightRay
+ * with jitter): area-light samples. */
+int nb_light_ray_offset(const struct nb_light *light, nb_vec3 p, nb_vec3 offset, nb_vec3 *dir,
+			double *depth);
+/* Spotlight cone and distance fade along `dir` at `depth` (Attenuate_Light). */
 double nb_light_attenuation(const struct nb_light *light, nb_vec3 dir, double depth);
+/* A cylinder light's cross-section at p (the part of Attenuate_Light that depends on where
+ * p is, not on dir/depth): in [0, 1]; 1 for every other kind. nb_light_shadow applies it. */
+double nb_light_beam(const struct nb_light *light, nb_vec3 p);
 /* Filters *lc, the unshadowed light from `light` arriving at p along dir/depth (from
  * nb_light_ray), by what lies between: one shadow ray for point-like lights, POV-Ray's
  * grid of shadow rays (adaptive, jittered, circular, oriented) for area lights. The shadow
@@ -127,6 +135,25 @@ void nb_light_shadow(struct nb_tracer *t, const struct nb_path *eye, const struc
 		     nb_vec3 p, nb_vec3 dir, double depth, struct nb_rgb *lc);
 /* Colour change of light crossing an interior over `dist` (fade_distance/power/color). */
 struct nb_rgb nb_interior_fade(const struct nb_interior *in, double dist);
+
+/* Area-light geometry. The axes as seen from p: axis1/axis2, or with `orient` turned to
+ * face p (both of axis1's length). */
+void nb_light_area_axes(const struct nb_light *light, nb_vec3 p, nb_vec3 *a1, nb_vec3 *a2);
+/* Offset from the centre of grid position (u, v), u in [0, size1-1] (fractional when
+ * jittered), along axes a1, a2: the rectangular grid spans -a/2..a/2; `circular` maps it
+ * onto a disc. */
+nb_vec3 nb_light_area_offset(const struct nb_light *light, nb_vec3 a1, nb_vec3 a2, double u, double v);
+/* The offset of grid point (u, v) as the shadow test at p samples it (jittered when the
+ * light has `jitter`, by a hash of p and (u, v): deterministic). */
+nb_vec3 nb_light_area_sample(const struct nb_light *light, nb_vec3 p, nb_vec3 a1, nb_vec3 a2, int u, int v);
+/* area_illumination (POV-Ray's ComputeFullAreaDiffuseLight): lightlet i of size1*size2
+ * (u = i % size1, v = i / size1) seen from p: its direction and depth, and *weight, the
+ * fraction of the light's colour it brings (its own attenuation / (size1*size2)). Returns 0
+ * when it has no direction. The shader adds diffuse and highlights per lightlet, each with
+ * its own back-face test, using the light colour shadowed once by nb_light_shadow (with
+ * no attenuation applied before). */
+int nb_light_lightlet(const struct nb_light *light, nb_vec3 p, int i, nb_vec3 *dir, double *depth,
+		      double *weight);
 
 /* ---- shade.c ---- */
 

@@ -230,13 +230,19 @@ struct nb_light {
 	int area;
 	nb_vec3 axis1, axis2;
 	int size1, size2;
-	int adaptive;         /* default 0 */
+	int adaptive;         /* POV-Ray's default 100: every grid point is sampled */
 	int jitter;
 	int circular;
 	int orient;
 	int area_illumination;
 
-	struct nb_object *looks_like;  /* drawn at the light, no_shadow, moved with it */
+	/* looks_like { object }: drawn at the light, no_shadow. The object is kept as parsed
+	 * and only read (copies of the light share it), and `looks_like_trans` says where it
+	 * goes: the translation to the light's location when looks_like was read, then every
+	 * later transform of the light. When the light joins the scene the grammar adds a copy
+	 * of the object, moved by looks_like_trans, to the scene's objects. */
+	struct nb_object *looks_like;
+	struct nb_transform looks_like_trans;
 	struct nb_object *projected_through;
 };
 

@@ -23,8 +23,7 @@ static const char *const camera_types_unsupported[] = {
 };
 
 static const char *const light_unsupported[] = {
-	"adaptive", "area_illumination", "area_light", "circular", "color_map", "colour_map",
-	"cylinder", "jitter", "looks_like", "orient", "photons", "projected_through", NULL
+	"color_map", "colour_map", "photons", "projected_through", NULL
 };
 
 static const char *const settings_unsupported[] = {
@@ -508,6 +507,7 @@ int nb_grammar_parse_camera(struct nb_parser *p, const struct nb_token *kw, stru
 
 struct nb_light *nb_grammar_light_copy(struct nb_parser *p, const struct nb_light *src)
 {
+	/* The looks_like object is shared: it is only read until the light joins the scene. */
 	return nb_arena_dup(p->arena, src, sizeof *src);
 }
 
@@ -515,17 +515,25 @@ void nb_grammar_light_transform(struct nb_light *l, const struct nb_transform *t
 {
 	l->location = nb_transform_point(t, l->location);
 	l->point_at = nb_transform_point(t, l->point_at);
+	l->axis1 = nb_transform_direction(t, l->axis1);
+	l->axis2 = nb_transform_direction(t, l->axis2);
+	nb_transform_compose(&l->looks_like_trans, &l->looks_like_trans, t);
 }
 
-static int light_spot_mod(struct nb_parser *p, const struct nb_token *t, struct nb_light *l, int parallel,
-			  int *hit)
+static int not_with(struct nb_parser *p, const struct nb_token *t)
+{
+	return nb_grammar_error(p, t, NB_ERR_PARSE, "Keyword '%s' cannot be used with standard light source.",
+				t->text);
+}
+
+static int light_spot_mod(struct nb_parser *p, const struct nb_token *t, struct nb_light *l, int *hit)
 {
 	double *dst = NULL;
+	int shaped = l->kind == NB_LIGHT_SPOT || l->kind == NB_LIGHT_CYLINDER;
 	*hit = 1;
 	if (nb_tok_is_kw(t, "point_at")) {
-		if (l->kind != NB_LIGHT_SPOT && !parallel)
-			return nb_grammar_error(p, t, NB_ERR_PARSE,
-						"Keyword 'point_at' cannot be used with standard light source.");
+		if (!shaped && !l->parallel)
+			return not_with(p, t);
 		return nb_expr_vector(p, &l->point_at);
 	}
 	if (nb_tok_is_kw(t, "radius"))
@@ -538,28 +546,131 @@ static int light_spot_mod(struct nb_parser *p, const struct nb_token *t, struct 
 		*hit = 0;
 		return NB_OK;
 	}
-	if (l->kind != NB_LIGHT_SPOT)
-		return nb_grammar_error(p, t, NB_ERR_PARSE, "Keyword '%s' cannot be used with standard light source.",
-					t->text);
+	if (!shaped)
+		return not_with(p, t);
 	return nb_expr_float(p, dst);
 }
 
-static int light_mod(struct nb_parser *p, const struct nb_token *t, struct nb_light *l, int *parallel,
-		     int *hit)
+/* POV-Ray's (int)Parse_Float() for a grid size, which must be at least 1. */
+static int area_size(struct nb_parser *p, const struct nb_token *kw, int *size)
+{
+	double v;
+	int rc = nb_expr_float(p, &v);
+	if (rc)
+		return rc;
+	if (!(v >= 1.0 && v < 1e6)) /* (int) of anything below 1 is 0 or a negative count */
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Area size must be greater than zero.");
+	*size = (int)v;
+	return NB_OK;
+}
+
+static int light_area_mod(struct nb_parser *p, const struct nb_token *t, struct nb_light *l, int *hit)
 {
 	double v;
 	int rc = NB_OK;
 	*hit = 1;
+	if (nb_tok_is_kw(t, "area_light")) {
+		l->area = 1;
+		if ((rc = nb_expr_vector(p, &l->axis1)) || (rc = nb_grammar_comma(p)) ||
+		    (rc = nb_expr_vector(p, &l->axis2)) || (rc = nb_grammar_comma(p)) ||
+		    (rc = area_size(p, t, &l->size1)) || (rc = nb_grammar_comma(p)))
+			return rc;
+		return area_size(p, t, &l->size2);
+	}
+	if (nb_tok_is_kw(t, "jitter")) {
+		l->jitter = 1;
+	} else if (nb_tok_is_kw(t, "orient")) {
+		l->orient = 1;
+		if (!l->area)
+			nb_parser_warning(p, t, "Orient only affects area_light");
+	} else if (nb_tok_is_kw(t, "circular")) {
+		l->circular = 1;
+		if (!l->area)
+			nb_parser_warning(p, t, "Circular only affects area_light");
+	} else if (nb_tok_is_kw(t, "area_illumination")) {
+		if ((rc = nb_grammar_allow_float(p, 1, &v)))
+			return rc;
+		l->area_illumination = v > 0;
+		if (!l->area)
+			nb_parser_warning(p, t, "Area_illumination only affects area_light");
+	} else if (nb_tok_is_kw(t, "adaptive")) {
+		if ((rc = nb_expr_float(p, &v)))
+			return rc;
+		/* (int) as POV-Ray; the level only counts up to the grid's depth anyway. */
+		l->adaptive = v > 1e6 ? 1000000 : v < -1e6 ? -1000000 : (int)v;
+	} else {
+		*hit = 0;
+	}
+	return rc;
+}
+
+/* looks_like { OBJECT transforms }: the object as parsed, placed at the light's current
+ * location; it moves with the light from here on (see struct nb_light). */
+static int light_looks_like(struct nb_parser *p, const struct nb_token *kw, struct nb_light *l)
+{
+	static const char *const not_objects[] = {
+		"pigment", "finish", "texture", "interior", "camera", "transform", "light_source", NULL
+	};
+	struct nb_token t;
+	struct nb_value v;
+	int rc;
+
+	if (l->looks_like)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Only one looks_like allowed per light_source.");
+	if ((rc = nb_grammar_begin(p, kw)) || (rc = nb_parser_next(p, &t)))
+		return rc;
+	if (nb_grammar_kw_in(&t, not_objects) || nb_tok_is_punct(&t, '}') ||
+	    (t.kind == NB_TOK_IDENT && t.value && t.value->kind != NB_VAL_OBJECT))
+		return nb_parser_expected(p, &t, "object");
+	if ((rc = nb_grammar_declare_value(p, &t, &v)))
+		return rc;
+	if (v.kind != NB_VAL_OBJECT || !v.ptr)
+		return nb_parser_expected(p, &t, "object");
+	l->looks_like = v.ptr;
+	l->looks_like->no_shadow = 1;
+	nb_transform_translate(&l->looks_like_trans, l->location);
+	for (;;) {
+		struct nb_transform tr;
+		int hit;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			return NB_OK;
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (!hit)
+			return nb_grammar_end_error(p, kw, &t);
+		nb_transform_compose(&l->looks_like_trans, &l->looks_like_trans, &tr);
+	}
+}
+
+static int light_mod(struct nb_parser *p, const struct nb_token *t, struct nb_light *l, int *hit)
+{
+	double v;
+	int rc = NB_OK;
+	*hit = 1;
+	/* POV-Ray keeps one light type: `shadowless` (a fill light) replaces spotlight or
+	 * cylinder, and a later spotlight or cylinder replaces shadowless. */
 	if (nb_tok_is_kw(t, "spotlight")) {
 		/* POV-Ray's defaults, reset whenever the keyword appears. */
 		l->kind = NB_LIGHT_SPOT;
+		l->shadowless = 0;
 		l->radius = 30;
 		l->falloff = 45;
 		l->tightness = 0;
+	} else if (nb_tok_is_kw(t, "cylinder")) {
+		/* World units; a cylinder light is always parallel. */
+		l->kind = NB_LIGHT_CYLINDER;
+		l->shadowless = 0;
+		l->radius = 0.75;
+		l->falloff = 1;
+		l->tightness = 0;
+		l->parallel = 1;
 	} else if (nb_tok_is_kw(t, "parallel")) {
-		*parallel = 1;
+		l->parallel = 1;
 	} else if (nb_tok_is_kw(t, "shadowless")) {
 		l->shadowless = 1;
+		l->kind = NB_LIGHT_POINT; /* a cylinder's `parallel` stays */
 	} else if (nb_tok_is_kw(t, "fade_distance")) {
 		rc = nb_expr_float(p, &l->fade_distance);
 	} else if (nb_tok_is_kw(t, "fade_power")) {
@@ -570,8 +681,12 @@ static int light_mod(struct nb_parser *p, const struct nb_token *t, struct nb_li
 	} else if (nb_tok_is_kw(t, "media_attenuation")) {
 		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
 			l->media_attenuation = v > 0;
+	} else if (nb_tok_is_kw(t, "looks_like")) {
+		rc = light_looks_like(p, t, l);
+	} else if ((rc = light_area_mod(p, t, l, hit)) || *hit) {
+		return rc;
 	} else {
-		return light_spot_mod(p, t, l, *parallel, hit);
+		return light_spot_mod(p, t, l, hit);
 	}
 	return rc;
 }
@@ -580,14 +695,18 @@ int nb_grammar_parse_light_body(struct nb_parser *p, const struct nb_token *kw, 
 {
 	struct nb_light *l = nb_arena_alloc(p->arena, sizeof *l);
 	struct nb_color c;
-	struct nb_token t, parallel_at = *kw;
-	int rc, parallel = 0;
+	struct nb_token t;
+	int rc;
 
 	if (!l)
 		return nb_grammar_nomem(p);
 	l->kind = NB_LIGHT_POINT;
 	l->point_at = nb_v3(0, 0, 1);
+	l->axis1 = nb_v3(0, 0, 1);
+	l->axis2 = nb_v3(0, 1, 0);
+	l->adaptive = 100;
 	l->media_interaction = 1;
+	nb_transform_identity(&l->looks_like_trans);
 	if ((rc = nb_expr_vector(p, &l->location)) || (rc = nb_grammar_comma(p)) ||
 	    (rc = nb_expr_color(p, &c)))
 		return rc;
@@ -599,9 +718,7 @@ int nb_grammar_parse_light_body(struct nb_parser *p, const struct nb_token *kw, 
 			return rc;
 		if (nb_tok_is_punct(&t, '}'))
 			break;
-		if (nb_tok_is_kw(&t, "parallel"))
-			parallel_at = t;
-		if ((rc = light_mod(p, &t, l, &parallel, &hit)))
+		if ((rc = light_mod(p, &t, l, &hit)))
 			return rc;
 		if (hit)
 			continue;
@@ -615,11 +732,14 @@ int nb_grammar_parse_light_body(struct nb_parser *p, const struct nb_token *kw, 
 			return nb_grammar_unsupported(p, &t);
 		return nb_grammar_end_error(p, kw, &t);
 	}
-	if (parallel) {
-		if (l->kind == NB_LIGHT_SPOT)
-			return nb_grammar_error(p, &parallel_at, NB_ERR_UNSUPPORTED,
-						"parallel spotlight is not supported yet");
+	if (l->circular && (l->size1 <= 1 || l->size2 <= 1))
+		return nb_grammar_error(p, &t, NB_ERR_PARSE,
+					"Circular area light must have more than 1 point per axis");
+	/* A plain point light made parallel is nimbus's parallel kind; spots and cylinders
+	 * keep their kind and the flag. */
+	if (l->parallel && l->kind == NB_LIGHT_POINT) {
 		l->kind = NB_LIGHT_PARALLEL;
+		l->parallel = 0;
 	}
 	*out = l;
 	return NB_OK;
