@@ -197,7 +197,8 @@ static void test_pigment_map_and_average(void)
 
 static void test_image_map(void)
 {
-	/* 2x2, row 0 at the top: red, green / blue, white with alpha 0.5 (premultiplied). */
+	/* 2x2, row 0 at the top: red, green / blue, grey 0.5 with alpha 0.5, as
+	 * nb_image_read_png returns file values (straight alpha, not decoded). */
 	float px[16] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 0.5f, 0.5f, 0.5f, 0.5f};
 	struct nb_image img = {2, 2, px, NULL};
 	struct nb_image_map im = {.image = &img};
@@ -207,8 +208,13 @@ static void test_image_map(void)
 	nb_image_map_eval(&im, nb_v3(0.25, 0.75, 9), &c);
 	color_near(c, rgb(1, 0, 0), 0, "planar: y up, z ignored (top left)");
 	nb_image_map_eval(&im, nb_v3(0.75, 0.25, 0), &c);
-	color_near(c, (struct nb_color){1, 1, 1, 0, 0.5}, 1e-7,
-		   "alpha becomes transmit, colour un-premultiplied");
+	const double g = pow((0.5 + 0.055) / 1.055, 2.4); /* sRGB decoding of 0.5 */
+	color_near(c, (struct nb_color){g, g, g, 0, 0.5}, 1e-7,
+		   "alpha becomes transmit, colour decoded by the sRGB curve");
+	im.gamma = 1.0f;
+	nb_image_map_eval(&im, nb_v3(0.75, 0.25, 0), &c);
+	color_near(c, (struct nb_color){0.5, 0.5, 0.5, 0, 0.5}, 1e-7, "gamma 1: the file values");
+	im.gamma = 0.0f;
 	nb_image_map_eval(&im, nb_v3(1.75, -0.25, 0), &c);
 	color_near(c, rgb(0, 1, 0), 0, "planar repeats");
 	im.once = 1;
@@ -217,7 +223,7 @@ static void test_image_map(void)
 	im.once = 0;
 	im.interpolate = 2;
 	nb_image_map_eval(&im, nb_v3(0.5, 0.5, 0), &c);
-	color_near(c, (struct nb_color){0.5, 0.5, 0.5, 0, 0.125}, 1e-6,
+	color_near(c, (struct nb_color){(1 + g) / 4, (1 + g) / 4, (1 + g) / 4, 0, 0.125}, 1e-6,
 		   "interpolate 2 at the centre: mean of the four pixels");
 	im.interpolate = 0;
 	im.transmit_all = 0.25f;

@@ -83,7 +83,18 @@ static int map_coords(const struct nb_image_map *im, nb_vec3 q, double w, double
 	}
 }
 
-/* Pixel (ix, iy), row 0 at the top, not premultiplied, with alpha as transmit and the
+/* A file value as linear light: POV-Ray 3.7 decodes PNG images without gamma information
+ * with the sRGB curve (measured: test.png's palette value 85/255 renders as 0.0908 with
+ * assumed_gamma 1), and with `gamma g` as v^g. */
+static double decode(const struct nb_image_map *im, float v)
+{
+	double x = v;
+	if (im->gamma > 0.0f)
+		return pow(x, (double)im->gamma);
+	return x <= 0.04045 ? x / 12.92 : pow((x + 0.055) / 1.055, 2.4);
+}
+
+/* Pixel (ix, iy), row 0 at the top, decoded to linear, with alpha as transmit and the
  * `filter all` / `transmit all` amounts added. Off-image indices wrap, or clamp to the
  * edge for `once` images. */
 static struct nb_color pixel(const struct nb_image_map *im, int ix, int iy)
@@ -101,9 +112,8 @@ static struct nb_color pixel(const struct nb_image_map *im, int ix, int iy)
 			iy += img->height;
 	}
 	const float *px = img->rgba + 4 * ((size_t)iy * (size_t)img->width + (size_t)ix);
-	double a = px[3];
-	double k = a > 0.0 ? 1.0 / a : 0.0;
-	struct nb_color c = {px[0] * k, px[1] * k, px[2] * k, 0.0, 1.0 - a};
+	struct nb_color c = {decode(im, px[0]), decode(im, px[1]), decode(im, px[2]), 0.0,
+			     1.0 - px[3]};
 	c.f += im->filter_all;
 	c.t += im->transmit_all;
 	return c;

@@ -51,8 +51,9 @@ int nb_pigment_checker(nb_vec3 p);
  * planar (the unit square x, y in [0,1], y up), spherical, cylindrical and torus mappings,
  * `once`, interpolate 2 (bilinear) and 4 (normalised distance), `filter all`, `transmit
  * all`, alpha as transmit. Returns 0 where `once` leaves the point off the image; *out is
- * then clear (transmit 1), as POV-Ray returns it. The picture's values are taken as linear
- * working-space colours (the parser decodes the file's gamma). */
+ * then clear (transmit 1), as POV-Ray returns it. The picture holds the file's values as
+ * nb_image_read_png gives them (straight alpha, not gamma-decoded): they are decoded to
+ * linear here, by the sRGB curve or the image map's `gamma`, for a linear working space. */
 int nb_image_map_eval(const struct nb_image_map *im, nb_vec3 q, struct nb_color *out);
 
 /* ---- normal.c ---- */
