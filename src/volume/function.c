@@ -26,7 +26,10 @@ enum op {
 	OP_VECTOR,   /* dst <- component d of vector function u.ptr at (a, b, c) */
 	OP_LOOP_TEST, /* no lane has a <= b: jump to u.target */
 	OP_LOOP_SUM,  /* lanes with a <= b: dst += c; then a += 1 everywhere; jump to u.target */
-	OP_LOOP_PROD
+	OP_LOOP_PROD,
+	/* an operand that is a constant rides in the instruction (u.k) */
+	OP_ADDK, OP_MULK, OP_SUBK /* a - k */, OP_KSUB /* k - a */, OP_DIVK /* a / k */,
+	OP_KDIV /* k / a */
 };
 
 /* The first builtin opcode, in enum nb_fn_builtin order. */
@@ -269,6 +272,21 @@ static int compile_simple(struct compiler *c, const struct nb_fn_node *nd, struc
 	double k;
 	if (const_value(nd, &k))
 		return compile_const(c, k, out);
+	if (nd->n_args == 2 && (op == OP_ADD || op == OP_MUL || op == OP_SUB || op == OP_DIV)) {
+		int left = const_value(nd->args[0], &k), right = !left && const_value(nd->args[1], &k);
+		if (left || right) {
+			static const int kop[][2] = {{OP_ADDK, OP_ADDK}, {OP_KSUB, OP_SUBK},
+						     {OP_MULK, OP_MULK}, {OP_KDIV, OP_DIVK}};
+			int row = op == OP_ADD ? 0 : op == OP_SUB ? 1 : op == OP_MUL ? 2 : 3, r = 0;
+			if ((s = compile_node(c, nd->args[left ? 1 : 0], sc, &r)) ||
+			    (s = result_reg(c, base, &dst)))
+				return s;
+			struct nb_fn_insn in = insn(kop[row][right], dst, r, 0);
+			in.u.k = k;
+			*out = dst;
+			return emit(c, in);
+		}
+	}
 	if (op == OP_SELECT3 || nd->n_args <= 2) {
 		if ((s = compile_operands(c, nd, sc, regs)) || (s = result_reg(c, base, &dst)))
 			return s;
@@ -523,6 +541,22 @@ static void run(const struct nb_function *fn, double *R, int lanes, int stride)
 		case OP_MUL: for (i = 0; i < lanes; i++) d[i] = a[i] * b[i]; break;
 		case OP_DIV: for (i = 0; i < lanes; i++) d[i] = a[i] / b[i]; break;
 		case OP_NEG: for (i = 0; i < lanes; i++) d[i] = -a[i]; break;
+		case OP_ADDK: for (i = 0; i < lanes; i++) d[i] = a[i] + in->u.k; break;
+		case OP_MULK: for (i = 0; i < lanes; i++) d[i] = a[i] * in->u.k; break;
+		case OP_SUBK: for (i = 0; i < lanes; i++) d[i] = a[i] - in->u.k; break;
+		case OP_KSUB: for (i = 0; i < lanes; i++) d[i] = in->u.k - a[i]; break;
+		case OP_DIVK: for (i = 0; i < lanes; i++) d[i] = a[i] / in->u.k; break;
+		case OP_KDIV: for (i = 0; i < lanes; i++) d[i] = in->u.k / a[i]; break;
+		/* the common built-ins get loops of their own, so the libm call is direct */
+		case OP_SQRT: for (i = 0; i < lanes; i++) d[i] = sqrt(a[i]); break;
+		case OP_SIN: for (i = 0; i < lanes; i++) d[i] = sin(a[i]); break;
+		case OP_COS: for (i = 0; i < lanes; i++) d[i] = cos(a[i]); break;
+		case OP_ABS: for (i = 0; i < lanes; i++) d[i] = fabs(a[i]); break;
+		case OP_EXP: for (i = 0; i < lanes; i++) d[i] = exp(a[i]); break;
+		case OP_FLOOR: for (i = 0; i < lanes; i++) d[i] = floor(a[i]); break;
+		case OP_POW: for (i = 0; i < lanes; i++) d[i] = pow(a[i], b[i]); break;
+		case OP_MIN: for (i = 0; i < lanes; i++) d[i] = a[i] < b[i] ? a[i] : b[i]; break;
+		case OP_MAX: for (i = 0; i < lanes; i++) d[i] = a[i] > b[i] ? a[i] : b[i]; break;
 		case OP_SELECT3: for (i = 0; i < lanes; i++) d[i] = select_of(a[i], b[i], c[i], c[i], 0); break;
 		case OP_SELECT4: for (i = 0; i < lanes; i++) d[i] = select_of(a[i], b[i], c[i], e[i], 1); break;
 		case OP_INTERNAL: run_internal(fn, in, R, lanes, stride); break;
@@ -606,6 +640,13 @@ void nb_function_eval_vector(const struct nb_function *fn, const double *args, d
 double nb_function_pattern_value(const void *data, nb_vec3 p)
 {
 	const struct nb_function *fn = data;
-	double a[256] = {p.x, p.y, p.z};
+	if (fn->n_params <= 3) {
+		double a[3] = {p.x, p.y, p.z};
+		return nb_function_eval(fn, a);
+	}
+	/* per-sample path: only the parameters beyond x, y, z are cleared */
+	double a[256];
+	a[0] = p.x, a[1] = p.y, a[2] = p.z;
+	memset(a + 3, 0, (size_t)(fn->n_params - 3) * sizeof *a);
 	return nb_function_eval(fn, a);
 }
