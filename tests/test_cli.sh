@@ -229,6 +229,22 @@ check "-GA -GDfile: #debug text in the file only" '[ $rc -eq 0 ] && [ ! -s err ]
 run render bad.pov -o g.png -GFfatal.log -GA
 check "+GFfile: the parse error goes to the file" '[ $rc -eq 1 ] && grep -q "bad.pov:3:33: error" fatal.log && [ ! -s err ]'
 
+# ---- #fopen writes: the scene's folder, the output's folder and --allow-write ----
+mkdir -p wscene wout wother
+cat >wscene/w.pov <<'EOF2'
+#version 3.7;
+#fopen F concat(Dir, "/note.txt") write
+#write (F, "written\n")
+#fclose F
+camera { location <0, 0, -4> look_at <0, 0, 0> }
+EOF2
+run render wscene/w.pov -o wout/w.png -W 8 -H 6 "Declare=Dir=\"$tmp/wother\""
+check "#fopen write outside the allowed folders is refused" '[ $rc -eq 1 ] && grep -q "allow-write" err && [ ! -e wother/note.txt ]'
+run render wscene/w.pov -o wout/w.png -W 8 -H 6 "Declare=Dir=\"$tmp/wother\"" --allow-write "$tmp/wother"
+check "--allow-write DIR lets the scene write there" '[ $rc -eq 0 ] && [ "$(cat wother/note.txt)" = "written" ]'
+run render wscene/w.pov -o wout/w.png -W 8 -H 6 "Declare=Dir=\"$tmp/wout\""
+check "the output image's folder is writable" '[ $rc -eq 0 ] && [ "$(cat wout/note.txt)" = "written" ]'
+
 # ---- compare ----
 run compare "$data/ramp16.png" "$data/ramp16.png"
 check "compare identical images: 'PSNR inf dB', exit 0" '[ $rc -eq 0 ] && [ "$(cat out)" = "PSNR inf dB" ]'

@@ -1,8 +1,9 @@
 /* render.h: rendering a loaded scene into a float image.
  *
  * The image is split into tiles that worker threads take from one queue. Every pixel's
- * value depends only on the scene, the options and the pixel, so the image is bit-identical
- * whatever the thread count.
+ * value depends only on the scene, the options and the pixel (with anti-aliasing method 1,
+ * also on the tile it is in, as in POV-Ray), so the image is bit-identical whatever the
+ * thread count.
  */
 #ifndef NIMBUS_RENDER_H
 #define NIMBUS_RENDER_H
