@@ -114,10 +114,11 @@ static nb_vec3 ripples(const struct nb_pattern *pat, nb_vec3 q, double amount, i
 	return sum;
 }
 
+/* The Bezier blend of the quilted pattern, scaled by POV-Ray's 1/sqrt(3/4). */
 static double quilt_cubic(double t, double p1, double p2)
 {
 	double it = 1.0 - t;
-	return t * t * t + 3.0 * t * it * it * p1 + 3.0 * t * t * it * p2;
+	return (t * t * t + 3.0 * t * it * it * p1 + 3.0 * t * t * it * p2) * 1.154700538;
 }
 
 static nb_vec3 quilted(const struct nb_pattern *pat, nb_vec3 q)
