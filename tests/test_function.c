@@ -352,6 +352,15 @@ static void test_sdl(void)
 	sdl_value("", "f_snoise3d(0.3, 0.4, 0.5)", 2 * 0.4758712669333868 - 1, "f_snoise3d = 2 f_noise3d - 1");
 	sdl_value("#include \"math.inc\"", "sgn(-3) + even(4) * 10 + clip(5, 0, 2) * 100", -1 + 10 + 200,
 		  "math.inc's function helpers");
+	sdl_value("#declare S = function { spline { linear_spline 0, <1, 2, 3> 1, <3, 5, 7> 2, <0, 0, 1> } }\n"
+		  "#declare G = function { S(x).y * 2 + S(y).z }", "G(0.5, 1.5, 0)", 11, "spline functions (povray: 11)");
+	sdl_value("#declare P = function { pigment { rgb <0.25, 0.5, 0.75> } }\n"
+		  "#declare Q = function { P(x, y, z).blue * 2 + P(x, y, z).gray }", "Q(1, 2, 3)", 1.95425,
+		  "pigment functions, .blue and .gray (povray: 1.95425)");
+	sdl_value("#declare R = function { pattern { gradient x } }", "R(1.25, 2, 3) + R(-0.25, 0, 0) * 10", 7.75,
+		  "pattern functions (povray: 0.25, 0.75)");
+	sdl_error("#declare P = function { pigment { rgb 1 } } #declare G = function { P(x, y, z) * 2 }",
+		  "Expected '.'", "a vector function needs a member");
 	sdl_error("#declare F = function { 2^3 }", "operator", "^ is refused as in POV-Ray 3.7");
 	sdl_error("#declare F = function { !x }", "sign or operand", "! is refused as in POV-Ray 3.7");
 	sdl_error("#declare F = function { x + y + z } #declare G = function { F(x, y) }",

@@ -37,6 +37,10 @@ global_settings { assumed_gamma 1 }
 #declare F_pat2 = function { F_pat(x, y, z) * 2 + f_granite(x, y, z) }
 #declare F_pig = function { pigment { gradient x color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } }
 #declare F_pigc = function { F_pig(x, y, z).red + F_pig(x, y, z).blue * 2 + F_pig(x, y, z).gray * 4 }
+#declare Spl = spline { cubic_spline -1, <0, 0, 1> 0, <1, 1, 0> 1, <2, 4, 2> 2, <3, 9, 1> }
+#declare F_spl = function { spline { Spl } }
+#declare F_splc = function { F_spl(x).y + F_spl(y).z * 2 + F_spl(z * 3).x * 4 }
+#declare F_lin = function { spline { linear_spline 0, <1, 2> 1, <3, 5> 2, <0, 0> } }
 #for (I, 0, 2)
 	#local P = Pts[I];
 	#local S = concat("p", str(I, 0, 0));
@@ -56,6 +60,11 @@ global_settings { assumed_gamma 1 }
 	V(concat("eval_pigment ", S), C.green)
 	#local T = vtransform(P, transform { rotate <10, 20, 30> scale 2 });
 	V(concat("vtransform ", S), T.x + T.y * 2 + T.z * 4)
+	V(concat("spline_fn ", S), F_splc(P.x, P.y, P.z))
+	#local SV = F_spl(P.x * 2);
+	V(concat("spline_sdl ", S), SV.x + SV.y * 2 + SV.z * 4)
+	#local SL = F_lin(P.y + 1);
+	V(concat("spline_linear ", S), SL.u + SL.v * 2)
 	V(concat("noise3d ", S), f_noise3d(P.x*3, P.y*3, P.z*3))
 	V(concat("snoise3d ", S), f_snoise3d(P.x*3, P.y*3, P.z*3))
 	V(concat("noise_gen1 ", S), f_noise_generator(P.x*3, P.y*3, P.z*3, 1))

@@ -21,8 +21,10 @@
 #include <string.h>
 
 #include "render/pigment.h"
+#include "sdl/core.h" /* nb_spline_parse */
 #include "sdl/grammar.h"
 #include "sdl/lexer.h"
+#include "sdl/spline.h"
 #include "volume/function.h"
 
 #pragma weak nb_grammar_parse_pattern_block
@@ -280,12 +282,12 @@ static int member_index(const struct nb_token *t)
 static struct nb_fn_node *vector_component(struct fparse *fp, const struct nb_function *fn,
 					   struct nb_fn_node **args, int component)
 {
-	struct nb_fn_node *nd = node_new(fp, NB_FN_CALL, 3);
+	struct nb_fn_node *nd = node_new(fp, NB_FN_CALL, fn->n_params);
 	if (!nd)
 		return NULL;
 	nd->callee = fn;
 	nd->component = component;
-	memcpy(nd->args, args, 3 * sizeof *args);
+	memcpy(nd->args, args, (size_t)fn->n_params * sizeof *args);
 	return nd;
 }
 
@@ -592,6 +594,26 @@ static int body_transform(struct fparse *fp, const struct nb_token *kw, struct n
 	return NB_OK;
 }
 
+static void spline_source(const void *data, nb_vec3 p, double out[5])
+{
+	nb_spline_eval(data, p.x, out);
+}
+
+/* `spline { ... }`: a vector function of one parameter, with the spline's terms. */
+static int body_spline(struct fparse *fp, const struct nb_token *kw, struct nb_function *f)
+{
+	struct nb_value v;
+	int s = nb_spline_parse(fp->p, kw, &v);
+	if (s)
+		return s;
+	const struct nb_spline *sp = v.ptr;
+	f->n_params = 1;
+	f->dim = sp->terms;
+	f->vector = spline_source;
+	f->vector_data = sp;
+	return NB_OK;
+}
+
 static int parse_body(struct fparse *fp, struct nb_function *f)
 {
 	struct nb_token t;
@@ -607,7 +629,7 @@ static int parse_body(struct fparse *fp, struct nb_function *f)
 	if (nb_tok_is_kw(&t, "transform"))
 		return body_transform(fp, &t, f);
 	if (nb_tok_is_kw(&t, "spline"))
-		return nb_parser_error(fp->p, &t, NB_ERR_UNSUPPORTED, "spline functions are not supported yet");
+		return body_spline(fp, &t, f);
 	nb_parser_unget(fp->p, &t);
 	struct nb_fn_node *body;
 	if ((s = parse_expr(fp, &body)))

@@ -365,6 +365,9 @@ static int compile_call(struct compiler *c, const struct nb_fn_node *nd, struct 
 		int regs[3] = {0};
 		if ((s = compile_operands(c, nd, sc, regs)) || (s = result_reg(c, base, &dst)))
 			return s;
+		/* a spline function's one parameter stands in for y and z, which it ignores */
+		for (int i = nd->n_args; i < 3; i++)
+			regs[i] = regs[0];
 		struct nb_fn_insn in = insn(OP_VECTOR, dst, regs[0], regs[1]);
 		in.c = (unsigned short)regs[2];
 		in.d = (unsigned short)nd->component;
@@ -612,7 +615,9 @@ void nb_function_eval_n(const struct nb_function *fn, size_t n, const double *co
 	double R[FILE_DOUBLES];
 	if (fn->dim > 1) {
 		for (size_t i = 0; i < n; i++) {
-			double a[3] = {args[0][i], args[1][i], args[2][i]};
+			double a[3] = {args[0][i], 0, 0};
+			for (int k = 1; k < fn->n_params && k < 3; k++)
+				a[k] = args[k][i];
 			out[i] = nb_function_eval(fn, a);
 		}
 		return;
@@ -631,9 +636,11 @@ void nb_function_eval_vector(const struct nb_function *fn, const double *args, d
 {
 	for (int i = 0; i < 5; i++)
 		out[i] = 0.0;
-	if (fn->dim > 1)
-		fn->vector(fn->vector_data, nb_v3(args[0], args[1], args[2]), out);
-	else
+	if (fn->dim > 1) {
+		/* spline functions take one parameter, pigment and transform functions three */
+		nb_vec3 p = fn->n_params >= 3 ? nb_v3(args[0], args[1], args[2]) : nb_v3(args[0], 0, 0);
+		fn->vector(fn->vector_data, p, out);
+	} else
 		out[0] = nb_function_eval(fn, args);
 }
 
