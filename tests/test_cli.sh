@@ -216,6 +216,12 @@ expect_fail 2 "bad2.ini:1: Width: 'forty' is not a whole number" "bad INI value:
 expect_fail 2 "no section \[nope\]" "missing INI section rejected" render scene.pov 'a.ini[nope]'
 expect_fail 2 "cannot open INI file 'missing.ini'" "missing INI file rejected" render scene.pov missing.ini
 
+# POV-Ray's own INI files name others without extension and set keys nimbus has no use for.
+printf 'Width=40\nHeight=30\n' >size40.ini
+printf 'Pre_Scene_Command=false\nPost_Frame_Return=f\nDisplay=On\nVerbose=On\nBounding_Threshold=3\n+SP16 +EP1 -d +v\nsize40\nOutput_File_Name=ini_c.png\n' >pov.ini
+run scene.pov pov.ini
+check "POV-Ray-style INI: bare INI names, ignored keys and switches, same bytes" '[ $rc -eq 0 ] && cmp -s ini_c.png own.png'
+
 # ---- message streams ----
 run render scene.pov -o g.png -W 16 -H 12 +GAall.log
 check "+GAfile: the debug text and the summary go to the file" '[ $rc -eq 0 ] && grep -q "^hello from the scene" all.log && grep -q "wrote g.png" all.log'

@@ -20,6 +20,7 @@ struct parser {
 	char *msg;
 	size_t n;
 	int ini_depth; /* INI files being read (they may name others) */
+	const char *ini_dir; /* folder of the INI file being read */
 };
 
 static int fail(struct parser *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -321,8 +322,14 @@ static int pov_switch(struct parser *p, const char *arg)
 	case 'D': /* display: there is none; accepted so povray command lines work */
 	case 'P': /* pause when done */
 	case 'V': /* verbose */
+	case 'B': /* output buffer size */
+	case 'X': /* allow interruption */
+	case 'C': /* continue an interrupted trace: nimbus always renders everything */
 		return 0;
 	}
+	/* +MB bounding threshold, +SP/+EP mosaic preview sizes: no effect on the image. */
+	if (!strncasecmp(s, "MB", 2) || !strncasecmp(s, "SP", 2) || !strncasecmp(s, "EP", 2))
+		return 0;
 	return fail(p, "unknown option '%s' (see nimbus --help)", arg);
 }
 
@@ -336,6 +343,10 @@ static const char *const ignored_keys[] = {
 	"Warning_Level", "Max_Image_Buffer_Memory", "High_Reproducibility", "Output_To_File",
 	"Compression", "Continue_Trace", "Field_Render", "Odd_Field", "Version",
 	"Clockless_Animation", "Frame_Step",
+	/* Shell commands around scenes and frames: nimbus never runs them. */
+	"Pre_Scene_Command", "Pre_Frame_Command", "Post_Frame_Command", "Post_Scene_Command",
+	"User_Abort_Command", "Fatal_Error_Command", "Pre_Scene_Return", "Pre_Frame_Return",
+	"Post_Frame_Return", "Post_Scene_Return", "User_Abort_Return", "Fatal_Error_Return",
 };
 
 /* The stream an INI key such as Debug_Console or All_File is about, or -1. */
@@ -376,9 +387,16 @@ static int stream_option(struct parser *p, int which, int is_file, const char *k
 				return -1;
 			continue;
 		}
+		/* X_File=on names POV-Ray's default file for the stream. */
+		static const char *const defaults[] = { "debug.out", "fatal.out", "render.out",
+							"stats.out", "warning.out" };
 		int none = !*v || !strcasecmp(v, "off") || !strcasecmp(v, "false") ||
 			   !strcasecmp(v, "no") || !strcmp(v, "0");
-		p->o->streams[s].file = none ? NULL : v;
+		int on = !strcasecmp(v, "on") || !strcasecmp(v, "true") || !strcasecmp(v, "yes") ||
+			 !strcmp(v, "1");
+		p->o->streams[s].file = none ? NULL
+				      : on ? (which == NB_CLI_N_STREAMS ? "alltext.out" : defaults[s])
+					   : v;
 	}
 	return 0;
 }
@@ -592,6 +610,28 @@ static void cut_comment(char *s)
 	}
 }
 
+static int read_ini(struct parser *p, const char *arg, size_t name_len);
+
+/* POV-Ray's INI files name others without extension ("res120" in allanim.ini): a bare
+ * name that exists as NAME.ini beside the current INI file is read as one. Returns 1 when
+ * it was (or failed, with p->msg set), 0 when `tok` is something else. */
+static int bare_ini(struct parser *p, const char *tok)
+{
+	if (tok[0] == '+' || tok[0] == '-' || strchr(tok, '.') || strchr(tok, '=') ||
+	    strchr(tok, '/'))
+		return 0;
+	char path[4200];
+	snprintf(path, sizeof path, "%s/%s.ini", p->ini_dir, tok);
+	FILE *f = fopen(path, "r");
+	if (!f)
+		return 0;
+	fclose(f);
+	const char *kept = own(p, path, strlen(path));
+	if (kept)
+		read_ini(p, kept, strlen(kept));
+	return 1;
+}
+
 /* One line of an INI file inside the active part: "Key = value" (the value may be quoted),
  * or switches and file names separated by spaces, exactly as on the command line. */
 static int ini_line(struct parser *p, char *line)
@@ -619,7 +659,11 @@ static int ini_line(struct parser *p, char *line)
 	char *save = NULL;
 	for (char *tok = strtok_r(line, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
 		const char *kept = own(p, tok, strlen(tok));
-		if (!kept || render_arg(p, kept) != 0)
+		if (!kept)
+			return -1;
+		if (bare_ini(p, kept) == 1)
+			continue;
+		if (p->msg[0] || render_arg(p, kept) != 0)
 			return -1;
 	}
 	return 0;
@@ -645,6 +689,11 @@ static int read_ini(struct parser *p, const char *arg, size_t name_len)
 		p->ini_depth--;
 		return fail(p, "cannot open INI file '%s': %s", path, strerror(errno));
 	}
+	char dir[4096];
+	const char *saved_dir = p->ini_dir;
+	const char *slash = strrchr(path, '/');
+	snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path) : 1, slash ? path : ".");
+	p->ini_dir = dir;
 	char buf[4096];
 	int lineno = 0, active = 1, found = !section[0], r = 0;
 	while (r == 0 && fgets(buf, sizeof buf, f)) {
@@ -669,6 +718,7 @@ static int read_ini(struct parser *p, const char *arg, size_t name_len)
 	}
 	fclose(f);
 	p->ini_depth--;
+	p->ini_dir = saved_dir;
 	if (r == 0 && !found)
 		return fail(p, "%s: no section [%s]", path, section);
 	return r;
@@ -736,7 +786,7 @@ int nb_cli_options_parse(struct nb_cli_options *o, int argc, char **argv, char *
 	o->quality = 9;
 	for (int k = 0; k < NB_CLI_N_STREAMS; k++)
 		o->streams[k].console = 1;
-	struct parser p = { o, argc, 1, argv, msg, n, 0 };
+	struct parser p = { o, argc, 1, argv, msg, n, 0, "." };
 	msg[0] = '\0';
 	if (argc > 1 && !strcmp(argv[1], "compare")) {
 		o->command = NB_CLI_COMPARE;
