@@ -42,7 +42,7 @@ struct nb_render_options {
 	 * on the thread count. */
 	int antialias;          /* 0 = one ray through each pixel centre */
 	double threshold;       /* 0.3; POV-Ray clips it to [0, 1] */
-	int method;             /* 1 or 2; default 1 */
+	int method;             /* 1 or 2; default 1 (0: none, as POV-Ray's Sampling_Method=0) */
 	int depth;              /* 1..9, default 3 */
 	int jitter;             /* default 1: sub-samples are moved by POV-Ray's fixed jitter
 	                           table (deterministic, the same on every run) */

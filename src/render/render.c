@@ -62,9 +62,12 @@ int nb_render_check(const struct nb_render_options *opts, struct nb_error *err)
 		return NB_OK;
 	/* POV-Ray clips these silently; nimbus says so instead, since a value out of range
 	 * is almost always a typing error. */
-	if (opts->method < 1 || opts->method > 2)
+	/* Method 0 is POV-Ray's plain sampling, which Sampling_Method=0 selects even with
+	 * Antialias=on. */
+	if (opts->method < 0 || opts->method > 2)
 		return nb_error_set(err, NB_ERR_INVALID,
-			    "anti-aliasing method %d: must be 1 or 2 (+AM1, +AM2)", opts->method);
+			    "anti-aliasing method %d: must be 1 or 2 (+AM1, +AM2), or 0 for none",
+			    opts->method);
 	if (opts->depth < 1 || opts->depth > 9)
 		return nb_error_set(err, NB_ERR_INVALID,
 			    "anti-aliasing depth %d: must be 1 to 9 (+R)", opts->depth);
