@@ -300,6 +300,32 @@ static void test_normals(void)
 		 "normal_map with equal entries: the entries' perturbation");
 }
 
+static void test_bump_map(void)
+{
+	/* A flat image gives the unperturbed normal; a ramp along x tilts it against the ramp. */
+	float px[4 * 9];
+	for (int i = 0; i < 9; i++) {
+		px[4 * i] = px[4 * i + 1] = px[4 * i + 2] = 0.25f;
+		px[4 * i + 3] = 1.0f;
+	}
+	struct nb_image img = {3, 3, px, NULL};
+	struct nb_image_map im = {.image = &img};
+	struct nb_normal nm = {0};
+	nb_pattern_init(&nm.pattern, NB_PAT_NONE, 2);
+	nm.is_bump_map = 1;
+	nm.image = &im;
+	nm.amount = 2.0;
+	nb_vec3 n = nb_v3_norm(nb_v3(0.2, 0.9, -0.3));
+	vec_near(nb_normal_perturb(&nm, n, nb_v3(0.5, 0.5, 0)), n, 1e-12,
+		 "bump_map of a flat image: the normal unchanged");
+	for (int i = 0; i < 9; i++)
+		px[4 * i] = px[4 * i + 1] = px[4 * i + 2] = (float)(i % 3) / 2.0f;
+	nb_vec3 up = nb_v3(0, 0, -1);
+	nb_vec3 b = nb_normal_perturb(&nm, up, nb_v3(0.5, 0.5, 0));
+	tap_ok(fabs(nb_v3_len(b) - 1.0) < 1e-12 && fabs(b.x) > 0.1,
+	       "bump_map of a ramp along x tilts the normal in x (%g, %g, %g)", b.x, b.y, b.z);
+}
+
 /* ---- patterned textures ---- */
 
 static void test_texture_leaves(void)
@@ -371,6 +397,7 @@ int main(void)
 	test_pigment_map_and_average();
 	test_image_map();
 	test_normals();
+	test_bump_map();
 	test_texture_leaves();
 	test_sky();
 	return tap_done();

@@ -156,10 +156,9 @@ static struct nb_color interpolate(const struct nb_image_map *im, double x, doub
 	return c;
 }
 
-int nb_image_map_eval(const struct nb_image_map *im, nb_vec3 q, struct nb_color *out)
+int nb_image_map_locate(const struct nb_image_map *im, nb_vec3 q, double *x, double *y)
 {
 	const struct nb_image *img = im->image;
-	*out = (struct nb_color){1, 1, 1, 0, 1};
 	if (!img || img->width <= 0 || img->height <= 0)
 		return 0;
 	double w = img->width, h = img->height, u = 0.0, v = 0.0;
@@ -169,11 +168,24 @@ int nb_image_map_eval(const struct nb_image_map *im, nb_vec3 q, struct nb_color 
 	v += IMAGE_EPSILON;
 	if (im->once && (u >= w || v >= h || u < 0.0 || v < 0.0))
 		return 0;
-	u = wrap(u, w);
-	v = wrap(-v, h); /* image rows run down, pattern y runs up */
+	*x = wrap(u, w);
+	*y = wrap(-v, h); /* image rows run down, pattern y runs up */
+	return 1;
+}
+
+struct nb_color nb_image_map_sample(const struct nb_image_map *im, double x, double y)
+{
 	if (im->interpolate == 2 || im->interpolate == 4)
-		*out = interpolate(im, u, v);
-	else
-		*out = pixel(im, (int)u, (int)v);
+		return interpolate(im, x, y);
+	return pixel(im, (int)x, (int)y);
+}
+
+int nb_image_map_eval(const struct nb_image_map *im, nb_vec3 q, struct nb_color *out)
+{
+	double x, y;
+	*out = (struct nb_color){1, 1, 1, 0, 1};
+	if (!nb_image_map_locate(im, q, &x, &y))
+		return 0;
+	*out = nb_image_map_sample(im, x, y);
 	return 1;
 }

@@ -11,6 +11,8 @@
 
 /* Ripples and waves use global_settings { number_of_waves }, default 10. */
 #define NORMAL_WAVES 10
+/* POV-Ray's EPSILON, for the degenerate frame of a bump map. */
+#define NB_BUMP_EPSILON 1.0e-10
 
 /* POV-Ray samples slope normals at the corners of a regular tetrahedron around the point. */
 static const nb_vec3 pyramid[4] = {
@@ -139,6 +141,54 @@ static int normal_only(enum nb_pattern_kind kind)
 	}
 }
 
+/* ---- bump_map (POV-Ray's bump_map in imageutil.cpp) ---- */
+
+static double greyscale(struct nb_color c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
+
+static double wrap_to(double v, double size)
+{
+	if (v < 0.0)
+		return v + size;
+	return v >= size ? v - size : v;
+}
+
+/* The normal of the triangle through the heights of the pixel at q and of its neighbours
+ * one pixel left-down and right-down, turned into the frame of `n` (y along n). Palette
+ * images use the greyscale of their colours (POV-Ray uses the index unless use_color is
+ * given: not available here). */
+static nb_vec3 bump_map(const struct nb_normal *nm, nb_vec3 q, nb_vec3 n)
+{
+	/* Heights are the file's values: POV-Ray 3.7 does not gamma-decode bump maps (measured:
+	 * an RGB PNG matches povray only undecoded). */
+	struct nb_image_map linear = *nm->image;
+	linear.gamma = 1.0f;
+	const struct nb_image_map *im = &linear;
+	double x, y;
+	if (!nb_image_map_locate(im, q, &x, &y))
+		return n;
+	const double w = im->image->width, h = im->image->height;
+	double g1 = greyscale(nb_image_map_sample(im, x, y));
+	x = wrap_to(x - 1.0, w);
+	y = wrap_to(y + 1.0, h);
+	double g2 = greyscale(nb_image_map_sample(im, x, y));
+	x = wrap_to(x + 2.0, w);
+	double g3 = greyscale(nb_image_map_sample(im, x, y));
+	nb_vec3 p1 = nb_v3(0, nm->amount * g1, 0), p2 = nb_v3(-1, nm->amount * g2, 1),
+		p3 = nb_v3(1, nm->amount * g3, 1);
+	nb_vec3 b = nb_v3_norm(nb_v3_cross(nb_v3_sub(p3, p2), nb_v3_sub(p1, p2)));
+
+	nb_vec3 yp = n, xp = nb_v3_cross(n, nb_v3(0, 1, 0));
+	double len = nb_v3_len(xp);
+	if (len < NB_BUMP_EPSILON) {
+		yp = fabs(n.y - 1.0) < NB_BUMP_EPSILON ? nb_v3(0, 1, 0) : nb_v3(0, -1, 0);
+		xp = nb_v3(1, 0, 0);
+		len = 1.0;
+	}
+	xp = nb_v3_scale(xp, 1.0 / len);
+	nb_vec3 zp = nb_v3_norm(nb_v3_cross(xp, yp));
+	return nb_v3_sub(nb_v3_add(nb_v3_scale(xp, b.x), nb_v3_scale(yp, b.y)), nb_v3_scale(zp, b.z));
+}
+
 /* ---- slope normals ---- */
 
 /* POV-Ray's Hermite cubic between slope_map entries (height, slope). */
@@ -212,6 +262,8 @@ static nb_vec3 perturb(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p)
 	nb_vec3 w = nb_normal_warp(pat, n, raw);
 	nb_vec3 q = nb_pattern_warp(pat, p);
 	const double amount = nm->amount;
+	if (nm->is_bump_map)
+		return nb_normal_unwarp(pat, nm->image ? bump_map(nm, q, w) : w, raw);
 	if (normal_only(pat->kind)) {
 		switch (pat->kind) {
 		case NB_PAT_BUMPS:

@@ -56,13 +56,19 @@ int nb_pigment_checker(nb_vec3 p);
  * linear here, by the sRGB curve or the image map's `gamma`, for a linear working space. */
 int nb_image_map_eval(const struct nb_image_map *im, nb_vec3 q, struct nb_color *out);
 
+/* The two steps of nb_image_map_eval, for bump maps: the pixel coordinates of q (x across,
+ * y down from the top row, both wrapped onto the image; returns 0 off a `once` image), and
+ * the decoded colour there with the map's interpolation. */
+int nb_image_map_locate(const struct nb_image_map *im, nb_vec3 q, double *x, double *y);
+struct nb_color nb_image_map_sample(const struct nb_image_map *im, double x, double y);
+
 /* ---- normal.c ---- */
 
 /* The shading normal `n` (unit, world space) perturbed by `nm` at world point p (POV-Ray's
  * Perturb_Normal, its Warp_Normal/UnWarp_Normal included): bumps, dents, ripples, waves,
  * wrinkles and quilted with their own formulas, every other pattern by the slope of its
  * value sampled around p at `accuracy` (through slope_map), normal_map entries blended,
- * average. Returns a unit vector unless `no_bump_scale` asks for the raw one. NULL nm: n. */
+ * average, bump_map (the slope of the image's greyscale between neighbouring pixels). Returns a unit vector unless `no_bump_scale` asks for the raw one. NULL nm: n. */
 nb_vec3 nb_normal_perturb(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p);
 
 /* Normal `n` carried into the pattern space of `pat` (the transposed linear part of its
