@@ -1,7 +1,11 @@
-# Noise, turbulence and (later) pattern tests (owner: noise).
-check_PROGRAMS += tests/test_noise
-TESTS += tests/test_noise
+# Noise, turbulence and pattern tests (owner: pattern).
+check_PROGRAMS += tests/test_noise tests/test_pattern tests/pattern_probe
+TESTS += tests/test_noise tests/test_pattern tests/test_pattern_pov.sh
 tests_test_noise_LDADD = $(TEST_LIBS)
+tests_test_pattern_LDADD = $(TEST_LIBS)
+# pattern_probe is not a test itself: test_pattern_pov.sh runs it beside povray.
+tests_pattern_probe_LDADD = $(TEST_LIBS)
+EXTRA_DIST += tests/test_pattern_pov.sh tests/pattern_probe.def
 # User functions (owner: function).
 check_PROGRAMS += tests/test_function
 TESTS += tests/test_function tests/test_function_pov.sh

@@ -54,6 +54,8 @@ struct nb_camera_decl {
 struct nb_grammar_state {
 	int camera_seen;         /* a camera statement was read at #version 3.5 or later */
 	int noise_generator_set; /* global_settings chose a noise_generator */
+	int surface_depth;       /* pigments/normals/textures being parsed inside each other
+	                            (map entries, lists), bounded on hostile input */
 };
 
 /* The parse's grammar state, made in p->arena on first use; NULL when out of memory. */
@@ -68,6 +70,66 @@ int nb_grammar_parse_pattern_block(struct nb_parser *p, const struct nb_token *k
 /* `#default { texture {} | pigment {} | normal {} | finish {} }` (the directive's keyword
  * consumed, `{` next): changes what later textures start from, as POV-Ray does. */
 int nb_grammar_default(struct nb_parser *p, const struct nb_token *kw);
+/* After `sky_sphere`: { [ID] pigment {} ... transforms [emission c] }, filling
+ * scene->sky/n_sky (a later sky_sphere replaces an earlier one, as in POV-Ray). */
+int nb_grammar_parse_sky_sphere(struct nb_parser *p, const struct nb_token *kw);
+/* The surface values of #declare: color_map/colour_map, pigment_map, normal_map,
+ * slope_map, texture_map (NB_VAL_MAP), normal (NB_VAL_NORMAL), and copies of map and
+ * normal identifiers. *hit = 0 when t is none of these. */
+int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, struct nb_value *out,
+			       int *hit);
+
+/* The pattern record as a pigment, normal or texture holds it. The noise generator a new
+ * pattern gets is the global_settings' one when set so far, else the #version default. */
+int nb_grammar_noise_generator(struct nb_parser *p);
+void nb_grammar_pattern_init(struct nb_parser *p, struct nb_pattern *pat, enum nb_pattern_kind kind);
+/* Copies src into dst with its own warp array. */
+int nb_grammar_pattern_copy(struct nb_parser *p, struct nb_pattern *dst, const struct nb_pattern *src);
+/* Appends a transform warp, merged into the last warp when that is a transform. */
+int nb_grammar_pattern_transform(struct nb_parser *p, struct nb_pattern *pat, const struct nb_transform *t);
+/* The entries of a block pattern's list (checker, brick 2; hexagon 3; others 0). */
+int nb_grammar_pattern_blocks(enum nb_pattern_kind kind);
+/* If t is a pattern keyword, sets the kind with its defaults (warps and turbulence kept)
+ * and reads its arguments (gradient's vector, spiral arms, mandel/julia iterations);
+ * *hit = 1. Unimplemented pattern keywords fail with NB_ERR_UNSUPPORTED. */
+int nb_grammar_pattern_keyword(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
+			       int *hit);
+/* If t is a pattern modifier (transforms, warp {}, turbulence, octaves, omega, lambda,
+ * frequency, phase, wave types, noise_generator, the kind-specific ones), applies it. */
+int nb_grammar_pattern_modifier(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
+				int *hit);
+/* Whether t is a map keyword (color_map, colour_map, pigment_map, ...) and which. */
+int nb_grammar_map_kind_of(const struct nb_token *t, enum nb_map_kind *kind);
+const char *nb_grammar_map_keyword(enum nb_map_kind kind);
+/* After a map keyword kw: { [ID] | entries }. The map is immutable once built. */
+int nb_grammar_parse_map(struct nb_parser *p, const struct nb_token *kw, enum nb_map_kind kind,
+			 const struct nb_map **out);
+/* The list after a block pattern keyword (`checker pigment {A} pigment {B}`, `checker
+ * color A, color B`, `hexagon normal {} ...`): missing items get POV-Ray's defaults. For
+ * pigments a list of colours gives an NB_MAP_COLOR list. */
+int nb_grammar_parse_list(struct nb_parser *p, enum nb_pattern_kind pattern, enum nb_map_kind kind,
+			  const struct nb_map **out);
+
+/* Bodies of pigment, normal and texture blocks up to and including the `term` character
+ * ('}' for a block, ']' for a map entry); *x is modified in place or replaced by an
+ * identifier's copy. */
+int nb_grammar_pigment_body(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			    int term);
+int nb_grammar_normal_body(struct nb_parser *p, const struct nb_token *kw, struct nb_normal **n,
+			   int term);
+int nb_grammar_texture_body(struct nb_parser *p, const struct nb_token *kw, struct nb_texture **tex,
+			    int term);
+/* A normal with POV-Ray's defaults (or a copy of #default's normal). */
+struct nb_normal *nb_grammar_normal_new(struct nb_parser *p);
+struct nb_normal *nb_grammar_normal_copy(struct nb_parser *p, const struct nb_normal *src, int *rc);
+/* After `normal` (kw): { ... } into *n (created when NULL). */
+int nb_grammar_parse_normal(struct nb_parser *p, const struct nb_token *kw, struct nb_normal **n);
+int nb_grammar_normal_transform(struct nb_parser *p, struct nb_normal *n, const struct nb_transform *t);
+
+/* image_map { } and bump_map { } (parse_image.c): after the keyword, the block with its
+ * file, read into the scene arena. */
+int nb_grammar_parse_image_map(struct nb_parser *p, const struct nb_token *kw,
+			       struct nb_image_map **out, int *bump_use_index, double *bump_size);
 
 /* ---- tokens and errors (parse_texture.c) ---- */
 

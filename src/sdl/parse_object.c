@@ -315,6 +315,9 @@ static int parse_surface_mod(struct nb_parser *p, const struct nb_token *t, stru
 	} else if (nb_tok_is_kw(t, "pigment")) {
 		if (!(rc = ensure_texture(p, o, &fresh)))
 			rc = nb_grammar_parse_pigment(p, t, &o->obj.texture->pigment, fresh);
+	} else if (nb_tok_is_kw(t, "normal")) {
+		if (!(rc = ensure_texture(p, o, &fresh)))
+			rc = nb_grammar_parse_normal(p, t, &o->obj.texture->normal);
 	} else if (nb_tok_is_kw(t, "finish")) {
 		if (!(rc = ensure_texture(p, o, &fresh)))
 			rc = nb_grammar_parse_finish(p, t, &o->obj.texture->finish);
@@ -1150,6 +1153,8 @@ int nb_grammar_statement(struct nb_parser *p, const struct nb_token *t)
 					  "in POV-Ray 3.7 or later.");
 		return rc;
 	}
+	if (nb_tok_is_kw(t, "sky_sphere"))
+		return nb_grammar_parse_sky_sphere(p, t);
 	if (nb_grammar_kw_in(t, statement_unsupported))
 		return nb_grammar_unsupported(p, t);
 	if ((rc = parse_item(p, t, &it, &hit, 0)))
@@ -1187,6 +1192,8 @@ static int declare_texture(struct nb_parser *p, const struct nb_token *kw, struc
 static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct nb_value *out, int *hit)
 {
 	int rc = NB_OK;
+	if ((rc = nb_grammar_declare_surface(p, t, out, hit)) || *hit)
+		return rc;
 	*hit = 1;
 	if (nb_tok_is_kw(t, "pigment")) {
 		struct nb_pigment *pig = nb_grammar_pigment_new(p);

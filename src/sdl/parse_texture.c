@@ -16,30 +16,8 @@
 /* Bounds checker-in-checker recursion on hostile input. */
 #define MAX_PIGMENT_DEPTH 100
 
-/* Patterns POV-Ray accepts in a pigment (or texture) besides colours and checker. */
-static const char *const pattern_keywords[] = {
-	"agate", "aoi", "average", "boxed", "brick", "bozo", "bump_map", "bumps", "cells",
-	"crackle", "cubic", "cylindrical", "density_file", "dents", "facets", "function",
-	"gradient", "granite", "hexagon", "image_map", "image_pattern", "julia", "leopard",
-	"magnet", "mandel", "marble", "object", "onion", "pavement", "pigment_pattern",
-	"planar", "quilted", "radial", "ripples", "slope", "spherical", "spiral1", "spiral2",
-	"spotted", "square", "tiling", "triangular", "uv_mapping", "waves", "wood", "wrinkles",
-	NULL
-};
-
-/* Pattern modifiers POV-Ray accepts that nimbus does not implement. */
-static const char *const pattern_modifiers[] = {
-	"accuracy", "agate_turb", "brick_size", "bump_size", "color_map", "colour_map",
-	"control0", "control1", "coords", "cubic_wave", "density_map", "exponent", "exterior",
-	"form", "frequency", "interior", "interpolate", "lambda", "metric", "mortar",
-	"noise_generator", "normal_map", "number_of_sides", "number_of_tiles", "octaves",
-	"offset", "omega", "pattern", "phase", "pigment_map", "poly_wave", "ramp_wave",
-	"repeat", "scallop_wave", "sine_wave", "size", "slope_map", "solid", "texture_map",
-	"triangle_wave", "turbulence", "warp", NULL
-};
-
 static const char *const texture_unsupported[] = {
-	"normal", "tiles", "material_map", "texture_map", NULL
+	"tiles", "material_map", NULL
 };
 
 static const char *const finish_unsupported[] = {
@@ -48,7 +26,7 @@ static const char *const finish_unsupported[] = {
 };
 
 static const char *const interior_unsupported[] = {
-	"caustics", "dispersion", "dispersion_samples", "media", NULL
+	"media", NULL
 };
 
 static const char *const color_keywords[] = {
@@ -251,18 +229,37 @@ int nb_grammar_allow_float(struct nb_parser *p, double def, double *out)
 
 /* ---- creation and copies ---- */
 
+/* While checker pigments are still rendered through the legacy NB_PIGMENT_CHECKER record,
+ * a checker that the legacy path can draw (transforms only, entries solid or legacy
+ * checkers) keeps that kind, with `sub` and `trans` filled beside `pattern` and `map`.
+ * Set to 0 once the renderer evaluates NB_PIGMENT_PATTERN checkers. */
+#define LEGACY_CHECKER 1
+
+static const struct nb_texture *default_texture(struct nb_parser *p)
+{
+	return p->scene->default_texture;
+}
+
 struct nb_pigment *nb_grammar_pigment_new(struct nb_parser *p)
 {
-	struct nb_pigment *pig = nb_arena_alloc(p->arena, sizeof *pig);
-	if (pig)
+	const struct nb_texture *d = default_texture(p);
+	struct nb_pigment *pig;
+	/* Later pigments start from #default's pigment, as POV-Ray's Copy_Pigment of the
+	 * default texture's. */
+	if (d && d->pigment)
+		return nb_grammar_pigment_copy(p, d->pigment, NULL);
+	if ((pig = nb_arena_alloc(p->arena, sizeof *pig)))
 		pig->kind = NB_PIGMENT_SOLID; /* black, filter and transmit 0 */
 	return pig;
 }
 
 struct nb_finish *nb_grammar_finish_new(struct nb_parser *p)
 {
-	struct nb_finish *f = nb_arena_alloc(p->arena, sizeof *f);
-	if (f)
+	const struct nb_texture *d = default_texture(p);
+	struct nb_finish *f;
+	if (d && d->finish)
+		return nb_arena_dup(p->arena, d->finish, sizeof *f);
+	if ((f = nb_arena_alloc(p->arena, sizeof *f)))
 		nb_finish_init(f);
 	return f;
 }
@@ -281,11 +278,15 @@ struct nb_interior *nb_grammar_interior_new(struct nb_parser *p)
 
 struct nb_texture *nb_grammar_texture_new(struct nb_parser *p)
 {
+	const struct nb_texture *d = default_texture(p);
 	struct nb_texture *t = nb_arena_alloc(p->arena, sizeof *t);
+	int rc = NB_OK;
 	if (!t)
 		return NULL;
 	t->pigment = nb_grammar_pigment_new(p);
 	t->finish = nb_grammar_finish_new(p);
+	if (d && d->normal && !(t->normal = nb_grammar_normal_copy(p, d->normal, &rc)))
+		return NULL;
 	return t->pigment && t->finish ? t : NULL;
 }
 
@@ -295,6 +296,12 @@ struct nb_pigment *nb_grammar_pigment_copy(struct nb_parser *p, const struct nb_
 		return NULL;
 	struct nb_pigment *pig = nb_arena_dup(p->arena, src, sizeof *src);
 	if (!pig)
+		goto nomem;
+	/* Maps are shared (immutable); the warps and the legacy blocks are transformed in
+	 * place later, so they are copied. */
+	if (src->pattern.n_warps &&
+	    !(pig->pattern.warps = nb_arena_dup(p->arena, src->pattern.warps,
+						(size_t)src->pattern.n_warps * sizeof *src->pattern.warps)))
 		goto nomem;
 	for (int i = 0; i < 2; i++) {
 		if (src->sub[i] && !(pig->sub[i] = nb_grammar_pigment_copy(p, src->sub[i], rc)))
@@ -307,6 +314,14 @@ nomem:
 	return NULL;
 }
 
+static struct nb_pattern *pattern_dup(struct nb_parser *p, const struct nb_pattern *src)
+{
+	struct nb_pattern *pat = nb_arena_alloc(p->arena, sizeof *pat);
+	if (!pat || nb_grammar_pattern_copy(p, pat, src))
+		return NULL;
+	return pat;
+}
+
 struct nb_texture *nb_grammar_texture_copy(struct nb_parser *p, const struct nb_texture *src, int *rc)
 {
 	struct nb_texture *head = NULL, **tail = &head;
@@ -317,7 +332,11 @@ struct nb_texture *nb_grammar_texture_copy(struct nb_parser *p, const struct nb_
 		t->next = NULL;
 		if (src->pigment && !(t->pigment = nb_grammar_pigment_copy(p, src->pigment, rc)))
 			return NULL;
+		if (src->normal && !(t->normal = nb_grammar_normal_copy(p, src->normal, rc)))
+			return NULL;
 		if (src->finish && !(t->finish = nb_arena_dup(p->arena, src->finish, sizeof *src->finish)))
+			goto nomem;
+		if (src->pattern && !(t->pattern = pattern_dup(p, src->pattern)))
 			goto nomem;
 		*tail = t;
 		tail = &t->next;
@@ -350,12 +369,17 @@ void nb_grammar_texture_link(struct nb_texture **old, struct nb_texture *top)
 
 /* ---- transforms ---- */
 
+/* A transform reaches the pattern's warps (and the legacy view's absolute transforms), not
+ * the map entries: those are evaluated at the point the warps give. */
 int nb_grammar_pigment_transform(struct nb_parser *p, struct nb_pigment *pig, const struct nb_transform *t)
 {
+	int rc;
 	if (!(pig->trans = nb_grammar_compose(p, pig->trans, t)))
 		return nb_grammar_nomem(p);
+	if ((rc = nb_grammar_pattern_transform(p, &pig->pattern, t)))
+		return rc;
 	for (int i = 0; i < 2; i++) {
-		int rc = pig->sub[i] ? nb_grammar_pigment_transform(p, pig->sub[i], t) : NB_OK;
+		rc = pig->sub[i] ? nb_grammar_pigment_transform(p, pig->sub[i], t) : NB_OK;
 		if (rc)
 			return rc;
 	}
@@ -366,6 +390,10 @@ int nb_grammar_texture_transform(struct nb_parser *p, struct nb_texture *tex, co
 {
 	for (; tex; tex = tex->next) {
 		int rc = tex->pigment ? nb_grammar_pigment_transform(p, tex->pigment, t) : NB_OK;
+		if (!rc && tex->normal)
+			rc = nb_grammar_normal_transform(p, tex->normal, t);
+		if (!rc && tex->pattern)
+			rc = nb_grammar_pattern_transform(p, tex->pattern, t);
 		if (rc)
 			return rc;
 	}
@@ -390,90 +418,153 @@ static int ident_of(const struct nb_token *t, enum nb_value_kind kind)
 
 /* ---- pigment ---- */
 
-/* `checker` list: up to two colours (any expression) or two `pigment { }` blocks, missing
- * ones taken from POV-Ray's defaults (blue then green; the default pigment). */
-static int parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
-			 int fresh, int depth);
-
-static int parse_checker(struct nb_parser *p, struct nb_pigment *pig, int depth)
+/* Whether the legacy renderer path can draw pig as a checker (see LEGACY_CHECKER). */
+static int legacy_drawable(const struct nb_pigment *pig)
 {
-	static const struct nb_color defaults[2] = { {0, 0, 1, 0, 0}, {0, 1, 0, 0, 0} };
-	struct nb_token t;
-	int rc, n = 0, use_pigments;
-	struct nb_pigment *sub[2] = { NULL, NULL };
+	const struct nb_pattern *pat = &pig->pattern;
+	if (pig->kind == NB_PIGMENT_SOLID)
+		return 1;
+	if (pat->kind != NB_PAT_CHECKER || pat->has_turb || !pig->map || !pig->map->is_list)
+		return 0;
+	if (pat->n_warps > 1 || (pat->n_warps == 1 && pat->warps[0].kind != NB_WARP_TRANSFORM))
+		return 0;
+	if (pig->map->kind == NB_MAP_COLOR)
+		return 1;
+	if (pig->map->kind != NB_MAP_PIGMENT)
+		return 0;
+	for (int i = 0; i < pig->map->n; i++)
+		if (!legacy_drawable(pig->map->entries[i].pigment))
+			return 0;
+	return 1;
+}
 
-	if ((rc = nb_parser_peek(p, &t)))
-		return rc;
-	use_pigments = nb_tok_is_kw(&t, "pigment");
-	while (n < 2) {
-		if (use_pigments) {
-			if ((rc = nb_parser_next(p, &t)))
-				return rc;
-			if (!nb_tok_is_kw(&t, "pigment")) {
-				nb_parser_unget(p, &t);
-				break;
-			}
-			if (!(sub[n] = nb_grammar_pigment_new(p)))
-				return nb_grammar_nomem(p);
-			if ((rc = parse_pigment(p, &t, &sub[n], 1, depth + 1)))
-				return rc;
-		} else {
-			int yes;
-			if ((rc = nb_grammar_peek_expr(p, &yes)))
-				return rc;
-			if (!yes)
-				break;
-			if (!(sub[n] = nb_grammar_pigment_new(p)))
-				return nb_grammar_nomem(p);
-			if ((rc = nb_expr_color(p, &sub[n]->color)))
-				return rc;
-		}
-		n++;
-		if ((rc = nb_grammar_comma(p)))
-			return rc;
-	}
-	for (; n < 2; n++) {
-		if (!(sub[n] = nb_grammar_pigment_new(p)))
-			return nb_grammar_nomem(p);
-		if (!use_pigments)
-			sub[n]->color = defaults[n];
+/* Fills the legacy view of a checker: absolute transforms in `trans` and the blocks'. */
+static int legacy_view(struct nb_parser *p, struct nb_pigment *pig)
+{
+	const struct nb_pattern *pat = &pig->pattern;
+	const struct nb_transform *tr = pat->n_warps ? &pat->warps[0].u.trans : NULL;
+	int rc = NB_OK;
+	pig->sub[0] = pig->sub[1] = NULL;
+	if (!LEGACY_CHECKER || !legacy_drawable(pig)) {
+		if (pig->kind == NB_PIGMENT_CHECKER)
+			pig->kind = NB_PIGMENT_PATTERN;
+		return NB_OK;
 	}
 	pig->kind = NB_PIGMENT_CHECKER;
+	pig->trans = tr ? nb_grammar_compose(p, NULL, tr) : NULL;
+	if (tr && !pig->trans)
+		return nb_grammar_nomem(p);
 	for (int i = 0; i < 2; i++) {
-		/* The new blocks live in the pattern space of a pigment that may already be
-		 * transformed (`object { O pigment { checker ... } }`). */
-		if (pig->trans && (rc = nb_grammar_pigment_transform(p, sub[i], pig->trans)))
+		const struct nb_map_entry *e = &pig->map->entries[i];
+		struct nb_pigment *s;
+		if (e->pigment) {
+			if (!(s = nb_grammar_pigment_copy(p, e->pigment, &rc)))
+				return rc ? rc : nb_grammar_nomem(p);
+			if (s->kind == NB_PIGMENT_PATTERN || s->kind == NB_PIGMENT_CHECKER)
+				rc = legacy_view(p, s);
+		} else {
+			if (!(s = nb_arena_alloc(p->arena, sizeof *s)))
+				return nb_grammar_nomem(p);
+			s->color = e->color;
+		}
+		if (!rc && tr)
+			rc = nb_grammar_pigment_transform(p, s, tr);
+		if (rc)
 			return rc;
-		pig->sub[i] = sub[i];
+		pig->sub[i] = s;
 	}
 	return NB_OK;
 }
 
-/* The pattern part of Parse_Pattern: at most one pattern keyword or colour. */
-static int parse_pattern(struct nb_parser *p, struct nb_pigment *pig, int *had_pattern, int depth)
+/* A pattern keyword, a colour, image_map or function: the first part of Parse_Pigment. */
+static int pigment_pattern(struct nb_parser *p, const struct nb_token *t, struct nb_pigment *pig,
+			   int *hit)
 {
-	struct nb_token t;
-	int rc = nb_parser_next(p, &t);
-	if (rc)
-		return rc;
-	if (nb_grammar_is_color_start(&t)) {
-		nb_parser_unget(p, &t);
+	int rc;
+	*hit = 1;
+	if (nb_grammar_is_color_start(t)) {
+		nb_parser_unget(p, t);
 		pig->kind = NB_PIGMENT_SOLID;
+		pig->map = NULL;
 		pig->sub[0] = pig->sub[1] = NULL;
-		*had_pattern = 1;
 		return nb_expr_color(p, &pig->color);
 	}
-	if (nb_tok_is_kw(&t, "checker")) {
-		*had_pattern = 1;
-		return parse_checker(p, pig, depth);
+	if (pig->kind == NB_PIGMENT_SOLID) {
+		/* A plain pigment has no pattern fields yet, but keeps the transforms it was
+		 * given (POV-Ray transforms a plain pigment's pattern too). */
+		struct nb_warp *w = pig->pattern.warps;
+		int n = pig->pattern.n_warps;
+		nb_grammar_pattern_init(p, &pig->pattern, NB_PAT_NONE);
+		pig->pattern.warps = w;
+		pig->pattern.n_warps = n;
 	}
-	if (nb_grammar_kw_in(&t, pattern_keywords))
-		return nb_grammar_unsupported(p, &t);
-	nb_parser_unget(p, &t);
+	if (nb_tok_is_kw(t, "image_map")) {
+		struct nb_image_map *im;
+		if ((rc = nb_grammar_parse_image_map(p, t, &im, NULL, NULL)))
+			return rc;
+		pig->kind = NB_PIGMENT_IMAGE;
+		pig->image = im;
+		pig->pattern.kind = NB_PAT_NONE;
+		pig->pattern.frequency = 0;
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "function")) {
+		struct nb_sdl_function *fn;
+		struct nb_pattern tmp;
+		if ((rc = nb_function_parse(p, t, &fn)))
+			return rc;
+		nb_function_as_pattern(fn, &tmp);
+		pig->pattern.kind = tmp.kind;
+		pig->pattern.u = tmp.u;
+		pig->pattern.frequency = 1;
+		pig->kind = NB_PIGMENT_PATTERN;
+		pig->map = NULL;
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "average")) {
+		pig->kind = NB_PIGMENT_PATTERN;
+		pig->pattern.kind = NB_PAT_AVERAGE;
+		pig->map = NULL;
+		return NB_OK;
+	}
+	if ((rc = nb_grammar_pattern_keyword(p, t, &pig->pattern, hit)) || !*hit)
+		return rc;
+	pig->kind = NB_PIGMENT_PATTERN;
+	pig->map = NULL;
+	if (nb_grammar_pattern_blocks(pig->pattern.kind))
+		return nb_grammar_parse_list(p, pig->pattern.kind, NB_MAP_PIGMENT, &pig->map);
 	return NB_OK;
 }
 
-static int parse_pigment_mods(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment *pig)
+/* A map given to a pigment: color_map or pigment_map (average takes either). */
+static int pigment_map(struct nb_parser *p, const struct nb_token *t, struct nb_pigment *pig, int *hit)
+{
+	enum nb_map_kind kind;
+	int rc;
+	*hit = nb_grammar_map_kind_of(t, &kind);
+	if (!*hit)
+		return NB_OK;
+	if (kind != NB_MAP_COLOR && kind != NB_MAP_PIGMENT)
+		return nb_grammar_error(p, t, NB_ERR_PARSE, "%s not allowed in a pigment.", t->text);
+	const struct nb_map *m;
+	if ((rc = nb_grammar_parse_map(p, t, kind, &m)))
+		return rc;
+	if (pig->kind == NB_PIGMENT_SOLID) {
+		/* POV-Ray keeps a map given to a plain colour, which stays plain. */
+		return NB_OK;
+	}
+	if (pig->pattern.kind == NB_PAT_AVERAGE) {
+		struct nb_map *avg = nb_arena_dup(p->arena, m, sizeof *m);
+		if (!avg)
+			return nb_grammar_nomem(p);
+		avg->is_list = 1;
+		m = avg;
+	}
+	pig->map = m;
+	return NB_OK;
+}
+
+static int pigment_mods(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment *pig, int term)
 {
 	for (;;) {
 		struct nb_token t;
@@ -481,54 +572,95 @@ static int parse_pigment_mods(struct nb_parser *p, const struct nb_token *kw, st
 		int hit, rc = nb_parser_next(p, &t);
 		if (rc)
 			return rc;
-		if (nb_tok_is_punct(&t, '}'))
+		if (nb_tok_is_punct(&t, term))
 			return NB_OK;
 		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
 			return rc;
 		if (hit) {
 			if ((rc = nb_grammar_pigment_transform(p, pig, &tr)))
 				return rc;
-		} else if (nb_tok_is_kw(&t, "quick_color") || nb_tok_is_kw(&t, "quick_colour")) {
+			continue;
+		}
+		if (nb_tok_is_kw(&t, "quick_color") || nb_tok_is_kw(&t, "quick_colour")) {
 			/* Only used by POV-Ray at render quality below 6; read and drop it. */
 			struct nb_color c;
 			if ((rc = nb_expr_color(p, &c)))
 				return rc;
-		} else if (nb_grammar_kw_in(&t, pattern_modifiers)) {
-			return nb_grammar_unsupported(p, &t);
-		} else {
-			return nb_grammar_end_error(p, kw, &t);
+			pig->quick_color_set = 1;
+			continue;
 		}
+		if ((rc = pigment_map(p, &t, pig, &hit)))
+			return rc;
+		if (hit)
+			continue;
+		if (pig->kind != NB_PIGMENT_SOLID) {
+			if ((rc = nb_grammar_pattern_modifier(p, &t, &pig->pattern, &hit)))
+				return rc;
+			if (hit)
+				continue;
+		}
+		if (term == ']')
+			return nb_parser_expected(p, &t, "]");
+		return nb_grammar_end_error(p, kw, &t);
 	}
 }
 
-static int parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
-			 int fresh, int depth)
+static int pigment_inner(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			 int fresh, int term)
 {
 	struct nb_token t;
-	int rc, had_pattern = 0;
+	int rc, hit, had_pattern = 0;
 
-	if (depth > MAX_PIGMENT_DEPTH)
-		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Pigments nested too deeply.");
-	if ((rc = nb_grammar_begin(p, kw)) || (rc = nb_parser_next(p, &t)))
+	if ((rc = nb_parser_next(p, &t)))
 		return rc;
 	if (ident_of(&t, NB_VAL_PIGMENT)) {
 		if (!(*pig = nb_grammar_pigment_copy(p, t.value->ptr, &rc)))
 			return rc ? rc : nb_grammar_nomem(p);
 		had_pattern = 1;
-	} else {
-		nb_parser_unget(p, &t);
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
 	}
-	if ((rc = parse_pattern(p, *pig, &had_pattern, depth)))
+	if ((rc = pigment_pattern(p, &t, *pig, &hit)))
 		return rc;
-	if (fresh && !had_pattern)
+	if (hit)
+		had_pattern = 1;
+	else
+		nb_parser_unget(p, &t);
+	if (fresh && !had_pattern && term == '}')
 		nb_parser_warning(p, kw, "Pigment type unspecified or not 1st item.");
-	return parse_pigment_mods(p, kw, *pig);
+	if ((rc = pigment_mods(p, kw, *pig, term)))
+		return rc;
+	if ((*pig)->kind == NB_PIGMENT_PATTERN || (*pig)->kind == NB_PIGMENT_CHECKER)
+		return legacy_view(p, *pig);
+	return NB_OK;
+}
+
+static int parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			 int fresh, int term)
+{
+	struct nb_grammar_state *g = nb_grammar_state_of(p);
+	int rc;
+	if (!g)
+		return nb_grammar_nomem(p);
+	if (g->surface_depth > MAX_PIGMENT_DEPTH)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Pigments nested too deeply.");
+	g->surface_depth++;
+	rc = pigment_inner(p, kw, pig, fresh, term);
+	g->surface_depth--;
+	return rc;
+}
+
+int nb_grammar_pigment_body(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			    int term)
+{
+	return parse_pigment(p, kw, pig, 0, term);
 }
 
 int nb_grammar_parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
 			     int fresh)
 {
-	return parse_pigment(p, kw, pig, fresh, 0);
+	int rc = nb_grammar_begin(p, kw);
+	return rc ? rc : parse_pigment(p, kw, pig, fresh, '}');
 }
 
 /* ---- finish ---- */
@@ -656,9 +788,8 @@ static int parse_finish_item(struct nb_parser *p, const struct nb_token *t, stru
 	} else if (nb_tok_is_kw(t, "conserve_energy")) {
 		f->conserve_energy = 1;
 	} else if (nb_tok_is_kw(t, "crand")) {
-		/* crand's random grain is not rendered yet: only crand 0 is accepted. */
-		if (!(rc = nb_expr_float(p, &f->crand)) && f->crand != 0)
-			rc = nb_grammar_unsupported(p, t);
+		/* Stored for the renderer (the include files' stones and textures use it). */
+		rc = nb_expr_float(p, &f->crand);
 	} else {
 		*hit = 0;
 	}
@@ -696,7 +827,10 @@ int nb_grammar_parse_finish(struct nb_parser *p, const struct nb_token *kw, stru
 
 /* ---- texture ---- */
 
-/* POV-Ray's [pnf_ids]: pigment and finish identifiers replacing the texture's parts. */
+static int texture_body(struct nb_parser *p, const struct nb_token *kw, struct nb_texture **out,
+			int term);
+
+/* POV-Ray's [pnf_ids]: pigment, normal and finish identifiers replacing the texture's parts. */
 static int parse_texture_ids(struct nb_parser *p, struct nb_texture *tex, int *modified)
 {
 	for (;;) {
@@ -706,6 +840,9 @@ static int parse_texture_ids(struct nb_parser *p, struct nb_texture *tex, int *m
 			return rc;
 		if (ident_of(&t, NB_VAL_PIGMENT)) {
 			if (!(tex->pigment = nb_grammar_pigment_copy(p, t.value->ptr, &rc)))
+				return rc ? rc : nb_grammar_nomem(p);
+		} else if (ident_of(&t, NB_VAL_NORMAL)) {
+			if (!(tex->normal = nb_grammar_normal_copy(p, t.value->ptr, &rc)))
 				return rc ? rc : nb_grammar_nomem(p);
 		} else if (ident_of(&t, NB_VAL_FINISH)) {
 			if (!(tex->finish = nb_arena_dup(p->arena, t.value->ptr, sizeof *tex->finish)))
@@ -718,7 +855,7 @@ static int parse_texture_ids(struct nb_parser *p, struct nb_texture *tex, int *m
 	}
 }
 
-/* pigment, finish and transforms modifying the (top layer of the) texture. */
+/* pigment, normal, finish and transforms modifying the (top layer of the) texture. */
 static int parse_texture_body(struct nb_parser *p, struct nb_texture *tex, int *modified)
 {
 	for (;;) {
@@ -731,10 +868,8 @@ static int parse_texture_body(struct nb_parser *p, struct nb_texture *tex, int *
 			rc = nb_grammar_parse_pigment(p, &t, &tex->pigment, 0);
 		} else if (nb_tok_is_kw(&t, "finish")) {
 			rc = nb_grammar_parse_finish(p, &t, &tex->finish);
-		} else if (nb_tok_is_kw(&t, "no_bump_scale")) {
-			rc = NB_OK; /* only affects normals */
 		} else if (nb_tok_is_kw(&t, "normal")) {
-			return nb_grammar_unsupported(p, &t);
+			rc = nb_grammar_parse_normal(p, &t, &tex->normal);
 		} else {
 			if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
 				return rc;
@@ -750,40 +885,144 @@ static int parse_texture_body(struct nb_parser *p, struct nb_texture *tex, int *
 	}
 }
 
-int nb_grammar_parse_texture(struct nb_parser *p, const struct nb_token *kw, struct nb_texture **out)
+/* The pattern of a patterned texture: keyword with its list, or average. *hit = 0 when
+ * the next token is neither. */
+static int texture_pattern(struct nb_parser *p, struct nb_texture *tex, int *hit)
+{
+	struct nb_token t;
+	struct nb_pattern *pat = nb_arena_alloc(p->arena, sizeof *pat);
+	int rc;
+	if (!pat)
+		return nb_grammar_nomem(p);
+	if ((rc = nb_parser_next(p, &t)))
+		return rc;
+	nb_grammar_pattern_init(p, pat, NB_PAT_NONE);
+	if (nb_tok_is_kw(&t, "average")) {
+		pat->kind = NB_PAT_AVERAGE;
+		*hit = 1;
+	} else if ((rc = nb_grammar_pattern_keyword(p, &t, pat, hit))) {
+		return rc;
+	}
+	if (!*hit) {
+		nb_parser_unget(p, &t);
+		return NB_OK;
+	}
+	tex->pattern = pat;
+	tex->pigment = NULL;
+	tex->normal = NULL;
+	tex->finish = NULL;
+	tex->map = NULL;
+	if (nb_grammar_pattern_blocks(pat->kind))
+		return nb_grammar_parse_list(p, pat->kind, NB_MAP_TEXTURE, &tex->map);
+	return NB_OK;
+}
+
+/* Modifiers of a patterned texture: texture_map, transforms (all layers), pattern ones. */
+static int texture_pattern_mods(struct nb_parser *p, const struct nb_token *kw, struct nb_texture *tex,
+				int term)
+{
+	for (;;) {
+		struct nb_token t;
+		struct nb_transform tr;
+		enum nb_map_kind kind;
+		int hit, rc = nb_parser_next(p, &t);
+		if (rc)
+			return rc;
+		if (nb_tok_is_punct(&t, term))
+			return NB_OK;
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (hit) {
+			if ((rc = nb_grammar_texture_transform(p, tex, &tr)))
+				return rc;
+			continue;
+		}
+		if (nb_grammar_map_kind_of(&t, &kind)) {
+			const struct nb_map *m;
+			if (kind != NB_MAP_TEXTURE)
+				return nb_grammar_error(p, &t, NB_ERR_PARSE, "%s not allowed in a texture.",
+							t.text);
+			if ((rc = nb_grammar_parse_map(p, &t, kind, &m)))
+				return rc;
+			if (tex->pattern->kind == NB_PAT_AVERAGE) {
+				struct nb_map *avg = nb_arena_dup(p->arena, m, sizeof *m);
+				if (!avg)
+					return nb_grammar_nomem(p);
+				avg->is_list = 1;
+				m = avg;
+			}
+			tex->map = m;
+			continue;
+		}
+		if ((rc = nb_grammar_pattern_modifier(p, &t, tex->pattern, &hit)))
+			return rc;
+		if (!hit)
+			return term == ']' ? nb_parser_expected(p, &t, "]") : nb_grammar_end_error(p, kw, &t);
+	}
+}
+
+static int texture_body(struct nb_parser *p, const struct nb_token *kw, struct nb_texture **out,
+			int term)
 {
 	struct nb_token t;
 	struct nb_texture *tex;
-	int rc, modified = 0;
+	int rc, hit, modified = 0;
 
-	if ((rc = nb_grammar_begin(p, kw)) || (rc = nb_parser_next(p, &t)))
+	if ((rc = nb_parser_next(p, &t)))
 		return rc;
 	if (ident_of(&t, NB_VAL_TEXTURE)) {
 		if (!(tex = nb_grammar_texture_copy(p, t.value->ptr, &rc)))
 			return rc ? rc : nb_grammar_nomem(p);
 		modified = 1;
 	} else {
+		if (nb_grammar_kw_in(&t, texture_unsupported))
+			return nb_grammar_unsupported(p, &t);
 		nb_parser_unget(p, &t);
 		if (!(tex = nb_grammar_texture_new(p)))
 			return nb_grammar_nomem(p);
 	}
-	if ((rc = parse_texture_ids(p, tex, &modified)) || (rc = parse_texture_body(p, tex, &modified)))
+	*out = tex;
+	if (!tex->pattern &&
+	    ((rc = parse_texture_ids(p, tex, &modified)) || (rc = parse_texture_body(p, tex, &modified))))
 		return rc;
-	if ((rc = nb_parser_next(p, &t)))
+	/* Without pigment, normal, finish or identifier it may be a patterned texture. */
+	if (!modified && (rc = texture_pattern(p, tex, &hit)))
 		return rc;
-	/* A texture with no pigment, finish or identifier may be a patterned texture. */
-	if (!modified && (nb_grammar_kw_in(&t, pattern_keywords) || nb_tok_is_kw(&t, "checker")))
+	if (tex->pattern)
+		return texture_pattern_mods(p, kw, tex, term);
+	if ((rc = nb_parser_next(p, &t)) || nb_tok_is_punct(&t, term))
+		return rc;
+	if (nb_grammar_kw_in(&t, texture_unsupported))
 		return nb_grammar_unsupported(p, &t);
-	if (nb_tok_is_punct(&t, '}')) {
-		*out = tex;
-		return NB_OK;
-	}
-	if (nb_grammar_kw_in(&t, texture_unsupported) || nb_grammar_kw_in(&t, pattern_modifiers))
-		return nb_grammar_unsupported(p, &t);
-	return nb_grammar_end_error(p, kw, &t);
+	return term == ']' ? nb_parser_expected(p, &t, "]") : nb_grammar_end_error(p, kw, &t);
+}
+
+int nb_grammar_texture_body(struct nb_parser *p, const struct nb_token *kw, struct nb_texture **tex,
+			    int term)
+{
+	return texture_body(p, kw, tex, term);
+}
+
+int nb_grammar_parse_texture(struct nb_parser *p, const struct nb_token *kw, struct nb_texture **out)
+{
+	int rc = nb_grammar_begin(p, kw);
+	return rc ? rc : texture_body(p, kw, out, '}');
 }
 
 /* ---- interior ---- */
+
+/* glass.inc declares dispersive interiors and fake caustics: they are read, and rendered
+ * without the effect (a warning says so) rather than stopping the include file. */
+static int interior_unrendered(struct nb_parser *p, const struct nb_token *t)
+{
+	double v;
+	int rc = nb_expr_float(p, &v);
+	int inert = nb_tok_is_kw(t, "dispersion_samples") || (nb_tok_is_kw(t, "dispersion") ? v == 1 : v == 0);
+	if (rc == NB_OK && !inert)
+		nb_parser_warning(p, t, "%s is not supported yet; the interior is rendered without it.",
+				  t->text);
+	return rc;
+}
 
 int nb_grammar_parse_interior(struct nb_parser *p, const struct nb_token *kw, struct nb_interior **in)
 {
@@ -813,6 +1052,9 @@ int nb_grammar_parse_interior(struct nb_parser *p, const struct nb_token *kw, st
 			rc = nb_expr_float(p, &(*in)->fade_power);
 		else if (nb_tok_is_kw(&t, "fade_color") || nb_tok_is_kw(&t, "fade_colour"))
 			rc = read_rgb(p, &(*in)->fade_color);
+		else if (nb_tok_is_kw(&t, "dispersion") || nb_tok_is_kw(&t, "dispersion_samples") ||
+			 nb_tok_is_kw(&t, "caustics"))
+			rc = interior_unrendered(p, &t);
 		else if (nb_grammar_kw_in(&t, interior_unsupported))
 			return nb_grammar_unsupported(p, &t);
 		else

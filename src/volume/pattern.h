@@ -67,13 +67,20 @@ struct nb_warp {
 	union {
 		struct nb_transform trans;
 		struct { nb_vec3 amount; struct nb_turbulence t; } turb;
+		/* dir: the repeat vector (one non-zero component); flip: per-axis factors, -1
+		 * on the axes given in `flip` and 1 elsewhere; width and axis: the length and
+		 * the index of dir's non-zero component (computed from dir when width is 0). */
 		struct { nb_vec3 dir, offset, flip; double width; int axis; } repeat;
+		/* `turbulence <v>` inside black_hole is the uncertainty (the centre moves by up
+		 * to v per repeated block, non-zero enables it); turb/has_turb are unused. */
 		struct {
 			nb_vec3 center, repeat_dir, uncertainty;
 			double radius, strength, falloff;
 			int inverse, repeat;
 			nb_vec3 turb; int has_turb;
 		} black_hole;
+		/* orientation: unit vector, default <0,0,1>; dist_exp default 0; offset for
+		 * planar, major_radius for toroidal (default 1). */
 		struct { nb_vec3 orientation; double dist_exp, major_radius, offset; } mapping;
 	} u;
 };
@@ -87,6 +94,9 @@ enum nb_callback_rules {
 	NB_CALLBACK_FUNCTION, /* function {}: > 1 becomes fmod(v, 1), 1 stays 1 */
 	NB_CALLBACK_PLAIN     /* the value as returned (object, image, density_file) */
 };
+
+/* The most wave sources ripples and waves use (global_settings number_of_waves). */
+#define NB_PATTERN_MAX_WAVES 256
 
 struct nb_pattern {
 	enum nb_pattern_kind kind;
@@ -116,6 +126,9 @@ struct nb_pattern {
 		struct { nb_vec3 size; double mortar; } brick; /* defaults <8,3,4.5>, 0.5 */
 		int arms;              /* spiral1/spiral2 (required) */
 		struct { float c0, c1; } quilted;              /* control0/1, default 1, 1 */
+		/* ripples, waves: global_settings { number_of_waves } (default 10, at most
+		 * NB_PATTERN_MAX_WAVES); the sources and frequencies are POV-Ray's own. */
+		int number_of_waves;
 		struct {
 			int iterations;            /* required */
 			int exponent;              /* mandel: 2..33, default 2 */

@@ -1,0 +1,375 @@
+/* parse_surface.c: normals (POV-Ray's Parse_Tnormal), `#default { }` (Parse_Default),
+ * sky_sphere (Parse_Skysphere) and the surface values of #declare (maps and normals).
+ *
+ * Normals share the pattern record and maps of parse_pattern.c. The default texture is
+ * replaced, never changed in place, so a texture already copied from it keeps what it had.
+ */
+#include <string.h>
+
+#include "sdl/grammar.h"
+
+/* Bounds normal-in-normal_map recursion on hostile input. */
+#define MAX_NORMAL_DEPTH 100
+
+/* ---- normals ---- */
+
+static struct nb_normal *normal_fresh(struct nb_parser *p)
+{
+	struct nb_normal *n = nb_arena_alloc(p->arena, sizeof *n);
+	if (!n)
+		return NULL;
+	nb_grammar_pattern_init(p, &n->pattern, NB_PAT_NONE);
+	n->amount = 0.5;
+	n->accuracy = 0.02f;
+	return n;
+}
+
+struct nb_normal *nb_grammar_normal_new(struct nb_parser *p)
+{
+	const struct nb_texture *d = p->scene->default_texture;
+	if (d && d->normal)
+		return nb_grammar_normal_copy(p, d->normal, NULL);
+	return normal_fresh(p);
+}
+
+struct nb_normal *nb_grammar_normal_copy(struct nb_parser *p, const struct nb_normal *src, int *rc)
+{
+	struct nb_normal *n;
+	if (!src)
+		return NULL;
+	/* Maps and images are shared (immutable); the warps are copied. */
+	if (!(n = nb_arena_dup(p->arena, src, sizeof *src)) ||
+	    nb_grammar_pattern_copy(p, &n->pattern, &src->pattern)) {
+		if (rc)
+			*rc = nb_grammar_nomem(p);
+		return NULL;
+	}
+	return n;
+}
+
+int nb_grammar_normal_transform(struct nb_parser *p, struct nb_normal *n, const struct nb_transform *t)
+{
+	return nb_grammar_pattern_transform(p, &n->pattern, t);
+}
+
+/* The pattern part of Parse_Tnormal: a pattern keyword (its list for block patterns) and
+ * the optional amount, bump_map, function or average. */
+static int normal_pattern(struct nb_parser *p, const struct nb_token *t, struct nb_normal *n, int *hit)
+{
+	int rc;
+	double size;
+	*hit = 1;
+	if (nb_tok_is_kw(t, "bump_map")) {
+		struct nb_image_map *im;
+		size = n->amount;
+		if ((rc = nb_grammar_parse_image_map(p, t, &im, &n->bump_use_index, &size)))
+			return rc;
+		n->is_bump_map = 1;
+		n->image = im;
+		n->amount = size;
+		n->pattern.kind = NB_PAT_NONE;
+		n->pattern.frequency = 0;
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "average")) {
+		n->pattern.kind = NB_PAT_AVERAGE;
+		n->map = NULL;
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "function")) {
+		struct nb_sdl_function *fn;
+		struct nb_pattern tmp;
+		if ((rc = nb_function_parse(p, t, &fn)))
+			return rc;
+		nb_function_as_pattern(fn, &tmp);
+		n->pattern.kind = tmp.kind;
+		n->pattern.u = tmp.u;
+		n->pattern.frequency = 1;
+	} else {
+		if ((rc = nb_grammar_pattern_keyword(p, t, &n->pattern, hit)) || !*hit)
+			return rc;
+	}
+	n->is_bump_map = 0;
+	n->map = NULL;
+	if (nb_grammar_pattern_blocks(n->pattern.kind) &&
+	    (rc = nb_grammar_parse_list(p, n->pattern.kind, NB_MAP_NORMAL, &n->map)))
+		return rc;
+	/* `bumps 0.5`, `gradient x, 0.5`: the amount may follow the pattern. */
+	if ((rc = nb_grammar_comma(p)))
+		return rc;
+	return nb_grammar_allow_float(p, n->amount, &n->amount);
+}
+
+static int normal_map(struct nb_parser *p, const struct nb_token *t, struct nb_normal *n, int *hit)
+{
+	enum nb_map_kind kind;
+	const struct nb_map *m;
+	int rc;
+	if (!(*hit = nb_grammar_map_kind_of(t, &kind)))
+		return NB_OK;
+	if (kind != NB_MAP_NORMAL && kind != NB_MAP_SLOPE)
+		return nb_grammar_error(p, t, NB_ERR_PARSE, "%s not allowed in a normal.", t->text);
+	if ((rc = nb_grammar_parse_map(p, t, kind, &m)))
+		return rc;
+	if (n->pattern.kind == NB_PAT_AVERAGE) {
+		struct nb_map *avg = nb_arena_dup(p->arena, m, sizeof *m);
+		if (!avg)
+			return nb_grammar_nomem(p);
+		avg->is_list = 1;
+		m = avg;
+	}
+	n->map = m;
+	return NB_OK;
+}
+
+static int normal_mods(struct nb_parser *p, const struct nb_token *kw, struct nb_normal *n, int term)
+{
+	for (;;) {
+		struct nb_token t;
+		double v;
+		int hit, rc = nb_parser_next(p, &t);
+		if (rc)
+			return rc;
+		if (nb_tok_is_punct(&t, term))
+			return NB_OK;
+		if (nb_tok_is_kw(&t, "bump_size")) {
+			rc = nb_expr_float(p, &n->amount);
+		} else if (nb_tok_is_kw(&t, "accuracy")) {
+			if (!(rc = nb_expr_float(p, &v)))
+				n->accuracy = (float)v;
+		} else if (nb_tok_is_kw(&t, "no_bump_scale")) {
+			n->no_bump_scale = 1;
+		} else {
+			if ((rc = normal_map(p, &t, n, &hit)))
+				return rc;
+			if (hit)
+				continue;
+			if ((rc = nb_grammar_pattern_modifier(p, &t, &n->pattern, &hit)))
+				return rc;
+			if (hit)
+				continue;
+			if (term == ']')
+				return nb_parser_expected(p, &t, "]");
+			return nb_grammar_end_error(p, kw, &t);
+		}
+		if (rc)
+			return rc;
+	}
+}
+
+static int normal_body(struct nb_parser *p, const struct nb_token *kw, struct nb_normal **n, int term)
+{
+	struct nb_grammar_state *g = nb_grammar_state_of(p);
+	struct nb_token t;
+	int rc, hit;
+
+	if (!g)
+		return nb_grammar_nomem(p);
+	if (g->surface_depth > MAX_NORMAL_DEPTH)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Normals nested too deeply.");
+	if (!*n && !(*n = nb_grammar_normal_new(p)))
+		return nb_grammar_nomem(p);
+	if ((rc = nb_parser_next(p, &t)))
+		return rc;
+	if (t.kind == NB_TOK_IDENT && t.value && t.value->kind == NB_VAL_NORMAL) {
+		if (!(*n = nb_grammar_normal_copy(p, t.value->ptr, &rc)))
+			return rc ? rc : nb_grammar_nomem(p);
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+	}
+	g->surface_depth++;
+	if (!(rc = normal_pattern(p, &t, *n, &hit))) {
+		if (!hit)
+			nb_parser_unget(p, &t);
+		rc = normal_mods(p, kw, *n, term);
+	}
+	g->surface_depth--;
+	return rc;
+}
+
+int nb_grammar_normal_body(struct nb_parser *p, const struct nb_token *kw, struct nb_normal **n, int term)
+{
+	return normal_body(p, kw, n, term);
+}
+
+int nb_grammar_parse_normal(struct nb_parser *p, const struct nb_token *kw, struct nb_normal **n)
+{
+	int rc = nb_grammar_begin(p, kw);
+	return rc ? rc : normal_body(p, kw, n, '}');
+}
+
+/* ---- #default ---- */
+
+static int default_item(struct nb_parser *p, const struct nb_token *t, struct nb_texture *d)
+{
+	int rc;
+	if (nb_tok_is_kw(t, "texture")) {
+		struct nb_texture *tex;
+		if ((rc = nb_grammar_parse_texture(p, t, &tex)))
+			return rc;
+		if (tex->pattern || tex->next)
+			return nb_grammar_error(p, t, NB_ERR_PARSE,
+						"Default texture cannot be material map or layered.");
+		*d = *tex;
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "pigment")) {
+		struct nb_pigment *pig = nb_grammar_pigment_copy(p, d->pigment, &rc);
+		if (!pig)
+			return rc ? rc : nb_grammar_nomem(p);
+		if ((rc = nb_grammar_parse_pigment(p, t, &pig, 0)))
+			return rc;
+		d->pigment = pig;
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "normal")) {
+		struct nb_normal *n = d->normal ? nb_grammar_normal_copy(p, d->normal, &rc) : NULL;
+		if (d->normal && !n)
+			return rc ? rc : nb_grammar_nomem(p);
+		if ((rc = nb_grammar_parse_normal(p, t, &n)))
+			return rc;
+		d->normal = n;
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "finish")) {
+		struct nb_finish *f = nb_arena_dup(p->arena, d->finish, sizeof *f);
+		if (!f)
+			return nb_grammar_nomem(p);
+		if ((rc = nb_grammar_parse_finish(p, t, &f)))
+			return rc;
+		d->finish = f;
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "camera") || nb_tok_is_kw(t, "light_source") ||
+	    nb_tok_is_kw(t, "media") || nb_tok_is_kw(t, "density") || nb_tok_is_kw(t, "interior"))
+		return nb_grammar_unsupported(p, t);
+	return nb_parser_expected(p, t, "texture, pigment, normal or finish");
+}
+
+int nb_grammar_default(struct nb_parser *p, const struct nb_token *kw)
+{
+	struct nb_token t;
+	int rc;
+	if ((rc = nb_grammar_begin(p, kw)))
+		return rc;
+	for (;;) {
+		struct nb_texture *d;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			return NB_OK;
+		/* A new record each time: objects keep the default they pointed to. */
+		if (!(d = nb_arena_dup(p->arena, p->scene->default_texture, sizeof *d)))
+			return nb_grammar_nomem(p);
+		if ((rc = default_item(p, &t, d)))
+			return rc;
+		p->scene->default_texture = d;
+	}
+}
+
+/* ---- sky_sphere ---- */
+
+static int sky_emission(struct nb_parser *p, const struct nb_token *kw)
+{
+	struct nb_color c;
+	int rc = nb_expr_color(p, &c);
+	if (rc)
+		return rc;
+	/* POV-Ray 3.7.0 reads the emission; anything but 1 would change the sky. */
+	if (c.r != 1 || c.g != 1 || c.b != 1)
+		return nb_grammar_error(p, kw, NB_ERR_UNSUPPORTED,
+					"sky_sphere emission is not supported yet");
+	return NB_OK;
+}
+
+static int sky_push(struct nb_parser *p, struct nb_pigment ***sky, int *n, struct nb_pigment *pig)
+{
+	struct nb_pigment **a = nb_arena_alloc(p->arena, (size_t)(*n + 1) * sizeof *a);
+	if (!a)
+		return nb_grammar_nomem(p);
+	if (*n)
+		memcpy(a, *sky, (size_t)*n * sizeof *a);
+	a[(*n)++] = pig;
+	*sky = a;
+	return NB_OK;
+}
+
+int nb_grammar_parse_sky_sphere(struct nb_parser *p, const struct nb_token *kw)
+{
+	struct nb_pigment **sky = NULL;
+	int n = 0, rc;
+	if ((rc = nb_grammar_begin(p, kw)))
+		return rc;
+	for (;;) {
+		struct nb_token t;
+		struct nb_transform tr;
+		int hit;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			break;
+		if (nb_tok_is_kw(&t, "pigment")) {
+			/* Sky pigments start from POV-Ray's Create_Pigment, not #default's. */
+			struct nb_pigment *pig = nb_arena_alloc(p->arena, sizeof *pig);
+			if (!pig)
+				return nb_grammar_nomem(p);
+			if ((rc = nb_grammar_parse_pigment(p, &t, &pig, 1)) ||
+			    (rc = sky_push(p, &sky, &n, pig)))
+				return rc;
+			continue;
+		}
+		if (nb_tok_is_kw(&t, "emission")) {
+			if ((rc = sky_emission(p, &t)))
+				return rc;
+			continue;
+		}
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (!hit)
+			return nb_grammar_end_error(p, kw, &t);
+		for (int i = 0; i < n; i++)
+			if ((rc = nb_grammar_pigment_transform(p, sky[i], &tr)))
+				return rc;
+	}
+	p->scene->sky = sky;
+	p->scene->n_sky = n;
+	return NB_OK;
+}
+
+/* ---- #declare ---- */
+
+int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, struct nb_value *out,
+			       int *hit)
+{
+	enum nb_map_kind kind;
+	int rc = NB_OK;
+	*hit = 1;
+	if (t->kind == NB_TOK_IDENT && t->value && t->value->kind == NB_VAL_MAP) {
+		out->kind = NB_VAL_MAP;
+		out->ptr = t->value->ptr; /* immutable: shared */
+		return NB_OK;
+	}
+	if (t->kind == NB_TOK_IDENT && t->value && t->value->kind == NB_VAL_NORMAL) {
+		out->kind = NB_VAL_NORMAL;
+		out->ptr = nb_grammar_normal_copy(p, t->value->ptr, &rc);
+		return out->ptr ? NB_OK : rc ? rc : nb_grammar_nomem(p);
+	}
+	if (nb_grammar_map_kind_of(t, &kind)) {
+		const struct nb_map *m = NULL;
+		out->kind = NB_VAL_MAP;
+		rc = nb_grammar_parse_map(p, t, kind, &m);
+		out->ptr = (void *)m;
+		return rc;
+	}
+	if (nb_tok_is_kw(t, "normal")) {
+		struct nb_normal *n = nb_grammar_normal_new(p);
+		out->kind = NB_VAL_NORMAL;
+		if (!n)
+			return nb_grammar_nomem(p);
+		rc = nb_grammar_parse_normal(p, t, &n);
+		out->ptr = n;
+		return rc;
+	}
+	*hit = 0;
+	return NB_OK;
+}

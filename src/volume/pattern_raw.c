@@ -1,0 +1,579 @@
+/* pattern_raw.c: the raw value of every pattern kind at a warped point (MEDIA.md 4.5),
+ * each computed as POV-Ray 3.7's Evaluate function computes it, operation for operation,
+ * so the results agree to the last bits and survive frequency and wave shaping. */
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+
+#include "volume/pattern_int.h"
+
+#define TWO_PI 6.283185307179586476925286766559
+#define FRACTAL_MAX_EXPONENT 33
+
+/* POV-Ray's FLOOR: unlike floor(), a negative integer maps to the integer below it. */
+static double pov_floor(double x)
+{
+	return x >= 0.0 ? floor(x) : (0.0 - floor(0.0 - x) - 1.0);
+}
+
+/* max(0, 1 - d) with POV-Ray's odd rule that a negative distance gives 1. */
+static double clip_density(double d)
+{
+	if (d < 0.0)
+		return 1.0;
+	if (d > 1.0)
+		return 0.0;
+	return 1.0 - d;
+}
+
+static double len3(nb_vec3 p)
+{
+	return sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+}
+
+/* ---- noise family ---- */
+
+static int original_gen(int gen)
+{
+	return gen != NB_NOISE_RANGE_CORRECTED && gen != NB_NOISE_PERLIN;
+}
+
+static double granite(int gen, nb_vec3 p)
+{
+	double noise = 0.0, freq = 1.0;
+	nb_vec3 t1 = nb_v3(p.x * 4.0, p.y * 4.0, p.z * 4.0);
+	for (int i = 0; i < 6; freq *= 2.0, i++) {
+		double n = nb_noise_eval(gen, nb_v3(t1.x * freq, t1.y * freq, t1.z * freq)), t;
+		if (original_gen(gen)) {
+			t = fabs(0.5 - n);
+		} else {
+			t = fabs(1.0 - 2.0 * n);
+			if (t > 0.5)
+				t = 0.5;
+		}
+		noise += t / freq;
+	}
+	return noise;
+}
+
+static double wrinkle_term(int gen, nb_vec3 p)
+{
+	double n = nb_noise_eval(gen, p);
+	return original_gen(gen) ? n : fmin(fmax(n * 2.0 - 0.5, 0.0), 1.0);
+}
+
+static double wrinkles(int gen, nb_vec3 p)
+{
+	double lambda = 2.0, omega = 0.5;
+	double value = wrinkle_term(gen, p);
+	for (int i = 1; i < 10; i++) {
+		value += omega * wrinkle_term(gen, nb_v3(p.x * lambda, p.y * lambda, p.z * lambda));
+		lambda *= 2.0;
+		omega *= 0.5;
+	}
+	return value / 2.0;
+}
+
+static double agate(const struct nb_pattern *pat, nb_vec3 p)
+{
+	double turb = pat->u.agate_turb *
+		      nb_noise_turbulence(pat->noise_generator, p, &pat->turb_params);
+	double v = 0.5 * (nb_pattern_cycloidal(1.3 * turb + 1.1 * p.z) + 1.0);
+	if (v < 0.0)
+		return 0.0;
+	return pow(fmin(1.0, v), 0.77);
+}
+
+static double marble(const struct nb_pattern *pat, nb_vec3 p)
+{
+	double t = 0.0;
+	if (pat->has_turb)
+		t = pat->turb.x * nb_noise_turbulence(pat->noise_generator, p, &pat->turb_params);
+	return p.x + t;
+}
+
+static double wood(const struct nb_pattern *pat, nb_vec3 p)
+{
+	double x = 0.0, y = 0.0;
+	if (pat->has_turb) {
+		nb_vec3 d = nb_noise_dturbulence(p, &pat->turb_params);
+		x = nb_pattern_cycloidal((p.x + d.x) * pat->turb.x);
+		y = nb_pattern_cycloidal((p.y + d.y) * pat->turb.y);
+	}
+	x += p.x;
+	y += p.y;
+	return sqrt(x * x + y * y + 0.0 * 0.0);
+}
+
+/* ---- geometric ---- */
+
+static double gradient(const struct nb_pattern *pat, nb_vec3 p)
+{
+	nb_vec3 g = pat->u.gradient;
+	double l = len3(g);
+	if (l > 0.0)
+		g = nb_v3(g.x / l, g.y / l, g.z / l);
+	double r = p.x * g.x + p.y * g.y + p.z * g.z;
+	return r > 1.0 ? fmod(r, 1.0) : r;
+}
+
+static double radial(nb_vec3 p)
+{
+	if (fabs(p.x) < 0.001 && fabs(p.z) < 0.001)
+		return 0.25;
+	return 0.25 + (atan2(p.x, p.z) + M_PI) / TWO_PI;
+}
+
+/* The spiral's turbulence term: the classic turbulence amount times the scalar
+ * turbulence, added on top of the displacement the point already had. */
+static double spiral_turb(const struct nb_pattern *pat, nb_vec3 p)
+{
+	if (!pat->has_turb)
+		return 0.0;
+	return pat->turb.x * nb_noise_turbulence(pat->noise_generator, p, &pat->turb_params);
+}
+
+static double spiral_angle(double x, double y, double rad)
+{
+	if (rad == 0.0)
+		return 0.0;
+	return x < 0.0 ? 3.0 * M_PI_2 - asin(y / rad) : M_PI_2 + asin(y / rad);
+}
+
+static double spiral1(const struct nb_pattern *pat, nb_vec3 p)
+{
+	double t = spiral_turb(pat, p);
+	double rad = sqrt(p.x * p.x + p.y * p.y);
+	double phi = spiral_angle(p.x, p.y, rad);
+	return p.z + rad + (double)pat->u.arms * phi / TWO_PI + t;
+}
+
+static double spiral2(const struct nb_pattern *pat, nb_vec3 p)
+{
+	double t = spiral_turb(pat, p);
+	double rad = sqrt(p.x * p.x + p.y * p.y);
+	double phi = spiral_angle(p.x, p.y, rad);
+	t = nb_pattern_triangle(p.z + rad + (double)pat->u.arms * phi / TWO_PI + t);
+	return nb_pattern_triangle(rad) + t;
+}
+
+static double ripples(const struct nb_pattern *pat, nb_vec3 p)
+{
+	const nb_vec3 *src = nb_pattern_wave_sources();
+	int n = pat->u.number_of_waves;
+	double scalar = 0.0;
+	if (n <= 0)
+		return 0.5;
+	if (n > NB_PATTERN_MAX_WAVES)
+		n = NB_PATTERN_MAX_WAVES;
+	for (int i = 0; i < n; i++) {
+		double len = len3(nb_v3_sub(p, src[i]));
+		if (len == 0.0)
+			len = 1.0;
+		scalar += nb_pattern_cycloidal(len * pat->frequency + pat->phase);
+	}
+	return 0.5 * (1.0 + (scalar / (double)n));
+}
+
+static double waves(const struct nb_pattern *pat, nb_vec3 p)
+{
+	const nb_vec3 *src = nb_pattern_wave_sources();
+	const double *fr = nb_pattern_wave_frequencies();
+	int n = pat->u.number_of_waves;
+	double scalar = 0.0;
+	if (n <= 0)
+		return 0.5;
+	if (n > NB_PATTERN_MAX_WAVES)
+		n = NB_PATTERN_MAX_WAVES;
+	for (int i = 0; i < n; i++) {
+		double len = len3(nb_v3_sub(p, src[i]));
+		if (len == 0.0)
+			len = 1.0;
+		scalar += nb_pattern_cycloidal(len * pat->frequency * fr[i] + pat->phase) / fr[i];
+	}
+	return 0.2 * (2.5 + (scalar / (double)n));
+}
+
+static double quilted(const struct nb_pattern *pat, nb_vec3 p)
+{
+	nb_vec3 v = nb_v3(p.x - pov_floor(p.x) - 0.5, p.y - pov_floor(p.y) - 0.5,
+			  p.z - pov_floor(p.z) - 0.5);
+	double t = len3(v), c0 = pat->u.quilted.c0, c1 = pat->u.quilted.c1;
+	double it = 1 - t, it2 = it * it, t2 = t * t, t3 = t * t2;
+	t = (t3 + 3.0 * t * it2 * c0 + 3.0 * t2 * it * c1) * 1.154700538;
+	v = nb_v3_scale(v, t);
+	return (fabs(v.x) + fabs(v.y) + fabs(v.z)) / 3.0;
+}
+
+/* ---- cellular ---- */
+
+static double cells(nb_vec3 p)
+{
+	unsigned h = nb_noise_hash3((int)floor(p.x + NB_PATTERN_EPSILON),
+				    (int)floor(p.y + NB_PATTERN_EPSILON),
+				    (int)floor(p.z + NB_PATTERN_EPSILON));
+	return fmin(nb_noise_pattern_random(h), 1.0);
+}
+
+/* The 81 cells crackle searches, in POV-Ray's order (the order decides ties). */
+static int crackle_cells[81][3];
+static pthread_once_t crackle_once = PTHREAD_ONCE_INIT;
+
+static void build_crackle_cells(void)
+{
+	int k = 0;
+	for (int x = -2; x <= 2; x++)
+		for (int y = -2; y <= 2; y++)
+			for (int z = -2; z <= 2; z++)
+				if ((abs(x) == 2) + (abs(y) == 2) + (abs(z) == 2) <= 1) {
+					crackle_cells[k][0] = x;
+					crackle_cells[k][1] = y;
+					crackle_cells[k][2] = z;
+					k++;
+				}
+}
+
+static nb_vec3 nucleus(int x, int y, int z)
+{
+	unsigned seed = nb_noise_hash3(x & 0xFFF, y & 0xFFF, z & 0xFFF);
+	return nb_v3(x + nb_noise_pattern_random(seed), y + nb_noise_pattern_random(seed + 1),
+		     z + nb_noise_pattern_random(seed + 2));
+}
+
+static double crackle_dist(nb_vec3 d, double metric)
+{
+	if (metric == 2.0)
+		return d.x * d.x + d.y * d.y + d.z * d.z;
+	if (metric == 1.0)
+		return fabs(d.x) + fabs(d.y) + fabs(d.z);
+	return pow(fabs(d.x), metric) + pow(fabs(d.y), metric) + pow(fabs(d.z), metric);
+}
+
+static double crackle_root(double s, double metric)
+{
+	if (metric == 2.0)
+		return sqrt(s);
+	if (metric == 1.0)
+		return s;
+	return pow(s, 1.0 / metric);
+}
+
+static double crackle(const struct nb_pattern *pat, nb_vec3 p)
+{
+	double metric = pat->u.crackle.metric, off = pat->u.crackle.offset;
+	int fx = (int)floor(p.x - NB_PATTERN_EPSILON), fy = (int)floor(p.y - NB_PATTERN_EPSILON);
+	int fz = (int)floor(p.z - NB_PATTERN_EPSILON);
+	nb_vec3 nuc[81];
+	pthread_once(&crackle_once, build_crackle_cells);
+	for (int i = 0; i < 81; i++)
+		nuc[i] = nucleus(fx + crackle_cells[i][0], fy + crackle_cells[i][1],
+				 fz + crackle_cells[i][2]);
+	double m1 = crackle_dist(nb_v3_sub(nuc[0], p), metric);
+	double m2 = crackle_dist(nb_v3_sub(nuc[1], p), metric);
+	double m3 = crackle_dist(nb_v3_sub(nuc[2], p), metric), t;
+	int best = 0;
+	/* POV-Ray's three-element sort, kept as it is: it decides which nucleus `solid`
+	 * takes when distances tie. */
+	if (m2 < m1) {
+		t = m1; m1 = m2; m2 = t;
+		best = 1;
+	}
+	if (m3 < m1) {
+		t = m1; m1 = m3; m3 = t;
+		best = 2;
+	}
+	if (m3 < m2) {
+		t = m2; m2 = m3; m3 = t;
+	}
+	for (int i = 3; i < 81; i++) {
+		double s = crackle_dist(nb_v3_sub(nuc[i], p), metric);
+		if (s < m1) {
+			m3 = m2;
+			m2 = m1;
+			m1 = s;
+			best = i;
+		} else if (s < m2) {
+			m3 = m2;
+			m2 = s;
+		} else if (s < m3) {
+			m3 = s;
+		}
+	}
+	if (off != 0.0) {
+		double o = metric == 2.0 ? off * off : metric == 1.0 ? off : pow(off, metric);
+		m1 += o;
+		m2 += o;
+		m3 += o;
+	}
+	nb_vec3 f = pat->u.crackle.form;
+	if (pat->u.crackle.solid)
+		t = nb_noise_eval(pat->noise_generator, nuc[best]);
+	else
+		t = f.x * crackle_root(m1, metric) + f.y * crackle_root(m2, metric) +
+		    f.z * crackle_root(m3, metric);
+	return fmax(fmin(t, 1.0), 0.0);
+}
+
+/* ---- fractals ---- */
+
+/* Binomial coefficients of (a + bi)^n with the signs of i^k folded in, row n at
+ * n(n+1)/2. */
+static int binomial[(FRACTAL_MAX_EXPONENT + 1) * (FRACTAL_MAX_EXPONENT + 2) / 2];
+static pthread_once_t binomial_once = PTHREAD_ONCE_INIT;
+
+static void build_binomial(void)
+{
+	for (int n = 0; n <= FRACTAL_MAX_EXPONENT; n++) {
+		int *row = binomial + n * (n + 1) / 2, *prev = binomial + (n - 1) * n / 2;
+		row[0] = row[n] = 1;
+		for (int k = 1; k < n; k++)
+			row[k] = prev[k - 1] + prev[k];
+	}
+	for (int n = 1; n <= FRACTAL_MAX_EXPONENT; n++)
+		for (int k = 1; k <= n; k++)
+			if (k & 2)
+				binomial[n * (n + 1) / 2 + k] = -binomial[n * (n + 1) / 2 + k];
+}
+
+static double exterior(const struct nb_pattern *pat, int iters, double a, double b)
+{
+	double f = pat->u.fractal.exterior_factor;
+	switch (pat->u.fractal.exterior_type) {
+	case 0:
+		return f;
+	case 1:
+		return (double)iters / (double)pat->u.fractal.iterations;
+	case 2:
+		return a * f;
+	case 3:
+		return b * f;
+	case 4:
+		return a * a * f;
+	case 5:
+		return b * b * f;
+	case 6:
+		return sqrt(a * a + b * b) * f;
+	case 7:
+		return (double)((unsigned)iters % (unsigned)f) / f;
+	case 8:
+		return (double)((unsigned)iters % (unsigned)(1 + f)) / f;
+	}
+	return 0.0;
+}
+
+static double interior(const struct nb_pattern *pat, double a, double b, double mindist2)
+{
+	double f = pat->u.fractal.interior_factor;
+	switch (pat->u.fractal.interior_type) {
+	case 0:
+		return f;
+	case 1:
+		return sqrt(mindist2) * f;
+	case 2:
+		return a * f;
+	case 3:
+		return b * f;
+	case 4:
+		return a * a * f;
+	case 5:
+		return b * b * f;
+	case 6:
+		return a * a + b * b * f; /* sic: POV-Ray scales only b^2 */
+	}
+	return 0.0;
+}
+
+/* One step z <- z^n + c for n = 2, 3, 4 (POV-Ray's closed forms) or any n up to 33. */
+static void fractal_step(int n, double *a, double *b, double a2, double b2, double cr,
+			 double ci)
+{
+	double na, nb;
+	switch (n) {
+	case 2:
+		nb = 2.0 * *a * *b + ci;
+		na = a2 - b2 + cr;
+		break;
+	case 3:
+		nb = 3.0 * a2 * *b - b2 * *b + ci;
+		na = a2 * *a - 3.0 * *a * b2 + cr;
+		break;
+	case 4:
+		nb = 4.0 * (a2 * *a * *b - *a * b2 * *b) + ci;
+		na = a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + cr;
+		break;
+	default: {
+		const int *c = binomial + (n + 1) * n / 2;
+		na = pow(*a, n);
+		for (int k = 2; k <= n; k += 2)
+			na += c[k] * pow(*a, n - k) * pow(*b, k);
+		nb = 0.0;
+		for (int k = 1; k <= n; k += 2)
+			nb += c[k] * pow(*a, n - k) * pow(*b, k);
+		na += cr;
+		nb += ci;
+		break;
+	}
+	}
+	*a = na;
+	*b = nb;
+}
+
+static double fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
+{
+	int n = pat->u.fractal.exponent, it_max = pat->u.fractal.iterations, col;
+	double a = p.x, b = p.y;
+	double cr = julia ? pat->u.fractal.complex_re : p.x;
+	double ci = julia ? pat->u.fractal.complex_im : p.y;
+	if (n < 2)
+		n = 2;
+	if (n > FRACTAL_MAX_EXPONENT)
+		n = FRACTAL_MAX_EXPONENT;
+	if (n > 4)
+		pthread_once(&binomial_once, build_binomial);
+	double a2 = a * a, b2 = b * b, mindist2 = a2 + b2;
+	for (col = 0; col < it_max; col++) {
+		fractal_step(n, &a, &b, a2, b2, cr, ci);
+		a2 = a * a;
+		b2 = b * b;
+		double d2 = a2 + b2;
+		if (d2 < mindist2)
+			mindist2 = d2;
+		if (d2 > 4.0)
+			return exterior(pat, col, a, b);
+	}
+	return interior(pat, a, b, mindist2);
+}
+
+/* ---- block patterns ---- */
+
+static double checker(nb_vec3 p)
+{
+	int v = (int)(floor(p.x + NB_PATTERN_EPSILON) + floor(p.y + NB_PATTERN_EPSILON) +
+		      floor(p.z + NB_PATTERN_EPSILON));
+	return (v & 1) ? 1.0 : 0.0;
+}
+
+/* The fraction of v with POV-Ray's truncation (negative fractions move up by one). */
+static double brick_frac(double v)
+{
+	v -= (double)(int)v;
+	return v < 0.0 ? v + 1.0 : v;
+}
+
+static double brick(const struct nb_pattern *pat, nb_vec3 p)
+{
+	double mortar = pat->u.brick.mortar, fudge = NB_PATTERN_EPSILON + mortar;
+	double x = p.x + fudge, y = p.y + fudge, z = p.z + fudge;
+	nb_vec3 s = pat->u.brick.size;
+	double mw = mortar / s.x, mh = mortar / s.y, md = mortar / s.z;
+	if (brick_frac(y / s.y) <= mh)
+		return 0.0;
+	double by = brick_frac((y / s.y) * 0.5);
+	if (brick_frac(x / s.x) <= mw && by <= 0.5)
+		return 0.0;
+	if (brick_frac((x / s.x) + 0.5) <= mw && by > 0.5)
+		return 0.0;
+	if (brick_frac(z / s.z) <= md && by > 0.5)
+		return 0.0;
+	if (brick_frac((z / s.z) + 0.5) <= md && by <= 0.5)
+		return 0.0;
+	return 1.0;
+}
+
+static double hexagon(nb_vec3 p)
+{
+	/* Which of the three hexagons a cell of the 6x6 grid belongs to: rows are xm, columns
+	 * zm; for the diagonal cells (xm 1 and 4) the two halves are told apart below. */
+	static const signed char plain[6][6] = {
+		{0, 1, 1, 2, 2, 0}, {-1, -1, -1, -1, -1, -1}, {2, 2, 0, 0, 1, 1},
+		{2, 2, 0, 0, 1, 1}, {-1, -1, -1, -1, -1, -1}, {0, 1, 1, 2, 2, 0}};
+	static const signed char below[6] = {0, 2, 1, 0, 2, 1}, above[6] = {2, 1, 0, 2, 1, 0};
+	double x = fabs(p.x), z = p.z < 0.0 ? 5.196152424 - fabs(p.z) : p.z;
+	double xs = x / 0.5, zs = z / 0.866025404;
+	xs -= floor(xs / 6.0) * 6.0;
+	zs -= floor(zs / 6.0) * 6.0;
+	int xm = (int)pov_floor(xs) % 6, zm = (int)pov_floor(zs) % 6;
+	if (plain[xm][zm] >= 0)
+		return plain[xm][zm];
+	double xl = xs - xm, zl = zs - zm;
+	if (((xm + zm) % 2) == 1)
+		xl = 1.0 - xl;
+	if (xl == 0.0)
+		xl = 0.0001;
+	return (zl / xl) < 1.0 ? below[zm] : above[zm];
+}
+
+/* ---- dispatch ---- */
+
+double nb_pattern_raw(const struct nb_pattern *pat, nb_vec3 q)
+{
+	int gen = pat->noise_generator;
+	switch (pat->kind) {
+	case NB_PAT_BOZO:
+	case NB_PAT_SPOTTED:
+	case NB_PAT_BUMPS:
+		return nb_noise_eval(gen, q);
+	case NB_PAT_DENTS: {
+		double n = nb_noise_eval(gen, q);
+		return n * n * n;
+	}
+	case NB_PAT_GRANITE:
+		return granite(gen, q);
+	case NB_PAT_WRINKLES:
+		return wrinkles(gen, q);
+	case NB_PAT_AGATE:
+		return agate(pat, q);
+	case NB_PAT_MARBLE:
+		return marble(pat, q);
+	case NB_PAT_WOOD:
+		return wood(pat, q);
+	case NB_PAT_LEOPARD: {
+		double v = (sin(q.x) + sin(q.y) + sin(q.z)) / 3.0;
+		return v * v;
+	}
+	case NB_PAT_ONION:
+		return fmod(len3(q), 1.0);
+	case NB_PAT_GRADIENT:
+		return gradient(pat, q);
+	case NB_PAT_SPHERICAL:
+		return clip_density(len3(q));
+	case NB_PAT_CYLINDRICAL:
+		return clip_density(sqrt(q.x * q.x + q.z * q.z));
+	case NB_PAT_PLANAR:
+		return clip_density(fabs(q.y));
+	case NB_PAT_BOXED:
+		return clip_density(fmax(fabs(q.x), fmax(fabs(q.y), fabs(q.z))));
+	case NB_PAT_RADIAL:
+		return radial(q);
+	case NB_PAT_SPIRAL1:
+		return spiral1(pat, q);
+	case NB_PAT_SPIRAL2:
+		return spiral2(pat, q);
+	case NB_PAT_RIPPLES:
+		return ripples(pat, q);
+	case NB_PAT_WAVES:
+		return waves(pat, q);
+	case NB_PAT_QUILTED:
+		return quilted(pat, q);
+	case NB_PAT_CELLS:
+		return cells(q);
+	case NB_PAT_CRACKLE:
+		return crackle(pat, q);
+	case NB_PAT_MANDEL:
+		return fractal(pat, q, 0);
+	case NB_PAT_JULIA:
+		return fractal(pat, q, 1);
+	case NB_PAT_CHECKER:
+		return checker(q);
+	case NB_PAT_BRICK:
+		return brick(pat, q);
+	case NB_PAT_HEXAGON:
+		return hexagon(q);
+	case NB_PAT_CALLBACK:
+		return pat->u.callback.fn ? pat->u.callback.fn(pat->u.callback.data, q) : 0.0;
+	case NB_PAT_NONE:
+	case NB_PAT_AVERAGE:
+		break;
+	}
+	return 0.0;
+}

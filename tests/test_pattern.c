@@ -1,0 +1,243 @@
+/* test_pattern.c: the pattern engine on values known in closed form (gradient, onion,
+ * spherical, boxed, leopard, wave types, frequency and phase, function value rules), the
+ * warp order POV-Ray uses, and the batched evaluation against the single-point one, bit
+ * for bit, for every kind. Values against POV-Ray itself: test_pattern_pov.sh. */
+#include <math.h>
+#include <string.h>
+
+#include "tap.h"
+#include "volume/pattern.h"
+#include "volume/pattern_int.h"
+
+#define TOL 1e-12
+
+static double at(const struct nb_pattern *p, double x, double y, double z)
+{
+	return nb_pattern_eval(p, nb_v3(x, y, z));
+}
+
+static void check_geometric(void)
+{
+	struct nb_pattern p;
+	nb_pattern_init(&p, NB_PAT_GRADIENT, 2);
+	p.u.gradient = nb_v3(1, 0, 0);
+	tap_near(at(&p, 0.3, 5, -7), 0.3, TOL, "gradient x at x = 0.3");
+	tap_near(at(&p, 2.75, 0, 0), 0.75, TOL, "gradient x wraps above 1");
+	tap_near(at(&p, -0.25, 0, 0), 0.75, TOL, "gradient x wraps below 0");
+	tap_near(at(&p, 1.0, 0, 0), 1.0, TOL, "gradient x keeps exactly 1 at 1");
+	p.u.gradient = nb_v3(1, 2, 2);
+	tap_near(at(&p, 0.3, 0.3, 0.3), 0.5, TOL, "gradient <1,2,2> is normalised");
+
+	nb_pattern_init(&p, NB_PAT_ONION, 2);
+	tap_near(at(&p, 0.3, 0.4, 0), 0.5, TOL, "onion at |p| = 0.5");
+	tap_near(at(&p, 0, 1.2, 1.6), 0.0, 1e-9, "onion at |p| = 2");
+	tap_near(at(&p, 0, -2.4, 0), 0.4, 1e-9, "onion at |p| = 2.4");
+
+	nb_pattern_init(&p, NB_PAT_SPHERICAL, 2);
+	tap_near(at(&p, 0.3, 0, -0.4), 0.5, TOL, "spherical at |p| = 0.5");
+	tap_near(at(&p, 2, 0, 0), 0.0, TOL, "spherical outside the unit sphere");
+	nb_pattern_init(&p, NB_PAT_CYLINDRICAL, 2);
+	tap_near(at(&p, 0.6, 9, 0.8), 0.0, TOL, "cylindrical at distance 1");
+	tap_near(at(&p, 0.3, 9, 0.4), 0.5, TOL, "cylindrical ignores y");
+	nb_pattern_init(&p, NB_PAT_PLANAR, 2);
+	tap_near(at(&p, 5, -0.25, 5), 0.75, TOL, "planar at y = -0.25");
+	nb_pattern_init(&p, NB_PAT_BOXED, 2);
+	tap_near(at(&p, 0.2, -0.7, 0.1), 0.3, TOL, "boxed takes the largest |coordinate|");
+
+	nb_pattern_init(&p, NB_PAT_LEOPARD, 2);
+	double l = (sin(0.5) + sin(1.0) + sin(1.5)) / 3.0;
+	tap_near(at(&p, 0.5, 1.0, 1.5), l * l, TOL, "leopard = ((sin x + sin y + sin z)/3)^2");
+
+	nb_pattern_init(&p, NB_PAT_CHECKER, 2);
+	tap_near(at(&p, 0.5, 0.5, 0.5), 0.0, 0, "checker in cell (0,0,0)");
+	tap_near(at(&p, 1.5, 0.5, 0.5), 1.0, 0, "checker in cell (1,0,0)");
+	tap_near(at(&p, -0.5, -0.5, 0.5), 0.0, 0, "checker in cell (-1,-1,0)");
+	tap_ok(nb_pattern_blocks(NB_PAT_CHECKER) == 2 && nb_pattern_blocks(NB_PAT_BRICK) == 2 &&
+		       nb_pattern_blocks(NB_PAT_HEXAGON) == 3 && nb_pattern_blocks(NB_PAT_BOZO) == 0,
+	       "block counts: checker 2, brick 2, hexagon 3, bozo 0");
+	nb_pattern_init(&p, NB_PAT_BRICK, 2);
+	tap_near(at(&p, 4, 1.5, 1), 1.0, 0, "brick inside a brick");
+	tap_near(at(&p, 4, 0.1, 2), 0.0, 0, "brick in the mortar");
+}
+
+static void check_waves(void)
+{
+	struct nb_pattern p;
+	nb_pattern_init(&p, NB_PAT_GRADIENT, 2);
+	p.u.gradient = nb_v3(1, 0, 0);
+	p.wave = NB_WAVE_SINE;
+	tap_near(at(&p, 0.25, 0, 0), 1.0, 1e-9, "sine wave at 1/4");
+	tap_near(at(&p, 0.75, 0, 0), 0.0, 1e-9, "sine wave at 3/4");
+	p.wave = NB_WAVE_TRIANGLE;
+	tap_near(at(&p, 0.25, 0, 0), 0.5, TOL, "triangle wave at 1/4");
+	tap_near(at(&p, 0.8, 0, 0), 0.4, 1e-9, "triangle wave at 0.8");
+	p.wave = NB_WAVE_SCALLOP;
+	tap_near(at(&p, 0.5, 0, 0), 1.0, 1e-9, "scallop wave at 1/2");
+	tap_near(at(&p, 1.0 / 6, 0, 0), 0.5, 1e-9, "scallop wave at 1/6");
+	p.wave = NB_WAVE_CUBIC;
+	tap_near(at(&p, 0.25, 0, 0), 0.15625, TOL, "cubic wave at 1/4");
+	p.wave = NB_WAVE_POLY;
+	p.exponent = 3.0f;
+	tap_near(at(&p, 0.5, 0, 0), 0.125, TOL, "poly wave 3 at 1/2");
+	p.wave = NB_WAVE_RAMP;
+	p.frequency = 2.0f;
+	p.phase = 0.25f;
+	tap_near(at(&p, 0.1, 0, 0), 0.45, 1e-9, "frequency 2 phase 0.25 at 0.1");
+	tap_near(at(&p, 0.5, 0, 0), fmod(1.25, 1.00001), 1e-12, "frequency wraps by 1.00001");
+	p.frequency = 0.1f;
+	p.phase = 0.0f;
+	/* Frequency is a float: 0.1f is not 0.1, and POV-Ray shows the difference. */
+	tap_near(at(&p, 0.5, 0, 0), 0.5 * (double)0.1f, 0, "frequency kept in single precision");
+	tap_ok(0.5 * (double)0.1f != 0.05, "(the single-precision difference is visible)");
+	nb_pattern_init(&p, NB_PAT_MARBLE, 2);
+	tap_ok(p.wave == NB_WAVE_TRIANGLE, "marble defaults to the triangle wave");
+	tap_near(at(&p, 0.25, 3, 3), 0.5, TOL, "marble without turbulence is triangle(x)");
+	nb_pattern_init(&p, NB_PAT_CHECKER, 2);
+	tap_ok(p.frequency == 0.0f, "block patterns have frequency 0");
+}
+
+static double fn_const(const void *data, nb_vec3 q)
+{
+	(void)q;
+	return *(const double *)data;
+}
+
+static void check_callback(void)
+{
+	struct nb_pattern p;
+	double v;
+	nb_pattern_init(&p, NB_PAT_CALLBACK, 2);
+	p.u.callback.fn = fn_const;
+	p.u.callback.data = &v;
+	p.u.callback.rules = NB_CALLBACK_FUNCTION;
+	v = 1.25;
+	tap_near(at(&p, 0, 0, 0), 0.25, TOL, "function value 1.25 wraps to 0.25");
+	v = 1.0;
+	tap_near(at(&p, 0, 0, 0), 1.0, 0, "function value 1 stays 1");
+	v = -0.25;
+	tap_near(at(&p, 0, 0, 0), 0.75, TOL, "function value -0.25 wraps to 0.75");
+	v = 2.5;
+	p.u.callback.rules = NB_CALLBACK_PLAIN;
+	p.frequency = 0.0f;
+	tap_near(at(&p, 0, 0, 0), 2.5, 0, "plain callback values are not wrapped");
+}
+
+/* `scale 2 warp { turbulence T }` turbulates in world space, `turbulence T scale 2` in
+ * pattern space (MEDIA.md 4.1); `warp { turbulence } scale 2` equals the second. */
+static void check_warp_order(void)
+{
+	struct nb_warp wa[2], wb[1], wc[2];
+	struct nb_pattern a, b, c;
+	struct nb_turbulence t;
+	nb_turbulence_init(&t);
+	nb_vec3 amount = nb_v3(0.5, 0.5, 0.5);
+
+	nb_pattern_init(&a, NB_PAT_BOZO, 2);
+	wa[0].kind = NB_WARP_TRANSFORM;
+	nb_transform_scale(&wa[0].u.trans, nb_v3(2, 2, 2));
+	wa[1].kind = NB_WARP_TURBULENCE;
+	wa[1].u.turb.amount = amount;
+	wa[1].u.turb.t = t;
+	a.warps = wa;
+	a.n_warps = 2;
+
+	nb_pattern_init(&b, NB_PAT_BOZO, 2);
+	b.has_turb = 1;
+	b.turb = amount;
+	wb[0] = wa[0];
+	b.warps = wb;
+	b.n_warps = 1;
+
+	nb_pattern_init(&c, NB_PAT_BOZO, 2);
+	wc[0] = wa[1];
+	wc[1] = wa[0];
+	c.warps = wc;
+	c.n_warps = 2;
+
+	int same_bc = 1, differ_ab = 0, formula_a = 1, formula_b = 1;
+	for (int i = 0; i < 50; i++) {
+		nb_vec3 p = nb_v3(0.37 * i - 4, 0.21 * i + 1, -0.13 * i);
+		nb_vec3 d = nb_noise_dturbulence(p, &t);
+		nb_vec3 qa = nb_v3_scale(nb_v3_add(p, nb_v3_mul(d, amount)), 0.5);
+		nb_vec3 h = nb_v3_scale(p, 0.5);
+		nb_vec3 qb = nb_v3_add(h, nb_v3_mul(nb_noise_dturbulence(h, &t), amount));
+		double va = nb_pattern_eval(&a, p), vb = nb_pattern_eval(&b, p);
+		double vc = nb_pattern_eval(&c, p);
+		formula_a &= fabs(va - nb_noise_eval(2, qa)) < 1e-12;
+		formula_b &= fabs(vb - nb_noise_eval(2, qb)) < 1e-12;
+		same_bc &= vb == vc;
+		differ_ab |= fabs(va - vb) > 1e-3;
+	}
+	tap_ok(formula_a, "scale 2 warp{turbulence}: N((p + T*DT(p)) / 2)");
+	tap_ok(formula_b, "turbulence scale 2: N(p/2 + T*DT(p/2))");
+	tap_ok(same_bc, "warp{turbulence} scale 2 equals turbulence scale 2 bit for bit");
+	tap_ok(differ_ab, "scale 2 warp{turbulence} differs from turbulence scale 2");
+}
+
+/* Every kind, with and without warps and turbulence, through eval_n and eval. */
+static void check_batch(void)
+{
+	enum { N = 1000 };
+	static double xs[N], ys[N], zs[N], out[N];
+	struct nb_warp w[2];
+	w[0].kind = NB_WARP_TRANSFORM;
+	nb_transform_rotate(&w[0].u.trans, nb_v3(10, 20, 30));
+	w[1].kind = NB_WARP_TURBULENCE;
+	w[1].u.turb.amount = nb_v3(0.3, 0.2, 0.1);
+	nb_turbulence_init(&w[1].u.turb.t);
+	for (int i = 0; i < N; i++) {
+		xs[i] = sin(i * 1.7) * 6.0;
+		ys[i] = cos(i * 0.9) * 4.0 - 1.0;
+		zs[i] = sin(i * 0.37 + 1.0) * 9.0;
+	}
+	for (int k = NB_PAT_NONE; k <= NB_PAT_AVERAGE; k++) {
+		for (int variant = 0; variant < 3; variant++) {
+			struct nb_pattern p;
+			nb_pattern_init(&p, (enum nb_pattern_kind)k, 1 + variant);
+			p.u.fractal.iterations = 20;
+			if (k == NB_PAT_SPIRAL1 || k == NB_PAT_SPIRAL2)
+				p.u.arms = 3;
+			if (k == NB_PAT_CALLBACK) {
+				p.u.callback.fn = fn_const;
+				p.u.callback.data = &xs[3];
+			}
+			if (variant >= 1) {
+				p.warps = w;
+				p.n_warps = variant == 1 ? 1 : 2;
+			}
+			if (variant == 2) {
+				p.has_turb = 1;
+				p.turb = nb_v3(0.4, 0.4, 0.4);
+			}
+			size_t n = variant == 0 ? N : N - 37;
+			nb_pattern_eval_n(&p, n, xs, ys, zs, out);
+			int same = 1;
+			for (size_t i = 0; i < n; i++) {
+				double v = nb_pattern_eval(&p, nb_v3(xs[i], ys[i], zs[i]));
+				same &= memcmp(&v, &out[i], sizeof v) == 0;
+			}
+			tap_ok(same, "eval_n == eval bit for bit: kind %d, variant %d, %zu points", k,
+			       variant, n);
+		}
+	}
+}
+
+static void check_sources(void)
+{
+	const nb_vec3 *s = nb_pattern_wave_sources();
+	int unit = 1;
+	for (int i = 0; i < 10; i++)
+		unit &= fabs(nb_v3_len(s[i]) - 1.0) < 1e-12;
+	tap_ok(unit, "wave sources are unit vectors");
+}
+
+int main(void)
+{
+	check_geometric();
+	check_waves();
+	check_callback();
+	check_warp_order();
+	check_batch();
+	check_sources();
+	return tap_done();
+}
