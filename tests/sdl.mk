@@ -10,3 +10,7 @@ tests_test_directives_SOURCES = tests/test_directives.c tests/sdl_stub_grammar.c
 tests_test_directives_LDADD = $(TEST_LIBS)
 tests_test_macro_SOURCES = tests/test_macro.c tests/sdl_stub_grammar.c
 tests_test_macro_LDADD = $(TEST_LIBS)
+# User files through the real grammar (nb_scene_load_string).
+check_PROGRAMS += tests/test_fileio
+TESTS += tests/test_fileio
+tests_test_fileio_LDADD = $(TEST_LIBS)

@@ -243,7 +243,7 @@ static void test_messages(void)
 	snprintf(want, sizeof want, "%.156s...", big);
 	tap_ok(!strcmp(debug_text, want), "long #debug text is cut as POV-Ray cuts it");
 
-	static const char *const unsupported[] = {"fopen F \"x\" read", "default { }"};
+	static const char *const unsupported[] = {"default { }"};
 	for (size_t i = 0; i < sizeof unsupported / sizeof unsupported[0]; i++) {
 		char scene[64], msg[64], word[16];
 		snprintf(scene, sizeof scene, "x\n #%s", unsupported[i]);

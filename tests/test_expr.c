@@ -317,8 +317,8 @@ static void test_errors(void)
 		{"(<1,2>.z)", "Bad operands for period operator."},
 		{"((1,2)?3:4)", "Expected ')', ,  found instead"},
 		{"(<1,2> ? 3 : 4)", "Conditional must evaluate to a float."},
-		{"rand(1)", "rand is not supported yet"},
-		{"vturbulence(1,2,3,<0,0,0>).x", "vturbulence is not supported yet"},
+		{"rand(1)", "Illegal random number generator."},
+		{"trace(1, 0, z).x", "Object identifier expected."},
 		{"t", "Float expected but vector or color expression found."},
 	};
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
@@ -417,6 +417,116 @@ static void test_token_api(void)
 	tap_ok(ok, "tokens are named as POV-Ray names them in messages");
 }
 
+/* ---- rand, seed, splines, vturbulence: values printed by POV-Ray 3.7 (str(v, 0, 16) or
+ * vstr(n, v, ",", 0, 12)) ---- */
+
+/* Identifier `name`'s terms after running `text` must be want[0..n-1] within tol. */
+static void terms_are(const char *text, const char *name, int n, const double *want, double tol,
+		      const char *what)
+{
+	const struct nb_value *v = decl(text, name);
+	int ok = v != NULL && (n == 1 ? v->kind == NB_VAL_FLOAT : v->dim == n);
+	for (int i = 0; ok && i < n; i++)
+		ok = fabs(v->v[i] - want[i]) <= tol;
+	if (!tap_ok(ok, "%s", what)) {
+		if (!v)
+			printf("# no value: %s\n", E.message);
+		else
+			printf("# kind %d dim %d: %.15g %.15g %.15g %.15g %.15g\n", v->kind, v->dim,
+			       v->v[0], v->v[1], v->v[2], v->v[3], v->v[4]);
+	}
+}
+
+static void test_rand(void)
+{
+	static const struct { const char *text; double want; } cases[] = {
+		/* rand.inc's stream A, first to fourth value */
+		{"#declare R = seed(574647); #declare V = rand(R);", 0.2880360736250961},
+		{"#declare R = seed(574647); #declare V = rand(R); #declare V = rand(R);", 0.7801350256847532},
+		{"#declare R = seed(574647); #declare V = rand(R); #declare V = rand(R); "
+		 "#declare V = rand(R);", 0.0518494998225592},
+		/* streams are independent: a second stream does not step the first */
+		{"#declare R = seed(574647); #declare V = rand(R); #declare V = rand(R); "
+		 "#declare V = rand(R); #declare S = seed(0); #declare W = rand(S); #declare V = rand(R);",
+		 0.6079467692430939},
+		{"#declare R = seed(-5); #declare V = rand(R);", 0.8900528701231938},
+		{"#declare R = seed(-5); #declare V = rand(R); #declare V = rand(R);", 0.3637761160181314},
+		{"#declare R = seed(0); #declare V = rand(R);", 0.0000028742942966},
+		{"#declare R = seed(123); #declare V = rand(R); #declare V = rand(R);", 0.9951378689136211},
+		/* out of int range: POV-Ray's (int) cast gives INT_MIN */
+		{"#declare R = seed(4294967295); #declare V = rand(R);", 0.5000028744107119},
+		{"#declare R = seed(1e12); #declare V = rand(R);", 0.5000028744107119},
+		/* a seed is a stream number, in opening order */
+		{"#declare A = seed(7); #declare B = seed(7); #declare V = B;", 1},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		char what[160];
+		snprintf(what, sizeof what, "%.100s -> %.16f", cases[i].text, cases[i].want);
+		terms_are(cases[i].text, "V", 1, &cases[i].want, 1e-15, what);
+	}
+	tap_ok(!strcmp(ferr("rand(0)"), "Illegal random number generator."), "rand without a seed fails");
+}
+
+static void test_splines(void)
+{
+	static const char lin[] = "#declare S = spline { linear_spline 0, 1 1, 3 2, 5 2, 9 1, 7 }\n";
+	static const char cub[] = "#declare Q = spline { cubic_spline -1,<0,0,0> 0,<1,2,0> 1,<3,1,1> "
+				  "2,<4,4,2> 3,<2,2,2> }\n";
+	static const char pts[] = "0, <0,0,1>, 1, <1,2,1>, 3, <3,-1,2>, 4, <0,0,0> }\n";
+	char text[512];
+	struct { const char *pre, *expr; int n; double want[4]; const char *what; } cases[] = {
+		/* a repeated parameter replaces the value, except the last one's (POV-Ray's bug) */
+		{lin, "S(0.5)", 2, {4, 4}, "linear: 1, 7 replaced the value at 1"},
+		{lin, "S(1.5)", 2, {6, 6}, "linear: 2, 9 after 2, 5 is lost"},
+		{lin, "S(0.5).x", 1, {4}, "a float spline's value is a uv vector: .x picks"},
+		{cub, "Q(0.3)", 3, {1.558, 1.7945, 0.2265}, "cubic (Catmull-Rom) inside"},
+		{cub, "Q(1.7)", 3, {3.952, 3.3415, 1.7735}, "cubic near the end"},
+		{cub, "Q(-3)", 3, {1, 2, 0}, "cubic before the second point gives point 1"},
+		{cub, "Q(0.3, quadratic_spline)", 3, {1.495, 2.015, 0.195}, "S(t, kind) evaluates as kind"},
+		{"#declare Q2 = spline { Q natural_spline }\n", "Q2(0.3)", 3, {1.537, 1.65275, 0.21075},
+		 "spline { S natural_spline } copies and changes the kind"},
+		{"#declare Q2 = spline { Q natural_spline }\n", "Q2(1.7)", 3, {3.994, 3.23125, 1.78925},
+		 "natural near the end"},
+		{"#declare Q3 = spline { Q 4, <9,9,9> }\n", "Q3(2.7)", 3, {2.033, 2.096, 1.517},
+		 "spline { S t, v } adds a point"},
+		{"#declare Q4 = spline { quadratic_spline 0, <1,2,3,4> 1, 3 }\n", "Q4(0.25)", 4,
+		 {1.5, 2.25, 3, 4}, "a float entry keeps the higher terms of the one before"},
+		{"#declare Q5 = spline { cubic_spline 0, 1, 1, 2, 3, 5 }\n", "Q5(0.25)", 2, {2, 2},
+		 "cubic with three points gives the middle one"},
+		{"#declare Q6 = spline { natural_spline ", "Q6(0.25)", 3,
+		 {0.19140625, 0.6904296875, 0.94140625}, "natural spline"},
+		{"#declare Q6 = spline { natural_spline ", "Q6(2.5)", 3, {3.25, -0.390625, 2.171875},
+		 "natural spline, third segment"},
+		{"#declare Q6 = spline { natural_spline ", "Q6(3.9)", 3, {0.37425, -0.1680625, 0.2495},
+		 "natural spline, last segment"},
+		{"#declare Q7 = spline { quadratic_spline ", "Q7(0.25)", 3, {0.25, 0.71875, 0.96875},
+		 "quadratic, first segment"},
+		{"#declare Q7 = spline { quadratic_spline ", "Q7(3.9)", 3, {0.42, -0.175, 0.275},
+		 "quadratic, last segment"},
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		int kinds = cases[i].pre[strlen(cases[i].pre) - 1] == ' ';
+		snprintf(text, sizeof text, "%s%s%s%s#declare V = %s;", cub, lin,
+			 cases[i].pre, kinds ? pts : "", cases[i].expr);
+		terms_are(text, "V", cases[i].n, cases[i].want, 1e-9, cases[i].what);
+	}
+	const struct nb_value *v = decl("#declare S = spline { 0, <1,2,3> } #declare T = S;", "T");
+	tap_ok(v && v->kind == NB_VAL_SPLINE, "#declare T = S copies a spline");
+	tap_ok(open_text("#declare S = spline { linear_spline }") == NB_OK &&
+	       decl("#declare S = spline { linear_spline }", "S") == NULL &&
+	       !strcmp(E.message, "Spline must have at least one entry."), "an empty spline fails");
+}
+
+static void test_vturbulence(void)
+{
+	static const double a[3] = {0.015157837102, -0.217294381682, 0.059126839878};
+	static const double b[3] = {-0.276802843639, -0.345656040130, -0.237458844452};
+	terms_are("#declare V = vturbulence(2, 0.5, 6, <0.3,0.4,0.5>);", "V", 3, a, 1e-11,
+		  "vturbulence(2, 0.5, 6, <0.3,0.4,0.5>)");
+	terms_are("#declare V = vturbulence(2.5, 0.6, 3, <1.3,-0.4,2.5>);", "V", 3, b, 1e-11,
+		  "vturbulence(2.5, 0.6, 3, <1.3,-0.4,2.5>)");
+}
+
 int main(void)
 {
 	test_operators();
@@ -427,6 +537,9 @@ int main(void)
 	test_errors();
 	test_starts_expr();
 	test_token_api();
+	test_rand();
+	test_splines();
+	test_vturbulence();
 	close_text();
 	return tap_done();
 }

@@ -28,13 +28,14 @@ struct nb_parse_options {
 	int n_declares;
 	double clock;     /* value of `clock` (default 0) */
 	/* Animation values POV-Ray predeclares (clock_delta, clock_on, frame_number,
-	 * initial_frame, final_frame, initial_clock, final_clock); defaults are those of a
-	 * single still frame: 0, 0, 0, 1, 1, 0, 1 (clock_delta 0). */
+	 * initial_frame, final_frame, initial_clock, final_clock). For a still image POV-Ray
+	 * 3.7 has them all 0 (measured), and so do the defaults. */
 	double clock_delta, initial_clock, final_clock;
 	int clock_on, frame_number, initial_frame, final_frame;
 	/* #fopen: files may be read from the scene's folder and the include folders; written
-	 * (#write, #append) only inside the scene's folder, `output_dir` and the folders in
-	 * allow_write (nimbus --allow-write DIR). Anything else is refused with an error. */
+	 * (#fopen ... write or append) only inside the scene's folder, `output_dir` and the
+	 * folders in allow_write (nimbus --allow-write DIR), checked after realpath. Anything
+	 * else is refused with an error. Relative names are taken from the scene's folder. */
 	const char *output_dir; /* NULL: none besides the scene's folder */
 	const char *const *allow_write;
 	int n_allow_write;

@@ -12,6 +12,8 @@
 #ifndef NB_SDL_CORE_H
 #define NB_SDL_CORE_H
 
+#include <stdint.h>
+
 #include "sdl/lexer.h"
 #include "sdl/parser.h"
 #include "sdl/symtab.h"
@@ -31,6 +33,44 @@ enum {
  * needs, few enough that `#while (1) #end` fails in about a second instead of hanging. */
 #ifndef NB_MAX_LOOP_ITERATIONS /* fuzz builds lower it with -D */
 #define NB_MAX_LOOP_ITERATIONS 1000000L
+/* ---- random streams (rand.c) ---- */
+
+/* seed(v): opens a stream; *out is its number. */
+int nb_rand_seed(struct nb_parser *p, const struct nb_token *at, double seed, double *out);
+/* rand(stream): the stream's next value in [0, 1]. */
+int nb_rand_next(struct nb_parser *p, const struct nb_token *at, double stream, double *out);
+
+/* ---- splines (spline.c; the value type is in spline.h) ---- */
+
+/* `{ ... }` after the word `spline` (kw): a new spline in out (NB_VAL_SPLINE). */
+int nb_spline_parse(struct nb_parser *p, const struct nb_token *kw, struct nb_value *out);
+/* A call `( t [, kind] )` of the spline identifier t (just read): its value's terms in
+ * v[0..*n-1]. */
+int nb_spline_call(struct nb_parser *p, const struct nb_token *t, double v[5], int *n);
+
+/* ---- user files (fileio.c) ---- */
+
+/* #fopen, #fclose, #read and #write, the directive's word `kw` just read. */
+int nb_fileio_directive(struct nb_parser *p, const struct nb_token *kw);
+/* The end of the parse: files still open for writing are committed (renamed into place)
+ * when `ok`, discarded otherwise; every handle is closed. Safe to call twice. */
+int nb_fileio_finish(struct nb_parser *p, int ok);
+
+/* ---- built-ins that look at declared objects (geometry.c) ---- */
+
+/* inside(O, P), the keyword read: 1 or 0. */
+int nb_geometry_inside(struct nb_parser *p, double *out);
+/* trace(O, A, D [, N]), the keyword read: the hit point (N, a vector identifier, gets the
+ * normal). */
+int nb_geometry_trace(struct nb_parser *p, nb_vec3 *out);
+/* min_extent(O) (max 0) or max_extent(O) (max 1), the keyword read. */
+int nb_geometry_extent(struct nb_parser *p, int max, nb_vec3 *out);
+
+/* ---- more of expressions (expr.c) ---- */
+
+/* A full expression (comparisons and ?: included) in a float context, not promoted. */
+int nb_expr_express_terms(struct nb_parser *p, double v[5], int *n);
+
 #endif
 
 /* What a #while condition read, so that #end can tell a loop that cannot end: if none
@@ -108,6 +148,12 @@ struct nb_core {
 	long max_iterations;    /* per #while entry; NB_MAX_LOOP_ITERATIONS (tests lower it) */
 	struct nb_watch *watching; /* set while a #while condition is read */
 	int nesting;
+
+	uint32_t *rand_state;   /* seed() streams (rand.c), malloc'd */
+	int n_rand, cap_rand;
+	struct nb_sdl_file **user_files; /* every #fopen of the parse (fileio.c), malloc'd */
+	int n_user_files, cap_user_files;
+	int n_deprecated;       /* symbols declared `deprecated`: uses are checked when > 0 */
 };
 
 static inline struct nb_core *nb_core_of(struct nb_parser *p) { return p->core; }
@@ -225,5 +271,43 @@ int nb_expr_string_tmp(struct nb_parser *p, const char **out);
 /* The float built-ins that read strings (strlen, asc, val, strcmp, file_exists), `t`
  * already read: *out is their value. */
 int nb_expr_string_float(struct nb_parser *p, const struct nb_token *t, double *out);
+
+/* ---- random streams (rand.c) ---- */
+
+/* seed(v): opens a stream; *out is its number. */
+int nb_rand_seed(struct nb_parser *p, const struct nb_token *at, double seed, double *out);
+/* rand(stream): the stream's next value in [0, 1]. */
+int nb_rand_next(struct nb_parser *p, const struct nb_token *at, double stream, double *out);
+
+/* ---- splines (spline.c; the value type is in spline.h) ---- */
+
+/* `{ ... }` after the word `spline` (kw): a new spline in out (NB_VAL_SPLINE). */
+int nb_spline_parse(struct nb_parser *p, const struct nb_token *kw, struct nb_value *out);
+/* A call `( t [, kind] )` of the spline identifier t (just read): its value's terms in
+ * v[0..*n-1]. */
+int nb_spline_call(struct nb_parser *p, const struct nb_token *t, double v[5], int *n);
+
+/* ---- user files (fileio.c) ---- */
+
+/* #fopen, #fclose, #read and #write, the directive's word `kw` just read. */
+int nb_fileio_directive(struct nb_parser *p, const struct nb_token *kw);
+/* The end of the parse: files still open for writing are committed (renamed into place)
+ * when `ok`, discarded otherwise; every handle is closed. Safe to call twice. */
+int nb_fileio_finish(struct nb_parser *p, int ok);
+
+/* ---- built-ins that look at declared objects (geometry.c) ---- */
+
+/* inside(O, P), the keyword read: 1 or 0. */
+int nb_geometry_inside(struct nb_parser *p, double *out);
+/* trace(O, A, D [, N]), the keyword read: the hit point (N, a vector identifier, gets the
+ * normal). */
+int nb_geometry_trace(struct nb_parser *p, nb_vec3 *out);
+/* min_extent(O) (max 0) or max_extent(O) (max 1), the keyword read. */
+int nb_geometry_extent(struct nb_parser *p, int max, nb_vec3 *out);
+
+/* ---- more of expressions (expr.c) ---- */
+
+/* A full expression (comparisons and ?: included) in a float context, not promoted. */
+int nb_expr_express_terms(struct nb_parser *p, double v[5], int *n);
 
 #endif

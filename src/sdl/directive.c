@@ -146,7 +146,8 @@ void nb_directive_watch(struct nb_core *c, const struct nb_token *t)
 		w->unknown = 1;
 	if (t->kind != NB_TOK_IDENT)
 		return;
-	if (t->is_element) { /* its array's value does not show a changed element */
+	/* Nor does a file's value show that #read moved on. */
+	if (t->is_element || (t->value && t->value->kind == NB_VAL_FILE)) {
 		w->unknown = 1;
 		return;
 	}
@@ -742,13 +743,34 @@ static int require_semicolon(struct nb_parser *p)
 	return NB_OK;
 }
 
+/* `deprecated [once] "message"` before the name of a #declare; then reads the name. */
+static int deprecation(struct nb_parser *p, struct nb_token *name, const char **msg, int *once)
+{
+	struct nb_core *c = nb_core_of(p);
+	int s = nb_core_peek_raw(p, name);
+	if (s)
+		return s;
+	if ((*once = nb_tok_is_kw(name, "once")))
+		nb_core_next(p, name, 0);
+	if ((s = nb_expr_string_tmp(p, msg)))
+		return s;
+	c->no_expand++;
+	s = nb_core_next(p, name, 0);
+	c->no_expand--;
+	return s;
+}
+
 static int do_declare(struct nb_parser *p, int local)
 {
 	struct nb_core *c = nb_core_of(p);
 	struct nb_token name, first;
+	const char *deprecated = NULL;
+	int once = 0;
 	c->no_expand++;
 	int s = nb_core_next(p, &name, 0);
 	c->no_expand--;
+	if (!s && nb_tok_is_kw(&name, "deprecated"))
+		s = deprecation(p, &name, &deprecated, &once);
 	if (s)
 		return s;
 	if (name.kind != NB_TOK_IDENT)
@@ -776,6 +798,9 @@ static int do_declare(struct nb_parser *p, int local)
 	if (sym && local && sym->level != level)
 		sym = NULL;
 	sym = nb_symtab_target(sym); /* a parameter passed by reference */
+	if (sym && sym->value.kind == NB_VAL_FUNCTION && !arr)
+		return nb_parser_error(p, &name, NB_ERR_PARSE,
+				       "Redeclaring functions is not allowed - #undef the function first!");
 	/* POV-Ray carries out directives met where the value starts. */
 	if ((s = nb_core_next(p, &first, 1)))
 		return s;
@@ -802,6 +827,12 @@ static int do_declare(struct nb_parser *p, int local)
 	if (!sym)
 		return nb_parser_error(p, &name, NB_ERR_NOMEM, "out of memory");
 	sym->value = v;
+	if (deprecated) {
+		sym->deprecated = deprecated;
+		sym->deprecated_once = once;
+		sym->warned = 0;
+		c->n_deprecated++;
+	}
 	return NB_OK;
 }
 
@@ -947,6 +978,7 @@ static int run_directive(struct nb_parser *p)
 	case NB_KW_ERROR:
 		return do_message(p, kw, &w);
 	case NB_KW_FOPEN: case NB_KW_FCLOSE: case NB_KW_READ: case NB_KW_WRITE:
+		return nb_fileio_directive(p, &w);
 	case NB_KW_DEFAULT:
 		return nb_parser_error(p, &w, NB_ERR_UNSUPPORTED, "#%s is not supported yet", w.text);
 	default:

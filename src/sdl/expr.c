@@ -18,6 +18,8 @@
 #include <time.h>
 
 #include "math/transform.h"
+#include "sdl/spline.h"
+#include "volume/noise.h"
 
 #define EPS 1e-10
 
@@ -137,7 +139,8 @@ int nb_tok_starts_expr(struct nb_parser *p, const struct nb_token *t)
 	}
 	case NB_TOK_IDENT:
 		return t->value && (t->value->kind == NB_VAL_FLOAT || t->value->kind == NB_VAL_VECTOR ||
-				    t->value->kind == NB_VAL_COLOR);
+				    t->value->kind == NB_VAL_COLOR || t->value->kind == NB_VAL_SPLINE ||
+				    t->value->kind == NB_VAL_FUNCTION);
 	default:
 		return 0;
 	}
@@ -263,6 +266,34 @@ static int select_fn(struct nb_parser *p, double *out)
 	return expect(p, ')');
 }
 
+/* ---- built-ins with a vector argument list ---- */
+
+/* vturbulence(lambda, omega, octaves, P): POV-Ray's DTurbulence at P, octaves 1..10. */
+static int vturbulence_fn(struct nb_parser *p, nb_vec3 *out)
+{
+	double lambda = 0, omega = 0, oct = 0;
+	nb_vec3 v;
+	int s = expect(p, '(');
+	if (!s) s = plain_float(p, &lambda);
+	if (!s) s = comma(p);
+	if (!s) s = plain_float(p, &omega);
+	if (!s) s = comma(p);
+	if (!s) s = plain_float(p, &oct);
+	if (!s) s = comma(p);
+	if (!s) s = plain_vector(p, &v);
+	if (!s) s = comma(p);
+	if (s)
+		return s;
+	struct nb_turbulence turb;
+	nb_turbulence_init(&turb);
+	int o = (int)to_int(oct);
+	turb.octaves = o < 1 ? 1 : o > 10 ? 10 : o;
+	turb.omega = (float)omega;
+	turb.lambda = (float)lambda;
+	*out = nb_noise_dturbulence(v, &turb);
+	return expect(p, ')');
+}
+
 /* ---- built-in functions ---- */
 
 static double days_since_2000(void)
@@ -344,7 +375,7 @@ static int float_function(struct nb_parser *p, const struct nb_token *t, double 
 	case NB_KW_TRUE: case NB_KW_YES: case NB_KW_ON: *out = 1; break;
 	case NB_KW_FALSE: case NB_KW_NO: case NB_KW_OFF: *out = 0; break;
 	case NB_KW_CLOCK: *out = c->opts.clock; break;
-	case NB_KW_CLOCK_ON: *out = 0; break; /* nimbus renders stills */
+	case NB_KW_CLOCK_ON: *out = c->opts.clock_on != 0; break;
 	case NB_KW_VERSION: *out = c->version; break;
 	case NB_KW_NOW: *out = days_since_2000(); break;
 	case NB_KW_DEFINED: s = nb_directive_ifdef_param(p, &d); *out = d; break;
@@ -355,9 +386,13 @@ static int float_function(struct nb_parser *p, const struct nb_token *t, double 
 		return nb_expr_string_float(p, t, out);
 	case NB_KW_DIMENSIONS: return nb_array_dims_fn(p, 0, out);
 	case NB_KW_DIMENSION_SIZE: return nb_array_dims_fn(p, 1, out);
-	case NB_KW_INSIDE: case NB_KW_RAND:
+	case NB_KW_INSIDE: return nb_geometry_inside(p, out);
+	case NB_KW_RAND:
+		s = float_param(p, &a);
+		return s ? s : nb_rand_next(p, t, a, out);
 	case NB_KW_SEED:
-		return nb_parser_error(p, t, NB_ERR_UNSUPPORTED, "%s is not supported yet", t->text);
+		s = float_param(p, &a);
+		return s ? s : nb_rand_seed(p, t, a, out);
 	default: /* prod and sum belong in function { } bodies only */
 		return numeric_expected(p, t);
 	}
@@ -394,7 +429,11 @@ static int vector_function(struct nb_parser *p, const struct nb_token *t, nb_vec
 		nb_transform_axis_rotate(&tr, v[1], deg);
 		*out = nb_transform_point(&tr, v[0]);
 		break;
-	default: /* vturbulence, trace, min_extent, max_extent */
+	case NB_KW_VTURBULENCE: return vturbulence_fn(p, out);
+	case NB_KW_TRACE: return nb_geometry_trace(p, out);
+	case NB_KW_MIN_EXTENT: return nb_geometry_extent(p, 0, out);
+	case NB_KW_MAX_EXTENT: return nb_geometry_extent(p, 1, out);
+	default:
 		return nb_parser_error(p, t, NB_ERR_UNSUPPORTED, "%s is not supported yet", t->text);
 	}
 	return s;
@@ -429,9 +468,31 @@ static int vector_literal(struct nb_parser *p, struct xv *x)
 	return NB_OK;
 }
 
+/* A call of a spline or user function identifier: its value's terms. */
+static int call(struct nb_parser *p, const struct nb_token *t, struct xv *x)
+{
+	double v[5] = {0};
+	int n = 1, s;
+	if (t->value->kind == NB_VAL_SPLINE)
+		s = nb_spline_call(p, t, v, &n);
+	else
+		s = nb_function_call(p, t->value->ptr, v, &n);
+	if (s)
+		return s;
+	if (n <= 1) {
+		fill(x, v[0]);
+		return NB_OK;
+	}
+	x->n = n > 5 ? 5 : n;
+	memcpy(x->v, v, sizeof(double) * (size_t)x->n);
+	return NB_OK;
+}
+
 static int identifier(struct nb_parser *p, const struct nb_token *t, struct xv *x)
 {
 	const struct nb_value *v = t->value;
+	if (v && (v->kind == NB_VAL_SPLINE || v->kind == NB_VAL_FUNCTION))
+		return call(p, t, x);
 	if (!v || (v->kind != NB_VAL_FLOAT && v->kind != NB_VAL_VECTOR && v->kind != NB_VAL_COLOR))
 		return numeric_expected(p, t);
 	if (v->kind == NB_VAL_FLOAT) {
@@ -843,6 +904,17 @@ int nb_expr_vector_n(struct nb_parser *p, int dim, double *out)
 	return NB_OK;
 }
 
+int nb_expr_express_terms(struct nb_parser *p, double v[5], int *n)
+{
+	struct xv x = {.n = 1};
+	int s = express(p, &x);
+	if (!s) {
+		memcpy(v, x.v, sizeof x.v);
+		*n = x.n;
+	}
+	return s;
+}
+
 int nb_expr_terms(struct nb_parser *p, double v[5], int *n)
 {
 	struct xv x = {.n = 1};
@@ -892,6 +964,19 @@ int nb_expr_rvalue(struct nb_parser *p, const struct nb_token *first, struct nb_
 		out->kind = NB_VAL_COLOR;
 		out->dim = 5;
 		return colour(p, out->v);
+	}
+	if (nb_tok_is_kw(first, "spline"))
+		return nb_spline_parse(p, first, out);
+	if (first->kind == NB_TOK_IDENT && first->value &&
+	    (first->value->kind == NB_VAL_SPLINE || first->value->kind == NB_VAL_FUNCTION)) {
+		/* `#declare G = F;` copies; `#declare V = F(1, 2, 3);` calls. */
+		struct nb_token t;
+		if ((s = peek(p, &t)))
+			return s;
+		if (!nb_tok_is_punct(&t, '(')) {
+			*out = *first->value;
+			return NB_OK;
+		}
 	}
 	if (nb_tok_starts_expr(p, first)) {
 		nb_parser_unget(p, first);

@@ -205,16 +205,18 @@ static int declare_option(struct nb_parser *p, const char *decl)
 	return declare_float(p, name, v);
 }
 
-/* What POV-Ray 3.7 declares before the scene starts (a still image: the animation values
- * are 0), plus nimbus_version, so `#ifdef (nimbus_version)` tells nimbus from POV-Ray. */
+/* What POV-Ray 3.7 declares before the scene starts (the animation values from the
+ * options; all 0 for a still image, as POV-Ray has them), plus nimbus_version, so `#ifdef (nimbus_version)` tells nimbus from POV-Ray. */
 static int predeclare(struct nb_parser *p, const char *name)
 {
 	const struct nb_parse_options *o = &nb_core_of(p)->opts;
-	static const char *const zero[] = {"clock_delta", "frame_number", "initial_frame",
-					   "final_frame", "initial_clock", "final_clock"};
+	const struct { const char *name; double v; } anim[] = {
+		{"clock_delta", o->clock_delta},     {"frame_number", o->frame_number},
+		{"initial_frame", o->initial_frame}, {"final_frame", o->final_frame},
+		{"initial_clock", o->initial_clock}, {"final_clock", o->final_clock}};
 	int s = NB_OK;
-	for (size_t i = 0; i < sizeof zero / sizeof zero[0] && !s; i++)
-		s = declare_float(p, zero[i], 0.0);
+	for (size_t i = 0; i < sizeof anim / sizeof anim[0] && !s; i++)
+		s = declare_float(p, anim[i].name, anim[i].v);
 	if (!s)
 		s = declare_float(p, "image_width", o->image_width);
 	if (!s)
@@ -265,6 +267,8 @@ void nb_parser_release(struct nb_parser *p)
 	struct nb_core *c = p->core;
 	if (!c)
 		return;
+	nb_fileio_finish(p, 0);
+	free(c->rand_state);
 	for (int i = 0; i < c->n_sources; i++)
 		free(c->sources[i]->text);
 	free(c->sources);
@@ -486,6 +490,16 @@ static void put_back(struct nb_core *c, const struct nb_token *t)
 	c->pending[c->n_pending - 1] = *t;
 }
 
+/* A use of an identifier declared `deprecated`: POV-Ray's warning is the message itself. */
+static void warn_deprecated(struct nb_parser *p, const struct nb_token *t)
+{
+	struct nb_symbol *s = nb_symtab_target(nb_symtab_find(&nb_core_of(p)->syms, t->text));
+	if (!s || !s->deprecated || (s->deprecated_once && s->warned))
+		return;
+	s->warned = 1;
+	nb_parser_warning(p, t, "%s", s->deprecated);
+}
+
 int nb_core_next(struct nb_parser *p, struct nb_token *t, int directives)
 {
 	struct nb_core *c = nb_core_of(p);
@@ -521,6 +535,8 @@ int nb_core_next(struct nb_parser *p, struct nb_token *t, int directives)
 		c->last = *t;
 		if (c->watching)
 			nb_directive_watch(c, t);
+		if (c->n_deprecated && t->kind == NB_TOK_IDENT && t->value && !t->is_element)
+			warn_deprecated(p, t);
 		return NB_OK;
 	}
 }
@@ -759,6 +775,9 @@ static int load(const char *text, size_t len, const char *name,
 				"#version is expected as the first declaration in a scene file.");
 	if (!s)
 		s = nb_grammar_finish(&p);
+	int fs = nb_fileio_finish(&p, s == NB_OK);
+	if (!s)
+		s = fs;
 	if (!s)
 		s = nb_scene_prepare(scene, err);
 	nb_parser_release(&p);

@@ -21,6 +21,9 @@ struct nb_symbol {
 	struct nb_symbol *scope_next;  /* next symbol of the same scope */
 	struct nb_symbol *alias;       /* a macro parameter passed by reference: the caller's
 	                                  symbol, which reads and assignments go to */
+	const char *deprecated;        /* `#declare deprecated [once] "message" X = ...`: the
+	                                  warning each use gives (once: only the first) */
+	int deprecated_once, warned;
 };
 
 struct nb_symtab {
