@@ -9,8 +9,9 @@
 
 #include "volume/noise.h"
 
-/* Ripples and waves use global_settings { number_of_waves }, default 10. */
-#define NORMAL_WAVES 10
+/* Ripples and waves use global_settings { number_of_waves } (the pattern's
+ * u.number_of_waves, default 10); the tables hold the most the pattern engine allows. */
+#define NORMAL_WAVES NB_PATTERN_MAX_WAVES
 /* POV-Ray's EPSILON, for the degenerate frame of a bump map. */
 #define NB_BUMP_EPSILON 1.0e-10
 
@@ -99,7 +100,8 @@ static nb_vec3 ripples(const struct nb_pattern *pat, nb_vec3 q, double amount, i
 {
 	pthread_once(&waves_once, build_waves);
 	nb_vec3 sum = nb_v3(0, 0, 0);
-	for (int i = 0; i < NORMAL_WAVES; i++) {
+	int n = pat->u.number_of_waves < NORMAL_WAVES ? pat->u.number_of_waves : NORMAL_WAVES;
+	for (int i = 0; i < n; i++) {
 		nb_vec3 d = nb_v3_sub(q, wave_src[i]);
 		double len = nb_v3_len(d);
 		if (len == 0.0)
@@ -111,7 +113,7 @@ static nb_vec3 ripples(const struct nb_pattern *pat, nb_vec3 q, double amount, i
 		} else {
 			scalar = cycloidal(len * pat->frequency + pat->phase) * amount;
 		}
-		sum = nb_v3_madd(sum, d, scalar / (len * (double)NORMAL_WAVES));
+		sum = nb_v3_madd(sum, d, scalar / (len * (double)n));
 	}
 	return sum;
 }
