@@ -232,8 +232,9 @@ run render scene.pov -o g.png -W 16 -H 12 -GD
 check "-GD: no #debug text, the summary stays" '[ $rc -eq 0 ] && ! grep -q "hello" err && grep -q "wrote g.png" err'
 run render scene.pov -o g.png -W 16 -H 12 -GA -GDdebug.log
 check "-GA -GDfile: #debug text in the file only" '[ $rc -eq 0 ] && [ ! -s err ] && [ "$(cat debug.log)" = "hello from the scene" ]'
-run render bad.pov -o g.png -GFfatal.log -GA
-check "+GFfile: the parse error goes to the file" '[ $rc -eq 1 ] && grep -q "bad.pov:3:33: error" fatal.log && [ ! -s err ]'
+run render bad.pov -o g.png -GA -GFfatal.log
+check "-GA +GFfile: the parse error goes to the file" '[ $rc -eq 1 ] && grep -q "bad.pov:3:33: error" fatal.log && ! grep -q "bad.pov" err'
+check "-GA: one line still says the render failed, as POV-Ray does" '[ "$(grep -c "" err)" -eq 1 ] && grep -q "render failed" err'
 
 # ---- #fopen writes: the scene's folder, the output's folder and --allow-write ----
 mkdir -p wscene wout wother

@@ -100,10 +100,14 @@ static void emit(struct streams *st, int kind, const char *fmt, ...)
 }
 
 /* "file:line:column: error: message", then the source line and a caret under the column,
- * copying tabs so the caret lines up however the terminal expands them. */
+ * copying tabs so the caret lines up however the terminal expands them. With the fatal
+ * stream off the console still gets one line, as POV-Ray's "Render failed". */
 static void print_error(struct streams *st, const struct nb_error *err)
 {
 	const int F = NB_CLI_STREAM_FATAL;
+	if (!st->console[F])
+		fputs("nimbus: render failed (the fatal message stream is off; +GF shows it)\n",
+		      stderr);
 	const char *msg = err->message[0] ? err->message : nb_status_string(err->status);
 	if (err->file[0] && err->line > 0 && err->column > 0)
 		emit(st, F, "%s:%d:%d: error: %s\n", err->file, err->line, err->column, msg);
