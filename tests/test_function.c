@@ -369,6 +369,18 @@ static void test_sdl(void)
 		  "a function calling itself is refused");
 	sdl_error("#declare F = function { internal(200) }", "Unknown internal function", "unknown internal(N)");
 	sdl_error("#declare F = function { foo * 2 }", "foo", "undeclared identifier named");
+	/* hostile depth: refused with a message, not a stack overflow */
+	static char deep[32768];
+	strcpy(deep, "#declare F = function { x");
+	for (int i = 0; i < 5000; i++)
+		strcat(deep, "+x");
+	strcat(deep, " }");
+	sdl_error(deep, "too complex", "an expression 5000 deep is refused");
+	strcpy(deep, "#declare F = function { ");
+	for (int i = 0; i < 5000; i++)
+		strcat(deep, "-");
+	strcat(deep, "x }");
+	sdl_error(deep, "nested too deeply", "5000 unary minus signs are refused");
 }
 
 int main(void)

@@ -451,13 +451,22 @@ static int parse_unary(struct fparse *fp, struct nb_fn_node **out)
 	int s;
 	if ((s = nb_parser_next(fp->p, &t)))
 		return s;
-	if (nb_tok_is_punct(&t, '+'))
-		return parse_unary(fp, out);
+	if (nb_tok_is_punct(&t, '+')) {
+		if (++fp->nesting > MAX_NESTING)
+			return nb_parser_error(fp->p, &t, NB_ERR_PARSE, "function expression is nested too deeply");
+		s = parse_unary(fp, out);
+		fp->nesting--;
+		return s;
+	}
 	if (nb_tok_is_punct(&t, '-')) {
 		struct nb_fn_node *nd = node_new(fp, NB_FN_NEG, 1);
 		if (!nd)
 			return nomem(fp);
-		if ((s = parse_unary(fp, &nd->args[0])))
+		if (++fp->nesting > MAX_NESTING)
+			return nb_parser_error(fp->p, &t, NB_ERR_PARSE, "function expression is nested too deeply");
+		s = parse_unary(fp, &nd->args[0]);
+		fp->nesting--;
+		if (s)
 			return s;
 		*out = nd;
 		return NB_OK;

@@ -46,6 +46,7 @@ struct compiler {
 	int next_reg, max_reg;
 	const struct nb_function *inlining[NB_FN_MAX_INLINE]; /* the call chain being inlined */
 	int depth;
+	int recursion; /* compile_node frames open: bounds the C stack on hostile input */
 };
 
 /* Where one tree's PARAM and LOOPVAR nodes live while it is compiled. */
@@ -179,10 +180,12 @@ static int binary_op(enum nb_fn_kind k)
 
 /* A node whose value is known at compile time (POV-Ray folds the same ones, with the same
  * libm calls, so folding changes no result). */
-static int const_value(const struct nb_fn_node *nd, double *v)
+static int const_value_at(const struct nb_fn_node *nd, double *v, int depth)
 {
 	double k[2];
 	int op;
+	if (depth > NB_FN_MAX_DEPTH)
+		return 0;
 	switch (nd->kind) {
 	case NB_FN_CONST:
 		*v = nd->value;
@@ -204,10 +207,15 @@ static int const_value(const struct nb_fn_node *nd, double *v)
 		return 0;
 	}
 	for (int i = 0; i < nd->n_args && i < 2; i++)
-		if (!const_value(nd->args[i], &k[i]))
+		if (!const_value_at(nd->args[i], &k[i], depth + 1))
 			return 0;
 	*v = nd->n_args == 1 ? builtin1(op, k[0]) : builtin2(op, k[0], k[1]);
 	return 1;
+}
+
+static int const_value(const struct nb_fn_node *nd, double *v)
+{
+	return const_value_at(nd, v, 0);
 }
 
 
@@ -396,10 +404,22 @@ static int compile_call(struct compiler *c, const struct nb_fn_node *nd, struct 
 	return NB_OK;
 }
 
+static int compile_kind(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc, int *out);
+
 static int compile_node(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc, int *out)
 {
-	int s, first = 0, base = c->next_reg, dst = 0;
 	*out = 0;
+	if (c->recursion >= NB_FN_MAX_DEPTH)
+		return nb_error_set(c->err, NB_ERR_PARSE, "function is too complex");
+	c->recursion++;
+	int s = compile_kind(c, nd, sc, out);
+	c->recursion--;
+	return s;
+}
+
+static int compile_kind(struct compiler *c, const struct nb_fn_node *nd, struct scope *sc, int *out)
+{
+	int s, first = 0, base = c->next_reg, dst = 0;
 	switch (nd->kind) {
 	case NB_FN_CONST: {
 		if ((s = new_reg(c, &dst)))

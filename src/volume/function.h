@@ -87,8 +87,10 @@ struct nb_function {
 	int n_code, n_regs, result;
 };
 
-/* Limits of the compiler: beyond them a function is refused ("too complex"). */
-enum { NB_FN_MAX_REGS = 1024, NB_FN_MAX_INLINE = 64, NB_FN_MAX_CODE = 1 << 20 };
+/* Limits of the compiler: beyond them a function is refused ("too complex"). MAX_DEPTH
+ * bounds the expression depth, inlined calls included (the compiler recurses over it). */
+enum { NB_FN_MAX_REGS = 1024, NB_FN_MAX_INLINE = 64, NB_FN_MAX_CODE = 1 << 20,
+       NB_FN_MAX_DEPTH = 4000 };
 
 /* Compiles fn->body (float functions) into fn->code, allocated in `arena`; vector functions
  * need no code. Constant sub-expressions are folded. Fails with NB_ERR_PARSE (message in
