@@ -275,6 +275,7 @@ static void test_batch(void)
 /* ---- through the scene language ---- */
 
 static char messages[16384];
+static double scene_clock; /* `clock` of the next run() */
 
 static void collect(void *user, enum nb_message_kind kind, const char *text)
 {
@@ -291,6 +292,7 @@ static const char *run(const char *text, struct nb_error *err)
 	struct nb_scene *s = NULL;
 	nb_parse_options_init(&o);
 	o.message = collect;
+	o.clock = scene_clock;
 	messages[0] = '\0';
 	nb_error_clear(err);
 	int rc = nb_scene_load_string(text, "test.pov", &o, &s, err);
@@ -361,6 +363,10 @@ static void test_sdl(void)
 		  "pattern functions (povray: 0.25, 0.75)");
 	sdl_error("#declare P = function { pigment { rgb 1 } } #declare G = function { P(x, y, z) * 2 }",
 		  "Expected '.'", "a vector function needs a member");
+	scene_clock = 0.5;
+	sdl_value("#declare F = function { x * clock + pi }", "F(2, 0, 0)", 1 + M_PI,
+		  "clock and pi are constants in a function (povray +K0.5: 4.1415926536)");
+	scene_clock = 0;
 	sdl_error("#declare F = function { 2^3 }", "operator", "^ is refused as in POV-Ray 3.7");
 	sdl_error("#declare F = function { !x }", "sign or operand", "! is refused as in POV-Ray 3.7");
 	sdl_error("#declare F = function { x + y + z } #declare G = function { F(x, y) }",

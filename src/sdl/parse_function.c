@@ -21,7 +21,7 @@
 #include <string.h>
 
 #include "render/pigment.h"
-#include "sdl/core.h" /* nb_spline_parse */
+#include "sdl/core.h" /* nb_spline_parse, the clock value */
 #include "sdl/grammar.h"
 #include "sdl/lexer.h"
 #include "sdl/spline.h"
@@ -426,8 +426,9 @@ static int parse_operand(struct fparse *fp, struct nb_fn_node **out)
 		return parse_name(fp, &t, out);
 	case NB_TOK_KEYWORD: {
 		enum nb_kw kw = nb_tok_kw(&t);
-		if (kw == NB_KW_PI) {
-			*out = constant(fp, M_PI);
+		if (kw == NB_KW_PI || kw == NB_KW_CLOCK) {
+			/* POV-Ray reads both as constants while parsing the function */
+			*out = constant(fp, kw == NB_KW_PI ? M_PI : nb_core_of(fp->p)->opts.clock);
 			return *out ? NB_OK : nomem(fp);
 		}
 		if (kw == NB_KW_SELECT)
