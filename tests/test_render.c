@@ -653,6 +653,8 @@ static void test_threads(void)
 /* ---- anti-aliasing ---- */
 
 /* Renders the current scene with anti-aliasing (method, depth, jitter) and keeps it. */
+static int aa_tile = 0;
+
 static struct nb_image *render_aa(int w, int h, int method, int depth, int jitter, int threads,
 				  struct nb_render_stats *stats)
 {
@@ -667,6 +669,7 @@ static struct nb_image *render_aa(int w, int h, int method, int depth, int jitte
 	opts.method = method;
 	opts.depth = depth;
 	opts.jitter = jitter;
+	opts.tile_size = aa_tile;
 	if (nb_render(sc, &opts, &img, stats, &err) != NB_OK)
 		tap_ok(0, "anti-aliased render succeeds: %s", err.message);
 	return img;
@@ -763,6 +766,21 @@ static void test_antialias(void)
 		nb_image_free(two);
 		nb_image_free(many);
 	}
+	/* Method 2 samples the same positions whatever the tiles; a tile far larger than the
+	 * image needs no more memory than the image. */
+	struct nb_image *small = render_aa(64, 48, 2, 4, 1, 2, NULL);
+	aa_tile = 8;
+	struct nb_image *tiled = render_aa(64, 48, 2, 4, 1, 2, NULL);
+	aa_tile = NB_MAX_IMAGE_EDGE;
+	struct nb_image *huge = render_aa(64, 48, 2, 4, 1, 2, NULL);
+	aa_tile = 0;
+	size_t bytes = sizeof(float) * 4 * 64 * 48;
+	tap_ok(small && tiled && huge && !memcmp(small->rgba, tiled->rgba, bytes) &&
+		       !memcmp(small->rgba, huge->rgba, bytes),
+	       "aa m2: tiles of 8, 32 and 65536 pixels give the same bits");
+	nb_image_free(small);
+	nb_image_free(tiled);
+	nb_image_free(huge);
 	nb_scene_free(sc);
 	sc = NULL;
 

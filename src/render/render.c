@@ -152,11 +152,14 @@ static int run_workers(struct job *job, int n_threads, struct nb_render_stats *s
 	if (!workers)
 		return NB_ERR_NOMEM;
 	int started = 1, status = NB_OK;
+	/* A tile never holds more than the image: size the scratch for what can be used. */
+	int longest = job->img->width > job->img->height ? job->img->width : job->img->height;
+	int scratch_edge = job->tile_size < longest ? job->tile_size : longest;
 	for (int i = 0; i < n_threads; i++) {
 		workers[i].job = job;
 		nb_tracer_init(&workers[i].tracer, job->scene, job->opts->alpha);
 		workers[i].tracer.quality = job->opts->quality;
-		if (nb_aa_scratch_init(&workers[i].scratch, &job->view, job->tile_size) != NB_OK)
+		if (nb_aa_scratch_init(&workers[i].scratch, &job->view, scratch_edge) != NB_OK)
 			status = NB_ERR_NOMEM;
 	}
 	if (status != NB_OK)
