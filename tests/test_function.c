@@ -335,6 +335,12 @@ static void sdl_error(const char *text, const char *msg, const char *what)
 
 static void test_sdl(void)
 {
+	struct nb_error err;
+	const char *inc = run("#include \"functions.inc\"\n#include \"math.inc\"\n#include \"transforms.inc\"\n"
+			      "#declare T = vtransform(<1, 2, 3>, transform { scale 2 translate x });\n"
+			      "#debug concat(vstr(3, T, \",\", 0, 3), \"\\n\")\n", &err);
+	if (!tap_ok(inc && strstr(inc, "3.000,4.000,6.000"), "functions.inc, math.inc and transforms.inc parse; vtransform"))
+		printf("# %s\n", inc ? inc : err.message);
 	sdl_value("#declare F = function { 1 + 2 * 3 < 8 & 1 | 0 }", "F(0,0,0)", 1, "precedence: | < & < cmp < + < *");
 	sdl_value("#declare F = function(a, b) { a - b - 1 }", "F(5, 2)", 2, "parameters, left to right");
 	sdl_value("#declare F = function { x < y < z }", "F(1, 2, 0.5)", 0, "comparisons chain left to right");
