@@ -270,6 +270,13 @@ static void test_batch(void)
 	for (int i = 0; ok && i < N; i++)
 		ok = same_bits(out[i], eval3(f, xs[i], ys[i], zs[i]));
 	tap_ok(ok, "batch of %d == single, bit for bit", N);
+	static double out2[N];
+	ok = f != NULL;
+	if (ok)
+		nb_function_pattern_values(f, N, xs, ys, zs, out2);
+	for (int i = 0; ok && i < N; i++)
+		ok = same_bits(out2[i], nb_function_pattern_value(f, nb_v3(xs[i], ys[i], zs[i])));
+	tap_ok(ok, "pattern callback: batch == single, bit for bit");
 }
 
 /* ---- through the scene language ---- */

@@ -677,3 +677,16 @@ double nb_function_pattern_value(const void *data, nb_vec3 p)
 	memset(a + 3, 0, (size_t)(fn->n_params - 3) * sizeof *a);
 	return nb_function_eval(fn, a);
 }
+
+void nb_function_pattern_values(const void *data, size_t n, const double *xs, const double *ys,
+				const double *zs, double *out)
+{
+	const struct nb_function *fn = data;
+	if (fn->dim == 1 && fn->n_params == 3) {
+		const double *args[3] = {xs, ys, zs};
+		nb_function_eval_n(fn, n, args, out);
+		return;
+	}
+	for (size_t i = 0; i < n; i++)
+		out[i] = nb_function_pattern_value(data, nb_v3(xs[i], ys[i], zs[i]));
+}

@@ -114,6 +114,11 @@ void nb_function_eval_vector(const struct nb_function *fn, const double *args, d
  * three parameters (x, y, z); further parameters are 0. */
 double nb_function_pattern_value(const void *data, nb_vec3 p);
 
+/* The same over n points (structure of arrays), bit for bit; for a batch callback in the
+ * pattern engine. `out` may not alias the inputs. */
+void nb_function_pattern_values(const void *data, size_t n, const double *xs, const double *ys,
+				const double *zs, double *out);
+
 /* ---- internal(N) (fn_internal.c) ---- */
 
 /* POV-Ray 3.7's internal function N (functions.inc numbering): its name and how many
