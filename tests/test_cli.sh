@@ -213,6 +213,8 @@ printf 'Width=40\n; fine\nFrobnicate=3\n' >bad.ini
 expect_fail 2 "bad.ini:3: unknown option 'Frobnicate'" "unknown INI key: error with file:line" render scene.pov bad.ini
 printf 'Width=forty\n' >bad2.ini
 expect_fail 2 "bad2.ini:1: Width: 'forty' is not a whole number" "bad INI value: error with file:line" render scene.pov bad2.ini
+printf -- '-o\n' >dash_o.ini
+expect_fail 2 "dash_o.ini:1: -o needs a value" "an INI option never takes the next command-line argument" render scene.pov dash_o.ini x.png
 expect_fail 2 "no section \[nope\]" "missing INI section rejected" render scene.pov 'a.ini[nope]'
 expect_fail 2 "cannot open INI file 'missing.ini'" "missing INI file rejected" render scene.pov missing.ini
 

@@ -489,7 +489,8 @@ static const char *value_of(struct parser *p, const char *arg, const char *name)
 		return arg + n + 1;
 	if (arg[n] && arg[1] != '-')
 		return arg + n;
-	if (p->i + 1 >= p->argc) {
+	/* Inside an INI file the next command-line argument is not this option's value. */
+	if (p->ini_depth > 0 || p->i + 1 >= p->argc) {
 		fail(p, "%s needs a value", name);
 		return NULL;
 	}
