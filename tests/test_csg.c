@@ -1,12 +1,14 @@
 /* test_csg.c: union, merge, intersection and difference (intersection with inverted
  * children), `inverse` on CSG nodes, surviving hits counted along lines, inside tests,
- * normals of cut surfaces, bounds, and parity of random CSG trees. */
+ * normals of cut surfaces, bounds, and parity of random CSG trees; clipped_by and
+ * bounded_by as POV-Ray applies them. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "scene/shape.h"
+#include "scene/shape_int.h"
 #include "tap.h"
 
 static struct nb_isect_stack st;
@@ -297,6 +299,93 @@ static void test_random_parity(void)
 	tap_ok(bad == 0, "random CSG: inside tests agree with surviving crossings (%d disagree)", bad);
 }
 
+
+/* ---- clipped_by and bounded_by ---- */
+
+static void test_clip(void)
+{
+	/* The unit sphere clipped to y <= 0 by a plane: only the lower half of the surface
+	 * is left, and only the lower half of the solid is inside (POV-Ray's Inside_Object). */
+	struct nb_object s = sphere(0, 0, 0, 1), p = plane(nb_v3(0, 1, 0), 0);
+	struct nb_object *clips[1] = {&p};
+	s.clip = clips;
+	s.n_clip = 1;
+	tap_ok(hits(&s, nb_v3(0, 5, 0), nb_v3(0, -1, 0)) == 1 && fabs(st.v[0].t - 6) < 1e-12,
+	       "clipped sphere: the upper hit is cut away");
+	tap_ok(hits(&s, nb_v3(-5, -0.5, 0), nb_v3(1, 0, 0)) == 2, "clipped sphere: lower chord kept");
+	tap_ok(!nb_object_inside(&s, nb_v3(0, 0.5, 0)) && nb_object_inside(&s, nb_v3(0, -0.5, 0)),
+	       "clipped sphere: inside only below the clip plane");
+	/* Inverting the object leaves its clip alone: outside the sphere and below the plane. */
+	s.inverse = 1;
+	tap_ok(nb_object_inside(&s, nb_v3(3, -0.5, 0)) && !nb_object_inside(&s, nb_v3(3, 0.5, 0)) &&
+	       !nb_object_inside(&s, nb_v3(0, -0.5, 0)), "inverse clipped sphere keeps its clip");
+	s.inverse = 0;
+	/* An inverted clip object keeps the other side. */
+	p.inverse = 1;
+	tap_ok(hits(&s, nb_v3(0, 5, 0), nb_v3(0, -1, 0)) == 1 && fabs(st.v[0].t - 4) < 1e-12,
+	       "clipped by an inverted plane: the lower hit is cut away");
+	p.inverse = 0;
+	nb_object_update_bbox(&s);
+	tap_ok(s.bbox.hi.y < 1e-6 && s.bbox.lo.y < -0.99, "clipped sphere: bbox shrinks to the clip's solid");
+
+	/* A clipped quadric is bounded by its clip box. */
+	struct nb_object q;
+	memset(&q, 0, sizeof q);
+	q.kind = NB_SHAPE_QUADRIC;
+	q.u.quadric.sq = nb_v3(1, 0, 1);
+	q.u.quadric.k = -1;
+	struct nb_object b = box(nb_v3(-2, -1, -2), nb_v3(2, 1, 2));
+	struct nb_object *qc[1] = {&b};
+	q.clip = qc;
+	q.n_clip = 1;
+	nb_object_update_bbox(&q);
+	tap_ok(!nb_bbox_is_infinite(q.bbox) && q.bbox.hi.y < 1.01 && q.bbox.lo.y > -1.01,
+	       "clipped quadric: finite bbox");
+	tap_ok(hits(&q, nb_v3(-5, 0, 0), nb_v3(1, 0, 0)) == 2 && hits(&q, nb_v3(-5, 1.5, 0), nb_v3(1, 0, 0)) == 0,
+	       "clipped quadric: hits only inside the clip box");
+
+	/* Clipping a CSG filters its surviving hits. */
+	struct nb_object a = sphere(-0.5, 0, 0, 1), c = sphere(0.5, 0, 0, 1);
+	struct nb_object *kids[2] = {&a, &c};
+	struct nb_object u = csg(NB_SHAPE_UNION, kids, 2);
+	struct nb_object cut = plane(nb_v3(1, 0, 0), 0);
+	struct nb_object *uc[1] = {&cut};
+	u.clip = uc;
+	u.n_clip = 1;
+	double want[2] = {3.5, 4.5};
+	expect_x(&u, want, 2, "clipped union (x <= 0)");
+}
+
+static void test_bound(void)
+{
+	/* A sphere bounded by a smaller box: rays that miss the box miss the sphere; rays that
+	 * hit the box, or start inside it, see every hit of the sphere (POV-Ray's Ray_In_Bound). */
+	struct nb_object s = sphere(0, 0, 0, 1), b = box(nb_v3(-0.5, -0.5, -0.5), nb_v3(0.5, 0.5, 0.5));
+	struct nb_object *bounds[1] = {&b};
+	s.bound = bounds;
+	s.n_bound = 1;
+	tap_ok(hits(&s, nb_v3(0.8, 0, -5), nb_v3(0, 0, 1)) == 0, "bounded sphere: ray missing the bound misses");
+	tap_ok(hits(&s, nb_v3(0, 0, -5), nb_v3(0, 0, 1)) == 2 && fabs(st.v[0].t - 4) < 1e-12,
+	       "bounded sphere: ray through the bound sees the sphere's own hits");
+	tap_ok(hits(&s, nb_v3(0, 0, 0), nb_v3(1, 0, 0)) == 1, "bounded sphere: origin inside the bound");
+	/* The bound is behind the ray: no hit at depth >= 1e-4 and the origin is outside. */
+	tap_ok(hits(&s, nb_v3(0.9, 0, 0), nb_v3(1, 0, 0)) == 0, "bounded sphere: bound behind the ray");
+	tap_ok(nb_object_inside(&s, nb_v3(0.8, 0, 0)), "bounded sphere: bounds do not change inside");
+	nb_object_update_bbox(&s);
+	tap_ok(fabs(s.bbox.hi.x - 0.5) < 1e-6, "bounded sphere: the bound's smaller box is taken");
+	/* Once Link_To_Frame dropped the test, only the box remains. */
+	s.bound_bbox_only = 1;
+	tap_ok(hits(&s, nb_v3(0.9, 0, 0), nb_v3(1, 0, 0)) == 1, "bbox-only bound: no ray test");
+	nb_object_update_bbox(&s);
+	tap_ok(fabs(s.bbox.hi.x - 0.5) < 1e-6, "bbox-only bound: the box is kept");
+	/* A larger bound leaves the object's own box. */
+	struct nb_object big = box(nb_v3(-5, -5, -5), nb_v3(5, 5, 5));
+	struct nb_object *bb[1] = {&big};
+	s.bound = bb;
+	nb_object_update_bbox(&s);
+	tap_ok(s.bbox.hi.x < 1.01, "bounded sphere: a larger bound keeps the sphere's box");
+}
+
 int main(void)
 {
 	nb_isect_stack_init(&st);
@@ -304,6 +393,8 @@ int main(void)
 	test_nested();
 	test_planes();
 	test_random_parity();
+	test_clip();
+	test_bound();
 	nb_isect_stack_release(&st);
 	return tap_done();
 }

@@ -1,12 +1,14 @@
 /* test_shapes.c: every primitive against analytic hits (t, point, normal), misses, rays
  * from inside, transformed versions, inside tests, agreement of inside tests with hit
- * parity, and bounds containing random surface points. */
+ * parity, and bounds containing random surface points; quadrics, polygons and prisms
+ * (every spline, both sweeps) with POV-Ray's conventions. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "scene/shape.h"
+#include "scene/shape_int.h"
 #include "tap.h"
 
 static struct nb_isect_stack st;
@@ -631,6 +633,223 @@ static void test_stack(void)
 	tap_ok(s.v == NULL && s.n == 0, "stack released");
 }
 
+
+/* ---- quadric, polygon, prism ---- */
+
+static struct nb_object quadric(nb_vec3 sq, nb_vec3 mixed, nb_vec3 lin, double k)
+{
+	struct nb_object q = obj(NB_SHAPE_QUADRIC);
+	q.u.quadric.sq = sq;
+	q.u.quadric.mixed = mixed;
+	q.u.quadric.lin = lin;
+	q.u.quadric.k = k;
+	return q;
+}
+
+static void test_quadric(void)
+{
+	/* The unit sphere x^2 + y^2 + z^2 - 1 = 0. */
+	struct nb_object q = quadric(nb_v3(1, 1, 1), nb_v3(0, 0, 0), nb_v3(0, 0, 0), -1);
+	expect_count(&q, ray(0, 0, -5, 0, 0, 1), 2, "quadric sphere");
+	check_hit(0, 4, nb_v3(0, 0, -1), "quadric sphere");
+	check_hit(1, 6, nb_v3(0, 0, 1), "quadric sphere");
+	expect_count(&q, ray(0, 1.5, -5, 0, 0, 1), 0, "quadric sphere miss");
+	expect_count(&q, ray(1, 0, -5, 0, 0, 1), 0, "quadric sphere tangent (discriminant 0 misses)");
+	tap_ok(nb_object_inside(&q, nb_v3(0, 0, 0)), "quadric: centre inside");
+	tap_ok(nb_object_inside(&q, nb_v3(0, 0, 1)), "quadric: surface inside (f <= 0)");
+	tap_ok(!nb_object_inside(&q, nb_v3(0, 0, 1.01)), "quadric: outside");
+	q.inverse = 1;
+	tap_ok(nb_object_inside(&q, nb_v3(0, 0, 1)), "inverse quadric: surface inside too (f >= 0)");
+	tap_ok(!nb_object_inside(&q, nb_v3(0, 0, 0)), "inverse quadric: centre outside");
+	expect_count(&q, ray(0, 0, -5, 0, 0, 1), 2, "inverse quadric");
+	check_hit(0, 4, nb_v3(0, 0, 1), "inverse quadric normal points in");
+
+	/* shapes_old.inc's Cylinder_Y, x^2 + z^2 - 1: a ray along the axis has no quadratic
+	 * and no linear term: no hit, and it is inside. */
+	struct nb_object c = quadric(nb_v3(1, 0, 1), nb_v3(0, 0, 0), nb_v3(0, 0, 0), -1);
+	expect_count(&c, ray(0, -5, 0, 0, 1, 0), 0, "quadric cylinder along its axis");
+	tap_ok(nb_object_inside(&c, nb_v3(0, 100, 0.5)), "quadric cylinder: infinite inside");
+	expect_count(&c, ray(-5, 3, 0, 1, 0, 0), 2, "quadric cylinder across");
+	check_hit(0, 4, nb_v3(-1, 0, 0), "quadric cylinder across");
+	check_hit(1, 6, nb_v3(1, 0, 0), "quadric cylinder across");
+	nb_object_update_bbox(&c);
+	tap_ok(nb_bbox_is_infinite(c.bbox), "quadric: unbounded unless clipped");
+
+	/* A linear quadric (the plane y = 0): the equation along the ray is linear. */
+	struct nb_object pl = quadric(nb_v3(0, 0, 0), nb_v3(0, 0, 0), nb_v3(0, 1, 0), 0);
+	expect_count(&pl, ray(0.3, 5, 0, 0, -1, 0), 1, "linear quadric");
+	check_hit(0, 5, nb_v3(0, 1, 0), "linear quadric");
+
+	/* The mixed term: xy - 1 = 0 meets the diagonal at (1, 1). */
+	struct nb_object h = quadric(nb_v3(0, 0, 0), nb_v3(1, 0, 0), nb_v3(0, 0, 0), -1);
+	double r2 = sqrt(0.5);
+	expect_count(&h, ray(0, 0, 0, r2, r2, 0), 1, "quadric xy = 1");
+	check_hit(0, sqrt(2.0), nb_v3(r2, r2, 0), "quadric xy = 1");
+
+	/* Transformed: the sphere scaled by 2 and moved to z = 10. */
+	struct nb_transform t, a, b;
+	nb_transform_scale(&a, nb_v3(2, 2, 2));
+	nb_transform_translate(&b, nb_v3(0, 0, 10));
+	nb_transform_compose(&t, &a, &b);
+	q.inverse = 0;
+	q.trans = &t;
+	expect_count(&q, ray(0, 0, 0, 0, 0, 1), 2, "transformed quadric");
+	check_hit(0, 8, nb_v3(0, 0, -1), "transformed quadric");
+	check_hit(1, 12, nb_v3(0, 0, 1), "transformed quadric");
+}
+
+static void test_polygon(void)
+{
+	/* A 2x2 square with a 1x1 square hole, each closed by repeating its first point. */
+	static double pts[10][2] = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 0},
+				    {0.5, 0.5}, {1.5, 0.5}, {1.5, 1.5}, {0.5, 1.5}, {0.5, 0.5}};
+	struct nb_object o = obj(NB_SHAPE_POLYGON);
+	o.u.polygon.pts = pts;
+	o.u.polygon.n = 10;
+	expect_count(&o, ray(0.25, 0.25, -1, 0, 0, 1), 1, "polygon");
+	check_hit(0, 1, nb_v3(0, 0, 1), "polygon");
+	expect_count(&o, ray(0.25, 0.25, 1, 0, 0, -1), 1, "polygon from behind");
+	check_hit(0, 1, nb_v3(0, 0, 1), "polygon normal is +z from either side");
+	expect_count(&o, ray(1, 1, -1, 0, 0, 1), 0, "polygon: the hole");
+	expect_count(&o, ray(3, 1, -1, 0, 0, 1), 0, "polygon: outside");
+	expect_count(&o, ray(-1, 1, 0, 1, 0, 0), 0, "polygon: ray in its plane");
+	tap_ok(!nb_object_inside(&o, nb_v3(0.25, 0.25, 0)), "polygon: never inside");
+	o.inverse = 1;
+	tap_ok(!nb_object_inside(&o, nb_v3(0.25, 0.25, 0)), "inverse polygon: never inside");
+	tap_ok(nb_polygon_contains((const double (*)[2])pts, 10, 1.75, 1.0) &&
+	       !nb_polygon_contains((const double (*)[2])pts, 10, 1.25, 1.0),
+	       "polygon: even-odd rule across the hole");
+	o.inverse = 0;
+	struct nb_transform t;
+	nb_transform_rotate(&t, nb_v3(90, 0, 0)); /* the square now lies in the xz plane */
+	o.trans = &t;
+	expect_count(&o, ray(0.25, 5, 0.25, 0, -1, 0), 1, "rotated polygon");
+	nb_vec3 n = nb_object_normal(&st.v[0]);
+	tap_ok(fabs(fabs(n.y) - 1) < 1e-12, "rotated polygon: normal along y");
+	nb_object_update_bbox(&o);
+	tap_ok(o.bbox.hi.y - o.bbox.lo.y >= 2e-3 - 1e-12 && o.bbox.hi.x >= 2 - 1e-9,
+	       "polygon bbox: points, flat axis widened by SMALL_TOLERANCE");
+}
+
+static struct nb_arena arena;
+
+static struct nb_object prism(int spline, int sweep, double h1, double h2, double (*pts)[2], int n)
+{
+	struct nb_object o = obj(NB_SHAPE_PRISM);
+	const char *msg;
+	o.u.prism.spline = spline;
+	o.u.prism.sweep = sweep;
+	o.u.prism.height1 = h1;
+	o.u.prism.height2 = h2;
+	o.u.prism.pts = pts;
+	o.u.prism.n = n;
+	if (nb_prism_setup(&o, &arena, 0, &msg) != 0)
+		tap_ok(0, "prism setup: %s", msg);
+	return o;
+}
+
+/* Hit counts along random lines agree with inside tests between them. */
+static void prism_parity(const struct nb_object *o, const char *what)
+{
+	int bad = 0, lines = 0;
+	for (int k = 0; k < 400; k++) {
+		nb_vec3 from = nb_v3_scale(rnd_unit(), 8.0);
+		nb_vec3 to = nb_v3(rnd_in(-1, 1), rnd_in(0, 1), rnd_in(-1, 1));
+		struct nb_ray r = {from, nb_v3_norm(nb_v3_sub(to, from))};
+		int n = hits(o, r);
+		if (n < 2)
+			continue;
+		lines++;
+		for (int h = 0; h + 1 < n; h++) {
+			if (st.v[h + 1].t - st.v[h].t < 1e-6)
+				continue;
+			nb_vec3 mid = nb_ray_at(&r, 0.5 * (st.v[h].t + st.v[h + 1].t));
+			if (nb_object_inside(o, mid) != !(h & 1))
+				bad++;
+		}
+	}
+	if (!tap_ok(bad == 0 && lines > 20, "%s: inside agrees with hit parity", what))
+		printf("# %d disagreements on %d lines\n", bad, lines);
+}
+
+static void test_prism(void)
+{
+	static double square[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+	struct nb_object o = prism(0, 0, 0, 1, square, 5);
+	expect_count(&o, ray(-1, 0.5, 0.5, 1, 0, 0), 2, "linear prism through its sides");
+	check_hit(0, 1, nb_v3(-1, 0, 0), "linear prism side x = 0");
+	check_hit(1, 2, nb_v3(1, 0, 0), "linear prism side x = 1");
+	expect_count(&o, ray(0.5, 5, 0.25, 0, -1, 0), 2, "linear prism through its caps");
+	/* POV-Ray's cap and base normals are both +y. */
+	check_hit(0, 4, nb_v3(0, 1, 0), "linear prism cap");
+	check_hit(1, 5, nb_v3(0, 1, 0), "linear prism base (normal +y as POV-Ray's)");
+	tap_ok(nb_object_inside(&o, nb_v3(0.5, 0.5, 0.5)) && nb_object_inside(&o, nb_v3(0.5, 0, 0.5)) &&
+	       !nb_object_inside(&o, nb_v3(0.5, 1, 0.5)) && !nb_object_inside(&o, nb_v3(1.5, 0.5, 0.5)),
+	       "linear prism inside: height1 <= y < height2, inside the curve");
+	o.u.prism.open = 1;
+	expect_count(&o, ray(0.5, 5, 0.25, 0, -1, 0), 0, "open prism: no caps");
+	o.u.prism.open = 0;
+	o.inverse = 1;
+	tap_ok(!nb_object_inside(&o, nb_v3(0.5, 0.5, 0.5)) && nb_object_inside(&o, nb_v3(2, 0.5, 0.5)),
+	       "inverse prism inside");
+	o.inverse = 0;
+	prism_parity(&o, "linear prism");
+
+	/* Conic sweep: at height y the curve is scaled by y (a pyramid, apex at the origin). */
+	static double sq2[5][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}, {1, 1}};
+	struct nb_object c = prism(0, 1, 0, 1, sq2, 5);
+	expect_count(&c, ray(-5, 0.5, 0, 1, 0, 0), 2, "conic prism sides");
+	double r2 = sqrt(0.5);
+	check_hit(0, 4.5, nb_v3(-r2, -r2, 0), "conic prism side x = -y");
+	check_hit(1, 5.5, nb_v3(r2, -r2, 0), "conic prism side x = y");
+	expect_count(&c, ray(0, 5, 0.2, 0, -1, 0), 1, "conic prism: cap only (no base at height 0)");
+	check_hit(0, 4, nb_v3(0, 1, 0), "conic prism cap");
+	tap_ok(nb_object_inside(&c, nb_v3(0.4, 0.5, 0)) && !nb_object_inside(&c, nb_v3(0.6, 0.5, 0)),
+	       "conic prism inside scales with height");
+	prism_parity(&c, "conic prism");
+
+	/* Bezier: two arcs from (-1, 0) to (1, 0) through controls at z = +-1; the top of
+	 * each arc is at z = +-0.75 with its normal along z. */
+	static double bez[8][2] = {{-1, 0}, {-1, 1}, {1, 1}, {1, 0}, {1, 0}, {1, -1}, {-1, -1}, {-1, 0}};
+	struct nb_object b = prism(3, 0, 0, 1, bez, 8);
+	expect_count(&b, ray(0, 0.5, -5, 0, 0, 1), 2, "bezier prism");
+	check_hit(0, 4.25, nb_v3(0, 0, -1), "bezier prism lower arc");
+	check_hit(1, 5.75, nb_v3(0, 0, 1), "bezier prism upper arc");
+	prism_parity(&b, "bezier prism");
+
+	/* Quadratic and cubic curves: the first point (and for cubic the last) are control
+	 * points; the curve passes through the others. */
+	static double quad[6][2] = {{1, 0}, {1, 1}, {-1, 1}, {-1, -1}, {1, -1}, {1, 1}};
+	struct nb_object q = prism(1, 0, 0, 1, quad, 6);
+	tap_ok(nb_object_inside(&q, nb_v3(0, 0.5, 0)) && !nb_object_inside(&q, nb_v3(2, 0.5, 0)),
+	       "quadratic prism inside");
+	prism_parity(&q, "quadratic prism");
+	static double cub[8][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+	struct nb_object k = prism(2, 0, 0, 1, cub, 8);
+	expect_count(&k, ray(-5, 0.5, 0, 1, 0, 0), 2, "cubic prism");
+	check_hit(0, 4, nb_v3(-1, 0, 0), "cubic prism passes through (-1, 0)");
+	check_hit(1, 6, nb_v3(1, 0, 0), "cubic prism passes through (1, 0)");
+	/* Off the segment joints (a ray through a joint hits both segments, as in POV-Ray),
+	 * the Sturm solver finds the closed form's roots. */
+	expect_count(&k, ray(-5, 0.5, 0.3, 1, 0, 0), 2, "cubic prism off the joints");
+	double t0 = st.v[0].t, t1 = st.v[1].t;
+	k.u.prism.sturm = 1;
+	expect_count(&k, ray(-5, 0.5, 0.3, 1, 0, 0), 2, "cubic prism, sturm");
+	tap_ok(fabs(st.v[0].t - t0) < 1e-9 && fabs(st.v[1].t - t1) < 1e-9 && t0 > 4 && t1 < 6,
+	       "cubic prism: sturm agrees with the closed form");
+	prism_parity(&k, "cubic prism");
+
+	/* Too few points for the walk: POV-Ray's message. */
+	static double few[3][2] = {{0, 0}, {1, 0}, {1, 1}};
+	struct nb_object f = obj(NB_SHAPE_PRISM);
+	const char *msg = NULL;
+	f.u.prism.spline = 2;
+	f.u.prism.pts = few;
+	f.u.prism.n = 3;
+	tap_ok(nb_prism_setup(&f, &arena, 0, &msg) != 0 && msg && !strcmp(msg, "Too few points in prism."),
+	       "prism: too few points");
+}
+
 int main(void)
 {
 	nb_isect_stack_init(&st);
@@ -646,6 +865,11 @@ int main(void)
 	test_bounds_and_points();
 	test_parity();
 	test_degenerate();
+	nb_arena_init(&arena);
+	test_quadric();
+	test_polygon();
+	test_prism();
+	nb_arena_release(&arena);
 	nb_isect_stack_release(&st);
 	return tap_done();
 }
