@@ -94,7 +94,8 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 		double ndotl = nb_v3_dot(n, dir);
 		if (ndotl < NB_EPSILON)
 			continue; /* the light is behind the surface as seen from the eye */
-		if (!light->shadowless)
+		/* Below +Q4 POV-Ray casts no shadows. */
+		if (!light->shadowless && t->quality >= 4)
 			nb_light_shadow(t, eye, light, p, dir, depth, &lc);
 		if (rgb_near_zero(lc))
 			continue;
@@ -212,11 +213,21 @@ static void lighted_texture(struct nb_tracer *t, const struct nb_path *path,
 	for (const struct nb_texture *layer = leaf->tex;
 	     layer && trans > t->adc_bailout && n_layers < MAX_LAYERS; layer = layer->next) {
 		const struct nb_finish *f = finish_of(sc, layer);
-		nb_vec3 n = nb_texture_layer_normal(leaf, layer, raw);
+		/* POV-Ray perturbs normals from +Q8 up (measured: bumps at +Q7 render as none). */
+		nb_vec3 n = t->quality >= 8 ? nb_texture_layer_normal(leaf, layer, raw) : raw;
 		if (n_layers == 0)
 			top = n;
 		struct nb_color pc = nb_pigment_eval(layer->pigment, leaf->p);
 		struct nb_rgb pig = color_rgb(pc);
+
+		if (t->quality <= 1) {
+			/* POV-Ray's ambient-only quality: the layer's plain colour, unlit; each
+			 * layer reached replaces the last. */
+			result = pig;
+			filter = rgb_mul(filter, color_through(pc));
+			trans = fmin(1.0, fabs(grey(filter)));
+			continue;
+		}
 
 		struct layer_reflection *lr = &refl[n_layers++];
 		lr->weight = weight * trans;
@@ -241,7 +252,7 @@ static void lighted_texture(struct nb_tracer *t, const struct nb_path *path,
 
 	*transm = 0.0;
 	int tir = 0;
-	if (trans > t->adc_bailout) {
+	if (trans > t->adc_bailout && t->quality >= 6) {
 		double w = weight * max3(fabs(filter.r), fabs(filter.g), fabs(filter.b));
 		struct nb_rgb through;
 		double through_t;
@@ -259,8 +270,9 @@ static void lighted_texture(struct nb_tracer *t, const struct nb_path *path,
 		}
 	}
 
-	/* After total internal reflection the mirror ray has been traced already. */
-	for (int i = 0; i < n_layers && !tir; i++) {
+	/* After total internal reflection the mirror ray has been traced already; below +Q8
+	 * POV-Ray traces no mirror rays. */
+	for (int i = 0; i < n_layers && !tir && t->quality >= 8; i++) {
 		const struct nb_rgb k = refl[i].reflec;
 		if (k.r == 0.0 && k.g == 0.0 && k.b == 0.0)
 			continue;

@@ -22,6 +22,7 @@ void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene, int alpha
 	t->max_level = scene->global.max_trace_level;
 	t->adc_bailout = scene->global.adc_bailout;
 	t->status = NB_OK;
+	t->quality = 9; /* POV-Ray's default +Q; render.c sets the requested level */
 }
 
 void nb_tracer_release(struct nb_tracer *t)
