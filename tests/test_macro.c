@@ -252,6 +252,24 @@ static void test_includes(void)
 	       "0.000,1.000,0.000\n0.500,0.500,0.250\n", "colors.inc's colour macros give POV-Ray's values");
 }
 
+/* Values and look-ahead inside macros, as the standard include files use them; the
+ * expected output was printed by POV-Ray 3.7.0.10. */
+static void test_macro_values(void)
+{
+	prints("#declare B = array[5]{5,3,9,1,7}\n#macro It(A, I) #if (1) A[I] #end #end\n"
+	       "#macro Id(I) #if (0) 0 #else I #end #end\n"
+	       "#debug concat(str(It(B, 2),0,0), \",\", str(Id(4),0,0))\n", "9,4",
+	       "a macro's value inside #if/#else: the look-ahead runs their #end");
+	prints("#macro Dim(A) dimension_size(A, 1) #end\n#debug str(Dim(array[3]{1,2,6}),0,0)\n", "3",
+	       "an array literal is a macro argument");
+	prints("#macro Draw(S) #local L = 1; #local N = 0;\n#while (L)\n#local N = N + 1;\n"
+	       "#if (rand(S) > 0.9) #local L = 0; #end\n#end\nN #end\n"
+	       "#declare R = seed(1);\n#debug str(Draw(R),0,0)\n", "4",
+	       "a #while whose body only draws random numbers is not taken for endless");
+	prints("#declare deprecated once \"old\" O = 2;\n#declare P = O + O;\n#debug str(P,0,0)\n",
+	       "4", "#declare deprecated declares the identifier");
+}
+
 int main(void)
 {
 	nb_parse_options_init(&opts);
@@ -261,5 +279,6 @@ int main(void)
 	test_switch();
 	test_arrays();
 	test_includes();
+	test_macro_values();
 	return tap_done();
 }

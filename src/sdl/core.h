@@ -81,6 +81,7 @@ struct nb_watch {
 	int n;
 	int unknown; /* too many names, or `now`: no verdict */
 	double version;
+	long effects; /* c->effects when the condition was read */
 	const char *name[NB_WATCH_MAX];
 	const struct nb_value *ref[NB_WATCH_MAX]; /* the value the name resolved to, or NULL */
 	struct nb_value val[NB_WATCH_MAX];
@@ -154,6 +155,9 @@ struct nb_core {
 	struct nb_sdl_file **user_files; /* every #fopen of the parse (fileio.c), malloc'd */
 	int n_user_files, cap_user_files;
 	int n_deprecated;       /* symbols declared `deprecated`: uses are checked when > 0 */
+	long effects;           /* state changes no identifier shows (rand(), #read): a #while
+	                           body that made one may end the loop even if its condition's
+	                           identifiers did not change */
 };
 
 static inline struct nb_core *nb_core_of(struct nb_parser *p) { return p->core; }
@@ -233,10 +237,14 @@ void nb_directive_watch(struct nb_core *c, const struct nb_token *t);
 /* Invokes the macro `name` (its identifier just read): reads the arguments and starts
  * reading its body. */
 int nb_directive_call(struct nb_parser *p, const struct nb_token *name);
-/* Called for a '#' just read from the innermost frame: if it and the word after it are the
- * #end of the macro being run, returns to the caller and sets *ended; otherwise leaves the
- * frame as it was. */
-int nb_directive_macro_end(struct nb_parser *p, int *ended);
+/* Called for a '#' just read from the innermost frame: if it and the word after it close
+ * what is running (the #end of the macro being run, which returns to the caller; the #end
+ * of an #if branch or #switch; the #else or #elseif that ends a taken branch), carries it
+ * out and sets *ended; otherwise leaves the frame as it was. These never declare anything,
+ * so a look-ahead for an operator may run them: `str(M(1), 0, 0)` with M's value inside an
+ * #if finds the ',' after the call, as in POV-Ray. #while and #for ends are not among them:
+ * they would test the loop before the statement before them is complete. */
+int nb_directive_closing(struct nb_parser *p, int *ended);
 /* Parses `( IDENT )` and sets *defined (for #ifdef and defined()). */
 int nb_directive_ifdef_param(struct nb_parser *p, int *defined);
 

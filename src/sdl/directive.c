@@ -168,7 +168,7 @@ void nb_directive_watch(struct nb_core *c, const struct nb_token *t)
 /* Whether anything the condition read may have changed since it was read. */
 static int watch_changed(struct nb_core *c, const struct nb_watch *w)
 {
-	if (w->unknown || w->version != c->version)
+	if (w->unknown || w->version != c->version || w->effects != c->effects)
 		return 1;
 	for (int i = 0; i < w->n; i++) {
 		struct nb_symbol *s = nb_symtab_find(&c->syms, w->name[i]);
@@ -183,7 +183,7 @@ static int watch_changed(struct nb_core *c, const struct nb_watch *w)
 static int while_cond(struct nb_parser *p, struct nb_cond *k, double *v)
 {
 	struct nb_core *c = nb_core_of(p);
-	k->watch = (struct nb_watch){.version = c->version};
+	k->watch = (struct nb_watch){.version = c->version, .effects = c->effects};
 	c->watching = &k->watch;
 	int s = nb_expr_cond(p, v);
 	c->watching = NULL;
@@ -662,24 +662,33 @@ static void macro_return(struct nb_core *c)
 	c->n_pending = k->n_saved;
 }
 
-int nb_directive_macro_end(struct nb_parser *p, int *ended)
+int nb_directive_closing(struct nb_parser *p, int *ended)
 {
 	struct nb_core *c = nb_core_of(p);
 	*ended = 0;
 	if (c->n_conds == 0)
 		return NB_OK;
 	struct nb_cond *k = &c->conds[c->n_conds - 1];
-	if (k->kind != NB_COND_MACRO || k->file != c->n_files - 1)
+	int branch = k->kind == NB_COND_IF || k->kind == NB_COND_ELSE || k->kind == NB_COND_SWITCH;
+	if ((k->kind != NB_COND_MACRO && !branch) || k->file != c->n_files - 1)
 		return NB_OK;
 	struct nb_lexer save = c->files[c->n_files - 1];
 	struct nb_token w;
 	int s = nb_core_lex(p, &w, NB_LEX_NORMAL);
-	if (s || nb_tok_kw(&w) != NB_KW_END) {
-		c->files[c->n_files - 1] = save;
-		return NB_OK; /* a lexing error is reported when the token is read again */
-	}
-	macro_return(c);
+	enum nb_kw kw = s ? NB_KW_NONE : nb_tok_kw(&w);
 	*ended = 1;
+	if (kw == NB_KW_END && k->kind == NB_COND_MACRO)
+		macro_return(c);
+	else if (kw == NB_KW_END)
+		c->n_conds--;
+	else if ((kw == NB_KW_ELSE || kw == NB_KW_ELSEIF) && k->kind == NB_COND_IF)
+		return skip_to_end(p); /* the branch that ran is over */
+	else if (kw == NB_KW_ELSE && k->kind == NB_COND_SWITCH)
+		; /* a running clause falls through its #else */
+	else {
+		*ended = 0;
+		c->files[c->n_files - 1] = save; /* a lexing error shows when it is read again */
+	}
 	return NB_OK;
 }
 
@@ -806,12 +815,7 @@ static int do_declare(struct nb_parser *p, int local)
 		return s;
 	struct nb_value v;
 	int semi = 0, found;
-	if (nb_tok_is_kw(&first, "array"))
-		s = nb_array_parse(p, &v);
-	else if (first.kind == NB_TOK_IDENT && first.value && first.value->kind == NB_VAL_ARRAY)
-		s = nb_array_copy(p, first.value, &v);
-	else
-		s = nb_expr_rvalue(p, &first, &v, &semi);
+	s = nb_expr_rvalue(p, &first, &v, &semi);
 	if (s)
 		return s;
 	if (semi && (s = require_semicolon(p)))

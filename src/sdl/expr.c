@@ -967,6 +967,10 @@ int nb_expr_rvalue(struct nb_parser *p, const struct nb_token *first, struct nb_
 	}
 	if (nb_tok_is_kw(first, "spline"))
 		return nb_spline_parse(p, first, out);
+	if (nb_tok_is_kw(first, "array"))
+		return nb_array_parse(p, out);
+	if (first->kind == NB_TOK_IDENT && first->value && first->value->kind == NB_VAL_ARRAY)
+		return nb_array_copy(p, first->value, out);
 	if (first->kind == NB_TOK_IDENT && first->value &&
 	    (first->value->kind == NB_VAL_SPLINE || first->value->kind == NB_VAL_FUNCTION)) {
 		/* `#declare G = F;` copies; `#declare V = F(1, 2, 3);` calls. */

@@ -549,6 +549,7 @@ static int do_read(struct nb_parser *p)
 				       "Cannot read from file %s because the file is open for writing only.",
 				       id.text);
 	f->busy = 1;
+	c->effects++;
 	for (;;) {
 		c->no_expand++;
 		s = nb_core_next(p, &t, 0);

@@ -37,6 +37,7 @@ int nb_rand_next(struct nb_parser *p, const struct nb_token *at, double stream, 
 		return nb_parser_error(p, at, NB_ERR_PARSE, "Illegal random number generator.");
 	uint32_t *s = &c->rand_state[(int)i];
 	*s = *s * 1812433253u + 12345u;
+	c->effects++;
 	*out = (double)*s / 4294967295.0;
 	return NB_OK;
 }

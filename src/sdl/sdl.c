@@ -465,9 +465,10 @@ static int take_token(struct nb_parser *p, struct nb_token *t)
 		if ((s = nb_core_lex(p, t, NB_LEX_NORMAL)))
 			return s;
 		/* A macro's #end returns from it wherever it is met, even by a look-ahead for an
-		 * operator: `#declare A = M(1);` reads on to the ';' after the call. */
+		 * operator: `#declare A = M(1);` reads on to the ';' after the call. The ends of
+		 * #if branches are carried out the same way (core.h). */
 		ended = 0;
-		if (nb_tok_is_punct(t, '#') && (s = nb_directive_macro_end(p, &ended)))
+		if (nb_tok_is_punct(t, '#') && (s = nb_directive_closing(p, &ended)))
 			return s;
 		if (ended && c->n_pending > 0) {
 			*t = c->pending[--c->n_pending];
