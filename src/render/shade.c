@@ -71,16 +71,51 @@ static const struct nb_finish *finish_of(const struct nb_scene *sc, const struct
 
 /* ---- light sources ---- */
 
+/* Diffuse, phong and specular light `lc` arriving along unit `dir` (POV-Ray's
+ * ComputeDiffuseColour and the highlights after it). `n` faces the viewer; `att` is the
+ * layer's opacity, which dims diffuse light but not highlights; shadowless (fill) lights
+ * give no highlights. */
+static void light_contribution(const struct nb_finish *f, nb_vec3 d, nb_vec3 n, nb_vec3 dir,
+			       struct nb_rgb lc, struct nb_rgb pigment, double att, int shadowless,
+			       struct nb_rgb *out)
+{
+	double ndotl = nb_v3_dot(n, dir);
+	if (f->diffuse > 0.0) {
+		double k = f->brilliance != 1.0 ? pow(fabs(ndotl), f->brilliance) : fabs(ndotl);
+		rgb_add_to(out, rgb_scale(rgb_mul(pigment, lc), k * f->diffuse * att));
+	}
+	if (shadowless)
+		return;
+	struct nb_rgb hl = f->metallic > 0.0 ? metallic_tint(lc, pigment, f->metallic, ndotl) : lc;
+	if (f->phong > 0.0) {
+		nb_vec3 r = nb_v3_madd(d, n, -2.0 * nb_v3_dot(d, n));
+		double c = nb_v3_dot(r, dir);
+		/* Tight highlights are cut off where they are too faint to matter. */
+		if (c > 0.0 && (f->phong_size < 60.0 || c > 0.0008))
+			rgb_add_to(out, rgb_scale(hl, f->phong * pow(c, f->phong_size)));
+	}
+	if (f->specular > 0.0) {
+		double roughness_exp = f->roughness != 0.0 ? 1.0 / f->roughness : 0.0;
+		nb_vec3 h = nb_v3_scale(nb_v3_sub(dir, d), 0.5);
+		double hlen = nb_v3_len(h);
+		if (hlen > 0.0) {
+			double c = nb_v3_dot(h, n) / hlen;
+			if (c > 0.0)
+				rgb_add_to(out, rgb_scale(hl, f->specular * pow(c, roughness_exp)));
+		}
+	}
+}
+
 /* Diffuse, phong and specular light from every light source onto a surface point
- * (POV-Ray's ComputeDiffuseLight). `n` faces the viewer; `att` is the layer's opacity, which
- * dims diffuse light but not highlights. */
+ * (POV-Ray's ComputeDiffuseLight and ComputeOneDiffuseLight). Area lights with
+ * area_illumination (from +Q5) are shadowed once and then lit lightlet by lightlet
+ * (ComputeFullAreaDiffuseLight), each lightlet with its own back-face test. */
 static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 n,
 		       const struct nb_finish *f, struct nb_rgb pigment, double att,
 		       struct nb_rgb *out)
 {
 	const struct nb_scene *sc = t->scene;
 	nb_vec3 d = eye->ray.d;
-	double roughness_exp = f->roughness != 0.0 ? 1.0 / f->roughness : 0.0;
 
 	for (int i = 0; i < sc->n_lights; i++) {
 		const struct nb_light *light = sc->lights[i];
@@ -88,41 +123,32 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 		double depth;
 		if (!nb_light_ray(light, p, &dir, &depth))
 			continue;
-		struct nb_rgb lc = rgb_scale(light->color, nb_light_attenuation(light, dir, depth));
+		const int full = light->area && light->area_illumination && t->quality >= 5;
+		struct nb_rgb lc = full ? light->color
+					: rgb_scale(light->color, nb_light_attenuation(light, dir, depth));
 		if (rgb_near_zero(lc))
 			continue;
-		double ndotl = nb_v3_dot(n, dir);
-		if (ndotl < NB_EPSILON)
-			continue; /* the light is behind the surface as seen from the eye */
+		/* The light behind the surface as seen from the eye gives nothing. */
+		if (!full && nb_v3_dot(n, dir) < NB_EPSILON)
+			continue;
 		/* Below +Q4 POV-Ray casts no shadows. */
 		if (!light->shadowless && t->quality >= 4)
 			nb_light_shadow(t, eye, light, p, dir, depth, &lc);
 		if (rgb_near_zero(lc))
 			continue;
-
-		if (f->diffuse > 0.0) {
-			double k = f->brilliance != 1.0 ? pow(fabs(ndotl), f->brilliance) : fabs(ndotl);
-			rgb_add_to(out, rgb_scale(rgb_mul(pigment, lc), k * f->diffuse * att));
-		}
-		/* POV-Ray gives shadowless (fill) lights no highlights. */
-		if (light->shadowless)
+		if (!full) {
+			light_contribution(f, d, n, dir, lc, pigment, att, light->shadowless, out);
 			continue;
-		struct nb_rgb hl = f->metallic > 0.0 ? metallic_tint(lc, pigment, f->metallic, ndotl) : lc;
-		if (f->phong > 0.0) {
-			nb_vec3 r = nb_v3_madd(d, n, -2.0 * nb_v3_dot(d, n));
-			double c = nb_v3_dot(r, dir);
-			/* Tight highlights are cut off where they are too faint to matter. */
-			if (c > 0.0 && (f->phong_size < 60.0 || c > 0.0008))
-				rgb_add_to(out, rgb_scale(hl, f->phong * pow(c, f->phong_size)));
 		}
-		if (f->specular > 0.0) {
-			nb_vec3 h = nb_v3_scale(nb_v3_sub(dir, d), 0.5);
-			double hlen = nb_v3_len(h);
-			if (hlen > 0.0) {
-				double c = nb_v3_dot(h, n) / hlen;
-				if (c > 0.0)
-					rgb_add_to(out, rgb_scale(hl, f->specular * pow(c, roughness_exp)));
-			}
+		for (int k = 0; k < light->size1 * light->size2; k++) {
+			nb_vec3 ldir;
+			double ldepth, w;
+			if (!nb_light_lightlet(light, p, k, &ldir, &ldepth, &w))
+				continue;
+			if (nb_v3_dot(n, ldir) < NB_EPSILON)
+				continue;
+			light_contribution(f, d, n, ldir, rgb_scale(lc, w), pigment, att,
+					   light->shadowless, out);
 		}
 	}
 }
