@@ -11,12 +11,13 @@
  *   text S           -> "text(S)"             (nb_expr_string)
  *   sphere { ... }   -> "sphere{}"            (any tokens up to the matching brace)
  * `#declare X = sphere { ... }` declares an object (a dummy pointer); no object is ever
- * added to the scene.
+ * added to the scene. `#default { ... }` logs "default{}".
  */
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "sdl/grammar.h"
 #include "sdl/parser.h"
 
 /* The tests declare these too. */
@@ -138,6 +139,16 @@ int nb_grammar_declare_value(struct nb_parser *p, const struct nb_token *t, stru
 	int s = skip_block(p);
 	if (!s)
 		*out = (struct nb_value){.kind = NB_VAL_OBJECT, .ptr = &dummy_object};
+	return s;
+}
+
+/* #default { ... }: logged as "default{}". */
+int nb_grammar_default(struct nb_parser *p, const struct nb_token *kw)
+{
+	(void)kw;
+	int s = skip_block(p);
+	if (!s)
+		logf_("default{}");
 	return s;
 }
 

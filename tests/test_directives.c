@@ -243,14 +243,7 @@ static void test_messages(void)
 	snprintf(want, sizeof want, "%.156s...", big);
 	tap_ok(!strcmp(debug_text, want), "long #debug text is cut as POV-Ray cuts it");
 
-	static const char *const unsupported[] = {"default { }"};
-	for (size_t i = 0; i < sizeof unsupported / sizeof unsupported[0]; i++) {
-		char scene[64], msg[64], word[16];
-		snprintf(scene, sizeof scene, "x\n #%s", unsupported[i]);
-		sscanf(unsupported[i], "%15[a-z]", word);
-		snprintf(msg, sizeof msg, "#%s is not supported yet", word);
-		fails(scene, NB_ERR_UNSUPPORTED, msg, 2, 3);
-	}
+	log_is("x #default { pigment { rgb 1 } } y", "x default{} y", "#default goes to the grammar");
 }
 
 static void test_options(void)

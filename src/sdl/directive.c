@@ -12,6 +12,7 @@
  * caught as soon as it is lexed (sdl.c), so that look-ahead continues after the call.
  */
 #include "sdl/core.h"
+#include "sdl/grammar.h" /* nb_grammar_default */
 
 #include <math.h>
 #include <stdio.h>
@@ -984,7 +985,7 @@ static int run_directive(struct nb_parser *p)
 	case NB_KW_FOPEN: case NB_KW_FCLOSE: case NB_KW_READ: case NB_KW_WRITE:
 		return nb_fileio_directive(p, &w);
 	case NB_KW_DEFAULT:
-		return nb_parser_error(p, &w, NB_ERR_UNSUPPORTED, "#%s is not supported yet", w.text);
+		return nb_grammar_default(p, &w);
 	default:
 		/* Not a directive: POV-Ray drops the '#' and reads the word as usual. */
 		if (!nb_tok_is_punct(&w, '#'))
