@@ -11,3 +11,7 @@ check_PROGRAMS += tests/test_function
 TESTS += tests/test_function tests/test_function_pov.sh
 tests_test_function_LDADD = $(TEST_LIBS)
 EXTRA_DIST += tests/test_function_pov.sh
+# POV-Ray comparison scenes of the pattern engine (run by tests/test_povray.sh, and the
+# pattern-heavy ones by make bench at 640x480).
+EXTRA_DIST += tests/pov/pat_granite.pov tests/pov/pat_bozo_turb.pov tests/pov/pat_wood.pov \
+	tests/pov/pat_warps.pov tests/pov/pat_cells.pov

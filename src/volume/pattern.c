@@ -112,6 +112,10 @@ double nb_pattern_triangle(double v)
 
 double nb_pattern_wave(const struct nb_pattern *pat, double v)
 {
+	/* Block patterns select map entries by their raw value, untouched (POV-Ray's
+	 * discrete patterns have no wave step at all). */
+	if (nb_pattern_blocks(pat->kind))
+		return v;
 	if (pat->frequency != 0.0f)
 		v = fmod(v * pat->frequency + pat->phase, 1.00001);
 	if (v < 0.0)
@@ -192,8 +196,11 @@ static nb_vec3 warp_repeat(const struct nb_warp *w, nb_vec3 p)
 	float shift = blk * width;
 	vset(&p, axis, vget(p, axis) - shift);
 	if (((int)blk) & 1) {
-		p = nb_v3_mul(p, w->u.repeat.flip);
-		if (vget(w->u.repeat.flip, axis) < 0.0)
+		/* POV-Ray turns `flip <v>` into factors: -1 where v is non-zero, 1 elsewhere. */
+		nb_vec3 f = w->u.repeat.flip;
+		nb_vec3 k = nb_v3(f.x != 0.0 ? -1.0 : 1.0, f.y != 0.0 ? -1.0 : 1.0, f.z != 0.0 ? -1.0 : 1.0);
+		p = nb_v3_mul(p, k);
+		if (vget(k, axis) < 0.0)
 			vset(&p, axis, vget(p, axis) + width);
 	}
 	return nb_v3_add(p, nb_v3_scale(w->u.repeat.offset, (double)blk));
@@ -224,6 +231,8 @@ static nb_vec3 warp_black_hole(const struct nb_warp *w, nb_vec3 p)
 	double radius = w->u.black_hole.radius;
 	if (w->u.black_hole.repeat) {
 		nb_vec3 r = w->u.black_hole.repeat_dir, u = w->u.black_hole.uncertainty;
+		if (w->u.black_hole.has_turb)
+			u = w->u.black_hole.turb;
 		int bx = hole_block(p.x, r.x, radius), by = hole_block(p.y, r.y, radius);
 		int bz = hole_block(p.z, r.z, radius);
 		double px = 0.0, py = 0.0, pz = 0.0;
@@ -362,22 +371,11 @@ nb_vec3 nb_pattern_warp(const struct nb_pattern *pat, nb_vec3 p)
 
 /* ---- evaluation ---- */
 
-/* Steps 3 and 4 for a raw value: block patterns return it as it is; function values
- * above 1 wrap (1 itself stays) before the frequency. */
-static double shape(const struct nb_pattern *pat, double v)
-{
-	if (nb_pattern_blocks(pat->kind))
-		return v;
-	if (pat->kind == NB_PAT_CALLBACK && pat->u.callback.rules == NB_CALLBACK_FUNCTION && v > 1.0)
-		v = fmod(v, 1.0);
-	return nb_pattern_wave(pat, v);
-}
-
 double nb_pattern_eval(const struct nb_pattern *pat, nb_vec3 p)
 {
 	if (pat->kind == NB_PAT_NONE || pat->kind == NB_PAT_AVERAGE)
 		return 0.0;
-	return shape(pat, nb_pattern_raw(pat, nb_pattern_warp(pat, p)));
+	return nb_pattern_wave(pat, nb_pattern_raw(pat, nb_pattern_warp(pat, p)));
 }
 
 /* Raw values of the noise patterns over a batch of warped points with nb_noise_eval_n,
@@ -479,6 +477,6 @@ void nb_pattern_eval_n(const struct nb_pattern *pat, size_t n, const double *xs,
 			for (size_t i = 0; i < m; i++)
 				o[i] = nb_pattern_raw(pat, nb_v3(qx[i], qy[i], qz[i]));
 		for (size_t i = 0; i < m; i++)
-			o[i] = shape(pat, o[i]);
+			o[i] = nb_pattern_wave(pat, o[i]);
 	}
 }

@@ -67,12 +67,14 @@ struct nb_warp {
 	union {
 		struct nb_transform trans;
 		struct { nb_vec3 amount; struct nb_turbulence t; } turb;
-		/* dir: the repeat vector (one non-zero component); flip: per-axis factors, -1
-		 * on the axes given in `flip` and 1 elsewhere; width and axis: the length and
-		 * the index of dir's non-zero component (computed from dir when width is 0). */
+		/* dir: the repeat vector (one non-zero component); flip: as written, a non-zero
+		 * component flips that axis in odd blocks (default <0,0,0>: no flip); width and
+		 * axis: the length and the index of dir's non-zero component (computed from dir
+		 * when width is 0). */
 		struct { nb_vec3 dir, offset, flip; double width; int axis; } repeat;
 		/* `turbulence <v>` inside black_hole is the uncertainty (the centre moves by up
-		 * to v per repeated block, non-zero enables it); turb/has_turb are unused. */
+		 * to v per repeated block): the parser may store it in turb with has_turb set
+		 * (used first) or in uncertainty. */
 		struct {
 			nb_vec3 center, repeat_dir, uncertainty;
 			double radius, strength, falloff;
@@ -126,8 +128,8 @@ struct nb_pattern {
 		struct { nb_vec3 size; double mortar; } brick; /* defaults <8,3,4.5>, 0.5 */
 		int arms;              /* spiral1/spiral2 (required) */
 		struct { float c0, c1; } quilted;              /* control0/1, default 1, 1 */
-		/* ripples, waves: global_settings { number_of_waves } (default 10, at most
-		 * NB_PATTERN_MAX_WAVES); the sources and frequencies are POV-Ray's own. */
+		/* ripples, waves: global_settings { number_of_waves } (0 means the default
+		 * 10; at most NB_PATTERN_MAX_WAVES); sources and frequencies are POV-Ray's. */
 		int number_of_waves;
 		struct {
 			int iterations;            /* required */
@@ -152,7 +154,8 @@ void nb_pattern_init(struct nb_pattern *pat, enum nb_pattern_kind kind, int nois
  * 2): what `function { pattern {} }` and normals evaluate at. */
 nb_vec3 nb_pattern_warp(const struct nb_pattern *pat, nb_vec3 p);
 
-/* The raw value (step 3) at a point already warped by nb_pattern_warp. */
+/* The raw value (step 3) at a point already warped by nb_pattern_warp. For
+ * NB_CALLBACK_FUNCTION callbacks it already has POV-Ray's rule (> 1 wraps, 1 stays). */
 double nb_pattern_raw(const struct nb_pattern *pat, nb_vec3 q);
 
 /* The whole pipeline (steps 1 to 4) at world point p: the value a map is looked up with. */
@@ -163,7 +166,9 @@ double nb_pattern_eval(const struct nb_pattern *pat, nb_vec3 p);
 void nb_pattern_eval_n(const struct nb_pattern *pat, size_t n, const double *xs,
 		       const double *ys, const double *zs, double *out);
 
-/* Steps 3.frequency/phase and 4 alone: shapes a raw value v as `pat` says. */
+/* Steps 3.frequency/phase and 4 alone: shapes a raw value v as `pat` says; block
+ * patterns (nb_pattern_blocks > 0) return v unchanged. nb_pattern_eval(pat, p) is
+ * nb_pattern_wave(pat, nb_pattern_raw(pat, nb_pattern_warp(pat, p))). */
 double nb_pattern_wave(const struct nb_pattern *pat, double v);
 
 /* The number of map entries a block pattern selects from (checker and brick 2, hexagon 3),

@@ -160,10 +160,8 @@ static double spiral2(const struct nb_pattern *pat, nb_vec3 p)
 static double ripples(const struct nb_pattern *pat, nb_vec3 p)
 {
 	const nb_vec3 *src = nb_pattern_wave_sources();
-	int n = pat->u.number_of_waves;
+	int n = pat->u.number_of_waves > 0 ? pat->u.number_of_waves : 10;
 	double scalar = 0.0;
-	if (n <= 0)
-		return 0.5;
 	if (n > NB_PATTERN_MAX_WAVES)
 		n = NB_PATTERN_MAX_WAVES;
 	for (int i = 0; i < n; i++) {
@@ -179,10 +177,8 @@ static double waves(const struct nb_pattern *pat, nb_vec3 p)
 {
 	const nb_vec3 *src = nb_pattern_wave_sources();
 	const double *fr = nb_pattern_wave_frequencies();
-	int n = pat->u.number_of_waves;
+	int n = pat->u.number_of_waves > 0 ? pat->u.number_of_waves : 10;
 	double scalar = 0.0;
-	if (n <= 0)
-		return 0.5;
 	if (n > NB_PATTERN_MAX_WAVES)
 		n = NB_PATTERN_MAX_WAVES;
 	for (int i = 0; i < n; i++) {
@@ -569,8 +565,13 @@ double nb_pattern_raw(const struct nb_pattern *pat, nb_vec3 q)
 		return brick(pat, q);
 	case NB_PAT_HEXAGON:
 		return hexagon(q);
-	case NB_PAT_CALLBACK:
-		return pat->u.callback.fn ? pat->u.callback.fn(pat->u.callback.data, q) : 0.0;
+	case NB_PAT_CALLBACK: {
+		double v = pat->u.callback.fn ? pat->u.callback.fn(pat->u.callback.data, q) : 0.0;
+		/* POV-Ray's function pattern wraps values above 1 in its raw value; 1 stays. */
+		if (pat->u.callback.rules == NB_CALLBACK_FUNCTION && v > 1.0)
+			v = fmod(v, 1.0);
+		return v;
+	}
 	case NB_PAT_NONE:
 	case NB_PAT_AVERAGE:
 		break;
