@@ -85,6 +85,9 @@ static void set_kind(struct nb_pattern *pat, enum nb_pattern_kind kind)
 		pat->u.fractal.interior_factor = pat->u.fractal.exterior_factor = 1;
 		break;
 	case NB_PAT_GRADIENT: pat->u.gradient = nb_v3(1, 0, 0); break;
+	case NB_PAT_RIPPLES: case NB_PAT_WAVES:
+		pat->u.number_of_waves = 10; /* global_settings { number_of_waves } default */
+		break;
 	default: break;
 	}
 }
