@@ -658,7 +658,7 @@ static void macro_return(struct nb_core *c)
 {
 	struct nb_cond *k = &c->conds[--c->n_conds];
 	c->n_files--;
-	nb_symtab_pop(&c->syms);
+	nb_symtab_pop_free(&c->syms);
 	memcpy(c->pending, k->saved, sizeof(struct nb_token) * (size_t)k->n_saved);
 	c->n_pending = k->n_saved;
 }

@@ -22,6 +22,7 @@ int nb_symtab_init(struct nb_symtab *st, struct nb_arena *arena)
 	st->cap_scopes = 8;
 	st->scopes = calloc((size_t)st->cap_scopes, sizeof *st->scopes);
 	st->n_scopes = 1;
+	st->free_list = NULL;
 	if (!st->buckets || !st->scopes) {
 		nb_symtab_release(st);
 		return -1;
@@ -62,15 +63,25 @@ static void unlink_symbol(struct nb_symtab *st, struct nb_symbol *sym)
 	sym->next = NULL;
 }
 
-void nb_symtab_pop(struct nb_symtab *st)
+static void pop(struct nb_symtab *st, int recycle)
 {
 	if (st->n_scopes <= 1)
 		return;
-	struct nb_symbol *s = st->scopes[--st->n_scopes];
-	for (; s; s = s->scope_next)
+	struct nb_symbol *s = st->scopes[--st->n_scopes], *next;
+	for (; s; s = next) {
+		next = s->scope_next;
 		if (s->level >= 0)
 			unlink_symbol(st, s);
+		if (recycle) {
+			s->scope_next = st->free_list;
+			st->free_list = s;
+		}
+	}
 }
+
+void nb_symtab_pop(struct nb_symtab *st) { pop(st, 0); }
+
+void nb_symtab_pop_free(struct nb_symtab *st) { pop(st, 1); }
 
 int nb_symtab_level(const struct nb_symtab *st) { return st->n_scopes - 1; }
 
@@ -89,9 +100,13 @@ struct nb_symbol *nb_symtab_add(struct nb_symtab *st, int level, const char *nam
 {
 	if (level < 0 || level >= st->n_scopes)
 		return NULL;
-	struct nb_symbol *s = nb_arena_alloc(st->arena, sizeof *s);
-	if (!s)
+	struct nb_symbol *s = st->free_list;
+	if (s) {
+		st->free_list = s->scope_next;
+		*s = (struct nb_symbol){0};
+	} else if (!(s = nb_arena_alloc(st->arena, sizeof *s))) {
 		return NULL;
+	}
 	size_t b = bucket_of(st, name);
 	s->name = name;
 	s->level = level;

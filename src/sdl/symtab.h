@@ -5,7 +5,11 @@
  * declaration of a name. Names must be interned in one nb_strtab: they compare by pointer.
  *
  * Symbols live in the parse arena and are never freed before the parse ends, even after
- * #undef or the end of their scope: a token that points at a symbol's value stays valid.
+ * #undef or the end of their scope: a token that points at a symbol's value stays valid
+ * memory. The symbols of a macro call's scope are recycled when it returns
+ * (nb_symtab_pop_free), so a loop that calls a macro does not grow the arena; by then no
+ * token that is still to be used points at them (the core looks tokens up again when it
+ * hands them out).
  */
 #ifndef NB_SDL_SYMTAB_H
 #define NB_SDL_SYMTAB_H
@@ -32,6 +36,7 @@ struct nb_symtab {
 	size_t n_buckets;
 	struct nb_symbol **scopes; /* scopes[level]: that scope's symbols */
 	int n_scopes, cap_scopes;
+	struct nb_symbol *free_list; /* recycled symbols, chained by scope_next */
 };
 
 /* Starts with the global scope only. Returns 0, or -1 when out of memory. */
@@ -42,6 +47,9 @@ void nb_symtab_release(struct nb_symtab *st);
  * forgets its symbols. The global scope is never closed. */
 int nb_symtab_push(struct nb_symtab *st);
 void nb_symtab_pop(struct nb_symtab *st);
+/* Closes the innermost scope like nb_symtab_pop and keeps its symbols for reuse by
+ * nb_symtab_add (a macro call returning). */
+void nb_symtab_pop_free(struct nb_symtab *st);
 /* The innermost scope's level (0 when only the global scope is open). */
 int nb_symtab_level(const struct nb_symtab *st);
 
