@@ -251,6 +251,19 @@ static nb_vec3 average_normals(const struct nb_map *map, nb_vec3 n, nb_vec3 q)
 	return total != 0.0f ? nb_v3_scale(sum, 1.0 / (double)total) : n;
 }
 
+/* A block pattern's list whose entries are all empty normals (`normal { checker 1.6 }`
+ * written without entries) is no list: POV-Ray then perturbs by the pattern's slope
+ * (measured: checker, hexagon and brick normals without entries match slope normals). */
+static int has_entries(const struct nb_map *map)
+{
+	for (int i = 0; i < map->n; i++) {
+		const struct nb_normal *e = map->entries[i].normal;
+		if (e && (e->pattern.kind != NB_PAT_NONE || e->is_bump_map))
+			return 1;
+	}
+	return 0;
+}
+
 static nb_vec3 perturb(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p)
 {
 	if (!nm)
@@ -258,7 +271,7 @@ static nb_vec3 perturb(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p)
 	const struct nb_pattern *pat = &nm->pattern;
 	const int raw = nm->no_bump_scale;
 	if (nm->map && nm->map->kind == NB_MAP_NORMAL && nm->map->n > 0 &&
-	    pat->kind != NB_PAT_AVERAGE)
+	    pat->kind != NB_PAT_AVERAGE && has_entries(nm->map))
 		return blend_normal_map(nm, n, p);
 
 	nb_vec3 w = nb_normal_warp(pat, n, raw);
