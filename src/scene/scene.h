@@ -282,10 +282,10 @@ struct nb_scene {
 	int n_lights;
 	struct nb_camera camera;
 	struct nb_color background; /* default black, transmit 1 for alpha output */
-	/* sky_sphere: its pigments, first written first (POV-Ray layers them: each later
-	 * pigment is seen through the transparent parts of the earlier ones), evaluated at the
-	 * ray direction with the sky_sphere's transforms in each pigment's warps. n_sky 0 =
-	 * none. */
+	/* sky_sphere: its pigments, first written first; POV-Ray layers them the other way
+	 * round: the last written is on top and each earlier pigment is seen through the
+	 * transparent parts of the later ones (measured; trace.c). Evaluated at the ray
+	 * direction with the sky_sphere's transforms in each pigment's warps. n_sky 0 = none. */
 	struct nb_pigment **sky;
 	int n_sky;
 	struct nb_global_settings global;
