@@ -134,9 +134,10 @@ static void test_while(void)
 	fails("#declare I = 0; #while (I < 4) #declare N = I + 1; #end", NB_ERR_PARSE,
 	      "#while loop never ends: its body changes nothing its condition reads.",
 	      1, 18);
-	fails("#declare I = 0; #while (I < 5) #declare J = 0; #while (J < 2) #declare J = J + 1; "
-	      "#end #declare I = I + 0; #end", NB_ERR_PARSE,
-	      "#while loop never ends: its body changes nothing its condition reads.", 1, 18);
+	log_is("#declare M = -1; #declare J = 5; #while (M < 0) #declare J = J - 1; "
+	       "#if (J < 2) #declare M = J; #end #end M", "M=1",
+	       "an iteration that changes only what a later one tests is no endless loop "
+	       "(arrays.inc's quicksort)");
 	log_is("#declare I = 0; #while (I < 3) #declare I = I + 1; #undef I #declare I = 3; #end I",
 	       "I=3", "a condition's identifier declared anew counts as a change");
 	log_is("#declare A = 0; #declare B = 5; #while (A + B < 8) #declare B = B + 1; #end B", "B=8",

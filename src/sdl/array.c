@@ -39,6 +39,10 @@ int nb_array_store(struct nb_parser *p, struct nb_array *a, long i, const struct
 		return nb_parser_error(p, at, NB_ERR_PARSE,
 				       "Attempted to redefine %s identifier as %s identifier.",
 				       kind_name(a->kind), kind_name(v->kind));
+	const struct nb_value *o = &a->elem[i];
+	if (!a->set[i] || o->kind != v->kind || o->dim != v->dim || o->str != v->str ||
+	    o->ptr != v->ptr || memcmp(o->v, v->v, sizeof o->v) != 0)
+		nb_core_of(p)->effects++; /* a change, for the endless-#while check */
 	a->typed = 1;
 	a->kind = v->kind;
 	a->elem[i] = *v;

@@ -155,9 +155,10 @@ struct nb_core {
 	struct nb_sdl_file **user_files; /* every #fopen of the parse (fileio.c), malloc'd */
 	int n_user_files, cap_user_files;
 	int n_deprecated;       /* symbols declared `deprecated`: uses are checked when > 0 */
-	long effects;           /* state changes no identifier shows (rand(), #read): a #while
-	                           body that made one may end the loop even if its condition's
-	                           identifiers did not change */
+	long effects;           /* state changes so far (assignments, #undef, rand(), #read): a
+	                           #while iteration that made none cannot end the loop; one that
+	                           made some may, later, even if its condition's identifiers did
+	                           not change */
 };
 
 static inline struct nb_core *nb_core_of(struct nb_parser *p) { return p->core; }

@@ -5,7 +5,9 @@
  * #while/#for/#switch/#macro so that only the matching #else/#elseif/#end ends it; a
  * #while body is re-read from the saved position of its condition. Messages are POV-Ray's.
  * POV-Ray loops forever where a scene does; nimbus stops a #while as soon as an iteration
- * changes nothing its condition reads, or after NB_MAX_LOOP_ITERATIONS iterations.
+ * changes nothing at all (no identifier or element gets a different value, nothing is
+ * #undef'd, no random number or file value is drawn) and nothing its condition reads, or after NB_MAX_LOOP_ITERATIONS
+ * iterations.
  * A #for body is re-read from just after its ')'. A macro call is a frame of its own on
  * the file stack, reading the body from where the #macro saved it, with a scope holding
  * its parameters (a bare identifier argument aliases the caller's symbol); its #end is
@@ -373,6 +375,7 @@ static int for_end(struct nb_parser *p, struct nb_cond *k, const struct nb_token
 	}
 	double cur = sym->value.v[0] + k->step;
 	sym->value.v[0] = cur;
+	c->effects++;
 	if (!for_runs(cur, k)) {
 		c->n_conds--;
 		return NB_OK;
@@ -827,6 +830,8 @@ static int do_declare(struct nb_parser *p, int local)
 		return nb_array_store(p, arr, elem, &v, &name);
 	if (!sym && level > nb_symtab_level(&c->syms))
 		return NB_OK; /* a new #local of a macro that has returned: nobody can see it */
+	if (!sym || !same_value(&sym->value, &v))
+		c->effects++; /* a value that stays the same is no change to a #while */
 	if (!sym)
 		sym = nb_symtab_add(&c->syms, level, name.text);
 	if (!sym)
@@ -853,6 +858,7 @@ static int do_undef(struct nb_parser *p)
 	if (t.kind != NB_TOK_IDENT)
 		return nb_core_expected(p, &t, "undeclared identifier");
 	struct nb_symbol *sym = nb_symtab_find(&c->syms, t.text);
+	c->effects++;
 	if (sym)
 		nb_symtab_remove(&c->syms, sym);
 	else

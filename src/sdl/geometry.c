@@ -187,6 +187,7 @@ int nb_geometry_trace(struct nb_parser *p, nb_vec3 *out)
 	    t.value->dim == 3) {
 		nb_core_next(p, &t, 0);
 		struct nb_symbol *sym = nb_symtab_target(nb_symtab_find(&c->syms, t.text));
+		c->effects++;
 		if (sym)
 			sym->value = (struct nb_value){.kind = NB_VAL_VECTOR, .dim = 3,
 						       .v = {normal.x, normal.y, normal.z}};
