@@ -2,7 +2,8 @@
  * src/sdl/parse_camera.c): area-light grid positions for size1 x size2, the circular
  * mapping, orient, jitter, cylinder attenuation against the closed form of POV-Ray's
  * Attenuate_Light, parallel rays, and the adaptive subdivision of the shadow grid worked out
- * by hand (POV-Ray averages quarters recursively, so shared middle samples weigh more).
+ * by hand (POV-Ray averages quarters recursively, so shared middle samples weigh more),
+ * area_illumination's lightlets, looks_like placement and projected_through.
  * Scenes are parsed from text with nb_scene_load_string, so the grammar is checked too. */
 #include <math.h>
 #include <stdio.h>
@@ -283,6 +284,67 @@ static void test_lightlets(void)
 	nb_scene_free(sc);
 }
 
+/* ---- looks_like and projected_through ---- */
+
+static void test_objects(void)
+{
+	const struct nb_light *l;
+	struct nb_scene *sc = load_light("light_source { <1, 2, 3>, 1 looks_like { sphere { 0, 1 } scale 2 } "
+					 "translate <1, 0, 0> }",
+					 &l);
+	if (tap_ok(sc && l->looks_like && l->looks_like->no_shadow, "looks_like parses, no_shadow")) {
+		/* Moved to the light as it was then; the modifiers after the object in the block
+		 * come after that move (POV-Ray: Translate_Object, then Parse_Object_Mods; checked
+		 * with povray: the object lands at 2 * <1,2,3> + <1,0,0>); then it moves with the
+		 * light. */
+		near_v3(nb_transform_point(&l->looks_like_trans, nb_v3(0, 0, 0)), nb_v3(3, 4, 6), 1e-12,
+			"looks_like goes to the light, then the block's modifiers apply");
+		near_v3(nb_transform_point(&l->looks_like_trans, nb_v3(1, 0, 0)), nb_v3(5, 4, 6), 1e-12,
+			"looks_like scales about the origin after the move");
+		tap_ok(sc->n_objects == 0, "the looks_like object is not a scene object while parsing");
+	}
+	nb_scene_free(sc);
+
+	/* Light reaches p only through the disc; an object between disc and light casts no
+	 * shadow, one between p and the disc does. */
+	static const char *const scenes[] = {
+		"light_source { <0, 10, 0>, 1 projected_through { disc { <0, 5, 0>, y, 1 } } }\n",
+		"light_source { <0, 10, 0>, 1 projected_through { disc { <0, 5, 0>, y, 1 } } }\n"
+		"sphere { <0, 7, 0>, 0.5 pigment { rgb 0 } }\n",
+		"light_source { <0, 10, 0>, 1 projected_through { disc { <0, 5, 0>, y, 1 } } }\n"
+		"sphere { <0, 3, 0>, 0.5 pigment { rgb 0 } }\n",
+		"light_source { <0, 10, 0>, 1 projected_through { disc { <0, 0, 0>, y, 1 } } translate 5*y }\n",
+	};
+	static const double want[][2] = { { 1, 0 }, { 1, 0 }, { 0, 0 }, { 1, 0 } };
+	static const char *const what[] = { "projected_through", "projected_through, object beyond it",
+					     "projected_through, object before it",
+					     "projected_through moves with the light" };
+	for (int i = 0; i < 4; i++) {
+		sc = load_light(scenes[i], &l);
+		if (!sc)
+			continue;
+		struct nb_tracer t;
+		struct nb_path eye;
+		memset(&eye, 0, sizeof eye);
+		nb_tracer_init(&t, sc, 0);
+		double got[2];
+		for (int k = 0; k < 2; k++) {
+			/* p = origin sees the light through the disc; the ray from p = (3,0,0)
+			 * crosses the disc's plane y = 5 at x = 1.5, outside it. */
+			nb_vec3 p = nb_v3(3.0 * k, 0, 0), dir;
+			double depth;
+			struct nb_rgb lc = nb_rgb_make(1, 1, 1);
+			nb_light_ray(l, p, &dir, &depth);
+			nb_light_shadow(&t, &eye, l, p, dir, depth, &lc);
+			got[k] = lc.r;
+		}
+		tap_ok(got[0] == want[i][0] && got[1] == want[i][1], "%s: lit %g at the centre, %g outside",
+		       what[i], got[0], got[1]);
+		nb_tracer_release(&t);
+		nb_scene_free(sc);
+	}
+}
+
 /* ---- POV-Ray's messages ---- */
 
 static void test_errors(void)
@@ -297,6 +359,8 @@ static void test_errors(void)
 	check_error("light_source { 0, 1 looks_like { sphere { 0, 1 } } looks_like { sphere { 0, 1 } } }",
 		    "Only one looks_like allowed per light_source.");
 	check_error("light_source { 0, 1 looks_like { pigment { rgb 1 } } }", "Expected 'object'");
+	check_error("light_source { 0, 1 projected_through { box { 0, 1 } } projected_through { box { 0, 1 } } }",
+		    "Only one projected through allowed per light_source.");
 }
 
 int main(void)
@@ -308,6 +372,7 @@ int main(void)
 	test_cylinder();
 	test_adaptive();
 	test_lightlets();
+	test_objects();
 	test_errors();
 	return tap_done();
 }

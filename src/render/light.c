@@ -254,8 +254,8 @@ struct area_walk {
 	struct grid_point *cache;  /* size1 x size2, or NULL */
 };
 
-static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 dir,
-			  double depth, struct nb_rgb *light);
+static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const struct nb_light *l,
+			  nb_vec3 p, nb_vec3 dir, double depth, struct nb_rgb *light);
 
 static struct nb_rgb area_point(struct area_walk *w, int u, int v)
 {
@@ -266,7 +266,7 @@ static struct nb_rgb area_point(struct area_walk *w, int u, int v)
 	nb_vec3 off = nb_light_area_sample(w->light, w->p, w->a1, w->a2, u, v), dir;
 	double depth;
 	if (nb_light_ray_offset(w->light, w->p, off, &dir, &depth))
-		filter_shadow(w->t, w->eye, w->p, dir, depth, &c);
+		filter_shadow(w->t, w->eye, w->light, w->p, dir, depth, &c);
 	if (g) {
 		g->c = c;
 		g->valid = 1;
@@ -315,23 +315,58 @@ static void area_shadow(struct nb_tracer *t, const struct nb_path *eye, const st
 
 /* ---- shadow rays ---- */
 
+/* POV-Ray's projected_through: light reaches p only through the object. Returns how far
+ * along the shadow ray objects still shadow p (up to just before the object), or -1 when the
+ * ray misses the object or meets it only beyond the light. The object is kept as parsed;
+ * projected_through_trans moves it to the world, so the ray is moved the other way (the
+ * distances along it do not change). */
+static double projected_reach(struct nb_tracer *t, const struct nb_light *light, const struct nb_ray *ray,
+			      double depth)
+{
+	const struct nb_transform *m = &light->projected_through_trans;
+	struct nb_ray local = { nb_transform_inv_point(m, ray->o), nb_transform_inv_direction(m, ray->d) };
+	struct nb_isect_stack *st = &t->stack;
+	int base = st->n;
+	double nearest = INFINITY;
+	if (nb_object_intersect(light->projected_through, &local, NB_BOUND_HUGE, st) < 0)
+		t->status = NB_ERR_NOMEM;
+	for (int i = base; i < st->n; i++)
+		if (st->v[i].t >= NB_MIN_ISECT_DEPTH && st->v[i].t < nearest)
+			nearest = st->v[i].t;
+	st->n = base;
+	if (!(nearest < depth))
+		return -1.0;
+	return nearest - NB_SMALL_TOLERANCE;
+}
+
 /* Filters *light by everything between p and the light. The shadow ray walks from surface to
  * surface: each surface multiplies the light by what its pigment lets through (rgb*filter +
  * transmit, over all layers) and, when the ray travelled inside that object, by its fade; an
  * opaque surface ends the walk in full shadow (POV-Ray's TracePointLightShadowRay and
  * ComputeShadowColour). The shadow ray starts inside the interiors of the eye ray. */
-static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 dir,
-			  double depth, struct nb_rgb *light)
+static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const struct nb_light *l,
+			  nb_vec3 p, nb_vec3 dir, double depth, struct nb_rgb *light)
 {
 	const struct nb_scene *sc = t->scene;
 	struct nb_interiors inside = eye->inside;
 	struct nb_ray ray = {p, dir};
 	struct nb_isect hit;
+	/* The stretch next to the light that casts no shadow: NB_SHADOW_TOLERANCE (POV-Ray),
+	 * or everything from the projected_through object on. */
+	double beyond = NB_SHADOW_TOLERANCE;
 
 	t->rays++;
-	/* Hits within NB_SHADOW_TOLERANCE of the light do not shadow (POV-Ray); the geometry
-	 * ignores those within it of the start. */
-	while (nb_trace_hit(t, &ray, depth - NB_SHADOW_TOLERANCE, 1, &hit)) {
+	if (l->projected_through) {
+		double reach = projected_reach(t, l, &ray, depth);
+		if (reach < 0.0 || l->shadowless) {
+			if (reach < 0.0)
+				*light = nb_rgb_make(0, 0, 0);
+			return;
+		}
+		beyond = fmax(beyond, depth - reach);
+	}
+	/* The geometry ignores hits within NB_SMALL_TOLERANCE of the start. */
+	while (nb_trace_hit(t, &ray, depth - beyond, 1, &hit)) {
 		struct nb_rgb through = nb_texture_through(sc, hit.obj, hit.p);
 
 		struct nb_interior_ref ref = nb_interior_of(hit.obj);
@@ -361,7 +396,7 @@ void nb_light_shadow(struct nb_tracer *t, const struct nb_path *eye, const struc
 	if (light->area)
 		area_shadow(t, eye, light, p, lc);
 	else
-		filter_shadow(t, eye, p, dir, depth, lc);
+		filter_shadow(t, eye, light, p, dir, depth, lc);
 }
 
 /* ---- area_illumination ---- */
@@ -380,7 +415,7 @@ int nb_light_lightlet(const struct nb_light *light, nb_vec3 p, int i, nb_vec3 *d
 	}
 	if (!nb_light_ray_offset(light, p, nb_light_area_offset(light, a1, a2, ju, jv), dir, depth))
 		return 0;
-	*weight = nb_light_attenuation(light, *dir, *depth) * nb_light_beam(light, p) /
-		  ((double)light->size1 * light->size2);
+	/* A cylinder's cross-section is not repeated here: nb_light_shadow applied it. */
+	*weight = nb_light_attenuation(light, *dir, *depth) / ((double)light->size1 * light->size2);
 	return 1;
 }

@@ -148,10 +148,11 @@ nb_vec3 nb_light_area_offset(const struct nb_light *light, nb_vec3 a1, nb_vec3 a
 nb_vec3 nb_light_area_sample(const struct nb_light *light, nb_vec3 p, nb_vec3 a1, nb_vec3 a2, int u, int v);
 /* area_illumination (POV-Ray's ComputeFullAreaDiffuseLight): lightlet i of size1*size2
  * (u = i % size1, v = i / size1) seen from p: its direction and depth, and *weight, the
- * fraction of the light's colour it brings (its own attenuation / (size1*size2)). Returns 0
- * when it has no direction. The shader adds diffuse and highlights per lightlet, each with
- * its own back-face test, using the light colour shadowed once by nb_light_shadow (with
- * no attenuation applied before). */
+ * fraction of the light's colour it brings (its own spot cone and fade / (size1*size2)).
+ * Returns 0 when it has no direction. The shader shadows the unattenuated light colour once
+ * with nb_light_shadow (which applies a cylinder's cross-section), skips the back-face test
+ * on the centre ray, and adds diffuse and highlights per lightlet, each with its own
+ * back-face test. */
 int nb_light_lightlet(const struct nb_light *light, nb_vec3 p, int i, nb_vec3 *dir, double *depth,
 		      double *weight);
 

@@ -207,6 +207,8 @@ struct nb_object {
 	 * bounding object removed") but keeps the bounding box it took from the bounds: set
 	 * when `bound` now only shrinks bbox and rays are no longer tested against it. */
 	int bound_bbox_only;
+	struct nb_bbox shadow_bbox;   /* bounds for shadow rays, which POV-Ray tests without
+	                                 bounded_by (measured): bbox before the bounds shrank it */
 };
 
 /* ---- lights and camera ---- */
@@ -243,7 +245,11 @@ struct nb_light {
 	 * of the object, moved by looks_like_trans, to the scene's objects. */
 	struct nb_object *looks_like;
 	struct nb_transform looks_like_trans;
+	/* projected_through { object }: the light reaches a point only through the object.
+	 * Kept as parsed and shared like looks_like; projected_through_trans (every transform
+	 * of the light after it was read) takes it to the world. */
 	struct nb_object *projected_through;
+	struct nb_transform projected_through_trans;
 };
 
 enum nb_camera_kind { NB_CAMERA_PERSPECTIVE, NB_CAMERA_ORTHOGRAPHIC };

@@ -23,7 +23,7 @@ static const char *const camera_types_unsupported[] = {
 };
 
 static const char *const light_unsupported[] = {
-	"color_map", "colour_map", "photons", "projected_through", NULL
+	"color_map", "colour_map", "photons", NULL
 };
 
 static const char *const settings_unsupported[] = {
@@ -518,6 +518,7 @@ void nb_grammar_light_transform(struct nb_light *l, const struct nb_transform *t
 	l->axis1 = nb_transform_direction(t, l->axis1);
 	l->axis2 = nb_transform_direction(t, l->axis2);
 	nb_transform_compose(&l->looks_like_trans, &l->looks_like_trans, t);
+	nb_transform_compose(&l->projected_through_trans, &l->projected_through_trans, t);
 }
 
 static int not_with(struct nb_parser *p, const struct nb_token *t)
@@ -604,9 +605,11 @@ static int light_area_mod(struct nb_parser *p, const struct nb_token *t, struct 
 	return rc;
 }
 
-/* looks_like { OBJECT transforms }: the object as parsed, placed at the light's current
- * location; it moves with the light from here on (see struct nb_light). */
-static int light_looks_like(struct nb_parser *p, const struct nb_token *kw, struct nb_light *l)
+/* `{ OBJECT transforms }` after looks_like or projected_through: the object as parsed, and
+ * the transforms after it composed onto *trans (the object's own modifiers are read with
+ * it). */
+static int light_object(struct nb_parser *p, const struct nb_token *kw, struct nb_object **out,
+			struct nb_transform *trans)
 {
 	static const char *const not_objects[] = {
 		"pigment", "finish", "texture", "interior", "camera", "transform", "light_source", NULL
@@ -615,8 +618,6 @@ static int light_looks_like(struct nb_parser *p, const struct nb_token *kw, stru
 	struct nb_value v;
 	int rc;
 
-	if (l->looks_like)
-		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Only one looks_like allowed per light_source.");
 	if ((rc = nb_grammar_begin(p, kw)) || (rc = nb_parser_next(p, &t)))
 		return rc;
 	if (nb_grammar_kw_in(&t, not_objects) || nb_tok_is_punct(&t, '}') ||
@@ -626,9 +627,7 @@ static int light_looks_like(struct nb_parser *p, const struct nb_token *kw, stru
 		return rc;
 	if (v.kind != NB_VAL_OBJECT || !v.ptr)
 		return nb_parser_expected(p, &t, "object");
-	l->looks_like = v.ptr;
-	l->looks_like->no_shadow = 1;
-	nb_transform_translate(&l->looks_like_trans, l->location);
+	*out = v.ptr;
 	for (;;) {
 		struct nb_transform tr;
 		int hit;
@@ -640,8 +639,31 @@ static int light_looks_like(struct nb_parser *p, const struct nb_token *kw, stru
 			return rc;
 		if (!hit)
 			return nb_grammar_end_error(p, kw, &t);
-		nb_transform_compose(&l->looks_like_trans, &l->looks_like_trans, &tr);
+		nb_transform_compose(trans, trans, &tr);
 	}
+}
+
+/* looks_like: the object is placed at the light's current location and moves with the
+ * light from here on (see struct nb_light). */
+static int light_looks_like(struct nb_parser *p, const struct nb_token *kw, struct nb_light *l)
+{
+	int rc;
+	if (l->looks_like)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Only one looks_like allowed per light_source.");
+	nb_transform_translate(&l->looks_like_trans, l->location);
+	if ((rc = light_object(p, kw, &l->looks_like, &l->looks_like_trans)))
+		return rc;
+	l->looks_like->no_shadow = 1;
+	return NB_OK;
+}
+
+static int light_projected_through(struct nb_parser *p, const struct nb_token *kw, struct nb_light *l)
+{
+	if (l->projected_through)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE,
+					"Only one projected through allowed per light_source.");
+	nb_transform_identity(&l->projected_through_trans);
+	return light_object(p, kw, &l->projected_through, &l->projected_through_trans);
 }
 
 static int light_mod(struct nb_parser *p, const struct nb_token *t, struct nb_light *l, int *hit)
@@ -683,6 +705,8 @@ static int light_mod(struct nb_parser *p, const struct nb_token *t, struct nb_li
 			l->media_attenuation = v > 0;
 	} else if (nb_tok_is_kw(t, "looks_like")) {
 		rc = light_looks_like(p, t, l);
+	} else if (nb_tok_is_kw(t, "projected_through")) {
+		rc = light_projected_through(p, t, l);
 	} else if ((rc = light_area_mod(p, t, l, hit)) || *hit) {
 		return rc;
 	} else {
@@ -707,6 +731,7 @@ int nb_grammar_parse_light_body(struct nb_parser *p, const struct nb_token *kw, 
 	l->adaptive = 100;
 	l->media_interaction = 1;
 	nb_transform_identity(&l->looks_like_trans);
+	nb_transform_identity(&l->projected_through_trans);
 	if ((rc = nb_expr_vector(p, &l->location)) || (rc = nb_grammar_comma(p)) ||
 	    (rc = nb_expr_color(p, &c)))
 		return rc;
