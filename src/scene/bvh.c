@@ -25,7 +25,8 @@
 
 struct entry {
 	const struct nb_object *obj;
-	struct nb_bbox box;
+	struct nb_bbox box;         /* both boxes below: what the tree is built from */
+	struct nb_bbox cam, shadow; /* the object's bbox and shadow_bbox */
 	nb_vec3 centroid;
 	int no_shadow;
 };
@@ -66,8 +67,10 @@ static void add_entry(struct builder *b, const struct nb_object *o, int no_shado
 	}
 	struct entry *e = &b->e[b->n++];
 	e->obj = o;
-	e->box = o->bbox;
-	e->centroid = nb_v3_scale(nb_v3_add(o->bbox.lo, o->bbox.hi), 0.5);
+	e->cam = o->bbox;
+	e->shadow = o->shadow_bbox;
+	e->box = nb_bbox_union(o->bbox, o->shadow_bbox);
+	e->centroid = nb_v3_scale(nb_v3_add(e->box.lo, e->box.hi), 0.5);
 	e->no_shadow = no_shadow;
 }
 
@@ -82,7 +85,7 @@ static void flatten(struct builder *b, const struct nb_object *o, int no_shadow)
 		return;
 	}
 	/* An empty box has no surface to hit. */
-	if (nb_bbox_is_empty(o->bbox))
+	if (nb_bbox_is_empty(o->bbox) && nb_bbox_is_empty(o->shadow_bbox))
 		return;
 	add_entry(b, o, no_shadow);
 }
@@ -286,12 +289,13 @@ static int test_entry(struct query *q, const struct entry *e)
 {
 	if (q->shadow && e->no_shadow)
 		return 0;
-	/* Leaves hold several objects; their own boxes spare the costlier tests. */
-	if (enter(q, &e->box) == INFINITY)
+	/* Leaves hold several objects; their own boxes spare the costlier tests. Shadow rays
+	 * ignore bounded_by, as POV-Ray's do. */
+	if (enter(q, q->shadow ? &e->shadow : &e->cam) == INFINITY)
 		return 0;
 	struct nb_isect_stack *st = q->st;
 	int base = st->n;
-	if (nb_object_intersect(e->obj, q->ray, q->best, st) < 0) {
+	if (nb_object_intersect_flip(e->obj, q->ray, q->best, q->shadow ? NB_FLIP_SHADOW : 0, st) < 0) {
 		st->n = base;
 		return -1;
 	}

@@ -39,16 +39,17 @@ static int survives(const struct nb_object *o, enum nb_shape_kind kind, int self
 int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		     int flip, struct nb_isect_stack *st)
 {
-	int inv = o->inverse ^ flip;
+	int inv = o->inverse ^ NB_FLIP_INV(flip);
 	enum nb_shape_kind kind = effective_kind(o->kind, inv);
+	int mode = flip & ~1; /* the ray's kind passes down with the inversion */
 	nb_vec3 inv_d = nb_shape_inv_dir(r->d);
 	int total = 0;
 	for (int i = 0; i < o->u.csg.n; i++) {
 		const struct nb_object *c = o->u.csg.children[i];
-		if (!nb_bbox_hit(&c->bbox, r->o, inv_d, 0.0, tmax))
+		if (!nb_bbox_hit(nb_cull_box(c, flip), r->o, inv_d, 0.0, tmax))
 			continue;
 		int start = st->n;
-		int k = nb_object_intersect_flip(c, r, tmax, inv, st);
+		int k = nb_object_intersect_flip(c, r, tmax, inv | mode, st);
 		if (k < 0)
 			return -1;
 		if (kind != NB_SHAPE_UNION) {
@@ -65,7 +66,7 @@ int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double t
 
 int nb_csg_inside(const struct nb_object *o, nb_vec3 p, int flip)
 {
-	int inv = o->inverse ^ flip;
+	int inv = o->inverse ^ NB_FLIP_INV(flip);
 	enum nb_shape_kind kind = effective_kind(o->kind, inv);
 	int n = o->u.csg.n;
 	if (kind == NB_SHAPE_INTERSECTION) {
@@ -132,20 +133,25 @@ static struct nb_bbox own_solid_bounds(const struct nb_object *c, int flip)
 /* Inversion does not move surfaces, so a node's bounds are computed in its own frame
  * whatever flips it inherits: the children's surfaces, and for an intersection only where
  * every child's solid is. */
+static struct nb_bbox canonical(struct nb_bbox b)
+{
+	if (nb_bbox_is_empty(b))
+		return nb_bbox_empty();
+	return nb_bbox_is_infinite(b) ? nb_bbox_infinite() : b;
+}
+
+/* The same for shadow rays, from the children's shadow boxes. */
 void nb_csg_update_bbox(struct nb_object *o)
 {
-	struct nb_bbox surf = nb_bbox_empty(), solid = nb_bbox_infinite();
+	struct nb_bbox surf = nb_bbox_empty(), shadow = nb_bbox_empty(), solid = nb_bbox_infinite();
 	for (int i = 0; i < o->u.csg.n; i++) {
 		struct nb_object *c = o->u.csg.children[i];
 		nb_object_update_bbox(c);
 		surf = nb_bbox_union(surf, c->bbox);
+		shadow = nb_bbox_union(shadow, c->shadow_bbox);
 		if (o->kind == NB_SHAPE_INTERSECTION)
 			solid = nb_bbox_intersect(solid, nb_csg_solid_bounds(c, 0));
 	}
-	struct nb_bbox b = nb_bbox_intersect(surf, solid);
-	if (nb_bbox_is_empty(b))
-		b = nb_bbox_empty();
-	else if (nb_bbox_is_infinite(b))
-		b = nb_bbox_infinite();
-	o->bbox = b;
+	o->bbox = canonical(nb_bbox_intersect(surf, solid));
+	o->shadow_bbox = canonical(nb_bbox_intersect(shadow, solid));
 }

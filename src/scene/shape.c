@@ -108,7 +108,7 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *ray,
 			     double tmax, int flip, struct nb_isect_stack *st)
 {
-	if (obj->n_bound > 0 && !obj->bound_bbox_only) {
+	if (obj->n_bound > 0 && !obj->bound_bbox_only && !(flip & NB_FLIP_SHADOW)) {
 		int in = ray_in_bound(obj, ray, st);
 		if (in <= 0)
 			return in;
@@ -128,7 +128,7 @@ int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *r
 static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray, double tmax,
 			  int flip, struct nb_isect_stack *st)
 {
-	int inv = obj->inverse ^ flip;
+	int inv = obj->inverse ^ NB_FLIP_INV(flip);
 	switch (obj->kind) {
 	case NB_SHAPE_SPHERE: return nb_sphere_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_BOX: return nb_box_intersect(obj, ray, tmax, inv, st);
@@ -155,7 +155,7 @@ int nb_object_intersect(const struct nb_object *obj, const struct nb_ray *ray, d
 
 int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 {
-	int inv = obj->inverse ^ flip;
+	int inv = obj->inverse ^ NB_FLIP_INV(flip);
 	if (obj->n_clip > 0 && !in_clip(obj, p))
 		return 0;
 	switch (obj->kind) {
@@ -213,17 +213,27 @@ static double volume(struct nb_bbox b)
 
 static void update_kind_bbox(struct nb_object *obj);
 
+static struct nb_bbox canonical(struct nb_bbox b)
+{
+	if (nb_bbox_is_empty(b))
+		return nb_bbox_empty();
+	return nb_bbox_is_infinite(b) ? nb_bbox_infinite() : b;
+}
+
 /* The object's bounds, then POV-Ray's rule for bounded_by (Parse_Object_Mods): the box of
  * the non-inverted bounding objects replaces the object's when it is smaller. Clip objects
  * shrink it to their solids (a hit survives only inside them). */
 void nb_object_update_bbox(struct nb_object *obj)
 {
 	update_kind_bbox(obj);
-	struct nb_bbox b = obj->bbox;
+	struct nb_bbox b = obj->bbox, sb = obj->shadow_bbox;
 	for (int i = 0; i < obj->n_clip; i++) {
 		nb_object_update_bbox(obj->clip[i]);
-		b = nb_bbox_intersect(b, nb_csg_solid_bounds(obj->clip[i], 0));
+		struct nb_bbox c = nb_csg_solid_bounds(obj->clip[i], 0);
+		b = nb_bbox_intersect(b, c);
+		sb = nb_bbox_intersect(sb, c);
 	}
+	obj->shadow_bbox = canonical(sb);
 	if (obj->n_bound > 0) {
 		struct nb_bbox bb = nb_bbox_infinite();
 		for (int i = 0; i < obj->n_bound; i++) {
@@ -236,12 +246,12 @@ void nb_object_update_bbox(struct nb_object *obj)
 		double vo = nb_bbox_is_infinite(b) ? INFINITY : volume(b);
 		if (vb < vo)
 			b = bb;
+		/* Measured: POV-Ray's shadow rays see a bounded object whole, except a clipped
+		 * quadric whose bounds became its box (its automatic bounds). */
+		if (obj->kind == NB_SHAPE_QUADRIC && obj->bound_bbox_only)
+			obj->shadow_bbox = canonical(b);
 	}
-	if (nb_bbox_is_empty(b))
-		b = nb_bbox_empty();
-	else if (nb_bbox_is_infinite(b))
-		b = nb_bbox_infinite();
-	obj->bbox = b;
+	obj->bbox = canonical(b);
 }
 
 static void update_kind_bbox(struct nb_object *obj)
@@ -267,6 +277,7 @@ static void update_kind_bbox(struct nb_object *obj)
 		break;
 	}
 	obj->bbox = nb_bbox_is_infinite(b) ? nb_bbox_infinite() : b;
+	obj->shadow_bbox = obj->bbox;
 }
 
 /* ---- boxes ---- */

@@ -97,6 +97,18 @@ void nb_csg_update_bbox(struct nb_object *o);
  * the object's own bbox must be up to date. Used for intersections and clipping. */
 struct nb_bbox nb_csg_solid_bounds(const struct nb_object *c, int flip);
 
+/* The `flip` of the _flip functions carries the inversion inherited from enclosing CSG in
+ * bit 0 and the ray's kind above it: with NB_FLIP_SHADOW (a shadow ray) bounded_by is
+ * ignored, as POV-Ray's shadow rays ignore it (measured: a bounded object casts the
+ * shadow of the whole object), and shadow_bbox culls instead of bbox. */
+#define NB_FLIP_SHADOW 2
+#define NB_FLIP_INV(flip) ((flip) & 1)
+
+static inline const struct nb_bbox *nb_cull_box(const struct nb_object *o, int flip)
+{
+	return (flip & NB_FLIP_SHADOW) ? &o->shadow_bbox : &o->bbox;
+}
+
 /* shape.c: dispatch with an inherited inversion, used by csg.c. */
 int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *ray,
 			     double tmax, int flip, struct nb_isect_stack *st);
