@@ -1,8 +1,11 @@
-/* shade.c: the colour of a surface point as POV-Ray 3.7 computes it: light sources and their
- * attenuation (point, spot, parallel, fade), shadow rays through transparent objects, the
- * classic finish (ambient, emission, diffuse with brilliance, phong, specular, metallic) and
- * the reflected and transmitted contributions of each texture layer
- * (Trace::ComputeLightedTexture and the functions it calls, lightsource Attenuate_Light). */
+/* shade.c: the colour of a surface point as POV-Ray 3.7 computes it: the object's texture
+ * resolved into the plain textures it blends there (texture.c; each is shaded on its own and
+ * the results are blended by weight, as ComputeTextureColour does), every layer with its
+ * own perturbed normal (normal.c), light sources and their attenuation (point, spot,
+ * parallel, fade, area_illumination), shadow rays through transparent objects, the classic
+ * finish (ambient, emission, diffuse with brilliance, phong, specular, metallic), the
+ * reflected and transmitted contributions of each texture layer, and what POV-Ray's +Q
+ * levels leave out (Trace::ComputeLightedTexture and the functions it calls). */
 #include "render/render_int.h"
 
 #include <math.h>
