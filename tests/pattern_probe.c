@@ -2,9 +2,12 @@
  * C initialiser nimbus evaluates. test_pattern_pov.sh runs
  *   pattern_probe scene   > probe.pov   (a scene that prints, with #debug, the value of
  *                                        function { pattern { P } } at every probe point)
- *   pattern_probe values                (the same lines computed by nimbus)
+ *   pattern_probe scene N               (the same from entry N on)
+ *   pattern_probe values                (the same lines computed by nimbus from the table)
+ *   pattern_probe names                 (entry numbers and pattern texts)
  * and compares the two outputs number by number. Output lines: "<entry> <point> <value>". */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "volume/pattern.h"
@@ -125,7 +128,8 @@ static const struct entry entries[] = {
 };
 #define NENTRIES (sizeof entries / sizeof entries[0])
 
-static void print_scene(void)
+/* The table from entry `first` on (the numbering stays). */
+static void print_scene(long first)
 {
 	printf("#version 3.7;\nglobal_settings { assumed_gamma 1 }\n");
 	printf("#declare Pts = array[%zu] {\n", NPOINTS);
@@ -136,8 +140,9 @@ static void print_scene(void)
 	printf("#debug concat(\"V \", str(N, 0, 0), \" \", str(I, 0, 0), \" \", "
 	       "str(F(Pts[I].x, Pts[I].y, Pts[I].z), 0, 15), \"\\n\")\n#end\n#end\n");
 	for (size_t e = 0; e < NENTRIES; e++)
-		printf("#declare F%zu = function { pattern { %s } }\nProbe(%zu, F%zu)\n", e,
-		       entries[e].pov, e, e);
+		if ((long)e >= first)
+			printf("#declare F%zu = function { pattern { %s } }\nProbe(%zu, F%zu)\n", e,
+			       entries[e].pov, e, e);
 	printf("camera { location -z look_at 0 }\n");
 }
 
@@ -161,13 +166,15 @@ static void print_names(void)
 int main(int argc, char **argv)
 {
 	if (argc == 2 && strcmp(argv[1], "scene") == 0)
-		print_scene();
+		print_scene(0);
+	else if (argc == 3 && strcmp(argv[1], "scene") == 0)
+		print_scene(strtol(argv[2], NULL, 10));
 	else if (argc == 2 && strcmp(argv[1], "values") == 0)
 		print_values();
 	else if (argc == 2 && strcmp(argv[1], "names") == 0)
 		print_names();
 	else {
-		fprintf(stderr, "usage: pattern_probe scene|values|names\n");
+		fprintf(stderr, "usage: pattern_probe scene [N]|values|names\n");
 		return 2;
 	}
 	return 0;
