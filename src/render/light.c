@@ -393,7 +393,8 @@ void nb_light_shadow(struct nb_tracer *t, const struct nb_path *eye, const struc
 		if (rgb_near_zero(*lc))
 			return;
 	}
-	if (light->area)
+	/* Below +Q5 POV-Ray shadows area lights as point lights. */
+	if (light->area && t->quality >= 5)
 		area_shadow(t, eye, light, p, lc);
 	else
 		filter_shadow(t, eye, light, p, dir, depth, lc);
