@@ -52,8 +52,10 @@ struct nb_map {
 	int is_list; /* a block pattern's list or an `average`'s entries: no blending */
 };
 
-/* Sampled picture for image_map and image_pattern: premultiplied linear RGBA as read by
- * nb_image_read, plus what POV-Ray keeps about the file. */
+/* Sampled picture for image_map, bump_map and image_pattern: the file's values as
+ * nb_image_read_png returns them (straight alpha, not gamma-decoded; the renderer decodes
+ * image_map colours with the sRGB curve or `gamma`, and leaves bump_map heights undecoded,
+ * as POV-Ray 3.7 does), plus what POV-Ray keeps about the file. */
 struct nb_image_map {
 	const struct nb_image *image;
 	int map_type;          /* 0 planar (default), 1 spherical, 2 cylindrical, 5 torus */
