@@ -261,6 +261,13 @@ static void test_noise_generator(void)
 	if (pg)
 		tap_ok(pg->pattern.noise_generator == 1, "the global noise_generator reaches the pattern");
 	nb_scene_free(s);
+	s = ok_scene("#version 3.7;\n#declare P = pigment { bozo }\n"
+		     "plane { y, 0 pigment { P } normal { bumps } }\n"
+		     "global_settings { noise_generator 3 }", "global_settings after the patterns");
+	if ((pg = pig0(s)))
+		tap_ok(pg->pattern.noise_generator == 3 && tex0(s)->normal->pattern.noise_generator == 3,
+		       "a later global_settings reaches earlier patterns (POV-Ray reads it when rendering)");
+	nb_scene_free(s);
 	s = ok_scene("#version 3.1;\nplane { y, 0 pigment { bozo } }", "#version 3.1");
 	if ((pg = pig0(s)))
 		tap_ok(pg->pattern.noise_generator == 1, "noise generator 1 before #version 3.5");

@@ -79,10 +79,15 @@ int nb_grammar_parse_sky_sphere(struct nb_parser *p, const struct nb_token *kw);
 int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, struct nb_value *out,
 			       int *hit);
 
-/* The pattern record as a pigment, normal or texture holds it. The noise generator a new
- * pattern gets is the global_settings' one when set so far, else the #version default. */
+/* The pattern record as a pigment, normal or texture holds it. A new pattern has noise
+ * generator 0, "global_settings' one", which POV-Ray reads at render time, so a later
+ * global_settings still counts: nb_grammar_surfaces_finish (called from
+ * nb_grammar_finish, after nb_grammar_settings_finish) replaces every 0 the scene can
+ * reach. nb_grammar_noise_generator is the value known so far (the global_settings' one
+ * when set, else the #version default). */
 int nb_grammar_noise_generator(struct nb_parser *p);
 void nb_grammar_pattern_init(struct nb_parser *p, struct nb_pattern *pat, enum nb_pattern_kind kind);
+void nb_grammar_surfaces_finish(struct nb_parser *p);
 /* Copies src into dst with its own warp array. */
 int nb_grammar_pattern_copy(struct nb_parser *p, struct nb_pattern *dst, const struct nb_pattern *src);
 /* Appends a transform warp, merged into the last warp when that is a transform. */

@@ -1319,6 +1319,7 @@ int nb_grammar_declare_value(struct nb_parser *p, const struct nb_token *t, stru
 int nb_grammar_finish(struct nb_parser *p)
 {
 	nb_grammar_settings_finish(p);
+	nb_grammar_surfaces_finish(p);
 	if (p->scene->n_objects == 0 && p->scene->n_lights == 0)
 		nb_parser_warning(p, NULL, "No objects in scene.");
 	return NB_OK;

@@ -105,8 +105,10 @@ int nb_grammar_pattern_blocks(enum nb_pattern_kind kind)
 
 void nb_grammar_pattern_init(struct nb_parser *p, struct nb_pattern *pat, enum nb_pattern_kind kind)
 {
+	(void)p;
+	/* 0: global_settings' generator, which may still change later in the file (POV-Ray
+	 * reads it when rendering); nb_grammar_surfaces_finish resolves it. */
 	memset(pat, 0, sizeof *pat);
-	pat->noise_generator = nb_grammar_noise_generator(p);
 	pat->exponent = 1.0f;
 	nb_turbulence_init(&pat->turb_params);
 	set_kind(pat, kind);
@@ -510,9 +512,7 @@ int nb_grammar_pattern_modifier(struct nb_parser *p, const struct nb_token *t, s
 		if (n < 0 || n > 3)
 			return nb_grammar_error(p, t, NB_ERR_PARSE, "Value for noise_generator must be"
 						" 0, 1, 2, or 3.");
-		/* 0 means the global setting, resolved as the pattern was made. */
-		if (n > 0)
-			pat->noise_generator = n;
+		pat->noise_generator = n; /* 0: the global setting */
 		return NB_OK;
 	}
 	if (nb_tok_is_kw(t, "warp"))
@@ -808,6 +808,9 @@ int nb_grammar_parse_pattern_block(struct nb_parser *p, const struct nb_token *k
 	int rc, hit;
 
 	nb_grammar_pattern_init(p, out, NB_PAT_NONE);
+	/* A function's pattern may be evaluated while parsing: it takes the generator known
+	 * so far (the function engine keeps its own copy, out of the final walk's reach). */
+	out->noise_generator = nb_grammar_noise_generator(p);
 	if ((rc = nb_grammar_begin(p, kw)) || (rc = nb_parser_next(p, &t)))
 		return rc;
 	if ((rc = nb_grammar_pattern_keyword(p, &t, out, &hit)))

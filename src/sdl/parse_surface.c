@@ -373,3 +373,91 @@ int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, st
 	*hit = 0;
 	return NB_OK;
 }
+
+/* ---- the noise generator, once the whole file is read ---- */
+
+static void finish_texture(const struct nb_texture *t, int gen, int depth);
+
+static void finish_pattern(struct nb_pattern *pat, int gen)
+{
+	if (pat->noise_generator == 0)
+		pat->noise_generator = gen;
+}
+
+/* Maps are shared and reached more than once: resolving is idempotent. Depth bounds the
+ * walk like the parse that built it. */
+static void finish_pigment(struct nb_pigment *pig, int gen, int depth);
+static void finish_normal(struct nb_normal *n, int gen, int depth);
+
+static void finish_map(const struct nb_map *m, int gen, int depth)
+{
+	if (!m || depth > 4 * MAX_NORMAL_DEPTH)
+		return;
+	for (int i = 0; i < m->n; i++) {
+		const struct nb_map_entry *e = &m->entries[i];
+		if (e->pigment)
+			finish_pigment(e->pigment, gen, depth + 1);
+		if (e->normal)
+			finish_normal(e->normal, gen, depth + 1);
+		if (e->texture)
+			finish_texture(e->texture, gen, depth + 1);
+	}
+}
+
+static void finish_pigment(struct nb_pigment *pig, int gen, int depth)
+{
+	if (!pig)
+		return;
+	finish_pattern(&pig->pattern, gen);
+	finish_map(pig->map, gen, depth);
+	for (int i = 0; i < 2; i++)
+		finish_pigment(pig->sub[i], gen, depth + 1);
+}
+
+static void finish_normal(struct nb_normal *n, int gen, int depth)
+{
+	if (!n)
+		return;
+	finish_pattern(&n->pattern, gen);
+	finish_map(n->map, gen, depth);
+}
+
+static void finish_texture(const struct nb_texture *t, int gen, int depth)
+{
+	for (; t; t = t->next) {
+		finish_pigment(t->pigment, gen, depth);
+		finish_normal(t->normal, gen, depth);
+		if (t->pattern)
+			finish_pattern(t->pattern, gen);
+		finish_map(t->map, gen, depth);
+	}
+}
+
+static void finish_object(const struct nb_object *o, int gen, int depth)
+{
+	if (!o || depth > 4 * MAX_NORMAL_DEPTH)
+		return;
+	finish_texture(o->texture, gen, 0);
+	if (o->kind == NB_SHAPE_UNION || o->kind == NB_SHAPE_MERGE || o->kind == NB_SHAPE_INTERSECTION)
+		for (int i = 0; i < o->u.csg.n; i++)
+			finish_object(o->u.csg.children[i], gen, depth + 1);
+	for (int i = 0; i < o->n_clip; i++)
+		finish_object(o->clip[i], gen, depth + 1);
+	for (int i = 0; i < o->n_bound; i++)
+		finish_object(o->bound[i], gen, depth + 1);
+}
+
+void nb_grammar_surfaces_finish(struct nb_parser *p)
+{
+	struct nb_scene *s = p->scene;
+	int gen = s->global.noise_generator;
+	for (int i = 0; i < s->n_objects; i++)
+		finish_object(s->objects[i], gen, 0);
+	for (int i = 0; i < s->n_lights; i++) {
+		finish_object(s->lights[i]->looks_like, gen, 0);
+		finish_object(s->lights[i]->projected_through, gen, 0);
+	}
+	for (int i = 0; i < s->n_sky; i++)
+		finish_pigment(s->sky[i], gen, 0);
+	finish_texture(s->default_texture, gen, 0);
+}
