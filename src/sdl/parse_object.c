@@ -1088,15 +1088,29 @@ static int link_object(struct nb_parser *p, struct nb_grammar_object *o)
 	return push_object(p, &p->scene->objects, &p->scene->n_objects, ob);
 }
 
-static int add_item(struct nb_parser *p, struct item *it)
+/* A light joins the scene; its looks_like object joins the objects, moved to the light
+ * (a copy: copies of a declared light share the parsed one). */
+static int add_light(struct nb_parser *p, struct nb_light *l)
 {
 	struct nb_scene *s = p->scene;
+	int rc = push_light(p, &s->lights, &s->n_lights, l);
+	if (rc || !l->looks_like)
+		return rc;
+	struct nb_grammar_object *o = object_copy(p, gobj(l->looks_like), &rc);
+	if (!o || (rc = object_transform(p, o, &l->looks_like_trans)))
+		return rc;
+	post_process(o, NULL);
+	return link_object(p, o);
+}
+
+static int add_item(struct nb_parser *p, struct item *it)
+{
 	int rc = NB_OK;
 	if (it->light)
-		return push_light(p, &s->lights, &s->n_lights, it->light);
+		return add_light(p, it->light);
 	post_process(it->obj, NULL);
 	for (int i = 0; rc == NB_OK && i < it->obj->n_lights; i++)
-		rc = push_light(p, &s->lights, &s->n_lights, it->obj->lights[i]);
+		rc = add_light(p, it->obj->lights[i]);
 	return rc ? rc : link_object(p, it->obj);
 }
 
