@@ -134,8 +134,9 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 		/* The light behind the surface as seen from the eye gives nothing. */
 		if (!full && nb_v3_dot(n, dir) < NB_EPSILON)
 			continue;
-		/* Below +Q4 POV-Ray casts no shadows. */
-		if (!light->shadowless && t->quality >= 4)
+		/* Below +Q4 POV-Ray casts no shadows. projected_through still limits a shadowless
+		 * light to what passes through its object. */
+		if ((!light->shadowless || light->projected_through) && t->quality >= 4)
 			nb_light_shadow(t, eye, light, p, dir, depth, &lc);
 		if (rgb_near_zero(lc))
 			continue;
