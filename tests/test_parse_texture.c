@@ -519,6 +519,19 @@ static void test_image_map(void)
 	      "tga images are not supported yet");
 }
 
+static void test_function_pigment(void)
+{
+	struct nb_scene *s = ok_scene("#version 3.7;\n#declare F = function { pattern { bozo scale 0.5 } }\n"
+				      "plane { y, 0 pigment { function { F(x, y, z) * 0.5 } color_map { [0 rgb 0] "
+				      "[1 rgb 1] } scale 2 quick_color rgb 1 } }", "function pigment");
+	const struct nb_pigment *pg = pig0(s);
+	if (pg)
+		tap_ok(pg->kind == NB_PIGMENT_PATTERN && pg->pattern.kind == NB_PAT_CALLBACK &&
+		       pg->pattern.u.callback.fn && pg->pattern.n_warps == 1 && pg->map && pg->quick_color_set,
+		       "function { } as a callback pattern with its map, warps and quick_color");
+	nb_scene_free(s);
+}
+
 /* The standard include files as far as the texture grammar goes; what stops the others is
  * named (others' parts). */
 static void test_includes(void)
@@ -558,6 +571,7 @@ int main(void)
 	test_default();
 	test_sky_sphere();
 	test_image_map();
+	test_function_pigment();
 	test_includes();
 	return tap_done();
 }
