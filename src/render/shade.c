@@ -9,6 +9,8 @@
 #include "render/render_int.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "render/pigment.h"
 
@@ -80,12 +82,17 @@ static const struct nb_finish *finish_of(const struct nb_scene *sc, const struct
  * give no highlights. */
 static void light_contribution(const struct nb_finish *f, nb_vec3 d, nb_vec3 n, nb_vec3 dir,
 			       struct nb_rgb lc, struct nb_rgb pigment, double att, int shadowless,
-			       struct nb_rgb *out)
+			       double crand_u, struct nb_rgb *out)
 {
 	double ndotl = nb_v3_dot(n, dir);
 	if (f->diffuse > 0.0) {
 		double k = f->brilliance != 1.0 ? pow(fabs(ndotl), f->brilliance) : fabs(ndotl);
-		rgb_add_to(out, rgb_scale(rgb_mul(pigment, lc), k * f->diffuse * att));
+		k *= f->diffuse * att;
+		/* crand lowers the diffuse intensity by crand times a uniform number in [0,1)
+		 * (measured: crand 0.2 on diffuse 0.8 spreads a flat plane over [0.6, 0.8]). */
+		if (f->crand > 0.0)
+			k -= crand_u * f->crand;
+		rgb_add_to(out, rgb_scale(rgb_mul(pigment, lc), k));
 	}
 	if (shadowless)
 		return;
@@ -107,6 +114,27 @@ static void light_contribution(const struct nb_finish *f, nb_vec3 d, nb_vec3 n, 
 				rgb_add_to(out, rgb_scale(hl, f->specular * pow(c, roughness_exp)));
 		}
 	}
+}
+
+/* A number in [0,1) that depends only on the surface point, the light and the lightlet:
+ * POV-Ray draws crand's numbers from a per-thread sequence, so its grain changes with the
+ * thread count; nimbus's grain has the same distribution and never changes. */
+static double crand_number(nb_vec3 p, int light, int lightlet)
+{
+	uint64_t h = 0x9e3779b97f4a7c15u * (uint64_t)(light + 1) + (uint64_t)lightlet;
+	const double c[3] = {p.x, p.y, p.z};
+	for (int i = 0; i < 3; i++) {
+		uint64_t bits;
+		memcpy(&bits, &c[i], sizeof bits);
+		h ^= bits + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
+		/* splitmix64's finaliser */
+		h ^= h >> 30;
+		h *= 0xbf58476d1ce4e5b9u;
+		h ^= h >> 27;
+		h *= 0x94d049bb133111ebu;
+		h ^= h >> 31;
+	}
+	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
 }
 
 /* Diffuse, phong and specular light from every light source onto a surface point
@@ -141,7 +169,8 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 		if (rgb_near_zero(lc))
 			continue;
 		if (!full) {
-			light_contribution(f, d, n, dir, lc, pigment, att, light->shadowless, out);
+			light_contribution(f, d, n, dir, lc, pigment, att, light->shadowless,
+					   f->crand > 0.0 ? crand_number(p, i, -1) : 0.0, out);
 			continue;
 		}
 		for (int k = 0; k < light->size1 * light->size2; k++) {
@@ -152,7 +181,8 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 			if (nb_v3_dot(n, ldir) < NB_EPSILON)
 				continue;
 			light_contribution(f, d, n, ldir, rgb_scale(lc, w), pigment, att,
-					   light->shadowless, out);
+					   light->shadowless,
+					   f->crand > 0.0 ? crand_number(p, i, k) : 0.0, out);
 		}
 	}
 }
