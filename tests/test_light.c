@@ -301,7 +301,15 @@ static void test_objects(void)
 			"looks_like goes to the light, then the block's modifiers apply");
 		near_v3(nb_transform_point(&l->looks_like_trans, nb_v3(1, 0, 0)), nb_v3(5, 4, 6), 1e-12,
 			"looks_like scales about the origin after the move");
-		tap_ok(sc->n_objects == 0, "the looks_like object is not a scene object while parsing");
+		/* When the light reaches the top level its looks_like object joins the scene, at the
+		 * light, with no shadow. */
+		int ok = sc->n_objects == 1 && sc->objects[0]->no_shadow;
+		if (ok) {
+			struct nb_bbox b = sc->objects[0]->bbox;
+			ok = fabs((b.lo.x + b.hi.x) / 2 - 3) < 1e-9 && fabs((b.lo.y + b.hi.y) / 2 - 4) < 1e-9 &&
+			     fabs((b.lo.z + b.hi.z) / 2 - 6) < 1e-9 && fabs(b.hi.x - b.lo.x - 4) < 1e-6;
+		}
+		tap_ok(ok, "the looks_like object joins the scene at the light, radius 2, no shadow");
 	}
 	nb_scene_free(sc);
 

@@ -482,21 +482,22 @@ static void test_settings(void)
 	fails("sphere { 0, 1 no_image }\n", NB_ERR_UNSUPPORTED, 1, 15, "no_image is not supported yet");
 	fails("sphere { 0, 1 no_reflection }\n", NB_ERR_UNSUPPORTED, 1, 15,
 	      "no_reflection is not supported yet");
-	fails("sphere { 0, 1 finish { crand 0.2 } }\n", NB_ERR_UNSUPPORTED, 1, 24,
-	      "crand is not supported yet");
+	fails("sphere { 0, 1 finish { irid { 0.3 } } }\n", NB_ERR_UNSUPPORTED, 1, 24,
+	      "irid is not supported yet");
 }
 
 static void test_errors(void)
 {
 	fails("sphere { 0, 1 }\nisosurface { function { x } }\n", NB_ERR_UNSUPPORTED, 2, 1,
 	      "isosurface is not supported yet");
-	fails("sphere { 0, 1\n  clipped_by { plane { y, 0 } } }\n", NB_ERR_UNSUPPORTED, 2, 3,
-	      "clipped_by is not supported yet");
-	fails("sphere { 0, 1 pigment { bozo } }\n", NB_ERR_UNSUPPORTED, 1, 25, "bozo is not supported yet");
-	fails("sphere { 0, 1 normal { bumps } }\n", NB_ERR_UNSUPPORTED, 1, 15, "normal is not supported yet");
-	fails("light_source { 0, 1 area_light x, y, 2, 2 }\n", NB_ERR_UNSUPPORTED, 1, 21,
-	      "area_light is not supported yet");
-	fails("sky_sphere { pigment { rgb 1 } }\n", NB_ERR_UNSUPPORTED, 1, 1, "sky_sphere is not supported yet");
+	fails("sphere { 0, 1\n  interior_texture { pigment { rgb 1 } } }\n", NB_ERR_UNSUPPORTED, 2, 3,
+	      "interior_texture is not supported yet");
+	fails("sphere { 0, 1 pigment { object { sphere { 0, 1 } } } }\n", NB_ERR_UNSUPPORTED, 1, 25,
+	      "object is not supported yet");
+	fails("sphere { 0, 1 normal { facets } }\n", NB_ERR_UNSUPPORTED, 1, 24, "facets is not supported yet");
+	fails("light_source { 0, 1 photons { } }\n", NB_ERR_UNSUPPORTED, 1, 21,
+	      "photons is not supported yet");
+	fails("fog { distance 3 }\n", NB_ERR_UNSUPPORTED, 1, 1, "fog is not supported yet");
 	fails("global_settings { radiosity { } }\n", NB_ERR_UNSUPPORTED, 1, 19, "radiosity is not supported yet");
 	fails("sphere { 0, 1 interior { media { } } }\n", NB_ERR_UNSUPPORTED, 1, 26, "media is not supported yet");
 	fails("union { sphere { 0, 1 } blob { threshold 1 } }\n", NB_ERR_UNSUPPORTED, 1, 25,
