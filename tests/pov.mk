@@ -1,23 +1,9 @@
 # POV-Ray comparison scenes and their test, the fuzzing harness (owner: pov).
 
-POV_SCENES = \
-	tests/pov/camera_tilt.pov \
-	tests/pov/colour_forms.pov \
-	tests/pov/csg.pov \
-	tests/pov/finishes.pov \
-	tests/pov/glass.pov \
-	tests/pov/inside_glass.pov \
-	tests/pov/isometric.pov \
-	tests/pov/lights.pov \
-	tests/pov/mirrors.pov \
-	tests/pov/open_shapes.pov \
-	tests/pov/ortho_angle.pov \
-	tests/pov/primitives.pov \
-	tests/pov/spotlights.pov \
-	tests/pov/transforms.pov
-
+# Every scene in tests/pov/ is compared (test_povray.sh lists the folder), so the whole folder
+# is distributed rather than a list that would fall behind.
 TESTS += tests/test_povray.sh
-EXTRA_DIST += tests/test_povray.sh tests/pov/README $(POV_SCENES) \
+EXTRA_DIST += tests/test_povray.sh tests/pov \
 	tests/fuzz/README tests/fuzz/run.sh tests/fuzz/fuzz_parser.c
 # The showcase scenes are compared with POV-Ray by the same test.
 EXTRA_DIST += scenes/README scenes/default.pov scenes/pawns.pov scenes/desk_lamp.pov \
