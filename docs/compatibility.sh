@@ -72,7 +72,7 @@ fi
 list=$NB_COMPAT_OUT/scenes.txt
 for arg in "$@"; do
 	if [ -d "$arg" ]; then
-		find "$arg" -name '*.pov' -type f
+		find -L "$arg" -name '*.pov' -type f
 	else
 		echo "$arg"
 	fi
@@ -81,7 +81,7 @@ done | sort > "$list"
 results=$NB_COMPAT_OUT/results.tsv
 export NIMBUS POVRAY NB_COMPAT_OUT NB_COMPAT_TIMEOUT NB_COMPAT_MIN_PSNR
 # Each scene runs in a copy of this script (`--one`), NB_COMPAT_JOBS at a time.
-xargs -P "$NB_COMPAT_JOBS" -n 1 sh "$here/compatibility.sh" --one < "$list" | sort > "$results"
+xargs -r -P "$NB_COMPAT_JOBS" -n 1 sh "$here/compatibility.sh" --one < "$list" | sort > "$results"
 
 total=$(wc -l < "$results")
 npass=$(awk -F'\t' '$2 == "pass"' "$results" | wc -l)
