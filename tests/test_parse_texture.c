@@ -474,6 +474,35 @@ static void test_sky_sphere(void)
 	nb_scene_free(s);
 	fails("#version 3.7;\nsky_sphere { pigment { rgb 1 } emission 0.5 }\n", NB_ERR_UNSUPPORTED, 2, 0,
 	      "sky_sphere emission is not supported yet");
+
+	/* One transform for the whole sphere (measured with povray: a gradient written after
+	 * `scale 0.1` is scaled too), and a declared sky_sphere as the first item: its pigments
+	 * first, its transform continued by the new modifiers. */
+	s = ok_scene("#version 3.7;\n#declare S = sky_sphere { pigment { rgb 1 } scale 2 pigment { bozo } }\n"
+		     "sky_sphere { S translate x pigment { agate } }\n#declare T = S\nsky_sphere { T }\n",
+		     "declared sky_sphere");
+	if (s && tap_ok(s->n_sky == 2, "the last sky_sphere { T } is the scene's: two pigments")) {
+		const struct nb_pattern *b = &s->sky[1]->pattern;
+		nb_vec3 q = b->n_warps == 1 ? nb_transform_inv_point(&b->warps[0].u.trans, (nb_vec3){4, 2, 2})
+					    : (nb_vec3){0, 0, 0};
+		tap_ok(b->kind == NB_PAT_BOZO && q.x == 2 && q.y == 1 && q.z == 1,
+		       "the pigment written after `scale 2` is scaled (got %g %g %g)", q.x, q.y, q.z);
+	}
+	nb_scene_free(s);
+	s = ok_scene("#version 3.7;\n#declare S = sky_sphere { pigment { rgb 1 } scale 2 pigment { bozo } }\n"
+		     "sky_sphere { S translate x pigment { agate } }\n", "sky_sphere { S ... }");
+	if (s && tap_ok(s->n_sky == 3, "S's two pigments and a third")) {
+		const struct nb_pattern *a = &s->sky[2]->pattern;
+		nb_vec3 q = a->n_warps == 1 ? nb_transform_inv_point(&a->warps[0].u.trans, (nb_vec3){5, 2, 2})
+					    : (nb_vec3){0, 0, 0};
+		tap_ok(a->kind == NB_PAT_AGATE && q.x == 2 && q.y == 1 && q.z == 1,
+		       "S's scale, then the translate, reach the new pigment (got %g %g %g)", q.x, q.y, q.z);
+		tap_ok(s->sky[0]->pattern.n_warps <= 1 && s->sky[1]->pattern.kind == NB_PAT_BOZO,
+		       "S's pigments come first");
+	}
+	nb_scene_free(s);
+	fails("#version 3.7;\n#declare S = sky_sphere { pigment { rgb 1 } }\nsky_sphere { pigment { rgb 0 } S }\n",
+	      NB_ERR_PARSE, 3, 0, "sky_sphere identifier");
 }
 
 static void test_image_map(void)
@@ -545,10 +574,9 @@ static void test_includes(void)
 		struct nb_error err;
 		snprintf(text, sizeof text, "#version 3.7;\n#include \"colors.inc\"\n#include \"%s\"\n", files[i]);
 		struct nb_scene *s = load(text, &err);
-		/* Known blockers outside the texture grammar: `#declare deprecated` (the core's
-		 * #declare) and `#declare S = sky_sphere {}` (no value kind for a sky_sphere). */
-		if (!s && (strstr(err.message, "deprecated found instead") ||
-			   (strstr(err.message, "sky_sphere is not supported yet") && strstr(text, "skies"))))
+		/* Known blocker outside the texture grammar: `#declare deprecated` (the core's
+		 * #declare). */
+		if (!s && strstr(err.message, "deprecated found instead"))
 			tap_ok(1, "%s # SKIP %s:%d: %s", files[i], err.file, err.line, err.message);
 		else if (!tap_ok(s != NULL, "%s parses", files[i]))
 			printf("# %s:%d:%d: %s\n", err.file, err.line, err.column, err.message);

@@ -42,6 +42,16 @@ struct nb_grammar_material {
 	struct nb_interior *interior;
 };
 
+/* A sky_sphere as declared (NB_VAL_SKY_SPHERE): its pigments, first written first, and the
+ * one transform POV-Ray keeps for the whole sphere (every pigment gets all of it, those
+ * written after a transform too). The scene gets transformed copies. */
+struct nb_grammar_sky {
+	struct nb_pigment **pigments;
+	int n;
+	struct nb_transform tr;
+	int has_tr; /* a transform was given: without one the pigments get no warp */
+};
+
 /* A camera as POV-Ray keeps it between statements (#declare, `camera { ID ... }`): the
  * final vectors plus what later modifiers may still read. */
 struct nb_camera_decl {
@@ -71,11 +81,13 @@ int nb_grammar_parse_pattern_block(struct nb_parser *p, const struct nb_token *k
  * consumed, `{` next): changes what later textures start from, as POV-Ray does. */
 int nb_grammar_default(struct nb_parser *p, const struct nb_token *kw);
 /* After `sky_sphere`: { [ID] pigment {} ... transforms [emission c] }, filling
- * scene->sky/n_sky (a later sky_sphere replaces an earlier one, as in POV-Ray). */
+ * scene->sky/n_sky (a later sky_sphere replaces an earlier one, as in POV-Ray); ID is a
+ * declared sky_sphere, whose pigments come first. */
 int nb_grammar_parse_sky_sphere(struct nb_parser *p, const struct nb_token *kw);
 /* The surface values of #declare: color_map/colour_map, pigment_map, normal_map,
- * slope_map, texture_map (NB_VAL_MAP), normal (NB_VAL_NORMAL), and copies of map and
- * normal identifiers. *hit = 0 when t is none of these. */
+ * slope_map, texture_map (NB_VAL_MAP), normal (NB_VAL_NORMAL), sky_sphere
+ * (NB_VAL_SKY_SPHERE), and copies of map, normal and sky_sphere identifiers. *hit = 0 when
+ * t is none of these. */
 int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, struct nb_value *out,
 			       int *hit);
 

@@ -282,58 +282,91 @@ static int sky_emission(struct nb_parser *p, const struct nb_token *kw)
 	return NB_OK;
 }
 
-static int sky_push(struct nb_parser *p, struct nb_pigment ***sky, int *n, struct nb_pigment *pig)
+static int sky_push(struct nb_parser *p, struct nb_grammar_sky *sky, struct nb_pigment *pig)
 {
-	struct nb_pigment **a = nb_arena_alloc(p->arena, (size_t)(*n + 1) * sizeof *a);
+	struct nb_pigment **a = nb_arena_alloc(p->arena, (size_t)(sky->n + 1) * sizeof *a);
 	if (!a)
 		return nb_grammar_nomem(p);
-	if (*n)
-		memcpy(a, *sky, (size_t)*n * sizeof *a);
-	a[(*n)++] = pig;
-	*sky = a;
+	if (sky->n)
+		memcpy(a, sky->pigments, (size_t)sky->n * sizeof *a);
+	a[sky->n++] = pig;
+	sky->pigments = a;
+	return NB_OK;
+}
+
+static int sky_item(struct nb_parser *p, const struct nb_token *kw, const struct nb_token *t,
+		    struct nb_grammar_sky *sky)
+{
+	struct nb_transform tr;
+	int hit, rc;
+	if (nb_tok_is_kw(t, "pigment")) {
+		/* Sky pigments start from POV-Ray's Create_Pigment, not #default's. */
+		struct nb_pigment *pig = nb_arena_alloc(p->arena, sizeof *pig);
+		if (!pig)
+			return nb_grammar_nomem(p);
+		if ((rc = nb_grammar_parse_pigment(p, t, &pig, 1)))
+			return rc;
+		return sky_push(p, sky, pig);
+	}
+	if (nb_tok_is_kw(t, "emission"))
+		return sky_emission(p, t);
+	if ((rc = nb_grammar_transform_mod(p, t, &tr, &hit)))
+		return rc;
+	if (!hit)
+		return nb_grammar_end_error(p, kw, t);
+	/* One transform for the whole sphere, as POV-Ray keeps it: a pigment written after a
+	 * scale is scaled too (measured). */
+	nb_transform_compose(&sky->tr, &sky->tr, &tr);
+	sky->has_tr = 1;
+	return NB_OK;
+}
+
+/* The block after `sky_sphere` into a fresh record: `{ [ID] items }`. A sky_sphere
+ * identifier may only come first; its pigments are shared, since using a record copies
+ * them (sky_apply). */
+static int sky_parse(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_sky *sky)
+{
+	struct nb_token t;
+	int rc;
+	memset(sky, 0, sizeof *sky);
+	nb_transform_identity(&sky->tr);
+	if ((rc = nb_grammar_begin(p, kw)) || (rc = nb_parser_next(p, &t)))
+		return rc;
+	if (t.kind == NB_TOK_IDENT && t.value && t.value->kind == NB_VAL_SKY_SPHERE) {
+		*sky = *(const struct nb_grammar_sky *)t.value->ptr;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+	}
+	while (!nb_tok_is_punct(&t, '}')) {
+		if ((rc = sky_item(p, kw, &t, sky)) || (rc = nb_parser_next(p, &t)))
+			return rc;
+	}
+	return NB_OK;
+}
+
+/* The scene's sky from a record: copies of its pigments with the sphere's transform. */
+static int sky_apply(struct nb_parser *p, const struct nb_grammar_sky *sky)
+{
+	struct nb_pigment **a = NULL;
+	int rc = NB_OK;
+	if (sky->n && !(a = nb_arena_alloc(p->arena, (size_t)sky->n * sizeof *a)))
+		return nb_grammar_nomem(p);
+	for (int i = 0; i < sky->n; i++) {
+		if (!(a[i] = nb_grammar_pigment_copy(p, sky->pigments[i], &rc)))
+			return rc ? rc : nb_grammar_nomem(p);
+		if (sky->has_tr && (rc = nb_grammar_pigment_transform(p, a[i], &sky->tr)))
+			return rc;
+	}
+	p->scene->sky = a;
+	p->scene->n_sky = sky->n;
 	return NB_OK;
 }
 
 int nb_grammar_parse_sky_sphere(struct nb_parser *p, const struct nb_token *kw)
 {
-	struct nb_pigment **sky = NULL;
-	int n = 0, rc;
-	if ((rc = nb_grammar_begin(p, kw)))
-		return rc;
-	for (;;) {
-		struct nb_token t;
-		struct nb_transform tr;
-		int hit;
-		if ((rc = nb_parser_next(p, &t)))
-			return rc;
-		if (nb_tok_is_punct(&t, '}'))
-			break;
-		if (nb_tok_is_kw(&t, "pigment")) {
-			/* Sky pigments start from POV-Ray's Create_Pigment, not #default's. */
-			struct nb_pigment *pig = nb_arena_alloc(p->arena, sizeof *pig);
-			if (!pig)
-				return nb_grammar_nomem(p);
-			if ((rc = nb_grammar_parse_pigment(p, &t, &pig, 1)) ||
-			    (rc = sky_push(p, &sky, &n, pig)))
-				return rc;
-			continue;
-		}
-		if (nb_tok_is_kw(&t, "emission")) {
-			if ((rc = sky_emission(p, &t)))
-				return rc;
-			continue;
-		}
-		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
-			return rc;
-		if (!hit)
-			return nb_grammar_end_error(p, kw, &t);
-		for (int i = 0; i < n; i++)
-			if ((rc = nb_grammar_pigment_transform(p, sky[i], &tr)))
-				return rc;
-	}
-	p->scene->sky = sky;
-	p->scene->n_sky = n;
-	return NB_OK;
+	struct nb_grammar_sky sky;
+	int rc = sky_parse(p, kw, &sky);
+	return rc ? rc : sky_apply(p, &sky);
 }
 
 /* ---- #declare ---- */
@@ -361,6 +394,19 @@ int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, st
 		out->ptr = (void *)m;
 		return rc;
 	}
+	if (t->kind == NB_TOK_IDENT && t->value && t->value->kind == NB_VAL_SKY_SPHERE) {
+		out->kind = NB_VAL_SKY_SPHERE;
+		out->ptr = t->value->ptr; /* never changed once declared: shared */
+		return NB_OK;
+	}
+	if (nb_tok_is_kw(t, "sky_sphere")) {
+		struct nb_grammar_sky *sky = nb_arena_alloc(p->arena, sizeof *sky);
+		out->kind = NB_VAL_SKY_SPHERE;
+		if (!sky)
+			return nb_grammar_nomem(p);
+		out->ptr = sky;
+		return sky_parse(p, t, sky);
+	}
 	if (nb_tok_is_kw(t, "normal")) {
 		struct nb_normal *n = nb_grammar_normal_new(p);
 		out->kind = NB_VAL_NORMAL;
@@ -374,90 +420,92 @@ int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, st
 	return NB_OK;
 }
 
-/* ---- the noise generator, once the whole file is read ---- */
+/* ---- global_settings' noise generator and number_of_waves, once the whole file is read ---- */
 
-static void finish_texture(const struct nb_texture *t, int gen, int depth);
+static void finish_texture(const struct nb_texture *t, const struct nb_global_settings *g, int depth);
 
-static void finish_pattern(struct nb_pattern *pat, int gen)
+static void finish_pattern(struct nb_pattern *pat, const struct nb_global_settings *g)
 {
 	if (pat->noise_generator == 0)
-		pat->noise_generator = gen;
+		pat->noise_generator = g->noise_generator;
+	if (pat->kind == NB_PAT_RIPPLES || pat->kind == NB_PAT_WAVES)
+		pat->u.number_of_waves = g->number_of_waves;
 }
 
 /* Maps are shared and reached more than once: resolving is idempotent. Depth bounds the
  * walk like the parse that built it. */
-static void finish_pigment(struct nb_pigment *pig, int gen, int depth);
-static void finish_normal(struct nb_normal *n, int gen, int depth);
+static void finish_pigment(struct nb_pigment *pig, const struct nb_global_settings *g, int depth);
+static void finish_normal(struct nb_normal *n, const struct nb_global_settings *g, int depth);
 
-static void finish_map(const struct nb_map *m, int gen, int depth)
+static void finish_map(const struct nb_map *m, const struct nb_global_settings *g, int depth)
 {
 	if (!m || depth > 4 * MAX_NORMAL_DEPTH)
 		return;
 	for (int i = 0; i < m->n; i++) {
 		const struct nb_map_entry *e = &m->entries[i];
 		if (e->pigment)
-			finish_pigment(e->pigment, gen, depth + 1);
+			finish_pigment(e->pigment, g, depth + 1);
 		if (e->normal)
-			finish_normal(e->normal, gen, depth + 1);
+			finish_normal(e->normal, g, depth + 1);
 		if (e->texture)
-			finish_texture(e->texture, gen, depth + 1);
+			finish_texture(e->texture, g, depth + 1);
 	}
 }
 
-static void finish_pigment(struct nb_pigment *pig, int gen, int depth)
+static void finish_pigment(struct nb_pigment *pig, const struct nb_global_settings *g, int depth)
 {
 	if (!pig)
 		return;
-	finish_pattern(&pig->pattern, gen);
-	finish_map(pig->map, gen, depth);
+	finish_pattern(&pig->pattern, g);
+	finish_map(pig->map, g, depth);
 	for (int i = 0; i < 2; i++)
-		finish_pigment(pig->sub[i], gen, depth + 1);
+		finish_pigment(pig->sub[i], g, depth + 1);
 }
 
-static void finish_normal(struct nb_normal *n, int gen, int depth)
+static void finish_normal(struct nb_normal *n, const struct nb_global_settings *g, int depth)
 {
 	if (!n)
 		return;
-	finish_pattern(&n->pattern, gen);
-	finish_map(n->map, gen, depth);
+	finish_pattern(&n->pattern, g);
+	finish_map(n->map, g, depth);
 }
 
-static void finish_texture(const struct nb_texture *t, int gen, int depth)
+static void finish_texture(const struct nb_texture *t, const struct nb_global_settings *g, int depth)
 {
 	for (; t; t = t->next) {
-		finish_pigment(t->pigment, gen, depth);
-		finish_normal(t->normal, gen, depth);
+		finish_pigment(t->pigment, g, depth);
+		finish_normal(t->normal, g, depth);
 		if (t->pattern)
-			finish_pattern(t->pattern, gen);
-		finish_map(t->map, gen, depth);
+			finish_pattern(t->pattern, g);
+		finish_map(t->map, g, depth);
 	}
 }
 
-static void finish_object(const struct nb_object *o, int gen, int depth)
+static void finish_object(const struct nb_object *o, const struct nb_global_settings *g, int depth)
 {
 	if (!o || depth > 4 * MAX_NORMAL_DEPTH)
 		return;
-	finish_texture(o->texture, gen, 0);
+	finish_texture(o->texture, g, 0);
 	if (o->kind == NB_SHAPE_UNION || o->kind == NB_SHAPE_MERGE || o->kind == NB_SHAPE_INTERSECTION)
 		for (int i = 0; i < o->u.csg.n; i++)
-			finish_object(o->u.csg.children[i], gen, depth + 1);
+			finish_object(o->u.csg.children[i], g, depth + 1);
 	for (int i = 0; i < o->n_clip; i++)
-		finish_object(o->clip[i], gen, depth + 1);
+		finish_object(o->clip[i], g, depth + 1);
 	for (int i = 0; i < o->n_bound; i++)
-		finish_object(o->bound[i], gen, depth + 1);
+		finish_object(o->bound[i], g, depth + 1);
 }
 
 void nb_grammar_surfaces_finish(struct nb_parser *p)
 {
 	struct nb_scene *s = p->scene;
-	int gen = s->global.noise_generator;
+	const struct nb_global_settings *g = &s->global;
 	for (int i = 0; i < s->n_objects; i++)
-		finish_object(s->objects[i], gen, 0);
+		finish_object(s->objects[i], g, 0);
 	for (int i = 0; i < s->n_lights; i++) {
-		finish_object(s->lights[i]->looks_like, gen, 0);
-		finish_object(s->lights[i]->projected_through, gen, 0);
+		finish_object(s->lights[i]->looks_like, g, 0);
+		finish_object(s->lights[i]->projected_through, g, 0);
 	}
 	for (int i = 0; i < s->n_sky; i++)
-		finish_pigment(s->sky[i], gen, 0);
-	finish_texture(s->default_texture, gen, 0);
+		finish_pigment(s->sky[i], g, 0);
+	finish_texture(s->default_texture, g, 0);
 }

@@ -107,6 +107,7 @@ static const char *value_name(const struct nb_value *v)
 	case NB_VAL_FUNCTION: return "function identifier";
 	case NB_VAL_SPLINE: return "spline identifier";
 	case NB_VAL_FILE: return "file identifier";
+	case NB_VAL_SKY_SPHERE: return "sky_sphere identifier";
 	}
 	return "identifier";
 }

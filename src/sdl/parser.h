@@ -54,7 +54,8 @@ enum nb_value_kind {
 	NB_VAL_MATERIAL,  /* struct nb_grammar_material * (the grammar's: texture + interior) */
 	NB_VAL_FUNCTION,  /* struct nb_sdl_function * (parse_function.c): user function {} */
 	NB_VAL_SPLINE,    /* struct nb_spline * (the core's, spline.c) */
-	NB_VAL_FILE       /* struct nb_sdl_file * (the core's: an #fopen handle) */
+	NB_VAL_FILE,      /* struct nb_sdl_file * (the core's: an #fopen handle) */
+	NB_VAL_SKY_SPHERE /* struct nb_grammar_sky * (the grammar's: pigments + transform) */
 	/* media, density, fog and the rest arrive with the media issue */
 };
 
