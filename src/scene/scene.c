@@ -41,6 +41,7 @@ struct nb_scene *nb_scene_new(void)
 	s->global.ambient_light = nb_rgb_make(1, 1, 1);
 	s->global.adc_bailout = 1.0 / 255.0;
 	s->global.noise_generator = 2;
+	s->global.number_of_waves = 10;
 
 	struct nb_texture *t = nb_arena_alloc(&s->arena, sizeof *t);
 	struct nb_pigment *p = nb_arena_alloc(&s->arena, sizeof *p);

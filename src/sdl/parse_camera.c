@@ -830,7 +830,7 @@ static int read_ignored_setting(struct nb_parser *p, const struct nb_token *t, i
 	*hit = 1;
 	if (nb_tok_is_kw(t, "irid_wavelength")) {
 		rc = nb_expr_color(p, &c);
-	} else if (nb_tok_is_kw(t, "number_of_waves") || nb_tok_is_kw(t, "mm_per_unit")) {
+	} else if (nb_tok_is_kw(t, "mm_per_unit")) {
 		rc = nb_expr_float(p, &v);
 	} else if (nb_tok_is_kw(t, "max_intersections")) {
 		if (!(rc = nb_expr_float(p, &v)))
@@ -856,6 +856,7 @@ static int read_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
 {
 	struct nb_global_settings *g = &p->scene->global;
 	struct nb_color c;
+	double v;
 	int rc = NB_OK;
 	*hit = 1;
 	if (nb_tok_is_kw(t, "assumed_gamma")) {
@@ -867,6 +868,12 @@ static int read_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
 	} else if (nb_tok_is_kw(t, "ambient_light")) {
 		if (!(rc = nb_expr_color(p, &c)))
 			g->ambient_light = nb_rgb_make(c.r, c.g, c.b);
+	} else if (nb_tok_is_kw(t, "number_of_waves")) {
+		if ((rc = nb_expr_float(p, &v)))
+			return rc;
+		/* POV-Ray truncates and takes anything below 1 as 1 (measured); nimbus's wave
+		 * tables end at NB_PATTERN_MAX_WAVES. */
+		g->number_of_waves = v < 1 ? 1 : v > NB_PATTERN_MAX_WAVES ? NB_PATTERN_MAX_WAVES : (int)v;
 	} else if (nb_tok_is_kw(t, "noise_generator")) {
 		int gen;
 		if ((rc = nb_expr_int(p, &gen)))
