@@ -9,7 +9,7 @@
 # must agree within 1e-6. One TAP line per pattern text. Skips when povray is missing.
 #
 # The same texts are then parsed by nimbus itself (NIMBUS) and must
-# give the same values; a text nimbus's parser rejects is reported as a TAP TODO.
+# give the same values; a text nimbus's parser rejects fails.
 #
 # Environment: top_builddir (where tests/pattern_probe is), POVRAY, NIMBUS, NB_PATTERN_TOL.
 : "${top_builddir:=$(pwd)}"
@@ -106,7 +106,7 @@ BEGIN {
 	for (e = 0; e < n; e++) {
 		w = worst(qv, e)
 		if (w < 0) {
-			printf "not ok %d - parsed by nimbus: %s # TODO nimbus does not parse it yet\n", n + e + 1, name[e]
+			printf "not ok %d - parsed by nimbus: %s (nimbus does not parse it)\n", n + e + 1, name[e]
 			if (e in err) print "# " err[e]
 			continue
 		}

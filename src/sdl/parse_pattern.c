@@ -183,6 +183,23 @@ static int kind_of(const struct nb_token *t, enum nb_pattern_kind *kind)
 	return 0;
 }
 
+/* `function { }` as a pattern (in pattern { }, texture { }, ...): the function's value at
+ * the point, through the pattern's wave like any other pattern. */
+static int function_pattern(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
+			    int *hit)
+{
+	struct nb_sdl_function *fn;
+	struct nb_pattern tmp;
+	int rc = nb_function_parse(p, t, &fn);
+	if (rc)
+		return rc;
+	nb_function_as_pattern(fn, &tmp);
+	set_kind(pat, tmp.kind);
+	pat->u = tmp.u;
+	*hit = 1;
+	return NB_OK;
+}
+
 int nb_grammar_pattern_keyword(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
 			       int *hit)
 {
@@ -193,6 +210,8 @@ int nb_grammar_pattern_keyword(struct nb_parser *p, const struct nb_token *t, st
 	*hit = 0;
 	if (nb_grammar_kw_in(t, pattern_unsupported))
 		return nb_grammar_unsupported(p, t);
+	if (nb_tok_is_kw(t, "function"))
+		return function_pattern(p, t, pat, hit);
 	if (!kind_of(t, &kind))
 		return NB_OK;
 	*hit = 1;
