@@ -88,9 +88,10 @@ struct nb_function {
 };
 
 /* Limits of the compiler: beyond them a function is refused ("too complex"). MAX_DEPTH
- * bounds the expression depth, inlined calls included (the compiler recurses over it). */
+ * bounds the expression depth, inlined calls included (the compiler recurses over it;
+ * 1000 levels keep within an 8 MiB stack even with AddressSanitizer's larger frames). */
 enum { NB_FN_MAX_REGS = 1024, NB_FN_MAX_INLINE = 64, NB_FN_MAX_CODE = 1 << 20,
-       NB_FN_MAX_DEPTH = 4000 };
+       NB_FN_MAX_DEPTH = 1000 };
 
 /* Compiles fn->body (float functions) into fn->code, allocated in `arena`; vector functions
  * need no code. Constant sub-expressions are folded. Fails with NB_ERR_PARSE (message in
