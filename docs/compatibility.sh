@@ -28,7 +28,8 @@ NIMBUS=$(cd "$(dirname "$NIMBUS")" && pwd)/$(basename "$NIMBUS")
 mkdir -p "$NB_COMPAT_OUT" || exit 2
 
 # One scene: prints a tab-separated result line "scene<TAB>status<TAB>detail".
-# status is pass, psnr (below the threshold), nimbus (nimbus failed), povray (POV-Ray failed).
+# status is pass, psnr (below the threshold), nimbus (nimbus failed), povray (POV-Ray failed),
+# both (neither gives an image).
 one() {
 	s=$1
 	dir=$(dirname "$s")
@@ -37,18 +38,27 @@ one() {
 	nb=$NB_COMPAT_OUT/$base.nimbus.png
 	pv=$NB_COMPAT_OUT/$base.povray.png
 	rm -f "$nb" "$pv"
+	(cd "$dir" && timeout "$NB_COMPAT_TIMEOUT" "$POVRAY" -D "+I$s" "+O$pv" +W160 +H120 +FN8 -GA +WT1 \
+		>/dev/null 2>&1)
+	pov_ok=0
+	[ -s "$pv" ] && pov_ok=1
 	if ! (cd "$dir" && timeout "$NB_COMPAT_TIMEOUT" "$NIMBUS" render "$s" -o "$nb" -W 160 -H 120 \
 		--threads 1 --quiet >/dev/null 2>"$NB_COMPAT_OUT/$base.nimbus.log") || ! [ -s "$nb" ]; then
-		why=$(grep -v '^ ' "$NB_COMPAT_OUT/$base.nimbus.log" | grep -m1 -i 'error\|not supported\|expected\|cannot\|unknown' ||
-			head -n 1 "$NB_COMPAT_OUT/$base.nimbus.log")
+		if [ $pov_ok = 0 ]; then
+			printf '%s\tboth\tPOV-Ray gives no image either (run alone, without its .ini)\n' "$rel"
+			return
+		fi
+		# The reason, not where it happened: the text after "error: " (scenes print #debug
+		# text without newlines, so it need not start the line).
+		log=$NB_COMPAT_OUT/$base.nimbus.log
+		why=$(grep -o 'error: .*' "$log" | head -n 1 | sed 's/^error: //')
+		[ -n "$why" ] || why=$(grep -v 'warning:' "$log" | grep -m1 -i 'not supported\|cannot\|unknown')
 		[ -n "$why" ] || why="no image (timeout after ${NB_COMPAT_TIMEOUT}s or crash)"
-		# Keep the reason, not where it happened: "file:line:col: error: X" -> "X".
-		why=$(echo "$why" | sed 's/^[^ ]*:[0-9]*:[0-9]*: //; s/^error: //; s/^nimbus: //' | cut -c1-160)
+		why=$(echo "$why" | cut -c1-160)
 		printf '%s\tnimbus\t%s\n' "$rel" "$why"
 		return
 	fi
-	if ! (cd "$dir" && timeout "$NB_COMPAT_TIMEOUT" "$POVRAY" -D "+I$s" "+O$pv" +W160 +H120 +FN8 -GA +WT1 \
-		>/dev/null 2>&1) || ! [ -s "$pv" ]; then
+	if [ $pov_ok = 0 ]; then
 		printf '%s\tpovray\tPOV-Ray gave no image within %ss\n' "$rel" "$NB_COMPAT_TIMEOUT"
 		return
 	fi
@@ -102,6 +112,7 @@ npass=$(awk -F'\t' '$2 == "pass"' "$results" | wc -l)
 	awk -F'\t' '$2 == "nimbus" { r = $3; sub(/ in .*/, "", r); n[r]++ }
 		$2 == "psnr" { n["renders, but below " t " dB"]++ }
 		$2 == "povray" { n["POV-Ray itself gives no image in time"]++ }
+		$2 == "both" { n["neither renders it alone (the scene needs its .ini or animation)"]++ }
 		END { for (k in n) printf "| %s | %d |\n", k, n[k] }' t="$NB_COMPAT_MIN_PSNR" "$results" |
 		sort -t'|' -k3,3nr
 	echo
@@ -117,6 +128,6 @@ npass=$(awk -F'\t' '$2 == "pass"' "$results" | wc -l)
 	echo "|---|---|"
 	awk -F'\t' '$2 == "psnr" { printf "| %s | PSNR %s dB |\n", $1, $3 }
 		$2 == "nimbus" { d = $3; gsub(/\|/, "\\|", d); printf "| %s | %s |\n", $1, d }
-		$2 == "povray" { printf "| %s | %s |\n", $1, $3 }' "$results"
+		$2 == "povray" || $2 == "both" { printf "| %s | %s |\n", $1, $3 }' "$results"
 } > "$NB_COMPAT_DOC.tmp" && mv "$NB_COMPAT_DOC.tmp" "$NB_COMPAT_DOC"
 echo "compatibility.sh: $npass of $total scenes within $NB_COMPAT_MIN_PSNR dB; wrote $NB_COMPAT_DOC"
