@@ -74,7 +74,7 @@ static nb_vec3 image(const struct nb_object *o, nb_vec3 p)
 /* World point -> pattern space of a pigment. */
 static nb_vec3 pattern_point(const struct nb_pigment *pig, nb_vec3 p)
 {
-	return pig->trans ? nb_transform_inv_point(pig->trans, p) : p;
+	return nb_pattern_warp(&pig->pattern, p);
 }
 
 #define V nb_v3
@@ -156,20 +156,30 @@ static void test_pigment_order(void)
 		return;
 	struct nb_object **o = s->objects;
 	const struct nb_pigment *p0 = o[0]->texture->pigment, *p1 = o[1]->texture->pigment;
-	tap_ok(p0->kind == NB_PIGMENT_CHECKER, "checker pigment");
-	vec_is(p0->sub[0]->color.r == 0 && p0->sub[0]->color.b == 1 ? V(1, 1, 1) : V(0, 0, 0), V(1, 1, 1), 0,
-	       "default checker colours: blue first");
-	tap_ok(p0->sub[1]->color.g == 1 && p0->sub[1]->color.b == 0, "then green");
+	tap_ok(p0->kind == NB_PIGMENT_PATTERN && p0->pattern.kind == NB_PAT_CHECKER && p0->map &&
+	       p0->map->is_list && p0->map->n == 2 && p0->map->kind == NB_MAP_COLOR, "checker pigment: a list of two colours");
+	const struct nb_map_entry *e = p0->map ? p0->map->entries : NULL;
+	tap_ok(e && e[0].color.r == 0 && e[0].color.g == 0 && e[0].color.b == 1, "default checker colours: blue first");
+	tap_ok(e && e[1].color.r == 0 && e[1].color.g == 1 && e[1].color.b == 0, "then green");
 	vec_is(pattern_point(p0, V(2, 2, 2)), V(1, 1, 1), 1e-12, "pigment then scale: pattern scaled");
-	tap_ok(p1->trans == NULL, "scale then pigment: pattern not scaled");
+	tap_ok(p1->pattern.n_warps == 0, "scale then pigment: pattern not scaled");
 	const struct nb_pigment *p2 = o[2]->texture->pigment;
-	tap_ok(p2->sub[0]->color.r == 1 && p2->sub[1]->color.r == 0.5, "checker colours as given");
+	e = p2->map ? p2->map->entries : NULL;
+	tap_ok(e && p2->map->n == 2 && e[0].color.r == 1 && e[1].color.r == 0.5, "checker colours as given");
 	vec_is(pattern_point(p2, V(4, 0, 0)), V(1, 0, 0), 1e-12, "pigment scale then object translate");
 	const struct nb_pigment *p3 = o[3]->texture->pigment;
-	vec_is(pattern_point(p3->sub[1], V(10, 10, 10)), V(1, 1, 1), 1e-12,
-	       "sub-pigment transform is absolute (own scale 2, then parent scale 5)");
-	vec_is(pattern_point(p3->sub[1]->sub[0], V(10, 0, 0)), V(1, 0, 0), 1e-12,
-	       "nested sub-pigment follows too");
+	e = p3->map ? p3->map->entries : NULL;
+	if (tap_ok(e && p3->map->kind == NB_MAP_PIGMENT && p3->map->n == 2 && e[0].pigment && e[1].pigment &&
+		   e[1].pigment->pattern.kind == NB_PAT_CHECKER, "checker of two pigments, the second a checker")) {
+		/* Entries are evaluated at the point the parent has warped: the parent's
+		 * scale 5 is not pushed into them. */
+		vec_is(pattern_point(p3, V(10, 10, 10)), V(2, 2, 2), 1e-12, "outer checker: its scale 5");
+		vec_is(pattern_point(e[1].pigment, V(2, 2, 2)), V(1, 1, 1), 1e-12,
+		       "block pigment: only its own scale 2, at the parent's point");
+		const struct nb_map *m = e[1].pigment->map;
+		tap_ok(m && m->kind == NB_MAP_COLOR && m->n == 2 && m->entries[0].color.b == 1,
+		       "nested checker: default blocks, blue first");
+	}
 	const struct nb_texture *t4 = o[4]->texture;
 	vec_is(pattern_point(t4->pigment, V(4, 4, 4)), V(1, 1, 1), 1e-12, "texture transform reaches pigment");
 	tap_near(t4->finish->phong, 1, 0, "texture finish");
@@ -241,7 +251,7 @@ static void test_declare_copy(void)
 	tap_ok(u1->u.csg.children[1]->trans == NULL, "a later copy is not: the declaration is untouched");
 	vec_is(pattern_point(u0->u.csg.children[0]->texture->pigment, V(6, 6, 6)), V(1, 1, 1), 1e-12,
 	       "pigment modified on the copy only (scale 2 then 3)");
-	tap_ok(u1->u.csg.children[0]->texture->pigment->trans == NULL, "declared pigment untransformed");
+	tap_ok(u1->u.csg.children[0]->texture->pigment->pattern.n_warps == 0, "declared pigment untransformed");
 	vec_is(image(u2->u.csg.children[0], V(0, 0, 0)), V(0, 0, 1), 1e-12, "#declare B = A copies");
 out:
 	nb_scene_free(s);
@@ -553,7 +563,8 @@ static void test_include(void)
 			tap_ok(t->pigment->color.b == 1 && t->pigment->color.t == 0.5 && t->finish->phong == 0.9,
 			       "top layer: the last texture given, with its finish");
 			tap_ok(t->next->pigment->color.r == 1, "then the first one");
-			tap_ok(t->next->next->pigment->kind == NB_PIGMENT_CHECKER, "then the object's own texture");
+			tap_ok(t->next->next->pigment->kind == NB_PIGMENT_PATTERN &&
+			       t->next->next->pigment->pattern.kind == NB_PAT_CHECKER, "then the object's own texture");
 		}
 		tap_ok(a->interior && a->interior->ior == 1.5, "declared interior");
 		tap_ok(c->texture && c->texture->pigment->color.t == 0.5,

@@ -319,11 +319,9 @@ static void test_lists(void)
 		tap_ok(pg->pattern.kind == NB_PAT_CHECKER && pg->pattern.frequency == 0, "checker, frequency 0");
 		tap_ok(color_is(pg->map->entries[0].color, 1, 0, 0, 0, 0) &&
 		       color_is(pg->map->entries[1].color, 0, 0, 1, 0, 0), "entries in order");
-		/* the legacy view the current renderer draws */
-		tap_ok(pg->kind == NB_PIGMENT_CHECKER && pg->sub[0] && pg->sub[1] &&
-		       color_is(pg->sub[1]->color, 0, 0, 1, 0, 0) && pg->trans &&
-		       near3(nb_transform_inv_point(pg->trans, nb_v3(2, 4, 6)), nb_v3(1, 2, 3), 1e-12),
-		       "legacy checker view with its transform");
+		tap_ok(pg->kind == NB_PIGMENT_PATTERN &&
+		       near3(nb_pattern_warp(&pg->pattern, nb_v3(2, 4, 6)), nb_v3(1, 2, 3), 1e-12),
+		       "a pattern pigment, its scale in the warps");
 	}
 	nb_scene_free(s);
 

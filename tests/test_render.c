@@ -50,6 +50,33 @@ static struct nb_pigment *solid(double r, double g, double b, double f, double t
 	return p;
 }
 
+/* A checker of two block pigments under transform t (NULL: none), as the parser builds it:
+ * the transform is a warp of the checker; the blocks are evaluated at the warped point. */
+static struct nb_pigment *checker(struct nb_pigment *a, struct nb_pigment *b, const struct nb_transform *t)
+{
+	struct nb_pigment *p = alloc(sizeof *p);
+	struct nb_map *m = alloc(sizeof *m);
+	m->entries = alloc(2 * sizeof *m->entries);
+	m->kind = NB_MAP_PIGMENT;
+	m->n = 2;
+	m->is_list = 1;
+	m->entries[0].value = 0;
+	m->entries[0].pigment = a;
+	m->entries[1].value = 1;
+	m->entries[1].pigment = b;
+	p->kind = NB_PIGMENT_PATTERN;
+	nb_pattern_init(&p->pattern, NB_PAT_CHECKER, 2);
+	if (t) {
+		struct nb_warp *w = alloc(sizeof *w);
+		w->kind = NB_WARP_TRANSFORM;
+		w->u.trans = *t;
+		p->pattern.warps = w;
+		p->pattern.n_warps = 1;
+	}
+	p->map = m;
+	return p;
+}
+
 static struct nb_finish *finish(void)
 {
 	struct nb_finish *f = alloc(sizeof *f);
@@ -486,13 +513,9 @@ static void test_refraction(void)
 	nb_interior_init(in);
 	in->ior = 1.5;
 	glass->interior = in;
-	struct nb_pigment *ck = alloc(sizeof *ck);
-	struct nb_transform *scale = alloc(sizeof *scale);
-	nb_transform_scale(scale, nb_v3(0.25, 0.25, 0.25));
-	ck->kind = NB_PIGMENT_CHECKER;
-	ck->sub[0] = solid(1, 0, 0, 0, 0);
-	ck->sub[1] = solid(0, 0, 1, 0, 0);
-	ck->trans = scale;
+	struct nb_transform scale;
+	nb_transform_scale(&scale, nb_v3(0.25, 0.25, 0.25));
+	struct nb_pigment *ck = checker(solid(1, 0, 0, 0, 0), solid(0, 0, 1, 0, 0), &scale);
 	f = finish();
 	f->ambient = nb_rgb_make(1, 1, 1);
 	f->diffuse = 0;
@@ -517,8 +540,8 @@ static void test_refraction(void)
 }
 
 /* POV-Ray's checker: floor(x + 1e-10) + ... odd selects the second block (values measured
- * with function { pattern { checker } } in POV-Ray 3.7). Block pigments carry their own
- * transform composed with the checker's, as the parser stores them (world-relative). */
+ * with function { pattern { checker } } in POV-Ray 3.7). A block pigment is evaluated at the
+ * point the checker's warps give, through its own warps only. */
 static void test_pigment(void)
 {
 	tap_ok(nb_pigment_checker(nb_v3(0.5, 0.5, 0.5)) == 0, "checker: the origin block is the first");
@@ -529,26 +552,18 @@ static void test_pigment(void)
 	tap_ok(nb_pigment_checker(nb_v3(-3.5, 2.5, 7.5)) == 1, "checker: floor(-3.5) + 2 + 7 is odd");
 
 	scene_begin();
-	struct nb_transform *t2 = alloc(sizeof *t2), *t3 = alloc(sizeof *t3), own;
-	nb_transform_scale(t2, nb_v3(2, 2, 2));
+	struct nb_transform t2, own;
+	nb_transform_scale(&t2, nb_v3(2, 2, 2));
 	nb_transform_translate(&own, nb_v3(0.5, 0, 0));
-	nb_transform_compose(t3, &own, t2); /* the block's own translate, then the checker's scale */
-	struct nb_pigment *inner = alloc(sizeof *inner), *outer = alloc(sizeof *outer);
-	inner->kind = NB_PIGMENT_CHECKER;
-	inner->sub[0] = solid(1, 0, 0, 0, 0);
-	inner->sub[1] = solid(0, 1, 0, 0, 0);
-	inner->trans = t3;
-	outer->kind = NB_PIGMENT_CHECKER;
-	outer->sub[0] = inner;
-	outer->sub[1] = solid(0, 0, 1, 0.5, 0.25);
-	outer->trans = t2;
+	struct nb_pigment *inner = checker(solid(1, 0, 0, 0, 0), solid(0, 1, 0, 0, 0), &own);
+	struct nb_pigment *outer = checker(inner, solid(0, 0, 1, 0.5, 0.25), &t2);
 	/* World (1.2,0,0) is outer point (0.6,0,0): block 0, the inner checker, at inner
 	 * point 0.1 (block 0, red); world (0.8,0,0) is inner point -0.1 (green); world
 	 * (2.2,0,0) is outer block 1. */
 	struct nb_color c = nb_pigment_eval(outer, nb_v3(1.2, 0.1, 0.1));
 	tap_ok(c.r == 1 && c.g == 0, "pigment: nested checker, first block of both");
 	c = nb_pigment_eval(outer, nb_v3(0.8, 0.1, 0.1));
-	tap_ok(c.g == 1 && c.r == 0, "pigment: the block pigment uses its own composed transform");
+	tap_ok(c.g == 1 && c.r == 0, "pigment: the block pigment adds its own transform");
 	c = nb_pigment_eval(outer, nb_v3(2.2, 0.1, 0.1));
 	tap_ok(c.b == 1 && c.f == 0.5 && c.t == 0.25, "pigment: second block keeps filter and transmit");
 	nb_scene_free(sc);
@@ -584,13 +599,9 @@ static void busy_scene(void)
 	sc->background = (struct nb_color){0.2, 0.3, 0.4, 0, 0};
 	light(nb_v3(-4, 8, -6), nb_rgb_make(1, 1, 1));
 	light(nb_v3(5, 4, -5), nb_rgb_make(0.3, 0.3, 0.3))->shadowless = 1;
-	struct nb_pigment *ck = alloc(sizeof *ck);
-	struct nb_transform *scale = alloc(sizeof *scale);
-	nb_transform_scale(scale, nb_v3(0.5, 0.5, 0.5));
-	ck->kind = NB_PIGMENT_CHECKER;
-	ck->sub[0] = solid(0.9, 0.9, 0.9, 0, 0);
-	ck->sub[1] = solid(0.2, 0.3, 0.5, 0, 0);
-	ck->trans = scale;
+	struct nb_transform scale;
+	nb_transform_scale(&scale, nb_v3(0.5, 0.5, 0.5));
+	struct nb_pigment *ck = checker(solid(0.9, 0.9, 0.9, 0, 0), solid(0.2, 0.3, 0.5, 0, 0), &scale);
 	struct nb_finish *f = finish();
 	f->reflection_min = f->reflection_max = nb_rgb_make(0.2, 0.2, 0.2);
 	plane(nb_v3(0, 1, 0), -1, texture(ck, f));

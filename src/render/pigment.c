@@ -182,13 +182,6 @@ static struct nb_color eval_at(const struct nb_pigment *pg, nb_vec3 world)
 			nb_image_map_eval(pg->image, nb_pattern_warp(&pg->pattern, world), &c);
 		return c;
 	}
-	case NB_PIGMENT_CHECKER: {
-		nb_vec3 p = pg->trans ? nb_transform_inv_point(pg->trans, world) : world;
-		const struct nb_pigment *sub = pg->sub[nb_pigment_checker(p)];
-		if (sub)
-			return eval_at(sub, world);
-		return (struct nb_color){0, 0, 0, 0, 0};
-	}
 	case NB_PIGMENT_SOLID:
 	default:
 		return pg->color;

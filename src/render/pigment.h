@@ -9,9 +9,6 @@
  * ...]} scale 2 }` has checker squares of size 2 in POV-Ray, measured). The parser must not
  * push a parent's warps into its map entries.
  *
- * The legacy NB_PIGMENT_CHECKER keeps its own rule (scene.h): its blocks are world-relative
- * with the checker's transforms composed in.
- *
  * Everything here is thread-safe, reads the scene only and allocates nothing.
  */
 #ifndef NB_RENDER_PIGMENT_H

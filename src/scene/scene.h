@@ -69,19 +69,12 @@ struct nb_image_map {
 enum nb_pigment_kind {
 	NB_PIGMENT_SOLID,   /* `color` */
 	NB_PIGMENT_PATTERN, /* a pattern looked up in `map` (color_map/pigment_map/list/average) */
-	NB_PIGMENT_IMAGE,   /* `image_map` placed by `pattern`'s warps */
-	NB_PIGMENT_CHECKER  /* legacy form of the checker: sub[0], sub[1]; kept for the old
-	                       parser path until NB_PIGMENT_PATTERN with a list replaces it */
+	NB_PIGMENT_IMAGE    /* `image_map` placed by `pattern`'s warps */
 };
 
 struct nb_pigment {
 	enum nb_pigment_kind kind;
 	struct nb_color color;            /* NB_PIGMENT_SOLID */
-	struct nb_pigment *sub[2];        /* NB_PIGMENT_CHECKER: the two block pigments */
-	const struct nb_transform *trans; /* NB_PIGMENT_SOLID/CHECKER: pattern space from world:
-	                                     apply inverse; NULL = none. A checker's block
-	                                     pigments are world-relative too, with the checker's
-	                                     transforms composed in. */
 	struct nb_pattern pattern;        /* NB_PIGMENT_PATTERN and NB_PIGMENT_IMAGE: the pattern
 	                                     and its warp chain (transforms are warps) */
 	const struct nb_map *map;         /* NB_PIGMENT_PATTERN; NULL = the pattern's default map

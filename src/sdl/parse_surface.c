@@ -458,8 +458,6 @@ static void finish_pigment(struct nb_pigment *pig, const struct nb_global_settin
 		return;
 	finish_pattern(&pig->pattern, g);
 	finish_map(pig->map, g, depth);
-	for (int i = 0; i < 2; i++)
-		finish_pigment(pig->sub[i], g, depth + 1);
 }
 
 static void finish_normal(struct nb_normal *n, const struct nb_global_settings *g, int depth)

@@ -3,9 +3,8 @@
  * transforms; also the token and error helpers all grammar files use (POV-Ray's Parse_Begin,
  * Parse_End, Parse_Comma, Allow_Float and its "found instead" wording).
  *
- * Pigment transforms are stored absolute: a sub-pigment of a checker carries its own
- * transform followed by every transform of the pigments around it, because POV-Ray
- * evaluates a sub-pigment at the point its parent has already warped.
+ * Pigment transforms are warps of the pigment's own pattern, never pushed into its map
+ * entries: POV-Ray evaluates an entry at the point its parent has already warped.
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -230,12 +229,6 @@ int nb_grammar_allow_float(struct nb_parser *p, double def, double *out)
 
 /* ---- creation and copies ---- */
 
-/* While checker pigments are still rendered through the legacy NB_PIGMENT_CHECKER record,
- * a checker that the legacy path can draw (transforms only, entries solid or legacy
- * checkers) keeps that kind, with `sub` and `trans` filled beside `pattern` and `map`.
- * Set to 0 once the renderer evaluates NB_PIGMENT_PATTERN checkers. */
-#define LEGACY_CHECKER 1
-
 static const struct nb_texture *default_texture(struct nb_parser *p)
 {
 	return p->scene->default_texture;
@@ -298,16 +291,12 @@ struct nb_pigment *nb_grammar_pigment_copy(struct nb_parser *p, const struct nb_
 	struct nb_pigment *pig = nb_arena_dup(p->arena, src, sizeof *src);
 	if (!pig)
 		goto nomem;
-	/* Maps are shared (immutable); the warps and the legacy blocks are transformed in
-	 * place later, so they are copied. */
+	/* Maps are shared (immutable); the warps are transformed in place later, so they
+	 * are copied. */
 	if (src->pattern.n_warps &&
 	    !(pig->pattern.warps = nb_arena_dup(p->arena, src->pattern.warps,
 						(size_t)src->pattern.n_warps * sizeof *src->pattern.warps)))
 		goto nomem;
-	for (int i = 0; i < 2; i++) {
-		if (src->sub[i] && !(pig->sub[i] = nb_grammar_pigment_copy(p, src->sub[i], rc)))
-			return NULL;
-	}
 	return pig;
 nomem:
 	if (rc)
@@ -370,21 +359,11 @@ void nb_grammar_texture_link(struct nb_texture **old, struct nb_texture *top)
 
 /* ---- transforms ---- */
 
-/* A transform reaches the pattern's warps (and the legacy view's absolute transforms), not
- * the map entries: those are evaluated at the point the warps give. */
+/* A transform reaches the pattern's warps, not the map entries: those are evaluated at
+ * the point the warps give. */
 int nb_grammar_pigment_transform(struct nb_parser *p, struct nb_pigment *pig, const struct nb_transform *t)
 {
-	int rc;
-	if (!(pig->trans = nb_grammar_compose(p, pig->trans, t)))
-		return nb_grammar_nomem(p);
-	if ((rc = nb_grammar_pattern_transform(p, &pig->pattern, t)))
-		return rc;
-	for (int i = 0; i < 2; i++) {
-		rc = pig->sub[i] ? nb_grammar_pigment_transform(p, pig->sub[i], t) : NB_OK;
-		if (rc)
-			return rc;
-	}
-	return NB_OK;
+	return nb_grammar_pattern_transform(p, &pig->pattern, t);
 }
 
 int nb_grammar_texture_transform(struct nb_parser *p, struct nb_texture *tex, const struct nb_transform *t)
@@ -419,64 +398,6 @@ static int ident_of(const struct nb_token *t, enum nb_value_kind kind)
 
 /* ---- pigment ---- */
 
-/* Whether the legacy renderer path can draw pig as a checker (see LEGACY_CHECKER). */
-static int legacy_drawable(const struct nb_pigment *pig)
-{
-	const struct nb_pattern *pat = &pig->pattern;
-	if (pig->kind == NB_PIGMENT_SOLID)
-		return 1;
-	if (pat->kind != NB_PAT_CHECKER || pat->has_turb || !pig->map || !pig->map->is_list)
-		return 0;
-	if (pat->n_warps > 1 || (pat->n_warps == 1 && pat->warps[0].kind != NB_WARP_TRANSFORM))
-		return 0;
-	if (pig->map->kind == NB_MAP_COLOR)
-		return 1;
-	if (pig->map->kind != NB_MAP_PIGMENT)
-		return 0;
-	for (int i = 0; i < pig->map->n; i++)
-		if (!legacy_drawable(pig->map->entries[i].pigment))
-			return 0;
-	return 1;
-}
-
-/* Fills the legacy view of a checker: absolute transforms in `trans` and the blocks'. */
-static int legacy_view(struct nb_parser *p, struct nb_pigment *pig)
-{
-	const struct nb_pattern *pat = &pig->pattern;
-	const struct nb_transform *tr = pat->n_warps ? &pat->warps[0].u.trans : NULL;
-	int rc = NB_OK;
-	pig->sub[0] = pig->sub[1] = NULL;
-	if (!LEGACY_CHECKER || !legacy_drawable(pig)) {
-		if (pig->kind == NB_PIGMENT_CHECKER)
-			pig->kind = NB_PIGMENT_PATTERN;
-		return NB_OK;
-	}
-	pig->kind = NB_PIGMENT_CHECKER;
-	pig->trans = tr ? nb_grammar_compose(p, NULL, tr) : NULL;
-	if (tr && !pig->trans)
-		return nb_grammar_nomem(p);
-	for (int i = 0; i < 2; i++) {
-		const struct nb_map_entry *e = &pig->map->entries[i];
-		struct nb_pigment *s;
-		if (e->pigment) {
-			if (!(s = nb_grammar_pigment_copy(p, e->pigment, &rc)))
-				return rc ? rc : nb_grammar_nomem(p);
-			if (s->kind == NB_PIGMENT_PATTERN || s->kind == NB_PIGMENT_CHECKER)
-				rc = legacy_view(p, s);
-		} else {
-			if (!(s = nb_arena_alloc(p->arena, sizeof *s)))
-				return nb_grammar_nomem(p);
-			s->color = e->color;
-		}
-		if (!rc && tr)
-			rc = nb_grammar_pigment_transform(p, s, tr);
-		if (rc)
-			return rc;
-		pig->sub[i] = s;
-	}
-	return NB_OK;
-}
-
 /* A pattern keyword, a colour, image_map or function: the first part of Parse_Pigment. */
 static int pigment_pattern(struct nb_parser *p, const struct nb_token *t, struct nb_pigment *pig,
 			   int *hit)
@@ -487,7 +408,6 @@ static int pigment_pattern(struct nb_parser *p, const struct nb_token *t, struct
 		nb_parser_unget(p, t);
 		pig->kind = NB_PIGMENT_SOLID;
 		pig->map = NULL;
-		pig->sub[0] = pig->sub[1] = NULL;
 		return nb_expr_color(p, &pig->color);
 	}
 	if (pig->kind == NB_PIGMENT_SOLID) {
@@ -629,11 +549,7 @@ static int pigment_inner(struct nb_parser *p, const struct nb_token *kw, struct 
 		nb_parser_unget(p, &t);
 	if (fresh && !had_pattern && term == '}')
 		nb_parser_warning(p, kw, "Pigment type unspecified or not 1st item.");
-	if ((rc = pigment_mods(p, kw, *pig, term)))
-		return rc;
-	if ((*pig)->kind == NB_PIGMENT_PATTERN || (*pig)->kind == NB_PIGMENT_CHECKER)
-		return legacy_view(p, *pig);
-	return NB_OK;
+	return pigment_mods(p, kw, *pig, term);
 }
 
 static int parse_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
