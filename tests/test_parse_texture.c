@@ -503,6 +503,31 @@ static void test_sky_sphere(void)
 	      NB_ERR_PARSE, 3, 0, "sky_sphere identifier");
 }
 
+/* An image named without its folder is found where #include files are: the command line's
+ * include folders (-L) and $NIMBUS_INCLUDE; elsewhere it is missing. dir holds im.png. */
+static void image_search(const char *dir)
+{
+	const char *text = PLANE "pigment { image_map { png \"im.png\" } } }";
+	const char *dirs[] = {"/nonexistent", dir};
+	struct nb_parse_options o;
+	struct nb_scene *s = NULL;
+	struct nb_error err;
+	fails(text, NB_ERR_PARSE, 2, 0, "Cannot open PNG file im.png.");
+	nb_parse_options_init(&o);
+	o.include_dirs = dirs;
+	o.n_include_dirs = 2;
+	nb_error_clear(&err);
+	int rc = nb_scene_load_string(text, "test.pov", &o, &s, &err);
+	const struct nb_pigment *pg = rc == NB_OK ? pig0(s) : NULL;
+	if (!tap_ok(pg && pg->image && pg->image->image->width == 4, "im.png found in the second include folder"))
+		printf("# %s\n", err.message);
+	nb_scene_free(s);
+	setenv("NIMBUS_INCLUDE", dir, 1);
+	s = ok_scene(text, "im.png found through $NIMBUS_INCLUDE");
+	unsetenv("NIMBUS_INCLUDE");
+	nb_scene_free(s);
+}
+
 static void test_image_map(void)
 {
 	char dir[] = "/tmp/test_parse_texture.XXXXXX", path[512], text[1024];
@@ -539,6 +564,7 @@ static void test_image_map(void)
 		tap_ok(t->normal->is_bump_map && t->normal->image && t->normal->bump_use_index &&
 		       t->normal->amount == 2, "bump_map options");
 	nb_scene_free(s);
+	image_search(dir);
 	unlink(path);
 	rmdir(dir);
 	fails(PLANE "pigment { image_map { gif \"a.gif\" } } }", NB_ERR_UNSUPPORTED, 2, 36, "gif is not supported yet");

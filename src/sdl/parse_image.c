@@ -1,59 +1,18 @@
 /* parse_image.c: image_map { } and bump_map { } (POV-Ray's Parse_Image_Map and
- * Parse_Bump_Map): the file, found the way POV-Ray finds input files, read once into the
- * scene arena, and the mapping options.
+ * Parse_Bump_Map): the file, found on the #include search path (nb_parser_find_file), read
+ * once into the scene arena, and the mapping options.
  *
  * Only PNG is read: other formats fail with "X is not supported yet" rather than render
  * something else.
  */
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "sdl/grammar.h"
 
 static const char *const bitmap_types[] = {
 	"exr", "gif", "hdr", "iff", "jpeg", "pgm", "png", "ppm", "sys", "tga", "tiff", NULL
 };
-
-static int is_file(const char *path)
-{
-	struct stat st;
-	return stat(path, &st) == 0 && S_ISREG(st.st_mode);
-}
-
-static int try_dir(const char *dir, size_t dir_len, const char *name, char *out, size_t n)
-{
-	if (snprintf(out, n, "%.*s%s%s", (int)dir_len, dir, dir_len ? "/" : "", name) >= (int)n)
-		return 0;
-	return is_file(out);
-}
-
-/* The folder of the file being read, then the current folder, then NIMBUS_INCLUDE and
- * POV-Ray's include folder. (The core's #include search also knows the command line's
- * include folders; it is private to the core.) */
-static int find_file(const struct nb_token *at, const char *name, char *out, size_t n)
-{
-	if (name[0] == '/')
-		return snprintf(out, n, "%s", name) < (int)n && is_file(out);
-	if (at->pos.file) {
-		const char *slash = strrchr(at->pos.file, '/');
-		if (slash && try_dir(at->pos.file, (size_t)(slash - at->pos.file), name, out, n))
-			return 1;
-	}
-	if (try_dir("", 0, name, out, n))
-		return 1;
-	const char *env = getenv("NIMBUS_INCLUDE");
-	while (env && *env) {
-		const char *colon = strchr(env, ':');
-		size_t len = colon ? (size_t)(colon - env) : strlen(env);
-		if (len && try_dir(env, len, name, out, n))
-			return 1;
-		env = colon ? colon + 1 : NULL;
-	}
-	const char *pov = "/usr/share/povray-3.7/include";
-	return try_dir(pov, strlen(pov), name, out, n);
-}
 
 /* Reads the PNG into an image that lives in the scene arena. */
 static int load_png(struct nb_parser *p, const struct nb_token *at, const char *name,
@@ -64,7 +23,8 @@ static int load_png(struct nb_parser *p, const struct nb_token *at, const char *
 	struct nb_error err;
 	size_t bytes;
 
-	if (!find_file(at, name, path, sizeof path))
+	/* Found the way #include files are, so -L folders hold images too. */
+	if (!nb_parser_find_file(p, name, path, sizeof path))
 		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open PNG file %s.", name);
 	memset(&err, 0, sizeof err);
 	if (nb_image_read_png(path, &img, &err) != NB_OK)

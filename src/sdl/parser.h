@@ -182,4 +182,12 @@ int nb_parser_expected(struct nb_parser *p, const struct nb_token *t, const char
  * before the current one is done. */
 int nb_parser_peek_raw(struct nb_parser *p, struct nb_token *t);
 
+/* Finds the input file `name` (an image, a data file) where #include looks: an absolute
+ * name as it is; otherwise the scene's folder, the folder of the file being read, the
+ * include folders of the parse options (the command line's -L), $NIMBUS_INCLUDE's folders
+ * (colon-separated), nimbus's own texture folder and POV-Ray's include folder, in that
+ * order. Writes the path (NUL-terminated) to out[0..n) and returns 1, or returns 0 when no
+ * regular file of that name exists there (or the path does not fit in n). */
+int nb_parser_find_file(struct nb_parser *p, const char *name, char *out, size_t n);
+
 #endif

@@ -642,9 +642,9 @@ int nb_parser_expect_kw(struct nb_parser *p, const char *kw)
 
 /* Tries dir/name; on success *out is the new or already loaded source. Returns 1 when
  * found, 0 when not there, negative status on error. */
-static int try_open(struct nb_parser *p, const char *dir, const char *name,
-		    const struct nb_source **out)
+static int try_open(struct nb_parser *p, const char *dir, const char *name, void *ctx)
 {
+	const struct nb_source **out = ctx;
 	struct nb_core *c = nb_core_of(p);
 	char path[4096];
 	int n = dir && dir[0] && name[0] != '/' ? snprintf(path, sizeof path, "%s/%s", dir, name)
@@ -671,8 +671,8 @@ static int try_open(struct nb_parser *p, const char *dir, const char *name,
 
 /* Calls fn for each folder of the include search, in order, until it returns nonzero. */
 static int each_include_dir(struct nb_parser *p, int (*fn)(struct nb_parser *, const char *,
-							   const char *, const struct nb_source **),
-			    const char *name, const struct nb_source **out)
+							   const char *, void *),
+			    const char *name, void *out)
 {
 	struct nb_core *c = nb_core_of(p);
 	int r;
@@ -742,6 +742,35 @@ int nb_core_include(struct nb_parser *p, const char *name, const struct nb_token
 	nb_lexer_init(&c->files[c->n_files++], src);
 	c->n_includes++;
 	return NB_OK;
+}
+
+/* Where try_path writes the path it found. */
+struct found_path {
+	char *out;
+	size_t n;
+};
+
+static int try_path(struct nb_parser *p, const char *dir, const char *name, void *ctx)
+{
+	struct found_path *f = ctx;
+	struct stat st;
+	(void)p;
+	int n = dir && dir[0] && name[0] != '/' ? snprintf(f->out, f->n, "%s/%s", dir, name)
+						 : snprintf(f->out, f->n, "%s", name);
+	if (n < 0 || (size_t)n >= f->n)
+		return 0;
+	return stat(f->out, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+int nb_parser_find_file(struct nb_parser *p, const char *name, char *out, size_t n)
+{
+	struct found_path f = {out, n};
+	if (!name[0] || n == 0)
+		return 0;
+	if (each_include_dir(p, try_path, name, &f) > 0)
+		return 1;
+	out[0] = '\0';
+	return 0;
 }
 
 int nb_core_file_exists(struct nb_parser *p, const char *name)
