@@ -202,6 +202,24 @@ static void test_invariants(void)
 	tap_near(nb_noise_pattern_random(0), 3499211612.0 / 4294967296.0, 0, "PR[0] is MT19937's first output");
 	tap_near(nb_noise_pattern_random(1), 581869302.0 / 4294967296.0, 0, "PR[1] is MT19937's second output");
 	tap_ok(nb_noise_hash3(-1, 2, 3) == nb_noise_hash3(4095, 4098, 3), "hash3 wraps every 4096");
+
+	/* hash1 is the table hash3 reads: a permutation of 0..4095, entry i & 4095. */
+	static unsigned char seen[4096];
+	int perm = 1, same = 1;
+	for (unsigned i = 0; i < 4096; i++) {
+		unsigned h = nb_noise_hash1(i);
+		if (h > 4095 || seen[h]++)
+			perm = 0;
+	}
+	for (int i = -40; i < 40; i += 3)
+		for (int j = -7; j < 9; j += 2)
+			if (nb_noise_hash3(i, j, 5) !=
+			    nb_noise_hash1(nb_noise_hash1(nb_noise_hash1((unsigned)i) ^ (unsigned)(j & 0xFFF)) ^ 5u))
+				same = 0;
+	tap_ok(perm, "hash1 is a permutation of 0..4095");
+	tap_ok(same, "hash3 is hash1 three times");
+	tap_ok(nb_noise_hash1(4096 + 17) == nb_noise_hash1(17) && nb_noise_hash1(0u - 1u) == nb_noise_hash1(4095),
+	       "hash1 wraps every 4096");
 }
 
 int main(void)

@@ -3,6 +3,7 @@
  * positions, the order in which pixels are compared, the float arithmetic of the averages
  * and the jitter table are POV-Ray's, so non-jittered and jittered images both match it. */
 #include "render/supersample.h"
+#include "volume/noise.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -14,28 +15,9 @@
 
 /* ---- POV-Ray's jitter: a 256-entry table read through the 4096-entry noise hash ---- */
 
-#define HASH_SIZE 4096
-
-static unsigned short hash_table[HASH_SIZE];
+/* The hash is the noise's own table (nb_noise_hash1), as in POV-Ray. */
 static float jitter_table[256];
 static pthread_once_t tables_once = PTHREAD_ONCE_INIT;
-
-/* The hash is the permutation POV-Ray's noise builds (MEDIA.md 4.3): a Fisher-Yates
- * shuffle of 0..4095 driven by its 15-bit LCG. src/volume/noise.c builds the same table
- * but does not expose single entries, which the jitter needs. */
-static void build_hash(void)
-{
-	uint32_t seed = 0;
-	for (int i = 0; i < HASH_SIZE; i++)
-		hash_table[i] = (unsigned short)i;
-	for (int i = HASH_SIZE - 1; i >= 0; i--) {
-		seed = seed * 1812433253u + 12345u;
-		int j = (int)((seed >> 16) & 32767u) % HASH_SIZE;
-		unsigned short tmp = hash_table[i];
-		hash_table[i] = hash_table[j];
-		hash_table[j] = tmp;
-	}
-}
 
 /* POV-Ray's jitter table is a digital (0,1)-sequence in 15 bits: bit k of the index
  * contributes the generator 0x4001 ^ (0xC0 << k) by exclusive or. Its source lists the
@@ -54,27 +36,21 @@ static void build_jitter(void)
 	}
 }
 
-static void build_tables(void)
-{
-	build_hash();
-	build_jitter();
-}
-
 float nb_aa_jitter_table(int i)
 {
-	pthread_once(&tables_once, build_tables);
+	pthread_once(&tables_once, build_jitter);
 	return jitter_table[i & 0xFF];
 }
 
 void nb_aa_jitter(double x, double y, double *jx, double *jy)
 {
-	pthread_once(&tables_once, build_tables);
+	pthread_once(&tables_once, build_jitter);
 	/* The multipliers 1021 and 1019 are primes, swapped between the two offsets so they
 	 * come out uncorrelated; the int conversions truncate towards zero as in C++. */
 	int ax = (int)(x * 1021.0), ay = (int)(y * 1019.0);
 	int bx = (int)(x * 1019.0), by = (int)(y * 1021.0);
-	*jx = jitter_table[hash_table[(hash_table[ax & 0xFFF] ^ ay) & 0xFFF] & 0xFF];
-	*jy = jitter_table[hash_table[(hash_table[bx & 0xFFF] ^ by) & 0xFFF] & 0xFF];
+	*jx = jitter_table[nb_noise_hash1(nb_noise_hash1((unsigned)ax) ^ (unsigned)ay) & 0xFF];
+	*jy = jitter_table[nb_noise_hash1(nb_noise_hash1((unsigned)bx) ^ (unsigned)by) & 0xFF];
 }
 
 /* ---- the view ---- */

@@ -372,6 +372,11 @@ double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t)
 	return v;
 }
 
+unsigned nb_noise_hash1(unsigned i)
+{
+	return tables()->hash[i & 0xFFFu];
+}
+
 unsigned nb_noise_hash3(int a, int b, int c)
 {
 	const unsigned short *h = tables()->hash;

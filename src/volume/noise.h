@@ -52,6 +52,10 @@ double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t);
 /* POV-Ray's lattice hash of three integer cell coordinates, in 0..4095 (cells, crackle). */
 unsigned nb_noise_hash3(int a, int b, int c);
 
+/* Entry i & 4095 of the same hash table (a permutation of 0..4095): POV-Ray's anti-aliasing
+ * jitter reads it too. Thread-safe. */
+unsigned nb_noise_hash1(unsigned i);
+
 /* Entry i (taken modulo 32768) of the pattern random table: the i-th output of MT19937 with
  * its default seed 5489, divided by 2^32, so in [0,1). */
 double nb_noise_pattern_random(unsigned i);
