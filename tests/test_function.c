@@ -277,6 +277,21 @@ static void test_batch(void)
 	for (int i = 0; ok && i < N; i++)
 		ok = same_bits(out2[i], nb_function_pattern_value(f, nb_v3(xs[i], ys[i], zs[i])));
 	tap_ok(ok, "pattern callback: batch == single, bit for bit");
+	/* The same function as a pattern with its batch callback (what nb_function_as_pattern
+	 * sets), scaled so values above 1 wrap: the pattern engine's batch path is its single
+	 * path bit for bit. */
+	struct nb_pattern pat;
+	nb_pattern_init(&pat, NB_PAT_CALLBACK, 2);
+	pat.u.callback.fn = nb_function_pattern_value;
+	pat.u.callback.fn_n = nb_function_pattern_values;
+	pat.u.callback.data = f;
+	pat.u.callback.rules = NB_CALLBACK_FUNCTION;
+	ok = f != NULL;
+	if (ok)
+		nb_pattern_eval_n(&pat, N, xs, ys, zs, out2);
+	for (int i = 0; ok && i < N; i++)
+		ok = same_bits(out2[i], nb_pattern_eval(&pat, nb_v3(xs[i], ys[i], zs[i])));
+	tap_ok(ok, "function pattern with its batch callback: eval_n == eval, bit for bit");
 }
 
 /* ---- through the scene language ---- */

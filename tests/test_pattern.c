@@ -174,6 +174,51 @@ static void check_warp_order(void)
 	tap_ok(differ_ab, "scale 2 warp{turbulence} differs from turbulence scale 2");
 }
 
+/* A batch callback: x * 3 over n points, counting its calls. */
+static int batch_calls;
+
+static double fn_x3(const void *data, nb_vec3 q)
+{
+	(void)data;
+	return q.x * 3.0;
+}
+
+static void fn_x3_n(const void *data, size_t n, const double *xs, const double *ys, const double *zs,
+		    double *out)
+{
+	(void)data;
+	(void)ys;
+	(void)zs;
+	batch_calls++;
+	for (size_t i = 0; i < n; i++)
+		out[i] = xs[i] * 3.0;
+}
+
+/* eval_n uses the batch form when there is one, with the same wrapping as eval. */
+static void check_batch_callback(void)
+{
+	enum { N = 300 };
+	static double xs[N], ys[N], zs[N], out[N];
+	struct nb_pattern p;
+	nb_pattern_init(&p, NB_PAT_CALLBACK, 2);
+	p.u.callback.fn = fn_x3;
+	p.u.callback.fn_n = fn_x3_n;
+	p.u.callback.rules = NB_CALLBACK_FUNCTION;
+	for (int i = 0; i < N; i++) {
+		xs[i] = sin(i * 0.7) * 2.0;
+		ys[i] = i;
+		zs[i] = -i;
+	}
+	nb_pattern_eval_n(&p, N, xs, ys, zs, out);
+	int same = 1;
+	for (int i = 0; i < N; i++) {
+		double v = nb_pattern_eval(&p, nb_v3(xs[i], ys[i], zs[i]));
+		same &= memcmp(&v, &out[i], sizeof v) == 0;
+	}
+	tap_ok(batch_calls > 0, "eval_n calls the batch callback (%d calls)", batch_calls);
+	tap_ok(same, "batch callback: eval_n == eval bit for bit (values above 1 wrap)");
+}
+
 /* Every kind, with and without warps and turbulence, through eval_n and eval. */
 static void check_batch(void)
 {
@@ -238,6 +283,7 @@ int main(void)
 	check_callback();
 	check_warp_order();
 	check_batch();
+	check_batch_callback();
 	check_sources();
 	return tap_done();
 }

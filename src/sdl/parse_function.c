@@ -718,6 +718,7 @@ void nb_function_as_pattern(const struct nb_sdl_function *fn, struct nb_pattern 
 {
 	pattern->kind = NB_PAT_CALLBACK;
 	pattern->u.callback.fn = nb_function_pattern_value;
+	pattern->u.callback.fn_n = nb_function_pattern_values;
 	pattern->u.callback.data = &fn->f;
 	pattern->u.callback.rules = NB_CALLBACK_FUNCTION;
 }

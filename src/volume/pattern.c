@@ -378,6 +378,21 @@ double nb_pattern_eval(const struct nb_pattern *pat, nb_vec3 p)
 	return nb_pattern_wave(pat, nb_pattern_raw(pat, nb_pattern_warp(pat, p)));
 }
 
+/* Raw values of a callback with a batch form, with nb_pattern_raw's rule for functions.
+ * Returns 0 when there is no batch form. */
+static int raw_callback_n(const struct nb_pattern *pat, size_t n, const double *x, const double *y,
+			  const double *z, double *out)
+{
+	if (pat->kind != NB_PAT_CALLBACK || !pat->u.callback.fn || !pat->u.callback.fn_n)
+		return 0;
+	pat->u.callback.fn_n(pat->u.callback.data, n, x, y, z, out);
+	if (pat->u.callback.rules == NB_CALLBACK_FUNCTION)
+		for (size_t i = 0; i < n; i++)
+			if (out[i] > 1.0)
+				out[i] = fmod(out[i], 1.0);
+	return 1;
+}
+
 /* Raw values of the noise patterns over a batch of warped points with nb_noise_eval_n,
  * in the same arithmetic as nb_pattern_raw. Returns 0 when the kind has no batch form. */
 static int raw_noise_n(const struct nb_pattern *pat, size_t n, const double *x, const double *y,
@@ -473,7 +488,7 @@ void nb_pattern_eval_n(const struct nb_pattern *pat, size_t n, const double *xs,
 			qz[i] = q.z;
 		}
 		double *o = out + base;
-		if (!raw_noise_n(pat, m, qx, qy, qz, o))
+		if (!raw_noise_n(pat, m, qx, qy, qz, o) && !raw_callback_n(pat, m, qx, qy, qz, o))
 			for (size_t i = 0; i < m; i++)
 				o[i] = nb_pattern_raw(pat, nb_v3(qx[i], qy[i], qz[i]));
 		for (size_t i = 0; i < m; i++)

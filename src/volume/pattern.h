@@ -91,6 +91,10 @@ struct nb_warp {
  * raw pattern value at pattern-space point p; the engine then applies POV-Ray's value rules
  * for that source (function values > 1 wrap, MEDIA.md 5) as `callback_rules` says. */
 typedef double (*nb_pattern_fn)(const void *data, nb_vec3 p);
+/* The same source over n points (structure of arrays): out[i] must be bit for bit what the
+ * nb_pattern_fn gives at (xs[i], ys[i], zs[i]); `out` does not alias the inputs. */
+typedef void (*nb_pattern_fn_n)(const void *data, size_t n, const double *xs, const double *ys,
+				const double *zs, double *out);
 
 enum nb_callback_rules {
 	NB_CALLBACK_FUNCTION, /* function {}: > 1 becomes fmod(v, 1), 1 stays 1 */
@@ -140,6 +144,8 @@ struct nb_pattern {
 		} fractal;
 		struct {                   /* NB_PAT_CALLBACK */
 			nb_pattern_fn fn;
+			nb_pattern_fn_n fn_n;  /* optional (NULL: fn point by point), used by
+			                          nb_pattern_eval_n */
 			const void *data;
 			enum nb_callback_rules rules;
 		} callback;
