@@ -268,6 +268,19 @@ static void test_macro_values(void)
 	       "a #while whose body only draws random numbers is not taken for endless");
 	prints("#declare deprecated once \"old\" O = 2;\n#declare P = O + O;\n#debug str(P,0,0)\n",
 	       "4", "#declare deprecated declares the identifier");
+	/* A macro whose body ends in a #local identifier, as an argument of another macro:
+	 * looking past it for ',' or ')' returns from the macro and closes its scope, yet
+	 * POV-Ray passes the value (functions.inc's eval_pigment used so). */
+	prints("#macro V(N, X) #debug concat(N, str(X,0,6), \"\\n\") #end\n"
+	       "#macro F(A) #local result = A * 2; result #end\n"
+	       "#macro P(A) #local result = <A, A + 1, A + 2>; result #end\n"
+	       "#macro S(A) #local r = concat(\"s\", str(A,0,0)); r #end\n"
+	       "V(\"a\", F(3))\nV(\"b\", F(3) + 1)\nV(\"c\", P(1).y)\nV(S(4), F(F(1)))\n"
+	       "V(\"d\", 10 - F(2) * 2)\n#declare result = 100;\nV(\"e\", F(1))\nV(\"f\", result)\n",
+	       "a6.000000\nb7.000000\nc2.000000\ns44.000000\nd2.000000\ne2.000000\nf100.000000\n",
+	       "a macro's #local value as another macro's argument, alone or starting an expression");
+	prints("#macro Inc(X) #declare X = X + 1; #end\n#macro L() #local r = 1; Inc(r) r #end\n"
+	       "#debug str(L(),0,0)\n", "2", "a #local passed by reference from inside its own macro");
 }
 
 int main(void)

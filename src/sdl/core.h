@@ -142,6 +142,12 @@ struct nb_core {
 	struct nb_token pending[NB_MAX_PENDING]; /* put-back stack, top last */
 	int n_pending;
 	struct nb_token last;   /* the last token handed out, for "current token" errors */
+	/* Values of identifiers whose macro returned while a macro argument looked past them
+	 * (`V(F(3))`, F's body ending in `result #end`): the argument's first token points
+	 * here (is_element set, so it is not looked up again) and is read at once. A few
+	 * slots, used in turn, since arguments nest. */
+	struct nb_value held[4];
+	int n_held;
 
 	double version;         /* language version, e.g. 3.7 (a whole number of hundredths) */
 	int version_given;      /* a #version was seen */

@@ -569,19 +569,34 @@ static int macro_arg(struct nb_parser *p, const struct nb_token *first, struct n
 		     struct nb_symbol **ref)
 {
 	struct nb_core *c = nb_core_of(p);
-	struct nb_token t;
+	struct nb_token t, held;
 	int s, semi;
 	*ref = NULL;
 	/* An array element goes by value: its token names the array, not the element. */
 	if (first->kind == NB_TOK_IDENT && first->value && !first->is_element) {
+		struct nb_symbol *sym = nb_symtab_target(nb_symtab_find(&c->syms, first->text));
+		struct nb_value snap = *first->value;
 		if ((s = nb_core_peek_raw(p, &t)))
 			return s;
-		if (nb_tok_is_punct(&t, ',') || nb_tok_is_punct(&t, ')')) {
-			*ref = nb_symtab_target(nb_symtab_find(&c->syms, first->text));
-			if (*ref) {
-				*val = (*ref)->value;
+		int alone = nb_tok_is_punct(&t, ',') || nb_tok_is_punct(&t, ')');
+		if (sym && nb_symtab_target(nb_symtab_find(&c->syms, first->text)) != sym) {
+			/* The look-ahead met the #end of the macro that declared it (POV-Ray
+			 * passes such a value: measured): the value read, not the name. */
+			if (alone) {
+				*val = snap;
 				return NB_OK;
 			}
+			c->held[c->n_held] = snap;
+			held = *first;
+			held.value = &c->held[c->n_held];
+			held.is_element = 1;
+			c->n_held = (c->n_held + 1) % (int)(sizeof c->held / sizeof c->held[0]);
+			return nb_expr_rvalue(p, &held, val, &semi);
+		}
+		if (alone && sym) {
+			*ref = sym;
+			*val = sym->value;
+			return NB_OK;
 		}
 	}
 	return nb_expr_rvalue(p, first, val, &semi);
