@@ -457,6 +457,28 @@ static void test_default(void)
 		printf("# %s:%d:%d: %s\n", err.file, err.line, err.column, err.message);
 	}
 	nb_scene_free(s);
+
+	/* An object without a texture keeps the default of when it joined the scene: povray
+	 * renders the first sphere and the union's children red with ambient 0.2, the second
+	 * with ambient 0.5, none blue (tests/pov/default_order). */
+	s = ok_scene("#version 3.7;\n#declare O = sphere { 0, 1 }\n"
+		     "#default { pigment { rgb <1,0,0> } finish { ambient 0.2 } }\n"
+		     "sphere { 0, 1 }\nunion { sphere { 0, 1 } sphere { x, 1 } split_union off }\n"
+		     "#default { finish { ambient 0.5 } }\nobject { O }\n"
+		     "#default { pigment { rgb <0,0,1> } }\nsphere { 0, 1 }\n", "#default between objects");
+	if (s && tap_ok(s->n_objects == 4, "four objects")) {
+		const struct nb_object *const *o = (const struct nb_object *const *)s->objects;
+		const struct nb_texture *t0 = o[0]->texture, *t2 = o[2]->texture;
+		tap_ok(t0 && t0->pigment->color.r == 1 && fabs(t0->finish->ambient.r - 0.2) < 1e-9,
+		       "the first sphere keeps the red default with ambient 0.2");
+		tap_ok(o[1]->kind == NB_SHAPE_UNION && o[1]->u.csg.children[1]->texture == o[1]->texture &&
+		       o[1]->texture == t0, "so do the union and its children");
+		tap_ok(t2 && t2->pigment->color.r == 1 && fabs(t2->finish->ambient.r - 0.5) < 1e-9,
+		       "a declared object takes the default when it is used, not when declared");
+		tap_ok(!o[3]->texture && s->default_texture->pigment->color.b == 1,
+		       "the last object reads the scene's final default");
+	}
+	nb_scene_free(s);
 }
 
 static void test_sky_sphere(void)

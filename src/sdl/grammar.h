@@ -66,6 +66,8 @@ struct nb_grammar_state {
 	int noise_generator_set; /* global_settings chose a noise_generator */
 	int surface_depth;       /* pigments/normals/textures being parsed inside each other
 	                            (map entries, lists), bounded on hostile input */
+	int default_pinned;      /* scene objects [0, default_pinned) hold the default texture
+	                            of when they were added, if they had none (#default) */
 };
 
 /* The parse's grammar state, made in p->arena on first use; NULL when out of memory. */

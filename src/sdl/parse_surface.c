@@ -246,12 +246,42 @@ static int default_item(struct nb_parser *p, const struct nb_token *t, struct nb
 	return nb_parser_expected(p, t, "texture, pigment, normal or finish");
 }
 
+/* An object without a texture, and its CSG children without one, get `d` (the clip and
+ * bound objects' own textures are never seen). */
+static void pin_default(struct nb_object *o, const struct nb_texture *d, int depth)
+{
+	if (!o || depth > 4 * MAX_NORMAL_DEPTH)
+		return;
+	if (!o->texture)
+		o->texture = (struct nb_texture *)d;
+	if (o->kind == NB_SHAPE_UNION || o->kind == NB_SHAPE_MERGE || o->kind == NB_SHAPE_INTERSECTION)
+		for (int i = 0; i < o->u.csg.n; i++)
+			pin_default(o->u.csg.children[i], d, depth + 1);
+}
+
+/* POV-Ray gives an object without a texture the default texture as it is when the object
+ * joins the scene (measured: `#default` after a sphere does not change it). Objects keep a
+ * NULL texture, which the renderer reads as the scene's (final) default, until the default
+ * is about to change; then the objects added since the last change take the current one. */
+static void pin_defaults(struct nb_parser *p)
+{
+	struct nb_grammar_state *g = nb_grammar_state_of(p);
+	struct nb_scene *s = p->scene;
+	if (!g)
+		return;
+	for (; g->default_pinned < s->n_objects; g->default_pinned++)
+		pin_default(s->objects[g->default_pinned], s->default_texture, 0);
+}
+
 int nb_grammar_default(struct nb_parser *p, const struct nb_token *kw)
 {
 	struct nb_token t;
 	int rc;
 	if ((rc = nb_grammar_begin(p, kw)))
 		return rc;
+	if (!nb_grammar_state_of(p))
+		return nb_grammar_nomem(p);
+	pin_defaults(p);
 	for (;;) {
 		struct nb_texture *d;
 		if ((rc = nb_parser_next(p, &t)))
