@@ -281,6 +281,11 @@ static void test_macro_values(void)
 	       "a macro's #local value as another macro's argument, alone or starting an expression");
 	prints("#macro Inc(X) #declare X = X + 1; #end\n#macro L() #local r = 1; Inc(r) r #end\n"
 	       "#debug str(L(),0,0)\n", "2", "a #local passed by reference from inside its own macro");
+	/* Directives of a macro called in an #if or #while condition run (povray: "yes", 2). */
+	prints("#macro M(A) #local Q = A * 2; (Q > 3) #end\n"
+	       "#if (M(1) | M(2)) #debug \"yes\\n\" #else #debug \"no\\n\" #end\n#declare I = 0;\n"
+	       "#while (!M(I)) #declare I = I + 1; #end\n#debug concat(str(I,0,0), \"\\n\")\n",
+	       "yes\n2\n", "a macro with #local inside an #if and a #while condition");
 }
 
 int main(void)

@@ -152,6 +152,9 @@ struct nb_core {
 	double version;         /* language version, e.g. 3.7 (a whole number of hundredths) */
 	int version_given;      /* a #version was seen */
 	int no_directives;      /* >0: '#' is returned as a token (inside #if (...) etc.) */
+	int cond_files;         /* n_files when an #if/#while condition began, 0 otherwise: a
+	                           macro called in the condition runs its directives (POV-Ray
+	                           does: tracevines.pov's `#if (... !Interfere(...))`) */
 	long max_iterations;    /* per #while entry; NB_MAX_LOOP_ITERATIONS (tests lower it) */
 	struct nb_watch *watching; /* set while a #while condition is read */
 	int nesting;

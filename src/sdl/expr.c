@@ -938,8 +938,11 @@ int nb_expr_color(struct nb_parser *p, struct nb_color *out)
 int nb_expr_cond(struct nb_parser *p, double *out)
 {
 	struct nb_core *c = nb_core_of(p);
+	int files = c->cond_files;
 	c->no_directives++;
+	c->cond_files = c->n_files;
 	int s = float_param(p, out);
+	c->cond_files = files;
 	c->no_directives--;
 	return s;
 }

@@ -524,7 +524,8 @@ int nb_core_next(struct nb_parser *p, struct nb_token *t, int directives)
 				return s;
 			*t = a;
 		}
-		if (nb_tok_is_punct(t, '#') && directives && !c->no_directives) {
+		if (nb_tok_is_punct(t, '#') && directives &&
+		    (!c->no_directives || (c->cond_files && c->n_files > c->cond_files))) {
 			s = nb_directive(p, t);
 			if (s)
 				return s;
