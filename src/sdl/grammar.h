@@ -123,6 +123,10 @@ const char *nb_grammar_map_keyword(enum nb_map_kind kind);
 /* After a map keyword kw: { [ID] | entries }. The map is immutable once built. */
 int nb_grammar_parse_map(struct nb_parser *p, const struct nb_token *kw, enum nb_map_kind kind,
 			 const struct nb_map **out);
+/* The map of a pattern of kind `pattern`: for `average` the entries' weights may be left out
+ * (weight 1) and the result is a list of weights. */
+int nb_grammar_parse_map_for(struct nb_parser *p, const struct nb_token *kw, enum nb_map_kind kind,
+			     enum nb_pattern_kind pattern, const struct nb_map **out);
 /* The list after a block pattern keyword (`checker pigment {A} pigment {B}`, `checker
  * color A, color B`, `hexagon normal {} ...`): missing items get POV-Ray's defaults. For
  * pigments a list of colours gives an NB_MAP_COLOR list. */

@@ -641,8 +641,11 @@ static int old_color_entry(struct nb_parser *p, struct map_builder *b, double v1
 	return nb_parser_expect_punct(p, ']');
 }
 
+/* `average` maps may leave out an entry's weight (POV-Ray reads it with Allow_Float: when
+ * the entry does not start with a float expression the weight is 1, so `[bumps]` and
+ * `[function { x } color_map { ... }]` are entries of weight 1, measured). */
 static int map_entries(struct nb_parser *p, const struct nb_token *kw, enum nb_map_kind kind,
-		       struct map_builder *b)
+		       int optional_weight, struct map_builder *b)
 {
 	for (;;) {
 		struct nb_token t;
@@ -656,8 +659,12 @@ static int map_entries(struct nb_parser *p, const struct nb_token *kw, enum nb_m
 			return nb_grammar_end_error(p, kw, &t);
 		if (b->n >= MAX_MAP_ENTRIES)
 			return nb_grammar_error(p, &t, NB_ERR_PARSE, "Blend_Map too long.");
-		if ((rc = nb_expr_float(p, &v)) || (rc = nb_grammar_comma(p)))
+		if (optional_weight) {
+			if ((rc = nb_grammar_allow_float(p, 1.0, &v)) || (rc = nb_grammar_comma(p)))
+				return rc;
+		} else if ((rc = nb_expr_float(p, &v)) || (rc = nb_grammar_comma(p))) {
 			return rc;
+		}
 		if (kind == NB_MAP_COLOR) {
 			if ((rc = nb_grammar_peek_float(p, &yes)))
 				return rc;
@@ -684,8 +691,8 @@ static const char *const map_empty_error[] = {
 	"Must have at least one texture in texture map."
 };
 
-int nb_grammar_parse_map(struct nb_parser *p, const struct nb_token *kw, enum nb_map_kind kind,
-			 const struct nb_map **out)
+static int parse_map(struct nb_parser *p, const struct nb_token *kw, enum nb_map_kind kind,
+		     int average, const struct nb_map **out)
 {
 	struct map_builder b = { NULL, 0 };
 	struct nb_token t;
@@ -704,7 +711,7 @@ int nb_grammar_parse_map(struct nb_parser *p, const struct nb_token *kw, enum nb
 		return nb_grammar_end(p, kw);
 	}
 	nb_parser_unget(p, &t);
-	if ((rc = map_entries(p, kw, kind, &b)))
+	if ((rc = map_entries(p, kw, kind, average, &b)))
 		return rc;
 	if (b.n == 0)
 		return nb_grammar_error(p, kw, NB_ERR_PARSE, "%s", map_empty_error[kind]);
@@ -716,6 +723,29 @@ int nb_grammar_parse_map(struct nb_parser *p, const struct nb_token *kw, enum nb
 	m->n = b.n;
 	m->entries = b.e;
 	*out = m;
+	return NB_OK;
+}
+
+int nb_grammar_parse_map(struct nb_parser *p, const struct nb_token *kw, enum nb_map_kind kind,
+			 const struct nb_map **out)
+{
+	return parse_map(p, kw, kind, 0, out);
+}
+
+int nb_grammar_parse_map_for(struct nb_parser *p, const struct nb_token *kw, enum nb_map_kind kind,
+			     enum nb_pattern_kind pattern, const struct nb_map **out)
+{
+	const int average = pattern == NB_PAT_AVERAGE;
+	int rc = parse_map(p, kw, kind, average, out);
+	if (rc || !average)
+		return rc;
+	/* An average's entries are weights, never blended: a list (a declared map is shared,
+	 * so the flag goes on a copy). */
+	struct nb_map *avg = nb_arena_dup(p->arena, *out, sizeof **out);
+	if (!avg)
+		return nb_grammar_nomem(p);
+	avg->is_list = 1;
+	*out = avg;
 	return NB_OK;
 }
 

@@ -109,15 +109,8 @@ static int normal_map(struct nb_parser *p, const struct nb_token *t, struct nb_n
 		return NB_OK;
 	if (kind != NB_MAP_NORMAL && kind != NB_MAP_SLOPE)
 		return nb_grammar_error(p, t, NB_ERR_PARSE, "%s not allowed in a normal.", t->text);
-	if ((rc = nb_grammar_parse_map(p, t, kind, &m)))
+	if ((rc = nb_grammar_parse_map_for(p, t, kind, n->pattern.kind, &m)))
 		return rc;
-	if (n->pattern.kind == NB_PAT_AVERAGE) {
-		struct nb_map *avg = nb_arena_dup(p->arena, m, sizeof *m);
-		if (!avg)
-			return nb_grammar_nomem(p);
-		avg->is_list = 1;
-		m = avg;
-	}
 	n->map = m;
 	return NB_OK;
 }

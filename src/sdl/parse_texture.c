@@ -468,18 +468,13 @@ static int pigment_map(struct nb_parser *p, const struct nb_token *t, struct nb_
 	if (kind != NB_MAP_COLOR && kind != NB_MAP_PIGMENT)
 		return nb_grammar_error(p, t, NB_ERR_PARSE, "%s not allowed in a pigment.", t->text);
 	const struct nb_map *m;
-	if ((rc = nb_grammar_parse_map(p, t, kind, &m)))
+	if ((rc = nb_grammar_parse_map_for(p, t, kind,
+					   pig->kind == NB_PIGMENT_SOLID ? NB_PAT_NONE : pig->pattern.kind,
+					   &m)))
 		return rc;
 	if (pig->kind == NB_PIGMENT_SOLID) {
 		/* POV-Ray keeps a map given to a plain colour, which stays plain. */
 		return NB_OK;
-	}
-	if (pig->pattern.kind == NB_PAT_AVERAGE) {
-		struct nb_map *avg = nb_arena_dup(p->arena, m, sizeof *m);
-		if (!avg)
-			return nb_grammar_nomem(p);
-		avg->is_list = 1;
-		m = avg;
 	}
 	pig->map = m;
 	return NB_OK;
@@ -859,15 +854,8 @@ static int texture_pattern_mods(struct nb_parser *p, const struct nb_token *kw, 
 			if (kind != NB_MAP_TEXTURE)
 				return nb_grammar_error(p, &t, NB_ERR_PARSE, "%s not allowed in a texture.",
 							t.text);
-			if ((rc = nb_grammar_parse_map(p, &t, kind, &m)))
+			if ((rc = nb_grammar_parse_map_for(p, &t, kind, tex->pattern->kind, &m)))
 				return rc;
-			if (tex->pattern->kind == NB_PAT_AVERAGE) {
-				struct nb_map *avg = nb_arena_dup(p->arena, m, sizeof *m);
-				if (!avg)
-					return nb_grammar_nomem(p);
-				avg->is_list = 1;
-				m = avg;
-			}
 			tex->map = m;
 			continue;
 		}
