@@ -583,6 +583,18 @@ static void test_warnings(void)
 	tap_ok(strstr(messages, "Pigment type unspecified or not 1st item.") != NULL, "empty pigment warns");
 	tap_ok(strstr(messages, "Quick color belongs in texture. Color ignored.") != NULL, "quick colour warns");
 	nb_scene_free(s);
+
+	/* declare, default, include and version still work without '#' between statements in
+	 * POV-Ray 3.7, with a warning; other directives do not (measured). */
+	s = ok_scene("version 3.7;\ndeclare R = 0.5;\ninclude \"colors.inc\"\n"
+		     "default { texture { pigment { rgb <1,0,0> } } }\nsphere { 0, R }\n",
+		     "directives without '#'");
+	if (s && tap_ok(s->n_objects == 1 && s->objects[0]->u.sphere.radius == 0.5,
+			"declare without '#' declares"))
+		tap_ok(strstr(messages, "Should have '#' before 'declare'.") != NULL &&
+			       strstr(messages, "Should have '#' before 'default'.") != NULL,
+		       "and warns as POV-Ray does");
+	nb_scene_free(s);
 }
 
 /* `#declare T = texture { } texture { }` keeps every layer, the last one on top (POV-Ray's

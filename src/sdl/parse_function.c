@@ -9,11 +9,9 @@
  * patterns and densities alike.
  *
  * `pattern { }`, `pigment { }` and `transform { }` bodies are parsed by the scene grammar,
- * and a pigment function is evaluated by the renderer's nb_pigment_eval. This file belongs
- * to the SDL core, whose tests link a stub grammar: the grammar's entry points are weak
- * references here, so those tests do not drag the real grammar in beside the stub (two
- * definitions of nb_grammar_statement), and such a body is refused when the grammar is
- * absent (never the case in libnimbus or the nimbus program, which hold every module).
+ * and a pigment function is evaluated by the renderer's nb_pigment_eval. This file is part
+ * of the grammar (src/sdl/grammar.mk); the core calls it only through nb_function_call,
+ * which the core's tests take from their stub grammar.
  */
 #include "sdl/parser.h"
 
@@ -26,11 +24,6 @@
 #include "sdl/lexer.h"
 #include "sdl/spline.h"
 #include "volume/function.h"
-
-#pragma weak nb_grammar_parse_pattern_block
-#pragma weak nb_grammar_parse_pigment
-#pragma weak nb_grammar_pigment_new
-#pragma weak nb_grammar_parse_transform
 
 struct nb_sdl_function {
 	struct nb_function f;
@@ -536,8 +529,6 @@ static int body_internal(struct fparse *fp, struct nb_function *f)
 
 static int body_pattern(struct fparse *fp, const struct nb_token *kw, struct nb_function *f)
 {
-	if (!nb_grammar_parse_pattern_block)
-		return nb_parser_error(fp->p, kw, NB_ERR_UNSUPPORTED, "pattern functions are not supported yet");
 	struct nb_pattern *pat = nb_arena_alloc(fp->p->arena, sizeof *pat);
 	struct nb_fn_node *nd = node_new(fp, NB_FN_PATTERN, 3);
 	if (!pat || !nd)
@@ -572,8 +563,6 @@ static void transform_source(const void *data, nb_vec3 p, double out[5])
 
 static int body_pigment(struct fparse *fp, const struct nb_token *kw, struct nb_function *f)
 {
-	if (!nb_grammar_parse_pigment || !nb_grammar_pigment_new)
-		return nb_parser_error(fp->p, kw, NB_ERR_UNSUPPORTED, "pigment functions are not supported yet");
 	struct nb_pigment *pig = nb_grammar_pigment_new(fp->p);
 	if (!pig)
 		return nomem(fp);
@@ -589,8 +578,6 @@ static int body_pigment(struct fparse *fp, const struct nb_token *kw, struct nb_
 
 static int body_transform(struct fparse *fp, const struct nb_token *kw, struct nb_function *f)
 {
-	if (!nb_grammar_parse_transform)
-		return nb_parser_error(fp->p, kw, NB_ERR_UNSUPPORTED, "transform functions are not supported yet");
 	struct nb_transform *tr = nb_arena_alloc(fp->p->arena, sizeof *tr);
 	if (!tr)
 		return nomem(fp);

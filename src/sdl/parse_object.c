@@ -26,7 +26,7 @@ static const char *const object_unsupported[] = {
 
 /* Scene-level statements of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const statement_unsupported[] = {
-	"default", "fog", "media", "rainbow", "sky_sphere", NULL
+	"default", "fog", "media", "rainbow", NULL
 };
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
@@ -38,7 +38,7 @@ static const char *const modifier_unsupported[] = {
 /* Declarable values that nimbus does not implement yet. */
 static const char *const declare_unsupported[] = {
 	"array", "color_map", "colour_map", "density", "density_map", "fog", "function",
-	"media", "normal", "normal_map", "pigment_map", "rainbow", "sky_sphere",
+	"media", "normal", "normal_map", "pigment_map", "rainbow",
 	"slope_map", "spline", "texture_map", NULL
 };
 

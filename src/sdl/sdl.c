@@ -779,6 +779,16 @@ int nb_core_file_exists(struct nb_parser *p, const char *name)
 	const struct nb_source *src;
 	return name[0] && find_include(p, name, &src) > 0;
 }
+/* The directives POV-Ray 3.7 still accepts without '#' at the top level of a scene. */
+static int legacy_directive(const struct nb_token *t)
+{
+	static const char *const words[] = {"declare", "default", "include", "version"};
+	for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+		if (nb_tok_is_kw(t, words[i]))
+			return 1;
+	return 0;
+}
+
 
 /* ---- loading a scene ---- */
 
@@ -798,6 +808,14 @@ static int load(const char *text, size_t len, const char *name,
 		s = nb_parser_next(&p, &t);
 		if (s || t.kind == NB_TOK_EOF)
 			break;
+		if (legacy_directive(&t)) {
+			/* POV-Ray still reads these four without their '#' between statements, with
+			 * this warning (measured). */
+			nb_parser_warning(&p, &t, "Should have '#' before '%s'.", t.text);
+			nb_parser_unget(&p, &t);
+			s = nb_directive(&p, &t);
+			continue;
+		}
 		s = nb_grammar_statement(&p, &t);
 	}
 	if (!s && !nb_core_of(&p)->version_given)
