@@ -33,44 +33,6 @@ enum {
  * needs, few enough that `#while (1) #end` fails in about a second instead of hanging. */
 #ifndef NB_MAX_LOOP_ITERATIONS /* fuzz builds lower it with -D */
 #define NB_MAX_LOOP_ITERATIONS 1000000L
-/* ---- random streams (rand.c) ---- */
-
-/* seed(v): opens a stream; *out is its number. */
-int nb_rand_seed(struct nb_parser *p, const struct nb_token *at, double seed, double *out);
-/* rand(stream): the stream's next value in [0, 1]. */
-int nb_rand_next(struct nb_parser *p, const struct nb_token *at, double stream, double *out);
-
-/* ---- splines (spline.c; the value type is in spline.h) ---- */
-
-/* `{ ... }` after the word `spline` (kw): a new spline in out (NB_VAL_SPLINE). */
-int nb_spline_parse(struct nb_parser *p, const struct nb_token *kw, struct nb_value *out);
-/* A call `( t [, kind] )` of the spline identifier t (just read): its value's terms in
- * v[0..*n-1]. */
-int nb_spline_call(struct nb_parser *p, const struct nb_token *t, double v[5], int *n);
-
-/* ---- user files (fileio.c) ---- */
-
-/* #fopen, #fclose, #read and #write, the directive's word `kw` just read. */
-int nb_fileio_directive(struct nb_parser *p, const struct nb_token *kw);
-/* The end of the parse: files still open for writing are committed (renamed into place)
- * when `ok`, discarded otherwise; every handle is closed. Safe to call twice. */
-int nb_fileio_finish(struct nb_parser *p, int ok);
-
-/* ---- built-ins that look at declared objects (geometry.c) ---- */
-
-/* inside(O, P), the keyword read: 1 or 0. */
-int nb_geometry_inside(struct nb_parser *p, double *out);
-/* trace(O, A, D [, N]), the keyword read: the hit point (N, a vector identifier, gets the
- * normal). */
-int nb_geometry_trace(struct nb_parser *p, nb_vec3 *out);
-/* min_extent(O) (max 0) or max_extent(O) (max 1), the keyword read. */
-int nb_geometry_extent(struct nb_parser *p, int max, nb_vec3 *out);
-
-/* ---- more of expressions (expr.c) ---- */
-
-/* A full expression (comparisons and ?: included) in a float context, not promoted. */
-int nb_expr_express_terms(struct nb_parser *p, double v[5], int *n);
-
 #endif
 
 /* What a #while condition read, so that #end can tell a loop that cannot end: if none

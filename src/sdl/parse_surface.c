@@ -76,19 +76,9 @@ static int normal_pattern(struct nb_parser *p, const struct nb_token *t, struct 
 		n->map = NULL;
 		return NB_OK;
 	}
-	if (nb_tok_is_kw(t, "function")) {
-		struct nb_sdl_function *fn;
-		struct nb_pattern tmp;
-		if ((rc = nb_function_parse(p, t, &fn)))
-			return rc;
-		nb_function_as_pattern(fn, &tmp);
-		n->pattern.kind = tmp.kind;
-		n->pattern.u = tmp.u;
-		n->pattern.frequency = 1;
-	} else {
-		if ((rc = nb_grammar_pattern_keyword(p, t, &n->pattern, hit)) || !*hit)
-			return rc;
-	}
+	/* function { } is a pattern keyword too */
+	if ((rc = nb_grammar_pattern_keyword(p, t, &n->pattern, hit)) || !*hit)
+		return rc;
 	n->is_bump_map = 0;
 	n->map = NULL;
 	if (nb_grammar_pattern_blocks(n->pattern.kind) &&

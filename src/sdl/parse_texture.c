@@ -429,19 +429,6 @@ static int pigment_pattern(struct nb_parser *p, const struct nb_token *t, struct
 		pig->pattern.frequency = 0;
 		return NB_OK;
 	}
-	if (nb_tok_is_kw(t, "function")) {
-		struct nb_sdl_function *fn;
-		struct nb_pattern tmp;
-		if ((rc = nb_function_parse(p, t, &fn)))
-			return rc;
-		nb_function_as_pattern(fn, &tmp);
-		pig->pattern.kind = tmp.kind;
-		pig->pattern.u = tmp.u;
-		pig->pattern.frequency = 1;
-		pig->kind = NB_PIGMENT_PATTERN;
-		pig->map = NULL;
-		return NB_OK;
-	}
 	if (nb_tok_is_kw(t, "average")) {
 		pig->kind = NB_PIGMENT_PATTERN;
 		pig->pattern.kind = NB_PAT_AVERAGE;
