@@ -780,11 +780,18 @@ static void test_language(void)
 	tap_ok(ok, "three spheres, radii from the array, the middle one moved up");
 	nb_scene_free(s);
 
-	/* The include files of POV-Ray that the core and grammar can read so far. */
-	static const char *const incs[] = {"colors.inc", "consts.inc", "strings.inc", "finish.inc"};
+	/* The standard include files issue 3 names, read unmodified from POV-Ray's include
+	 * folder. stones.inc and skies.inc use colors.inc's names without including it, as in
+	 * POV-Ray, so colors.inc comes first. */
+	static const char *const incs[] = {
+		"colors.inc", "consts.inc", "strings.inc", "finish.inc", "textures.inc", "shapes.inc",
+		"shapes_old.inc", "transforms.inc", "math.inc", "functions.inc", "stones.inc",
+		"woods.inc", "metals.inc", "glass.inc", "skies.inc", "rand.inc", "arrays.inc",
+		"golds.inc"
+	};
 	for (size_t i = 0; i < sizeof incs / sizeof incs[0]; i++) {
-		char text[160], what[64];
-		snprintf(text, sizeof text, "#version 3.7; #include \"%s\"\n"
+		char text[200], what[64];
+		snprintf(text, sizeof text, "#version 3.7; #include \"colors.inc\" #include \"%s\"\n"
 			 "camera { location -5*z look_at 0 }", incs[i]);
 		snprintf(what, sizeof what, "POV-Ray's %s", incs[i]);
 		nb_scene_free(ok_scene(text, what));
