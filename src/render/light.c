@@ -367,7 +367,7 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 	}
 	/* The geometry ignores hits within NB_SMALL_TOLERANCE of the start. */
 	while (nb_trace_hit(t, &ray, depth - beyond, 1, &hit)) {
-		struct nb_rgb through = nb_texture_through(sc, hit.obj, hit.p);
+		struct nb_rgb through = nb_texture_through(sc, hit.obj, hit.p, t->quality);
 
 		struct nb_interior_ref ref = nb_interior_of(hit.obj);
 		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&

@@ -124,27 +124,27 @@ static struct nb_color color_blend(struct nb_color a, double wa, struct nb_color
 				 a.f * wa + b.f * wb, a.t * wa + b.t * wb};
 }
 
-static struct nb_color eval_at(const struct nb_pigment *pg, nb_vec3 world);
+static struct nb_color eval_at(const struct nb_pigment *pg, nb_vec3 world, int quick);
 
 /* Entry i of a colour or pigment map; pigment entries are evaluated at the parent's warped
  * point q. */
-static struct nb_color entry_color(const struct nb_map *map, int i, nb_vec3 q)
+static struct nb_color entry_color(const struct nb_map *map, int i, nb_vec3 q, int quick)
 {
 	const struct nb_map_entry *e = &map->entries[i];
 	if (map->kind == NB_MAP_PIGMENT)
-		return e->pigment ? eval_at(e->pigment, q) : (struct nb_color){0, 0, 0, 0, 0};
+		return e->pigment ? eval_at(e->pigment, q, quick) : (struct nb_color){0, 0, 0, 0, 0};
 	return e->color;
 }
 
 /* `average`: the entries weighted by their values (POV-Ray sums the weights in single
  * precision). */
-static struct nb_color average(const struct nb_map *map, nb_vec3 q)
+static struct nb_color average(const struct nb_map *map, nb_vec3 q, int quick)
 {
 	struct nb_color sum = {0, 0, 0, 0, 0};
 	float total = 0.0f;
 	for (int i = 0; i < map->n; i++) {
 		double w = map->entries[i].value;
-		sum = color_blend(sum, 1.0, entry_color(map, i, q), w);
+		sum = color_blend(sum, 1.0, entry_color(map, i, q, quick), w);
 		total += map->entries[i].value;
 	}
 	if (total == 0.0f)
@@ -152,7 +152,7 @@ static struct nb_color average(const struct nb_map *map, nb_vec3 q)
 	return color_blend(sum, 1.0 / (double)total, sum, 0.0);
 }
 
-static struct nb_color eval_pattern(const struct nb_pigment *pg, nb_vec3 world)
+static struct nb_color eval_pattern(const struct nb_pigment *pg, nb_vec3 world, int quick)
 {
 	const struct nb_pattern *pat = &pg->pattern;
 	const struct nb_map *map = pg->map ? pg->map : nb_pigment_default_map(pat->kind);
@@ -160,22 +160,26 @@ static struct nb_color eval_pattern(const struct nb_pigment *pg, nb_vec3 world)
 	if (map->n <= 0)
 		return (struct nb_color){0, 0, 0, 0, 0};
 	if (pat->kind == NB_PAT_AVERAGE)
-		return average(map, q);
+		return average(map, q, quick);
 	double v = nb_pattern_wave(pat, nb_pattern_raw(pat, q));
 	int i0, i1;
 	double w0, w1;
 	nb_map_search(map, v, &i0, &i1, &w0, &w1);
-	struct nb_color c = entry_color(map, i1, q);
+	struct nb_color c = entry_color(map, i1, q, quick);
 	if (i0 == i1)
 		return c;
-	return color_blend(entry_color(map, i0, q), w0, c, w1);
+	return color_blend(entry_color(map, i0, q, quick), w0, c, w1);
 }
 
-static struct nb_color eval_at(const struct nb_pigment *pg, nb_vec3 world)
+/* `quick`: POV-Ray's quick colours are on (+Q5 and below), so a pigment with a quick_color
+ * is that colour, map entries included. */
+static struct nb_color eval_at(const struct nb_pigment *pg, nb_vec3 world, int quick)
 {
+	if (quick && pg->has_quick_color)
+		return pg->quick_color;
 	switch (pg->kind) {
 	case NB_PIGMENT_PATTERN:
-		return eval_pattern(pg, world);
+		return eval_pattern(pg, world, quick);
 	case NB_PIGMENT_IMAGE: {
 		struct nb_color c = {1, 1, 1, 0, 1};
 		if (pg->image)
@@ -192,16 +196,23 @@ struct nb_color nb_pigment_eval(const struct nb_pigment *pg, nb_vec3 p)
 {
 	if (!pg)
 		return (struct nb_color){0, 0, 0, 0, 0};
-	return eval_at(pg, p);
+	return eval_at(pg, p, 0);
+}
+
+struct nb_color nb_pigment_eval_quality(const struct nb_pigment *pg, nb_vec3 p, int quality)
+{
+	if (!pg)
+		return (struct nb_color){0, 0, 0, 0, 0};
+	return eval_at(pg, p, quality <= NB_QUICK_COLOR_QUALITY);
 }
 
 /* ---- shadow rays ---- */
 
-static struct nb_rgb layers_through(const struct nb_texture *tex, nb_vec3 p)
+static struct nb_rgb layers_through(const struct nb_texture *tex, nb_vec3 p, int quality)
 {
 	struct nb_rgb through = nb_rgb_make(1, 1, 1);
 	for (const struct nb_texture *layer = tex; layer; layer = layer->next) {
-		struct nb_color c = nb_pigment_eval(layer->pigment, p);
+		struct nb_color c = nb_pigment_eval_quality(layer->pigment, p, quality);
 		through.r *= c.r * c.f + c.t;
 		through.g *= c.g * c.f + c.t;
 		through.b *= c.b * c.f + c.t;
@@ -210,16 +221,16 @@ static struct nb_rgb layers_through(const struct nb_texture *tex, nb_vec3 p)
 }
 
 struct nb_rgb nb_texture_through(const struct nb_scene *scene, const struct nb_object *obj,
-				 nb_vec3 p)
+				 nb_vec3 p, int quality)
 {
 	const struct nb_texture *tex = obj->texture ? obj->texture : scene->default_texture;
 	if (!tex || !tex->pattern)
-		return layers_through(tex, p);
+		return layers_through(tex, p, quality);
 	struct nb_texture_leaf leaves[NB_TEXTURE_MAX_LEAVES];
 	int n = nb_texture_leaves(tex, p, leaves, NB_TEXTURE_MAX_LEAVES);
 	struct nb_rgb sum = nb_rgb_make(0, 0, 0);
 	for (int i = 0; i < n; i++) {
-		struct nb_rgb c = layers_through(leaves[i].tex, leaves[i].p);
+		struct nb_rgb c = layers_through(leaves[i].tex, leaves[i].p, quality);
 		sum.r += leaves[i].weight * c.r;
 		sum.g += leaves[i].weight * c.g;
 		sum.b += leaves[i].weight * c.b;

@@ -20,6 +20,11 @@
 
 /* Colour (with filter and transmit) of `pg` at world point p (NULL: black). */
 struct nb_color nb_pigment_eval(const struct nb_pigment *pg, nb_vec3 p);
+/* POV-Ray uses a pigment's quick_color in its place at render quality +Q5 and below
+ * (measured: +Q6 and up ignore it). */
+#define NB_QUICK_COLOR_QUALITY 5
+/* nb_pigment_eval at render quality `quality` (+Qn): quick colours below +Q6. */
+struct nb_color nb_pigment_eval_quality(const struct nb_pigment *pg, nb_vec3 p, int quality);
 
 /* POV-Ray's blend-map search for `value` in `map` (n >= 1): the two entries around it and
  * their weights (w_prev + w_cur = 1). Below the first entry both are the first, at or above
@@ -37,7 +42,7 @@ const struct nb_map *nb_pigment_default_map(enum nb_pattern_kind kind);
  * world point p (shadow rays, POV-Ray's ComputeShadowColour): over the layers of each plain
  * texture the product of rgb*filter + transmit, patterned textures blended by weight. */
 struct nb_rgb nb_texture_through(const struct nb_scene *scene, const struct nb_object *obj,
-				 nb_vec3 p);
+				 nb_vec3 p, int quality);
 
 /* POV-Ray's checker value at a pattern-space point: 0 or 1 (1 selects the second block). */
 int nb_pigment_checker(nb_vec3 p);

@@ -277,7 +277,7 @@ static void lighted_texture(struct nb_tracer *t, const struct nb_path *path,
 		nb_vec3 n = t->quality >= 8 ? nb_texture_layer_normal(leaf, layer, raw) : raw;
 		if (n_layers == 0)
 			top = n;
-		struct nb_color pc = nb_pigment_eval(layer->pigment, leaf->p);
+		struct nb_color pc = nb_pigment_eval_quality(layer->pigment, leaf->p, t->quality);
 		struct nb_rgb pig = color_rgb(pc);
 
 		if (t->quality <= 1) {

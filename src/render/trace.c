@@ -164,7 +164,7 @@ static void sky_sphere(const struct nb_tracer *t, const struct nb_path *path, st
 	const struct nb_scene *sc = t->scene;
 	struct nb_rgb sum = nb_rgb_make(0, 0, 0), fil = nb_rgb_make(1, 1, 1);
 	for (int i = sc->n_sky - 1; i >= 0; i--) {
-		struct nb_color c = nb_pigment_eval(sc->sky[i], path->ray.d);
+		struct nb_color c = nb_pigment_eval_quality(sc->sky[i], path->ray.d, t->quality);
 		double att = 1.0 - c.f - c.t;
 		sum.r += c.r * att * fil.r;
 		sum.g += c.g * att * fil.g;
@@ -194,7 +194,7 @@ static void sky_sphere_legacy(const struct nb_tracer *t, const struct nb_path *p
 	struct nb_color fil = {1, 1, 1, 1, 1};
 	double trans = 1.0;
 	for (int i = sc->n_sky - 1; i >= 0; i--) {
-		struct nb_color c = nb_pigment_eval(sc->sky[i], path->ray.d);
+		struct nb_color c = nb_pigment_eval_quality(sc->sky[i], path->ray.d, t->quality);
 		double att = trans * (1.0 - c.f - c.t);
 		sum.r += c.r * att;
 		sum.g += c.g * att;

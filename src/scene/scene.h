@@ -80,7 +80,9 @@ struct nb_pigment {
 	const struct nb_map *map;         /* NB_PIGMENT_PATTERN; NULL = the pattern's default map
 	                                     (MEDIA.md 4.2) */
 	const struct nb_image_map *image; /* NB_PIGMENT_IMAGE */
-	float quick_color_set;            /* `quick_color` is parsed and ignored */
+	struct nb_color quick_color;      /* `quick_color`: used in place of the pigment at
+	                                     render quality +Q5 and below */
+	int has_quick_color;
 };
 
 /* A surface normal perturbation. `pattern` gives the shape: bumps, dents, ripples, waves and

@@ -485,11 +485,10 @@ static int pigment_mods(struct nb_parser *p, const struct nb_token *kw, struct n
 			continue;
 		}
 		if (nb_tok_is_kw(&t, "quick_color") || nb_tok_is_kw(&t, "quick_colour")) {
-			/* Only used by POV-Ray at render quality below 6; read and drop it. */
-			struct nb_color c;
-			if ((rc = nb_expr_color(p, &c)))
+			/* Used by the renderer at render quality +Q5 and below. */
+			if ((rc = nb_expr_color(p, &pig->quick_color)))
 				return rc;
-			pig->quick_color_set = 1;
+			pig->has_quick_color = 1;
 			continue;
 		}
 		if ((rc = pigment_map(p, &t, pig, &hit)))
