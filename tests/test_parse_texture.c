@@ -602,7 +602,8 @@ static void test_function_pigment(void)
 	const struct nb_pigment *pg = pig0(s);
 	if (pg)
 		tap_ok(pg->kind == NB_PIGMENT_PATTERN && pg->pattern.kind == NB_PAT_CALLBACK &&
-		       pg->pattern.u.callback.fn && pg->pattern.n_warps == 1 && pg->map && pg->quick_color_set,
+		       pg->pattern.u.callback.fn && pg->pattern.n_warps == 1 && pg->map && pg->has_quick_color &&
+		       pg->quick_color.r == 1 && pg->quick_color.g == 1 && pg->quick_color.b == 1,
 		       "function { } as a callback pattern with its map, warps and quick_color");
 	nb_scene_free(s);
 }
