@@ -15,3 +15,7 @@ EXTRA_DIST += tests/test_function_pov.sh
 # pattern-heavy ones by make bench at 640x480).
 EXTRA_DIST += tests/pov/pat_granite.pov tests/pov/pat_bozo_turb.pov tests/pov/pat_wood.pov \
 	tests/pov/pat_warps.pov tests/pov/pat_cells.pov
+# Phase functions (owner: phase).
+check_PROGRAMS += tests/test_phase
+TESTS += tests/test_phase
+tests_test_phase_LDADD = $(TEST_LIBS)

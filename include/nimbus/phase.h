@@ -1,0 +1,101 @@
+/* phase.h: phase functions of participating media, POV-Ray's and normalised ones.
+ *
+ * Every function here takes mu = cos of the scattering angle: mu = L.d, with L the unit vector
+ * from the scattering point *towards* the light and d the unit viewing ray direction (from the
+ * eye through the point). mu = +1 is forward scattering (the light is behind the medium as the
+ * viewer sees it); mu = -1 is back scattering (light returned towards its source). This is
+ * the cosine between the direction light travels before and after scattering, the usual
+ * convention of phase functions.
+ *
+ * Two faces of the same functions:
+ *  - nb_phase_pov: POV-Ray 3.7's value k(mu) for its scattering types 1-5, exactly as
+ *    POV-Ray computes it (../shared/povray/MEDIA.md section 2). It is not divided by 4 pi and
+ *    for types 2-4 not normalised at all: its average over the sphere is 1, 1.1533, 1.2468,
+ *    1.0658 and 1. The POV-Ray integrator multiplies sigma_s and the light by it directly.
+ *  - nb_phase_eval / _pdf / _sample: normalised phase functions p (integral of p over the
+ *    sphere of directions = 1, unit 1/steradian) for the physically based integrator.
+ *    p = k / (4 pi * average of k) for types 1-5; Lambert has no POV-Ray type (see below).
+ *
+ * Normalised forms, with x = (1 + mu) / 2:
+ *   isotropic         p = 1 / (4 pi)
+ *   Mie hazy          p = (1 + 9 x^8) / (8 pi)
+ *   Mie murky         p = 33 (1 + 50 x^32) / (332 pi)
+ *   Rayleigh          p = 3 (1 + mu^2) / (16 pi)
+ *   Henyey-Greenstein p = (1 - g^2) / (4 pi (1 + g^2 - 2 g mu)^(3/2)),  -1 < g < 1
+ *   Lambert           p = 2 (sqrt(1 - mu^2) - mu acos(mu)) / (3 pi^2)
+ * Lambert is the phase function of a large sphere whose surface is made of ideal diffuse
+ * (Lambert) facets, averaged over the sphere's orientation: with the phase angle
+ * a = pi - acos(mu), p = 8 / (3 pi) * (sin a + (pi - a) cos a) / (4 pi). It scatters mostly
+ * backwards (p = 2 / (3 pi) at mu = -1, 0 at mu = +1), as a full moon is brighter than a
+ * crescent. Its POV face is defined as 4 pi p, the same relation types 1 and 5 have.
+ *
+ * Sampling is exact for every kind (the returned mu has density 2 pi p(mu) on [-1, 1]):
+ *   isotropic: mu = 1 - 2 u;  Henyey-Greenstein: the closed-form inverse CDF;
+ *   Rayleigh: the inverse CDF, a cubic solved by Cardano's formula;
+ *   Mie hazy and murky: a two-part mixture chosen by u (uniform x, and x = v^(1/9) resp.
+ *     v^(1/33), the power part), u rescaled for the chosen part; no rejection, no table;
+ *   Lambert: the CDF in the scattering angle t, F(t) = 4 / (3 pi) (t/2 + t cos(2t)/4 -
+ *     3 sin(2t)/8), inverted by safeguarded Newton iteration to 1e-13 (at most 60 steps).
+ * Nothing allocates or keeps state: all functions are thread-safe on a shared nb_phase.
+ */
+#ifndef NIMBUS_PHASE_H
+#define NIMBUS_PHASE_H
+
+#include "nimbus/nimbus.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The numbers 1-5 are POV-Ray's `scattering { type, ... }` numbers. */
+enum nb_phase_kind {
+	NB_PHASE_ISOTROPIC = 1,
+	NB_PHASE_MIE_HAZY = 2,
+	NB_PHASE_MIE_MURKY = 3,
+	NB_PHASE_RAYLEIGH = 4,
+	NB_PHASE_HENYEY_GREENSTEIN = 5,
+	NB_PHASE_LAMBERT = 6 /* nimbus only: a diffuse sphere (see above) */
+};
+
+/* A phase function: plain data, embed or copy it freely; no release needed. */
+struct nb_phase {
+	enum nb_phase_kind kind;
+	double g; /* eccentricity of Henyey-Greenstein; 0 for the other kinds */
+};
+
+/* Sets *ph to kind (1-6) with eccentricity g. g must satisfy -1 < g < 1 for
+ * Henyey-Greenstein and is ignored (stored as 0) for the other kinds: rejecting
+ * `eccentricity` on other types, as POV-Ray does, is the parser's job since only it knows
+ * the scene location. Returns NB_OK, or NB_ERR_INVALID (err filled, *ph set to isotropic)
+ * for an unknown kind or g out of range. err may be NULL. */
+int nb_phase_init(struct nb_phase *ph, int kind, double g, struct nb_error *err);
+
+/* POV-Ray's phase value k(mu), mu clamped to [-1, 1]. */
+double nb_phase_pov(const struct nb_phase *ph, double mu);
+
+/* The average of nb_phase_pov over the sphere of directions (exact closed forms): POV-Ray's
+ * k(mu) = 4 pi * average * p(mu). */
+double nb_phase_pov_average(const struct nb_phase *ph);
+
+/* Normalised p(mu) in 1/steradian, mu clamped to [-1, 1]. */
+double nb_phase_eval(const struct nb_phase *ph, double mu);
+
+/* The density, per steradian, of the directions nb_phase_sample returns: equal to
+ * nb_phase_eval for every kind, since every kind is sampled exactly. */
+double nb_phase_pdf(const struct nb_phase *ph, double mu);
+
+/* Draws mu with density 2 pi p(mu) on [-1, 1] from one uniform number u in [0, 1). */
+double nb_phase_sample_mu(const struct nb_phase *ph, double u);
+
+/* Draws a unit direction dir from two uniform numbers u1, u2 in [0, 1) such that
+ * mu = dir . axis has density 2 pi p(mu) and the azimuth about axis is uniform (u2).
+ * axis must be unit length: pass the direction the light travelled before scattering (-L)
+ * and dir is the direction it travels after. Returns the pdf of dir (= nb_phase_eval). */
+double nb_phase_sample(const struct nb_phase *ph, const double axis[3], double u1, double u2,
+		       double dir[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
