@@ -57,6 +57,16 @@ include tests/sdl_grammar.mk
 include bench/local.mk
 include src/volume/local.mk
 include tests/volume.mk
+include src/volume/density.mk
+include src/volume/material.mk
+include src/render/media.mk
+include src/sdl/media.mk
+include tests/density.mk
+include tests/material.mk
+include tests/media.mk
+include tests/parse_media.mk
+include tests/media_pov.mk
+include tests/scenes.mk
 
 # Test and benchmark output (renders, logs, the PSNR table) lives under these folders.
 clean-local:

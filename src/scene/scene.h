@@ -12,6 +12,7 @@
 #include "math/transform.h"
 #include "math/vec.h"
 #include "nimbus/image.h"
+#include "nimbus/material.h"
 #include "nimbus/scene.h"
 #include "volume/pattern.h"
 
@@ -137,6 +138,10 @@ struct nb_interior {
 	double fade_distance;    /* 0 = no fading */
 	double fade_power;
 	struct nb_rgb fade_color;
+	/* `media {}` blocks, in the order written (MEDIA.md 1.3: all active at once). Their
+	 * densities already carry the object's transforms that followed the interior. */
+	struct nb_medium **media;
+	int n_media;
 };
 
 /* ---- objects ---- */
@@ -265,6 +270,21 @@ struct nb_camera {
 struct nb_isect_stack;
 struct nb_bvh;
 
+/* `fog {}` (POV-Ray 3.7's Fog_Struct): type 1 constant, 2 ground fog. Several fogs are
+ * applied in the order written. */
+struct nb_fog {
+	int type;                 /* 1 (default) or 2 */
+	double distance;          /* the distance at which 1 - 1/e of the colour is reached */
+	struct nb_color color;    /* with filter and transmit */
+	nb_vec3 up;               /* ground fog's up, default <0,1,0>, normalised */
+	double offset, alt;       /* fog_offset, fog_alt (ground fog) */
+	int has_turb;
+	nb_vec3 turb;             /* turbulence <v> */
+	struct nb_turbulence turb_params; /* octaves, omega, lambda */
+	double turb_depth;        /* default 0.5 */
+	const struct nb_transform *trans; /* fog transforms (rotate/scale/...), NULL = none */
+};
+
 struct nb_global_settings {
 	double assumed_gamma;   /* valid when have_assumed_gamma */
 	int have_assumed_gamma;
@@ -296,6 +316,19 @@ struct nb_scene {
 	int n_sky;
 	struct nb_global_settings global;
 	struct nb_texture *default_texture; /* POV-Ray's default: black pigment, default finish */
+	/* Atmospheric media (scene-level `media {}`, MEDIA.md 1.11) in the order written, and
+	 * fogs. The pool owns every density and transfer of the scene's media; the scene frees
+	 * it (and releases each medium's programs) in nb_scene_free. */
+	struct nb_medium **media;
+	int n_media;
+	struct nb_fog *fogs;
+	int n_fogs;
+	struct nb_density_pool *density_pool;
+	/* Every medium the parser made for this scene (atmospheric, in interiors, declared):
+	 * nb_scene_prepare runs nb_medium_prepare on each, nb_scene_free releases them. The
+	 * structs live in the scene arena. */
+	struct nb_medium **all_media;
+	int n_all_media;
 	struct nb_bvh *bvh;         /* built by nb_scene_prepare; owned by the scene */
 };
 

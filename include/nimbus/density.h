@@ -1,0 +1,215 @@
+/* density.h: density functions, the first building block of participating media.
+ *
+ * A density function gives a scalar at every point of its own space (world units; the
+ * caller applies any placement first). Every kind answers the same three questions through
+ * a small ops table, so users and embedders can add their own kinds:
+ *   eval    the value at one point;
+ *   eval_n  the values at n points given as structure of arrays (x[], y[], z[]); out[i]
+ *           must equal eval at point i bit for bit, whatever n is;
+ *   bounds  a conservative interval [lo, hi] that holds every value over an axis-aligned
+ *           box (interval arithmetic): lo <= eval(p) <= hi for every p in the box. Infinite
+ *           ends are allowed when nothing better is known. Used for empty-space skipping
+ *           and local majorants.
+ * The optional map_point gives the point a density's nested map entries are evaluated at
+ * (POV-Ray evaluates the entries of a density_map at the point after the parent pattern's
+ * warps, MEDIA.md 4.2); NULL means the point itself.
+ *
+ * Built-in kinds, all allocated from a struct nb_density_pool that owns them (one free
+ * releases every node and the data it holds):
+ *   constant        a fixed value;
+ *   emitters        spherical, ellipsoidal, cylindrical (line segment) and point-set sources
+ *                   with a smooth falloff (see nb_density_emitter below);
+ *   grid            a volume data set (df3 files; nb_grid, below) with POV-Ray's
+ *                   interpolation 0, 1, 2 and nimbus's load-time filters;
+ *   arithmetic      add, subtract, multiply, divide, min, max, pow over two children, clamp
+ *                   and abs over one: a tree of any depth;
+ *   embedded kinds  the renderer adds POV-Ray patterns (with their warps, frequency and wave
+ *                   type) and compiled user `function {}` expressions through the same ops.
+ *
+ * Evaluating a tree node by node costs one indirect call per node and point. Hot loops
+ * compile the tree once (nb_density_program_new) into a flat program: arithmetic nodes
+ * become register instructions, each leaf one eval_n call per batch, and evaluation over a
+ * batch allocates nothing.
+ *
+ * Thread safety: building a tree is single-threaded; once built, trees and programs are
+ * read-only and every eval/eval_n/bounds call may run on many threads at once.
+ */
+#ifndef NIMBUS_DENSITY_H
+#define NIMBUS_DENSITY_H
+
+#include <stddef.h>
+
+#include "nimbus/nimbus.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+struct nb_density;
+
+struct nb_density_ops {
+	double (*eval)(const struct nb_density *d, double x, double y, double z);
+	void (*eval_n)(const struct nb_density *d, size_t n, const double *x, const double *y,
+		       const double *z, double *out);
+	void (*bounds)(const struct nb_density *d, const double lo[3], const double hi[3],
+		       double *vmin, double *vmax);
+	void (*map_point)(const struct nb_density *d, double x, double y, double z, double q[3]);
+};
+
+/* Arithmetic node kinds (NB_DENSITY_CONSTANT .. NB_DENSITY_ABS are built in; a leaf made by
+ * nb_density_custom has kind NB_DENSITY_CUSTOM). Division by zero gives 0 (a density has
+ * no use for infinities); pow(a, b) is C's pow, 0 where that is not a number. */
+enum nb_density_kind {
+	NB_DENSITY_CUSTOM,
+	NB_DENSITY_CONSTANT,
+	NB_DENSITY_EMITTER,
+	NB_DENSITY_GRID,
+	NB_DENSITY_ADD,
+	NB_DENSITY_SUBTRACT,
+	NB_DENSITY_MULTIPLY,
+	NB_DENSITY_DIVIDE,
+	NB_DENSITY_MIN,
+	NB_DENSITY_MAX,
+	NB_DENSITY_POW,
+	NB_DENSITY_CLAMP, /* clamp(a, lo, hi) */
+	NB_DENSITY_ABS
+};
+
+/* A node. Treat it as opaque except for ops, which any kind must set. Built-in kinds
+ * answer through the same ops as custom ones. */
+struct nb_density {
+	const struct nb_density_ops *ops;
+	enum nb_density_kind kind;
+	const struct nb_density *a, *b; /* children of arithmetic nodes (b NULL for unary) */
+	double p0, p1;                  /* constant value; clamp's lo and hi */
+	const void *data;               /* the kind's own data (custom: the caller's) */
+};
+
+/* ---- ownership ---- */
+
+struct nb_density_pool;
+
+/* A pool owns every node made from it and the data those nodes hold (emitter lists, grids).
+ * nb_density_pool_free releases them all; trees must not be used afterwards. */
+struct nb_density_pool *nb_density_pool_new(void);
+void nb_density_pool_free(struct nb_density_pool *pool);
+
+/* Constructors return NULL only when out of memory (or, where noted, on bad arguments with
+ * err filled). Children passed in must come from the same pool or outlive it. */
+struct nb_density *nb_density_constant(struct nb_density_pool *pool, double value);
+/* Binary: ADD, SUBTRACT, MULTIPLY, DIVIDE, MIN, MAX, POW. */
+struct nb_density *nb_density_binary(struct nb_density_pool *pool, enum nb_density_kind kind,
+				     const struct nb_density *a, const struct nb_density *b);
+struct nb_density *nb_density_clamp(struct nb_density_pool *pool, const struct nb_density *a,
+				    double lo, double hi);
+struct nb_density *nb_density_abs(struct nb_density_pool *pool, const struct nb_density *a);
+/* A leaf of the caller's own kind: `ops` (eval, eval_n and bounds required; the pointer
+ * and `data` must outlive the pool). */
+struct nb_density *nb_density_custom(struct nb_density_pool *pool,
+				     const struct nb_density_ops *ops, const void *data);
+
+/* ---- evaluation ---- */
+
+/* Through the node's ops. eval_n: out must not alias x, y, z. bounds over the box lo..hi. */
+double nb_density_eval(const struct nb_density *d, double x, double y, double z);
+void nb_density_eval_n(const struct nb_density *d, size_t n, const double *x, const double *y,
+		       const double *z, double *out);
+void nb_density_bounds(const struct nb_density *d, const double lo[3], const double hi[3],
+		       double *vmin, double *vmax);
+/* The point nested map entries see (map_point, or p itself when the node has none). */
+void nb_density_map_point(const struct nb_density *d, double x, double y, double z,
+			  double q[3]);
+
+/* ---- emitters ---- */
+
+/* A density emitter: a source whose density is strength * falloff(r), with r the normalised
+ * distance of the point from the source (r = 0 at its centre or axis, r = 1 on its surface):
+ *   falloff(r) = (1 - r^2)^2 for r < 1 and 0 beyond (smooth: value and slope vanish at r = 1).
+ * Sources of one emitter node add up. Shapes:
+ *   SPHERE     centre c, radius R:              r = |p - c| / R
+ *   ELLIPSOID  centre c, radii (Rx, Ry, Rz):    r = |((p - c) / radii)|  (per axis)
+ *   CYLINDER   segment a..b, radius R:          r = distance to the segment / R (rounded ends)
+ * A point set is a list of spheres sharing one radius and strength. The formula is
+ * written so a POV-Ray `function {}` can reproduce it exactly. */
+enum nb_emitter_shape { NB_EMITTER_SPHERE, NB_EMITTER_ELLIPSOID, NB_EMITTER_CYLINDER };
+
+struct nb_emitter {
+	enum nb_emitter_shape shape;
+	double center[3];   /* sphere and ellipsoid; cylinder: end a */
+	double end[3];      /* cylinder: end b */
+	double radius[3];   /* sphere and cylinder use radius[0]; ellipsoid all three (> 0) */
+	double strength;    /* default 1 */
+};
+
+/* An emitter node summing n sources (copied). Fails (NULL, err filled, NB_ERR_INVALID) on a
+ * radius <= 0 or n < 1. */
+struct nb_density *nb_density_emitters(struct nb_density_pool *pool, const struct nb_emitter *src,
+				       int n, struct nb_error *err);
+/* n spheres of one radius and strength at the given points (xyz triples). */
+struct nb_density *nb_density_point_set(struct nb_density_pool *pool, const double *xyz, int n,
+					double radius, double strength, struct nb_error *err);
+
+/* ---- volume data (grids) ---- */
+
+/* A volume data set held once, in the precision of its file (8, 16 or 32 bits per voxel),
+ * x fastest, then y, then z. Values are raw / (2^bits - 1), so in [0, 1]. */
+struct nb_grid;
+
+/* Reads a POV-Ray df3 file (MEDIA.md 4.6): a 6-byte header of three big-endian unsigned
+ * 16-bit sizes, then big-endian voxels whose size (1, 2 or 4 bytes) follows from the file
+ * length. Errors (NB_ERR_IO, NB_ERR_FORMAT with the file name and what is wrong: a length
+ * that matches no voxel size, a zero size) fill err. The grid belongs to the pool. */
+int nb_grid_read_df3(struct nb_density_pool *pool, const char *path, struct nb_grid **out,
+		     struct nb_error *err);
+/* A grid from memory (copied), bits 8, 16 or 32. */
+int nb_grid_from_data(struct nb_density_pool *pool, int nx, int ny, int nz, int bits,
+		      const void *voxels, struct nb_grid **out, struct nb_error *err);
+void nb_grid_size(const struct nb_grid *g, int *nx, int *ny, int *nz, int *bits);
+/* Voxel (i, j, k) in [0,1], indices taken cyclically. */
+double nb_grid_voxel(const struct nb_grid *g, int i, int j, int k);
+
+/* Filters applied once on load (nimbus extension): a new grid of the same size and
+ * precision, each voxel replaced by
+ *   MEAN      the mean of the (2w+1)^3 neighbourhood, w = width (>= 1);
+ *   GAUSSIAN  the separable Gaussian of standard deviation sigma voxels, truncated at
+ *             3 sigma;
+ *   LAPLACE   v - sigma * (discrete Laplacian: sum of the 6 neighbours - 6 v), a sharpen
+ *             for sigma > 0;
+ * neighbours clamped to the grid's edge, results clamped to [0, 1] and rounded to the
+ * grid's precision. */
+enum nb_grid_filter { NB_GRID_MEAN, NB_GRID_GAUSSIAN, NB_GRID_LAPLACE };
+int nb_grid_filter(struct nb_density_pool *pool, const struct nb_grid *in,
+		   enum nb_grid_filter kind, double param, struct nb_grid **out,
+		   struct nb_error *err);
+
+/* A density over the unit cube [0,1)^3 from a grid, POV-Ray's `density_file df3 ...
+ * interpolate n` exactly (MEDIA.md 4.6): n % 10 = 0 nearest voxel, 1 trilinear with
+ * samples at cell corners and cyclic neighbours, other values tricubic Catmull-Rom in
+ * single precision, clamped to >= 0; 0 outside [0,1)^3. */
+struct nb_density *nb_density_grid(struct nb_density_pool *pool, const struct nb_grid *g,
+				   int interpolate);
+
+/* ---- compiled programs ---- */
+
+/* The most points one program call evaluates at once: eval_n over more splits into
+ * batches of this size. */
+#define NB_DENSITY_BATCH 64
+
+struct nb_density_program;
+
+/* Compiles the tree under root into a flat program (the tree must outlive it). Fails with
+ * NB_ERR_INVALID (err filled) when the tree is deeper than 256 levels or has a cycle. */
+int nb_density_program_new(const struct nb_density *root, struct nb_density_program **out,
+			   struct nb_error *err);
+void nb_density_program_free(struct nb_density_program *prog);
+/* Same values as nb_density_eval_n on the root, bit for bit; no allocation; thread-safe. */
+void nb_density_program_eval_n(const struct nb_density_program *prog, size_t n,
+			       const double *x, const double *y, const double *z, double *out);
+double nb_density_program_eval(const struct nb_density_program *prog, double x, double y,
+			       double z);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

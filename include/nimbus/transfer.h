@@ -1,0 +1,94 @@
+/* transfer.h: transfer functions, the second building block of participating media.
+ *
+ * A transfer function turns a density value v into renderable values: here an RGB triple
+ * (linear, unitless: it multiplies a medium's absorption, emission and scattering). Kinds:
+ *   CONSTANT  one colour whatever v is (POV-Ray's `density { rgb c }`);
+ *   COLOR_MAP entries (value, colour) sorted by value: below the first entry the first colour,
+ *             at or above the last the last, in between the two neighbours blended linearly
+ *             by v (POV-Ray's color_map/density_map, MEDIA.md 4.1 step 5; entry values are
+ *             32-bit floats, as in POV-Ray). A "list" map selects entry clamp(floor(v), 0,
+ *             n-1) without blending (POV-Ray's block patterns: checker, brick, hexagon);
+ *   MAPPED    the same search, but each entry is a nested (density, transfer) pair: the two
+ *             entries around v are evaluated at the point and blended (density_map with
+ *             nested density {} blocks);
+ *   GENERAL   a weighted sum of (density, transfer) pairs, weights normalised by their sum
+ *             (POV-Ray's `average`): v is not used.
+ * Kinds compose to any depth. POV-Ray's default maps are built by nb_transfer_pov_default.
+ *
+ * A (density, transfer) pair is an RGB density: struct nb_density_rgb, POV-Ray's `density {}`
+ * block. Its value at p is transfer(density(p)) where nested entries are evaluated at
+ * nb_density_map_point(density, p).
+ *
+ * Ownership: transfer functions are allocated from the density pool (density.h) and freed
+ * with it. Once built they are read-only; evaluation is thread-safe and allocates nothing.
+ * Colours are single-precision floats, as POV-Ray's are.
+ */
+#ifndef NIMBUS_TRANSFER_H
+#define NIMBUS_TRANSFER_H
+
+#include <stddef.h>
+
+#include "nimbus/density.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum nb_transfer_kind { NB_TRANSFER_CONSTANT, NB_TRANSFER_COLOR_MAP, NB_TRANSFER_MAPPED, NB_TRANSFER_GENERAL };
+
+struct nb_transfer;
+
+struct nb_density_rgb {
+	const struct nb_density *density; /* NULL = the constant 0 */
+	const struct nb_transfer *transfer;
+};
+
+struct nb_transfer_entry {
+	float value;                /* COLOR_MAP and MAPPED: the entry's density value;
+	                               GENERAL: its weight */
+	float rgb[3];               /* COLOR_MAP */
+	struct nb_density_rgb pair; /* MAPPED and GENERAL */
+};
+
+struct nb_transfer {
+	enum nb_transfer_kind kind;
+	float rgb[3];               /* CONSTANT */
+	const struct nb_transfer_entry *entries;
+	int n;
+	int is_list;                /* COLOR_MAP and MAPPED: block selection, no blending */
+};
+
+/* Constructors (entries copied; n >= 1). They fail with NB_ERR_INVALID (err filled, NULL
+ * returned) on entries out of order for COLOR_MAP and MAPPED (a later value below an earlier
+ * one; equal values are allowed and make a step) or a GENERAL total weight of 0. */
+struct nb_transfer *nb_transfer_constant(struct nb_density_pool *pool, const float rgb[3]);
+struct nb_transfer *nb_transfer_new(struct nb_density_pool *pool, enum nb_transfer_kind kind,
+				    const struct nb_transfer_entry *entries, int n, int is_list,
+				    struct nb_error *err);
+
+/* POV-Ray's default density map for a pattern without one (MEDIA.md 4.2), by POV-Ray's
+ * pattern name ("bozo", "granite", "wood", "checker", ...): a grey ramp for most, the
+ * coloured maps for bozo (and spotted), wood, marble, agate, radial and mandel, block colours
+ * for checker, brick and hexagon. Unknown names get the grey ramp. Never NULL unless out
+ * of memory. */
+const struct nb_transfer *nb_transfer_pov_default(struct nb_density_pool *pool, const char *pattern);
+
+/* The transfer at density value v and point (x, y, z) (used by MAPPED and GENERAL entries,
+ * which evaluate their nested pairs there). */
+void nb_transfer_eval(const struct nb_transfer *tf, double v, double x, double y, double z,
+		      float rgb[3]);
+/* The same over n points: rgb[3*i .. 3*i+2] for point i, bit for bit nb_transfer_eval. */
+void nb_transfer_eval_n(const struct nb_transfer *tf, size_t n, const double *v,
+			const double *x, const double *y, const double *z, float *rgb);
+
+/* An RGB density at one point and over n points (structure of arrays in, rgb triples out). */
+void nb_density_rgb_eval(const struct nb_density_rgb *d, double x, double y, double z,
+			 float rgb[3]);
+void nb_density_rgb_eval_n(const struct nb_density_rgb *d, size_t n, const double *x,
+			   const double *y, const double *z, float *rgb);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,1 @@
+# POV-Ray's media integrator (owner: integrator).

@@ -1,0 +1,1 @@
+# media {}, density {}, interior media, nimbus density extensions (owner: parse).

@@ -1,0 +1,2 @@
+# Density functions: interface, arithmetic, emitters, grids (owner: density).
+nimbusinclude_HEADERS += include/nimbus/density.h
