@@ -60,6 +60,15 @@ struct nb_scene *nb_scene_new(void)
 
 int nb_scene_prepare(struct nb_scene *scene, struct nb_error *err)
 {
+	/* Media first: their checks report bad settings before any work on geometry, and
+	 * their densities are compiled once here for the whole render. */
+	for (int i = 0; i < scene->n_all_media; i++) {
+		if (!scene->all_media[i])
+			continue;
+		int status = nb_medium_prepare(scene->all_media[i], err);
+		if (status != NB_OK)
+			return status;
+	}
 	for (int i = 0; i < scene->n_objects; i++)
 		nb_object_update_bbox(scene->objects[i]);
 	nb_bvh_free(scene->bvh);
@@ -79,6 +88,12 @@ void nb_scene_free(struct nb_scene *scene)
 	if (!scene)
 		return;
 	nb_bvh_free(scene->bvh);
+	/* The media structs live in the arena and their densities in the pool: release the
+	 * programs, then the pool, then the arena. */
+	for (int i = 0; i < scene->n_all_media; i++)
+		if (scene->all_media[i])
+			nb_medium_release(scene->all_media[i]);
+	nb_density_pool_free(scene->density_pool);
 	nb_arena_release(&scene->arena);
 	free(scene);
 }

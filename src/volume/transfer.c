@@ -1,0 +1,401 @@
+/* transfer.c: transfer functions (nimbus/transfer.h): constant colours, colour maps, maps of
+ * nested RGB densities, weighted sums, and POV-Ray's default maps.
+ *
+ * A density and a pigment with the same pattern and map must give the same colour, so the
+ * map search and the blend follow src/render/pigment.c operation for operation: the search
+ * is nb_map_search's (values compared as doubles against the 32-bit entry values, equal
+ * neighbours make a step, lists select clamp(floor(v))), the blend is computed in double
+ * from the float entries and rounded to float once, and `average` sums its weights in
+ * single precision as POV-Ray does.
+ */
+#include "volume/transfer_int.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "render/pigment.h"
+#include "volume/density_int.h"
+
+/* Points nested pairs are evaluated at per batch; the density module's batch size keeps
+ * the stack buffers small. */
+#define BATCH NB_DENSITY_BATCH
+
+/* The grey ramp, POV-Ray's default map for most patterns, used for a pair without a
+ * transfer. */
+static const struct nb_transfer_entry grey_entries[2] = {
+	{.value = 0.0f, .rgb = {0, 0, 0}}, {.value = 1.0f, .rgb = {1, 1, 1}}
+};
+static const struct nb_transfer grey_ramp = {
+	.kind = NB_TRANSFER_COLOR_MAP, .entries = grey_entries, .n = 2, .is_list = 0
+};
+
+/* ---- construction ---- */
+
+struct nb_transfer *nb_transfer_constant(struct nb_density_pool *pool, const float rgb[3])
+{
+	if (!pool)
+		return NULL;
+	struct nb_transfer *tf = nb_density_pool_alloc(pool, sizeof *tf);
+	if (!tf)
+		return NULL;
+	tf->kind = NB_TRANSFER_CONSTANT;
+	memcpy(tf->rgb, rgb, sizeof tf->rgb);
+	tf->entries = NULL;
+	tf->n = 0;
+	tf->is_list = 0;
+	return tf;
+}
+
+static int check_entries(enum nb_transfer_kind kind, const struct nb_transfer_entry *entries,
+			 int n, struct nb_error *err)
+{
+	if (kind == NB_TRANSFER_COLOR_MAP || kind == NB_TRANSFER_MAPPED) {
+		for (int i = 1; i < n; i++)
+			if (entries[i].value < entries[i - 1].value)
+				return nb_error_set(err, NB_ERR_INVALID,
+						    "density_map entries out of order: %g after %g",
+						    (double)entries[i].value,
+						    (double)entries[i - 1].value);
+	}
+	if (kind == NB_TRANSFER_GENERAL) {
+		float total = 0.0f;
+		for (int i = 0; i < n; i++)
+			total += entries[i].value;
+		if (total == 0.0f)
+			return nb_error_set(err, NB_ERR_INVALID,
+					    "average: the weights of its %d entries sum to 0", n);
+	}
+	return NB_OK;
+}
+
+struct nb_transfer *nb_transfer_new(struct nb_density_pool *pool, enum nb_transfer_kind kind,
+				    const struct nb_transfer_entry *entries, int n, int is_list,
+				    struct nb_error *err)
+{
+	if (!pool || !entries || n < 1) {
+		nb_error_set(err, NB_ERR_INVALID, "a transfer function needs a pool and at least "
+			     "one entry (got %d)", n);
+		return NULL;
+	}
+	if (kind == NB_TRANSFER_CONSTANT) {
+		struct nb_transfer *tf = nb_transfer_constant(pool, entries[0].rgb);
+		if (!tf)
+			nb_error_set(err, NB_ERR_NOMEM, "out of memory for a transfer function");
+		return tf;
+	}
+	if (kind != NB_TRANSFER_COLOR_MAP && kind != NB_TRANSFER_MAPPED &&
+	    kind != NB_TRANSFER_GENERAL) {
+		nb_error_set(err, NB_ERR_INVALID, "unknown transfer function kind %d", (int)kind);
+		return NULL;
+	}
+	if (check_entries(kind, entries, n, err) != NB_OK)
+		return NULL;
+	struct nb_transfer *tf = nb_density_pool_alloc(pool, sizeof *tf);
+	struct nb_transfer_entry *copy = nb_density_pool_alloc(pool, (size_t)n * sizeof *copy);
+	if (!tf || !copy) {
+		nb_error_set(err, NB_ERR_NOMEM, "out of memory for a transfer function of %d "
+			     "entries", n);
+		return NULL;
+	}
+	memcpy(copy, entries, (size_t)n * sizeof *copy);
+	tf->kind = kind;
+	tf->rgb[0] = tf->rgb[1] = tf->rgb[2] = 0.0f;
+	tf->entries = copy;
+	tf->n = n;
+	tf->is_list = kind == NB_TRANSFER_GENERAL ? 0 : is_list != 0;
+	return tf;
+}
+
+/* ---- POV-Ray's default maps ---- */
+
+static const struct {
+	const char *name;
+	enum nb_pattern_kind kind;
+} pattern_names[] = {
+	{"agate", NB_PAT_AGATE},       {"bozo", NB_PAT_BOZO},
+	{"boxed", NB_PAT_BOXED},       {"brick", NB_PAT_BRICK},
+	{"bumps", NB_PAT_BUMPS},       {"cells", NB_PAT_CELLS},
+	{"checker", NB_PAT_CHECKER},   {"crackle", NB_PAT_CRACKLE},
+	{"cylindrical", NB_PAT_CYLINDRICAL}, {"dents", NB_PAT_DENTS},
+	{"gradient", NB_PAT_GRADIENT}, {"granite", NB_PAT_GRANITE},
+	{"hexagon", NB_PAT_HEXAGON},   {"julia", NB_PAT_JULIA},
+	{"leopard", NB_PAT_LEOPARD},   {"mandel", NB_PAT_MANDEL},
+	{"marble", NB_PAT_MARBLE},     {"onion", NB_PAT_ONION},
+	{"planar", NB_PAT_PLANAR},     {"quilted", NB_PAT_QUILTED},
+	{"radial", NB_PAT_RADIAL},     {"ripples", NB_PAT_RIPPLES},
+	{"spherical", NB_PAT_SPHERICAL}, {"spiral1", NB_PAT_SPIRAL1},
+	{"spiral2", NB_PAT_SPIRAL2},   {"spotted", NB_PAT_SPOTTED},
+	{"waves", NB_PAT_WAVES},       {"wood", NB_PAT_WOOD},
+	{"wrinkles", NB_PAT_WRINKLES},
+};
+
+/* Entry values and colours are copied as floats: the pigment tables hold float literals,
+ * so nothing is rounded. */
+static struct nb_transfer *from_map(struct nb_density_pool *pool, const struct nb_map *map,
+				    struct nb_error *err)
+{
+	if (!pool || !map || map->kind != NB_MAP_COLOR || map->n < 1 || !map->entries) {
+		nb_error_set(err, NB_ERR_INVALID, "density_map: a colour map with entries is "
+			     "needed here");
+		return NULL;
+	}
+	struct nb_transfer_entry stack[16];
+	struct nb_transfer_entry *e = stack;
+	if (map->n > (int)(sizeof stack / sizeof stack[0])) {
+		/* Scratch from the pool: maps this long are rare and the pool is freed with
+		 * the scene anyway. */
+		e = nb_density_pool_alloc(pool, (size_t)map->n * sizeof *e);
+		if (!e) {
+			nb_error_set(err, NB_ERR_NOMEM, "out of memory for a density_map");
+			return NULL;
+		}
+	}
+	for (int i = 0; i < map->n; i++) {
+		const struct nb_map_entry *m = &map->entries[i];
+		e[i] = (struct nb_transfer_entry){
+			.value = m->value,
+			.rgb = {(float)m->color.r, (float)m->color.g, (float)m->color.b},
+		};
+	}
+	return nb_transfer_new(pool, NB_TRANSFER_COLOR_MAP, e, map->n, map->is_list, err);
+}
+
+const struct nb_transfer *nb_transfer_from_map(struct nb_density_pool *pool,
+					       const struct nb_map *map, struct nb_error *err)
+{
+	return from_map(pool, map, err);
+}
+
+const struct nb_transfer *nb_transfer_pov_default_kind(struct nb_density_pool *pool,
+							enum nb_pattern_kind kind)
+{
+	return from_map(pool, nb_pigment_default_map(kind), NULL);
+}
+
+const struct nb_transfer *nb_transfer_pov_default(struct nb_density_pool *pool, const char *pattern)
+{
+	enum nb_pattern_kind kind = NB_PAT_NONE; /* unknown names: the grey ramp */
+	for (size_t i = 0; pattern && i < sizeof pattern_names / sizeof pattern_names[0]; i++)
+		if (strcmp(pattern, pattern_names[i].name) == 0)
+			kind = pattern_names[i].kind;
+	return nb_transfer_pov_default_kind(pool, kind);
+}
+
+/* ---- evaluation ---- */
+
+/* nb_map_search over transfer entries, step for step. */
+static void search(const struct nb_transfer *tf, double v, int *prev, int *cur, double *w_prev,
+		   double *w_cur)
+{
+	const int last = tf->n - 1;
+	*w_prev = 0.0;
+	*w_cur = 1.0;
+	if (tf->is_list) {
+		double k = floor(v);
+		/* NaN selects the first block (the pigment code's cast would be undefined). */
+		int i = !(k > 0.0) ? 0 : k >= (double)last ? last : (int)k;
+		*prev = *cur = i;
+		return;
+	}
+	if (v >= (double)tf->entries[last].value) {
+		*prev = *cur = last;
+		return;
+	}
+	int i = 0;
+	while (v > (double)tf->entries[i].value)
+		i++;
+	*cur = i;
+	*prev = i > 0 ? i - 1 : 0;
+	if (*prev != *cur) {
+		double a = tf->entries[*prev].value, b = tf->entries[*cur].value;
+		*w_cur = (v - a) / (b - a);
+		*w_prev = 1.0 - *w_cur;
+	}
+}
+
+/* The pigment code's color_blend: a * wa + b * wb in double, then one rounding. */
+static void blend(const float a[3], double wa, const float b[3], double wb, float out[3])
+{
+	for (int k = 0; k < 3; k++)
+		out[k] = (float)((double)a[k] * wa + (double)b[k] * wb);
+}
+
+static void eval_color_map(const struct nb_transfer *tf, double v, float rgb[3])
+{
+	int i0, i1;
+	double w0, w1;
+	search(tf, v, &i0, &i1, &w0, &w1);
+	if (i0 == i1)
+		memcpy(rgb, tf->entries[i1].rgb, 3 * sizeof *rgb);
+	else
+		blend(tf->entries[i0].rgb, w0, tf->entries[i1].rgb, w1, rgb);
+}
+
+static void eval_mapped(const struct nb_transfer *tf, double v, double x, double y, double z,
+			float rgb[3])
+{
+	int i0, i1;
+	double w0, w1;
+	search(tf, v, &i0, &i1, &w0, &w1);
+	float c1[3];
+	nb_density_rgb_eval(&tf->entries[i1].pair, x, y, z, c1);
+	if (i0 == i1) {
+		memcpy(rgb, c1, sizeof c1);
+		return;
+	}
+	float c0[3];
+	nb_density_rgb_eval(&tf->entries[i0].pair, x, y, z, c0);
+	blend(c0, w0, c1, w1, rgb);
+}
+
+/* The pigment code's `average`: colours weighted and summed in double, the weights summed
+ * in single precision, one scale by 1/total at the end. */
+static float general_total(const struct nb_transfer *tf)
+{
+	float total = 0.0f;
+	for (int i = 0; i < tf->n; i++)
+		total += tf->entries[i].value;
+	return total;
+}
+
+static void general_finish(const double sum[3], float total, float rgb[3])
+{
+	double s = 1.0 / (double)total;
+	for (int k = 0; k < 3; k++)
+		rgb[k] = (float)(sum[k] * s + sum[k] * 0.0);
+}
+
+static void eval_general(const struct nb_transfer *tf, double x, double y, double z,
+			 float rgb[3])
+{
+	double sum[3] = {0, 0, 0};
+	for (int i = 0; i < tf->n; i++) {
+		float c[3];
+		double w = tf->entries[i].value;
+		nb_density_rgb_eval(&tf->entries[i].pair, x, y, z, c);
+		for (int k = 0; k < 3; k++)
+			sum[k] = sum[k] * 1.0 + (double)c[k] * w;
+	}
+	general_finish(sum, general_total(tf), rgb);
+}
+
+void nb_transfer_eval(const struct nb_transfer *tf, double v, double x, double y, double z,
+		      float rgb[3])
+{
+	if (!tf)
+		tf = &grey_ramp;
+	switch (tf->kind) {
+	case NB_TRANSFER_CONSTANT:
+		memcpy(rgb, tf->rgb, 3 * sizeof *rgb);
+		return;
+	case NB_TRANSFER_COLOR_MAP:
+		eval_color_map(tf, v, rgb);
+		return;
+	case NB_TRANSFER_MAPPED:
+		eval_mapped(tf, v, x, y, z, rgb);
+		return;
+	case NB_TRANSFER_GENERAL:
+		eval_general(tf, x, y, z, rgb);
+		return;
+	}
+	rgb[0] = rgb[1] = rgb[2] = 0.0f;
+}
+
+/* GENERAL over a batch: each pair over the whole batch, accumulated per point in the
+ * scalar path's order. */
+static void general_n(const struct nb_transfer *tf, size_t n, const double *x, const double *y,
+		      const double *z, float *rgb)
+{
+	const float total = general_total(tf);
+	for (size_t off = 0; off < n; off += BATCH) {
+		size_t m = n - off < BATCH ? n - off : BATCH;
+		double sum[3 * BATCH] = {0};
+		float c[3 * BATCH];
+		for (int i = 0; i < tf->n; i++) {
+			double w = tf->entries[i].value;
+			nb_density_rgb_eval_n(&tf->entries[i].pair, m, x + off, y + off, z + off, c);
+			for (size_t j = 0; j < 3 * m; j++)
+				sum[j] = sum[j] * 1.0 + (double)c[j] * w;
+		}
+		for (size_t j = 0; j < m; j++)
+			general_finish(sum + 3 * j, total, rgb + 3 * (off + j));
+	}
+}
+
+void nb_transfer_eval_n(const struct nb_transfer *tf, size_t n, const double *v,
+			const double *x, const double *y, const double *z, float *rgb)
+{
+	if (!tf)
+		tf = &grey_ramp;
+	switch (tf->kind) {
+	case NB_TRANSFER_CONSTANT:
+		for (size_t i = 0; i < n; i++)
+			memcpy(rgb + 3 * i, tf->rgb, 3 * sizeof *rgb);
+		return;
+	case NB_TRANSFER_COLOR_MAP:
+		for (size_t i = 0; i < n; i++)
+			eval_color_map(tf, v[i], rgb + 3 * i);
+		return;
+	case NB_TRANSFER_MAPPED:
+		/* Each point may pick other entries: point by point. */
+		for (size_t i = 0; i < n; i++)
+			eval_mapped(tf, v[i], x[i], y[i], z[i], rgb + 3 * i);
+		return;
+	case NB_TRANSFER_GENERAL:
+		general_n(tf, n, x, y, z, rgb);
+		return;
+	}
+	for (size_t i = 0; i < 3 * n; i++)
+		rgb[i] = 0.0f;
+}
+
+/* ---- RGB densities ---- */
+
+/* Only MAPPED and GENERAL entries look at the point. */
+static int needs_point(const struct nb_transfer *tf)
+{
+	return tf && (tf->kind == NB_TRANSFER_MAPPED || tf->kind == NB_TRANSFER_GENERAL);
+}
+
+void nb_density_rgb_eval(const struct nb_density_rgb *d, double x, double y, double z,
+			 float rgb[3])
+{
+	/* A constant colour does not look at the value: the density is not evaluated. */
+	const int constant = d->transfer && d->transfer->kind == NB_TRANSFER_CONSTANT;
+	double v = d->density && !constant ? nb_density_eval(d->density, x, y, z) : 0.0;
+	double q[3] = {x, y, z};
+	if (d->density && needs_point(d->transfer))
+		nb_density_map_point(d->density, x, y, z, q);
+	nb_transfer_eval(d->transfer, v, q[0], q[1], q[2], rgb);
+}
+
+void nb_density_rgb_eval_n(const struct nb_density_rgb *d, size_t n, const double *x,
+			   const double *y, const double *z, float *rgb)
+{
+	const int point = d->density && needs_point(d->transfer);
+	const int constant = d->transfer && d->transfer->kind == NB_TRANSFER_CONSTANT;
+	for (size_t off = 0; off < n; off += BATCH) {
+		size_t m = n - off < BATCH ? n - off : BATCH;
+		double v[BATCH];
+		if (d->density && !constant)
+			nb_density_eval_n(d->density, m, x + off, y + off, z + off, v);
+		else
+			for (size_t j = 0; j < m; j++)
+				v[j] = 0.0;
+		if (!point) {
+			nb_transfer_eval_n(d->transfer, m, v, x + off, y + off, z + off,
+					   rgb + 3 * off);
+			continue;
+		}
+		double qx[BATCH], qy[BATCH], qz[BATCH];
+		for (size_t j = 0; j < m; j++) {
+			double q[3];
+			nb_density_map_point(d->density, x[off + j], y[off + j], z[off + j], q);
+			qx[j] = q[0];
+			qy[j] = q[1];
+			qz[j] = q[2];
+		}
+		nb_transfer_eval_n(d->transfer, m, v, qx, qy, qz, rgb + 3 * off);
+	}
+}

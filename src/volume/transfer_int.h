@@ -1,0 +1,29 @@
+/* transfer_int.h: the transfer module's private side, for the parser and the renderer:
+ * transfer functions from the scene's own map structures (src/scene/scene.h) and POV-Ray's
+ * default maps by pattern kind. Not part of the public API (embedders do not see nb_map or
+ * the pattern engine's kinds).
+ */
+#ifndef NB_VOLUME_TRANSFER_INT_H
+#define NB_VOLUME_TRANSFER_INT_H
+
+#include "nimbus/transfer.h"
+#include "volume/pattern.h"
+
+struct nb_map;
+
+/* POV-Ray's default density map for a pattern of `kind` without one: a COLOR_MAP with
+ * exactly the entries of nb_pigment_default_map(kind) (src/render/pigment.h), so a
+ * `density { P }` and a `pigment { P }` give the same colours. Allocated from the pool;
+ * NULL only when out of memory. */
+const struct nb_transfer *nb_transfer_pov_default_kind(struct nb_density_pool *pool,
+							enum nb_pattern_kind kind);
+
+/* A COLOR_MAP transfer from an NB_MAP_COLOR map (a color_map, density_map of colours or a
+ * block pattern's colour list, is_list kept). Entry colours become 32-bit floats, as POV-Ray
+ * stores them; filter and transmit are dropped (a density's colour is its RGB). Fails with
+ * NULL and err filled: NB_ERR_INVALID for a map of another kind, no entries or entries out
+ * of order ("density_map entries out of order: X after Y"), NB_ERR_NOMEM. */
+const struct nb_transfer *nb_transfer_from_map(struct nb_density_pool *pool,
+					       const struct nb_map *map, struct nb_error *err);
+
+#endif
