@@ -4,11 +4,18 @@
 # faster or smaller). Each renderer renders each scene once as a warm-up (file cache,
 # page cache) and once measured, with the same image size and thread count.
 #
-#   bench/bench.sh [SCENE.pov ...]          (default: tests/pov/*.pov and scenes/*.pov)
+#   bench/bench.sh [SCENE.pov ...]          (default: tests/pov/*.pov and scenes/*.pov but
+#                                           the media scenes)
+#   BENCH_SET=media bench/bench.sh          the media scenes: POV-Ray's ten in
+#                                           $POV_MEDIA_DIR and the eight media scenes of
+#                                           scenes/ (writes bench/out/bench_media.md)
 #
 # Environment: top_srcdir, top_builddir (default: the source tree of this script and the
 # current folder), POVRAY, NIMBUS, BENCH_W, BENCH_H (default 640x480), BENCH_THREADS
-# (default: every core). Writes $top_builddir/bench/out/bench.md and keeps the images there.
+# (default: every core), BENCH_SET (all or media), BENCH_WARMUP (0: no warm-up run),
+# POV_MEDIA_DIR (default /usr/share/povray-3.7/scenes/interior/media). Writes
+# $top_builddir/bench/out/bench.md (or bench_media.md) and keeps the images there. POV-Ray gets the scene's folder and textures/
+# as library paths (+L: it does not search the scene's folder), nimbus gets -L textures/.
 # Needs GNU time as /usr/bin/time (Debian package `time`).
 set -u
 
@@ -23,6 +30,13 @@ threads=${BENCH_THREADS:-$(nproc 2>/dev/null || echo 1)}
 top_srcdir=$(cd "$top_srcdir" && pwd)
 top_builddir=$(cd "$top_builddir" && pwd)
 TIME=/usr/bin/time
+set_name=${BENCH_SET:-all}
+runs="warmup measured"
+warm_note=" after a warm-up"
+[ "${BENCH_WARMUP:-1}" = 0 ] && { runs=measured; warm_note=" (no warm-up)"; }
+: "${POV_MEDIA_DIR:=/usr/share/povray-3.7/scenes/interior/media}"
+textures=$top_srcdir/textures
+media_scenes="cumulus candle campfire smoke ground_fog spotlight_beams df3_volume emitter_cloud"
 
 die() {
 	echo "bench.sh: $*" >&2
@@ -38,8 +52,18 @@ if [ $# -gt 0 ]; then
 	for s in "$@"; do
 		scenes="$scenes $(cd "$(dirname "$s")" && pwd)/$(basename "$s")"
 	done
+elif [ "$set_name" = media ]; then
+	scenes=$(ls "$POV_MEDIA_DIR"/*.pov 2>/dev/null)
+	for m in $media_scenes; do
+		[ -f "$top_srcdir/scenes/$m.pov" ] && scenes="$scenes $top_srcdir/scenes/$m.pov"
+	done
 else
-	scenes=$(ls "$top_srcdir"/tests/pov/*.pov "$top_srcdir"/scenes/*.pov 2>/dev/null)
+	# The media scenes of scenes/ have their own set (make bench runs both).
+	scenes=
+	for s in $(ls "$top_srcdir"/tests/pov/*.pov "$top_srcdir"/scenes/*.pov 2>/dev/null); do
+		case " $media_scenes " in *" $(basename "$s" .pov) "*) continue ;; esac
+		scenes="$scenes $s"
+	done
 fi
 [ -n "$scenes" ] || die "no scenes"
 
@@ -72,10 +96,12 @@ mib() {
 	awk -v k="$1" 'BEGIN { if (k == "" || k == "-") print "-"; else printf "%.1f\n", k / 1024 }'
 }
 
-table=$out/bench.md.tmp
+result=bench.md
+[ "$set_name" = media ] && result=bench_media.md
+table=$out/$result.tmp
 {
-	echo "POV-Ray 3.7 versus nimbus at ${W}x${H}, $threads thread(s), one measured run after a"
-	echo "warm-up; wall time and peak resident memory from GNU time. Ratios are povray/nimbus"
+	echo "POV-Ray 3.7 versus nimbus at ${W}x${H}, $threads thread(s), one measured run$warm_note;"
+	echo "wall time and peak resident memory from GNU time. Ratios are povray/nimbus"
 	echo "(above 1: nimbus is faster / smaller). Written by bench/bench.sh on $(date -u +%Y-%m-%d)."
 	echo
 	echo "| scene | povray s | nimbus s | time ratio | povray MiB | nimbus MiB | memory ratio |"
@@ -86,16 +112,17 @@ printf '%-22s %9s %9s %7s %10s %10s %7s\n' scene "povray s" "nimbus s" ratio \
 	"povray MiB" "nimbus MiB" ratio
 for s in $scenes; do
 	case $s in
-	*/scenes/*) name=scenes_$(basename "$s" .pov) ;;
+	"$top_srcdir"/scenes/*) name=scenes_$(basename "$s" .pov) ;;
 	*) name=$(basename "$s" .pov) ;;
 	esac
-	for run in warmup measured; do
+	for run in $runs; do
 		p=$(measure "$name.povray.$run" sh -c 'cd "$1" && shift && exec "$@"' sh "$out" \
-			"$POVRAY" -D "+I$s" "+O$name.povray.png" +W$W +H$H +FN8 -GA +WT$threads)
+			"$POVRAY" -D "+I$s" "+O$name.povray.png" "+L$(dirname "$s")" "+L$textures" \
+			+W$W +H$H +FN8 -GA +WT$threads)
 	done
-	for run in warmup measured; do
+	for run in $runs; do
 		n=$(measure "$name.nimbus.$run" "$NIMBUS" render "$s" -o "$out/$name.nimbus.png" \
-			-W $W -H $H --threads $threads --quiet)
+			-L "$textures" -W $W -H $H --threads $threads --quiet)
 	done
 	ps=- pk=- ns=- nk=-
 	[ "$p" != fail ] && { ps=${p% *}; pk=${p#* }; }
@@ -109,5 +136,5 @@ for s in $scenes; do
 	printf '%-22s %9s %9s %7s %10s %10s %7s\n' "$name" "$ps" "$ns" "$tr" "$pm" "$nm" "$mr"
 	echo "| $name | $ps | $ns | $tr | $pm | $nm | $mr |" >> "$table"
 done
-mv "$table" "$out/bench.md"
-echo "wrote $out/bench.md"
+mv "$table" "$out/$result"
+echo "wrote $out/$result"

@@ -10,10 +10,24 @@
 # $top_builddir/tests/out/povray/ and $top_builddir/tests/out/psnr.md, and are kept so a
 # failure can be looked at. Every test is skipped when POV-Ray is not installed.
 #
+# Include folders: POV-Ray looks for #include and data files (df3, images) in its current
+# folder and its library paths only, not in the scene's folder, so it gets +L for the
+# scene's folder and for textures/ (the media presets); nimbus gets -L textures/ (it
+# searches the scene's folder itself).
+#
+# POV-Ray's images are cached, so reruns and the suite's second (sanitizer) run do not
+# render them again: the key is a checksum of the scene file, the options, the image size,
+# the first line of `povray --version`, and every file the scene names in a string
+# ("...") that exists in the scene's folder or textures/ (includes, df3 files, image maps;
+# followed into those files too). A changed scene or include therefore renders again.
+# Cache folder: $NB_POV_CACHE, default ${XDG_CACHE_HOME:-$HOME/.cache}/nimbus/povray;
+# NB_POV_CACHE=off disables it.
+#
 # Environment (set by `make check`; defaults allow running it by hand from a build folder):
 #   top_srcdir, top_builddir, POVRAY (path to povray), NIMBUS (path to the nimbus binary),
 #   NB_POV_MIN_PSNR (threshold, default 40), NB_POV_SCENES (space-separated list of scene
-#   files to use instead of all of them), NB_POV_TIMEOUT (seconds per render, default 600).
+#   files to use instead of all of them), NB_POV_TIMEOUT (seconds per render, default 600),
+#   NB_POV_CACHE (see above).
 
 here=$(cd "$(dirname "$0")" && pwd)
 : "${top_srcdir:=$(dirname "$here")}"
@@ -26,6 +40,8 @@ W=160
 H=120
 top_srcdir=$(cd "$top_srcdir" && pwd)
 top_builddir=$(cd "$top_builddir" && pwd)
+textures=$top_srcdir/textures
+: "${NB_POV_CACHE:=${XDG_CACHE_HOME:-$HOME/.cache}/nimbus/povray}"
 
 if [ -n "$NB_POV_SCENES" ]; then
 	# POV-Ray runs in the output folder, so every scene path must be absolute.
@@ -52,6 +68,59 @@ comment_file() {
 	[ -s "$1" ] && head -n 20 "$1" | sed 's/^/#   /'
 }
 
+# checksum FILE: prints the file's checksum (sha256sum, or POSIX cksum where that is missing).
+checksum() {
+	if command -v sha256sum >/dev/null 2>&1; then
+		sha256sum < "$1" | cut -d' ' -f1
+	else
+		cksum < "$1" | tr ' ' '-'
+	fi
+}
+
+# deps FILE DIR: prints, one per line, the files FILE names in double-quoted strings that
+# exist in DIR or textures/, and those that .inc/.pov/.mcr files among them name in turn
+# (each once; at most 50 files in all).
+deps() {
+	d_seen=" "
+	d_todo=$1
+	d_n=0
+	while [ -n "$d_todo" ] && [ $d_n -lt 50 ]; do
+		d_next=
+		for d_f in $d_todo; do
+			for d_name in $(sed -n 's/[^"]*"\([^"]*\)"[^"]*/\1 /gp' "$d_f" | tr -s ' ' '\n' |
+				grep -v '^$' | sort -u); do
+				for d_dir in "$2" "$textures"; do
+					d_p=$d_dir/$d_name
+					[ -f "$d_p" ] || continue
+					case $d_seen in *" $d_p "*) continue ;; esac
+					d_seen="$d_seen$d_p "
+					d_n=$((d_n + 1))
+					echo "$d_p"
+					# Only scene-language files can name more files.
+					case $d_name in *.inc | *.pov | *.mcr) d_next="$d_next $d_p" ;; esac
+					break
+				done
+			done
+		done
+		d_todo=$d_next
+	done
+}
+
+# cache_key SCENE ARGS: the cache key of POV-Ray's render of SCENE with ARGS (see the top).
+cache_key() {
+	k_tmp=$out/cache_key.tmp
+	{
+		echo "scene $(checksum "$1")"
+		echo "args $2"
+		echo "version $pov_version"
+		for k_f in $(deps "$1" "$(dirname "$1")"); do
+			echo "dep $(basename "$k_f") $(checksum "$k_f")"
+		done
+	} > "$k_tmp"
+	checksum "$k_tmp"
+	rm -f "$k_tmp"
+}
+
 if [ -z "$POVRAY" ] || ! [ -x "$POVRAY" ]; then
 	i=0
 	for s in $scenes; do
@@ -65,6 +134,11 @@ out=$top_builddir/tests/out/povray
 mkdir -p "$out" || { echo "Bail out! cannot create $out"; exit 1; }
 table=$top_builddir/tests/out/psnr.md
 tmp_table=$out/psnr.md.tmp
+pov_version=$("$POVRAY" --version 2>&1 | grep -m 1 '^POV-Ray')
+cache=
+if [ "$NB_POV_CACHE" != off ] && mkdir -p "$NB_POV_CACHE" 2>/dev/null; then
+	cache=$NB_POV_CACHE
+fi
 {
 	echo "| scene | PSNR (dB) | result |"
 	echo "|---|---:|---|"
@@ -91,16 +165,26 @@ for s in $scenes; do
 	min=$(sed -n 's|^[[:space:]]*//[[:space:]]*psnr-min:[[:space:]]*\([0-9.]*\).*|\1|p' "$s" | head -n 1)
 	: "${min:=$NB_POV_MIN_PSNR}"
 
+	sdir=$(dirname "$s")
+	pov_args="+W$W +H$H +FN8 +WT2 $opts"
+	key=
+	[ -n "$cache" ] && key=$(cache_key "$s" "$pov_args")
+	cached=
+	if [ -n "$key" ] && [ -s "$cache/$key.png" ] && cp "$cache/$key.png" "$out/$pov_png"; then
+		cached=" (POV-Ray image from the cache)"
 	# POV-Ray may only write into its permitted folders; "." always is, so run it there.
-	if ! (cd "$out" && run_timeout "$POVRAY" -D "+I$s" "+O$pov_png" +W$W +H$H +FN8 -GA +WT2 $opts \
-		>/dev/null 2>"$base.povray.log") || ! [ -s "$out/$pov_png" ]; then
+	elif ! (cd "$out" && run_timeout "$POVRAY" -D "+I$s" "+O$pov_png" "+L$sdir" "+L$textures" \
+		$pov_args >/dev/null 2>"$base.povray.log") || ! [ -s "$out/$pov_png" ]; then
 		echo "not ok $i - $name: povray failed"
 		comment_file "$out/$base.povray.log"
 		echo "| $name | - | povray failed |" >> "$tmp_table"
 		failed=$((failed + 1))
 		continue
+	elif [ -n "$key" ]; then
+		# Copy then rename, so a run that stops half-way leaves no truncated image.
+		cp "$out/$pov_png" "$cache/$key.png.$$" && mv "$cache/$key.png.$$" "$cache/$key.png"
 	fi
-	if ! run_timeout "$NIMBUS" render "$s" -o "$out/$nb_png" -W $W -H $H --quiet $opts \
+	if ! run_timeout "$NIMBUS" render "$s" -o "$out/$nb_png" -W $W -H $H -L "$textures" --quiet $opts \
 		>/dev/null 2>"$out/$base.nimbus.log" || ! [ -s "$out/$nb_png" ]; then
 		echo "not ok $i - $name: nimbus render failed"
 		comment_file "$out/$base.nimbus.log"
@@ -118,7 +202,7 @@ for s in $scenes; do
 		failed=$((failed + 1))
 		continue
 	fi
-	echo "# $name: PSNR $psnr dB${opts:+ (options: $opts)}"
+	echo "# $name: PSNR $psnr dB${opts:+ (options: $opts)}$cached"
 	# awk reads "inf" (identical images) as a number larger than any threshold.
 	if awk -v p="$psnr" -v t="$min" \
 		'BEGIN { if (p == "inf" || p == "+inf" || p + 0 >= t + 0) exit 0; exit 1 }'; then
