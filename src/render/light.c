@@ -9,6 +9,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "render/media.h"
 #include "render/pigment.h"
 
 /* Area-light grid points remembered per shadow test; larger grids recompute shared corners
@@ -255,7 +256,7 @@ struct area_walk {
 };
 
 static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const struct nb_light *l,
-			  nb_vec3 p, nb_vec3 dir, double depth, struct nb_rgb *light);
+			  nb_vec3 p, nb_vec3 dir, double depth, int last_piece, struct nb_rgb *light);
 
 static struct nb_rgb area_point(struct area_walk *w, int u, int v)
 {
@@ -266,7 +267,7 @@ static struct nb_rgb area_point(struct area_walk *w, int u, int v)
 	nb_vec3 off = nb_light_area_sample(w->light, w->p, w->a1, w->a2, u, v), dir;
 	double depth;
 	if (nb_light_ray_offset(w->light, w->p, off, &dir, &depth))
-		filter_shadow(w->t, w->eye, w->light, w->p, dir, depth, &c);
+		filter_shadow(w->t, w->eye, w->light, w->p, dir, depth, 0, &c);
 	if (g) {
 		g->c = c;
 		g->valid = 1;
@@ -345,7 +346,7 @@ static double projected_reach(struct nb_tracer *t, const struct nb_light *light,
  * opaque surface ends the walk in full shadow (POV-Ray's TracePointLightShadowRay and
  * ComputeShadowColour). The shadow ray starts inside the interiors of the eye ray. */
 static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const struct nb_light *l,
-			  nb_vec3 p, nb_vec3 dir, double depth, struct nb_rgb *light)
+			  nb_vec3 p, nb_vec3 dir, double depth, int last_piece, struct nb_rgb *light)
 {
 	const struct nb_scene *sc = t->scene;
 	struct nb_interiors inside = eye->inside;
@@ -373,6 +374,12 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&
 		    fabs(ref.in->fade_distance) > NB_EPSILON)
 			through = rgb_mul(through, nb_interior_fade(ref.in, hit.t));
+		/* The media of the piece just travelled (ComputeShadowColour): contained media of
+		 * the interiors the ray was inside, whatever media_attenuation says, and the
+		 * atmosphere's only for lights with media_attenuation. */
+		if (!rgb_near_zero(through))
+			nb_media_shadow(t, &ray, &inside, hit.t, 1, l->media_interaction && l->media_attenuation,
+					&through);
 		*light = rgb_mul(*light, through);
 		if (rgb_near_zero(*light)) {
 			*light = nb_rgb_make(0, 0, 0);
@@ -383,6 +390,11 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 		depth -= hit.t;
 		ray.o = hit.p;
 	}
+	/* The last piece reaches the light without crossing a surface: contained media never
+	 * dim it (a light inside a container is not dimmed by it), the atmosphere does for
+	 * media_attenuation lights (TraceShadowRay). Area lights do this once for the grid. */
+	if (last_piece && depth > NB_SHADOW_TOLERANCE && l->media_interaction && l->media_attenuation)
+		nb_media_shadow(t, &ray, &inside, depth, 0, 1, light);
 }
 
 void nb_light_shadow(struct nb_tracer *t, const struct nb_path *eye, const struct nb_light *light,
@@ -394,10 +406,17 @@ void nb_light_shadow(struct nb_tracer *t, const struct nb_path *eye, const struc
 			return;
 	}
 	/* Below +Q5 POV-Ray shadows area lights as point lights. */
-	if (light->area && t->quality >= 5)
+	if (light->area && t->quality >= 5) {
 		area_shadow(t, eye, light, p, lc);
-	else
-		filter_shadow(t, eye, light, p, dir, depth, lc);
+		/* POV-Ray applies the atmosphere once after the grid, from p over the distance
+		 * towards the light (TraceShadowRay). */
+		if (depth > NB_SHADOW_TOLERANCE && light->media_interaction && light->media_attenuation) {
+			struct nb_ray ray = {p, dir};
+			nb_media_shadow(t, &ray, &eye->inside, depth, 0, 1, lc);
+		}
+	} else {
+		filter_shadow(t, eye, light, p, dir, depth, 1, lc);
+	}
 }
 
 /* ---- area_illumination ---- */

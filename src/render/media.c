@@ -1,0 +1,1007 @@
+/* media.c: POV-Ray 3.7's participating media integrator (MediaFunction::ComputeMedia and
+ * what it calls), as ../shared/povray/MEDIA.md sections 1-3 describe it, quirks included:
+ * the controlling medium, lit ranges of spotlights and cylinder lights with the ratio split,
+ * methods 1 and 2 with the chi-square stopping rule, method 3 with its nodes at k/(N+1) and
+ * its colour-driven refinement, left-end attenuation between intervals, and shadow rays that
+ * only compute optical depth.
+ *
+ * Densities are evaluated in batches through nb_medium_coefficients_n (all samples of an
+ * interval for methods 1 and 2; the nodes and first midpoints of method 3), single points
+ * only in the deeper levels of method 3's refinement. */
+#include "render/media.h"
+#include "render/fog.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "nimbus/material.h"
+#include "nimbus/phase.h"
+
+/* Points per density batch; method 3 puts N + 1 nodes and N midpoints in one. */
+#define BATCH 64
+/* Media of one segment beyond this many are ignored (POV-Ray has no limit; no scene comes
+ * near it). */
+#define MAX_SEGMENT_MEDIA 64
+/* POV-Ray's MAX_DISTANCE: open ends of lit ranges. */
+#define MAX_DISTANCE 1.0e7
+
+/* Scratch of one integration level: eye segments use level 0, shadow rays level 1. A shadow
+ * ray's integration never starts another, and an eye segment's only starts shadow rays, so
+ * two levels are all the nesting there is. */
+struct batch {
+	double x[BATCH], y[BATCH], z[BATCH];
+	double u[BATCH];
+	float em[3 * BATCH], ss[3 * BATCH], st[3 * BATCH];  /* summed over the media */
+	float tem[3 * BATCH], tss[3 * BATCH], tst[3 * BATCH]; /* one medium */
+	double c[3 * BATCH], tau[3 * BATCH];                  /* per-sample results */
+	int busy;
+};
+
+/* One part of the segment: lit by at least one light or not (MEDIA.md 1.5). */
+struct part {
+	double s0, s1;
+	int lit;
+};
+
+/* The confidence thresholds of a medium (methods 1 and 2 with samples max > min). */
+struct thresholds {
+	const struct nb_medium *m;
+	double *v; /* samples_max entries */
+};
+
+/* What a media sample needs of a light, worked out once per tracer. */
+struct light_cache {
+	nb_vec3 axis;           /* unit, location -> point_at */
+	double cos_falloff, cos_radius;
+	int simple;             /* point or spot, not parallel, not area: handled here */
+};
+
+struct nb_media_scratch {
+	struct batch level[2];
+	struct light_cache *lc; /* one per scene light */
+	/* the atmosphere when its densities are all constant: sigma_t everywhere */
+	int atmos_known, atmos_constant;
+	double atmos_sigma_t[3];
+	int cap_lights;
+	const struct nb_light **lights; /* lights with a lit range in the current eye segment */
+	const struct light_cache **lcs; /* and their caches */
+	double *a, *b;                  /* their ranges */
+	double *sa, *sb;                /* the same, sorted */
+	struct part *parts;             /* 2 * cap_lights + 1 */
+	struct thresholds *thr;
+	int n_thr;
+};
+
+/* One segment being integrated. */
+struct segment {
+	struct nb_tracer *t;
+	const struct nb_path *eye;  /* eye segments: the ray whose interiors shadow rays start in */
+	nb_vec3 o, d;
+	const struct nb_medium *const *media;
+	int n_media;
+	int shadow;
+	const struct nb_medium *ctl; /* the controlling medium (MEDIA.md 1.4) */
+	double aa_threshold;
+	int use_scattering, isotropic;
+	struct batch *b;
+	struct nb_media_scratch *s;
+	int n_lights;
+	/* the interval being sampled */
+	double s0, ds;
+	int lit;
+	/* random numbers */
+	uint64_t seed, counter;
+};
+
+static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
+
+/* ---- random numbers: a hash of the ray and a running index ---- */
+
+static uint64_t mix64(uint64_t h)
+{
+	/* splitmix64's finaliser */
+	h ^= h >> 30;
+	h *= 0xbf58476d1ce4e5b9u;
+	h ^= h >> 27;
+	h *= 0x94d049bb133111ebu;
+	h ^= h >> 31;
+	return h;
+}
+
+static uint64_t ray_seed(nb_vec3 o, nb_vec3 d, int shadow)
+{
+	const double c[6] = {o.x, o.y, o.z, d.x, d.y, d.z};
+	uint64_t h = shadow ? 0x5851f42d4c957f2du : 0x9e3779b97f4a7c15u;
+	for (int i = 0; i < 6; i++) {
+		uint64_t bits;
+		memcpy(&bits, &c[i], sizeof bits);
+		h = mix64(h ^ (bits + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2)));
+	}
+	return h;
+}
+
+/* A number in [0, 1): POV-Ray draws these from a per-thread table, which no other renderer
+ * can follow; nimbus's depend only on the ray and the order of the draws within it. */
+static double seg_random(struct segment *sg)
+{
+	uint64_t h = mix64(sg->seed + 0x9e3779b97f4a7c15u * ++sg->counter);
+	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* ---- scratch ---- */
+
+void nb_media_scratch_free(struct nb_media_scratch *s)
+{
+	if (!s)
+		return;
+	for (int i = 0; i < s->n_thr; i++)
+		free(s->thr[i].v);
+	free(s->thr);
+	free(s->lc);
+	free(s->lcs);
+	free(s->lights);
+	free(s->a);
+	free(s->b);
+	free(s->sa);
+	free(s->sb);
+	free(s->parts);
+	free(s);
+}
+
+static struct nb_media_scratch *scratch_of(struct nb_tracer *t)
+{
+	if (t->media)
+		return t->media;
+	struct nb_media_scratch *s = calloc(1, sizeof *s);
+	int n = t->scene->n_lights > 0 ? t->scene->n_lights : 1;
+	if (s) {
+		s->cap_lights = n;
+		s->lights = calloc((size_t)n, sizeof *s->lights);
+		s->lcs = calloc((size_t)n, sizeof *s->lcs);
+		s->lc = calloc((size_t)n, sizeof *s->lc);
+		s->a = calloc((size_t)n, sizeof *s->a);
+		s->b = calloc((size_t)n, sizeof *s->b);
+		s->sa = calloc((size_t)n, sizeof *s->sa);
+		s->sb = calloc((size_t)n, sizeof *s->sb);
+		s->parts = calloc((size_t)(2 * n + 1), sizeof *s->parts);
+	}
+	if (!s || !s->lights || !s->lcs || !s->lc || !s->a || !s->b || !s->sa || !s->sb || !s->parts) {
+		nb_media_scratch_free(s);
+		t->status = NB_ERR_NOMEM;
+		return NULL;
+	}
+	for (int i = 0; i < t->scene->n_lights; i++) {
+		const struct nb_light *l = t->scene->lights[i];
+		struct light_cache *c = &s->lc[i];
+		nb_vec3 d = nb_v3_sub(l->point_at, l->location);
+		double len = nb_v3_len(d);
+		c->axis = len > NB_EPSILON ? nb_v3_scale(d, 1.0 / len) : d;
+		c->cos_falloff = cos(l->falloff * M_PI / 180.0);
+		c->cos_radius = cos(l->radius * M_PI / 180.0);
+		c->simple = (l->kind == NB_LIGHT_POINT || l->kind == NB_LIGHT_SPOT) && !l->parallel && !l->area;
+	}
+	t->media = s;
+	return s;
+}
+
+/* POV-Ray's Sample_Threshold list of a medium: variance * X(i+1) / X(max-1) for i below
+ * samples max, X the inverse chi-square at the medium's confidence. Made once per tracer and
+ * medium. NULL when out of memory. */
+static const double *thresholds_of(struct nb_tracer *t, struct nb_media_scratch *s,
+				   const struct nb_medium *m)
+{
+	for (int i = 0; i < s->n_thr; i++)
+		if (s->thr[i].m == m)
+			return s->thr[i].v;
+	const struct nb_media_sampling *sp = &m->sampling;
+	int n = sp->samples_max > 1 ? sp->samples_max : 1;
+	double *v = malloc((size_t)n * sizeof *v);
+	struct thresholds *grown = realloc(s->thr, (size_t)(s->n_thr + 1) * sizeof *grown);
+	if (!v || !grown) {
+		free(v);
+		if (grown)
+			s->thr = grown;
+		t->status = NB_ERR_NOMEM;
+		return NULL;
+	}
+	s->thr = grown;
+	if (sp->samples_max > 1) {
+		double x = nb_media_chi2_inverse(sp->samples_max - 1, sp->confidence);
+		double scale = x > 0.0 ? sp->variance / x : sp->variance * NB_EPSILON;
+		for (int i = 0; i < n; i++)
+			v[i] = scale * nb_media_chi2_inverse(i + 1, sp->confidence);
+	} else {
+		v[0] = 0.0;
+	}
+	s->thr[s->n_thr].m = m;
+	s->thr[s->n_thr].v = v;
+	s->n_thr++;
+	return v;
+}
+
+/* ---- coefficients and samples ---- */
+
+static int has_rgb(const float *c) { return c[0] != 0.0f || c[1] != 0.0f || c[2] != 0.0f; }
+
+static int medium_extinguishes(const struct nb_medium *m)
+{
+	return has_rgb(m->absorption) || has_rgb(m->scattering);
+}
+
+static int medium_matters(const struct nb_medium *m, int shadow)
+{
+	if (shadow)
+		return has_rgb(m->absorption) || (m->extinction != 0.0 && has_rgb(m->scattering));
+	return medium_extinguishes(m) || has_rgb(m->emission);
+}
+
+/* Sums the coefficients of every medium at the batch's first n points: em, ss and st on eye
+ * segments, st alone on shadow rays. */
+static void coefficients(struct segment *sg, size_t n)
+{
+	struct batch *b = sg->b;
+	int first = 1;
+	for (int i = 0; i < sg->n_media; i++) {
+		const struct nb_medium *m = sg->media[i];
+		if (!medium_matters(m, sg->shadow))
+			continue;
+		struct nb_medium_coeffs out = {NULL, NULL, NULL, NULL};
+		if (first) {
+			out.sigma_t = b->st;
+			if (!sg->shadow) {
+				out.emission = b->em;
+				out.sigma_s = b->ss;
+			}
+		} else {
+			out.sigma_t = b->tst;
+			if (!sg->shadow) {
+				out.emission = b->tem;
+				out.sigma_s = b->tss;
+			}
+		}
+		nb_medium_coefficients_n(m, n, b->x, b->y, b->z, &out);
+		if (first) {
+			first = 0;
+			continue;
+		}
+		for (size_t k = 0; k < 3 * n; k++)
+			b->st[k] += b->tst[k];
+		if (!sg->shadow) {
+			for (size_t k = 0; k < 3 * n; k++) {
+				b->em[k] += b->tem[k];
+				b->ss[k] += b->tss[k];
+			}
+		}
+	}
+	if (first) {
+		memset(b->st, 0, 3 * n * sizeof b->st[0]);
+		memset(b->em, 0, 3 * n * sizeof b->em[0]);
+		memset(b->ss, 0, 3 * n * sizeof b->ss[0]);
+	}
+}
+
+/* POV-Ray's phase value averaged over every medium of the segment, scattering or not
+ * (MEDIA.md 2: several media). */
+static double phase_average(const struct segment *sg, double mu)
+{
+	if (sg->isotropic)
+		return 1.0;
+	double k = 0.0;
+	for (int i = 0; i < sg->n_media; i++)
+		k += nb_phase_pov(&sg->media[i]->phase, mu);
+	return k / sg->n_media;
+}
+
+/* 0 below lo, 1 from hi up, the smooth cubic between (POV-Ray's cubic_spline). */
+static double smooth_step(double lo, double hi, double v)
+{
+	if (v < lo)
+		return 0.0;
+	if (v >= hi)
+		return 1.0;
+	v = (v - lo) / (hi - lo);
+	return (3.0 - 2.0 * v) * v * v;
+}
+
+/* nb_light_ray and nb_light_attenuation for plain point and spot lights, with the light's
+ * cosines worked out once: the media hot path calls this for every sample and light. */
+static double simple_light(const struct nb_light *l, const struct light_cache *c, nb_vec3 p,
+			   nb_vec3 *dir, double *depth)
+{
+	nb_vec3 to = nb_v3_sub(l->location, p);
+	*depth = nb_v3_len(to);
+	if (!(*depth > 0.0))
+		return -1.0;
+	*dir = nb_v3_scale(to, 1.0 / *depth);
+	double att = 1.0;
+	if (l->kind == NB_LIGHT_SPOT) {
+		double cs = -nb_v3_dot(*dir, c->axis);
+		if (cs <= 0.0)
+			return 0.0;
+		att = l->tightness == 0.0 ? 1.0 : l->tightness == 1.0 ? cs : pow(cs, l->tightness);
+		if (c->cos_radius > 0.0 && cs < c->cos_radius)
+			att *= smooth_step(c->cos_falloff, c->cos_radius, cs);
+	}
+	if (att > 0.0 && l->fade_power > 0.0) {
+		if (fabs(l->fade_distance) >= NB_EPSILON)
+			att *= 2.0 / (1.0 + pow(*depth / l->fade_distance, l->fade_power));
+		else
+			att *= pow(*depth, -l->fade_power);
+	}
+	return att;
+}
+
+/* Light l arriving at p: colour x attenuation x visibility (MEDIA.md 3), with the unit
+ * direction towards the light. Returns 0 when nothing arrives. */
+static int light_at(struct segment *sg, const struct nb_light *l, const struct light_cache *c,
+		    nb_vec3 p, struct nb_rgb *lc, nb_vec3 *dir)
+{
+	struct nb_tracer *t = sg->t;
+	double depth, att;
+	if (c->simple) {
+		att = simple_light(l, c, p, dir, &depth);
+		if (att < 0.0)
+			return 0;
+	} else {
+		if (!nb_light_ray(l, p, dir, &depth))
+			return 0;
+		/* area_illumination makes POV-Ray skip the attenuation here (POV-Ray issue
+		 * #225). */
+		int full = l->area && l->area_illumination && t->quality >= 5;
+		att = full ? 1.0 : nb_light_attenuation(l, *dir, depth);
+	}
+	*lc = nb_rgb_make(l->color.r * att, l->color.g * att, l->color.b * att);
+	if (fabs(lc->r) < NB_EPSILON && fabs(lc->g) < NB_EPSILON && fabs(lc->b) < NB_EPSILON)
+		return 0;
+	if ((!l->shadowless || l->projected_through) && t->quality >= 4)
+		nb_light_shadow(t, sg->eye, l, p, *dir, depth, lc);
+	return !(fabs(lc->r) < NB_EPSILON && fabs(lc->g) < NB_EPSILON && fabs(lc->b) < NB_EPSILON);
+}
+
+/* The samples at fractions u[0..n-1] of the current interval: c = (emission + in-scattered
+ * light) * ds and tau = sigma_t * ds per point (MEDIA.md 1.6), into c[3i..] and tau[3i..].
+ * Shadow rays get c = 0. */
+static void sample(struct segment *sg, int n, const double *u, double *c, double *tau)
+{
+	struct batch *b = sg->b;
+	for (int i = 0; i < n; i++) {
+		double dist = sg->s0 + u[i] * sg->ds;
+		b->x[i] = sg->o.x + dist * sg->d.x;
+		b->y[i] = sg->o.y + dist * sg->d.y;
+		b->z[i] = sg->o.z + dist * sg->d.z;
+	}
+	coefficients(sg, (size_t)n);
+	const double ds = sg->ds;
+	for (int i = 0; i < n; i++) {
+		const float *st = &b->st[3 * i];
+		tau[3 * i] = st[0] * ds;
+		tau[3 * i + 1] = st[1] * ds;
+		tau[3 * i + 2] = st[2] * ds;
+		if (sg->shadow) {
+			c[3 * i] = c[3 * i + 1] = c[3 * i + 2] = 0.0;
+			continue;
+		}
+		const float *ss = &b->ss[3 * i];
+		double r = b->em[3 * i], g = b->em[3 * i + 1], bl = b->em[3 * i + 2];
+		/* A point without scattering needs no light: the shadow rays would add 0. */
+		if (sg->lit && sg->use_scattering && has_rgb(ss)) {
+			double dist = sg->s0 + u[i] * ds;
+			nb_vec3 p = nb_v3(b->x[i], b->y[i], b->z[i]);
+			/* The shadow rays below use the next level's batch, not this one. */
+			const double sr = ss[0], sgr = ss[1], sb = ss[2];
+			for (int l = 0; l < sg->n_lights; l++) {
+				if (!(dist >= sg->s->a[l] && dist <= sg->s->b[l]))
+					continue;
+				struct nb_rgb lc;
+				nb_vec3 dir;
+				if (!light_at(sg, sg->s->lights[l], sg->s->lcs[l], p, &lc, &dir))
+					continue;
+				double k = phase_average(sg, nb_v3_dot(dir, sg->d));
+				r += k * sr * lc.r;
+				g += k * sgr * lc.g;
+				bl += k * sb * lc.b;
+			}
+		}
+		c[3 * i] = r * ds;
+		c[3 * i + 1] = g * ds;
+		c[3 * i + 2] = bl * ds;
+	}
+}
+
+/* ---- methods 1 and 2 (MEDIA.md 1.7) ---- */
+
+struct interval_sum {
+	double te[3], te2[3], od[3];
+	int samples;
+};
+
+static void add_regular(struct interval_sum *is, const double *c, const double *tau, double u)
+{
+	for (int ch = 0; ch < 3; ch++) {
+		/* The attenuation inside the interval assumes sigma_t constant from its start. */
+		double v = tau[ch] != 0.0 ? c[ch] * exp(-tau[ch] * u) : c[ch];
+		is->te[ch] += v;
+		is->te2[ch] += v * v;
+		is->od[ch] += tau[ch];
+	}
+	is->samples++;
+}
+
+static void sample_regular(struct segment *sg, struct interval_sum *is)
+{
+	const struct nb_media_sampling *sp = &sg->ctl->sampling;
+	struct batch *b = sg->b;
+	const int n = sp->samples_min > 0 ? sp->samples_min : 1;
+	const int method2 = sp->method == 2;
+	for (int j0 = 0; j0 < n; j0 += BATCH) {
+		int m = n - j0 < BATCH ? n - j0 : BATCH;
+		for (int k = 0; k < m; k++) {
+			int j = j0 + k;
+			b->u[k] = method2 ? (j + 0.5) / n + (sp->jitter != 0.0 ? seg_random(sg) * sp->jitter / n : 0.0)
+					  : seg_random(sg);
+		}
+		sample(sg, m, b->u, b->c, b->tau);
+		for (int k = 0; k < m; k++)
+			add_regular(is, &b->c[3 * k], &b->tau[3 * k], b->u[k]);
+	}
+	if (sg->shadow || sp->samples_max <= n)
+		return;
+	/* Extra samples while the variance of the mean is above the confidence threshold. */
+	const double *thr = thresholds_of(sg->t, sg->s, sg->ctl);
+	if (!thr)
+		return;
+	for (;;) {
+		double inv = 1.0 / is->samples, near = thr[is->samples - 1];
+		int small = 1;
+		for (int ch = 0; ch < 3; ch++) {
+			double va = (is->te2[ch] * inv - (is->te[ch] * inv) * (is->te[ch] * inv)) * inv;
+			if (!(fabs(va) < near))
+				small = 0;
+		}
+		if (small)
+			break;
+		double u = seg_random(sg), c[3], tau[3];
+		sample(sg, 1, &u, c, tau);
+		add_regular(is, c, tau, u);
+		if (is->samples > sp->samples_max)
+			break;
+	}
+}
+
+/* ---- method 3 (MEDIA.md 1.8) ---- */
+
+static double colour_distance(const double *a, const double *b)
+{
+	return fabs(a[0] - b[0]) + fabs(a[1] - b[1]) + fabs(a[2] - b[2]);
+}
+
+struct refine_ctx {
+	struct segment *sg;
+	double jitter;
+};
+
+/* POV-Ray's ComputeOneMediaSampleRecursive between fractions a and b with end samples
+ * (ca, ta) and (cb, tb) and the sample (cm, tm) already taken near the midpoint: the
+ * averages into r and o. Deeper midpoints are sampled one at a time. */
+static void refine(struct refine_ctx *rc, double a, double bb, const double *ca, const double *cb,
+		   const double *ta, const double *tb, const double *cm, const double *tm, int level,
+		   double *r, double *o)
+{
+	if (level <= 0) {
+		for (int ch = 0; ch < 3; ch++) {
+			r[ch] = (ca[ch] + cm[ch] + cb[ch]) / 3.0;
+			o[ch] = (ta[ch] + tm[ch] + tb[ch]) / 3.0;
+		}
+		return;
+	}
+	const double mid = 0.5 * (a + bb), thr = rc->sg->aa_threshold;
+	double r2[3], o2[3];
+	if (colour_distance(ca, cm) > thr) {
+		double u = 0.5 * (a + mid), c2[3], t2[3];
+		if (rc->jitter != 0.0)
+			u += rc->jitter * (mid - a) * (seg_random(rc->sg) - 0.5);
+		sample(rc->sg, 1, &u, c2, t2);
+		refine(rc, a, mid, ca, cm, ta, tm, c2, t2, level - 1, r2, o2);
+		for (int ch = 0; ch < 3; ch++) {
+			r[ch] = 0.5 * r2[ch];
+			o[ch] = 0.5 * o2[ch];
+		}
+	} else {
+		for (int ch = 0; ch < 3; ch++) {
+			r[ch] = ca[ch] / 3.0 + cm[ch] / 6.0;
+			o[ch] = ta[ch] / 3.0 + tm[ch] / 6.0;
+		}
+	}
+	if (colour_distance(cm, cb) > thr) {
+		double u = 0.5 * (mid + bb), c2[3], t2[3];
+		if (rc->jitter != 0.0)
+			u += rc->jitter * (bb - mid) * (seg_random(rc->sg) - 0.5);
+		sample(rc->sg, 1, &u, c2, t2);
+		refine(rc, mid, bb, cm, cb, tm, tb, c2, t2, level - 1, r2, o2);
+		for (int ch = 0; ch < 3; ch++) {
+			r[ch] += 0.5 * r2[ch];
+			o[ch] += 0.5 * o2[ch];
+		}
+	} else {
+		for (int ch = 0; ch < 3; ch++) {
+			r[ch] += cm[ch] / 6.0 + cb[ch] / 3.0;
+			o[ch] += tm[ch] / 6.0 + tb[ch] / 3.0;
+		}
+	}
+}
+
+static void sample_adaptive(struct segment *sg, struct interval_sum *is)
+{
+	const struct nb_media_sampling *sp = &sg->ctl->sampling;
+	struct batch *b = sg->b;
+	const int n = sp->samples_min / 2 + 1 > 2 ? sp->samples_min / 2 + 1 : 2;
+	const double h = 1.0 / (n + 1), jitter = sp->jitter;
+	struct refine_ctx rc = {sg, jitter};
+	/* The node before the current pair, carried from batch to batch. */
+	double pc[3] = {0, 0, 0}, pt[3] = {0, 0, 0}, od_sum[3] = {0, 0, 0};
+	int have_prev = 0;
+
+	/* Refinement below reuses the batch arrays; the results of a batch are copied here. */
+	double nc[3 * BATCH], nt[3 * BATCH];
+	for (int k = 1; k <= n;) {
+		int cnt = 0;
+		if (!have_prev) {
+			b->u[cnt++] = jitter != 0.0 ? h * jitter * (seg_random(sg) - 0.5) : 0.0;
+		}
+		int pairs = (BATCH - cnt) / 2;
+		if (pairs > n - k + 1)
+			pairs = n - k + 1;
+		for (int i = 0; i < pairs; i++) {
+			double u = (k + i) * h;
+			if (jitter != 0.0)
+				u += h * jitter * (seg_random(sg) - 0.5);
+			b->u[cnt++] = u;
+		}
+		for (int i = 0; i < pairs; i++) {
+			double u = (k + i - 0.5) * h;
+			if (jitter != 0.0)
+				u += jitter * h * (seg_random(sg) - 0.5);
+			b->u[cnt++] = u;
+		}
+		sample(sg, cnt, b->u, nc, nt);
+		int base = 0;
+		if (!have_prev) {
+			memcpy(pc, nc, sizeof pc);
+			memcpy(pt, nt, sizeof pt);
+			have_prev = 1;
+			base = 1;
+		}
+		for (int i = 0; i < pairs; i++) {
+			const double *cb = &nc[3 * (base + i)], *tb = &nt[3 * (base + i)];
+			const double *cm = &nc[3 * (base + pairs + i)], *tm = &nt[3 * (base + pairs + i)];
+			double r[3], o[3];
+			refine(&rc, (k + i - 1) * h, (k + i) * h, pc, cb, pt, tb, cm, tm,
+			       sp->aa_level - 1, r, o);
+			for (int ch = 0; ch < 3; ch++) {
+				/* Each pair is dimmed by the optical depth of the pairs before it. */
+				is->te[ch] += od_sum[ch] != 0.0 ? r[ch] * exp(-od_sum[ch] / n) : r[ch];
+				od_sum[ch] += o[ch];
+			}
+			memcpy(pc, cb, sizeof pc);
+			memcpy(pt, tb, sizeof pt);
+		}
+		k += pairs;
+	}
+	for (int ch = 0; ch < 3; ch++)
+		is->od[ch] = od_sum[ch];
+	is->samples = n;
+}
+
+/* ---- lit ranges (MEDIA.md 1.5) ---- */
+
+/* Roots of qa t^2 + 2 qb t + qc = 0 in increasing order, when the discriminant exceeds
+ * NB_EPSILON. */
+static int roots(double qa, double qb, double qc, double *lo, double *hi, double *disc)
+{
+	*disc = qb * qb - qa * qc;
+	if (!(*disc > NB_EPSILON))
+		return 0;
+	double r = sqrt(*disc), t1 = (-qb + r) / qa, t2 = (-qb - r) / qa;
+	*lo = fmin(t1, t2);
+	*hi = fmax(t1, t2);
+	return 1;
+}
+
+/* The part of the ray inside a spotlight's cone of half-angle falloff (the forward nappe,
+ * apex at the light), open ends at MAX_DISTANCE, as POV-Ray's ComputeSpotLightInterval
+ * decides it (case by case, including its tangent and degenerate cases). */
+static int spot_range(const struct nb_light *l, const struct light_cache *c, nb_vec3 o, nb_vec3 d,
+		      double *t1, double *t2)
+{
+	const nb_vec3 axis = c->axis, v = nb_v3_sub(o, l->location);
+	const double cf = c->cos_falloff;
+	const double k1 = nb_v3_dot(d, axis), k2 = nb_v3_dot(v, axis), len = nb_v3_len(v);
+	const int origin_inside = len > NB_EPSILON && k2 / len >= cf;
+	if (k1 <= 0.0 && k2 < 0.0)
+		return 0;
+	/* |v + t d|^2 cos^2 = ((v + t d) . axis)^2, divided by cos^2. */
+	const double m = 1.0 / (cf * cf);
+	const double qa = 1.0 - k1 * k1 * m, qb = nb_v3_dot(v, d) - k1 * k2 * m;
+	const double qc = nb_v3_dot(v, v) - k2 * k2 * m;
+	if (qa == 0.0) {
+		if (!origin_inside)
+			return 0;
+		*t1 = 0.0;
+		*t2 = -qc / qb;
+		return 1;
+	}
+	double lo, hi, disc;
+	if (roots(qa, qb, qc, &lo, &hi, &disc)) {
+		/* Heights of the two crossings along the axis: <= 0 is the backward nappe. */
+		double h1 = k2 + lo * k1, h2 = k2 + hi * k1;
+		if (h1 <= 0.0 && h2 <= 0.0)
+			return 0;
+		if (h1 <= 0.0) {
+			if (origin_inside) {
+				hi = hi > 0.0 ? hi : MAX_DISTANCE;
+				lo = 0.0;
+			} else {
+				lo = hi;
+				hi = MAX_DISTANCE;
+			}
+		} else if (h2 <= 0.0) {
+			if (origin_inside) {
+				hi = lo;
+				lo = 0.0;
+			} else {
+				hi = MAX_DISTANCE;
+			}
+		}
+		*t1 = lo;
+		*t2 = hi;
+		return 1;
+	}
+	if (disc > -NB_EPSILON) {
+		double t0 = -qb / qa;
+		*t1 = origin_inside ? 0.0 : t0;
+		*t2 = origin_inside ? t0 : MAX_DISTANCE;
+		return 1;
+	}
+	return 0;
+}
+
+/* The part of the ray inside a cylinder light's beam (radius falloff around the axis, in
+ * front of the light), as POV-Ray's ComputeCylinderLightInterval decides it: a crossing
+ * behind the light moves the start to 0 (not to the light's plane). */
+static int cylinder_range(const struct nb_light *l, const struct light_cache *c, nb_vec3 o,
+			  nb_vec3 d, double *t1, double *t2)
+{
+	const nb_vec3 axis = c->axis, v = nb_v3_sub(o, l->location);
+	const double k1 = nb_v3_dot(d, axis), k2 = nb_v3_dot(v, axis);
+	if (k1 <= 0.0 && k2 < 0.0)
+		return 0;
+	const double qa = 1.0 - k1 * k1;
+	if (qa == 0.0)
+		return 0;
+	const double qb = nb_v3_dot(v, d) - k1 * k2;
+	const double qc = nb_v3_dot(v, v) - k2 * k2 - l->falloff * l->falloff;
+	double lo, hi, disc;
+	if (!roots(qa, qb, qc, &lo, &hi, &disc))
+		return 0;
+	double h1 = k2 + lo * k1, h2 = k2 + hi * k1;
+	if (h1 <= 0.0 && h2 <= 0.0)
+		return 0;
+	if (h1 <= 0.0)
+		lo = 0.0;
+	else if (h2 <= 0.0)
+		hi = (MAX_DISTANCE - k2) / k1;
+	*t1 = lo;
+	*t2 = hi;
+	return 1;
+}
+
+static int cmp_double(const void *pa, const void *pb)
+{
+	double a = *(const double *)pa, b = *(const double *)pb;
+	return (a > b) - (a < b);
+}
+
+/* Collects the lights that light this eye segment and their ranges, and merges them into
+ * lit and unlit parts of [0, depth]. Returns the number of parts. */
+static int lit_parts(struct segment *sg, double depth)
+{
+	struct nb_media_scratch *s = sg->s;
+	const struct nb_scene *sc = sg->t->scene;
+	int n = 0;
+	for (int i = 0; i < sc->n_lights && n < s->cap_lights; i++) {
+		const struct nb_light *l = sc->lights[i];
+		/* Shadowless lights are POV-Ray's fill lights, which light no media. */
+		if (!l->media_interaction || l->shadowless)
+			continue;
+		double t1 = 0.0, t2 = depth;
+		int insert;
+		if (l->kind == NB_LIGHT_SPOT)
+			insert = spot_range(l, &s->lc[i], sg->o, sg->d, &t1, &t2) && t1 < depth &&
+				 t2 > NB_SMALL_TOLERANCE;
+		else if (l->kind == NB_LIGHT_CYLINDER)
+			insert = cylinder_range(l, &s->lc[i], sg->o, sg->d, &t1, &t2) && t1 < depth &&
+				 t2 > NB_SMALL_TOLERANCE;
+		else
+			insert = 1; /* point, parallel and area lights light the whole segment */
+		if (!insert)
+			continue;
+		s->lights[n] = l;
+		s->lcs[n] = &s->lc[i];
+		s->a[n] = s->sa[n] = fmax(t1, 0.0);
+		s->b[n] = s->sb[n] = fmin(t2, depth);
+		n++;
+	}
+	sg->n_lights = n;
+	struct part *p = s->parts;
+	if (n == 0) {
+		p[0] = (struct part){0.0, depth, 0};
+		return 1;
+	}
+	qsort(s->sa, (size_t)n, sizeof s->sa[0], cmp_double);
+	qsort(s->sb, (size_t)n, sizeof s->sb[0], cmp_double);
+	int np = 0;
+	if (s->sa[0] > 0.0)
+		p[np++] = (struct part){0.0, s->sa[0], 0};
+	p[np++] = (struct part){s->sa[0], s->sb[0], 1};
+	for (int i = 1; i < n; i++) {
+		if (s->sa[i] > p[np - 1].s1) {
+			p[np] = (struct part){p[np - 1].s1, s->sa[i], 0};
+			np++;
+			p[np++] = (struct part){s->sa[i], s->sb[i], 1};
+		} else if (s->sb[i] > p[np - 1].s1) {
+			p[np - 1].s1 = s->sb[i];
+		}
+	}
+	if (p[np - 1].s1 < depth) {
+		p[np] = (struct part){p[np - 1].s1, depth, 0};
+		np++;
+	}
+	return np;
+}
+
+/* ---- the segment ---- */
+
+/* Integrates the segment [0, depth] of the unit ray o + t d through media[0..n-1]: te, the
+ * light it adds, and od, its optical depth (MEDIA.md 1.4-1.10). */
+static void integrate(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 o, nb_vec3 d,
+		      const struct nb_medium *const *media, int n, double depth, int shadow,
+		      double te[3], double od[3])
+{
+	te[0] = te[1] = te[2] = od[0] = od[1] = od[2] = 0.0;
+	if (n <= 0 || !(depth > 0.0))
+		return;
+	struct nb_media_scratch *s = scratch_of(t);
+	if (!s)
+		return;
+	struct segment sg;
+	memset(&sg, 0, sizeof sg);
+	sg.t = t;
+	sg.eye = eye;
+	sg.o = o;
+	sg.d = d;
+	sg.media = media;
+	sg.n_media = n;
+	sg.shadow = shadow;
+	sg.s = s;
+	sg.b = &s->level[shadow ? 1 : 0];
+	if (sg.b->busy)
+		return; /* cannot happen (see struct batch); never clobber a live batch */
+
+	int use_extinction = 0, use_emission = 0, all_constant = 1;
+	sg.ctl = media[0];
+	sg.aa_threshold = HUGE_VAL;
+	sg.isotropic = 1;
+	for (int i = 0; i < n; i++) {
+		const struct nb_medium *m = media[i];
+		if (m->sampling.intervals > sg.ctl->sampling.intervals)
+			sg.ctl = m;
+		if (m->sampling.aa_threshold < sg.aa_threshold)
+			sg.aa_threshold = m->sampling.aa_threshold;
+		use_extinction |= medium_extinguishes(m);
+		use_emission |= has_rgb(m->emission);
+		sg.use_scattering |= has_rgb(m->scattering);
+		all_constant &= m->constant_density || m->n_densities == 0;
+		if (m->phase.kind != NB_PHASE_ISOTROPIC)
+			sg.isotropic = 0;
+	}
+	if (shadow && !use_extinction)
+		return;
+	/* Nothing to add and nothing to dim: the result would be col * 1 + 0. */
+	if (!use_extinction && !use_emission)
+		return;
+
+	sg.b->busy = 1;
+	if (shadow && all_constant) {
+		/* POV-Ray's shadow rays through constant media take one sample per interval: the
+		 * sum is sigma_t times the length, wherever the samples fall. */
+		sg.s0 = 0.0;
+		sg.ds = depth;
+		double u = 0.5, c[3], tau[3];
+		sample(&sg, 1, &u, c, tau);
+		for (int ch = 0; ch < 3; ch++)
+			od[ch] = tau[ch];
+		sg.b->busy = 0;
+		return;
+	}
+	sg.seed = ray_seed(o, d, shadow);
+
+	int np;
+	struct part whole = {0.0, depth, 0};
+	const struct part *parts;
+	if (shadow) {
+		np = 1;
+		parts = &whole;
+	} else {
+		np = lit_parts(&sg, depth);
+		parts = s->parts;
+	}
+
+	const struct nb_media_sampling *sp = &sg.ctl->sampling;
+	const int intervals = sp->intervals > np ? sp->intervals : np;
+	double sum_w = 0.0;
+	for (int i = 0; i < np; i++)
+		sum_w += parts[i].lit ? sp->ratio : 1.0 - sp->ratio;
+	int remaining = intervals;
+	double acc_od[3] = {0, 0, 0};
+	for (int i = 0; i < np; i++) {
+		int k;
+		if (np == 1)
+			k = !parts[0].lit && sg.ctl->n_densities == 0 ? 1 : intervals;
+		else {
+			double w = parts[i].lit ? sp->ratio : 1.0 - sp->ratio;
+			k = (int)(w / sum_w * intervals) + 1;
+			int cap = remaining - np + i + 1;
+			if (k > cap)
+				k = cap;
+			remaining -= k;
+		}
+		if (k < 1)
+			continue;
+		const double delta = (parts[i].s1 - parts[i].s0) / k;
+		for (int j = 0; j < k; j++) {
+			struct interval_sum is;
+			memset(&is, 0, sizeof is);
+			sg.s0 = parts[i].s0 + delta * j;
+			sg.ds = delta;
+			sg.lit = parts[i].lit;
+			if (sp->method == 3)
+				sample_adaptive(&sg, &is);
+			else
+				sample_regular(&sg, &is);
+			if (is.samples <= 0)
+				continue;
+			const double inv = 1.0 / is.samples;
+			for (int ch = 0; ch < 3; ch++) {
+				/* Left end point attenuation: only the intervals before this one. */
+				te[ch] += acc_od[ch] != 0.0 ? is.te[ch] * inv * exp(-acc_od[ch]) : is.te[ch] * inv;
+				acc_od[ch] += is.od[ch] * inv;
+			}
+		}
+	}
+	for (int ch = 0; ch < 3; ch++)
+		od[ch] = acc_od[ch];
+	sg.b->busy = 0;
+}
+
+/* ---- the tracer's entry points ---- */
+
+static int all_hollow(const struct nb_interiors *in)
+{
+	for (int i = 0; i < in->n; i++)
+		if (!in->v[i].hollow)
+			return 0;
+	return 1;
+}
+
+/* The contained media of the interiors in `in`, in the order entered, each interior's media
+ * in the order written. */
+static int contained_media(const struct nb_interiors *in, const struct nb_medium **out)
+{
+	int n = 0;
+	for (int i = 0; i < in->n; i++) {
+		const struct nb_interior *it = in->v[i].in;
+		for (int j = 0; j < it->n_media && n < MAX_SEGMENT_MEDIA; j++)
+			if (it->media[j])
+				out[n++] = it->media[j];
+	}
+	return n;
+}
+
+static int atmospheric_media(const struct nb_scene *sc, const struct nb_medium **out)
+{
+	int n = 0;
+	for (int j = 0; j < sc->n_media && n < MAX_SEGMENT_MEDIA; j++)
+		if (sc->media[j])
+			out[n++] = sc->media[j];
+	return n;
+}
+
+static void apply_eye(struct nb_tracer *t, const struct nb_path *path, const struct nb_medium **list,
+		      int n, double depth, struct nb_rgb *col, double *transm)
+{
+	double te[3], od[3];
+	integrate(t, path, path->ray.o, path->ray.d, list, n, depth, 0, te, od);
+	struct nb_rgb k = nb_rgb_make(exp(-od[0]), exp(-od[1]), exp(-od[2]));
+	*col = nb_rgb_make(col->r * k.r + te[0], col->g * k.g + te[1], col->b * k.b + te[2]);
+	*transm *= grey(k);
+}
+
+void nb_media_eye(struct nb_tracer *t, const struct nb_path *path, int found, double depth,
+		  struct nb_rgb *col, double *transm)
+{
+	if (t->quality < 9 || !all_hollow(&path->inside))
+		return;
+	const struct nb_medium *list[MAX_SEGMENT_MEDIA];
+	int n;
+	/* Contained media belong to the surface that ends the segment (POV-Ray computes them
+	 * with the texture colour); a ray that leaves the scene gets none. */
+	if (found && path->inside.n > 0 && (n = contained_media(&path->inside, list)) > 0)
+		apply_eye(t, path, list, n, depth, col, transm);
+	if ((n = atmospheric_media(t->scene, list)) > 0)
+		apply_eye(t, path, list, n, found ? depth : NB_BOUND_HUGE, col, transm);
+}
+
+/* Whether the atmosphere's densities are all constant, and then its sigma_t (shadow rays
+ * through it need nothing else: one sample per interval, MEDIA.md 1.10). */
+static void atmosphere_prepare(const struct nb_scene *sc, struct nb_media_scratch *s)
+{
+	const struct nb_medium *list[MAX_SEGMENT_MEDIA];
+	int n = atmospheric_media(sc, list);
+	s->atmos_known = 1;
+	s->atmos_constant = 1;
+	s->atmos_sigma_t[0] = s->atmos_sigma_t[1] = s->atmos_sigma_t[2] = 0.0;
+	for (int i = 0; i < n; i++) {
+		const struct nb_medium *m = list[i];
+		if (!(m->constant_density || m->n_densities == 0)) {
+			s->atmos_constant = 0;
+			return;
+		}
+		if (!medium_matters(m, 1))
+			continue;
+		double x = 0.0, y = 0.0, z = 0.0;
+		float st[3];
+		struct nb_medium_coeffs out = {NULL, NULL, NULL, st};
+		nb_medium_coefficients_n(m, 1, &x, &y, &z, &out);
+		for (int ch = 0; ch < 3; ch++)
+			s->atmos_sigma_t[ch] += st[ch];
+	}
+}
+
+void nb_media_shadow(struct nb_tracer *t, const struct nb_ray *ray, const struct nb_interiors *inside,
+		     double depth, int contained, int atmospheric, struct nb_rgb *light)
+{
+	if (t->quality < 9 || !all_hollow(inside))
+		return;
+	if (light->r < NB_EPSILON && light->g < NB_EPSILON && light->b < NB_EPSILON)
+		return;
+	const struct nb_medium *list[MAX_SEGMENT_MEDIA];
+	double te[3], od[3];
+	for (int pass = 0; pass < 2; pass++) {
+		int n = 0;
+		if (pass == 0 && contained && inside->n > 0)
+			n = contained_media(inside, list);
+		else if (pass == 1 && atmospheric && t->scene->n_media > 0) {
+			struct nb_media_scratch *s = scratch_of(t);
+			if (!s)
+				return;
+			if (!s->atmos_known)
+				atmosphere_prepare(t->scene, s);
+			if (s->atmos_constant) {
+				const double *st = s->atmos_sigma_t;
+				*light = nb_rgb_make(light->r * exp(-st[0] * depth), light->g * exp(-st[1] * depth),
+						     light->b * exp(-st[2] * depth));
+				continue;
+			}
+			n = atmospheric_media(t->scene, list);
+		}
+		if (n <= 0)
+			continue;
+		integrate(t, NULL, ray->o, ray->d, list, n, depth, 1, te, od);
+		*light = nb_rgb_make(light->r * exp(-od[0]), light->g * exp(-od[1]),
+				     light->b * exp(-od[2]));
+	}
+	if (atmospheric) /* then the fogs, as ComputeShadowMedia (povscenes: fog.h) */
+		nb_fog_shadow(t, inside, ray, depth, light);
+}
