@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "nimbus/material.h"
+#include "scene/scene.h"
 #include "tap.h"
 #include "volume/density_int.h"
 #include "volume/pattern.h"
@@ -298,6 +299,47 @@ static void test_products_and_batches(void)
 	nb_medium_release(&m);
 }
 
+/* nb_scene_prepare prepares every medium of the scene (and passes a bad one's error on);
+ * nb_scene_free releases their programs and the scene's density pool (valgrind-clean). */
+static void test_scene(void)
+{
+	struct nb_scene *sc = nb_scene_new();
+	if (!tap_ok(sc != NULL, "scene made"))
+		return;
+	sc->density_pool = nb_density_pool_new();
+	static struct nb_pattern g;
+	nb_pattern_init(&g, NB_PAT_GRADIENT, 2);
+	g.u.gradient = nb_v3(0, 1, 0);
+	struct nb_density_rgb *pair = nb_arena_alloc(&sc->arena, sizeof *pair);
+	struct nb_medium **all = nb_arena_alloc(&sc->arena, 2 * sizeof *all);
+	all[0] = nb_arena_alloc(&sc->arena, sizeof **all);
+	all[1] = nb_arena_alloc(&sc->arena, sizeof **all);
+	pair->density = nb_density_pattern(sc->density_pool, &g);
+	pair->transfer = nb_transfer_pov_default(sc->density_pool, "gradient");
+	nb_medium_init(all[0], 3.7);
+	all[0]->densities = pair;
+	all[0]->n_densities = 1;
+	nb_medium_init(all[1], 3.7);
+	all[1]->sampling.intervals = 0;
+	sc->all_media = all;
+	sc->n_all_media = 2;
+	struct nb_error err;
+	nb_error_clear(&err);
+	int st = nb_scene_prepare(sc, &err);
+	tap_ok(st == NB_ERR_INVALID && strstr(err.message, "intervals"),
+	       "scene prepare reports the bad medium: \"%s\"", err.message);
+	all[1]->sampling.intervals = 3;
+	st = nb_scene_prepare(sc, &err);
+	tap_ok(st == NB_OK && all[0]->programs && all[0]->programs[0] && !all[0]->constant_density &&
+		       all[1]->constant_density, "scene prepare compiles every medium");
+	double x = 0, y = 0.375, z = 0;
+	float rgb[3];
+	nb_medium_density_n(all[0], 1, &x, &y, &z, rgb);
+	tap_ok(near3(rgb, 0.375, 0.375, 0.375, 0), "a prepared scene medium: gradient y at .375");
+	nb_scene_free(sc);
+	tap_ok(1, "scene freed with its media and pool");
+}
+
 int main(void)
 {
 	pool = nb_density_pool_new();
@@ -308,6 +350,7 @@ int main(void)
 	test_media_example();
 	test_coefficients();
 	test_products_and_batches();
+	test_scene();
 	nb_density_pool_free(pool);
 	return tap_done();
 }
