@@ -270,19 +270,21 @@ struct nb_camera {
 struct nb_isect_stack;
 struct nb_bvh;
 
-/* `fog {}` (POV-Ray 3.7's Fog_Struct): type 1 constant, 2 ground fog. Several fogs are
- * applied in the order written. */
+/* `fog {}` (POV-Ray 3.7's Fog_Struct): render/fog.c applies every fog to every hollow ray
+ * segment after its media. Type 1 is constant fog, 2 ground fog; any other number renders
+ * as constant fog (POV-Ray warns when parsing). Transforms in the block have already turned
+ * `up`; nothing else in a fog moves. */
+enum { NB_FOG_CONSTANT = 1, NB_FOG_GROUND = 2 };
 struct nb_fog {
-	int type;                 /* 1 (default) or 2 */
-	double distance;          /* the distance at which 1 - 1/e of the colour is reached */
-	struct nb_color color;    /* with filter and transmit */
+	int type;                 /* fog_type, default 1 */
+	double distance;          /* 1/e distance; a fog with |distance| <= 1e-10 has no effect */
+	struct nb_color color;    /* with filter and transmit; default black */
 	nb_vec3 up;               /* ground fog's up, default <0,1,0>, normalised */
-	double offset, alt;       /* fog_offset, fog_alt (ground fog) */
-	int has_turb;
-	nb_vec3 turb;             /* turbulence <v> */
+	double offset, alt;       /* fog_offset, fog_alt (ground fog), default 0 */
+	int has_turb;             /* turbulence, octaves, omega or lambda given */
+	nb_vec3 turb;             /* turbulence <v>, default <0,0,0> */
 	struct nb_turbulence turb_params; /* octaves, omega, lambda */
 	double turb_depth;        /* default 0.5 */
-	const struct nb_transform *trans; /* fog transforms (rotate/scale/...), NULL = none */
 };
 
 struct nb_global_settings {

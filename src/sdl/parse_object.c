@@ -26,7 +26,7 @@ static const char *const object_unsupported[] = {
 
 /* Scene-level statements of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const statement_unsupported[] = {
-	"default", "fog", "media", "rainbow", NULL
+	"default", "media", "rainbow", NULL
 };
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
@@ -37,7 +37,7 @@ static const char *const modifier_unsupported[] = {
 
 /* Declarable values that nimbus does not implement yet. */
 static const char *const declare_unsupported[] = {
-	"array", "color_map", "colour_map", "density", "density_map", "fog", "function",
+	"array", "color_map", "colour_map", "density", "density_map", "function",
 	"media", "normal", "normal_map", "pigment_map", "rainbow",
 	"slope_map", "spline", "texture_map", NULL
 };
@@ -212,8 +212,6 @@ static int object_transform(struct nb_parser *p, struct nb_grammar_object *o, co
 	} else if (!(o->obj.trans = nb_grammar_compose(p, o->obj.trans, t))) {
 		return nb_grammar_nomem(p);
 	}
-	if (o->obj.interior && (rc = nb_grammar_interior_transform(p, o->obj.interior, t)))
-		return rc;
 	return o->obj.texture ? nb_grammar_texture_transform(p, o->obj.texture, t) : NB_OK;
 }
 
@@ -434,8 +432,6 @@ static int parse_material(struct nb_parser *p, const struct nb_token *kw, struct
 			return rc;
 		if (hit) {
 			if (m->texture && (rc = nb_grammar_texture_transform(p, m->texture, &tr)))
-				return rc;
-			if (m->interior && (rc = nb_grammar_interior_transform(p, m->interior, &tr)))
 				return rc;
 			continue;
 		}
@@ -1173,8 +1169,8 @@ int nb_grammar_statement(struct nb_parser *p, const struct nb_token *t)
 	}
 	if (nb_tok_is_kw(t, "sky_sphere"))
 		return nb_grammar_parse_sky_sphere(p, t);
-	if (nb_tok_is_kw(t, "media"))
-		return nb_grammar_scene_media(p, t);
+	if (nb_tok_is_kw(t, "fog"))
+		return nb_grammar_parse_fog(p, t);
 	if (nb_grammar_kw_in(t, statement_unsupported))
 		return nb_grammar_unsupported(p, t);
 	if ((rc = parse_item(p, t, &it, &hit, 0)))
@@ -1214,7 +1210,7 @@ static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct
 	int rc = NB_OK;
 	if ((rc = nb_grammar_declare_surface(p, t, out, hit)) || *hit)
 		return rc;
-	if ((rc = nb_grammar_declare_media(p, t, out, hit)) || *hit)
+	if ((rc = nb_grammar_declare_fog(p, t, out, hit)) || *hit)
 		return rc;
 	*hit = 1;
 	if (nb_tok_is_kw(t, "pigment")) {
@@ -1342,9 +1338,6 @@ int nb_grammar_finish(struct nb_parser *p)
 {
 	nb_grammar_settings_finish(p);
 	nb_grammar_surfaces_finish(p);
-	int rc = nb_grammar_media_finish(p);
-	if (rc)
-		return rc;
 	if (p->scene->n_objects == 0 && p->scene->n_lights == 0)
 		nb_parser_warning(p, NULL, "No objects in scene.");
 	return NB_OK;
