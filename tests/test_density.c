@@ -261,10 +261,210 @@ static void test_program_limits(void)
 	nb_density_pool_free(pool);
 }
 
+
+static double falloff(double r) { return r < 1.0 ? (1.0 - r * r) * (1.0 - r * r) : 0.0; }
+
+static void test_emitters(void)
+{
+	struct nb_density_pool *pool = nb_density_pool_new();
+	struct nb_error err;
+	struct nb_emitter sph = {.shape = NB_EMITTER_SPHERE, .center = {1, 2, 3}, .radius = {2},
+				 .strength = 3.0};
+	const struct nb_density *d = nb_density_emitters(pool, &sph, 1, &err);
+	tap_near(nb_density_eval(d, 1, 2, 3), 3.0, 0, "sphere: centre = strength");
+	tap_near(nb_density_eval(d, 1, 4, 3), 0.0, 0, "sphere: surface = 0");
+	tap_near(nb_density_eval(d, 1, 2, 2), 0.5625 * 3.0, 1e-15, "sphere: r = 0.5 -> 0.5625 strength");
+	tap_near(nb_density_eval(d, 3.5, 2, 3), 0.0, 0, "sphere: beyond = 0");
+
+	struct nb_emitter ell = {.shape = NB_EMITTER_ELLIPSOID, .center = {0, 0, 0},
+				 .radius = {1, 2, 4}, .strength = 1.0};
+	d = nb_density_emitters(pool, &ell, 1, &err);
+	tap_near(nb_density_eval(d, 0, 0, 2), 0.5625, 1e-15, "ellipsoid: z = Rz/2 -> 0.5625");
+	tap_near(nb_density_eval(d, 0, 1, 0), 0.5625, 1e-15, "ellipsoid: y = Ry/2 -> 0.5625");
+	tap_near(nb_density_eval(d, 0.6, 0.8 * 2, 0), 0.0, 1e-15, "ellipsoid: surface point = 0");
+
+	struct nb_emitter cyl = {.shape = NB_EMITTER_CYLINDER, .center = {0, 0, 0}, .end = {0, 4, 0},
+				 .radius = {1}, .strength = 2.0};
+	d = nb_density_emitters(pool, &cyl, 1, &err);
+	tap_near(nb_density_eval(d, 0, 2, 0), 2.0, 0, "cylinder: on the axis = strength");
+	tap_near(nb_density_eval(d, 0.5, 1, 0), 2.0 * 0.5625, 1e-15, "cylinder: r = 0.5 from the axis");
+	tap_near(nb_density_eval(d, 0, 4.5, 0), 2.0 * 0.5625, 1e-15, "cylinder: rounded end, 0.5 beyond b");
+	tap_near(nb_density_eval(d, 0, -0.5, 0), 2.0 * 0.5625, 1e-15, "cylinder: rounded end, 0.5 before a");
+	tap_near(nb_density_eval(d, 0.6, 4.0 + 0.8, 0), 0.0, 1e-15, "cylinder: on the end cap's sphere = 0");
+	tap_near(nb_density_eval(d, 0.3, 4.4, 0), 2.0 * falloff(0.5), 1e-15,
+		 "cylinder: end cap off axis (r = 0.5)");
+
+	struct nb_emitter two[2] = {sph, sph};
+	two[1].center[0] = 2.0;
+	d = nb_density_emitters(pool, two, 2, &err);
+	tap_near(nb_density_eval(d, 1.5, 2, 3), 2 * 3.0 * falloff(0.25), 1e-15, "two spheres add");
+
+	struct nb_emitter bad = sph;
+	bad.radius[0] = 0.0;
+	tap_ok(nb_density_emitters(pool, &bad, 1, &err) == NULL && err.status == NB_ERR_INVALID,
+	       "radius 0 refused (%s)", err.message);
+	tap_ok(nb_density_emitters(pool, &sph, 0, &err) == NULL && err.status == NB_ERR_INVALID,
+	       "n = 0 refused");
+	bad = ell;
+	bad.radius[2] = -1.0;
+	tap_ok(nb_density_emitters(pool, &bad, 1, &err) == NULL, "ellipsoid with a negative radius refused");
+
+	/* point set: a cloud of 500 points (grid accelerated) against the sum written out */
+	enum { NPTS = 500 };
+	static double xyz[3 * NPTS];
+	for (int i = 0; i < 3 * NPTS; i++)
+		xyz[i] = urange(-4.0, 4.0);
+	const struct nb_density *ps = nb_density_point_set(pool, xyz, NPTS, 0.7, 0.8, &err);
+	int ok = ps != NULL, bit_ok = 1;
+	double x[200], y[200], z[200], t[200];
+	double lo[3] = {-5, -5, -5}, hi[3] = {5, 5, 5};
+	random_points(200, x, y, z, lo, hi);
+	for (int i = 0; i < 200 && ps; i++) {
+		double want = 0.0;
+		for (int k = 0; k < NPTS; k++) {
+			double dx = x[i] - xyz[3 * k], dy = y[i] - xyz[3 * k + 1], dz = z[i] - xyz[3 * k + 2];
+			want += 0.8 * falloff(sqrt(dx * dx + dy * dy + dz * dz) / 0.7);
+		}
+		if (fabs(nb_density_eval(ps, x[i], y[i], z[i]) - want) > 1e-12)
+			ok = 0;
+	}
+	tap_ok(ok, "point set of %d (grid): values equal the written-out sum", NPTS);
+	if (ps) {
+		nb_density_eval_n(ps, 200, x, y, z, t);
+		for (int i = 0; i < 200; i++) {
+			double v = nb_density_eval(ps, x[i], y[i], z[i]);
+			if (memcmp(&v, &t[i], sizeof v))
+				bit_ok = 0;
+		}
+	}
+	tap_ok(bit_ok, "point set: eval_n == eval bit for bit");
+	tap_ok(nb_density_point_set(pool, xyz, NPTS, -1.0, 1.0, &err) == NULL, "point set radius < 0 refused");
+
+	/* bounds: exact at a known box, and holding sampled values on random boxes */
+	d = nb_density_emitters(pool, &sph, 1, &err);
+	double blo[3] = {1, 2, 3}, bhi[3] = {1.5, 2.0, 3.0}, vmin, vmax;
+	nb_density_bounds(d, blo, bhi, &vmin, &vmax);
+	tap_ok(fabs(vmax - 3.0) < 1e-9 && fabs(vmin - 3.0 * falloff(0.25)) < 1e-9,
+	       "sphere bounds over a segment from the centre: [%.12g, %.12g]", vmin, vmax);
+	double flo[3] = {10, 10, 10}, fhi[3] = {11, 11, 11};
+	nb_density_bounds(d, flo, fhi, &vmin, &vmax);
+	tap_ok(vmin == 0.0 && vmax <= 1e-290 && vmax >= 0.0, "sphere bounds far away: 0");
+	d = nb_density_emitters(pool, &cyl, 1, &err);
+	double clo[3] = {0.5, 1, -0.1}, chi[3] = {3, 1.5, 0.1};
+	nb_density_bounds(d, clo, chi, &vmin, &vmax);
+	tap_ok(fabs(vmax - 2.0 * 0.5625) < 1e-8 && vmin == 0.0,
+	       "cylinder bounds: nearest distance 0.5 -> max %.12g", vmax);
+	double dlo[3] = {2, 5, 2}, dhi[3] = {3, 6, 3}; /* diagonal to the end: distance sqrt(9) */
+	nb_density_bounds(d, dlo, dhi, &vmin, &vmax);
+	tap_ok(vmax == 0.0 || vmax < 1e-290, "cylinder bounds: a box 3 from the end cap gives 0");
+	struct nb_emitter diag = {.shape = NB_EMITTER_CYLINDER, .center = {0, 0, 0}, .end = {4, 4, 0},
+				  .radius = {2}, .strength = 1.0};
+	d = nb_density_emitters(pool, &diag, 1, &err);
+	double glo[3] = {3, 0, -1}, ghi[3] = {4, 1, 1}; /* nearest point (3,1,0): distance sqrt(2) */
+	nb_density_bounds(d, glo, ghi, &vmin, &vmax);
+	tap_ok(fabs(vmax - falloff(sqrt(2.0) / 2.0)) < 1e-8,
+	       "diagonal segment: nearest box distance is exact (max %.12g, want %.12g)", vmax,
+	       falloff(sqrt(2.0) / 2.0));
+	const struct nb_density *kinds[4] = {
+		nb_density_emitters(pool, two, 2, &err), nb_density_emitters(pool, &ell, 1, &err),
+		nb_density_emitters(pool, &diag, 1, &err), ps};
+	int hold = 1;
+	for (int r = 0; r < 400; r++) {
+		const struct nb_density *e = kinds[r % 4];
+		for (int a = 0; a < 3; a++) {
+			double u = urange(-4.0, 5.0), v = u + urange(0.0, 2.0);
+			lo[a] = u, hi[a] = v;
+		}
+		nb_density_bounds(e, lo, hi, &vmin, &vmax);
+		random_points(200, x, y, z, lo, hi);
+		nb_density_eval_n(e, 200, x, y, z, t);
+		for (int i = 0; i < 200; i++)
+			if (!(t[i] >= vmin && t[i] <= vmax))
+				hold = 0;
+	}
+	tap_ok(hold, "emitter bounds hold sampled values on 400 random boxes");
+	nb_density_pool_free(pool);
+}
+
+/* A density placed in a pattern (nb_density_as_pattern) and read back through the pattern
+ * leaf: the pattern's transform and wave apply, and its bounds come from the program. */
+static void test_as_pattern(void)
+{
+	struct nb_density_pool *pool = nb_density_pool_new();
+	struct nb_error err;
+	struct nb_emitter sph = {.shape = NB_EMITTER_SPHERE, .center = {0, 0, 0}, .radius = {1},
+				 .strength = 0.9};
+	const struct nb_density *e = nb_density_emitters(pool, &sph, 1, &err);
+	struct nb_density_program *prog;
+	nb_density_program_new(e, &prog, &err);
+	struct nb_pattern pat;
+	nb_density_as_pattern(&pat, prog, 2);
+	struct nb_warp w = {.kind = NB_WARP_TRANSFORM};
+	nb_transform_translate(&w.u.trans, nb_v3(3, 0, 0));
+	pat.warps = &w;
+	pat.n_warps = 1;
+	const struct nb_density *d = nb_density_pattern(pool, &pat);
+	tap_near(nb_density_eval(d, 3, 0, 0), 0.9, 1e-15, "as_pattern: translated emitter, centre");
+	tap_near(nb_density_eval(d, 3.5, 0, 0), 0.9 * 0.5625, 1e-15, "as_pattern: r = 0.5");
+	double q[3];
+	nb_density_map_point(d, 3.5, 1, 2, q);
+	tap_ok(q[0] == 0.5 && q[1] == 1 && q[2] == 2, "map_point is the warped point");
+	double lo[3] = {2.5, -0.1, -0.1}, hi[3] = {3.0, 0.1, 0.1}, vmin, vmax;
+	nb_density_bounds(d, lo, hi, &vmin, &vmax);
+	tap_ok(vmax >= 0.9 && vmax < 0.9 + 1e-9 && vmin > 0.5 * 0.9 && vmin <= 0.9 * falloff(sqrt(0.27)),
+	       "bounds through the transform: [%.9g, %.9g]", vmin, vmax);
+	double flo[3] = {-1, -1, -1}, fhi[3] = {1, 1, 1};
+	nb_density_bounds(d, flo, fhi, &vmin, &vmax);
+	tap_ok(vmin == 0.0 && vmax < 1e-290, "bounds away from the translated emitter: 0");
+	pat.wave = NB_WAVE_SINE;
+	nb_density_bounds(d, lo, hi, &vmin, &vmax);
+	tap_ok(vmin == 0.0 && vmax == 1.0, "sine wave: [0, 1]");
+	pat.wave = NB_WAVE_RAMP;
+	pat.frequency = 2.0f;
+	nb_density_bounds(d, lo, hi, &vmin, &vmax);
+	tap_ok(vmin == 0.0 && vmax == 1.00001, "frequency 2 on values up to 0.9: [0, 1.00001]");
+	tap_near(nb_density_eval(d, 3, 0, 0), fmod(1.8, 1.00001), 1e-15, "frequency 2 wraps 1.8");
+
+	struct nb_pattern bozo;
+	nb_pattern_init(&bozo, NB_PAT_BOZO, 2);
+	d = nb_density_pattern(pool, &bozo);
+	nb_density_bounds(d, lo, hi, &vmin, &vmax);
+	tap_ok(vmin == 0.0 && vmax == 1.00001, "bozo bounds [0, 1.00001]");
+	struct nb_pattern chk;
+	nb_pattern_init(&chk, NB_PAT_HEXAGON, 2);
+	d = nb_density_pattern(pool, &chk);
+	nb_density_bounds(d, lo, hi, &vmin, &vmax);
+	tap_ok(vmin == 0.0 && vmax == 2.0, "hexagon bounds [0, 2]");
+	nb_density_program_free(prog);
+	nb_density_pool_free(pool);
+}
+
 int main(void)
 {
 	test_arithmetic();
 	test_random_trees(0);
 	test_program_limits();
+	test_emitters();
+	test_as_pattern();
+
+	/* random trees again, with emitter and pattern leaves among the custom ones */
+	struct nb_density_pool *pool = nb_density_pool_new();
+	struct nb_error err;
+	struct nb_emitter src[3] = {
+		{.shape = NB_EMITTER_SPHERE, .center = {0.5, 0, -1}, .radius = {1.5}, .strength = 1},
+		{.shape = NB_EMITTER_CYLINDER, .center = {-2, -1, 0}, .end = {2, 1, 1}, .radius = {0.8},
+		 .strength = -0.7},
+		{.shape = NB_EMITTER_ELLIPSOID, .center = {1, 1, 1}, .radius = {2, 1, 0.5}, .strength = 2},
+	};
+	double pts[3 * 40];
+	for (int i = 0; i < 3 * 40; i++)
+		pts[i] = urange(-3.0, 3.0);
+	static struct nb_pattern bozo;
+	nb_pattern_init(&bozo, NB_PAT_BOZO, 2);
+	extra_leaves[n_extra++] = nb_density_emitters(pool, src, 3, &err);
+	extra_leaves[n_extra++] = nb_density_point_set(pool, pts, 40, 0.9, 0.5, &err);
+	extra_leaves[n_extra++] = nb_density_pattern(pool, &bozo);
+	test_random_trees(1);
+	nb_density_pool_free(pool);
 	return tap_done();
 }
