@@ -1,0 +1,118 @@
+// campfire.pov: a camp fire of crossed logs in a ring of stones, at night.
+//
+// Media features: emission with absorption (textures/nimbus_media.inc, Nb_Fire_Media) in a
+// hollow, transparent sphere stretched upward; the density is a spherical falloff torn
+// into tongues by a turbulence warp (Nb_Fire_Density) through the fire colour map, times a
+// second density block (a gradient) that makes the flames thin out with height; a dimmer
+// outer medium for the glow. The fire's light is a faded point light with
+// media_interaction off. Method 3, no jitter.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+
+#include "nimbus_media.inc"
+
+camera {
+	location <0, 2.6, -8>
+	look_at <0, 1.1, 0>
+	angle 45
+}
+
+// The fire's light, low in the flames; fade keeps it a pool of light on the ground.
+light_source {
+	<0, 1.2, 0>
+	color rgb <1.0, 0.5, 0.18> * 1.5
+	fade_distance 1.6
+	fade_power 2
+	media_interaction off
+}
+// Moonlight.
+light_source { <-30, 40, 20> color rgb <0.025, 0.03, 0.05> }
+
+background { color rgb <0.001, 0.0015, 0.005> }
+
+// Bare ground.
+plane {
+	y, 0
+	pigment {
+		granite
+		color_map { [0 rgb <0.16, 0.13, 0.1>] [1 rgb <0.07, 0.06, 0.045>] }
+		scale 2
+	}
+	normal { granite 0.2 scale 0.5 }
+	finish { diffuse 0.8 ambient 0 }
+}
+
+// A ring of stones.
+#declare R = seed(7);
+#for (I, 0, 13)
+	sphere {
+		0, 1
+		scale <0.32 + 0.1 * rand(R), 0.22 + 0.06 * rand(R), 0.28 + 0.08 * rand(R)>
+		rotate <0, 360 * rand(R), 0>
+		translate <1.6, 0.05, 0>
+		rotate <0, I * 360 / 14, 0>
+		pigment {
+			granite
+			color_map { [0 rgb 0.45] [1 rgb 0.2] }
+			scale 0.3
+		}
+		normal { bumps 0.3 scale 0.1 }
+		finish { diffuse 0.8 specular 0.1 ambient 0 }
+	}
+#end
+
+// Logs leaning together, charred at their ends.
+#declare Log = cylinder {
+	<0, 0, -0.9>, <0, 0, 0.9>, 0.13
+	pigment {
+		gradient z
+		color_map {
+			[0.0 rgb 0.02]
+			[0.2 rgb <0.25, 0.14, 0.07>]
+			[0.8 rgb <0.25, 0.14, 0.07>]
+			[1.0 rgb 0.02]
+		}
+		scale 1.8
+		translate <0, 0, -0.9>
+	}
+	normal { wood 0.5 scale 0.05 rotate <90, 0, 0> }
+	finish { diffuse 0.8 ambient 0 }
+}
+#for (I, 0, 4)
+	object { Log rotate <-60, 0, 0> translate <0, 0.78, -0.45> rotate <0, I * 72 + 36, 0> }
+#end
+
+// The flames.
+sphere {
+	0, 1
+	pigment { rgbt 1 }
+	hollow
+	interior {
+		media {
+			Nb_Fire_Media(3, 1, 8)
+			density { Nb_Fire_Density(0.45) scale 0.85 translate <0, -0.25, 0> }
+			density {
+				gradient y
+				color_map { [0 rgb 1] [0.5 rgb 0.9] [1 rgb 0] }
+				scale 2
+				translate <0, -1, 0>
+			}
+		}
+	}
+	scale <0.9, 1.7, 0.9>
+	translate <0, 1.05, 0>
+}
+// The glow about it.
+sphere {
+	0, 1
+	pigment { rgbt 1 }
+	hollow
+	interior {
+		media {
+			emission rgb <1, 0.4, 0.1> * 0.12
+			density { spherical poly_wave 2 }
+		}
+	}
+	scale <2.2, 2.6, 2.2>
+	translate <0, 1, 0>
+}

@@ -1,0 +1,77 @@
+// cumulus.pov: a summer cumulus over a meadow.
+//
+// Media features: contained media in a hollow, transparent sphere; Henyey-Greenstein
+// scattering (type 5, eccentricity 0.7) with a little absorption, lit by a parallel "sun"
+// whose shadow rays run through the cloud (self-shadowing: bright sunlit tops, grey base)
+// and cast the cloud's shadow on the ground; density from a spherical falloff eroded by
+// turbulent bozo noise and flattened at the base (textures/nimbus_media.inc,
+// Nb_Cloud_Density), a POV-Ray function clamped to [0, 1]. Method 3, no jitter, so POV-Ray
+// and nimbus draw the same pixels. Sky: a sky_sphere gradient.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+
+#include "nimbus_media.inc"
+
+camera {
+	location <0, 1.6, -16>
+	look_at <0, 5.2, 0>
+	angle 58
+}
+
+// The sun, low in the west and a little behind the cloud, so the forward-scattering
+// lobe lights its rim.
+light_source {
+	<-60, 45, 5>
+	color rgb <2.2, 2.05, 1.85>
+	parallel
+	point_at <0, 0, 0>
+}
+// Sky fill for the ground only: no shadows, and shadowless lights never light media.
+light_source { <0, 100, -50> color rgb <0.25, 0.3, 0.4> shadowless }
+
+sky_sphere {
+	pigment {
+		gradient y
+		color_map {
+			[0.00 rgb <0.75, 0.85, 0.95>]
+			[0.25 rgb <0.35, 0.55, 0.90>]
+			[1.00 rgb <0.12, 0.28, 0.70>]
+		}
+	}
+}
+
+// The meadow.
+plane {
+	y, 0
+	pigment {
+		bozo
+		color_map { [0 rgb <0.18, 0.32, 0.08>] [1 rgb <0.35, 0.45, 0.12>] }
+		scale <6, 1, 2>
+	}
+	finish { diffuse 0.5 ambient 0 }
+}
+
+// The cloud: a unit sphere holding the density, scaled to a wide, flat-based heap.
+sphere {
+	0, 1
+	pigment { rgbt 1 }
+	hollow
+	interior {
+		media {
+			Nb_Cloud_Media(1.2, 0.7, rgb <0.10, 0.12, 0.16>, 6)
+			density { Nb_Cloud_Density(-0.45, 0.1, 0.15) }
+		}
+	}
+	scale <8, 5, 5>
+	translate <0, 6.5, 6>
+}
+
+// Low hills on the horizon.
+#declare Hill = sphere { 0, 1 scale <30, 4, 12> }
+union {
+	object { Hill translate <-45, -1.5, 90> }
+	object { Hill scale <0.8, 1.3, 1> translate <5, -2.5, 110> }
+	object { Hill translate <55, -1, 95> }
+	pigment { color rgb <0.22, 0.33, 0.16> }
+	finish { diffuse 0.5 ambient 0 }
+}
