@@ -508,7 +508,7 @@ static void test_errors(void)
 	fails("light_source { 0, 1 photons { } }\n", NB_ERR_UNSUPPORTED, 1, 21,
 	      "photons is not supported yet");
 	fails("global_settings { radiosity { } }\n", NB_ERR_UNSUPPORTED, 1, 19, "radiosity is not supported yet");
-	fails("sphere { 0, 1 interior { media { } } }\n", NB_ERR_UNSUPPORTED, 1, 26, "media is not supported yet");
+	fails("rainbow { angle 42 }\n", NB_ERR_UNSUPPORTED, 1, 1, "rainbow is not supported yet");
 	fails("union { sphere { 0, 1 } blob { threshold 1 } }\n", NB_ERR_UNSUPPORTED, 1, 25,
 	      "blob is not supported yet");
 	fails("camera { fisheye }\n", NB_ERR_UNSUPPORTED, 1, 10, "fisheye is not supported yet");

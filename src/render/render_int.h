@@ -47,8 +47,11 @@ struct nb_path {
 	int below_reflection;
 };
 
+struct nb_media_scratch; /* media.c's */
+
 /* Per-thread tracing state. No allocation happens per ray: the intersection stack grows to
- * its working size and is then reused. */
+ * its working size and is then reused, and the media scratch is made once, on the first
+ * segment with media. */
 struct nb_tracer {
 	const struct nb_scene *scene;
 	struct nb_isect_stack stack;
@@ -60,6 +63,7 @@ struct nb_tracer {
 	int alpha;          /* colours as POV-Ray computes them with +UA (see trace.c, sky) */
 	int quality;        /* POV-Ray's +Q, 0..11 (9 by default; set by render.c after
 	                       nb_tracer_init): what the shader may skip (see nimbus(1)) */
+	struct nb_media_scratch *media; /* media.c's batches and lit ranges; NULL until used */
 };
 
 /* ---- camera.c ---- */

@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "render/fog.h"
+#include "render/media.h"
 #include "render/pigment.h"
 
 /* The interior of objects that have none; read-only, so sharing it between threads is safe. */
@@ -24,11 +25,14 @@ void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene, int alpha
 	t->adc_bailout = scene->global.adc_bailout;
 	t->status = NB_OK;
 	t->quality = 9; /* POV-Ray's default +Q; render.c sets the requested level */
+	t->media = NULL;
 }
 
 void nb_tracer_release(struct nb_tracer *t)
 {
 	nb_isect_stack_release(&t->stack);
+	nb_media_scratch_free(t->media);
+	t->media = NULL;
 }
 
 /* ---- interior lists ---- */
@@ -240,6 +244,9 @@ double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weig
 		nb_shade_surface(t, path, &hit, weight, col, transm);
 	else
 		sky(t, path, col, transm);
+	/* Trace::TraceRay's order: the surface (with its contained media) or the sky, then
+	 * atmospheric media, then fog. */
+	nb_media_eye(t, path, found, found ? hit.t : NB_BOUND_HUGE, col, transm);
 	nb_fog_apply(t, &path->inside, &path->ray, found ? hit.t : NB_BOUND_HUGE, col, transm);
 	if (!continued)
 		t->level--;

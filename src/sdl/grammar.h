@@ -68,6 +68,7 @@ struct nb_grammar_state {
 	                            (map entries, lists), bounded on hostile input */
 	int default_pinned;      /* scene objects [0, default_pinned) hold the default texture
 	                            of when they were added, if they had none (#default) */
+	struct nb_grammar_media *media; /* parse_media.c's state, NULL until media appear */
 };
 
 /* The parse's grammar state, made in p->arena on first use; NULL when out of memory. */
@@ -163,6 +164,74 @@ int nb_grammar_parse_fog(struct nb_parser *p, const struct nb_token *kw);
 /* #declare of `fog { }` or a copy of a fog identifier (NB_VAL_FOG); *hit = 0 for others. */
 int nb_grammar_declare_fog(struct nb_parser *p, const struct nb_token *t, struct nb_value *out,
 			   int *hit);
+
+/* ---- media and densities (parse_media.c, parse_density.c) ---- */
+
+/* POV-Ray parses a `density {}` block as a pigment (Parse_Media_Density_Pattern): the
+ * grammar keeps it in that form (struct nb_grammar_density, private to parse_density.c)
+ * while transforms may still reach it: media transforms written after it, and the
+ * transforms of the object whose interior holds it. When parsing ends
+ * (nb_grammar_media_finish) every medium is converted to the renderer's form: a struct
+ * nb_medium whose densities are (nb_density_pattern, transfer) pairs, registered in
+ * scene->all_media. A medium the grammar makes is always the first member of a struct
+ * nb_grammar_medium (parse_media.c), so interior media can be cast back. */
+struct nb_grammar_density;
+struct nb_grid;
+
+/* What the media grammar remembers during one parse (behind nb_grammar_state.media). */
+struct nb_grammar_media {
+	struct nb_medium **media;   /* every medium made (parse form first member), in order */
+	int n_media;
+	struct nb_medium **holders; /* media holding one density tree each (parse_density.c):
+	                               prepared with the scene, never shaded */
+	int n_holders;
+	struct nb_pattern **leaves; /* `pattern {}` leaves of trees: noise generator 0 is
+	                               resolved when parsing ends */
+	int n_leaves;
+	const char **df3_paths;     /* df3 files read so far (resolved paths) and their grids */
+	const struct nb_grid **df3_grids;
+	int n_df3;
+};
+/* The parse's media state (created on first use); NULL when out of memory. */
+struct nb_grammar_media *nb_grammar_media_of(struct nb_parser *p);
+/* Appends x to an arena array that grows by doubling (capacity implied by n). */
+int nb_grammar_push_ptr(struct nb_parser *p, void ***arr, int *n, void *x);
+/* scene->density_pool, created when first needed; NULL (error reported) when out of
+ * memory. */
+struct nb_density_pool *nb_grammar_density_pool(struct nb_parser *p);
+
+/* After `density` (kw): { body } into *d (created when NULL; a density identifier in the
+ * body replaces it by a copy). */
+int nb_grammar_parse_density(struct nb_parser *p, const struct nb_token *kw,
+			     struct nb_grammar_density **d);
+/* A deep copy (own warps); nested map entries are shared, they are never changed. */
+struct nb_grammar_density *nb_grammar_density_copy(struct nb_parser *p,
+						   const struct nb_grammar_density *src);
+/* Applies t after the block's current transforms (its pattern's warp chain). */
+int nb_grammar_density_transform(struct nb_parser *p, struct nb_grammar_density *d,
+				 const struct nb_transform *t);
+/* The renderer's form of a block (noise generators resolved): called when parsing ends. */
+int nb_grammar_density_convert(struct nb_parser *p, struct nb_grammar_density *d,
+			       struct nb_density_rgb *out);
+
+/* After `media` (kw): { ... }, a new medium (registered). */
+int nb_grammar_parse_media(struct nb_parser *p, const struct nb_token *kw, struct nb_medium **out);
+/* Scene-level `media {}` (atmospheric): appended to scene->media. */
+int nb_grammar_scene_media(struct nb_parser *p, const struct nb_token *kw);
+/* `media {}` inside interior {}: appended to in->media. */
+int nb_grammar_interior_media(struct nb_parser *p, const struct nb_token *kw, struct nb_interior *in);
+/* An object transform reaching an interior: it moves the densities of its media. */
+int nb_grammar_interior_transform(struct nb_parser *p, struct nb_interior *in,
+				  const struct nb_transform *t);
+/* After a shallow copy of an interior: gives it copies of its media, so a later transform
+ * of the copy leaves the original alone. */
+int nb_grammar_interior_copy_media(struct nb_parser *p, struct nb_interior *in);
+/* #declare of media {} / density {} (NB_VAL_MEDIA, NB_VAL_DENSITY) or a copy of such an
+ * identifier; *hit = 0 for anything else. */
+int nb_grammar_declare_media(struct nb_parser *p, const struct nb_token *t, struct nb_value *out,
+			     int *hit);
+/* When parsing ends (after nb_grammar_settings_finish): converts every medium. */
+int nb_grammar_media_finish(struct nb_parser *p);
 
 /* ---- tokens and errors (parse_texture.c) ---- */
 

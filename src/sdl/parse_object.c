@@ -212,6 +212,8 @@ static int object_transform(struct nb_parser *p, struct nb_grammar_object *o, co
 	} else if (!(o->obj.trans = nb_grammar_compose(p, o->obj.trans, t))) {
 		return nb_grammar_nomem(p);
 	}
+	if (o->obj.interior && (rc = nb_grammar_interior_transform(p, o->obj.interior, t)))
+		return rc;
 	return o->obj.texture ? nb_grammar_texture_transform(p, o->obj.texture, t) : NB_OK;
 }
 
@@ -432,6 +434,8 @@ static int parse_material(struct nb_parser *p, const struct nb_token *kw, struct
 			return rc;
 		if (hit) {
 			if (m->texture && (rc = nb_grammar_texture_transform(p, m->texture, &tr)))
+				return rc;
+			if (m->interior && (rc = nb_grammar_interior_transform(p, m->interior, &tr)))
 				return rc;
 			continue;
 		}
@@ -1171,6 +1175,8 @@ int nb_grammar_statement(struct nb_parser *p, const struct nb_token *t)
 		return nb_grammar_parse_sky_sphere(p, t);
 	if (nb_tok_is_kw(t, "fog"))
 		return nb_grammar_parse_fog(p, t);
+	if (nb_tok_is_kw(t, "media"))
+		return nb_grammar_scene_media(p, t);
 	if (nb_grammar_kw_in(t, statement_unsupported))
 		return nb_grammar_unsupported(p, t);
 	if ((rc = parse_item(p, t, &it, &hit, 0)))
@@ -1211,6 +1217,8 @@ static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct
 	if ((rc = nb_grammar_declare_surface(p, t, out, hit)) || *hit)
 		return rc;
 	if ((rc = nb_grammar_declare_fog(p, t, out, hit)) || *hit)
+		return rc;
+	if ((rc = nb_grammar_declare_media(p, t, out, hit)) || *hit)
 		return rc;
 	*hit = 1;
 	if (nb_tok_is_kw(t, "pigment")) {
@@ -1338,6 +1346,9 @@ int nb_grammar_finish(struct nb_parser *p)
 {
 	nb_grammar_settings_finish(p);
 	nb_grammar_surfaces_finish(p);
+	int rc = nb_grammar_media_finish(p);
+	if (rc)
+		return rc;
 	if (p->scene->n_objects == 0 && p->scene->n_lights == 0)
 		nb_parser_warning(p, NULL, "No objects in scene.");
 	return NB_OK;

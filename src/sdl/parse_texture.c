@@ -108,6 +108,8 @@ static const char *value_name(const struct nb_value *v)
 	case NB_VAL_FILE: return "file identifier";
 	case NB_VAL_SKY_SPHERE: return "sky_sphere identifier";
 	case NB_VAL_FOG: return "fog identifier";
+	case NB_VAL_MEDIA: return "media identifier";
+	case NB_VAL_DENSITY: return "density identifier";
 	}
 	return "identifier";
 }
@@ -346,6 +348,11 @@ struct nb_interior *nb_grammar_interior_copy(struct nb_parser *p, const struct n
 	struct nb_interior *in = nb_arena_dup(p->arena, src, sizeof *src);
 	if (!in && rc)
 		*rc = nb_grammar_nomem(p);
+	if (in && in->n_media && nb_grammar_interior_copy_media(p, in)) {
+		if (rc)
+			*rc = NB_ERR_NOMEM;
+		return NULL;
+	}
 	return in;
 }
 
@@ -947,6 +954,8 @@ int nb_grammar_parse_interior(struct nb_parser *p, const struct nb_token *kw, st
 		else if (nb_tok_is_kw(&t, "dispersion") || nb_tok_is_kw(&t, "dispersion_samples") ||
 			 nb_tok_is_kw(&t, "caustics"))
 			rc = interior_unrendered(p, &t);
+		else if (nb_tok_is_kw(&t, "media"))
+			rc = nb_grammar_interior_media(p, &t, *in);
 		else if (nb_grammar_kw_in(&t, interior_unsupported))
 			return nb_grammar_unsupported(p, &t);
 		else

@@ -57,6 +57,9 @@ enum nb_value_kind {
 	NB_VAL_FILE,      /* struct nb_sdl_file * (the core's: an #fopen handle) */
 	NB_VAL_SKY_SPHERE, /* struct nb_grammar_sky * (the grammar's: pigments + transform) */
 	NB_VAL_FOG,       /* struct nb_fog * (parse_fog.c) */
+	NB_VAL_MEDIA,     /* struct nb_medium * (parse_media.c; its parse form, struct
+	                     nb_grammar_medium, begins with it) */
+	NB_VAL_DENSITY,   /* struct nb_grammar_density * (parse_density.c: a density {} block) */
 	/* media, density, fog and the rest arrive with the media issue */
 };
 

@@ -385,6 +385,8 @@ void nb_core_describe(const struct nb_token *t, char *buf, size_t n)
 	case NB_VAL_FILE: what = "file identifier"; break;
 	case NB_VAL_SKY_SPHERE: what = "sky_sphere identifier"; break;
 	case NB_VAL_FOG: what = "fog identifier"; break;
+	case NB_VAL_MEDIA: what = "media identifier"; break;
+	case NB_VAL_DENSITY: what = "density identifier"; break;
 	}
 	snprintf(buf, n, "%s", what);
 }
