@@ -338,6 +338,40 @@ static void test_emitters(void)
 		}
 	}
 	tap_ok(bit_ok, "point set: eval_n == eval bit for bit");
+
+	/* 20 mixed sources, points in runs along rays (so batches cull sources): bit for bit */
+	struct nb_emitter cloud[20];
+	for (int i = 0; i < 20; i++) {
+		cloud[i] = (struct nb_emitter){.shape = (enum nb_emitter_shape)(i % 3),
+					       .strength = urange(-0.5, 1.5)};
+		for (int k = 0; k < 3; k++) {
+			cloud[i].center[k] = urange(-1.0, 1.0);
+			cloud[i].end[k] = cloud[i].center[k] + urange(-0.5, 0.5);
+			cloud[i].radius[k] = urange(0.1, 0.5);
+		}
+	}
+	const struct nb_density *cl = nb_density_emitters(pool, cloud, 20, &err);
+	static double rx[640], ry[640], rz[640], rt[640];
+	for (int i = 0; i < 640; i += 80) {
+		double o[3] = {urange(-1, 1), urange(-1, 1), urange(-1, 1)};
+		double dv[3] = {urange(-1, 1), urange(-1, 1), urange(-1, 1)};
+		for (int j = 0; j < 80; j++) {
+			rx[i + j] = o[0] + 0.01 * j * dv[0];
+			ry[i + j] = o[1] + 0.01 * j * dv[1];
+			rz[i + j] = o[2] + 0.01 * j * dv[2];
+		}
+	}
+	nb_density_eval_n(cl, 640, rx, ry, rz, rt);
+	bit_ok = cl != NULL;
+	int nonzero = 0;
+	for (int i = 0; i < 640 && cl; i++) {
+		double v = nb_density_eval(cl, rx[i], ry[i], rz[i]);
+		if (memcmp(&v, &rt[i], sizeof v))
+			bit_ok = 0;
+		nonzero += v != 0.0;
+	}
+	tap_ok(bit_ok && nonzero > 50, "20 mixed sources along rays: eval_n == eval bit for bit (%d non-zero)",
+	       nonzero);
 	tap_ok(nb_density_point_set(pool, xyz, NPTS, -1.0, 1.0, &err) == NULL, "point set radius < 0 refused");
 
 	/* bounds: exact at a known box, and holding sampled values on random boxes */

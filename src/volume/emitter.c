@@ -116,14 +116,38 @@ static void emitter_eval_n(const struct nb_density *d, size_t n, const double *x
 			out[i] = value_at(e, x[i], y[i], z[i]);
 		return;
 	}
-	/* Sources outside, points inside: the same additions in the same order per point as
-	 * value_at, but a source whose box misses the batch costs one test per point. */
-	for (size_t i = 0; i < n; i++)
-		out[i] = 0.0;
-	for (int k = 0; k < e->n; k++) {
-		const struct source *s = &e->s[k];
-		for (size_t i = 0; i < n; i++)
-			accumulate(s, x[i], y[i], z[i], &out[i]);
+	/* Chunk by chunk: the sources whose box meets the chunk's box, then per point those
+	 * in source order, as value_at adds them (the others give exactly 0 there). */
+	enum { CHUNK_PTS = 64 };
+	int active[GRID_MIN];
+	for (size_t base = 0; base < n; base += CHUNK_PTS) {
+		size_t m = n - base < CHUNK_PTS ? n - base : CHUNK_PTS;
+		double lo[3] = {x[base], y[base], z[base]}, hi[3] = {x[base], y[base], z[base]};
+		for (size_t i = base + 1; i < base + m; i++) {
+			lo[0] = fmin(lo[0], x[i]), hi[0] = fmax(hi[0], x[i]);
+			lo[1] = fmin(lo[1], y[i]), hi[1] = fmax(hi[1], y[i]);
+			lo[2] = fmin(lo[2], z[i]), hi[2] = fmax(hi[2], z[i]);
+		}
+		int na = 0;
+		for (int k = 0; k < e->n; k++) {
+			const struct source *s = &e->s[k];
+			if (hi[0] >= s->lo[0] && lo[0] <= s->hi[0] && hi[1] >= s->lo[1] &&
+			    lo[1] <= s->hi[1] && hi[2] >= s->lo[2] && lo[2] <= s->hi[2])
+				active[na++] = k;
+		}
+		/* Source by source over the chunk, without branches: a point outside a source's
+		 * padded box has r^2 >= 1 and adds +0, which leaves a sum that started at +0
+		 * unchanged, so this is value_at's sum bit for bit. */
+		double acc[CHUNK_PTS] = {0.0};
+		const double *px = x + base, *py = y + base, *pz = z + base;
+		for (int k = 0; k < na; k++) {
+			const struct source s = e->s[active[k]];
+			for (size_t i = 0; i < m; i++) {
+				double r2 = radius2(&s, px[i], py[i], pz[i]), u = 1.0 - r2;
+				acc[i] += r2 < 1.0 ? s.strength * (u * u) : 0.0;
+			}
+		}
+		memcpy(out + base, acc, m * sizeof *out);
 	}
 }
 

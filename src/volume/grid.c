@@ -372,18 +372,23 @@ static inline double grid_value(const struct nb_grid *g, int bits, int mode, dou
 			   (voxel_d(g, bits, i, j2, k2) * ui + voxel_d(g, bits, i2, j2, k2) * u) * v;
 		return a * (1.0 - w) + b * w;
 	}
-	int kk[4] = {cyc(k - 1, nz), cyc(k, nz), cyc(k + 1, nz), cyc(k + 2, nz)};
-	float fz[4][4], fy[4];
+	size_t kk[4], jj[4];
+	int ii[4];
 	for (int a = 0; a < 4; a++) {
-		int ii = cyc(i + a - 1, nx);
-		for (int b = 0; b < 4; b++) {
-			int jj = cyc(j + b - 1, ny);
-			fz[a][b] = catmull_rom((float)w, (float)voxel_d(g, bits, ii, jj, kk[0]),
-					       (float)voxel_d(g, bits, ii, jj, kk[1]),
-					       (float)voxel_d(g, bits, ii, jj, kk[2]),
-					       (float)voxel_d(g, bits, ii, jj, kk[3]));
-		}
+		ii[a] = cyc(i + a - 1, nx);
+		jj[a] = (size_t)cyc(j + a - 1, ny) * nx;
+		kk[a] = (size_t)cyc(k + a - 1, nz) * ny * nx;
 	}
+	float fz[4][4], fy[4], tw = (float)w;
+	const double full = g->full;
+	for (int a = 0; a < 4; a++)
+		for (int b = 0; b < 4; b++) {
+			size_t c = jj[b] + ii[a];
+			fz[a][b] = catmull_rom(tw, (float)(raw_at(g->v, bits, kk[0] + c) / full),
+					       (float)(raw_at(g->v, bits, kk[1] + c) / full),
+					       (float)(raw_at(g->v, bits, kk[2] + c) / full),
+					       (float)(raw_at(g->v, bits, kk[3] + c) / full));
+		}
 	for (int a = 0; a < 4; a++)
 		fy[a] = catmull_rom((float)v, fz[a][0], fz[a][1], fz[a][2], fz[a][3]);
 	double d = catmull_rom((float)u, fy[0], fy[1], fy[2], fy[3]);
