@@ -55,7 +55,8 @@ struct thresholds {
 struct light_cache {
 	nb_vec3 axis;           /* unit, location -> point_at */
 	double cos_falloff, cos_radius;
-	int simple;             /* point or spot, not parallel, not area: handled here */
+	int simple;             /* point, spot or parallel, not area: handled here */
+	int parallel;
 };
 
 struct nb_media_scratch {
@@ -93,6 +94,7 @@ struct segment {
 	int lit;
 	/* random numbers */
 	uint64_t seed, counter;
+	int seeded;
 };
 
 static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
@@ -126,6 +128,11 @@ static uint64_t ray_seed(nb_vec3 o, nb_vec3 d, int shadow)
  * can follow; nimbus's depend only on the ray and the order of the draws within it. */
 static double seg_random(struct segment *sg)
 {
+	if (!sg->seeded) {
+		/* Made on the first draw: most shadow rays draw none. */
+		sg->seed = ray_seed(sg->o, sg->d, sg->shadow);
+		sg->seeded = 1;
+	}
 	uint64_t h = mix64(sg->seed + 0x9e3779b97f4a7c15u * ++sg->counter);
 	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
 }
@@ -180,7 +187,9 @@ static struct nb_media_scratch *scratch_of(struct nb_tracer *t)
 		c->axis = len > NB_EPSILON ? nb_v3_scale(d, 1.0 / len) : d;
 		c->cos_falloff = cos(l->falloff * M_PI / 180.0);
 		c->cos_radius = cos(l->radius * M_PI / 180.0);
-		c->simple = (l->kind == NB_LIGHT_POINT || l->kind == NB_LIGHT_SPOT) && !l->parallel && !l->area;
+		c->parallel = l->kind == NB_LIGHT_PARALLEL || l->parallel;
+		c->simple = (l->kind == NB_LIGHT_POINT || l->kind == NB_LIGHT_SPOT || c->parallel) &&
+			    l->kind != NB_LIGHT_CYLINDER && !l->area;
 	}
 	t->media = s;
 	return s;
@@ -282,6 +291,30 @@ static void coefficients(struct segment *sg, size_t n)
 	}
 }
 
+/* nb_phase_pov with its powers written as products (x^8, x^32, v^1.5): the same values to
+ * rounding, at a fraction of the cost of pow, for every sample and light. */
+static double phase_pov(const struct nb_phase *ph, double mu)
+{
+	mu = mu < -1.0 ? -1.0 : mu > 1.0 ? 1.0 : mu;
+	double x = 0.5 * (1.0 + mu), x2 = x * x, x8 = x2 * x2 * x2 * x2, v;
+	switch (ph->kind) {
+	case NB_PHASE_ISOTROPIC:
+		return 1.0;
+	case NB_PHASE_MIE_HAZY:
+		return 0.576655375 * (1.0 + 9.0 * x8);
+	case NB_PHASE_MIE_MURKY:
+		x8 *= x8;
+		return 0.495714547 * (1.0 + 50.0 * x8 * x8);
+	case NB_PHASE_RAYLEIGH:
+		return 0.799372013 * (1.0 + mu * mu);
+	case NB_PHASE_HENYEY_GREENSTEIN:
+		v = 1.0 + ph->g * ph->g - 2.0 * ph->g * mu;
+		return (1.0 - ph->g * ph->g) / (v * sqrt(v));
+	default:
+		return nb_phase_pov(ph, mu);
+	}
+}
+
 /* POV-Ray's phase value averaged over every medium of the segment, scattering or not
  * (MEDIA.md 2: several media). */
 static double phase_average(const struct segment *sg, double mu)
@@ -290,7 +323,7 @@ static double phase_average(const struct segment *sg, double mu)
 		return 1.0;
 	double k = 0.0;
 	for (int i = 0; i < sg->n_media; i++)
-		k += nb_phase_pov(&sg->media[i]->phase, mu);
+		k += phase_pov(&sg->media[i]->phase, mu);
 	return k / sg->n_media;
 }
 
@@ -316,7 +349,13 @@ static double simple_light(const struct nb_light *l, const struct light_cache *c
 		return -1.0;
 	*dir = nb_v3_scale(to, 1.0 / *depth);
 	double att = 1.0;
-	if (l->kind == NB_LIGHT_SPOT) {
+	if (c->parallel) {
+		/* Rays along the axis, ending at the plane through the light; a parallel spot's
+		 * cone never dims it (nb_light_ray_offset, nb_light_attenuation). */
+		nb_vec3 back = nb_v3_neg(c->axis);
+		*depth *= nb_v3_dot(back, *dir);
+		*dir = back;
+	} else if (l->kind == NB_LIGHT_SPOT) {
 		double cs = -nb_v3_dot(*dir, c->axis);
 		if (cs <= 0.0)
 			return 0.0;
@@ -408,6 +447,18 @@ static void sample(struct segment *sg, int n, const double *u, double *c, double
 		c[3 * i + 1] = g * ds;
 		c[3 * i + 2] = bl * ds;
 	}
+}
+
+/* k = exp(-od * scale) per channel, with one exp for grey optical depths and none for 0
+ * (the same values, fewer calls: this runs for every pair of nodes). */
+static void dim(const double od[3], double scale, double k[3])
+{
+	if (od[0] == od[1] && od[0] == od[2]) {
+		k[0] = k[1] = k[2] = od[0] != 0.0 ? exp(-od[0] * scale) : 1.0;
+		return;
+	}
+	for (int ch = 0; ch < 3; ch++)
+		k[ch] = od[ch] != 0.0 ? exp(-od[ch] * scale) : 1.0;
 }
 
 /* ---- methods 1 and 2 (MEDIA.md 1.7) ---- */
@@ -577,11 +628,21 @@ static void sample_adaptive(struct segment *sg, struct interval_sum *is)
 			const double *cb = &nc[3 * (base + i)], *tb = &nt[3 * (base + i)];
 			const double *cm = &nc[3 * (base + pairs + i)], *tm = &nt[3 * (base + pairs + i)];
 			double r[3], o[3];
+			if (sg->shadow) {
+				/* No colour, so Refine never subdivides: its weights 1/3, 1/6 + 1/6,
+				 * 1/3 are the plain average, and nothing is emitted. */
+				for (int ch = 0; ch < 3; ch++)
+					od_sum[ch] += (pt[ch] + tm[ch] + tb[ch]) / 3.0;
+				memcpy(pt, tb, sizeof pt);
+				continue;
+			}
 			refine(&rc, (k + i - 1) * h, (k + i) * h, pc, cb, pt, tb, cm, tm,
 			       sp->aa_level - 1, r, o);
+			/* Each pair is dimmed by the optical depth of the pairs before it. */
+			double fall[3];
+			dim(od_sum, 1.0 / n, fall);
 			for (int ch = 0; ch < 3; ch++) {
-				/* Each pair is dimmed by the optical depth of the pairs before it. */
-				is->te[ch] += od_sum[ch] != 0.0 ? r[ch] * exp(-od_sum[ch] / n) : r[ch];
+				is->te[ch] += r[ch] * fall[ch];
 				od_sum[ch] += o[ch];
 			}
 			memcpy(pc, cb, sizeof pc);
@@ -825,7 +886,6 @@ static void integrate(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 o,
 		sg.b->busy = 0;
 		return;
 	}
-	sg.seed = ray_seed(o, d, shadow);
 
 	int np;
 	struct part whole = {0.0, depth, 0};
@@ -873,11 +933,15 @@ static void integrate(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 o,
 			if (is.samples <= 0)
 				continue;
 			const double inv = 1.0 / is.samples;
-			for (int ch = 0; ch < 3; ch++) {
+			if (!shadow) {
 				/* Left end point attenuation: only the intervals before this one. */
-				te[ch] += acc_od[ch] != 0.0 ? is.te[ch] * inv * exp(-acc_od[ch]) : is.te[ch] * inv;
-				acc_od[ch] += is.od[ch] * inv;
+				double kk[3];
+				dim(acc_od, 1.0, kk);
+				for (int ch = 0; ch < 3; ch++)
+					te[ch] += is.te[ch] * inv * kk[ch];
 			}
+			for (int ch = 0; ch < 3; ch++)
+				acc_od[ch] += is.od[ch] * inv;
 		}
 	}
 	for (int ch = 0; ch < 3; ch++)
