@@ -368,6 +368,11 @@ static void test_errors(void)
 	nb_error_clear(&err);
 	tf = nb_transfer_from_map(pool, &m, &err);
 	tap_ok(!tf && err.status == NB_ERR_INVALID, "a pigment map is not a colour map");
+	/* A transfer built by hand without entries is black, not a crash. */
+	struct nb_transfer hand = {.kind = NB_TRANSFER_COLOR_MAP, .entries = NULL, .n = 0};
+	float c[3] = {5, 5, 5};
+	nb_transfer_eval(&hand, 0.5, 0, 0, 0, c);
+	tap_ok(c[0] == 0 && c[1] == 0 && c[2] == 0, "a hand-built map without entries: black");
 	/* Equal values are allowed (a step). */
 	static struct nb_map_entry eq[] = {E(0.5f, 1, 1, 1), E(0.5f, 0, 0, 0)};
 	struct nb_map m2 = {NB_MAP_COLOR, 2, eq, 0};

@@ -30,6 +30,9 @@ static const struct nb_transfer grey_ramp = {
 	.kind = NB_TRANSFER_COLOR_MAP, .entries = grey_entries, .n = 2, .is_list = 0
 };
 
+/* What a map-like transfer without entries (only possible when built by hand) gives. */
+static const struct nb_transfer empty = {.kind = NB_TRANSFER_CONSTANT, .rgb = {0, 0, 0}};
+
 /* ---- construction ---- */
 
 struct nb_transfer *nb_transfer_constant(struct nb_density_pool *pool, const float rgb[3])
@@ -261,7 +264,9 @@ static float general_total(const struct nb_transfer *tf)
 
 static void general_finish(const double sum[3], float total, float rgb[3])
 {
-	double s = 1.0 / (double)total;
+	/* nb_transfer_new rejects a total of 0; a hand-built one keeps the plain sum, as the
+	 * pigment code does. */
+	double s = total == 0.0f ? 1.0 : 1.0 / (double)total;
 	for (int k = 0; k < 3; k++)
 		rgb[k] = (float)(sum[k] * s + sum[k] * 0.0);
 }
@@ -285,6 +290,8 @@ void nb_transfer_eval(const struct nb_transfer *tf, double v, double x, double y
 {
 	if (!tf)
 		tf = &grey_ramp;
+	if (tf->kind != NB_TRANSFER_CONSTANT && (tf->n < 1 || !tf->entries))
+		tf = &empty; /* hand-built without entries: black */
 	switch (tf->kind) {
 	case NB_TRANSFER_CONSTANT:
 		memcpy(rgb, tf->rgb, 3 * sizeof *rgb);
@@ -328,6 +335,8 @@ void nb_transfer_eval_n(const struct nb_transfer *tf, size_t n, const double *v,
 {
 	if (!tf)
 		tf = &grey_ramp;
+	if (tf->kind != NB_TRANSFER_CONSTANT && (tf->n < 1 || !tf->entries))
+		tf = &empty;
 	switch (tf->kind) {
 	case NB_TRANSFER_CONSTANT:
 		for (size_t i = 0; i < n; i++)
