@@ -192,6 +192,13 @@ static void test_shadows(void)
 	check_scene("light_source { <0, 0, -6> rgb 1 } box { -10, 10 pigment { rgbt 1 } hollow } "
 		    "media { absorption 0.3 } plane { -z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }",
 		    exp(-0.3 * 5.0), 2e-6, "atmosphere without media_attenuation: the shadow ray is not dimmed");
+	/* The shadow ray crosses a solid transparent box: POV-Ray dims the piece inside it too
+	 * (measured 0.301198 = e^-1.2), although the eye ray would see no media there. */
+	check_scene("camera { orthographic location <0, 0, -3> look_at 0 right x * 0.01 up y * 0.01 } "
+		    "light_source { <0, 0, -9> rgb 1 media_attenuation on } box { -10, 10 pigment { rgbt 1 } hollow } "
+		    "media { absorption 0.1 } plane { -z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } } "
+		    "box { <-5, -5, -6>, <5, 5, -4> pigment { rgbt 1 } }",
+		    exp(-1.2), 2e-6, "shadow ray through a solid box in the atmosphere: dimmed inside it as well");
 }
 
 static void test_hollow_rule(void)

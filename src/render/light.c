@@ -376,10 +376,11 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 			through = rgb_mul(through, nb_interior_fade(ref.in, hit.t));
 		/* The media of the piece just travelled (ComputeShadowColour): contained media of
 		 * the interiors the ray was inside, whatever media_attenuation says, and the
-		 * atmosphere's only for lights with media_attenuation. */
+		 * atmosphere's only for lights with media_attenuation (even inside solid
+		 * objects: POV-Ray checks the surface's interior there, not the hollow rule). */
 		if (!rgb_near_zero(through))
-			nb_media_shadow(t, &ray, &inside, hit.t, 1, l->media_interaction && l->media_attenuation,
-					&through);
+			nb_media_shadow(t, &ray, &inside, hit.t, 1,
+					l->media_interaction && l->media_attenuation ? 2 : 0, &through);
 		*light = rgb_mul(*light, through);
 		if (rgb_near_zero(*light)) {
 			*light = nb_rgb_make(0, 0, 0);

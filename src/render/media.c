@@ -1036,17 +1036,18 @@ static void atmosphere_prepare(const struct nb_scene *sc, struct nb_media_scratc
 void nb_media_shadow(struct nb_tracer *t, const struct nb_ray *ray, const struct nb_interiors *inside,
 		     double depth, int contained, int atmospheric, struct nb_rgb *light)
 {
-	if (t->quality < 9 || !all_hollow(inside))
+	if (t->quality < 9)
 		return;
 	if (light->r < NB_EPSILON && light->g < NB_EPSILON && light->b < NB_EPSILON)
 		return;
+	const int hollow = all_hollow(inside);
 	const struct nb_medium *list[MAX_SEGMENT_MEDIA];
 	double te[3], od[3];
 	for (int pass = 0; pass < 2; pass++) {
 		int n = 0;
-		if (pass == 0 && contained && inside->n > 0)
+		if (pass == 0 && contained && hollow && inside->n > 0)
 			n = contained_media(inside, list);
-		else if (pass == 1 && atmospheric && t->scene->n_media > 0) {
+		else if (pass == 1 && (atmospheric > 1 || (atmospheric && hollow)) && t->scene->n_media > 0) {
 			struct nb_media_scratch *s = scratch_of(t);
 			if (!s)
 				return;

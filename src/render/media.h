@@ -27,8 +27,11 @@ void nb_media_eye(struct nb_tracer *t, const struct nb_path *path, int found, do
 
 /* Multiplies *light by exp(-optical depth) of the media along `ray` over [0, depth] for a
  * shadow ray that is inside `inside`: the contained media of those interiors when
- * `contained`, the atmospheric media when `atmospheric`. Does nothing below +Q9 or when an
- * interior of `inside` is not hollow. */
+ * `contained` and every interior of `inside` is hollow; the atmospheric media when
+ * `atmospheric` is 1 and they are all hollow, or whatever they are when it is 2 (a piece
+ * that ends at a surface: POV-Ray's ComputeShadowMedia also applies the atmosphere when the
+ * surface's object has an interior, which every object has; measured: the piece inside a
+ * solid transparent box is dimmed). Does nothing below +Q9. */
 void nb_media_shadow(struct nb_tracer *t, const struct nb_ray *ray, const struct nb_interiors *inside,
 		     double depth, int contained, int atmospheric, struct nb_rgb *light);
 
