@@ -420,6 +420,105 @@ static void test_trees(void)
 	fails(V37 BOX "media { density {\n add { 1 } } } } }", NB_ERR_PARSE, 3, 10, "Expected 'numeric expression'");
 }
 
+/* ---- emitters and volume data ---- */
+
+#define GREY "color_map { [0 rgb 0] [1 rgb 1] }"
+
+static void test_emitters(void)
+{
+	struct nb_scene *s = ok_scene(
+		V37 "#ifdef (nimbus_version)\n" BOX "media { density { emitter { sphere { <0, 0, 0>, 1 } } " GREY " } } } }\n"
+		BOX "media { density { emitter { ellipsoid { <0, 0, 0>, <2, 1, 1> strength 0.5 } } " GREY " } } } }\n"
+		BOX "media { density { emitter { cylinder { <0, 0, 0>, <0, 2, 0>, 1 } } " GREY " } } } }\n"
+		BOX "media { density { emitter { points { <0, 0, 0>, <3, 0, 0> radius 1 strength 0.5 } "
+		"sphere { <3, 0, 0>, 2 strength 0.25 } } " GREY " } } } }\n#end\n", "emitters");
+	/* falloff (1 - r^2)^2: r = 0.5 gives 0.5625. */
+	grey_at(obj_medium(s, 0, 0), 0, 0, 0, 1, 1e-6, "sphere emitter at its centre: strength");
+	grey_at(obj_medium(s, 0, 0), 0.5, 0, 0, 0.5625, 1e-6, "sphere emitter at r = 0.5: 0.5625");
+	grey_at(obj_medium(s, 0, 0), 0, 1.2, 0, 0, 0, "sphere emitter beyond its radius: 0");
+	grey_at(obj_medium(s, 1, 0), 1, 0, 0, 0.5 * 0.5625, 1e-6, "ellipsoid <2,1,1> at x = 1, strength 0.5");
+	grey_at(obj_medium(s, 2, 0), 0.5, 1, 0, 0.5625, 1e-6, "cylinder at distance 0.5 from its axis");
+	grey_at(obj_medium(s, 2, 0), 0, 2.5, 0, 0.5625, 1e-6, "cylinder's rounded end");
+	/* points: 0.5 * 0.5625 at x = 0.5 from the first point; the sphere at <3,0,0>, r =
+	 * 2.5/2: (1 - 1.5625)^2... beyond: 0. At x = 2.5: point 2 at r = 0.5 (0.28125) and the
+	 * sphere at r = 0.25: 0.25 (1 - 0.0625)^2. */
+	grey_at(obj_medium(s, 3, 0), 0.5, 0, 0, 0.5 * 0.5625, 1e-6, "point set at r = 0.5, strength 0.5");
+	grey_at(obj_medium(s, 3, 0), 2.5, 0, 0, 0.5 * 0.5625 + 0.25 * pow(1 - 0.0625, 2), 1e-6,
+		"point set and sphere sources add");
+	nb_scene_free(s);
+
+	s = ok_scene(V37 BOX "media { density { multiply { emitter { sphere { 0, 1 } } pattern { gradient x } } "
+		     GREY " } } } }", "emitter in a tree");
+	grey_at(obj_medium(s, 0, 0), 0.5, 0, 0, 0.5625 * 0.5, 1e-6, "emitter * gradient x");
+	nb_scene_free(s);
+
+	fails(V37 BOX "media { density {\n emitter { sphere { 0, 0 } } } } } }", NB_ERR_PARSE, 3, 2, "radius");
+	fails(V37 BOX "media { density {\n emitter { } } } } }", NB_ERR_PARSE, 3, 2, "Empty emitter.");
+}
+
+/* Writes a df3 file: the header, then `n` voxels of `bytes` each (big-endian values v[i]). */
+static void write_df3(const char *path, int nx, int ny, int nz, int bytes, const unsigned *v, int n)
+{
+	FILE *f = fopen(path, "wb");
+	unsigned char h[6] = { (unsigned char)(nx >> 8), (unsigned char)nx, (unsigned char)(ny >> 8),
+			       (unsigned char)ny, (unsigned char)(nz >> 8), (unsigned char)nz };
+	fwrite(h, 1, 6, f);
+	for (int i = 0; i < n; i++)
+		for (int b = bytes - 1; b >= 0; b--)
+			fputc((int)((v[i] >> (8 * b)) & 255), f);
+	fclose(f);
+}
+
+static void test_df3(void)
+{
+	char dir[] = "/tmp/test_parse_media_XXXXXX", path[256], scene[1024];
+	unsigned v[8] = { 0, 51, 102, 153, 204, 255, 17, 34 };
+	if (!mkdtemp(dir)) {
+		tap_ok(0, "temporary folder");
+		return;
+	}
+	snprintf(path, sizeof path, "%s/cube.df3", dir);
+	write_df3(path, 2, 2, 2, 1, v, 8);
+	snprintf(scene, sizeof scene, V37 BOX "media { density { density_file df3 \"%s\" " GREY " } } } }\n"
+		 BOX "media { density { density_file df3 \"%s\" interpolate 1 " GREY " } } } }\n", path, path);
+	struct nb_scene *s = ok_scene(scene, "density_file df3");
+	/* interpolate 0: voxel floor(x * 2) ...; voxel (1, 0, 1) is index 1 + 4 = 5 (255). */
+	grey_at(obj_medium(s, 0, 0), 0.75, 0.25, 0.75, 1, 1e-6, "voxel (1,0,1) = 255/255");
+	grey_at(obj_medium(s, 0, 0), 0.25, 0.75, 0.25, 102 / 255.0, 1e-6, "voxel (0,1,0) = 102/255");
+	grey_at(obj_medium(s, 0, 0), 1.25, 0.5, 0.5, 0, 0, "outside the unit cube: 0");
+	/* interpolate 1 at a cell corner is the voxel itself. */
+	grey_at(obj_medium(s, 1, 0), 0.5, 0, 0, 51 / 255.0, 1e-6, "trilinear at voxel (1,0,0)'s corner");
+	tap_ok(s && s->density_pool != NULL, "the grids live in the scene's density pool");
+	nb_scene_free(s);
+
+	/* filter mean 1 (nimbus): each voxel becomes the mean of its 3x3x3 neighbourhood with
+	 * the edges clamped, so on a 2x2x2 grid voxel (0,0,0) weighs index 0 twice per axis. */
+	snprintf(scene, sizeof scene, V37 BOX "media { density { density_file df3 \"%s\" filter mean 1 "
+		 GREY " } } } }\n", path);
+	s = ok_scene(scene, "density_file with filter mean");
+	{
+		double sum = 0;
+		for (int k = 0; k < 2; k++)
+			for (int j = 0; j < 2; j++)
+				for (int i = 0; i < 2; i++)
+					sum += (2 - i) * (2 - j) * (2 - k) * (double)v[i + 2 * j + 4 * k];
+		grey_at(obj_medium(s, 0, 0), 0.25, 0.25, 0.25, sum / 27 / 255, 0.5 / 255 + 1e-6,
+			"filter mean 1 at voxel (0,0,0): the clamped neighbourhood's mean");
+	}
+	nb_scene_free(s);
+	fails(V37 BOX "media { density { bozo\n interpolate 1 } } } }", NB_ERR_PARSE, 3, 2,
+	      "Cannot use interpolate with non-density_file.");
+
+	/* A size mismatch: 2x2x2 needs 8, 16 or 32 bytes of voxels; 9 is none. */
+	write_df3(path, 2, 2, 2, 1, v, 7);
+	snprintf(scene, sizeof scene, V37 BOX "media { density {\n  density_file df3 \"%s\" } } } }", path);
+	fails(scene, NB_ERR_PARSE, 3, 20, "2x2x2");
+	snprintf(scene, sizeof scene, V37 BOX "media { density {\n  density_file df3 \"%s/none.df3\" } } } }", dir);
+	fails(scene, NB_ERR_PARSE, 3, 20, "Cannot read media density file");
+	unlink(path);
+	rmdir(dir);
+}
+
 /* ---- POV-Ray's media scenes ---- */
 
 static void test_pov_scenes(void)
@@ -468,6 +567,8 @@ int main(void)
 	test_object_transforms();
 	test_placement();
 	test_trees();
+	test_emitters();
+	test_df3();
 	test_pov_scenes();
 	return tap_done();
 }

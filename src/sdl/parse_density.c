@@ -64,88 +64,6 @@ static int density_body(struct nb_parser *p, const struct nb_token *kw, struct n
 static int parse_node(struct nb_parser *p, const struct nb_token *kw, int depth,
 		      const struct nb_density **out);
 
-/* ---- emitters and grids ---- */
-
-/* The density module brings emitters and grids in its second step: until then the parser
- * reports them as not supported (NB_DENSITY_SOURCES 0). */
-#ifndef NB_DENSITY_SOURCES
-#define NB_DENSITY_SOURCES 0
-#endif
-
-#if NB_DENSITY_SOURCES
-static int grid_read(struct nb_density_pool *pool, const char *path, struct nb_grid **g,
-		     struct nb_error *err)
-{
-	return nb_grid_read_df3(pool, path, g, err);
-}
-
-static int grid_filter_run(struct nb_density_pool *pool, const struct nb_grid *in,
-			   enum nb_grid_filter kind, double v, struct nb_grid **out, struct nb_error *err)
-{
-	return nb_grid_filter(pool, in, kind, v, out, err);
-}
-
-static struct nb_density *grid_leaf(struct nb_density_pool *pool, const struct nb_grid *g, int interp)
-{
-	return nb_density_grid(pool, g, interp);
-}
-
-static struct nb_density *point_set(struct nb_density_pool *pool, const double *xyz, int n,
-				    double radius, double strength, struct nb_error *err)
-{
-	return nb_density_point_set(pool, xyz, n, radius, strength, err);
-}
-
-static struct nb_density *emitters(struct nb_density_pool *pool, const struct nb_emitter *src, int n,
-				   struct nb_error *err)
-{
-	return nb_density_emitters(pool, src, n, err);
-}
-#else
-static int nb_error_set(struct nb_error *err, int status, const char *what)
-{
-	err->status = status;
-	snprintf(err->message, sizeof err->message, "%s", what);
-	return status;
-}
-
-static int grid_read(struct nb_density_pool *pool, const char *path, struct nb_grid **g,
-		     struct nb_error *err)
-{
-	(void)pool, (void)path, (void)g;
-	return nb_error_set(err, NB_ERR_UNSUPPORTED, "density_file is not supported yet");
-}
-
-static int grid_filter_run(struct nb_density_pool *pool, const struct nb_grid *in,
-			   enum nb_grid_filter kind, double v, struct nb_grid **out, struct nb_error *err)
-{
-	(void)pool, (void)in, (void)kind, (void)v, (void)out;
-	return nb_error_set(err, NB_ERR_UNSUPPORTED, "filter is not supported yet");
-}
-
-static struct nb_density *grid_leaf(struct nb_density_pool *pool, const struct nb_grid *g, int interp)
-{
-	(void)pool, (void)g, (void)interp;
-	return NULL;
-}
-
-static struct nb_density *point_set(struct nb_density_pool *pool, const double *xyz, int n,
-				    double radius, double strength, struct nb_error *err)
-{
-	(void)pool, (void)xyz, (void)n, (void)radius, (void)strength;
-	nb_error_set(err, NB_ERR_UNSUPPORTED, "points is not supported yet");
-	return NULL;
-}
-
-static struct nb_density *emitters(struct nb_density_pool *pool, const struct nb_emitter *src, int n,
-				   struct nb_error *err)
-{
-	(void)pool, (void)src, (void)n;
-	nb_error_set(err, NB_ERR_UNSUPPORTED, "emitter is not supported yet");
-	return NULL;
-}
-#endif
-
 /* ---- small helpers ---- */
 
 /* nimbus's words are not POV-Ray keywords (add, emitter, ...) or are float functions
@@ -286,7 +204,7 @@ static int read_df3(struct nb_parser *p, const struct nb_grid **out)
 		}
 	}
 	nb_error_clear(&err);
-	if (grid_read(pool, path, &g, &err))
+	if (nb_grid_read_df3(pool, path, &g, &err))
 		return pool_error(p, &at, &err);
 	const char *saved = nb_arena_strdup(p->arena, path);
 	int n = ms->n_df3;
@@ -323,7 +241,7 @@ static int grid_filter(struct nb_parser *p, const struct nb_token *kw, const str
 	if ((rc = nb_expr_float(p, &v)))
 		return rc;
 	nb_error_clear(&err);
-	if (grid_filter_run(pool, *g, kind, v, &out, &err))
+	if (nb_grid_filter(pool, *g, kind, v, &out, &err))
 		return pool_error(p, kw, &err);
 	*g = out;
 	return NB_OK;
@@ -466,7 +384,7 @@ static int df3_node(struct nb_parser *p, const struct nb_density **out)
 			break;
 		}
 	}
-	return node_result(p, grid_leaf(pool, g, interp), out);
+	return node_result(p, nb_density_grid(pool, g, interp), out);
 }
 
 /* One source of an emitter {}: sphere, ellipsoid or cylinder (into *e) or points (a node
@@ -528,7 +446,7 @@ static int emitter_source(struct nb_parser *p, const struct nb_token *kw, struct
 			return nb_grammar_error(p, kw, NB_ERR_PARSE, "points {} needs a radius.");
 		struct nb_error err;
 		nb_error_clear(&err);
-		if (!(*set = point_set(pool, xyz, n, radius, strength, &err)))
+		if (!(*set = nb_density_point_set(pool, xyz, n, radius, strength, &err)))
 			return pool_error(p, kw, &err);
 		return NB_OK;
 	}
@@ -618,7 +536,7 @@ static int emitter_node(struct nb_parser *p, const struct nb_token *kw, const st
 		struct nb_error err;
 		const struct nb_density *em;
 		nb_error_clear(&err);
-		if (!(em = emitters(pool, src, n, &err)))
+		if (!(em = nb_density_emitters(pool, src, n, &err)))
 			return pool_error(p, kw, &err);
 		/* The sources in the order written: spheres and friends, then point sets. */
 		sum = sum ? nb_density_binary(pool, NB_DENSITY_ADD, em, sum) : em;
@@ -1013,7 +931,7 @@ static int density_inner(struct nb_parser *p, const struct nb_token *kw, struct 
 		const struct nb_density *root = d->tree;
 		if (d->grid) {
 			struct nb_density_pool *pool = nb_grammar_density_pool(p);
-			if (!pool || !(root = grid_leaf(pool, d->grid, d->interpolate)))
+			if (!pool || !(root = nb_density_grid(pool, d->grid, d->interpolate)))
 				return nb_grammar_nomem(p);
 		}
 		return make_holder(p, d, root);
