@@ -3,6 +3,7 @@
  * warp order POV-Ray uses, and the batched evaluation against the single-point one, bit
  * for bit, for every kind. Values against POV-Ray itself: test_pattern_pov.sh. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "tap.h"
@@ -276,9 +277,78 @@ static void check_sources(void)
 	tap_ok(unit, "wave sources are unit vectors");
 }
 
+/* Crackle the way POV-Ray computes it: every one of the 81 cells, the three smallest
+ * distances (the engine prunes far cells and caches nuclei; it must give the same bits). */
+static double crackle_brute(const struct nb_pattern *pat, nb_vec3 p)
+{
+	double metric = pat->u.crackle.metric, m[3] = {INFINITY, INFINITY, INFINITY};
+	int fx = (int)floor(p.x - 1e-10), fy = (int)floor(p.y - 1e-10), fz = (int)floor(p.z - 1e-10);
+	for (int x = -2; x <= 2; x++)
+		for (int y = -2; y <= 2; y++)
+			for (int z = -2; z <= 2; z++) {
+				if ((abs(x) == 2) + (abs(y) == 2) + (abs(z) == 2) > 1)
+					continue;
+				int cx = fx + x, cy = fy + y, cz = fz + z;
+				unsigned h = nb_noise_hash3(cx & 0xFFF, cy & 0xFFF, cz & 0xFFF);
+				double dx = cx + nb_noise_pattern_random(h) - p.x;
+				double dy = cy + nb_noise_pattern_random(h + 1) - p.y;
+				double dz = cz + nb_noise_pattern_random(h + 2) - p.z;
+				double d = metric == 1.0 ? fabs(dx) + fabs(dy) + fabs(dz)
+							 : dx * dx + dy * dy + dz * dz;
+				if (d < m[0]) {
+					m[2] = m[1]; m[1] = m[0]; m[0] = d;
+				} else if (d < m[1]) {
+					m[2] = m[1]; m[1] = d;
+				} else if (d < m[2]) {
+					m[2] = d;
+				}
+			}
+	double o = pat->u.crackle.offset;
+	o = metric == 1.0 ? o : o * o;
+	nb_vec3 f = pat->u.crackle.form;
+	double t = 0.0;
+	for (int i = 0; i < 3; i++) {
+		double d = m[i] + o;
+		t += (i == 0 ? f.x : i == 1 ? f.y : f.z) * (metric == 1.0 ? d : sqrt(d));
+	}
+	return fmax(fmin(t, 1.0), 0.0);
+}
+
+static void check_crackle_exhaustive(void)
+{
+	struct nb_pattern p;
+	unsigned seed = 12345;
+	for (int variant = 0; variant < 3; variant++) {
+		nb_pattern_init(&p, NB_PAT_CRACKLE, 2);
+		if (variant == 1) {
+			p.u.crackle.metric = 1;
+			p.u.crackle.form = nb_v3(1, 0, 0);
+		} else if (variant == 2) {
+			p.u.crackle.form = nb_v3(0, 1, -0.5);
+			p.u.crackle.offset = 0.3;
+		}
+		int same = 1, n = 20000;
+		for (int i = 0; i < n; i++) {
+			double c[3];
+			for (int k = 0; k < 3; k++) {
+				seed = seed * 1664525u + 1013904223u;
+				c[k] = (seed >> 8) / 16777216.0 * 40.0 - 20.0;
+			}
+			if (i % 7 == 0)
+				c[i % 3] = floor(c[i % 3]); /* on a cell face */
+			nb_vec3 q = nb_v3(c[0], c[1], c[2]);
+			double a = nb_pattern_raw(&p, q), b = crackle_brute(&p, q);
+			same &= memcmp(&a, &b, sizeof a) == 0;
+		}
+		tap_ok(same, "crackle variant %d: %d points equal all-81-cell search bit for bit",
+		       variant, n);
+	}
+}
+
 int main(void)
 {
 	check_geometric();
+	check_crackle_exhaustive();
 	check_waves();
 	check_callback();
 	check_warp_order();

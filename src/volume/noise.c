@@ -387,3 +387,10 @@ double nb_noise_pattern_random(unsigned i)
 {
 	return tables()->pr[i % PR_SIZE];
 }
+
+void nb_noise_cell_tables(const unsigned short **hash, const double **pr)
+{
+	const struct tables *t = tables();
+	*hash = t->hash;
+	*pr = t->pr;
+}

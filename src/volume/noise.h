@@ -60,4 +60,9 @@ unsigned nb_noise_hash1(unsigned i);
  * its default seed 5489, divided by 2^32, so in [0,1). */
 double nb_noise_pattern_random(unsigned i);
 
+/* The tables behind nb_noise_hash3 (8192 entries: the 4096-entry permutation twice) and
+ * nb_noise_pattern_random (32768 entries), for loops that look up many cells at once
+ * (crackle) without a call per lookup. Built once; thread-safe. */
+void nb_noise_cell_tables(const unsigned short **hash, const double **pr);
+
 #endif

@@ -213,11 +213,15 @@ static double cells(nb_vec3 p)
 
 /* The 81 cells crackle searches, in POV-Ray's order (the order decides ties). */
 static int crackle_cells[81][3];
+/* The same cells split into the 27 of the 3x3x3 block and the 54 outer ones, each outer
+ * cell with its offsets + 2 (indices into per-axis gap tables). */
+static unsigned char crackle_inner[27];
+static unsigned char crackle_outer[54][4];
 static pthread_once_t crackle_once = PTHREAD_ONCE_INIT;
 
 static void build_crackle_cells(void)
 {
-	int k = 0;
+	int k = 0, n_in = 0, n_out = 0;
 	for (int x = -2; x <= 2; x++)
 		for (int y = -2; y <= 2; y++)
 			for (int z = -2; z <= 2; z++)
@@ -225,15 +229,17 @@ static void build_crackle_cells(void)
 					crackle_cells[k][0] = x;
 					crackle_cells[k][1] = y;
 					crackle_cells[k][2] = z;
+					if (abs(x) == 2 || abs(y) == 2 || abs(z) == 2) {
+						unsigned char *o = crackle_outer[n_out++];
+						o[0] = (unsigned char)k;
+						o[1] = (unsigned char)(x + 2);
+						o[2] = (unsigned char)(y + 2);
+						o[3] = (unsigned char)(z + 2);
+					} else {
+						crackle_inner[n_in++] = (unsigned char)k;
+					}
 					k++;
 				}
-}
-
-static nb_vec3 nucleus(int x, int y, int z)
-{
-	unsigned seed = nb_noise_hash3(x & 0xFFF, y & 0xFFF, z & 0xFFF);
-	return nb_v3(x + nb_noise_pattern_random(seed), y + nb_noise_pattern_random(seed + 1),
-		     z + nb_noise_pattern_random(seed + 2));
 }
 
 static double crackle_dist(nb_vec3 d, double metric)
@@ -254,46 +260,165 @@ static double crackle_root(double s, double metric)
 	return pow(s, 1.0 / metric);
 }
 
+/* The gap along one axis between coordinate v and the cell c + o (o in -2..2), where c is
+ * v's own cell: 0 for o = 0. The nucleus of that cell lies at least this far from v along
+ * the axis, and computing both the same way keeps the gap a lower bound after rounding
+ * (the nucleus is c + o + PR with 0 <= PR < 1, and subtraction rounds monotonically). */
+static double crackle_gap(double v, int c, int o)
+{
+	double d = o > 0 ? (double)(c + o) - v : o < 0 ? v - (double)(c + o + 1) : 0.0;
+	return d > 0.0 ? d : 0.0;
+}
+
+/* The nucleus (feature point) of cell (x, y, z). */
+static nb_vec3 crackle_nucleus(const unsigned short *h, const double *pr, int x, int y, int z)
+{
+	unsigned seed = h[h[h[x & 0xFFF] ^ (y & 0xFFF)] ^ (z & 0xFFF)];
+	return nb_v3(x + pr[seed], y + pr[seed + 1], z + pr[seed + 2]);
+}
+
+/* The nuclei of the 27 cells of the 3x3x3 block around a cell, kept per thread in a small
+ * direct-mapped cache: the points a ray samples fall in the same cells many times in a row
+ * (POV-Ray keeps a per-thread cache of cells for the same reason), and several crackle
+ * densities (one per medium) take turns. The cache holds only values computed from the
+ * cell, so results never depend on what a thread evaluated before. */
+#define CRACKLE_CACHE 32
+struct crackle_block {
+	int valid, fx, fy, fz;
+	nb_vec3 nuc[27]; /* in crackle_inner's order */
+};
+static _Thread_local struct crackle_block crackle_cache[CRACKLE_CACHE];
+
+static const nb_vec3 *crackle_block_nuclei(const unsigned short *h, const double *pr, int fx,
+					  int fy, int fz)
+{
+	unsigned slot = ((unsigned)fx * 73856093u ^ (unsigned)fy * 19349663u ^
+			 (unsigned)fz * 83492791u) % CRACKLE_CACHE;
+	struct crackle_block *b = &crackle_cache[slot];
+	if (b->valid && b->fx == fx && b->fy == fy && b->fz == fz)
+		return b->nuc;
+	for (int k = 0; k < 27; k++) {
+		const int *o = crackle_cells[crackle_inner[k]];
+		b->nuc[k] = crackle_nucleus(h, pr, fx + o[0], fy + o[1], fz + o[2]);
+	}
+	b->fx = fx;
+	b->fy = fy;
+	b->fz = fz;
+	b->valid = 1;
+	return b->nuc;
+}
+
+/* The three smallest of the values fed to it, kept sorted (duplicates count). */
+static void keep3(double m[3], double v)
+{
+	if (v < m[2]) {
+		if (v < m[1]) {
+			m[2] = m[1];
+			if (v < m[0]) {
+				m[1] = m[0];
+				m[0] = v;
+			} else {
+				m[1] = v;
+			}
+		} else {
+			m[2] = v;
+		}
+	}
+}
+
+/* POV-Ray's crackle looks at 81 cells around the point and keeps the three nearest nuclei.
+ * For metrics 1 and 2 without `solid`, the 27 cells of the 3x3x3 block are measured first;
+ * each of the other 54 is skipped when the gap between the point and the cell already
+ * exceeds the third smallest distance found so far, since no point of that cell can then be
+ * among the three nearest. The three distances are exactly POV-Ray's (the three smallest of
+ * the same values, whatever the order). `solid` and other metrics measure every cell in
+ * POV-Ray's order, which decides the nearest nucleus when distances tie. */
+static void crackle_fast(const struct nb_pattern *pat, nb_vec3 p, int fx, int fy, int fz,
+			 double m[3])
+{
+	const int l1 = pat->u.crackle.metric == 1.0;
+	const unsigned short *h;
+	const double *pr;
+	nb_noise_cell_tables(&h, &pr);
+	const nb_vec3 *nuc = crackle_block_nuclei(h, pr, fx, fy, fz);
+	double g[3][5]; /* per axis, the gap to the cells at offsets -2..2 */
+	const double v[3] = {p.x, p.y, p.z};
+	const int c[3] = {fx, fy, fz};
+	for (int a = 0; a < 3; a++)
+		for (int o = -2; o <= 2; o++) {
+			double d = crackle_gap(v[a], c[a], o);
+			g[a][o + 2] = l1 ? d : d * d;
+		}
+	m[0] = m[1] = m[2] = INFINITY;
+	for (int k = 0; k < 27; k++) {
+		double dx = nuc[k].x - p.x, dy = nuc[k].y - p.y, dz = nuc[k].z - p.z;
+		keep3(m, l1 ? fabs(dx) + fabs(dy) + fabs(dz) : dx * dx + dy * dy + dz * dz);
+	}
+	for (int k = 0; k < 54; k++) {
+		const unsigned char *o = crackle_outer[k];
+		if (g[0][o[1]] + g[1][o[2]] + g[2][o[3]] > m[2])
+			continue;
+		nb_vec3 q = crackle_nucleus(h, pr, fx + o[1] - 2, fy + o[2] - 2, fz + o[3] - 2);
+		double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
+		keep3(m, l1 ? fabs(dx) + fabs(dy) + fabs(dz) : dx * dx + dy * dy + dz * dz);
+	}
+}
+
 static double crackle(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double metric = pat->u.crackle.metric, off = pat->u.crackle.offset;
 	int fx = (int)floor(p.x - NB_PATTERN_EPSILON), fy = (int)floor(p.y - NB_PATTERN_EPSILON);
 	int fz = (int)floor(p.z - NB_PATTERN_EPSILON);
-	nb_vec3 nuc[81];
+	double m1, m2, m3, t;
+	nb_vec3 nearest = p;
 	pthread_once(&crackle_once, build_crackle_cells);
-	for (int i = 0; i < 81; i++)
-		nuc[i] = nucleus(fx + crackle_cells[i][0], fy + crackle_cells[i][1],
-				 fz + crackle_cells[i][2]);
-	double m1 = crackle_dist(nb_v3_sub(nuc[0], p), metric);
-	double m2 = crackle_dist(nb_v3_sub(nuc[1], p), metric);
-	double m3 = crackle_dist(nb_v3_sub(nuc[2], p), metric), t;
-	int best = 0;
-	/* POV-Ray's three-element sort, kept as it is: it decides which nucleus `solid`
-	 * takes when distances tie. */
-	if (m2 < m1) {
-		t = m1; m1 = m2; m2 = t;
-		best = 1;
-	}
-	if (m3 < m1) {
-		t = m1; m1 = m3; m3 = t;
-		best = 2;
-	}
-	if (m3 < m2) {
-		t = m2; m2 = m3; m3 = t;
-	}
-	for (int i = 3; i < 81; i++) {
-		double s = crackle_dist(nb_v3_sub(nuc[i], p), metric);
-		if (s < m1) {
-			m3 = m2;
-			m2 = m1;
-			m1 = s;
-			best = i;
-		} else if (s < m2) {
-			m3 = m2;
-			m2 = s;
-		} else if (s < m3) {
-			m3 = s;
+
+	if (!pat->u.crackle.solid && (metric == 2.0 || metric == 1.0)) {
+		double m[3];
+		crackle_fast(pat, p, fx, fy, fz, m);
+		m1 = m[0];
+		m2 = m[1];
+		m3 = m[2];
+	} else {
+		const unsigned short *h;
+		const double *pr;
+		nb_noise_cell_tables(&h, &pr);
+		nb_vec3 nuc[81];
+		for (int i = 0; i < 81; i++)
+			nuc[i] = crackle_nucleus(h, pr, fx + crackle_cells[i][0], fy + crackle_cells[i][1],
+						 fz + crackle_cells[i][2]);
+		int best = 0;
+		m1 = crackle_dist(nb_v3_sub(nuc[0], p), metric);
+		m2 = crackle_dist(nb_v3_sub(nuc[1], p), metric);
+		m3 = crackle_dist(nb_v3_sub(nuc[2], p), metric);
+		/* POV-Ray's three-element sort, kept as it is: it decides which nucleus `solid`
+		 * takes when distances tie. */
+		if (m2 < m1) {
+			t = m1; m1 = m2; m2 = t;
+			best = 1;
 		}
+		if (m3 < m1) {
+			t = m1; m1 = m3; m3 = t;
+			best = 2;
+		}
+		if (m3 < m2) {
+			t = m2; m2 = m3; m3 = t;
+		}
+		for (int i = 3; i < 81; i++) {
+			double s = crackle_dist(nb_v3_sub(nuc[i], p), metric);
+			if (s < m1) {
+				m3 = m2;
+				m2 = m1;
+				m1 = s;
+				best = i;
+			} else if (s < m2) {
+				m3 = m2;
+				m2 = s;
+			} else if (s < m3) {
+				m3 = s;
+			}
+		}
+		nearest = nuc[best];
 	}
 	if (off != 0.0) {
 		double o = metric == 2.0 ? off * off : metric == 1.0 ? off : pow(off, metric);
@@ -303,11 +428,11 @@ static double crackle(const struct nb_pattern *pat, nb_vec3 p)
 	}
 	nb_vec3 f = pat->u.crackle.form;
 	if (pat->u.crackle.solid)
-		t = nb_noise_eval(pat->noise_generator, nuc[best]);
+		t = nb_noise_eval(pat->noise_generator, nearest);
 	else
 		t = f.x * crackle_root(m1, metric) + f.y * crackle_root(m2, metric) +
 		    f.z * crackle_root(m3, metric);
-	return fmax(fmin(t, 1.0), 0.0);
+	return t > 1.0 ? 1.0 : t > 0.0 ? t : 0.0;
 }
 
 /* ---- fractals ---- */
