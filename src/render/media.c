@@ -987,7 +987,9 @@ static void apply_eye(struct nb_tracer *t, const struct nb_path *path, const str
 {
 	double te[3], od[3];
 	integrate(t, path, path->ray.o, path->ray.d, list, n, depth, 0, te, od);
-	struct nb_rgb k = nb_rgb_make(exp(-od[0]), exp(-od[1]), exp(-od[2]));
+	double f[3];
+	dim(od, 1.0, f);
+	struct nb_rgb k = nb_rgb_make(f[0], f[1], f[2]);
 	*col = nb_rgb_make(col->r * k.r + te[0], col->g * k.g + te[1], col->b * k.b + te[2]);
 	*transm *= grey(k);
 }
@@ -1054,9 +1056,9 @@ void nb_media_shadow(struct nb_tracer *t, const struct nb_ray *ray, const struct
 			if (!s->atmos_known)
 				atmosphere_prepare(t->scene, s);
 			if (s->atmos_constant) {
-				const double *st = s->atmos_sigma_t;
-				*light = nb_rgb_make(light->r * exp(-st[0] * depth), light->g * exp(-st[1] * depth),
-						     light->b * exp(-st[2] * depth));
+				double f[3];
+				dim(s->atmos_sigma_t, depth, f);
+				*light = nb_rgb_make(light->r * f[0], light->g * f[1], light->b * f[2]);
 				continue;
 			}
 			n = atmospheric_media(t->scene, list);
@@ -1064,8 +1066,9 @@ void nb_media_shadow(struct nb_tracer *t, const struct nb_ray *ray, const struct
 		if (n <= 0)
 			continue;
 		integrate(t, NULL, ray->o, ray->d, list, n, depth, 1, te, od);
-		*light = nb_rgb_make(light->r * exp(-od[0]), light->g * exp(-od[1]),
-				     light->b * exp(-od[2]));
+		double f[3];
+		dim(od, 1.0, f);
+		*light = nb_rgb_make(light->r * f[0], light->g * f[1], light->b * f[2]);
 	}
 	if (atmospheric) /* then the fogs, as ComputeShadowMedia (povscenes: fog.h) */
 		nb_fog_shadow(t, inside, ray, depth, light);
