@@ -21,6 +21,15 @@ struct nb_image {
 	float *rgba;  /* width*height*4 floats, RGBA interleaved, colour premultiplied by alpha
 	                 (as POV-Ray's film and OpenEXR hold it); owned by the image */
 	float *depth; /* width*height floats or NULL; owned by the image */
+	/* Palette images (a PNG of colour type 3) keep their palette indices as well, because
+	 * POV-Ray lets a scene give each palette entry its own filter and transmit (image_map's
+	 * `filter N, f` and `transmit N, t`): `index` holds width*height entries, row 0 at the
+	 * top, and `palette` n_palette RGBA file values (alpha from tRNS, 1 where it gives
+	 * none), both owned by the image; rgba holds the expanded colours as for any image.
+	 * NULL and 0 for other images. */
+	unsigned char *index;
+	float *palette;
+	int n_palette;
 };
 
 /* Allocates a width x height image cleared to 0 (with a depth channel when with_depth).
@@ -63,7 +72,8 @@ int nb_image_write_exr(const struct nb_image *img, const char *path, int use_flo
 		       struct nb_error *err);
 
 /* Reads a PNG (any bit depth/colour type) into *out as file-space values in [0,1] (no
- * gamma decoding) with alpha 1 where the file has none. The caller frees *out. */
+ * gamma decoding) with alpha 1 where the file has none; a palette PNG also fills index,
+ * palette and n_palette. The caller frees *out. */
 int nb_image_read_png(const char *path, struct nb_image **out, struct nb_error *err);
 
 /* Reads an OpenEXR file's R, G, B, A (A = 1 if absent) and Z (if present) channels. */

@@ -44,6 +44,8 @@ void nb_image_free(struct nb_image *img)
 		return;
 	free(img->rgba);
 	free(img->depth);
+	free(img->index); /* palette images (png.c) */
+	free(img->palette);
 	free(img);
 }
 

@@ -150,15 +150,44 @@ int nb_image_write_png(const struct nb_image *img, const char *path, int bits, i
 	return status;
 }
 
-/* Decodes into an RGBA16 buffer; returns a libspng code and fills *w, *h. */
-static int decode_png(FILE *fp, uint16_t **pixels, uint32_t *w, uint32_t *h)
+/* What decode_png hands back: RGBA16 samples, or for a palette file its indices (one byte
+ * each, unpacked from 1, 2, 4 or 8 bits) with the palette and its tRNS alphas. */
+struct decoded {
+	uint32_t w, h;
+	uint16_t *rgba16;
+	unsigned char *index;
+	struct spng_plte plte;
+	struct spng_trns trns;
+	int has_trns;
+};
+
+/* Unpacks the file's rows of `bits`-bit indices (most significant bits first, each row
+ * padded to a whole byte) into one byte per pixel, in place from the back, so `buf` must
+ * hold w*h bytes. */
+static void unpack_indices(unsigned char *buf, uint32_t w, uint32_t h, int bits)
+{
+	size_t row_bytes = ((size_t)w * (size_t)bits + 7) / 8;
+	unsigned mask = (1u << bits) - 1u;
+	for (size_t y = h; y-- > 0;) {
+		const unsigned char *src = buf + y * row_bytes;
+		unsigned char *dst = buf + y * (size_t)w;
+		for (size_t x = w; x-- > 0;) {
+			size_t bit = x * (size_t)bits;
+			unsigned shift = 8u - (unsigned)bits - (unsigned)(bit % 8);
+			dst[x] = (unsigned char)((src[bit / 8] >> shift) & mask);
+		}
+	}
+}
+
+/* Decodes into d; returns a libspng code. */
+static int decode_png(FILE *fp, struct decoded *d)
 {
 	spng_ctx *ctx = spng_ctx_new(0);
 	if (!ctx)
 		return SPNG_EMEM;
 	struct spng_ihdr ihdr;
 	size_t size = 0;
-	*pixels = NULL;
+	memset(d, 0, sizeof *d);
 	/* Bounds on what a hostile file can make us allocate. */
 	int r = spng_set_image_limits(ctx, 1u << 20, 1u << 20);
 	if (r == 0)
@@ -169,21 +198,71 @@ static int decode_png(FILE *fp, uint16_t **pixels, uint32_t *w, uint32_t *h)
 		r = spng_get_ihdr(ctx, &ihdr);
 	if (r == 0 && (uint64_t)ihdr.width * ihdr.height > PNG_MAX_PIXELS)
 		r = SPNG_EWIDTH;
-	if (r == 0)
+	int indexed = r == 0 && ihdr.color_type == SPNG_COLOR_TYPE_INDEXED;
+	if (indexed) {
+		/* SPNG_FMT_PNG gives the file's own packed indices. */
+		if ((r = spng_get_plte(ctx, &d->plte)) == 0)
+			r = spng_decoded_image_size(ctx, SPNG_FMT_PNG, &size);
+		size_t need = (size_t)ihdr.width * ihdr.height;
+		if (r == 0 && !(d->index = malloc(size > need ? size : need)))
+			r = SPNG_EMEM;
+		if (r == 0)
+			r = spng_decode_image(ctx, d->index, size, SPNG_FMT_PNG, 0);
+		if (r == 0) {
+			d->has_trns = spng_get_trns(ctx, &d->trns) == 0;
+			unpack_indices(d->index, ihdr.width, ihdr.height, ihdr.bit_depth);
+		}
+	} else if (r == 0) {
 		r = spng_decoded_image_size(ctx, SPNG_FMT_RGBA16, &size);
-	if (r == 0 && !(*pixels = malloc(size)))
-		r = SPNG_EMEM;
-	if (r == 0)
-		r = spng_decode_image(ctx, *pixels, size, SPNG_FMT_RGBA16, SPNG_DECODE_TRNS);
+		if (r == 0 && !(d->rgba16 = malloc(size)))
+			r = SPNG_EMEM;
+		if (r == 0)
+			r = spng_decode_image(ctx, d->rgba16, size, SPNG_FMT_RGBA16, SPNG_DECODE_TRNS);
+	}
 	if (r == 0) {
-		*w = ihdr.width;
-		*h = ihdr.height;
+		d->w = ihdr.width;
+		d->h = ihdr.height;
 	} else {
-		free(*pixels);
-		*pixels = NULL;
+		free(d->rgba16);
+		free(d->index);
+		d->rgba16 = NULL;
+		d->index = NULL;
 	}
 	spng_ctx_free(ctx);
 	return r;
+}
+
+/* A palette image: the palette as RGBA (8-bit values over 255, as libspng's expansion would
+ * give them; tRNS alphas for the first entries, 1 for the rest), the colours expanded from
+ * it, and the indices kept. An index beyond the palette reads as black, opaque. */
+static int fill_indexed(struct nb_image *img, struct decoded *d)
+{
+	int n = (int)d->plte.n_entries;
+	img->n_palette = n;
+	img->palette = malloc((size_t)(n > 0 ? n : 1) * 4 * sizeof *img->palette);
+	if (!img->palette)
+		return 0;
+	for (int i = 0; i < n; i++) {
+		float *e = img->palette + 4 * i;
+		e[0] = (float)d->plte.entries[i].red / 255.0f;
+		e[1] = (float)d->plte.entries[i].green / 255.0f;
+		e[2] = (float)d->plte.entries[i].blue / 255.0f;
+		e[3] = d->has_trns && (uint32_t)i < d->trns.n_type3_entries
+			       ? (float)d->trns.type3_alpha[i] / 255.0f : 1.0f;
+	}
+	size_t px = (size_t)d->w * d->h;
+	for (size_t i = 0; i < px; i++) {
+		float *c = img->rgba + 4 * i;
+		if (d->index[i] < n) {
+			memcpy(c, img->palette + 4 * d->index[i], 4 * sizeof *c);
+		} else {
+			c[0] = c[1] = c[2] = 0.0f;
+			c[3] = 1.0f;
+		}
+	}
+	img->index = d->index; /* over-allocated for the packed rows; harmless */
+	d->index = NULL;
+	return 1;
 }
 
 int nb_image_read_png(const char *path, struct nb_image **out, struct nb_error *err)
@@ -192,24 +271,30 @@ int nb_image_read_png(const char *path, struct nb_image **out, struct nb_error *
 	FILE *fp = fopen(path, "rb");
 	if (!fp)
 		return nb_error_set(err, NB_ERR_IO, "cannot open '%s': %s", path, strerror(errno));
-	uint16_t *pixels;
-	uint32_t w = 0, h = 0;
-	int r = decode_png(fp, &pixels, &w, &h);
+	struct decoded d;
+	int r = decode_png(fp, &d);
 	fclose(fp);
 	if (r != 0)
 		return nb_error_set(err, r == SPNG_EMEM ? NB_ERR_NOMEM : NB_ERR_FORMAT,
 			    "cannot read PNG '%s': %s", path, spng_strerror(r));
-	struct nb_image *img = nb_image_new((int)w, (int)h, 0);
-	if (!img) {
-		free(pixels);
-		return nb_error_set(err, NB_ERR_NOMEM, "out of memory for a %ux%u image", w, h);
+	struct nb_image *img = nb_image_new((int)d.w, (int)d.h, 0);
+	if (img && d.index && !fill_indexed(img, &d)) {
+		nb_image_free(img);
+		img = NULL;
 	}
-	/* libspng widens every depth to 16 bits by bit replication (v*257 for 8 bits), so
-	 * v16/65535 equals v/(2^bits - 1) exactly, for any bit depth. */
-	size_t n = (size_t)w * h * 4;
-	for (size_t i = 0; i < n; i++)
-		img->rgba[i] = (float)pixels[i] / 65535.0f;
-	free(pixels);
+	if (!img) {
+		free(d.rgba16);
+		free(d.index);
+		return nb_error_set(err, NB_ERR_NOMEM, "out of memory for a %ux%u image", d.w, d.h);
+	}
+	if (d.rgba16) {
+		/* libspng widens every depth to 16 bits by bit replication (v*257 for 8 bits), so
+		 * v16/65535 equals v/(2^bits - 1) exactly, for any bit depth. */
+		size_t n = (size_t)d.w * d.h * 4;
+		for (size_t i = 0; i < n; i++)
+			img->rgba[i] = (float)d.rgba16[i] / 65535.0f;
+		free(d.rgba16);
+	}
 	*out = img;
 	return NB_OK;
 }

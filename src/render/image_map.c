@@ -95,8 +95,9 @@ static double decode(const struct nb_image_map *im, float v)
 }
 
 /* Pixel (ix, iy), row 0 at the top, decoded to linear, with alpha as transmit and the
- * `filter all` / `transmit all` amounts added. Off-image indices wrap, or clamp to the
- * edge for `once` images. */
+ * `filter all` / `transmit all` amounts added; a palette image's pixel takes its entry's
+ * filter and transmit instead (POV-Ray's no_interpolation). Off-image indices wrap, or
+ * clamp to the edge for `once` images. */
 static struct nb_color pixel(const struct nb_image_map *im, int ix, int iy)
 {
 	const struct nb_image *img = im->image;
@@ -114,6 +115,14 @@ static struct nb_color pixel(const struct nb_image_map *im, int ix, int iy)
 	const float *px = img->rgba + 4 * ((size_t)iy * (size_t)img->width + (size_t)ix);
 	struct nb_color c = {decode(im, px[0]), decode(im, px[1]), decode(im, px[2]), 0.0,
 			     1.0 - px[3]};
+	if (im->palette_ft) {
+		unsigned e = img->index[(size_t)iy * (size_t)img->width + (size_t)ix];
+		if ((int)e < img->n_palette) {
+			c.f = im->palette_ft[2 * e];
+			c.t = im->palette_ft[2 * e + 1];
+		}
+		return c;
+	}
 	c.f += im->filter_all;
 	c.t += im->transmit_all;
 	return c;

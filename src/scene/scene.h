@@ -64,6 +64,12 @@ struct nb_image_map {
 	int interpolate;       /* 0 none, 2 bilinear, 4 normalised distance */
 	int use_alpha;         /* the file's alpha channel becomes transmit */
 	float filter_all, transmit_all; /* `filter all f`, `transmit all t` */
+	/* Palette images (image->index set): each entry's filter and transmit, two floats per
+	 * entry. They start at 0 and 1 - the entry's alpha; `filter N, f` / `transmit N, t`
+	 * set one entry and `filter all` / `transmit all` every entry, and a pixel takes its
+	 * entry's pair in place of filter_all/transmit_all (POV-Ray 3.7, measured). NULL for
+	 * other images. */
+	float *palette_ft;
 	float gamma;           /* 0 = the file's own / POV-Ray's default rule */
 };
 

@@ -3,7 +3,8 @@
  * once into the scene arena, and the mapping options.
  *
  * Only PNG is read: other formats fail with "X is not supported yet" rather than render
- * something else.
+ * something else. A palette PNG keeps its indices, so `filter N, f` and `transmit N, t`
+ * give palette entry N its own filter and transmit, as in POV-Ray.
  */
 #include <stdio.h>
 #include <string.h>
@@ -14,14 +15,27 @@ static const char *const bitmap_types[] = {
 	"exr", "gif", "hdr", "iff", "jpeg", "pgm", "png", "ppm", "sys", "tga", "tiff", NULL
 };
 
-/* Reads the PNG into an image that lives in the scene arena. */
+/* A copy of `n` bytes of src in the arena (n may be 0); NULL src gives NULL. */
+static void *dup_or_null(struct nb_parser *p, const void *src, size_t n, int *ok)
+{
+	if (!src)
+		return NULL;
+	void *d = nb_arena_dup(p->arena, src, n ? n : 1);
+	if (!d)
+		*ok = 0;
+	return d;
+}
+
+/* Reads the PNG into an image that lives in the scene arena, a palette image with its
+ * indices and palette. */
 static int load_png(struct nb_parser *p, const struct nb_token *at, const char *name,
 		    const struct nb_image **out)
 {
 	char path[4096];
 	struct nb_image *img = NULL, *copy;
 	struct nb_error err;
-	size_t bytes;
+	size_t px;
+	int ok = 1;
 
 	/* Found the way #include files are, so -L folders hold images too. */
 	if (!nb_parser_find_file(p, name, path, sizeof path))
@@ -30,19 +44,39 @@ static int load_png(struct nb_parser *p, const struct nb_token *at, const char *
 	if (nb_image_read_png(path, &img, &err) != NB_OK)
 		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read PNG file %s: %s", name,
 					err.message);
-	bytes = (size_t)img->width * (size_t)img->height * 4 * sizeof *img->rgba;
+	px = (size_t)img->width * (size_t)img->height;
 	copy = nb_arena_alloc(p->arena, sizeof *copy);
-	if (copy && (copy->rgba = nb_arena_dup(p->arena, img->rgba, bytes))) {
+	if (copy) {
+		memset(copy, 0, sizeof *copy);
 		copy->width = img->width;
 		copy->height = img->height;
-		copy->depth = NULL;
-	} else {
-		copy = NULL;
+		copy->rgba = dup_or_null(p, img->rgba, px * 4 * sizeof *img->rgba, &ok);
+		copy->index = dup_or_null(p, img->index, px, &ok);
+		copy->palette = dup_or_null(p, img->palette,
+					    (size_t)img->n_palette * 4 * sizeof *img->palette, &ok);
+		copy->n_palette = img->n_palette;
 	}
 	nb_image_free(img);
-	if (!copy)
+	if (!copy || !ok)
 		return nb_grammar_nomem(p);
 	*out = copy;
+	return NB_OK;
+}
+
+/* A palette image's per-entry filter and transmit, as POV-Ray starts them: filter 0,
+ * transmit 1 - the entry's alpha. */
+static int palette_init(struct nb_parser *p, struct nb_image_map *im)
+{
+	const struct nb_image *img = im->image;
+	if (!img->index)
+		return NB_OK;
+	int n = img->n_palette > 0 ? img->n_palette : 1;
+	if (!(im->palette_ft = nb_arena_alloc(p->arena, (size_t)n * 2 * sizeof *im->palette_ft)))
+		return nb_grammar_nomem(p);
+	for (int i = 0; i < img->n_palette; i++) {
+		im->palette_ft[2 * i] = 0.0f;
+		im->palette_ft[2 * i + 1] = 1.0f - img->palette[4 * i + 3];
+	}
 	return NB_OK;
 }
 
@@ -74,24 +108,47 @@ static int image_file(struct nb_parser *p, struct nb_image_map *im)
 		return nb_grammar_error(p, &t, NB_ERR_UNSUPPORTED, "%s images are not supported yet",
 					dot ? dot + 1 : name);
 	}
-	return load_png(p, &t, name, &im->image);
+	if ((rc = load_png(p, &t, name, &im->image)))
+		return rc;
+	return palette_init(p, im);
 }
 
-/* `filter all f`, `transmit all t`; a palette index instead of `all` is refused: the
- * PNG reader gives colours, not palette indices. */
-static int image_all(struct nb_parser *p, const struct nb_token *kw, float *out)
+/* `filter all f` / `transmit all t`, or `filter N, f` / `transmit N, t` for palette entry N
+ * (POV-Ray's register (int)(N + 0.01)). On a palette image `all` sets every entry; on
+ * others only the `all` form is allowed, and the amount is added to every pixel. */
+static int image_ft(struct nb_parser *p, const struct nb_token *kw, struct nb_image_map *im)
 {
+	const int which = nb_tok_is_kw(kw, "filter") ? 0 : 1;
+	const int n = im->image->index ? im->image->n_palette : 0;
 	struct nb_token t;
-	double v;
+	double v, reg;
 	int rc = nb_parser_next(p, &t);
 	if (rc)
 		return rc;
-	if (!nb_tok_is_kw(&t, "all"))
-		return nb_grammar_error(p, &t, NB_ERR_UNSUPPORTED,
-					"%s of a palette index is not supported yet", kw->text);
-	if (!(rc = nb_expr_float(p, &v)))
-		*out = (float)v;
-	return rc;
+	if (nb_tok_is_kw(&t, "all")) {
+		if ((rc = nb_expr_float(p, &v)))
+			return rc;
+		*(which ? &im->transmit_all : &im->filter_all) = (float)v;
+		for (int i = 0; im->palette_ft && i < n; i++)
+			im->palette_ft[2 * i + which] = (float)v;
+		return NB_OK;
+	}
+	nb_parser_unget(p, &t);
+	if ((rc = nb_expr_float(p, &reg)))
+		return rc;
+	if (!im->palette_ft)
+		return nb_grammar_error(p, &t, NB_ERR_PARSE,
+					"Keyword '%s' cannot be used with non color-mapped image.",
+					kw->text);
+	/* POV-Ray truncates toward zero, so -1 is entry 0 (measured) */
+	double r = reg + 0.01;
+	if (!(r > -1.0 && r < (double)n))
+		return nb_grammar_error(p, &t, NB_ERR_PARSE, "%s color register value out of range.",
+					which ? "TRANSMIT" : "FILTER");
+	if ((rc = nb_grammar_comma(p)) || (rc = nb_expr_float(p, &v)))
+		return rc;
+	im->palette_ft[2 * (int)r + which] = (float)v;
+	return NB_OK;
 }
 
 static int image_option(struct nb_parser *p, const struct nb_token *t, struct nb_image_map *im,
@@ -114,10 +171,8 @@ static int image_option(struct nb_parser *p, const struct nb_token *t, struct nb
 	} else if (nb_tok_is_kw(t, "gamma")) {
 		if (!(rc = nb_expr_float(p, &v)))
 			im->gamma = (float)v;
-	} else if (!bump_size && nb_tok_is_kw(t, "filter")) {
-		rc = image_all(p, t, &im->filter_all);
-	} else if (!bump_size && nb_tok_is_kw(t, "transmit")) {
-		rc = image_all(p, t, &im->transmit_all);
+	} else if (!bump_size && (nb_tok_is_kw(t, "filter") || nb_tok_is_kw(t, "transmit"))) {
+		rc = image_ft(p, t, im);
 	} else if (nb_tok_is_kw(t, "use_alpha")) {
 		im->use_alpha = 1;
 	} else if (bump_size && (nb_tok_is_kw(t, "use_color") || nb_tok_is_kw(t, "use_colour"))) {
@@ -155,6 +210,11 @@ int nb_grammar_parse_image_map(struct nb_parser *p, const struct nb_token *kw,
 		if (!hit)
 			return nb_grammar_end_error(p, kw, &t);
 	}
+	/* Before #version 3.7 POV-Ray takes the file's values as they are (measured with
+	 * povray 3.7.0.10: palette value 85/255 renders as 1/3 under #version 3.6, whatever
+	 * assumed_gamma says; 3.7 decodes it with the sRGB curve to 0.0908). */
+	if (im->gamma == 0.0f && nb_parser_version(p) < 3.7)
+		im->gamma = 1.0f;
 	*out = im;
 	return NB_OK;
 }
