@@ -18,7 +18,7 @@ enum { NPTS = 4096 };
 static double now(void)
 {
 	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); /* CPU time: the machine is shared */
 	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 

@@ -30,6 +30,10 @@ struct nb_grid {
 	double full;          /* 2^bits - 1 */
 	int bx, by, bz;       /* bricks per axis */
 	const uint32_t *bmin, *bmax; /* raw extremes per brick */
+	/* 8-bit grids: raw / 255 for every raw value, as double and as float (the same
+	 * divisions done once, so the tables change no result) */
+	const double *lut;
+	const float *lutf;
 };
 
 static inline uint32_t raw_at(const void *v, int bits, size_t i)
@@ -88,6 +92,18 @@ static int build_bricks(struct nb_density_pool *pool, struct nb_grid *g)
 		}
 	g->bmin = mn;
 	g->bmax = mx;
+	if (g->bits == 8) {
+		double *t = nb_density_pool_alloc(pool, 256 * sizeof *t);
+		float *tf = nb_density_pool_alloc(pool, 256 * sizeof *tf);
+		if (!t || !tf)
+			return NB_ERR_NOMEM;
+		for (int i = 0; i < 256; i++) {
+			t[i] = (double)i / g->full;
+			tf[i] = (float)t[i];
+		}
+		g->lut = t;
+		g->lutf = tf;
+	}
 	return NB_OK;
 }
 
@@ -319,9 +335,23 @@ struct grid_density {
 	int mode; /* 0 nearest, 1 trilinear, 2 tricubic */
 };
 
+static inline double value_d(const struct nb_grid *g, int bits, size_t idx)
+{
+	if (bits == 8)
+		return g->lut[((const uint8_t *)g->v)[idx]];
+	return (double)raw_at(g->v, bits, idx) / g->full;
+}
+
+static inline float value_f(const struct nb_grid *g, int bits, size_t idx)
+{
+	if (bits == 8)
+		return g->lutf[((const uint8_t *)g->v)[idx]];
+	return (float)((double)raw_at(g->v, bits, idx) / g->full);
+}
+
 static inline double voxel_d(const struct nb_grid *g, int bits, int i, int j, int k)
 {
-	return (double)raw_at(g->v, bits, ((size_t)k * g->ny + j) * g->nx + i) / g->full;
+	return value_d(g, bits, ((size_t)k * g->ny + j) * g->nx + i);
 }
 
 /* Catmull-Rom through f0..f3 at t in [0, 1) in POV-Ray's precision: Hermite form with
@@ -380,14 +410,11 @@ static inline double grid_value(const struct nb_grid *g, int bits, int mode, dou
 		kk[a] = (size_t)cyc(k + a - 1, nz) * ny * nx;
 	}
 	float fz[4][4], fy[4], tw = (float)w;
-	const double full = g->full;
 	for (int a = 0; a < 4; a++)
 		for (int b = 0; b < 4; b++) {
 			size_t c = jj[b] + ii[a];
-			fz[a][b] = catmull_rom(tw, (float)(raw_at(g->v, bits, kk[0] + c) / full),
-					       (float)(raw_at(g->v, bits, kk[1] + c) / full),
-					       (float)(raw_at(g->v, bits, kk[2] + c) / full),
-					       (float)(raw_at(g->v, bits, kk[3] + c) / full));
+			fz[a][b] = catmull_rom(tw, value_f(g, bits, kk[0] + c), value_f(g, bits, kk[1] + c),
+					       value_f(g, bits, kk[2] + c), value_f(g, bits, kk[3] + c));
 		}
 	for (int a = 0; a < 4; a++)
 		fy[a] = catmull_rom((float)v, fz[a][0], fz[a][1], fz[a][2], fz[a][3]);
