@@ -204,7 +204,10 @@ static void test_errors(void)
 	fails(V37 BOX "media {\n density { gradient x density_map { [0.5 rgb 0]\n [0.2 rgb 1] } } } } }",
 	      NB_ERR_PARSE, 4, 2, "density_map entries out of order: 0.2 after 0.5");
 	fails(V37 BOX "media {\n density { average } } } }", NB_ERR_PARSE, 3, 2, "Average must have map.");
-	fails(V37 BOX "media {\n density { checker color_map { [0 rgb 0] } } } } }", NB_ERR_PARSE, 3, 20,
+	fails(V37 BOX "media {\n density { checker density { rgb 1 } } } } }", NB_ERR_PARSE, 3, 12,
+	      "Missing pigment: checker in a density needs 2 density {} entries.");
+	fails(V37 BOX "media {\n density { checker density { rgb 0 } density { rgb 1 } color_map { [0 rgb 0] } } } } }",
+	      NB_ERR_PARSE, 3, 56,
 	      "Cannot use color_map with this density type.");
 	fails(V37 BOX "media {\n foo } } }", NB_ERR_PARSE, 3, 2, "No matching } in 'media'");
 }

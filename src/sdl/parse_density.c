@@ -40,7 +40,7 @@ enum dens_map { DMAP_DEFAULT, DMAP_COLOR, DMAP_DENSITY, DMAP_LIST };
 struct dens_entry {
 	float value;
 	float rgb[3];                  /* colour map entries */
-	struct nb_grammar_density *d;  /* density_map and list entries; NULL in a list: zero */
+	struct nb_grammar_density *d;  /* density_map and list entries (NULL in colour maps) */
 };
 
 struct nb_grammar_density {
@@ -752,33 +752,34 @@ static int parse_density_map(struct nb_parser *p, const struct nb_token *kw, str
 	return NB_OK;
 }
 
-/* The list after a block pattern (`checker density {A} density {B}`): missing entries
- * are zero density; no entry at all keeps POV-Ray's default block colours. */
-static int parse_density_list(struct nb_parser *p, struct nb_grammar_density *d, int depth)
+/* The list after a block pattern (`checker density {A} density {B}`). POV-Ray stops with
+ * "Missing pigment" when an entry is left out (measured: povray 3.7.0 then fails with an
+ * uncategorized parser error), so every entry is required. */
+static int parse_density_list(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_density *d,
+			      int depth)
 {
-	int blocks = nb_grammar_pattern_blocks(d->pattern.kind), given = 0, rc;
+	int blocks = nb_grammar_pattern_blocks(d->pattern.kind), rc;
 	struct dens_entry *e = nb_arena_alloc(p->arena, (size_t)blocks * sizeof *e);
 	if (!e)
 		return nb_grammar_nomem(p);
 	for (int i = 0; i < blocks; i++) {
 		struct nb_token t;
 		e[i].value = (float)i;
-		if (given < i)
-			continue;
 		if ((rc = nb_parser_next(p, &t)))
 			return rc;
 		if (!nb_tok_is_kw(&t, "density")) {
 			nb_parser_unget(p, &t);
-			continue;
+			return nb_grammar_error(p, kw, NB_ERR_PARSE,
+						"Missing pigment: %s in a density needs %d density {} entries.",
+						kw->text, blocks);
 		}
 		if ((rc = nb_grammar_begin(p, &t)) || (rc = density_body(p, &t, &e[i].d, '}', depth + 1)) ||
 		    (rc = nb_grammar_comma(p)))
 			return rc;
-		given++;
 	}
-	d->map = given ? DMAP_LIST : DMAP_DEFAULT;
-	d->entries = given ? e : NULL;
-	d->n = given ? blocks : 0;
+	d->map = DMAP_LIST;
+	d->entries = e;
+	d->n = blocks;
 	return NB_OK;
 }
 
@@ -840,7 +841,7 @@ static int density_pattern(struct nb_parser *p, const struct nb_token *t, struct
 	d->entries = NULL;
 	d->n = 0;
 	if (nb_grammar_pattern_blocks(d->pattern.kind))
-		return parse_density_list(p, d, depth);
+		return parse_density_list(p, t, d, depth);
 	return NB_OK;
 }
 
@@ -982,7 +983,6 @@ static const struct nb_transfer *new_transfer(struct nb_parser *p, enum nb_trans
 static const struct nb_transfer *map_transfer(struct nb_parser *p, struct nb_grammar_density *d, int depth)
 {
 	struct nb_density_pool *pool = p->scene->density_pool;
-	static const float zero[3] = { 0, 0, 0 };
 	struct nb_transfer_entry *e;
 	int plain = 1;
 
@@ -1000,23 +1000,17 @@ static const struct nb_transfer *map_transfer(struct nb_parser *p, struct nb_gra
 		const struct nb_grammar_density *x = d->entries[i].d;
 		e[i].value = d->entries[i].value;
 		memcpy(e[i].rgb, d->entries[i].rgb, sizeof e[i].rgb);
-		if (d->map != DMAP_COLOR && !(x && x->kind == DENS_PLAIN))
+		if (d->map != DMAP_COLOR && x->kind != DENS_PLAIN)
 			plain = 0;
-		if (d->map != DMAP_COLOR && x && x->kind == DENS_PLAIN)
+		if (d->map != DMAP_COLOR && x->kind == DENS_PLAIN)
 			memcpy(e[i].rgb, x->rgb, sizeof e[i].rgb);
 	}
 	if (d->map == DMAP_COLOR || (plain && d->kind != DENS_AVERAGE))
 		return new_transfer(p, NB_TRANSFER_COLOR_MAP, e, d->n, d->map == DMAP_LIST);
-	for (int i = 0; i < d->n; i++) {
-		struct nb_grammar_density *x = d->entries[i].d;
-		if (!x) {
-			e[i].pair.density = NULL;
-			if (!(e[i].pair.transfer = constant(p, zero)))
-				return NULL;
-		} else if (convert(p, x, &e[i].pair, depth + 1)) {
+	/* Every density_map and list entry holds a density (parse_density_map/list). */
+	for (int i = 0; i < d->n; i++)
+		if (convert(p, d->entries[i].d, &e[i].pair, depth + 1))
 			return NULL;
-		}
-	}
 	return new_transfer(p, d->kind == DENS_AVERAGE ? NB_TRANSFER_GENERAL : NB_TRANSFER_MAPPED, e,
 			    d->n, d->map == DMAP_LIST);
 }
