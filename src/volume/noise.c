@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,6 +18,18 @@
 #define GRAD_SIZE 2048
 #define PR_SIZE 32768
 
+/* Two doubles handled as one value (GCC and Clang vector extension): IEEE arithmetic lane by
+ * lane, so each lane rounds exactly as the scalar code would. SSE2, which every x86-64 has,
+ * does two lanes per instruction. */
+typedef double nb_v2d __attribute__((vector_size(16)));
+
+/* DNoise's coefficients for corner hash k: components 0 and 1 in the two lanes (value-table
+ * entries k and k + 4 on), component 2 apart (entries k + 8 on). */
+struct dnoise_coef {
+	nb_v2d half01, x01, y01, z01;
+	double half2, x2, y2, z2;
+};
+
 struct tables {
 	unsigned short hash[2 * HASH_SIZE];
 	double r[R_SIZE];
@@ -24,6 +37,7 @@ struct tables {
 	int perm[2 * GRAD_SIZE + 2];
 	double grad[2 * GRAD_SIZE + 2][3];
 	double pr[PR_SIZE];
+	struct dnoise_coef dcoef[256];
 };
 
 static struct tables tab;
@@ -79,6 +93,17 @@ static void build_values(void)
 		snprintf(text, sizeof text, "%g", crc16_arc(bytes, sizeof bytes) * 2.0 / 65535.0 - 1.0);
 		tab.r[i] = strtod(text, NULL);
 		tab.r_half[i] = tab.r[i] * 0.5;
+	}
+	for (int k = 0; k < 256; k++) {
+		struct dnoise_coef *c = &tab.dcoef[k];
+		c->half01 = (nb_v2d){tab.r_half[k], tab.r_half[k + 4]};
+		c->x01 = (nb_v2d){tab.r[k + 1], tab.r[k + 5]};
+		c->y01 = (nb_v2d){tab.r[k + 2], tab.r[k + 6]};
+		c->z01 = (nb_v2d){tab.r[k + 3], tab.r[k + 7]};
+		c->half2 = tab.r_half[k + 8];
+		c->x2 = tab.r[k + 9];
+		c->y2 = tab.r[k + 10];
+		c->z2 = tab.r[k + 11];
 	}
 }
 
@@ -146,9 +171,20 @@ static void build_tables(void)
 	build_pattern_random();
 }
 
+/* Set once the tables are built: after that, lookups skip pthread_once (a call and a
+ * lock-free check per noise value otherwise). */
+static _Atomic int tab_ready;
+
+static void build_tables_once(void)
+{
+	build_tables();
+	atomic_store_explicit(&tab_ready, 1, memory_order_release);
+}
+
 static const struct tables *tables(void)
 {
-	pthread_once(&tab_once, build_tables);
+	if (!atomic_load_explicit(&tab_ready, memory_order_acquire))
+		pthread_once(&tab_once, build_tables_once);
 	return &tab;
 }
 
@@ -293,13 +329,16 @@ void nb_noise_eval_n(int gen, size_t n, const double *xs, const double *ys, cons
 	}
 }
 
-/* Adds one corner's three components; the vector components use value-table entries 4 and 8
- * further on. */
-static void dcorner(const struct tables *t, double r[3], int k, double w, double x, double y,
-		    double z)
+/* Adds one corner's three components (the value-table entries 4 and 8 further on give the
+ * second and third): the same products and sums as the scalar form
+ * w * (half[k] + r[k+1] x + r[k+2] y + r[k+3] z), two components at a time. */
+static inline void dcorner(const struct tables *t, nb_v2d *r01, double *r2, int k, double w,
+			   double x, double y, double z)
 {
-	for (int c = 0; c < 3; c++)
-		r[c] += corner(t, k + 4 * c, w, x, y, z);
+	const struct dnoise_coef *c = &t->dcoef[k];
+	nb_v2d vx = {x, x}, vy = {y, y}, vz = {z, z}, vw = {w, w};
+	*r01 += vw * (((c->half01 + c->x01 * vx) + c->y01 * vy) + c->z01 * vz);
+	*r2 += w * (((c->half2 + c->x2 * x) + c->y2 * y) + c->z2 * z);
 }
 
 nb_vec3 nb_noise_dnoise(nb_vec3 p)
@@ -314,19 +353,20 @@ nb_vec3 nb_noise_dnoise(nb_vec3 p)
 	const unsigned short *h = t->hash;
 	int h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
 	int h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
-	double r[3] = {0.0, 0.0, 0.0};
+	nb_v2d r01 = {0.0, 0.0};
+	double r2 = 0.0;
 	/* POV-Ray visits the corners of DNoise in a different order from Noise; kept so the
 	 * sums round the same way. The first corner's value is assigned, not added to 0, which
 	 * is the same in IEEE arithmetic (0 + v == v). */
-	dcorner(t, r, h[h00 ^ iz] & 0xFF, txty * tz, fx, fy, fz);
-	dcorner(t, r, h[h10 ^ iz] & 0xFF, sxty * tz, gx, fy, fz);
-	dcorner(t, r, h[h11 ^ iz] & 0xFF, sxsy * tz, gx, gy, fz);
-	dcorner(t, r, h[h01 ^ iz] & 0xFF, txsy * tz, fx, gy, fz);
-	dcorner(t, r, h[h01 ^ (iz + 1)] & 0xFF, txsy * sz, fx, gy, gz);
-	dcorner(t, r, h[h11 ^ (iz + 1)] & 0xFF, sxsy * sz, gx, gy, gz);
-	dcorner(t, r, h[h10 ^ (iz + 1)] & 0xFF, sxty * sz, gx, fy, gz);
-	dcorner(t, r, h[h00 ^ (iz + 1)] & 0xFF, txty * sz, fx, fy, gz);
-	return nb_v3(r[0], r[1], r[2]);
+	dcorner(t, &r01, &r2, h[h00 ^ iz] & 0xFF, txty * tz, fx, fy, fz);
+	dcorner(t, &r01, &r2, h[h10 ^ iz] & 0xFF, sxty * tz, gx, fy, fz);
+	dcorner(t, &r01, &r2, h[h11 ^ iz] & 0xFF, sxsy * tz, gx, gy, fz);
+	dcorner(t, &r01, &r2, h[h01 ^ iz] & 0xFF, txsy * tz, fx, gy, fz);
+	dcorner(t, &r01, &r2, h[h01 ^ (iz + 1)] & 0xFF, txsy * sz, fx, gy, gz);
+	dcorner(t, &r01, &r2, h[h11 ^ (iz + 1)] & 0xFF, sxsy * sz, gx, gy, gz);
+	dcorner(t, &r01, &r2, h[h10 ^ (iz + 1)] & 0xFF, sxty * sz, gx, fy, gz);
+	dcorner(t, &r01, &r2, h[h00 ^ (iz + 1)] & 0xFF, txty * sz, fx, fy, gz);
+	return nb_v3(r01[0], r01[1], r2);
 }
 
 static int clamp_octaves(int o)
