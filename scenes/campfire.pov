@@ -5,7 +5,7 @@
 // into tongues by a turbulence warp (Nb_Fire_Density) through the fire colour map, times a
 // second density block (a gradient) that makes the flames thin out with height; a dimmer
 // outer medium for the glow. The fire's light is a faded point light with
-// media_interaction off. Method 3, no jitter.
+// media_interaction off. Method 3, no jitter. A line of trees closes the view.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 
@@ -116,3 +116,16 @@ sphere {
 	scale <2.2, 2.6, 2.2>
 	translate <0, 1, 0>
 }
+
+// A dark line of trees against the night sky.
+#declare R2 = seed(31);
+#for (I, 0, 34)
+	#local H = 4 + 4 * rand(R2);
+	union {
+		cone { <0, 0, 0>, 0.25 * H, <0, H, 0>, 0 }
+		cylinder { <0, -0.5, 0>, <0, 0.2 * H, 0>, 0.3 }
+		translate <-60 + 120 * I / 34 + 3 * rand(R2), 0, 50 + 15 * rand(R2)>
+		pigment { color rgb <0.02, 0.03, 0.02> }
+		finish { diffuse 0.6 ambient 0 }
+	}
+#end

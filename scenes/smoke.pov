@@ -1,4 +1,5 @@
-// smoke.pov: smoke rising from a brick chimney and drifting off in the wind.
+// smoke.pov: smoke rising from the chimney of a small brick works, drifting off in the
+// wind.
 //
 // Media features: absorption and isotropic scattering (textures/nimbus_media.inc,
 // Nb_Smoke_Media) in a hollow, transparent box; the density (Nb_Plume_Density) is a POV-Ray
@@ -67,4 +68,24 @@ box {
 	}
 	scale <2.2, 11, 2.2>
 	translate <0, 6.2, 0>
+}
+
+// The works the chimney belongs to, and low hills on the horizon.
+union {
+	box { <-6, 0, -1.5>, <0.2, 2.6, 3> }
+	box { <-6.2, 2.6, -1.7>, <0.4, 2.8, 3.2> pigment { color rgb 0.15 } }
+	pigment {
+		brick color rgb 0.55, color rgb <0.45, 0.16, 0.1>
+		brick_size <0.5, 0.17, 0.25>
+		mortar 0.03
+	}
+	finish { diffuse 0.8 ambient 0 }
+}
+#declare Hill = sphere { 0, 1 scale <40, 5, 14> }
+union {
+	object { Hill translate <-60, -2, 120> }
+	object { Hill scale <0.8, 1.2, 1> translate <10, -2.5, 140> }
+	object { Hill translate <70, -1.5, 125> }
+	pigment { color rgb <0.2, 0.27, 0.15> }
+	finish { diffuse 0.6 ambient 0 }
 }

@@ -19,7 +19,7 @@ camera {
 }
 
 // The haze.
-media { Nb_Haze_Media(1, 0.045, 8) }
+media { Nb_Haze_Media(1, 0.06, 8) }
 
 // The room: a hollow box around everything, open to the media inside.
 box {
@@ -66,7 +66,7 @@ light_source { <0, 6, -10> color rgb 0.06 shadowless }
 
 // Objects in the beams: their shadows cut dark shafts out of the lit haze.
 sphere {
-	<-3.4, 2.6, 1.2>, 0.7
+	<-3.4, 2.0, 1.2>, 0.7
 	pigment { color rgb <0.9, 0.85, 0.8> }
 	finish { diffuse 0.8 specular 0.4 ambient 0 }
 }

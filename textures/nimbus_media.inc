@@ -73,16 +73,18 @@
 	emission Amb * Sc
 #end
 
-// A cumulus-like density inside the unit sphere: a spherical falloff (1 - r) whose edge is
-// eroded by turbulent bozo noise, then flattened at the base (y < Base, in units of the
-// radius). Edge (0.1-0.3) is the falloff value where the cloud starts, Soft (0.2-0.4) the
-// width of its fuzzy rim. Use inside a hollow sphere { 0, 1 } and scale both together.
+// A cumulus-like density inside the unit sphere: a spherical falloff (1 - r) whose outline
+// a turbulence warp makes lumpy, eroded by bozo noise at two scales (billows and fine
+// grain), then flattened at the base (y < Base, in units of the radius). Edge (0.1-0.3) is
+// where the cloud starts, Soft (0.1-0.4) the width of its fuzzy rim. Use inside a hollow
+// sphere { 0, 1 } and scale both together.
 #macro Nb_Cloud_Density(Base, Edge, Soft)
 	#local Lump = function { pattern { spherical warp { turbulence 0.35 octaves 3 } } }
 	#local Puff = function { pattern { bozo scale 0.3 turbulence 0.8 octaves 4 } }
 	#local Fine = function { pattern { bozo scale 0.1 } }
 	#local Flat = function { min(1, max(0, (y - Base) / 0.12)) }
-	function { min(1, max(0, (Lump(x, y, z) * (0.6 * Fine(x, y, z) + 3 * Puff(x, y, z) - 0.9) - Edge) / Soft))
+	function { min(1, max(0, (Lump(x, y, z) * (0.6 * Fine(x, y, z) + 3 * Puff(x, y, z) - 0.9)
+	                          - Edge) / Soft))
 	           * Flat(x, y, z) }
 #end
 
@@ -149,7 +151,8 @@
 #macro Nb_Plume_Density(R0, R1, Bend, T)
 	#local Col = function { sqrt(pow(x - Bend * y * y, 2) + z * z) / max(R0, R0 + (R1 - R0) * y) }
 	#local Puff = function { pattern { granite scale 1.5 } }
-	function { min(1, 2.5 * max(0, 1 - Col(x, y, z)) * max(0, min(1, 1 - y * y)) * (0.4 + Puff(x, y, z))) }
+	function { min(1, 2.5 * max(0, 1 - Col(x, y, z)) * max(0, min(1, 1 - y * y)) *
+	                  (0.4 + Puff(x, y, z))) }
 	warp { turbulence T octaves 3 }
 #end
 
