@@ -130,7 +130,8 @@ static void density_batch(const struct nb_medium *med, int i, size_t m, const do
 	double v[BATCH];
 	if (tf && tf->kind == NB_TRANSFER_CONSTANT) {
 		/* The value is not looked at: skip evaluating the density. */
-		nb_transfer_eval_n(tf, m, v, x, y, z, c);
+		for (size_t j = 0; j < m; j++)
+			memcpy(c + 3 * j, tf->rgb, sizeof tf->rgb);
 		return;
 	}
 	if (!d->density)
@@ -154,16 +155,46 @@ static void density_batch(const struct nb_medium *med, int i, size_t m, const do
 	nb_transfer_eval_n(tf, m, v, qx, qy, qz, c);
 }
 
+/* The product runs over the blocks from the last written to the first (POV-Ray walks its
+ * list backwards). Points whose product is already 0 in every channel stay 0 (densities
+ * and map colours are finite), so later blocks are evaluated only at the points still
+ * alive: in a container whose outer block is spherical, half the points skip the costly
+ * inner patterns. */
 static void density_n_batch(const struct nb_medium *med, size_t m, const double *x,
 			    const double *y, const double *z, float *rgb)
 {
 	for (size_t j = 0; j < 3 * m; j++)
 		rgb[j] = 1.0f;
-	for (int i = med->n_densities - 1; i >= 0; i--) {
+	size_t live[BATCH], n_live = m;
+	for (size_t j = 0; j < m; j++)
+		live[j] = j;
+	for (int i = med->n_densities - 1; i >= 0 && n_live > 0; i--) {
 		float c[3 * BATCH];
-		density_batch(med, i, m, x, y, z, c);
-		for (size_t j = 0; j < 3 * m; j++)
-			rgb[j] *= c[j];
+		if (n_live == m) {
+			density_batch(med, i, m, x, y, z, c);
+			for (size_t j = 0; j < 3 * m; j++)
+				rgb[j] *= c[j];
+		} else {
+			double lx[BATCH], ly[BATCH], lz[BATCH];
+			for (size_t j = 0; j < n_live; j++) {
+				lx[j] = x[live[j]];
+				ly[j] = y[live[j]];
+				lz[j] = z[live[j]];
+			}
+			density_batch(med, i, n_live, lx, ly, lz, c);
+			for (size_t j = 0; j < n_live; j++)
+				for (int k = 0; k < 3; k++)
+					rgb[3 * live[j] + k] *= c[3 * j + k];
+		}
+		if (i > 0) {
+			size_t kept = 0;
+			for (size_t j = 0; j < n_live; j++) {
+				const float *v = &rgb[3 * live[j]];
+				if (v[0] != 0.0f || v[1] != 0.0f || v[2] != 0.0f)
+					live[kept++] = live[j];
+			}
+			n_live = kept;
+		}
 	}
 }
 
