@@ -526,23 +526,19 @@ static void test_df3(void)
 
 static void test_pov_scenes(void)
 {
-	/* Scenes that also need another engineer's feature (fog, image_map's palette transmit)
-	 * are skipped, not failed, while that feature still reports itself as not supported. */
-	static const struct { const char *name, *needs; } scenes[] = {
-		{"galaxy.pov", "density_file"}, {"hollow1.pov", "fog"}, {"hollow2.pov", NULL},
-		{"hollow3.pov", NULL}, {"media1.pov", NULL}, {"media2.pov", NULL},
-		{"media3.pov", "transmit"}, {"media4.pov", NULL}, {"media5.pov", NULL},
-		{"micro.pov", NULL}, {NULL, NULL}
+	static const char *const names[] = {
+		"galaxy.pov", "hollow1.pov", "hollow2.pov", "hollow3.pov", "media1.pov", "media2.pov",
+		"media3.pov", "media4.pov", "media5.pov", "micro.pov", NULL
 	};
 	const char *dir = "/usr/share/povray-3.7/scenes/interior/media";
-	for (int i = 0; scenes[i].name; i++) {
+	for (int i = 0; names[i]; i++) {
 		char path[512];
 		struct nb_parse_options o;
 		struct nb_scene *s = NULL;
 		struct nb_error err;
-		snprintf(path, sizeof path, "%s/%s", dir, scenes[i].name);
+		snprintf(path, sizeof path, "%s/%s", dir, names[i]);
 		if (access(path, R_OK) != 0) {
-			printf("ok %d - # SKIP %s not installed\n", ++tap_count, scenes[i].name);
+			printf("ok %d - # SKIP %s not installed\n", ++tap_count, names[i]);
 			continue;
 		}
 		nb_parse_options_init(&o);
@@ -550,12 +546,7 @@ static void test_pov_scenes(void)
 		nb_error_clear(&err);
 		int rc = nb_scene_load(path, &o, &s, &err);
 		nb_scene_free(s);
-		if (rc == NB_ERR_UNSUPPORTED && scenes[i].needs && strstr(err.message, scenes[i].needs)) {
-			printf("ok %d - # SKIP %s needs %s: %s\n", ++tap_count, scenes[i].name,
-			       scenes[i].needs, err.message);
-			continue;
-		}
-		if (!tap_ok(rc == NB_OK, "POV-Ray's %s parses", scenes[i].name))
+		if (!tap_ok(rc == NB_OK, "POV-Ray's %s parses", names[i]))
 			printf("# %s:%d:%d: %s\n", err.file, err.line, err.column, err.message);
 	}
 }
