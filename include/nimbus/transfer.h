@@ -68,7 +68,7 @@ struct nb_transfer *nb_transfer_new(struct nb_density_pool *pool, enum nb_transf
 
 /* POV-Ray's default density map for a pattern without one (MEDIA.md 4.2), by POV-Ray's
  * pattern name ("bozo", "granite", "wood", "checker", ...): a grey ramp for most, the
- * coloured maps for bozo (and spotted), wood, marble, agate, radial and mandel, block colours
+ * coloured maps for bozo, wood, marble, agate, radial and mandel, block colours
  * for checker, brick and hexagon. Unknown names get the grey ramp. Never NULL unless out
  * of memory. */
 const struct nb_transfer *nb_transfer_pov_default(struct nb_density_pool *pool, const char *pattern);

@@ -138,9 +138,17 @@ double nb_light_attenuation(const struct nb_light *light, nb_vec3 dir, double de
 			c = -c;
 		if (c <= 0.0)
 			return 0.0;
-		att = pow(c, light->tightness);
-		double cos_radius = cos(light->radius * M_PI / 180.0);
-		double cos_falloff = cos(light->falloff * M_PI / 180.0);
+		/* pow(c, 0) is 1 and pow(c, 1) is c exactly: skip the call for the usual values. */
+		att = light->tightness == 0.0 ? 1.0 : light->tightness == 1.0 ? c
+						     : pow(c, light->tightness);
+		double cos_radius, cos_falloff;
+		if (light->trig_ready) {
+			cos_radius = light->cos_radius;
+			cos_falloff = light->cos_falloff;
+		} else {
+			cos_radius = cos(light->radius * M_PI / 180.0);
+			cos_falloff = cos(light->falloff * M_PI / 180.0);
+		}
 		if (cos_radius > 0.0 && c < cos_radius)
 			att *= cubic_spline(cos_falloff, cos_radius, c);
 	}

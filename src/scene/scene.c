@@ -1,6 +1,7 @@
 /* scene.c: scene lifecycle and POV-Ray's defaults for the plain scene structures. */
 #include "scene/scene.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -60,6 +61,12 @@ struct nb_scene *nb_scene_new(void)
 
 int nb_scene_prepare(struct nb_scene *scene, struct nb_error *err)
 {
+	for (int i = 0; i < scene->n_lights; i++) {
+		struct nb_light *l = scene->lights[i];
+		l->cos_radius = cos(l->radius * M_PI / 180.0);
+		l->cos_falloff = cos(l->falloff * M_PI / 180.0);
+		l->trig_ready = 1;
+	}
 	/* Media first: their checks report bad settings before any work on geometry, and
 	 * their densities are compiled once here for the whole render. */
 	for (int i = 0; i < scene->n_all_media; i++) {
