@@ -354,8 +354,22 @@ static void crackle_fast(const struct nb_pattern *pat, nb_vec3 p, int fx, int fy
 		double dx = nuc[k].x - p.x, dy = nuc[k].y - p.y, dz = nuc[k].z - p.z;
 		keep3(m, l1 ? fabs(dx) + fabs(dy) + fabs(dz) : dx * dx + dy * dy + dz * dz);
 	}
+	/* The outer cells lie in six slabs (offset -2 or +2 along one axis); a slab whose gap
+	 * along that axis alone exceeds the third distance holds no candidate (the other two
+	 * gaps only add). */
+	int slab_far[3][2];
+	for (int a = 0; a < 3; a++) {
+		slab_far[a][0] = g[a][0] > m[2];
+		slab_far[a][1] = g[a][4] > m[2];
+	}
+	if (slab_far[0][0] && slab_far[0][1] && slab_far[1][0] && slab_far[1][1] &&
+	    slab_far[2][0] && slab_far[2][1])
+		return;
 	for (int k = 0; k < 54; k++) {
 		const unsigned char *o = crackle_outer[k];
+		int a = (o[1] == 0 || o[1] == 4) ? 0 : (o[2] == 0 || o[2] == 4) ? 1 : 2;
+		if (slab_far[a][o[a + 1] == 4])
+			continue;
 		if (g[0][o[1]] + g[1][o[2]] + g[2][o[3]] > m[2])
 			continue;
 		nb_vec3 q = crackle_nucleus(h, pr, fx + o[1] - 2, fy + o[2] - 2, fz + o[3] - 2);
