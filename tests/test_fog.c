@@ -11,47 +11,12 @@
 #include "scene/scene.h"
 #include "tap.h"
 
-static char messages[8192];
+#include "scene_text.h"
 
-static void collect(void *user, enum nb_message_kind kind, const char *text)
+/* A fog scene that must fail with a parse error at line:column. */
+static void fails_parse(const char *text, int line, int column, const char *msg)
 {
-	(void)user;
-	(void)kind;
-	size_t n = strlen(messages);
-	snprintf(messages + n, sizeof messages - n, "%s\n", text);
-}
-
-static struct nb_scene *load(const char *text, struct nb_error *err)
-{
-	struct nb_parse_options o;
-	struct nb_scene *s = NULL;
-	nb_parse_options_init(&o);
-	o.message = collect;
-	messages[0] = '\0';
-	nb_error_clear(err);
-	if (nb_scene_load_string(text, "test.pov", &o, &s, err) != NB_OK)
-		return NULL;
-	return s;
-}
-
-static struct nb_scene *ok_scene(const char *text, const char *what)
-{
-	struct nb_error err;
-	struct nb_scene *s = load(text, &err);
-	if (!tap_ok(s != NULL, "%s parses", what))
-		printf("# %s:%d:%d: %s\n", err.file, err.line, err.column, err.message);
-	return s;
-}
-
-static void fails(const char *text, int line, int column, const char *msg)
-{
-	struct nb_error err;
-	struct nb_scene *s = load(text, &err);
-	int ok = !s && err.status == NB_ERR_PARSE && err.line == line &&
-		 (column == 0 || err.column == column) && strstr(err.message, msg) != NULL;
-	if (!tap_ok(ok, "error \"%s\"", msg))
-		printf("# got status %d at %d:%d: %s\n", err.status, err.line, err.column, err.message);
-	nb_scene_free(s);
+	fails(text, NB_ERR_PARSE, line, column, msg);
 }
 
 static int near(double a, double b, double tol) { return fabs(a - b) <= tol; }
@@ -148,9 +113,9 @@ static void test_identifiers(void)
 
 static void test_errors(void)
 {
-	fails(HEAD "fog { distance 2 sphere }\n", 3, 18, "No matching } in 'fog'");
-	fails(HEAD "fog distance 2\n", 3, 5, "Missing {");
-	fails(HEAD "#declare P = pigment { rgb 1 }\nfog { P }\n", 4, 7, "No matching } in 'fog'");
+	fails_parse(HEAD "fog { distance 2 sphere }\n", 3, 18, "No matching } in 'fog'");
+	fails_parse(HEAD "fog distance 2\n", 3, 5, "Missing {");
+	fails_parse(HEAD "#declare P = pigment { rgb 1 }\nfog { P }\n", 4, 7, "No matching } in 'fog'");
 }
 
 /* ---- rendering ---- */

@@ -9,50 +9,7 @@
 #include "scene/scene.h"
 #include "tap.h"
 
-static char messages[8192];
-
-static void collect(void *user, enum nb_message_kind kind, const char *text)
-{
-	(void)user;
-	(void)kind;
-	size_t n = strlen(messages);
-	snprintf(messages + n, sizeof messages - n, "%s\n", text);
-}
-
-static struct nb_scene *load(const char *text, struct nb_error *err)
-{
-	struct nb_parse_options o;
-	struct nb_scene *s = NULL;
-	nb_parse_options_init(&o);
-	o.message = collect;
-	messages[0] = '\0';
-	nb_error_clear(err);
-	if (nb_scene_load_string(text, "test.pov", &o, &s, err) != NB_OK)
-		return NULL;
-	return s;
-}
-
-/* Loads a scene that must parse; reports the error otherwise. */
-static struct nb_scene *ok_scene(const char *text, const char *what)
-{
-	struct nb_error err;
-	struct nb_scene *s = load(text, &err);
-	if (!tap_ok(s != NULL, "%s parses", what))
-		printf("# %s:%d:%d: %s\n", err.file, err.line, err.column, err.message);
-	return s;
-}
-
-/* A scene that must fail with `status`, at line:column, with `msg` in the message. */
-static void fails(const char *text, int status, int line, int column, const char *msg)
-{
-	struct nb_error err;
-	struct nb_scene *s = load(text, &err);
-	int ok = !s && err.status == status && err.line == line && (column == 0 || err.column == column) &&
-		 strstr(err.message, msg) != NULL;
-	if (!tap_ok(ok, "error \"%s\"", msg))
-		printf("# got status %d at %d:%d: %s\n", err.status, err.line, err.column, err.message);
-	nb_scene_free(s);
-}
+#include "scene_text.h"
 
 static int near3(nb_vec3 a, nb_vec3 b, double tol)
 {
