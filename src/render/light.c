@@ -357,7 +357,8 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 			  nb_vec3 p, nb_vec3 dir, double depth, int last_piece, struct nb_rgb *light)
 {
 	const struct nb_scene *sc = t->scene;
-	struct nb_interiors inside = eye->inside;
+	struct nb_interiors inside;
+	nb_interiors_copy(&inside, &eye->inside);
 	struct nb_ray ray = {p, dir};
 	struct nb_isect hit;
 	/* The stretch next to the light that casts no shadow: NB_SHADOW_TOLERANCE (POV-Ray),

@@ -47,6 +47,23 @@ struct nb_path {
 	int below_reflection;
 };
 
+/* Copies the used part of an interior list (the whole struct is 800 bytes; rays copy it
+ * once per shadow ray and per bounce). */
+static inline void nb_interiors_copy(struct nb_interiors *dst, const struct nb_interiors *src)
+{
+	dst->n = src->n;
+	for (int i = 0; i < src->n; i++)
+		dst->v[i] = src->v[i];
+}
+
+/* A copy of `src` for a new ray (the same fields, the interior list's used part only). */
+static inline void nb_path_copy(struct nb_path *dst, const struct nb_path *src)
+{
+	dst->ray = src->ray;
+	nb_interiors_copy(&dst->inside, &src->inside);
+	dst->below_reflection = src->below_reflection;
+}
+
 struct nb_media_scratch; /* media.c's */
 
 /* Per-thread tracing state. No allocation happens per ray: the intersection stack grows to

@@ -126,7 +126,7 @@ static struct nb_rgbt sample(const struct nb_view *v, struct nb_tracer *t,
 
 	nb_camera_ray(&sc->camera, v->width, v->height, x, y, &path.ray);
 	if (v->camera_inside)
-		path.inside = *v->camera_inside;
+		nb_interiors_copy(&path.inside, v->camera_inside);
 	else
 		nb_interiors_at(sc, path.ray.o, &path.inside);
 	path.below_reflection = 0;

@@ -269,7 +269,8 @@ void nb_trace_reflect(struct nb_tracer *t, const struct nb_path *path, nb_vec3 p
 			r = nb_v3_madd(r, raw, -2.0 * below);
 	}
 
-	struct nb_path next = *path;
+	struct nb_path next;
+	nb_path_copy(&next, path);
 	next.ray.o = p;
 	next.ray.d = nb_v3_norm(r);
 	next.below_reflection = 1;
@@ -281,7 +282,8 @@ int nb_trace_refract(struct nb_tracer *t, const struct nb_path *path, struct nb_
 		     nb_vec3 p, nb_vec3 normal, nb_vec3 raw, double weight, struct nb_rgb *col,
 		     double *transm)
 {
-	struct nb_path next = *path;
+	struct nb_path next;
+	nb_path_copy(&next, path);
 	struct nb_interiors *in = &next.inside;
 	double ior; /* index on the incoming side over the index on the outgoing side */
 
