@@ -5,6 +5,7 @@
  * reordering a sum changes the last bits, and turbulence feeds them back into the lattice. */
 #include "volume/noise.h"
 
+#include <limits.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
@@ -195,13 +196,22 @@ void nb_turbulence_init(struct nb_turbulence *t)
 	t->lambda = 2.0f;
 }
 
+/* double to int as POV-Ray's x86-64 build converts it: truncation, and INT_MIN (the
+ * processor's "integer indefinite") for values outside int's range, which C leaves
+ * undefined. Far points reach them: fog turbulence at the midpoint of a ray that misses
+ * (1e10 away). */
+static int to_int(double v)
+{
+	return v > -2147483649.0 && v < 2147483648.0 ? (int)v : INT_MIN;
+}
+
 /* One axis of the value lattice: the lattice index and the fraction. The cell is floor(x)
  * computed POV-Ray's way (1e-10 below an integer still counts as that integer's cell). */
 static int lattice(double x, double *frac)
 {
-	int t = x >= 0 ? (int)x : (int)(x - (1 - 1e-10));
+	int t = x >= 0 ? to_int(x) : to_int(x - (1 - 1e-10));
 	*frac = x - t;
-	return (t + 10000) & 0xFFF;
+	return (int)(((unsigned)t + 10000u) & 0xFFFu); /* wraps as POV-Ray's build does */
 }
 
 static double scurve(double a)
@@ -244,7 +254,7 @@ static void solid_axis(double x, int *b0, int *b1, double *r0, double *r1)
 	/* The offset moves the lattice away from the origin; adding it in double is part of the
 	 * result (it shifts the lattice by about 0.0232). */
 	double t = x + 10000000.023157213;
-	int it = (int)floor(t);
+	int it = to_int(floor(t));
 	*b0 = it & (GRAD_SIZE - 1);
 	*b1 = (*b0 + 1) & (GRAD_SIZE - 1);
 	*r0 = t - it;

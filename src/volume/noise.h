@@ -7,6 +7,7 @@
 #ifndef NB_VOLUME_NOISE_H
 #define NB_VOLUME_NOISE_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "math/vec.h"
@@ -48,6 +49,15 @@ nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t);
 
 /* Scalar turbulence of generator `gen` (used by marble and agate); see MEDIA.md 4.4. */
 double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t);
+
+/* floor(v) as an int cell index, saturated at +-2^30 so that neighbour offsets cannot
+ * overflow: C leaves out-of-range conversions undefined, and points that far out (the
+ * midpoint of a ray that misses is 1e10 away) are never compared with POV-Ray. */
+static inline int nb_noise_cell(double v)
+{
+	double f = floor(v);
+	return f < -1073741824.0 ? -1073741824 : f > 1073741824.0 ? 1073741824 : (int)f;
+}
 
 /* POV-Ray's lattice hash of three integer cell coordinates, in 0..4095 (cells, crackle). */
 unsigned nb_noise_hash3(int a, int b, int c);

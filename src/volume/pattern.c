@@ -222,7 +222,7 @@ static double hole_axis(double c, double r, double u, double pr, int b, double r
 
 static int hole_block(double p, double r, double radius)
 {
-	return r >= NB_PATTERN_EPSILON ? (int)floor(p / fmax(r, 2 * radius)) : 0;
+	return r >= NB_PATTERN_EPSILON ? nb_noise_cell(p / fmax(r, 2 * radius)) : 0;
 }
 
 static nb_vec3 warp_black_hole(const struct nb_warp *w, nb_vec3 p)

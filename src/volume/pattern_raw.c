@@ -205,9 +205,9 @@ static double quilted(const struct nb_pattern *pat, nb_vec3 p)
 
 static double cells(nb_vec3 p)
 {
-	unsigned h = nb_noise_hash3((int)floor(p.x + NB_PATTERN_EPSILON),
-				    (int)floor(p.y + NB_PATTERN_EPSILON),
-				    (int)floor(p.z + NB_PATTERN_EPSILON));
+	unsigned h = nb_noise_hash3(nb_noise_cell(p.x + NB_PATTERN_EPSILON),
+				    nb_noise_cell(p.y + NB_PATTERN_EPSILON),
+				    nb_noise_cell(p.z + NB_PATTERN_EPSILON));
 	return fmin(nb_noise_pattern_random(h), 1.0);
 }
 
@@ -381,8 +381,8 @@ static void crackle_fast(const struct nb_pattern *pat, nb_vec3 p, int fx, int fy
 static double crackle(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double metric = pat->u.crackle.metric, off = pat->u.crackle.offset;
-	int fx = (int)floor(p.x - NB_PATTERN_EPSILON), fy = (int)floor(p.y - NB_PATTERN_EPSILON);
-	int fz = (int)floor(p.z - NB_PATTERN_EPSILON);
+	int fx = nb_noise_cell(p.x - NB_PATTERN_EPSILON), fy = nb_noise_cell(p.y - NB_PATTERN_EPSILON);
+	int fz = nb_noise_cell(p.z - NB_PATTERN_EPSILON);
 	double m1, m2, m3, t;
 	nb_vec3 nearest = p;
 	pthread_once(&crackle_once, build_crackle_cells);
@@ -583,8 +583,8 @@ static double fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 
 static double checker(nb_vec3 p)
 {
-	int v = (int)(floor(p.x + NB_PATTERN_EPSILON) + floor(p.y + NB_PATTERN_EPSILON) +
-		      floor(p.z + NB_PATTERN_EPSILON));
+	int v = nb_noise_cell(floor(p.x + NB_PATTERN_EPSILON) + floor(p.y + NB_PATTERN_EPSILON) +
+			      floor(p.z + NB_PATTERN_EPSILON));
 	return (v & 1) ? 1.0 : 0.0;
 }
 
