@@ -116,8 +116,12 @@ double nb_pattern_wave(const struct nb_pattern *pat, double v)
 	 * discrete patterns have no wave step at all). */
 	if (nb_pattern_blocks(pat->kind))
 		return v;
-	if (pat->frequency != 0.0f)
-		v = fmod(v * pat->frequency + pat->phase, 1.00001);
+	if (pat->frequency != 0.0f) {
+		/* fmod(x, y) is x itself, exactly, for 0 <= x < y: skip the call then (most
+		 * pattern values, with the default frequency 1 and phase 0). */
+		double x = v * pat->frequency + pat->phase;
+		v = x >= 0.0 && x < 1.00001 ? x : fmod(x, 1.00001);
+	}
 	if (v < 0.0)
 		v -= floor(v);
 	switch (pat->wave) {
