@@ -92,17 +92,6 @@ int nb_light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *
 	return nb_light_ray_offset(light, p, nb_v3(0, 0, 0), dir, depth);
 }
 
-/* 0 below low, 1 above high, a smooth cubic in between (POV-Ray's cubic_spline). */
-static double cubic_spline(double low, double high, double pos)
-{
-	if (pos < low)
-		return 0.0;
-	if (pos >= high)
-		return 1.0;
-	pos = (pos - low) / (high - low);
-	return (3.0 - 2.0 * pos) * pos * pos;
-}
-
 /* The cylinder light's cross-section at p (Attenuate_Light's CYLINDER_SOURCE case): 0
  * behind the light or beyond `falloff` from the axis, (1 - r/falloff)^tightness inside,
  * smoothed to 0 between `radius` and `falloff`. 1 for every other kind. */
@@ -121,7 +110,7 @@ double nb_light_beam(const struct nb_light *light, nb_vec3 p)
 	double dist = 1.0 - len / light->falloff;
 	double att = pow(dist, light->tightness);
 	if (light->radius > 0.0 && len > light->radius)
-		att *= cubic_spline(0.0, 1.0 - light->radius / light->falloff, dist);
+		att *= nb_light_smooth(0.0, 1.0 - light->radius / light->falloff, dist);
 	return att;
 }
 
@@ -150,7 +139,7 @@ double nb_light_attenuation(const struct nb_light *light, nb_vec3 dir, double de
 			cos_falloff = cos(light->falloff * M_PI / 180.0);
 		}
 		if (cos_radius > 0.0 && c < cos_radius)
-			att *= cubic_spline(cos_falloff, cos_radius, c);
+			att *= nb_light_smooth(cos_falloff, cos_radius, c);
 	}
 	if (att > 0.0 && light->fade_power > 0.0) {
 		if (fabs(light->fade_distance) >= NB_EPSILON)

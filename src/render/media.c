@@ -291,30 +291,6 @@ static void coefficients(struct segment *sg, size_t n)
 	}
 }
 
-/* nb_phase_pov with its powers written as products (x^8, x^32, v^1.5): the same values to
- * rounding, at a fraction of the cost of pow, for every sample and light. */
-static double phase_pov(const struct nb_phase *ph, double mu)
-{
-	mu = mu < -1.0 ? -1.0 : mu > 1.0 ? 1.0 : mu;
-	double x = 0.5 * (1.0 + mu), x2 = x * x, x8 = x2 * x2 * x2 * x2, v;
-	switch (ph->kind) {
-	case NB_PHASE_ISOTROPIC:
-		return 1.0;
-	case NB_PHASE_MIE_HAZY:
-		return 0.576655375 * (1.0 + 9.0 * x8);
-	case NB_PHASE_MIE_MURKY:
-		x8 *= x8;
-		return 0.495714547 * (1.0 + 50.0 * x8 * x8);
-	case NB_PHASE_RAYLEIGH:
-		return 0.799372013 * (1.0 + mu * mu);
-	case NB_PHASE_HENYEY_GREENSTEIN:
-		v = 1.0 + ph->g * ph->g - 2.0 * ph->g * mu;
-		return (1.0 - ph->g * ph->g) / (v * sqrt(v));
-	default:
-		return nb_phase_pov(ph, mu);
-	}
-}
-
 /* POV-Ray's phase value averaged over every medium of the segment, scattering or not
  * (MEDIA.md 2: several media). */
 static double phase_average(const struct segment *sg, double mu)
@@ -323,19 +299,8 @@ static double phase_average(const struct segment *sg, double mu)
 		return 1.0;
 	double k = 0.0;
 	for (int i = 0; i < sg->n_media; i++)
-		k += phase_pov(&sg->media[i]->phase, mu);
+		k += nb_phase_pov(&sg->media[i]->phase, mu);
 	return k / sg->n_media;
-}
-
-/* 0 below lo, 1 from hi up, the smooth cubic between (POV-Ray's cubic_spline). */
-static double smooth_step(double lo, double hi, double v)
-{
-	if (v < lo)
-		return 0.0;
-	if (v >= hi)
-		return 1.0;
-	v = (v - lo) / (hi - lo);
-	return (3.0 - 2.0 * v) * v * v;
 }
 
 /* nb_light_ray and nb_light_attenuation for plain point and spot lights, with the light's
@@ -361,7 +326,7 @@ static double simple_light(const struct nb_light *l, const struct light_cache *c
 			return 0.0;
 		att = l->tightness == 0.0 ? 1.0 : l->tightness == 1.0 ? cs : pow(cs, l->tightness);
 		if (c->cos_radius > 0.0 && cs < c->cos_radius)
-			att *= smooth_step(c->cos_falloff, c->cos_radius, cs);
+			att *= nb_light_smooth(c->cos_falloff, c->cos_radius, cs);
 	}
 	if (att > 0.0 && l->fade_power > 0.0) {
 		if (fabs(l->fade_distance) >= NB_EPSILON)

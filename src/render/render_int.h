@@ -136,6 +136,18 @@ struct nb_interior_ref nb_interior_of(const struct nb_object *obj);
 
 /* ---- light.c ---- */
 
+/* 0 below lo, 1 from hi up, the smooth cubic 3u^2 - 2u^3 between (POV-Ray's cubic_spline,
+ * shaping spotlight cones and cylinder beams for surfaces and media alike). */
+static inline double nb_light_smooth(double lo, double hi, double v)
+{
+	if (v < lo)
+		return 0.0;
+	if (v >= hi)
+		return 1.0;
+	v = (v - lo) / (hi - lo);
+	return (3.0 - 2.0 * v) * v * v;
+}
+
 /* Unit direction from p towards the light (its centre for area lights) and the length of
  * the shadow ray; returns 0 when there is no direction (and, for a cylinder light, when p is
  * outside its beam). Parallel lights, `parallel` spots and cylinders shine along their axis. */

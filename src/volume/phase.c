@@ -54,15 +54,24 @@ static double lambert_shape(double mu)
 	return sqrt(1 - mu * mu) - mu * acos(mu);
 }
 
+/* x^8 and x^32 by squaring: the integrators call the phase for every sample and light, and
+ * pow costs far more than the products (the values agree to rounding). */
+static double pow8(double x)
+{
+	double x2 = x * x, x4 = x2 * x2;
+	return x4 * x4;
+}
+
 double nb_phase_pov(const struct nb_phase *ph, double mu)
 {
 	mu = clamp_mu(mu);
-	double x = 0.5 * (1 + mu);
+	double x = 0.5 * (1 + mu), x8;
 	switch (ph->kind) {
 	case NB_PHASE_MIE_HAZY:
-		return POV_HAZY * (1 + 9 * pow(x, 8));
+		return POV_HAZY * (1 + 9 * pow8(x));
 	case NB_PHASE_MIE_MURKY:
-		return POV_MURKY * (1 + 50 * pow(x, 32));
+		x8 = pow8(x);
+		return POV_MURKY * (1 + 50 * (x8 * x8) * (x8 * x8));
 	case NB_PHASE_RAYLEIGH:
 		return POV_RAYLEIGH * (1 + mu * mu);
 	case NB_PHASE_HENYEY_GREENSTEIN:
@@ -96,7 +105,7 @@ double nb_phase_eval(const struct nb_phase *ph, double mu)
 	double x = 0.5 * (1 + mu);
 	switch (ph->kind) {
 	case NB_PHASE_MIE_HAZY:
-		return (1 + 9 * pow(x, 8)) / (8 * PI);
+		return (1 + 9 * pow8(x)) / (8 * PI);
 	case NB_PHASE_MIE_MURKY:
 		return 33 * (1 + 50 * pow(x, 32)) / (332 * PI);
 	case NB_PHASE_RAYLEIGH:
