@@ -114,7 +114,7 @@ double nb_expr_to_int(double v) { return to_int(v); }
 
 int nb_expr_int(struct nb_parser *p, int *out)
 {
-	double v;
+	double v = 0.0;
 	int rc = nb_expr_float(p, &v);
 	if (rc == NB_OK)
 		*out = (int)to_int(v);
