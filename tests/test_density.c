@@ -114,6 +114,19 @@ static void test_arithmetic(void)
 	const struct nb_density *h = nb_density_constant(pool, 0.5);
 	tap_near(nb_density_eval(nb_density_binary(pool, NB_DENSITY_POW, b, h), 0, 0, 0), 0.0, 0,
 		 "pow(-2, 0.5) is NaN in C: 0");
+	{
+		/* Two equal operands give the first, on the tree walk and over a batch alike. */
+		const struct nb_density *pz = nb_density_constant(pool, 0.0), *nz = nb_density_constant(pool, -0.0);
+		const struct nb_density *mn = nb_density_binary(pool, NB_DENSITY_MIN, pz, nz);
+		const struct nb_density *mx = nb_density_binary(pool, NB_DENSITY_MAX, nz, pz);
+		double px = 0.0, v1, v2;
+		nb_density_eval_n(mn, 1, &px, &px, &px, &v1);
+		nb_density_eval_n(mx, 1, &px, &px, &px, &v2);
+		tap_ok(!signbit(nb_density_eval(mn, 0, 0, 0)) && !signbit(v1),
+		       "min(0, -0) is 0 in eval and eval_n");
+		tap_ok(signbit(nb_density_eval(mx, 0, 0, 0)) && signbit(v2),
+		       "max(-0, 0) is -0 in eval and eval_n");
+	}
 	tap_near(nb_density_eval(nb_density_clamp(pool, a, -1.0, 2.5), 0, 0, 0), 2.5, 0, "clamp above");
 	tap_near(nb_density_eval(nb_density_clamp(pool, b, -1.0, 2.5), 0, 0, 0), -1.0, 0, "clamp below");
 	tap_near(nb_density_eval(nb_density_abs(pool, b), 0, 0, 0), 2.0, 0, "abs");

@@ -1,6 +1,6 @@
 bin_PROGRAMS += nimbus
 nimbus_SOURCES = src/cli/main.c src/cli/options.c src/cli/progress.c
-nimbus_LDADD = libnimbus.la -lm
+nimbus_LDADD = libnimbus_core.la -lm
 noinst_HEADERS += src/cli/options.h src/cli/progress.h
 dist_man_MANS += src/cli/nimbus.1
 EXTRA_DIST += src/cli/README

@@ -35,7 +35,7 @@ static int object_param(struct nb_parser *p, struct nb_object **out)
 
 int nb_geometry_inside(struct nb_parser *p, double *out)
 {
-	struct nb_object *o;
+	struct nb_object *o = NULL;
 	nb_vec3 v;
 	int s = object_param(p, &o);
 	if (!s)
@@ -127,7 +127,7 @@ static double clamp_huge(double v) { return v < -1e10 ? -1e10 : v > 1e10 ? 1e10 
 
 int nb_geometry_extent(struct nb_parser *p, int max, nb_vec3 *out)
 {
-	struct nb_object *o;
+	struct nb_object *o = NULL;
 	int s = object_param(p, &o);
 	if (s)
 		return s;
@@ -154,7 +154,7 @@ int nb_geometry_extent(struct nb_parser *p, int max, nb_vec3 *out)
 int nb_geometry_trace(struct nb_parser *p, nb_vec3 *out)
 {
 	struct nb_core *c = nb_core_of(p);
-	struct nb_object *o;
+	struct nb_object *o = NULL;
 	struct nb_ray ray;
 	struct nb_token t;
 	int s = object_param(p, &o);

@@ -3,8 +3,9 @@
  *
  * Arithmetic semantics, shared by the tree walk and the compiled program so the two agree
  * bit for bit: add, subtract, multiply as C does them; divide gives 0 when the divisor is 0;
- * pow is C's pow with NaN replaced by 0; min and max are fmin and fmax; clamp is
- * fmin(fmax(a, lo), hi); abs is fabs.
+ * pow is C's pow with NaN replaced by 0; min and max ignore a NaN operand as fmin and fmax
+ * do, and give the first operand of two equal ones (so min(0, -0) is 0, on every path);
+ * clamp is min(max(a, lo), hi); abs is fabs.
  *
  * Bounds use interval arithmetic. Round to nearest is monotone, so an end computed with the
  * same operation as the points (a sum of lower ends, a product of corners) is already
@@ -64,7 +65,13 @@ static inline double op_pow(double a, double b)
 	return isnan(r) ? 0.0 : r;
 }
 
-static inline double op_clamp(double a, double lo, double hi) { return fmin(fmax(a, lo), hi); }
+/* fmin and fmax leave the sign of min(0, -0) to the implementation, and GCC's inline
+ * expansions and glibc's disagree on it: these pick the first operand when the two compare
+ * equal, and the other operand when one is NaN, on every path. */
+static inline double op_min(double a, double b) { return b < a || isnan(a) ? b : a; }
+static inline double op_max(double a, double b) { return b > a || isnan(a) ? b : a; }
+
+static inline double op_clamp(double a, double lo, double hi) { return op_min(op_max(a, lo), hi); }
 
 static double apply2(enum nb_density_kind kind, double a, double b)
 {
@@ -73,8 +80,8 @@ static double apply2(enum nb_density_kind kind, double a, double b)
 	case NB_DENSITY_SUBTRACT: return a - b;
 	case NB_DENSITY_MULTIPLY: return a * b;
 	case NB_DENSITY_DIVIDE: return op_div(a, b);
-	case NB_DENSITY_MIN: return fmin(a, b);
-	case NB_DENSITY_MAX: return fmax(a, b);
+	case NB_DENSITY_MIN: return op_min(a, b);
+	case NB_DENSITY_MAX: return op_max(a, b);
 	case NB_DENSITY_POW: return op_pow(a, b);
 	default: return 0.0;
 	}
@@ -98,10 +105,10 @@ static void apply2_n(enum nb_density_kind kind, size_t n, double *out, const dou
 		for (size_t i = 0; i < n; i++) out[i] = op_div(a[i], b[i]);
 		break;
 	case NB_DENSITY_MIN:
-		for (size_t i = 0; i < n; i++) out[i] = fmin(a[i], b[i]);
+		for (size_t i = 0; i < n; i++) out[i] = op_min(a[i], b[i]);
 		break;
 	case NB_DENSITY_MAX:
-		for (size_t i = 0; i < n; i++) out[i] = fmax(a[i], b[i]);
+		for (size_t i = 0; i < n; i++) out[i] = op_max(a[i], b[i]);
 		break;
 	case NB_DENSITY_POW:
 		for (size_t i = 0; i < n; i++) out[i] = op_pow(a[i], b[i]);
