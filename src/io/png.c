@@ -101,6 +101,13 @@ static int encode_png(FILE *fp, const struct nb_image *img, int bits, int with_a
 	struct spng_text text = { .keyword = "Software", .type = SPNG_TEXT,
 				  .length = sizeof software - 1, .text = software };
 	int r = spng_set_png_file(ctx, fp);
+	/* libspng's defaults (every filter tried per row, zlib level 6) made writing a 640x480
+	 * render take 130 ms, longer than some renders; the Sub filter at level 3 takes 27 ms
+	 * for files about 13% larger. */
+	if (r == 0)
+		r = spng_set_option(ctx, SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB);
+	if (r == 0)
+		r = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, 3);
 	if (r == 0)
 		r = spng_set_ihdr(ctx, &ihdr);
 	if (r == 0)
