@@ -51,10 +51,10 @@ struct thresholds {
 	double *v; /* samples_max entries */
 };
 
-/* What a media sample needs of a light, worked out once per tracer. */
+/* What a media sample needs of a light, worked out once per tracer (the spotlight cosines
+ * come with the light, from nb_scene_prepare, which nb_render requires). */
 struct light_cache {
 	nb_vec3 axis;           /* unit, location -> point_at */
-	double cos_falloff, cos_radius;
 	int simple;             /* point, spot or parallel, not area: handled here */
 	int parallel;
 };
@@ -185,8 +185,6 @@ static struct nb_media_scratch *scratch_of(struct nb_tracer *t)
 		nb_vec3 d = nb_v3_sub(l->point_at, l->location);
 		double len = nb_v3_len(d);
 		c->axis = len > NB_EPSILON ? nb_v3_scale(d, 1.0 / len) : d;
-		c->cos_falloff = cos(l->falloff * M_PI / 180.0);
-		c->cos_radius = cos(l->radius * M_PI / 180.0);
 		c->parallel = l->kind == NB_LIGHT_PARALLEL || l->parallel;
 		c->simple = (l->kind == NB_LIGHT_POINT || l->kind == NB_LIGHT_SPOT || c->parallel) &&
 			    l->kind != NB_LIGHT_CYLINDER && !l->area;
@@ -325,8 +323,8 @@ static double simple_light(const struct nb_light *l, const struct light_cache *c
 		if (cs <= 0.0)
 			return 0.0;
 		att = l->tightness == 0.0 ? 1.0 : l->tightness == 1.0 ? cs : pow(cs, l->tightness);
-		if (c->cos_radius > 0.0 && cs < c->cos_radius)
-			att *= nb_light_smooth(c->cos_falloff, c->cos_radius, cs);
+		if (l->cos_radius > 0.0 && cs < l->cos_radius)
+			att *= nb_light_smooth(l->cos_falloff, l->cos_radius, cs);
 	}
 	if (att > 0.0 && l->fade_power > 0.0) {
 		if (fabs(l->fade_distance) >= NB_EPSILON)
@@ -642,7 +640,7 @@ static int spot_range(const struct nb_light *l, const struct light_cache *c, nb_
 		      double *t1, double *t2)
 {
 	const nb_vec3 axis = c->axis, v = nb_v3_sub(o, l->location);
-	const double cf = c->cos_falloff;
+	const double cf = l->cos_falloff;
 	const double k1 = nb_v3_dot(d, axis), k2 = nb_v3_dot(v, axis), len = nb_v3_len(v);
 	const int origin_inside = len > NB_EPSILON && k2 / len >= cf;
 	if (k1 <= 0.0 && k2 < 0.0)
