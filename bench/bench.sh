@@ -1,8 +1,8 @@
 #!/bin/sh
 # bench.sh: times POV-Ray 3.7 and nimbus on the comparison scenes and prints a table of wall
 # time and peak memory (resident set), with the ratios povray/nimbus (above 1: nimbus is
-# faster or smaller). Each renderer renders each scene once as a warm-up (file cache,
-# page cache) and once measured, with the same image size and thread count.
+# faster or smaller). Each renderer renders each scene once as a warm-up (file cache, page
+# cache), then BENCH_RUNS times measured, the two alternating, at the same size and threads.
 #
 #   bench/bench.sh [SCENE.pov ...]          (default: tests/pov/*.pov and scenes/*.pov but
 #                                           the media scenes)
@@ -13,6 +13,9 @@
 # Environment: top_srcdir, top_builddir (default: the source tree of this script and the
 # current folder), POVRAY, NIMBUS, BENCH_W, BENCH_H (default 640x480), BENCH_THREADS
 # (default: every core), BENCH_SET (all or media), BENCH_WARMUP (0: no warm-up run),
+# BENCH_RUNS (measured runs per renderer and scene, default 3: the table keeps the fastest
+# time and the largest peak memory, so one run slowed by another process on a shared machine
+# does not decide the ratio),
 # POV_MEDIA_DIR (default /usr/share/povray-3.7/scenes/interior/media). Writes
 # $top_builddir/bench/out/bench.md (or bench_media.md) and keeps the images there. POV-Ray gets the scene's folder and textures/
 # as library paths (+L: it does not search the scene's folder), nimbus gets -L textures/.
@@ -31,9 +34,13 @@ top_srcdir=$(cd "$top_srcdir" && pwd)
 top_builddir=$(cd "$top_builddir" && pwd)
 TIME=/usr/bin/time
 set_name=${BENCH_SET:-all}
-runs="warmup measured"
+n_runs=${BENCH_RUNS:-3}
+case $n_runs in '' | *[!0-9]* | 0) echo "bench.sh: BENCH_RUNS must be a positive integer" >&2; exit 2 ;; esac
+runs=warmup
+i=1
+while [ "$i" -le "$n_runs" ]; do runs="$runs measured$i"; i=$((i + 1)); done
 warm_note=" after a warm-up"
-[ "${BENCH_WARMUP:-1}" = 0 ] && { runs=measured; warm_note=" (no warm-up)"; }
+[ "${BENCH_WARMUP:-1}" = 0 ] && { runs=${runs#warmup }; warm_note=" (no warm-up)"; }
 : "${POV_MEDIA_DIR:=/usr/share/povray-3.7/scenes/interior/media}"
 textures=$top_srcdir/textures
 media_scenes="cumulus candle campfire smoke ground_fog spotlight_beams df3_volume emitter_cloud"
@@ -82,6 +89,14 @@ measure() {
 	fi
 }
 
+# best A B: of two "seconds KiB" results the smaller time and the larger memory; "fail"
+# when either failed; B alone when A is empty.
+best() {
+	if [ -z "$1" ]; then echo "$2"; return; fi
+	if [ "$1" = fail ] || [ "$2" = fail ]; then echo fail; return; fi
+	echo "$1 $2" | awk '{ printf "%s %s\n", ($3 < $1 ? $3 : $1), ($4 > $2 ? $4 : $2) }'
+}
+
 # GNU time measures the process it starts, so each renderer must be that process: POV-Ray
 # is started by a shell that enters the output folder (where it may always write) and then
 # replaces itself with povray.
@@ -100,8 +115,8 @@ result=bench.md
 [ "$set_name" = media ] && result=bench_media.md
 table=$out/$result.tmp
 {
-	echo "POV-Ray 3.7 versus nimbus at ${W}x${H}, $threads thread(s), one measured run$warm_note;"
-	echo "wall time and peak resident memory from GNU time. Ratios are povray/nimbus"
+	echo "POV-Ray 3.7 versus nimbus at ${W}x${H}, $threads thread(s), the fastest of $n_runs runs$warm_note"
+	echo "(the renderers alternating); wall time and the largest peak resident memory from GNU time. Ratios are povray/nimbus"
 	echo "(above 1: nimbus is faster / smaller). Written by bench/bench.sh on $(date -u +%Y-%m-%d)."
 	echo
 	echo "| scene | povray s | nimbus s | time ratio | povray MiB | nimbus MiB | memory ratio |"
@@ -115,14 +130,17 @@ for s in $scenes; do
 	"$top_srcdir"/scenes/*) name=scenes_$(basename "$s" .pov) ;;
 	*) name=$(basename "$s" .pov) ;;
 	esac
+	# The renderers alternate run by run, so a slow spell of the machine falls on both.
+	p= n=
 	for run in $runs; do
-		p=$(measure "$name.povray.$run" sh -c 'cd "$1" && shift && exec "$@"' sh "$out" \
+		pr=$(measure "$name.povray.$run" sh -c 'cd "$1" && shift && exec "$@"' sh "$out" \
 			"$POVRAY" -D "+I$s" "+O$name.povray.png" "+L$(dirname "$s")" "+L$textures" \
 			+W$W +H$H +FN8 -GA +WT$threads)
-	done
-	for run in $runs; do
-		n=$(measure "$name.nimbus.$run" "$NIMBUS" render "$s" -o "$out/$name.nimbus.png" \
+		nr=$(measure "$name.nimbus.$run" "$NIMBUS" render "$s" -o "$out/$name.nimbus.png" \
 			-L "$textures" -W $W -H $H --threads $threads --quiet)
+		[ "$run" = warmup ] && continue
+		p=$(best "$p" "$pr")
+		n=$(best "$n" "$nr")
 	done
 	ps=- pk=- ns=- nk=-
 	[ "$p" != fail ] && { ps=${p% *}; pk=${p#* }; }
