@@ -55,6 +55,12 @@ double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t);
  * midpoint of a ray that misses is 1e10 away) are never compared with POV-Ray. */
 static inline int nb_noise_cell(double v)
 {
+	if (v >= -1073741824.0 && v <= 1073741824.0) {
+		/* floor without a libm call (x86-64 has no rounding instruction before SSE4.1):
+		 * truncation, one down for negative fractions; exact in this range. */
+		int i = (int)v;
+		return (double)i > v ? i - 1 : i;
+	}
 	double f = floor(v);
 	return f < -1073741824.0 ? -1073741824 : f > 1073741824.0 ? 1073741824 : (int)f;
 }

@@ -3,7 +3,11 @@
  * so the results agree to the last bits and survive frequency and wave shaping. */
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdlib.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "volume/pattern_int.h"
 
@@ -214,10 +218,17 @@ static double cells(nb_vec3 p)
 /* The 81 cells crackle searches, in POV-Ray's order (the order decides ties). */
 static int crackle_cells[81][3];
 /* The same cells split into the 27 of the 3x3x3 block and the 54 outer ones, each outer
- * cell with its offsets + 2 (indices into per-axis gap tables). */
+ * cell with its offsets + 2 (indices into per-axis gap tables) and the axis along which it
+ * lies two cells out. */
 static unsigned char crackle_inner[27];
-static unsigned char crackle_outer[54][4];
+static unsigned char crackle_outer[54][5];
+/* nb_noise_cell_tables' tables, fetched once with the cells: they never move, and
+ * fetching them per point cost a call and a once-check. */
+static const unsigned short *crackle_hash;
+static const double *crackle_pr;
 static pthread_once_t crackle_once = PTHREAD_ONCE_INIT;
+/* Set once the tables above are built, so that each point costs one load, not a call. */
+static _Atomic int crackle_ready;
 
 static void build_crackle_cells(void)
 {
@@ -235,11 +246,22 @@ static void build_crackle_cells(void)
 						o[1] = (unsigned char)(x + 2);
 						o[2] = (unsigned char)(y + 2);
 						o[3] = (unsigned char)(z + 2);
-					} else {
-						crackle_inner[n_in++] = (unsigned char)k;
+						o[4] = abs(x) == 2 ? 0 : abs(y) == 2 ? 1 : 2;
 					}
 					k++;
 				}
+	/* The inner cells shell by shell (own cell, faces, edges, corners): the nearer shells
+	 * usually hold the three nearest nuclei, and once they are found the rest are
+	 * skipped two at a time. The order of the inner cells never changes a result. */
+	for (int shell = 0; shell <= 3; shell++)
+		for (int i = 0; i < 81; i++) {
+			const int *o = crackle_cells[i];
+			if (abs(o[0]) < 2 && abs(o[1]) < 2 && abs(o[2]) < 2 &&
+			    (o[0] != 0) + (o[1] != 0) + (o[2] != 0) == shell)
+				crackle_inner[n_in++] = (unsigned char)i;
+		}
+	nb_noise_cell_tables(&crackle_hash, &crackle_pr);
+	atomic_store_explicit(&crackle_ready, 1, memory_order_release);
 }
 
 static double crackle_dist(nb_vec3 d, double metric)
@@ -271,8 +293,10 @@ static double crackle_gap(double v, int c, int o)
 }
 
 /* The nucleus (feature point) of cell (x, y, z). */
-static nb_vec3 crackle_nucleus(const unsigned short *h, const double *pr, int x, int y, int z)
+static nb_vec3 crackle_nucleus(int x, int y, int z)
 {
+	const unsigned short *h = crackle_hash;
+	const double *pr = crackle_pr;
 	unsigned seed = h[h[h[x & 0xFFF] ^ (y & 0xFFF)] ^ (z & 0xFFF)];
 	return nb_v3(x + pr[seed], y + pr[seed + 1], z + pr[seed + 2]);
 }
@@ -281,34 +305,43 @@ static nb_vec3 crackle_nucleus(const unsigned short *h, const double *pr, int x,
  * direct-mapped cache: the points a ray samples fall in the same cells many times in a row
  * (POV-Ray keeps a per-thread cache of cells for the same reason), and several crackle
  * densities (one per medium) take turns. The cache holds only values computed from the
- * cell, so results never depend on what a thread evaluated before. */
+ * cell, so results never depend on what a thread evaluated before. The coordinates are
+ * stored axis by axis, in crackle_inner's order, padded to an even count with a nucleus at
+ * infinity (never among the three nearest) so that two are measured at a time. */
 #define CRACKLE_CACHE 32
+#define CRACKLE_INNER 28
 struct crackle_block {
+	_Alignas(16) double x[CRACKLE_INNER];
+	_Alignas(16) double y[CRACKLE_INNER];
+	_Alignas(16) double z[CRACKLE_INNER];
 	int valid, fx, fy, fz;
-	nb_vec3 nuc[27]; /* in crackle_inner's order */
 };
 static _Thread_local struct crackle_block crackle_cache[CRACKLE_CACHE];
 
-static const nb_vec3 *crackle_block_nuclei(const unsigned short *h, const double *pr, int fx,
-					  int fy, int fz)
+static const struct crackle_block *crackle_block_nuclei(int fx, int fy, int fz)
 {
 	unsigned slot = ((unsigned)fx * 73856093u ^ (unsigned)fy * 19349663u ^
 			 (unsigned)fz * 83492791u) % CRACKLE_CACHE;
 	struct crackle_block *b = &crackle_cache[slot];
 	if (b->valid && b->fx == fx && b->fy == fy && b->fz == fz)
-		return b->nuc;
+		return b;
 	for (int k = 0; k < 27; k++) {
 		const int *o = crackle_cells[crackle_inner[k]];
-		b->nuc[k] = crackle_nucleus(h, pr, fx + o[0], fy + o[1], fz + o[2]);
+		nb_vec3 q = crackle_nucleus(fx + o[0], fy + o[1], fz + o[2]);
+		b->x[k] = q.x;
+		b->y[k] = q.y;
+		b->z[k] = q.z;
 	}
+	b->x[27] = b->y[27] = b->z[27] = INFINITY;
 	b->fx = fx;
 	b->fy = fy;
 	b->fz = fz;
 	b->valid = 1;
-	return b->nuc;
+	return b;
 }
 
-/* The three smallest of the values fed to it, kept sorted (duplicates count). */
+/* The three smallest of the values fed to it, kept sorted (duplicates count; a NaN is
+ * never smaller, so it is dropped). */
 static void keep3(double m[3], double v)
 {
 	if (v < m[2]) {
@@ -326,6 +359,71 @@ static void keep3(double m[3], double v)
 	}
 }
 
+#ifdef __SSE2__
+/* Two lanes of keep3 without branches: v goes down the sorted m0 <= m1 <= m2, each step
+ * keeping the smaller (minpd: v < m ? v : m) and passing the larger on (maxpd: m > v ?
+ * m : v). Only values move, so each lane ends with the three smallest of its values as
+ * keep3 would keep them; a NaN is passed on to the end and dropped, as keep3 drops it. */
+static void keep3_x2(__m128d *m0, __m128d *m1, __m128d *m2, __m128d v)
+{
+	__m128d hi = _mm_max_pd(*m0, v);
+	*m0 = _mm_min_pd(v, *m0);
+	v = hi;
+	hi = _mm_max_pd(*m1, v);
+	*m1 = _mm_min_pd(v, *m1);
+	*m2 = _mm_min_pd(hi, *m2);
+}
+#endif
+
+/* The three smallest distances (metric 1 if l1, else 2, before any root) from p to the 27
+ * nuclei of block b, sorted, in m. Always inlined with l1 a constant, so that the loop
+ * does not test the metric. */
+static inline __attribute__((always_inline)) void crackle_inner_3(const struct crackle_block *b,
+								  nb_vec3 p, const int l1,
+								  double m[3])
+{
+#ifdef __SSE2__
+	const __m128d px = _mm_set1_pd(p.x), py = _mm_set1_pd(p.y), pz = _mm_set1_pd(p.z);
+	const __m128d sign = _mm_set1_pd(-0.0);
+	__m128d m0 = _mm_set1_pd(INFINITY), m1 = m0, m2 = m0;
+	for (int k = 0; k < CRACKLE_INNER; k += 2) {
+		__m128d dx = _mm_sub_pd(_mm_load_pd(b->x + k), px);
+		__m128d dy = _mm_sub_pd(_mm_load_pd(b->y + k), py);
+		__m128d dz = _mm_sub_pd(_mm_load_pd(b->z + k), pz);
+		__m128d d;
+		if (l1)
+			d = _mm_add_pd(_mm_add_pd(_mm_andnot_pd(sign, dx), _mm_andnot_pd(sign, dy)),
+				       _mm_andnot_pd(sign, dz));
+		else
+			d = _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)),
+				       _mm_mul_pd(dz, dz));
+		/* Both lanes at or above their third distance: inserting them changes no
+		 * value. */
+		if (_mm_movemask_pd(_mm_cmplt_pd(d, m2)) == 0)
+			continue;
+		keep3_x2(&m0, &m1, &m2, d);
+	}
+	/* Lane 0 holds the three smallest of the even nuclei, lane 1 of the odd ones; the three
+	 * smallest of all are among these six. */
+	_mm_storel_pd(&m[0], m0);
+	_mm_storel_pd(&m[1], m1);
+	_mm_storel_pd(&m[2], m2);
+	double t;
+	_mm_storeh_pd(&t, m0);
+	keep3(m, t);
+	_mm_storeh_pd(&t, m1);
+	keep3(m, t);
+	_mm_storeh_pd(&t, m2);
+	keep3(m, t);
+#else
+	m[0] = m[1] = m[2] = INFINITY;
+	for (int k = 0; k < 27; k++) {
+		double dx = b->x[k] - p.x, dy = b->y[k] - p.y, dz = b->z[k] - p.z;
+		keep3(m, l1 ? fabs(dx) + fabs(dy) + fabs(dz) : dx * dx + dy * dy + dz * dz);
+	}
+#endif
+}
+
 /* POV-Ray's crackle looks at 81 cells around the point and keeps the three nearest nuclei.
  * For metrics 1 and 2 without `solid`, the 27 cells of the 3x3x3 block are measured first;
  * each of the other 54 is skipped when the gap between the point and the cell already
@@ -333,46 +431,40 @@ static void keep3(double m[3], double v)
  * among the three nearest. The three distances are exactly POV-Ray's (the three smallest of
  * the same values, whatever the order). `solid` and other metrics measure every cell in
  * POV-Ray's order, which decides the nearest nucleus when distances tie. */
-static void crackle_fast(const struct nb_pattern *pat, nb_vec3 p, int fx, int fy, int fz,
-			 double m[3])
+static inline __attribute__((always_inline)) void crackle_fast(nb_vec3 p, int fx, int fy,
+							       int fz, const int l1, double m[3])
 {
-	const int l1 = pat->u.crackle.metric == 1.0;
-	const unsigned short *h;
-	const double *pr;
-	nb_noise_cell_tables(&h, &pr);
-	const nb_vec3 *nuc = crackle_block_nuclei(h, pr, fx, fy, fz);
-	double g[3][5]; /* per axis, the gap to the cells at offsets -2..2 */
+	crackle_inner_3(crackle_block_nuclei(fx, fy, fz), p, l1, m);
 	const double v[3] = {p.x, p.y, p.z};
 	const int c[3] = {fx, fy, fz};
+	/* The outer cells lie in six slabs (offset -2 or +2 along one axis); a slab whose gap
+	 * along that axis alone exceeds the third distance holds no candidate (the other two
+	 * gaps only add). Most points stop here, so the other gaps wait. */
+	double g[3][5]; /* per axis, the gap to the cells at offsets -2..2 */
+	int slab_far[3][2], all_far = 1;
+	for (int a = 0; a < 3; a++) {
+		double lo = crackle_gap(v[a], c[a], -2), hi = crackle_gap(v[a], c[a], 2);
+		g[a][0] = l1 ? lo : lo * lo;
+		g[a][4] = l1 ? hi : hi * hi;
+		slab_far[a][0] = g[a][0] > m[2];
+		slab_far[a][1] = g[a][4] > m[2];
+		all_far &= slab_far[a][0] & slab_far[a][1];
+	}
+	if (all_far)
+		return;
 	for (int a = 0; a < 3; a++)
-		for (int o = -2; o <= 2; o++) {
+		for (int o = -1; o <= 1; o++) {
 			double d = crackle_gap(v[a], c[a], o);
 			g[a][o + 2] = l1 ? d : d * d;
 		}
-	m[0] = m[1] = m[2] = INFINITY;
-	for (int k = 0; k < 27; k++) {
-		double dx = nuc[k].x - p.x, dy = nuc[k].y - p.y, dz = nuc[k].z - p.z;
-		keep3(m, l1 ? fabs(dx) + fabs(dy) + fabs(dz) : dx * dx + dy * dy + dz * dz);
-	}
-	/* The outer cells lie in six slabs (offset -2 or +2 along one axis); a slab whose gap
-	 * along that axis alone exceeds the third distance holds no candidate (the other two
-	 * gaps only add). */
-	int slab_far[3][2];
-	for (int a = 0; a < 3; a++) {
-		slab_far[a][0] = g[a][0] > m[2];
-		slab_far[a][1] = g[a][4] > m[2];
-	}
-	if (slab_far[0][0] && slab_far[0][1] && slab_far[1][0] && slab_far[1][1] &&
-	    slab_far[2][0] && slab_far[2][1])
-		return;
 	for (int k = 0; k < 54; k++) {
 		const unsigned char *o = crackle_outer[k];
-		int a = (o[1] == 0 || o[1] == 4) ? 0 : (o[2] == 0 || o[2] == 4) ? 1 : 2;
+		int a = o[4];
 		if (slab_far[a][o[a + 1] == 4])
 			continue;
 		if (g[0][o[1]] + g[1][o[2]] + g[2][o[3]] > m[2])
 			continue;
-		nb_vec3 q = crackle_nucleus(h, pr, fx + o[1] - 2, fy + o[2] - 2, fz + o[3] - 2);
+		nb_vec3 q = crackle_nucleus(fx + o[1] - 2, fy + o[2] - 2, fz + o[3] - 2);
 		double dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
 		keep3(m, l1 ? fabs(dx) + fabs(dy) + fabs(dz) : dx * dx + dy * dy + dz * dz);
 	}
@@ -385,21 +477,22 @@ static double crackle(const struct nb_pattern *pat, nb_vec3 p)
 	int fz = nb_noise_cell(p.z - NB_PATTERN_EPSILON);
 	double m1, m2, m3, t;
 	nb_vec3 nearest = p;
-	pthread_once(&crackle_once, build_crackle_cells);
+	if (!atomic_load_explicit(&crackle_ready, memory_order_acquire))
+		pthread_once(&crackle_once, build_crackle_cells);
 
 	if (!pat->u.crackle.solid && (metric == 2.0 || metric == 1.0)) {
 		double m[3];
-		crackle_fast(pat, p, fx, fy, fz, m);
+		if (metric == 1.0)
+			crackle_fast(p, fx, fy, fz, 1, m);
+		else
+			crackle_fast(p, fx, fy, fz, 0, m);
 		m1 = m[0];
 		m2 = m[1];
 		m3 = m[2];
 	} else {
-		const unsigned short *h;
-		const double *pr;
-		nb_noise_cell_tables(&h, &pr);
 		nb_vec3 nuc[81];
 		for (int i = 0; i < 81; i++)
-			nuc[i] = crackle_nucleus(h, pr, fx + crackle_cells[i][0], fy + crackle_cells[i][1],
+			nuc[i] = crackle_nucleus(fx + crackle_cells[i][0], fy + crackle_cells[i][1],
 						 fz + crackle_cells[i][2]);
 		int best = 0;
 		m1 = crackle_dist(nb_v3_sub(nuc[0], p), metric);
