@@ -12,6 +12,9 @@
 
 #include <math.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "core/error.h"
 #include "render/pigment.h"
@@ -217,22 +220,50 @@ static void search(const struct nb_transfer *tf, double v, int *prev, int *cur, 
 	}
 }
 
-/* The pigment code's color_blend: a * wa + b * wb in double, then one rounding. */
+/* The pigment code's color_blend: a * wa + b * wb in double, then one rounding. SSE2 does
+ * the first two channels in its two lanes with the same roundings (each lane is IEEE
+ * arithmetic on its own, the conversion to float rounds as the scalar one does). */
 static void blend(const float a[3], double wa, const float b[3], double wb, float out[3])
 {
+#ifdef __SSE2__
+	__m128d a01 = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)a)));
+	__m128d b01 = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)b)));
+	__m128d r = _mm_add_pd(_mm_mul_pd(a01, _mm_set1_pd(wa)), _mm_mul_pd(b01, _mm_set1_pd(wb)));
+	_mm_storel_epi64((__m128i *)out, _mm_castps_si128(_mm_cvtpd_ps(r)));
+	out[2] = (float)((double)a[2] * wa + (double)b[2] * wb);
+#else
 	for (int k = 0; k < 3; k++)
 		out[k] = (float)((double)a[k] * wa + (double)b[k] * wb);
+#endif
 }
 
-static void eval_color_map(const struct nb_transfer *tf, double v, float rgb[3])
+/* search and blend in one, for the colour maps that every media sample looks up: the same
+ * comparisons and the same arithmetic, without the indices and weights passed through
+ * memory. Inlined into the batch loop. */
+static inline void eval_color_map(const struct nb_transfer *tf, double v, float rgb[3])
 {
-	int i0, i1;
-	double w0, w1;
-	search(tf, v, &i0, &i1, &w0, &w1);
-	if (i0 == i1)
-		memcpy(rgb, tf->entries[i1].rgb, 3 * sizeof *rgb);
-	else
-		blend(tf->entries[i0].rgb, w0, tf->entries[i1].rgb, w1, rgb);
+	const struct nb_transfer_entry *e = tf->entries;
+	const int last = tf->n - 1;
+	if (tf->is_list) {
+		double k = floor(v);
+		int i = !(k > 0.0) ? 0 : k >= (double)last ? last : (int)k;
+		memcpy(rgb, e[i].rgb, 3 * sizeof *rgb);
+		return;
+	}
+	if (v >= (double)e[last].value) {
+		memcpy(rgb, e[last].rgb, 3 * sizeof *rgb);
+		return;
+	}
+	int i = 0;
+	while (v > (double)e[i].value)
+		i++;
+	if (i == 0) {
+		memcpy(rgb, e[0].rgb, 3 * sizeof *rgb);
+		return;
+	}
+	double a = e[i - 1].value, b = e[i].value;
+	double w_cur = (v - a) / (b - a);
+	blend(e[i - 1].rgb, 1.0 - w_cur, e[i].rgb, w_cur, rgb);
 }
 
 static void eval_mapped(const struct nb_transfer *tf, double v, double x, double y, double z,
@@ -330,8 +361,11 @@ static void general_n(const struct nb_transfer *tf, size_t n, const double *x, c
 	}
 }
 
-void nb_transfer_eval_n(const struct nb_transfer *tf, size_t n, const double *v,
-			const double *x, const double *y, const double *z, float *rgb)
+/* nb_transfer_eval_n for all but a colour map with entries; kept out of line so that
+ * the colour-map path saves no registers. */
+static __attribute__((noinline)) void eval_n_other(const struct nb_transfer *tf, size_t n,
+						   const double *v, const double *x,
+						   const double *y, const double *z, float *rgb)
 {
 	if (!tf)
 		tf = &grey_ramp;
@@ -357,6 +391,18 @@ void nb_transfer_eval_n(const struct nb_transfer *tf, size_t n, const double *v,
 	}
 	for (size_t i = 0; i < 3 * n; i++)
 		rgb[i] = 0.0f;
+}
+
+void nb_transfer_eval_n(const struct nb_transfer *tf, size_t n, const double *v,
+			const double *x, const double *y, const double *z, float *rgb)
+{
+	/* Colour maps first: media call this point by point, mostly with one. */
+	if (tf && tf->kind == NB_TRANSFER_COLOR_MAP && tf->n >= 1 && tf->entries) {
+		for (size_t i = 0; i < n; i++)
+			eval_color_map(tf, v[i], rgb + 3 * i);
+		return;
+	}
+	eval_n_other(tf, n, v, x, y, z, rgb);
 }
 
 /* ---- RGB densities ---- */
