@@ -318,7 +318,7 @@ static void check_crackle_exhaustive(void)
 {
 	struct nb_pattern p;
 	unsigned seed = 12345;
-	for (int variant = 0; variant < 3; variant++) {
+	for (int variant = 0; variant < 4; variant++) {
 		nb_pattern_init(&p, NB_PAT_CRACKLE, 2);
 		if (variant == 1) {
 			p.u.crackle.metric = 1;
@@ -327,12 +327,14 @@ static void check_crackle_exhaustive(void)
 			p.u.crackle.form = nb_v3(0, 1, -0.5);
 			p.u.crackle.offset = 0.3;
 		}
+		/* Variant 3: far from the origin, where a cell's coordinates need many bits. */
+		double span = variant == 3 ? 2.0e6 : 40.0;
 		int same = 1, n = 20000;
 		for (int i = 0; i < n; i++) {
 			double c[3];
 			for (int k = 0; k < 3; k++) {
 				seed = seed * 1664525u + 1013904223u;
-				c[k] = (seed >> 8) / 16777216.0 * 40.0 - 20.0;
+				c[k] = (seed >> 8) / 16777216.0 * span - span / 2.0;
 			}
 			if (i % 7 == 0)
 				c[i % 3] = floor(c[i % 3]); /* on a cell face */
@@ -345,8 +347,33 @@ static void check_crackle_exhaustive(void)
 	}
 }
 
+/* nb_noise_cell is floor() as an int, saturated at +-2^30, whatever path it takes. */
+static void check_cell_index(void)
+{
+	static const double v[] = {0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 2.999999999, -2.000000001,
+				   1e-300, -1e-300, 123456.75, -123456.75, 1073741823.5,
+				   1073741824.0, 1073741824.5, -1073741823.5, -1073741824.0,
+				   -1073741824.5, 1e10, -1e10, INFINITY, -INFINITY};
+	int ok = 1;
+	for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
+		double f = floor(v[i]);
+		int want = f < -1073741824.0 ? -1073741824 : f > 1073741824.0 ? 1073741824 : (int)f;
+		ok &= nb_noise_cell(v[i]) == want;
+	}
+	unsigned seed = 777;
+	for (int i = 0; i < 100000; i++) {
+		seed = seed * 1664525u + 1013904223u;
+		double x = ((double)seed - 2147483648.0) / 1024.0;
+		if (i & 1)
+			x = floor(x);
+		ok &= nb_noise_cell(x) == (int)floor(x);
+	}
+	tap_ok(ok, "nb_noise_cell = floor, saturated at 2^30 (special values and 100000 others)");
+}
+
 int main(void)
 {
+	check_cell_index();
 	check_geometric();
 	check_crackle_exhaustive();
 	check_waves();

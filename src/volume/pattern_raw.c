@@ -12,6 +12,9 @@
 #include "volume/pattern_int.h"
 
 #define TWO_PI 6.283185307179586476925286766559
+/* For the patterns with loops or many temporaries: kept out of nb_pattern_raw, whose
+ * switch then needs no registers saved and reaches each of them by a jump. */
+#define NOINLINE __attribute__((noinline))
 #define FRACTAL_MAX_EXPONENT 33
 
 /* POV-Ray's FLOOR: unlike floor(), a negative integer maps to the integer below it. */
@@ -42,7 +45,7 @@ static int original_gen(int gen)
 	return gen != NB_NOISE_RANGE_CORRECTED && gen != NB_NOISE_PERLIN;
 }
 
-static double granite(int gen, nb_vec3 p)
+static NOINLINE double granite(int gen, nb_vec3 p)
 {
 	double noise = 0.0, freq = 1.0;
 	nb_vec3 t1 = nb_v3(p.x * 4.0, p.y * 4.0, p.z * 4.0);
@@ -66,7 +69,7 @@ static double wrinkle_term(int gen, nb_vec3 p)
 	return original_gen(gen) ? n : fmin(fmax(n * 2.0 - 0.5, 0.0), 1.0);
 }
 
-static double wrinkles(int gen, nb_vec3 p)
+static NOINLINE double wrinkles(int gen, nb_vec3 p)
 {
 	double lambda = 2.0, omega = 0.5;
 	double value = wrinkle_term(gen, p);
@@ -78,7 +81,7 @@ static double wrinkles(int gen, nb_vec3 p)
 	return value / 2.0;
 }
 
-static double agate(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double agate(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double turb = pat->u.agate_turb *
 		      nb_noise_turbulence(pat->noise_generator, p, &pat->turb_params);
@@ -88,7 +91,7 @@ static double agate(const struct nb_pattern *pat, nb_vec3 p)
 	return pow(fmin(1.0, v), 0.77);
 }
 
-static double marble(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double marble(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double t = 0.0;
 	if (pat->has_turb)
@@ -96,7 +99,7 @@ static double marble(const struct nb_pattern *pat, nb_vec3 p)
 	return p.x + t;
 }
 
-static double wood(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double wood(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double x = 0.0, y = 0.0;
 	if (pat->has_turb) {
@@ -111,7 +114,7 @@ static double wood(const struct nb_pattern *pat, nb_vec3 p)
 
 /* ---- geometric ---- */
 
-static double gradient(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double gradient(const struct nb_pattern *pat, nb_vec3 p)
 {
 	nb_vec3 g = pat->u.gradient;
 	double l = len3(g);
@@ -121,7 +124,7 @@ static double gradient(const struct nb_pattern *pat, nb_vec3 p)
 	return r > 1.0 ? fmod(r, 1.0) : r;
 }
 
-static double radial(nb_vec3 p)
+static NOINLINE double radial(nb_vec3 p)
 {
 	if (fabs(p.x) < 0.001 && fabs(p.z) < 0.001)
 		return 0.25;
@@ -144,7 +147,7 @@ static double spiral_angle(double x, double y, double rad)
 	return x < 0.0 ? 3.0 * M_PI_2 - asin(y / rad) : M_PI_2 + asin(y / rad);
 }
 
-static double spiral1(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double spiral1(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double t = spiral_turb(pat, p);
 	double rad = sqrt(p.x * p.x + p.y * p.y);
@@ -152,7 +155,7 @@ static double spiral1(const struct nb_pattern *pat, nb_vec3 p)
 	return p.z + rad + (double)pat->u.arms * phi / TWO_PI + t;
 }
 
-static double spiral2(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double spiral2(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double t = spiral_turb(pat, p);
 	double rad = sqrt(p.x * p.x + p.y * p.y);
@@ -161,7 +164,7 @@ static double spiral2(const struct nb_pattern *pat, nb_vec3 p)
 	return nb_pattern_triangle(rad) + t;
 }
 
-static double ripples(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double ripples(const struct nb_pattern *pat, nb_vec3 p)
 {
 	const nb_vec3 *src = nb_pattern_wave_sources();
 	int n = pat->u.number_of_waves > 0 ? pat->u.number_of_waves : 10;
@@ -177,7 +180,7 @@ static double ripples(const struct nb_pattern *pat, nb_vec3 p)
 	return 0.5 * (1.0 + (scalar / (double)n));
 }
 
-static double waves(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double waves(const struct nb_pattern *pat, nb_vec3 p)
 {
 	const nb_vec3 *src = nb_pattern_wave_sources();
 	const double *fr = nb_pattern_wave_frequencies();
@@ -194,7 +197,7 @@ static double waves(const struct nb_pattern *pat, nb_vec3 p)
 	return 0.2 * (2.5 + (scalar / (double)n));
 }
 
-static double quilted(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double quilted(const struct nb_pattern *pat, nb_vec3 p)
 {
 	nb_vec3 v = nb_v3(p.x - pov_floor(p.x) - 0.5, p.y - pov_floor(p.y) - 0.5,
 			  p.z - pov_floor(p.z) - 0.5);
@@ -207,7 +210,7 @@ static double quilted(const struct nb_pattern *pat, nb_vec3 p)
 
 /* ---- cellular ---- */
 
-static double cells(nb_vec3 p)
+static NOINLINE double cells(nb_vec3 p)
 {
 	unsigned h = nb_noise_hash3(nb_noise_cell(p.x + NB_PATTERN_EPSILON),
 				    nb_noise_cell(p.y + NB_PATTERN_EPSILON),
@@ -375,6 +378,29 @@ static void keep3_x2(__m128d *m0, __m128d *m1, __m128d *m2, __m128d v)
 }
 #endif
 
+#ifdef __SSE2__
+/* The distances (metric 1 if l1, else 2) from p to nuclei k and k + 1 of block b. */
+static inline __attribute__((always_inline)) __m128d crackle_dist_x2(const struct crackle_block *b,
+								     int k, __m128d px,
+								     __m128d py, __m128d pz,
+								     const int l1)
+{
+	__m128d dx = _mm_sub_pd(_mm_load_pd(b->x + k), px);
+	__m128d dy = _mm_sub_pd(_mm_load_pd(b->y + k), py);
+	__m128d dz = _mm_sub_pd(_mm_load_pd(b->z + k), pz);
+	if (l1) {
+		const __m128d sign = _mm_set1_pd(-0.0);
+		return _mm_add_pd(_mm_add_pd(_mm_andnot_pd(sign, dx), _mm_andnot_pd(sign, dy)),
+				  _mm_andnot_pd(sign, dz));
+	}
+	return _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
+}
+#endif
+
+/* The inner nuclei measured two lanes at a time before the lanes are merged: the own cell,
+ * the six face neighbours and one edge neighbour, which usually hold the three nearest. */
+#define CRACKLE_HEAD 8
+
 /* The three smallest distances (metric 1 if l1, else 2, before any root) from p to the 27
  * nuclei of block b, sorted, in m. Always inlined with l1 a constant, so that the loop
  * does not test the metric. */
@@ -384,27 +410,11 @@ static inline __attribute__((always_inline)) void crackle_inner_3(const struct c
 {
 #ifdef __SSE2__
 	const __m128d px = _mm_set1_pd(p.x), py = _mm_set1_pd(p.y), pz = _mm_set1_pd(p.z);
-	const __m128d sign = _mm_set1_pd(-0.0);
 	__m128d m0 = _mm_set1_pd(INFINITY), m1 = m0, m2 = m0;
-	for (int k = 0; k < CRACKLE_INNER; k += 2) {
-		__m128d dx = _mm_sub_pd(_mm_load_pd(b->x + k), px);
-		__m128d dy = _mm_sub_pd(_mm_load_pd(b->y + k), py);
-		__m128d dz = _mm_sub_pd(_mm_load_pd(b->z + k), pz);
-		__m128d d;
-		if (l1)
-			d = _mm_add_pd(_mm_add_pd(_mm_andnot_pd(sign, dx), _mm_andnot_pd(sign, dy)),
-				       _mm_andnot_pd(sign, dz));
-		else
-			d = _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)),
-				       _mm_mul_pd(dz, dz));
-		/* Both lanes at or above their third distance: inserting them changes no
-		 * value. */
-		if (_mm_movemask_pd(_mm_cmplt_pd(d, m2)) == 0)
-			continue;
-		keep3_x2(&m0, &m1, &m2, d);
-	}
+	for (int k = 0; k < CRACKLE_HEAD; k += 2)
+		keep3_x2(&m0, &m1, &m2, crackle_dist_x2(b, k, px, py, pz, l1));
 	/* Lane 0 holds the three smallest of the even nuclei, lane 1 of the odd ones; the three
-	 * smallest of all are among these six. */
+	 * smallest of both are among these six. */
 	_mm_storel_pd(&m[0], m0);
 	_mm_storel_pd(&m[1], m1);
 	_mm_storel_pd(&m[2], m2);
@@ -415,6 +425,20 @@ static inline __attribute__((always_inline)) void crackle_inner_3(const struct c
 	keep3(m, t);
 	_mm_storeh_pd(&t, m2);
 	keep3(m, t);
+	/* The rest are measured two at a time and inserted only where below the third
+	 * distance so far (keep3 would leave m as it is for the others). */
+	__m128d third = _mm_set1_pd(m[2]);
+	for (int k = CRACKLE_HEAD; k < CRACKLE_INNER; k += 2) {
+		__m128d d = crackle_dist_x2(b, k, px, py, pz, l1);
+		int below = _mm_movemask_pd(_mm_cmplt_pd(d, third));
+		if (!below)
+			continue;
+		if (below & 1)
+			keep3(m, _mm_cvtsd_f64(d));
+		if (below & 2)
+			keep3(m, _mm_cvtsd_f64(_mm_unpackhi_pd(d, d)));
+		third = _mm_set1_pd(m[2]);
+	}
 #else
 	m[0] = m[1] = m[2] = INFINITY;
 	for (int k = 0; k < 27; k++) {
@@ -440,23 +464,27 @@ static inline __attribute__((always_inline)) void crackle_fast(nb_vec3 p, int fx
 	/* The outer cells lie in six slabs (offset -2 or +2 along one axis); a slab whose gap
 	 * along that axis alone exceeds the third distance holds no candidate (the other two
 	 * gaps only add). Most points stop here, so the other gaps wait. */
-	double g[3][5]; /* per axis, the gap to the cells at offsets -2..2 */
-	int slab_far[3][2], all_far = 1;
+	double lo[3], hi[3];
 	for (int a = 0; a < 3; a++) {
-		double lo = crackle_gap(v[a], c[a], -2), hi = crackle_gap(v[a], c[a], 2);
-		g[a][0] = l1 ? lo : lo * lo;
-		g[a][4] = l1 ? hi : hi * hi;
-		slab_far[a][0] = g[a][0] > m[2];
-		slab_far[a][1] = g[a][4] > m[2];
-		all_far &= slab_far[a][0] & slab_far[a][1];
+		double dl = crackle_gap(v[a], c[a], -2), dh = crackle_gap(v[a], c[a], 2);
+		lo[a] = l1 ? dl : dl * dl;
+		hi[a] = l1 ? dh : dh * dh;
 	}
-	if (all_far)
+	if (lo[0] > m[2] && hi[0] > m[2] && lo[1] > m[2] && hi[1] > m[2] && lo[2] > m[2] &&
+	    hi[2] > m[2])
 		return;
-	for (int a = 0; a < 3; a++)
+	double g[3][5]; /* per axis, the gap to the cells at offsets -2..2 */
+	int slab_far[3][2];
+	for (int a = 0; a < 3; a++) {
+		g[a][0] = lo[a];
+		g[a][4] = hi[a];
+		slab_far[a][0] = lo[a] > m[2];
+		slab_far[a][1] = hi[a] > m[2];
 		for (int o = -1; o <= 1; o++) {
 			double d = crackle_gap(v[a], c[a], o);
 			g[a][o + 2] = l1 ? d : d * d;
 		}
+	}
 	for (int k = 0; k < 54; k++) {
 		const unsigned char *o = crackle_outer[k];
 		int a = o[4];
@@ -470,7 +498,7 @@ static inline __attribute__((always_inline)) void crackle_fast(nb_vec3 p, int fx
 	}
 }
 
-static double crackle(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double crackle(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double metric = pat->u.crackle.metric, off = pat->u.crackle.offset;
 	int fx = nb_noise_cell(p.x - NB_PATTERN_EPSILON), fy = nb_noise_cell(p.y - NB_PATTERN_EPSILON);
@@ -646,7 +674,7 @@ static void fractal_step(int n, double *a, double *b, double a2, double b2, doub
 	*b = nb;
 }
 
-static double fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
+static NOINLINE double fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 {
 	int n = pat->u.fractal.exponent, it_max = pat->u.fractal.iterations, col;
 	double a = p.x, b = p.y;
@@ -688,7 +716,7 @@ static double brick_frac(double v)
 	return v < 0.0 ? v + 1.0 : v;
 }
 
-static double brick(const struct nb_pattern *pat, nb_vec3 p)
+static NOINLINE double brick(const struct nb_pattern *pat, nb_vec3 p)
 {
 	double mortar = pat->u.brick.mortar, fudge = NB_PATTERN_EPSILON + mortar;
 	double x = p.x + fudge, y = p.y + fudge, z = p.z + fudge;
@@ -708,7 +736,7 @@ static double brick(const struct nb_pattern *pat, nb_vec3 p)
 	return 1.0;
 }
 
-static double hexagon(nb_vec3 p)
+static NOINLINE double hexagon(nb_vec3 p)
 {
 	/* Which of the three hexagons a cell of the 6x6 grid belongs to: rows are xm, columns
 	 * zm; for the diagonal cells (xm 1 and 4) the two halves are told apart below. */
