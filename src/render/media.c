@@ -73,6 +73,11 @@ struct nb_media_scratch {
 	struct part *parts;             /* 2 * cap_lights + 1 */
 	struct thresholds *thr;
 	int n_thr;
+	/* method 3's refinement taken level by level (refine_level): its nodes and samples */
+	struct rnode *nodes;
+	int cap_nodes;
+	double *rc, *rt; /* 3 per sample */
+	int cap_samples;
 };
 
 /* One segment being integrated. */
@@ -154,6 +159,9 @@ void nb_media_scratch_free(struct nb_media_scratch *s)
 	free(s->sa);
 	free(s->sb);
 	free(s->parts);
+	free(s->nodes);
+	free(s->rc);
+	free(s->rt);
 	free(s);
 }
 
@@ -546,6 +554,166 @@ static void refine(struct refine_ctx *rc, double a, double bb, const double *ca,
 	}
 }
 
+/* The same refinement over all pairs of a batch at once, for jitter 0: the decisions at one
+ * level depend only on samples of the levels above, so each level's new midpoints are
+ * sampled together (batches instead of single points) and the averages are then formed
+ * bottom-up with the arithmetic of refine, giving the same bits. A node is a call of refine;
+ * its samples are indices into s->rc / s->rt. */
+struct rnode {
+	double a, b;
+	int ia, ib, im; /* the end samples and the midpoint sample */
+	int level;
+	int left, right; /* child nodes, or -1 where refine takes the plain weights */
+	double r[3], o[3];
+};
+
+static int grow(void **p, int *cap, int need, size_t size)
+{
+	if (need <= *cap)
+		return 1;
+	int c = *cap ? *cap : 256;
+	while (c < need)
+		c *= 2;
+	void *q = realloc(*p, (size_t)c * size);
+	if (!q)
+		return 0;
+	*p = q;
+	*cap = c;
+	return 1;
+}
+
+static int reserve_samples(struct nb_media_scratch *s, int need)
+{
+	if (need <= s->cap_samples)
+		return 1;
+	int c = s->cap_samples;
+	void *rc = s->rc;
+	if (!grow(&rc, &c, need, 3 * sizeof(double)))
+		return 0;
+	s->rc = rc;
+	void *rt = s->rt;
+	c = s->cap_samples;
+	if (!grow(&rt, &c, need, 3 * sizeof(double)))
+		return 0;
+	s->rt = rt;
+	s->cap_samples = c;
+	return 1;
+}
+
+/* Refines the n_roots nodes at the start of s->nodes (set up by the caller, their samples
+ * among the first n_samples of s->rc / s->rt) and leaves each root's averages in its r and
+ * o. Returns 0 when out of memory; the caller then refines the same pairs one by one. */
+static int refine_level(struct segment *sg, struct nb_media_scratch *s, int n_roots, int n_samples)
+{
+	const double thr = sg->aa_threshold;
+	int n_nodes = n_roots, frontier = 0;
+	double u[BATCH];
+	while (frontier < n_nodes) {
+		const int end = n_nodes;
+		/* At most two children per node: room for them and their samples first. */
+		const int most = 2 * (end - frontier);
+		void *nodes = s->nodes;
+		if (!grow(&nodes, &s->cap_nodes, n_nodes + most, sizeof *s->nodes))
+			return 0;
+		s->nodes = nodes;
+		if (!reserve_samples(s, n_samples + most))
+			return 0;
+		const int first_new = n_nodes, first_sample = n_samples;
+		for (int i = frontier; i < end; i++) {
+			struct rnode *nd = &s->nodes[i];
+			nd->left = nd->right = -1;
+			if (nd->level <= 0)
+				continue;
+			const double mid = 0.5 * (nd->a + nd->b);
+			if (colour_distance(&s->rc[3 * nd->ia], &s->rc[3 * nd->im]) > thr) {
+				s->nodes[n_nodes] = (struct rnode){nd->a, mid, nd->ia, nd->im, n_samples++,
+								   nd->level - 1, -1, -1, {0}, {0}};
+				nd->left = n_nodes++;
+			}
+			if (colour_distance(&s->rc[3 * nd->im], &s->rc[3 * nd->ib]) > thr) {
+				s->nodes[n_nodes] = (struct rnode){mid, nd->b, nd->im, nd->ib, n_samples++,
+								   nd->level - 1, -1, -1, {0}, {0}};
+				nd->right = n_nodes++;
+			}
+		}
+		/* The new nodes' midpoints (refine's u), a batch at a time; their samples are
+		 * numbered in node order. */
+		for (int i = first_new; i < n_nodes; i += BATCH) {
+			const int cnt = n_nodes - i < BATCH ? n_nodes - i : BATCH;
+			for (int k = 0; k < cnt; k++)
+				u[k] = 0.5 * (s->nodes[i + k].a + s->nodes[i + k].b);
+			const int at = first_sample + (i - first_new);
+			sample(sg, cnt, u, &s->rc[3 * at], &s->rt[3 * at]);
+		}
+		frontier = end;
+	}
+	/* Children come after their parents: bottom-up is the reverse order. */
+	for (int i = n_nodes - 1; i >= 0; i--) {
+		struct rnode *nd = &s->nodes[i];
+		const double *ca = &s->rc[3 * nd->ia], *cb = &s->rc[3 * nd->ib], *cm = &s->rc[3 * nd->im];
+		const double *ta = &s->rt[3 * nd->ia], *tb = &s->rt[3 * nd->ib], *tm = &s->rt[3 * nd->im];
+		if (nd->level <= 0) {
+			for (int ch = 0; ch < 3; ch++) {
+				nd->r[ch] = (ca[ch] + cm[ch] + cb[ch]) / 3.0;
+				nd->o[ch] = (ta[ch] + tm[ch] + tb[ch]) / 3.0;
+			}
+			continue;
+		}
+		if (nd->left >= 0) {
+			const struct rnode *l = &s->nodes[nd->left];
+			for (int ch = 0; ch < 3; ch++) {
+				nd->r[ch] = 0.5 * l->r[ch];
+				nd->o[ch] = 0.5 * l->o[ch];
+			}
+		} else {
+			for (int ch = 0; ch < 3; ch++) {
+				nd->r[ch] = ca[ch] / 3.0 + cm[ch] / 6.0;
+				nd->o[ch] = ta[ch] / 3.0 + tm[ch] / 6.0;
+			}
+		}
+		if (nd->right >= 0) {
+			const struct rnode *r = &s->nodes[nd->right];
+			for (int ch = 0; ch < 3; ch++) {
+				nd->r[ch] += 0.5 * r->r[ch];
+				nd->o[ch] += 0.5 * r->o[ch];
+			}
+		} else {
+			for (int ch = 0; ch < 3; ch++) {
+				nd->r[ch] += cm[ch] / 6.0 + cb[ch] / 3.0;
+				nd->o[ch] += tm[ch] / 6.0 + tb[ch] / 3.0;
+			}
+		}
+	}
+	return 1;
+}
+
+/* Sets up the roots of refine_level for the pairs of one batch of sample_adaptive: pair i
+ * runs from fraction (k + i - 1) h to (k + i) h, from the node before it (pc for the first)
+ * to node cb[i], with midpoint sample cm[i]. Returns 0 when out of memory. */
+static int refine_pairs(struct segment *sg, int k, double h, int pairs, const double *pc,
+			const double *pt, const double *cb, const double *tb, const double *cm,
+			const double *tm)
+{
+	struct nb_media_scratch *s = sg->s;
+	void *nodes = s->nodes;
+	if (!grow(&nodes, &s->cap_nodes, pairs, sizeof *s->nodes))
+		return 0;
+	s->nodes = nodes;
+	if (!reserve_samples(s, 2 * pairs + 1))
+		return 0;
+	memcpy(s->rc, pc, 3 * sizeof *pc);
+	memcpy(s->rt, pt, 3 * sizeof *pt);
+	memcpy(s->rc + 3, cb, 3 * (size_t)pairs * sizeof *cb);
+	memcpy(s->rt + 3, tb, 3 * (size_t)pairs * sizeof *tb);
+	memcpy(s->rc + 3 * (pairs + 1), cm, 3 * (size_t)pairs * sizeof *cm);
+	memcpy(s->rt + 3 * (pairs + 1), tm, 3 * (size_t)pairs * sizeof *tm);
+	const int level = sg->ctl->sampling.aa_level - 1;
+	for (int i = 0; i < pairs; i++)
+		s->nodes[i] = (struct rnode){(k + i - 1) * h, (k + i) * h, i, 1 + i, 1 + pairs + i,
+					     level, -1, -1, {0}, {0}};
+	return refine_level(sg, s, pairs, 2 * pairs + 1);
+}
+
 static void sample_adaptive(struct segment *sg, struct interval_sum *is)
 {
 	const struct nb_media_sampling *sp = &sg->ctl->sampling;
@@ -587,6 +755,10 @@ static void sample_adaptive(struct segment *sg, struct interval_sum *is)
 			have_prev = 1;
 			base = 1;
 		}
+		/* Without jitter the refinement of all pairs goes level by level. */
+		int batched = !sg->shadow && jitter == 0.0 && sp->aa_level > 1 &&
+			      refine_pairs(sg, k, h, pairs, pc, pt, nc + 3 * base, nt + 3 * base,
+					   nc + 3 * (base + pairs), nt + 3 * (base + pairs));
 		for (int i = 0; i < pairs; i++) {
 			const double *cb = &nc[3 * (base + i)], *tb = &nt[3 * (base + i)];
 			const double *cm = &nc[3 * (base + pairs + i)], *tm = &nt[3 * (base + pairs + i)];
@@ -599,8 +771,13 @@ static void sample_adaptive(struct segment *sg, struct interval_sum *is)
 				memcpy(pt, tb, sizeof pt);
 				continue;
 			}
-			refine(&rc, (k + i - 1) * h, (k + i) * h, pc, cb, pt, tb, cm, tm,
-			       sp->aa_level - 1, r, o);
+			if (batched) {
+				memcpy(r, sg->s->nodes[i].r, sizeof r);
+				memcpy(o, sg->s->nodes[i].o, sizeof o);
+			} else {
+				refine(&rc, (k + i - 1) * h, (k + i) * h, pc, cb, pt, tb, cm, tm,
+				       sp->aa_level - 1, r, o);
+			}
 			/* Each pair is dimmed by the optical depth of the pairs before it. */
 			double fall[3];
 			dim(od_sum, 1.0 / n, fall);
