@@ -13,6 +13,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #define HASH_SIZE 4096
 #define R_SIZE 267
@@ -33,6 +36,10 @@ struct dnoise_coef {
 
 struct tables {
 	unsigned short hash[2 * HASH_SIZE];
+	/* The corner lookup pre-scaled: (hash[i] & 0xFF) * DCOEF_DOUBLES, the position of corner
+	 * hash[i]'s coefficients in dcoef counted in doubles, so a corner costs one load and an
+	 * addressing mode instead of a mask, a multiply and an add. */
+	unsigned short coff[2 * HASH_SIZE];
 	double r[R_SIZE];
 	double r_half[R_SIZE];
 	int perm[2 * GRAD_SIZE + 2];
@@ -40,6 +47,8 @@ struct tables {
 	double pr[PR_SIZE];
 	struct dnoise_coef dcoef[256];
 };
+
+#define DCOEF_DOUBLES (sizeof(struct dnoise_coef) / sizeof(double))
 
 static struct tables tab;
 static pthread_once_t tab_once = PTHREAD_ONCE_INIT;
@@ -64,6 +73,8 @@ static void build_hash(void)
 	}
 	for (int i = 0; i < HASH_SIZE; i++)
 		tab.hash[HASH_SIZE + i] = tab.hash[i];
+	for (int i = 0; i < 2 * HASH_SIZE; i++)
+		tab.coff[i] = (unsigned short)((tab.hash[i] & 0xFFu) * DCOEF_DOUBLES);
 }
 
 /* CRC-16/ARC: reflected polynomial 0xA001, initial value 0, no final XOR. */
@@ -200,18 +211,23 @@ void nb_turbulence_init(struct nb_turbulence *t)
  * processor's "integer indefinite") for values outside int's range, which C leaves
  * undefined. Far points reach them: fog turbulence at the midpoint of a ray that misses
  * (1e10 away). */
-static int to_int(double v)
+static inline int to_int(double v)
 {
+#ifdef __SSE2__
+	/* cvttsd2si is that conversion, with no range test. */
+	return _mm_cvttsd_si32(_mm_set_sd(v));
+#else
 	return v > -2147483649.0 && v < 2147483648.0 ? (int)v : INT_MIN;
+#endif
 }
 
 /* One axis of the value lattice: the lattice index and the fraction. The cell is floor(x)
  * computed POV-Ray's way (1e-10 below an integer still counts as that integer's cell). */
-static int lattice(double x, double *frac)
+static inline unsigned lattice(double x, double *frac)
 {
-	int t = x >= 0 ? to_int(x) : to_int(x - (1 - 1e-10));
+	int t = to_int(x >= 0 ? x : x - (1 - 1e-10));
 	*frac = x - t;
-	return (int)(((unsigned)t + 10000u) & 0xFFFu); /* wraps as POV-Ray's build does */
+	return ((unsigned)t + 10000u) & 0xFFFu; /* wraps as POV-Ray's build does */
 }
 
 static double scurve(double a)
@@ -219,33 +235,42 @@ static double scurve(double a)
 	return a * a * (3.0 - 2.0 * a);
 }
 
-/* The contribution of one corner; r_half[k] is the constant term POV-Ray stores pre-halved. */
-static double corner(const struct tables *t, int k, double w, double x, double y, double z)
+/* Corner coefficients at position `off` (in doubles) of dcoef, as coff stores it. */
+static inline const struct dnoise_coef *dcoef_at(const struct tables *t, unsigned off)
 {
-	return w * (t->r_half[k] + t->r[k + 1] * x + t->r[k + 2] * y + t->r[k + 3] * z);
+	return (const struct dnoise_coef *)((const double *)t->dcoef + off);
+}
+
+/* The contribution of one corner whose coefficients are at `off` (see coff): lane 0 of
+ * the DNoise coefficients is Noise's r_half[k], r[k+1], r[k+2], r[k+3]. */
+static inline double corner(const struct tables *t, unsigned off, double w, double x, double y,
+			    double z)
+{
+	const struct dnoise_coef *c = dcoef_at(t, off);
+	return w * (c->half01[0] + c->x01[0] * x + c->y01[0] * y + c->z01[0] * z);
 }
 
 /* The raw sum of generators 1 and 2, in POV-Ray's corner order. */
 static double value_sum(const struct tables *t, nb_vec3 p)
 {
 	double fx, fy, fz;
-	int ix = lattice(p.x, &fx), iy = lattice(p.y, &fy), iz = lattice(p.z, &fz);
+	unsigned ix = lattice(p.x, &fx), iy = lattice(p.y, &fy), iz = lattice(p.z, &fz);
 	double gx = fx - 1, gy = fy - 1, gz = fz - 1;
 	double sx = scurve(fx), sy = scurve(fy), sz = scurve(fz);
 	double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
 	double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
-	const unsigned short *h = t->hash;
-	int h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
-	int h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
+	const unsigned short *h = t->hash, *c = t->coff;
+	unsigned h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
+	unsigned h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
 	double sum;
-	sum = corner(t, h[h00 ^ iz] & 0xFF, txty * tz, fx, fy, fz);
-	sum += corner(t, h[h10 ^ iz] & 0xFF, sxty * tz, gx, fy, fz);
-	sum += corner(t, h[h01 ^ iz] & 0xFF, txsy * tz, fx, gy, fz);
-	sum += corner(t, h[h11 ^ iz] & 0xFF, sxsy * tz, gx, gy, fz);
-	sum += corner(t, h[h00 ^ (iz + 1)] & 0xFF, txty * sz, fx, fy, gz);
-	sum += corner(t, h[h10 ^ (iz + 1)] & 0xFF, sxty * sz, gx, fy, gz);
-	sum += corner(t, h[h01 ^ (iz + 1)] & 0xFF, txsy * sz, fx, gy, gz);
-	sum += corner(t, h[h11 ^ (iz + 1)] & 0xFF, sxsy * sz, gx, gy, gz);
+	sum = corner(t, c[h00 ^ iz], txty * tz, fx, fy, fz);
+	sum += corner(t, c[h10 ^ iz], sxty * tz, gx, fy, fz);
+	sum += corner(t, c[h01 ^ iz], txsy * tz, fx, gy, fz);
+	sum += corner(t, c[h11 ^ iz], sxsy * tz, gx, gy, fz);
+	sum += corner(t, c[h00 ^ (iz + 1)], txty * sz, fx, fy, gz);
+	sum += corner(t, c[h10 ^ (iz + 1)], sxty * sz, gx, fy, gz);
+	sum += corner(t, c[h01 ^ (iz + 1)], txsy * sz, fx, gy, gz);
+	sum += corner(t, c[h11 ^ (iz + 1)], sxsy * sz, gx, gy, gz);
 	return sum;
 }
 
@@ -342,41 +367,144 @@ void nb_noise_eval_n(int gen, size_t n, const double *xs, const double *ys, cons
 /* Adds one corner's three components (the value-table entries 4 and 8 further on give the
  * second and third): the same products and sums as the scalar form
  * w * (half[k] + r[k+1] x + r[k+2] y + r[k+3] z), two components at a time. */
-static inline void dcorner(const struct tables *t, nb_v2d *r01, double *r2, int k, double w,
+static inline void dcorner(const struct dnoise_coef *c, nb_v2d *r01, double *r2, double w,
 			   double x, double y, double z)
 {
-	const struct dnoise_coef *c = &t->dcoef[k];
 	nb_v2d vx = {x, x}, vy = {y, y}, vz = {z, z}, vw = {w, w};
 	*r01 += vw * (((c->half01 + c->x01 * vx) + c->y01 * vy) + c->z01 * vz);
 	*r2 += w * (((c->half2 + c->x2 * x) + c->y2 * y) + c->z2 * z);
 }
 
-nb_vec3 nb_noise_dnoise(nb_vec3 p)
+/* The eight corner offsets (see coff) of one point, in DNoise's corner order. */
+static inline void dnoise_corners(const struct tables *t, unsigned ix, unsigned iy, unsigned iz,
+				  unsigned *off)
 {
-	const struct tables *t = tables();
+	const unsigned short *h = t->hash, *c = t->coff;
+	unsigned h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
+	unsigned h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
+	off[0] = c[h00 ^ iz];
+	off[1] = c[h10 ^ iz];
+	off[2] = c[h11 ^ iz];
+	off[3] = c[h01 ^ iz];
+	off[4] = c[h01 ^ (iz + 1)];
+	off[5] = c[h11 ^ (iz + 1)];
+	off[6] = c[h10 ^ (iz + 1)];
+	off[7] = c[h00 ^ (iz + 1)];
+}
+
+/* DNoise at (px, py, pz) into r[0..2]; inlined into the octave loop of turbulence. */
+static inline __attribute__((always_inline)) void dnoise_at(const struct tables *t, double px,
+							    double py, double pz, double *r)
+{
 	double fx, fy, fz;
-	int ix = lattice(p.x, &fx), iy = lattice(p.y, &fy), iz = lattice(p.z, &fz);
+	unsigned ix = lattice(px, &fx), iy = lattice(py, &fy), iz = lattice(pz, &fz), off[8];
 	double gx = fx - 1, gy = fy - 1, gz = fz - 1;
 	double sx = scurve(fx), sy = scurve(fy), sz = scurve(fz);
 	double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
 	double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
-	const unsigned short *h = t->hash;
-	int h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
-	int h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
+	dnoise_corners(t, ix, iy, iz, off);
 	nb_v2d r01 = {0.0, 0.0};
 	double r2 = 0.0;
 	/* POV-Ray visits the corners of DNoise in a different order from Noise; kept so the
 	 * sums round the same way. The first corner's value is assigned, not added to 0, which
 	 * is the same in IEEE arithmetic (0 + v == v). */
-	dcorner(t, &r01, &r2, h[h00 ^ iz] & 0xFF, txty * tz, fx, fy, fz);
-	dcorner(t, &r01, &r2, h[h10 ^ iz] & 0xFF, sxty * tz, gx, fy, fz);
-	dcorner(t, &r01, &r2, h[h11 ^ iz] & 0xFF, sxsy * tz, gx, gy, fz);
-	dcorner(t, &r01, &r2, h[h01 ^ iz] & 0xFF, txsy * tz, fx, gy, fz);
-	dcorner(t, &r01, &r2, h[h01 ^ (iz + 1)] & 0xFF, txsy * sz, fx, gy, gz);
-	dcorner(t, &r01, &r2, h[h11 ^ (iz + 1)] & 0xFF, sxsy * sz, gx, gy, gz);
-	dcorner(t, &r01, &r2, h[h10 ^ (iz + 1)] & 0xFF, sxty * sz, gx, fy, gz);
-	dcorner(t, &r01, &r2, h[h00 ^ (iz + 1)] & 0xFF, txty * sz, fx, fy, gz);
-	return nb_v3(r01[0], r01[1], r2);
+	dcorner(dcoef_at(t, off[0]), &r01, &r2, txty * tz, fx, fy, fz);
+	dcorner(dcoef_at(t, off[1]), &r01, &r2, sxty * tz, gx, fy, fz);
+	dcorner(dcoef_at(t, off[2]), &r01, &r2, sxsy * tz, gx, gy, fz);
+	dcorner(dcoef_at(t, off[3]), &r01, &r2, txsy * tz, fx, gy, fz);
+	dcorner(dcoef_at(t, off[4]), &r01, &r2, txsy * sz, fx, gy, gz);
+	dcorner(dcoef_at(t, off[5]), &r01, &r2, sxsy * sz, gx, gy, gz);
+	dcorner(dcoef_at(t, off[6]), &r01, &r2, sxty * sz, gx, fy, gz);
+	dcorner(dcoef_at(t, off[7]), &r01, &r2, txty * sz, fx, fy, gz);
+	r[0] = r01[0];
+	r[1] = r01[1];
+	r[2] = r2;
+}
+
+nb_vec3 nb_noise_dnoise(nb_vec3 p)
+{
+	double r[3];
+	dnoise_at(tables(), p.x, p.y, p.z, r);
+	return nb_v3(r[0], r[1], r[2]);
+}
+
+/* lattice() for two points at once (one per lane): the cell indices go to i[0] and i[1]
+ * and the fractions are returned, bit for bit what lattice() gives for each. */
+static inline nb_v2d lattice2(nb_v2d x, unsigned *i)
+{
+#ifdef __SSE2__
+	__m128d v = (__m128d)x;
+	__m128d pos = _mm_cmpge_pd(v, _mm_setzero_pd());
+	__m128d a = _mm_or_pd(_mm_and_pd(pos, v), _mm_andnot_pd(pos, _mm_sub_pd(v, _mm_set1_pd(1 - 1e-10))));
+	/* cvttpd2dq converts as to_int does, integer indefinite included. */
+	__m128i t = _mm_cvttpd_epi32(a);
+	__m128i c = _mm_and_si128(_mm_add_epi32(t, _mm_set1_epi32(10000)), _mm_set1_epi32(0xFFF));
+	i[0] = (unsigned)_mm_cvtsi128_si32(c);
+	i[1] = (unsigned)_mm_cvtsi128_si32(_mm_shuffle_epi32(c, 1));
+	return (nb_v2d)_mm_sub_pd(v, _mm_cvtepi32_pd(t));
+#else
+	double f0, f1;
+	i[0] = lattice(x[0], &f0);
+	i[1] = lattice(x[1], &f1);
+	return (nb_v2d){f0, f1};
+#endif
+}
+
+static inline nb_v2d lane(nb_v2d v, int i)
+{
+	return (nb_v2d){v[i], v[i]};
+}
+
+/* One corner of two points (lanes a and b of w, x, y, z): components 0 and 1 of each point
+ * as dcorner() adds them, component 2 of both points in one vector. */
+static inline void dcorner2(const struct dnoise_coef *ca, const struct dnoise_coef *cb,
+			    nb_v2d *ra, nb_v2d *rb, nb_v2d *r2, nb_v2d w, nb_v2d x, nb_v2d y,
+			    nb_v2d z)
+{
+	*ra += lane(w, 0) * (((ca->half01 + ca->x01 * lane(x, 0)) + ca->y01 * lane(y, 0)) +
+			     ca->z01 * lane(z, 0));
+	*rb += lane(w, 1) * (((cb->half01 + cb->x01 * lane(x, 1)) + cb->y01 * lane(y, 1)) +
+			     cb->z01 * lane(z, 1));
+	nb_v2d half = {ca->half2, cb->half2}, cx = {ca->x2, cb->x2};
+	nb_v2d cy = {ca->y2, cb->y2}, cz = {ca->z2, cb->z2};
+	*r2 += w * (((half + cx * x) + cy * y) + cz * z);
+}
+
+/* DNoise at two points (lane 0 and lane 1 of px, py, pz) into a[0..2] and b[0..2], bit for
+ * bit two dnoise_at() calls: the per-point set-up runs in both lanes at once, and so does
+ * the third component, the one dnoise_at() computes alone. */
+static inline __attribute__((always_inline)) void dnoise2_at(const struct tables *t, nb_v2d px,
+							     nb_v2d py, nb_v2d pz, double *a,
+							     double *b)
+{
+	unsigned ix[2], iy[2], iz[2], oa[8], ob[8];
+	const nb_v2d one = {1.0, 1.0}, two = {2.0, 2.0}, three = {3.0, 3.0};
+	nb_v2d fx = lattice2(px, ix), fy = lattice2(py, iy), fz = lattice2(pz, iz);
+	nb_v2d gx = fx - one, gy = fy - one, gz = fz - one;
+	nb_v2d sx = fx * fx * (three - two * fx), sy = fy * fy * (three - two * fy);
+	nb_v2d sz = fz * fz * (three - two * fz);
+	nb_v2d tx = one - sx, ty = one - sy, tz = one - sz;
+	nb_v2d txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
+	dnoise_corners(t, ix[0], iy[0], iz[0], oa);
+	dnoise_corners(t, ix[1], iy[1], iz[1], ob);
+	nb_v2d ra = {0.0, 0.0}, rb = {0.0, 0.0}, r2 = {0.0, 0.0};
+#define NB_DC2(k, w, x, y, z) \
+	dcorner2(dcoef_at(t, oa[k]), dcoef_at(t, ob[k]), &ra, &rb, &r2, w, x, y, z)
+	NB_DC2(0, txty * tz, fx, fy, fz);
+	NB_DC2(1, sxty * tz, gx, fy, fz);
+	NB_DC2(2, sxsy * tz, gx, gy, fz);
+	NB_DC2(3, txsy * tz, fx, gy, fz);
+	NB_DC2(4, txsy * sz, fx, gy, gz);
+	NB_DC2(5, sxsy * sz, gx, gy, gz);
+	NB_DC2(6, sxty * sz, gx, fy, gz);
+	NB_DC2(7, txty * sz, fx, fy, gz);
+#undef NB_DC2
+	a[0] = ra[0];
+	a[1] = ra[1];
+	a[2] = r2[0];
+	b[0] = rb[0];
+	b[1] = rb[1];
+	b[2] = r2[1];
 }
 
 static int clamp_octaves(int o)
@@ -386,19 +514,46 @@ static int clamp_octaves(int o)
 
 nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t)
 {
+	const struct tables *tb = tables();
 	int octaves = clamp_octaves(t->octaves);
 	double lambda = t->lambda, omega = t->omega;
-	double l = lambda, o = omega;
-	nb_vec3 r = nb_noise_dnoise(p);
-	for (int i = 2; i <= octaves; i++) {
-		nb_vec3 v = nb_noise_dnoise(nb_v3(p.x * l, p.y * l, p.z * l));
-		r = nb_v3(r.x + o * v.x, r.y + o * v.y, r.z + o * v.z);
+	/* Octave i is at scale l[i] with weight o[i]; the running products are POV-Ray's, and
+	 * octave 1 at scale 1 (p * 1.0 is p exactly) is assigned, not added. */
+	double l[11], o[11];
+	l[1] = 1.0;
+	o[1] = 1.0;
+	l[2] = lambda;
+	o[2] = omega;
+	for (int i = 3; i <= octaves; i++) {
+		l[i] = l[i - 1] * lambda;
+		o[i] = o[i - 1] * omega;
+	}
+	double r[3] = {0.0, 0.0, 0.0}, v[3], w[3] = {0.0, 0.0, 0.0};
+	/* Octaves go two at a time through dnoise2_at, the odd one out through dnoise_at. */
+	for (int i = 1; i <= octaves; i += 2) {
+		if (i == octaves) {
+			dnoise_at(tb, p.x * l[i], p.y * l[i], p.z * l[i], v);
+		} else {
+			nb_v2d s = {l[i], l[i + 1]};
+			dnoise2_at(tb, lane((nb_v2d){p.x, 0.0}, 0) * s, lane((nb_v2d){p.y, 0.0}, 0) * s,
+				   lane((nb_v2d){p.z, 0.0}, 0) * s, v, w);
+		}
+		if (i == 1) {
+			r[0] = v[0];
+			r[1] = v[1];
+			r[2] = v[2];
+		} else {
+			r[0] += o[i] * v[0];
+			r[1] += o[i] * v[1];
+			r[2] += o[i] * v[2];
+		}
 		if (i < octaves) {
-			l *= lambda;
-			o *= omega;
+			r[0] += o[i + 1] * w[0];
+			r[1] += o[i + 1] * w[1];
+			r[2] += o[i + 1] * w[2];
 		}
 	}
-	return r;
+	return nb_v3(r[0], r[1], r[2]);
 }
 
 double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t)
