@@ -110,12 +110,9 @@ double nb_pattern_triangle(double v)
 	return f >= 0.5 ? 2.0 * (1.0 - f) : 2.0 * f;
 }
 
-double nb_pattern_wave(const struct nb_pattern *pat, double v)
+/* nb_pattern_wave for the patterns that have a wave step (not the block patterns). */
+static inline double wave_step(const struct nb_pattern *pat, double v)
 {
-	/* Block patterns select map entries by their raw value, untouched (POV-Ray's
-	 * discrete patterns have no wave step at all). */
-	if (nb_pattern_blocks(pat->kind))
-		return v;
 	if (pat->frequency != 0.0f) {
 		/* fmod(x, y) is x itself, exactly, for 0 <= x < y: skip the call then (most
 		 * pattern values, with the default frequency 1 and phase 0). */
@@ -138,6 +135,15 @@ double nb_pattern_wave(const struct nb_pattern *pat, double v)
 	default:
 		return v;
 	}
+}
+
+double nb_pattern_wave(const struct nb_pattern *pat, double v)
+{
+	/* Block patterns select map entries by their raw value, untouched (POV-Ray's
+	 * discrete patterns have no wave step at all). */
+	if (nb_pattern_blocks(pat->kind))
+		return v;
+	return wave_step(pat, v);
 }
 
 /* ---- ripple and wave sources ---- */
@@ -373,6 +379,46 @@ nb_vec3 nb_pattern_warp(const struct nb_pattern *pat, nb_vec3 p)
 	return nb_v3(limit(p.x), limit(p.y), limit(p.z));
 }
 
+/* nb_pattern_warp over a batch, in place, warp by warp: each point goes through the same
+ * steps in the same order as nb_pattern_warp, only the dispatch moves out of the point loop. */
+static void warp_n(const struct nb_pattern *pat, size_t m, double *x, double *y, double *z)
+{
+	for (int k = pat->n_warps - 1; k >= 0; k--) {
+		const struct nb_warp *w = &pat->warps[k];
+		for (size_t i = 0; i < m; i++) {
+			nb_vec3 q = nb_v3(x[i], y[i], z[i]);
+			switch (w->kind) {
+			case NB_WARP_TRANSFORM:
+				q = nb_transform_inv_point(&w->u.trans, q);
+				break;
+			case NB_WARP_TURBULENCE:
+				q = nb_v3_add(q, nb_v3_mul(nb_noise_dturbulence(q, &w->u.turb.t), w->u.turb.amount));
+				break;
+			default:
+				q = warp_one(w, q);
+				break;
+			}
+			x[i] = q.x;
+			y[i] = q.y;
+			z[i] = q.z;
+		}
+	}
+	if (pat->has_turb && !nb_pattern_turb_in_formula(pat->kind)) {
+		for (size_t i = 0; i < m; i++) {
+			nb_vec3 q = nb_v3(x[i], y[i], z[i]);
+			nb_vec3 d = nb_noise_dturbulence(q, &pat->turb_params);
+			x[i] = q.x + d.x * pat->turb.x;
+			y[i] = q.y + d.y * pat->turb.y;
+			z[i] = q.z + d.z * pat->turb.z;
+		}
+	}
+	for (size_t i = 0; i < m; i++) {
+		x[i] = limit(x[i]);
+		y[i] = limit(y[i]);
+		z[i] = limit(z[i]);
+	}
+}
+
 /* ---- evaluation ---- */
 
 double nb_pattern_eval(const struct nb_pattern *pat, nb_vec3 p)
@@ -480,22 +526,18 @@ void nb_pattern_eval_n(const struct nb_pattern *pat, size_t n, const double *xs,
 	}
 	for (size_t base = 0; base < n; base += BATCH) {
 		size_t m = n - base < BATCH ? n - base : BATCH;
-		int plain = pat->n_warps == 0 && !pat->has_turb;
 		for (size_t i = 0; i < m; i++) {
-			nb_vec3 q = nb_v3(xs[base + i], ys[base + i], zs[base + i]);
-			if (!plain)
-				q = nb_pattern_warp(pat, q);
-			else
-				q = nb_v3(limit(q.x), limit(q.y), limit(q.z));
-			qx[i] = q.x;
-			qy[i] = q.y;
-			qz[i] = q.z;
+			qx[i] = xs[base + i];
+			qy[i] = ys[base + i];
+			qz[i] = zs[base + i];
 		}
+		warp_n(pat, m, qx, qy, qz);
 		double *o = out + base;
 		if (!raw_noise_n(pat, m, qx, qy, qz, o) && !raw_callback_n(pat, m, qx, qy, qz, o))
 			for (size_t i = 0; i < m; i++)
 				o[i] = nb_pattern_raw(pat, nb_v3(qx[i], qy[i], qz[i]));
-		for (size_t i = 0; i < m; i++)
-			o[i] = nb_pattern_wave(pat, o[i]);
+		if (!nb_pattern_blocks(pat->kind))
+			for (size_t i = 0; i < m; i++)
+				o[i] = wave_step(pat, o[i]);
 	}
 }
