@@ -229,6 +229,25 @@ static void test_paths(void)
 		n++;
 	}
 	tap_ok(same, "turbulence equals its octaves' DNoise summed in order, bit for bit (%d points)", n);
+
+	enum { M = 61 };
+	double xs[M], ys[M], zs[M], dx[M], dy[M], dz[M];
+	int batch_same = 1;
+	for (int i = 0; i < M; i++) {
+		xs[i] = test_coord(&seed, i);
+		ys[i] = test_coord(&seed, i + 2);
+		zs[i] = test_coord(&seed, i + 4);
+	}
+	for (int k = 0; k < 6; k++) {
+		nb_noise_dturbulence_n(&turbs[k], M, xs, ys, zs, dx, dy, dz);
+		for (int i = 0; i < M; i++) {
+			nb_vec3 d = nb_noise_dturbulence(nb_v3(xs[i], ys[i], zs[i]), &turbs[k]);
+			if (memcmp(&d.x, &dx[i], sizeof d.x) || memcmp(&d.y, &dy[i], sizeof d.y) ||
+			    memcmp(&d.z, &dz[i], sizeof d.z))
+				batch_same = 0;
+		}
+	}
+	tap_ok(batch_same, "batched turbulence equals single-point turbulence bit for bit (%d points)", M);
 }
 
 /* Facts that do not depend on povray's output: generator 0 is generator 1, octaves clamp,

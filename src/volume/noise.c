@@ -512,14 +512,12 @@ static int clamp_octaves(int o)
 	return o < 1 ? 1 : o > 10 ? 10 : o;
 }
 
-nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t)
+/* Octave i of a vector turbulence is at scale l[i] with weight o[i]: the running products
+ * are POV-Ray's, and octave 1 is at scale 1 (p * 1.0 is p exactly). Returns the octaves. */
+static int octave_scales(const struct nb_turbulence *t, double *l, double *o)
 {
-	const struct tables *tb = tables();
 	int octaves = clamp_octaves(t->octaves);
 	double lambda = t->lambda, omega = t->omega;
-	/* Octave i is at scale l[i] with weight o[i]; the running products are POV-Ray's, and
-	 * octave 1 at scale 1 (p * 1.0 is p exactly) is assigned, not added. */
-	double l[11], o[11];
 	l[1] = 1.0;
 	o[1] = 1.0;
 	l[2] = lambda;
@@ -528,15 +526,22 @@ nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t)
 		l[i] = l[i - 1] * lambda;
 		o[i] = o[i - 1] * omega;
 	}
-	double r[3] = {0.0, 0.0, 0.0}, v[3], w[3] = {0.0, 0.0, 0.0};
-	/* Octaves go two at a time through dnoise2_at, the odd one out through dnoise_at. */
+	return octaves;
+}
+
+/* DT(p) into r[0..2] for octave_scales' tables. Octaves go two at a time through
+ * dnoise2_at, the odd one out through dnoise_at; octave 1 is assigned, not added. */
+static inline __attribute__((always_inline)) void dturbulence_at(const struct tables *tb, int octaves, const double *l,
+				  const double *o, double px, double py, double pz, double *r)
+{
+	double v[3], w[3] = {0.0, 0.0, 0.0};
 	for (int i = 1; i <= octaves; i += 2) {
 		if (i == octaves) {
-			dnoise_at(tb, p.x * l[i], p.y * l[i], p.z * l[i], v);
+			dnoise_at(tb, px * l[i], py * l[i], pz * l[i], v);
 		} else {
 			nb_v2d s = {l[i], l[i + 1]};
-			dnoise2_at(tb, lane((nb_v2d){p.x, 0.0}, 0) * s, lane((nb_v2d){p.y, 0.0}, 0) * s,
-				   lane((nb_v2d){p.z, 0.0}, 0) * s, v, w);
+			dnoise2_at(tb, lane((nb_v2d){px, 0.0}, 0) * s, lane((nb_v2d){py, 0.0}, 0) * s,
+				   lane((nb_v2d){pz, 0.0}, 0) * s, v, w);
 		}
 		if (i == 1) {
 			r[0] = v[0];
@@ -553,7 +558,29 @@ nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t)
 			r[2] += o[i + 1] * w[2];
 		}
 	}
-	return nb_v3(r[0], r[1], r[2]);
+}
+
+void nb_noise_dturbulence_n(const struct nb_turbulence *t, size_t n, const double *xs,
+			    const double *ys, const double *zs, double *dx, double *dy, double *dz)
+{
+	const struct tables *tb = tables();
+	double l[11], o[11];
+	int octaves = octave_scales(t, l, o);
+	for (size_t i = 0; i < n; i++) {
+		double r[3] = {0.0, 0.0, 0.0};
+		dturbulence_at(tb, octaves, l, o, xs[i], ys[i], zs[i], r);
+		dx[i] = r[0];
+		dy[i] = r[1];
+		dz[i] = r[2];
+	}
+}
+
+nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t)
+{
+	/* One copy of the octave loop, the batch one, keeps the code small. */
+	double dx, dy, dz;
+	nb_noise_dturbulence_n(t, 1, &p.x, &p.y, &p.z, &dx, &dy, &dz);
+	return nb_v3(dx, dy, dz);
 }
 
 double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t)

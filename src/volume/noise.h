@@ -47,6 +47,12 @@ nb_vec3 nb_noise_dnoise(nb_vec3 p);
  * warp moves p to p + T * DT(p) (per component). */
 nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t);
 
+/* nb_noise_dturbulence over n points given as structure of arrays: (dx[i], dy[i], dz[i]) is
+ * bit for bit nb_noise_dturbulence((xs[i], ys[i], zs[i]), t). The outputs may not alias the
+ * inputs. */
+void nb_noise_dturbulence_n(const struct nb_turbulence *t, size_t n, const double *xs,
+			    const double *ys, const double *zs, double *dx, double *dy, double *dz);
+
 /* Scalar turbulence of generator `gen` (used by marble and agate); see MEDIA.md 4.4. */
 double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t);
 

@@ -379,37 +379,38 @@ nb_vec3 nb_pattern_warp(const struct nb_pattern *pat, nb_vec3 p)
 	return nb_v3(limit(p.x), limit(p.y), limit(p.z));
 }
 
-/* nb_pattern_warp over a batch, in place, warp by warp: each point goes through the same
- * steps in the same order as nb_pattern_warp, only the dispatch moves out of the point loop. */
+/* nb_pattern_warp over a batch of at most BATCH points, in place, warp by warp: each point
+ * goes through the same steps in the same order as nb_pattern_warp; only the dispatch and
+ * the turbulence set-up move out of the point loop. */
 static void warp_n(const struct nb_pattern *pat, size_t m, double *x, double *y, double *z)
 {
+	double dx[BATCH], dy[BATCH], dz[BATCH];
 	for (int k = pat->n_warps - 1; k >= 0; k--) {
 		const struct nb_warp *w = &pat->warps[k];
+		if (w->kind == NB_WARP_TURBULENCE) {
+			nb_noise_dturbulence_n(&w->u.turb.t, m, x, y, z, dx, dy, dz);
+			nb_vec3 a = w->u.turb.amount;
+			for (size_t i = 0; i < m; i++) {
+				x[i] = x[i] + dx[i] * a.x;
+				y[i] = y[i] + dy[i] * a.y;
+				z[i] = z[i] + dz[i] * a.z;
+			}
+			continue;
+		}
 		for (size_t i = 0; i < m; i++) {
 			nb_vec3 q = nb_v3(x[i], y[i], z[i]);
-			switch (w->kind) {
-			case NB_WARP_TRANSFORM:
-				q = nb_transform_inv_point(&w->u.trans, q);
-				break;
-			case NB_WARP_TURBULENCE:
-				q = nb_v3_add(q, nb_v3_mul(nb_noise_dturbulence(q, &w->u.turb.t), w->u.turb.amount));
-				break;
-			default:
-				q = warp_one(w, q);
-				break;
-			}
+			q = w->kind == NB_WARP_TRANSFORM ? nb_transform_inv_point(&w->u.trans, q) : warp_one(w, q);
 			x[i] = q.x;
 			y[i] = q.y;
 			z[i] = q.z;
 		}
 	}
 	if (pat->has_turb && !nb_pattern_turb_in_formula(pat->kind)) {
+		nb_noise_dturbulence_n(&pat->turb_params, m, x, y, z, dx, dy, dz);
 		for (size_t i = 0; i < m; i++) {
-			nb_vec3 q = nb_v3(x[i], y[i], z[i]);
-			nb_vec3 d = nb_noise_dturbulence(q, &pat->turb_params);
-			x[i] = q.x + d.x * pat->turb.x;
-			y[i] = q.y + d.y * pat->turb.y;
-			z[i] = q.z + d.z * pat->turb.z;
+			x[i] = x[i] + dx[i] * pat->turb.x;
+			y[i] = y[i] + dy[i] * pat->turb.y;
+			z[i] = z[i] + dz[i] * pat->turb.z;
 		}
 	}
 	for (size_t i = 0; i < m; i++) {
