@@ -1,14 +1,14 @@
 /* media.c: POV-Ray 3.7's participating media integrator (MediaFunction::ComputeMedia and
  * what it calls), as ../shared/povray/MEDIA.md sections 1-3 describe it, quirks included:
  * the controlling medium, lit ranges of spotlights and cylinder lights with the ratio split,
- * methods 1 and 2 with the chi-square stopping rule, method 3 with its nodes at k/(N+1) and
- * its colour-driven refinement, left-end attenuation between intervals, and shadow rays that
- * only compute optical depth.
+ * methods 1 and 2 with the chi-square stopping rule, method 3 (media_refine.c), left-end
+ * attenuation between intervals, and shadow rays that only compute optical depth.
  *
  * Densities are evaluated in batches through nb_medium_coefficients_n (all samples of an
- * interval for methods 1 and 2; the nodes and first midpoints of method 3), single points
- * only in the deeper levels of method 3's refinement. */
+ * interval for methods 1 and 2; method 3's nodes and midpoints, and without jitter its
+ * refinement level by level); single points only where jitter makes method 3 recurse. */
 #include "render/media.h"
+#include "render/media_int.h"
 #include "render/fog.h"
 
 #include <math.h>
@@ -18,89 +18,6 @@
 
 #include "nimbus/material.h"
 #include "nimbus/phase.h"
-
-/* Points per density batch; method 3 puts N + 1 nodes and N midpoints in one. */
-#define BATCH 64
-/* Media of one segment beyond this many are ignored (POV-Ray has no limit; no scene comes
- * near it). */
-#define MAX_SEGMENT_MEDIA 64
-/* POV-Ray's MAX_DISTANCE: open ends of lit ranges. */
-#define MAX_DISTANCE 1.0e7
-
-/* Scratch of one integration level: eye segments use level 0, shadow rays level 1. A shadow
- * ray's integration never starts another, and an eye segment's only starts shadow rays, so
- * two levels are all the nesting there is. */
-struct batch {
-	double x[BATCH], y[BATCH], z[BATCH];
-	double u[BATCH];
-	float em[3 * BATCH], ss[3 * BATCH], st[3 * BATCH];  /* summed over the media */
-	float tem[3 * BATCH], tss[3 * BATCH], tst[3 * BATCH]; /* one medium */
-	double c[3 * BATCH], tau[3 * BATCH];                  /* per-sample results */
-	int busy;
-};
-
-/* One part of the segment: lit by at least one light or not (MEDIA.md 1.5). */
-struct part {
-	double s0, s1;
-	int lit;
-};
-
-/* The confidence thresholds of a medium (methods 1 and 2 with samples max > min). */
-struct thresholds {
-	const struct nb_medium *m;
-	double *v; /* samples_max entries */
-};
-
-/* What a media sample needs of a light, worked out once per tracer (the spotlight cosines
- * come with the light, from nb_scene_prepare, which nb_render requires). */
-struct light_cache {
-	nb_vec3 axis;           /* unit, location -> point_at */
-	int simple;             /* point, spot or parallel, not area: handled here */
-	int parallel;
-};
-
-struct nb_media_scratch {
-	struct batch level[2];
-	struct light_cache *lc; /* one per scene light */
-	/* the atmosphere when its densities are all constant: sigma_t everywhere */
-	int atmos_known, atmos_constant;
-	double atmos_sigma_t[3];
-	int cap_lights;
-	const struct nb_light **lights; /* lights with a lit range in the current eye segment */
-	const struct light_cache **lcs; /* and their caches */
-	double *a, *b;                  /* their ranges */
-	double *sa, *sb;                /* the same, sorted */
-	struct part *parts;             /* 2 * cap_lights + 1 */
-	struct thresholds *thr;
-	int n_thr;
-	/* method 3's refinement taken level by level (refine_level): its nodes and samples */
-	struct rnode *nodes;
-	int cap_nodes;
-	double *rc, *rt; /* 3 per sample */
-	int cap_samples;
-};
-
-/* One segment being integrated. */
-struct segment {
-	struct nb_tracer *t;
-	const struct nb_path *eye;  /* eye segments: the ray whose interiors shadow rays start in */
-	nb_vec3 o, d;
-	const struct nb_medium *const *media;
-	int n_media;
-	int shadow;
-	const struct nb_medium *ctl; /* the controlling medium (MEDIA.md 1.4) */
-	double aa_threshold;
-	int use_scattering, isotropic;
-	struct batch *b;
-	struct nb_media_scratch *s;
-	int n_lights;
-	/* the interval being sampled */
-	double s0, ds;
-	int lit;
-	/* random numbers */
-	uint64_t seed, counter;
-	int seeded;
-};
 
 static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
 
@@ -131,7 +48,7 @@ static uint64_t ray_seed(nb_vec3 o, nb_vec3 d, int shadow)
 
 /* A number in [0, 1): POV-Ray draws these from a per-thread table, which no other renderer
  * can follow; nimbus's depend only on the ray and the order of the draws within it. */
-static double seg_random(struct segment *sg)
+double nb_media_random(struct segment *sg)
 {
 	if (!sg->seeded) {
 		/* Made on the first draw: most shadow rays draw none. */
@@ -370,10 +287,8 @@ static int light_at(struct segment *sg, const struct nb_light *l, const struct l
 	return !(fabs(lc->r) < NB_EPSILON && fabs(lc->g) < NB_EPSILON && fabs(lc->b) < NB_EPSILON);
 }
 
-/* The samples at fractions u[0..n-1] of the current interval: c = (emission + in-scattered
- * light) * ds and tau = sigma_t * ds per point (MEDIA.md 1.6), into c[3i..] and tau[3i..].
- * Shadow rays get c = 0. */
-static void sample(struct segment *sg, int n, const double *u, double *c, double *tau)
+/* The samples of an interval (media_int.h). */
+void nb_media_sample(struct segment *sg, int n, const double *u, double *c, double *tau)
 {
 	struct batch *b = sg->b;
 	for (int i = 0; i < n; i++) {
@@ -420,24 +335,8 @@ static void sample(struct segment *sg, int n, const double *u, double *c, double
 	}
 }
 
-/* k = exp(-od * scale) per channel, with one exp for grey optical depths and none for 0
- * (the same values, fewer calls: this runs for every pair of nodes). */
-static void dim(const double od[3], double scale, double k[3])
-{
-	if (od[0] == od[1] && od[0] == od[2]) {
-		k[0] = k[1] = k[2] = od[0] != 0.0 ? exp(-od[0] * scale) : 1.0;
-		return;
-	}
-	for (int ch = 0; ch < 3; ch++)
-		k[ch] = od[ch] != 0.0 ? exp(-od[ch] * scale) : 1.0;
-}
-
 /* ---- methods 1 and 2 (MEDIA.md 1.7) ---- */
 
-struct interval_sum {
-	double te[3], te2[3], od[3];
-	int samples;
-};
 
 static void add_regular(struct interval_sum *is, const double *c, const double *tau, double u)
 {
@@ -461,10 +360,10 @@ static void sample_regular(struct segment *sg, struct interval_sum *is)
 		int m = n - j0 < BATCH ? n - j0 : BATCH;
 		for (int k = 0; k < m; k++) {
 			int j = j0 + k;
-			b->u[k] = method2 ? (j + 0.5) / n + (sp->jitter != 0.0 ? seg_random(sg) * sp->jitter / n : 0.0)
-					  : seg_random(sg);
+			b->u[k] = method2 ? (j + 0.5) / n + (sp->jitter != 0.0 ? nb_media_random(sg) * sp->jitter / n : 0.0)
+					  : nb_media_random(sg);
 		}
-		sample(sg, m, b->u, b->c, b->tau);
+		nb_media_sample(sg, m, b->u, b->c, b->tau);
 		for (int k = 0; k < m; k++)
 			add_regular(is, &b->c[3 * k], &b->tau[3 * k], b->u[k]);
 	}
@@ -484,315 +383,12 @@ static void sample_regular(struct segment *sg, struct interval_sum *is)
 		}
 		if (small)
 			break;
-		double u = seg_random(sg), c[3], tau[3];
-		sample(sg, 1, &u, c, tau);
+		double u = nb_media_random(sg), c[3], tau[3];
+		nb_media_sample(sg, 1, &u, c, tau);
 		add_regular(is, c, tau, u);
 		if (is->samples > sp->samples_max)
 			break;
 	}
-}
-
-/* ---- method 3 (MEDIA.md 1.8) ---- */
-
-static double colour_distance(const double *a, const double *b)
-{
-	return fabs(a[0] - b[0]) + fabs(a[1] - b[1]) + fabs(a[2] - b[2]);
-}
-
-struct refine_ctx {
-	struct segment *sg;
-	double jitter;
-};
-
-/* POV-Ray's ComputeOneMediaSampleRecursive between fractions a and b with end samples
- * (ca, ta) and (cb, tb) and the sample (cm, tm) already taken near the midpoint: the
- * averages into r and o. Deeper midpoints are sampled one at a time. */
-static void refine(struct refine_ctx *rc, double a, double bb, const double *ca, const double *cb,
-		   const double *ta, const double *tb, const double *cm, const double *tm, int level,
-		   double *r, double *o)
-{
-	if (level <= 0) {
-		for (int ch = 0; ch < 3; ch++) {
-			r[ch] = (ca[ch] + cm[ch] + cb[ch]) / 3.0;
-			o[ch] = (ta[ch] + tm[ch] + tb[ch]) / 3.0;
-		}
-		return;
-	}
-	const double mid = 0.5 * (a + bb), thr = rc->sg->aa_threshold;
-	double r2[3], o2[3];
-	if (colour_distance(ca, cm) > thr) {
-		double u = 0.5 * (a + mid), c2[3], t2[3];
-		if (rc->jitter != 0.0)
-			u += rc->jitter * (mid - a) * (seg_random(rc->sg) - 0.5);
-		sample(rc->sg, 1, &u, c2, t2);
-		refine(rc, a, mid, ca, cm, ta, tm, c2, t2, level - 1, r2, o2);
-		for (int ch = 0; ch < 3; ch++) {
-			r[ch] = 0.5 * r2[ch];
-			o[ch] = 0.5 * o2[ch];
-		}
-	} else {
-		for (int ch = 0; ch < 3; ch++) {
-			r[ch] = ca[ch] / 3.0 + cm[ch] / 6.0;
-			o[ch] = ta[ch] / 3.0 + tm[ch] / 6.0;
-		}
-	}
-	if (colour_distance(cm, cb) > thr) {
-		double u = 0.5 * (mid + bb), c2[3], t2[3];
-		if (rc->jitter != 0.0)
-			u += rc->jitter * (bb - mid) * (seg_random(rc->sg) - 0.5);
-		sample(rc->sg, 1, &u, c2, t2);
-		refine(rc, mid, bb, cm, cb, tm, tb, c2, t2, level - 1, r2, o2);
-		for (int ch = 0; ch < 3; ch++) {
-			r[ch] += 0.5 * r2[ch];
-			o[ch] += 0.5 * o2[ch];
-		}
-	} else {
-		for (int ch = 0; ch < 3; ch++) {
-			r[ch] += cm[ch] / 6.0 + cb[ch] / 3.0;
-			o[ch] += tm[ch] / 6.0 + tb[ch] / 3.0;
-		}
-	}
-}
-
-/* The same refinement over all pairs of a batch at once, for jitter 0: the decisions at one
- * level depend only on samples of the levels above, so each level's new midpoints are
- * sampled together (batches instead of single points) and the averages are then formed
- * bottom-up with the arithmetic of refine, giving the same bits. A node is a call of refine;
- * its samples are indices into s->rc / s->rt. */
-struct rnode {
-	double a, b;
-	int ia, ib, im; /* the end samples and the midpoint sample */
-	int level;
-	int left, right; /* child nodes, or -1 where refine takes the plain weights */
-	double r[3], o[3];
-};
-
-static int grow(void **p, int *cap, int need, size_t size)
-{
-	if (need <= *cap)
-		return 1;
-	int c = *cap ? *cap : 256;
-	while (c < need)
-		c *= 2;
-	void *q = realloc(*p, (size_t)c * size);
-	if (!q)
-		return 0;
-	*p = q;
-	*cap = c;
-	return 1;
-}
-
-static int reserve_samples(struct nb_media_scratch *s, int need)
-{
-	if (need <= s->cap_samples)
-		return 1;
-	int c = s->cap_samples;
-	void *rc = s->rc;
-	if (!grow(&rc, &c, need, 3 * sizeof(double)))
-		return 0;
-	s->rc = rc;
-	void *rt = s->rt;
-	c = s->cap_samples;
-	if (!grow(&rt, &c, need, 3 * sizeof(double)))
-		return 0;
-	s->rt = rt;
-	s->cap_samples = c;
-	return 1;
-}
-
-/* Refines the n_roots nodes at the start of s->nodes (set up by the caller, their samples
- * among the first n_samples of s->rc / s->rt) and leaves each root's averages in its r and
- * o. Returns 0 when out of memory; the caller then refines the same pairs one by one. */
-static int refine_level(struct segment *sg, struct nb_media_scratch *s, int n_roots, int n_samples)
-{
-	const double thr = sg->aa_threshold;
-	int n_nodes = n_roots, frontier = 0;
-	double u[BATCH];
-	while (frontier < n_nodes) {
-		const int end = n_nodes;
-		/* At most two children per node: room for them and their samples first. */
-		const int most = 2 * (end - frontier);
-		void *nodes = s->nodes;
-		if (!grow(&nodes, &s->cap_nodes, n_nodes + most, sizeof *s->nodes))
-			return 0;
-		s->nodes = nodes;
-		if (!reserve_samples(s, n_samples + most))
-			return 0;
-		const int first_new = n_nodes, first_sample = n_samples;
-		for (int i = frontier; i < end; i++) {
-			struct rnode *nd = &s->nodes[i];
-			nd->left = nd->right = -1;
-			if (nd->level <= 0)
-				continue;
-			const double mid = 0.5 * (nd->a + nd->b);
-			if (colour_distance(&s->rc[3 * nd->ia], &s->rc[3 * nd->im]) > thr) {
-				s->nodes[n_nodes] = (struct rnode){nd->a, mid, nd->ia, nd->im, n_samples++,
-								   nd->level - 1, -1, -1, {0}, {0}};
-				nd->left = n_nodes++;
-			}
-			if (colour_distance(&s->rc[3 * nd->im], &s->rc[3 * nd->ib]) > thr) {
-				s->nodes[n_nodes] = (struct rnode){mid, nd->b, nd->im, nd->ib, n_samples++,
-								   nd->level - 1, -1, -1, {0}, {0}};
-				nd->right = n_nodes++;
-			}
-		}
-		/* The new nodes' midpoints (refine's u), a batch at a time; their samples are
-		 * numbered in node order. */
-		for (int i = first_new; i < n_nodes; i += BATCH) {
-			const int cnt = n_nodes - i < BATCH ? n_nodes - i : BATCH;
-			for (int k = 0; k < cnt; k++)
-				u[k] = 0.5 * (s->nodes[i + k].a + s->nodes[i + k].b);
-			const int at = first_sample + (i - first_new);
-			sample(sg, cnt, u, &s->rc[3 * at], &s->rt[3 * at]);
-		}
-		frontier = end;
-	}
-	/* Children come after their parents: bottom-up is the reverse order. */
-	for (int i = n_nodes - 1; i >= 0; i--) {
-		struct rnode *nd = &s->nodes[i];
-		const double *ca = &s->rc[3 * nd->ia], *cb = &s->rc[3 * nd->ib], *cm = &s->rc[3 * nd->im];
-		const double *ta = &s->rt[3 * nd->ia], *tb = &s->rt[3 * nd->ib], *tm = &s->rt[3 * nd->im];
-		if (nd->level <= 0) {
-			for (int ch = 0; ch < 3; ch++) {
-				nd->r[ch] = (ca[ch] + cm[ch] + cb[ch]) / 3.0;
-				nd->o[ch] = (ta[ch] + tm[ch] + tb[ch]) / 3.0;
-			}
-			continue;
-		}
-		if (nd->left >= 0) {
-			const struct rnode *l = &s->nodes[nd->left];
-			for (int ch = 0; ch < 3; ch++) {
-				nd->r[ch] = 0.5 * l->r[ch];
-				nd->o[ch] = 0.5 * l->o[ch];
-			}
-		} else {
-			for (int ch = 0; ch < 3; ch++) {
-				nd->r[ch] = ca[ch] / 3.0 + cm[ch] / 6.0;
-				nd->o[ch] = ta[ch] / 3.0 + tm[ch] / 6.0;
-			}
-		}
-		if (nd->right >= 0) {
-			const struct rnode *r = &s->nodes[nd->right];
-			for (int ch = 0; ch < 3; ch++) {
-				nd->r[ch] += 0.5 * r->r[ch];
-				nd->o[ch] += 0.5 * r->o[ch];
-			}
-		} else {
-			for (int ch = 0; ch < 3; ch++) {
-				nd->r[ch] += cm[ch] / 6.0 + cb[ch] / 3.0;
-				nd->o[ch] += tm[ch] / 6.0 + tb[ch] / 3.0;
-			}
-		}
-	}
-	return 1;
-}
-
-/* Sets up the roots of refine_level for the pairs of one batch of sample_adaptive: pair i
- * runs from fraction (k + i - 1) h to (k + i) h, from the node before it (pc for the first)
- * to node cb[i], with midpoint sample cm[i]. Returns 0 when out of memory. */
-static int refine_pairs(struct segment *sg, int k, double h, int pairs, const double *pc,
-			const double *pt, const double *cb, const double *tb, const double *cm,
-			const double *tm)
-{
-	struct nb_media_scratch *s = sg->s;
-	void *nodes = s->nodes;
-	if (!grow(&nodes, &s->cap_nodes, pairs, sizeof *s->nodes))
-		return 0;
-	s->nodes = nodes;
-	if (!reserve_samples(s, 2 * pairs + 1))
-		return 0;
-	memcpy(s->rc, pc, 3 * sizeof *pc);
-	memcpy(s->rt, pt, 3 * sizeof *pt);
-	memcpy(s->rc + 3, cb, 3 * (size_t)pairs * sizeof *cb);
-	memcpy(s->rt + 3, tb, 3 * (size_t)pairs * sizeof *tb);
-	memcpy(s->rc + 3 * (pairs + 1), cm, 3 * (size_t)pairs * sizeof *cm);
-	memcpy(s->rt + 3 * (pairs + 1), tm, 3 * (size_t)pairs * sizeof *tm);
-	const int level = sg->ctl->sampling.aa_level - 1;
-	for (int i = 0; i < pairs; i++)
-		s->nodes[i] = (struct rnode){(k + i - 1) * h, (k + i) * h, i, 1 + i, 1 + pairs + i,
-					     level, -1, -1, {0}, {0}};
-	return refine_level(sg, s, pairs, 2 * pairs + 1);
-}
-
-static void sample_adaptive(struct segment *sg, struct interval_sum *is)
-{
-	const struct nb_media_sampling *sp = &sg->ctl->sampling;
-	struct batch *b = sg->b;
-	const int n = sp->samples_min / 2 + 1 > 2 ? sp->samples_min / 2 + 1 : 2;
-	const double h = 1.0 / (n + 1), jitter = sp->jitter;
-	struct refine_ctx rc = {sg, jitter};
-	/* The node before the current pair, carried from batch to batch. */
-	double pc[3] = {0, 0, 0}, pt[3] = {0, 0, 0}, od_sum[3] = {0, 0, 0};
-	int have_prev = 0;
-
-	/* Refinement below reuses the batch arrays; the results of a batch are copied here. */
-	double nc[3 * BATCH], nt[3 * BATCH];
-	for (int k = 1; k <= n;) {
-		int cnt = 0;
-		if (!have_prev) {
-			b->u[cnt++] = jitter != 0.0 ? h * jitter * (seg_random(sg) - 0.5) : 0.0;
-		}
-		int pairs = (BATCH - cnt) / 2;
-		if (pairs > n - k + 1)
-			pairs = n - k + 1;
-		for (int i = 0; i < pairs; i++) {
-			double u = (k + i) * h;
-			if (jitter != 0.0)
-				u += h * jitter * (seg_random(sg) - 0.5);
-			b->u[cnt++] = u;
-		}
-		for (int i = 0; i < pairs; i++) {
-			double u = (k + i - 0.5) * h;
-			if (jitter != 0.0)
-				u += jitter * h * (seg_random(sg) - 0.5);
-			b->u[cnt++] = u;
-		}
-		sample(sg, cnt, b->u, nc, nt);
-		int base = 0;
-		if (!have_prev) {
-			memcpy(pc, nc, sizeof pc);
-			memcpy(pt, nt, sizeof pt);
-			have_prev = 1;
-			base = 1;
-		}
-		/* Without jitter the refinement of all pairs goes level by level. */
-		int batched = !sg->shadow && jitter == 0.0 && sp->aa_level > 1 &&
-			      refine_pairs(sg, k, h, pairs, pc, pt, nc + 3 * base, nt + 3 * base,
-					   nc + 3 * (base + pairs), nt + 3 * (base + pairs));
-		for (int i = 0; i < pairs; i++) {
-			const double *cb = &nc[3 * (base + i)], *tb = &nt[3 * (base + i)];
-			const double *cm = &nc[3 * (base + pairs + i)], *tm = &nt[3 * (base + pairs + i)];
-			double r[3], o[3];
-			if (sg->shadow) {
-				/* No colour, so Refine never subdivides: its weights 1/3, 1/6 + 1/6,
-				 * 1/3 are the plain average, and nothing is emitted. */
-				for (int ch = 0; ch < 3; ch++)
-					od_sum[ch] += (pt[ch] + tm[ch] + tb[ch]) / 3.0;
-				memcpy(pt, tb, sizeof pt);
-				continue;
-			}
-			if (batched) {
-				memcpy(r, sg->s->nodes[i].r, sizeof r);
-				memcpy(o, sg->s->nodes[i].o, sizeof o);
-			} else {
-				refine(&rc, (k + i - 1) * h, (k + i) * h, pc, cb, pt, tb, cm, tm,
-				       sp->aa_level - 1, r, o);
-			}
-			/* Each pair is dimmed by the optical depth of the pairs before it. */
-			double fall[3];
-			dim(od_sum, 1.0 / n, fall);
-			for (int ch = 0; ch < 3; ch++) {
-				is->te[ch] += r[ch] * fall[ch];
-				od_sum[ch] += o[ch];
-			}
-			memcpy(pc, cb, sizeof pc);
-			memcpy(pt, tb, sizeof pt);
-		}
-		k += pairs;
-	}
-	for (int ch = 0; ch < 3; ch++)
-		is->od[ch] = od_sum[ch];
-	is->samples = n;
 }
 
 /* ---- lit ranges (MEDIA.md 1.5) ---- */
@@ -1020,7 +616,7 @@ static void integrate(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 o,
 		sg.s0 = 0.0;
 		sg.ds = depth;
 		double u = 0.5, c[3], tau[3];
-		sample(&sg, 1, &u, c, tau);
+		nb_media_sample(&sg, 1, &u, c, tau);
 		for (int ch = 0; ch < 3; ch++)
 			od[ch] = tau[ch];
 		sg.b->busy = 0;
@@ -1067,7 +663,7 @@ static void integrate(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 o,
 			sg.ds = delta;
 			sg.lit = parts[i].lit;
 			if (sp->method == 3)
-				sample_adaptive(&sg, &is);
+				nb_media_adaptive(&sg, &is);
 			else
 				sample_regular(&sg, &is);
 			if (is.samples <= 0)
@@ -1076,7 +672,7 @@ static void integrate(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 o,
 			if (!shadow) {
 				/* Left end point attenuation: only the intervals before this one. */
 				double kk[3];
-				dim(acc_od, 1.0, kk);
+				nb_media_dim(acc_od, 1.0, kk);
 				for (int ch = 0; ch < 3; ch++)
 					te[ch] += is.te[ch] * inv * kk[ch];
 			}
@@ -1128,7 +724,7 @@ static void apply_eye(struct nb_tracer *t, const struct nb_path *path, const str
 	double te[3], od[3];
 	integrate(t, path, path->ray.o, path->ray.d, list, n, depth, 0, te, od);
 	double f[3];
-	dim(od, 1.0, f);
+	nb_media_dim(od, 1.0, f);
 	struct nb_rgb k = nb_rgb_make(f[0], f[1], f[2]);
 	*col = nb_rgb_make(col->r * k.r + te[0], col->g * k.g + te[1], col->b * k.b + te[2]);
 	*transm *= grey(k);
@@ -1197,7 +793,7 @@ void nb_media_shadow(struct nb_tracer *t, const struct nb_ray *ray, const struct
 				atmosphere_prepare(t->scene, s);
 			if (s->atmos_constant) {
 				double f[3];
-				dim(s->atmos_sigma_t, depth, f);
+				nb_media_dim(s->atmos_sigma_t, depth, f);
 				*light = nb_rgb_make(light->r * f[0], light->g * f[1], light->b * f[2]);
 				continue;
 			}
@@ -1207,7 +803,7 @@ void nb_media_shadow(struct nb_tracer *t, const struct nb_ray *ray, const struct
 			continue;
 		integrate(t, NULL, ray->o, ray->d, list, n, depth, 1, te, od);
 		double f[3];
-		dim(od, 1.0, f);
+		nb_media_dim(od, 1.0, f);
 		*light = nb_rgb_make(light->r * f[0], light->g * f[1], light->b * f[2]);
 	}
 	if (atmospheric) /* then the fogs, as ComputeShadowMedia (povscenes: fog.h) */
