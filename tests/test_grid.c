@@ -1,6 +1,7 @@
 /* test_grid.c: volume data sets (grid.c): df3 round trips and errors, POV-Ray's three
  * interpolations at points worked out by hand, filters on known grids, bounds. */
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -315,6 +316,185 @@ static void test_bounds(void)
 	nb_density_pool_free(pool);
 }
 
+/* ---- the interpolations against a plain scalar reference ---- */
+
+/* POV-Ray's Catmull-Rom, written as grid.c's comments describe it. */
+static float ref_cr(float t, float f0, float f1, float f2, float f3)
+{
+	float m1 = (float)((f2 - f0) * 0.5), m2 = (float)((f3 - f1) * 0.5);
+	float c3 = (float)(2.0 * (f1 - f2) + m1 + m2);
+	float c2 = (float)(-3.0 * (f1 - f2) - 2.0 * m1 - m2);
+	return ((c3 * t + c2) * t + m1) * t + f1;
+}
+
+/* The stencil index i of an axis of n voxels, in size_t as POV-Ray has it. */
+static int ref_cyc(int i, int n)
+{
+	return (int)((size_t)(ptrdiff_t)i % (size_t)n);
+}
+
+/* The density at (x, y, z), computed the straightforward way from nb_grid_voxel. */
+static double ref_value(const struct nb_grid *g, int mode, double x, double y, double z)
+{
+	if (!(x >= 0.0 && x < 1.0 && y >= 0.0 && y < 1.0 && z >= 0.0 && z < 1.0))
+		return 0.0;
+	int nx, ny, nz;
+	nb_grid_size(g, &nx, &ny, &nz, NULL);
+	if (mode == 0) {
+		int i = (int)(x * nx), j = (int)(y * ny), k = (int)(z * nz);
+		return i >= nx || j >= ny || k >= nz ? 0.0 : nb_grid_voxel(g, i, j, k);
+	}
+	double u = x * nx, v = y * ny, w = z * nz;
+	int i = (int)u, j = (int)v, k = (int)w;
+	i = i >= nx ? nx - 1 : i, j = j >= ny ? ny - 1 : j, k = k >= nz ? nz - 1 : k;
+	u -= floor(u), v -= floor(v), w -= floor(w);
+	if (mode == 1) {
+		int i2 = (i + 1) % nx, j2 = (j + 1) % ny, k2 = (k + 1) % nz;
+		double ui = 1.0 - u, vi = 1.0 - v;
+		double a = (nb_grid_voxel(g, i, j, k) * ui + nb_grid_voxel(g, i2, j, k) * u) * vi +
+			   (nb_grid_voxel(g, i, j2, k) * ui + nb_grid_voxel(g, i2, j2, k) * u) * v;
+		double b = (nb_grid_voxel(g, i, j, k2) * ui + nb_grid_voxel(g, i2, j, k2) * u) * vi +
+			   (nb_grid_voxel(g, i, j2, k2) * ui + nb_grid_voxel(g, i2, j2, k2) * u) * v;
+		return a * (1.0 - w) + b * w;
+	}
+	float fz[4][4], fy[4];
+	for (int a = 0; a < 4; a++)
+		for (int b = 0; b < 4; b++) {
+			int xi = ref_cyc(i + a - 1, nx), yj = ref_cyc(j + b - 1, ny);
+			float f[4];
+			for (int c = 0; c < 4; c++)
+				f[c] = (float)nb_grid_voxel(g, xi, yj, ref_cyc(k + c - 1, nz));
+			fz[a][b] = ref_cr((float)w, f[0], f[1], f[2], f[3]);
+		}
+	for (int a = 0; a < 4; a++)
+		fy[a] = ref_cr((float)v, fz[a][0], fz[a][1], fz[a][2], fz[a][3]);
+	double d = ref_cr((float)u, fy[0], fy[1], fy[2], fy[3]);
+	return d < 0.0 ? 0.0 : d;
+}
+
+/* A coordinate in cell c of n, with the fraction 0, an ulp above, random, or just below 1
+ * (or, rarely, just outside [0, 1)). */
+static double cell_point(int c, int n)
+{
+	double r = uniform();
+	double f = r < 0.1 ? 0.0 : r < 0.15 ? 1e-12 : r < 0.2 ? 1.0 - 1e-12 : uniform();
+	double x = (c + f) / n;
+	if (r > 0.995)
+		x = r > 0.9975 ? -1e-17 : 1.0;
+	return x < 1.0 || r > 0.995 ? x : nextafter(1.0, 0.0);
+}
+
+/* A cell index of an axis of n: the first two, the last three, or any. */
+static int pick_cell(int n)
+{
+	int r = (int)(uniform() * 6);
+	int c = r == 0 ? 0 : r == 1 ? 1 : r == 2 ? n - 3 : r == 3 ? n - 2 : r == 4 ? n - 1
+										 : (int)(uniform() * n);
+	return c < 0 ? 0 : c >= n ? n - 1 : c;
+}
+
+/* Every mode and precision, on grids with and without interior cells: eval and eval_n give
+ * the reference's bits at points in cells next to every face, edge and corner and inside. */
+static void test_reference(void)
+{
+	static const int sizes[][3] = {{9, 7, 6}, {4, 3, 5}, {3, 4, 2}, {1, 5, 8}, {2, 2, 7},
+				       {12, 4, 4}, {5, 6, 1}, {20, 17, 11}};
+	enum { POINTS = 4000 };
+	static double x[POINTS], y[POINTS], z[POINTS], t[POINTS];
+	struct nb_density_pool *pool = nb_density_pool_new();
+	struct nb_error err;
+	for (int bits = 8; bits <= 32; bits *= 2) {
+		int bad[3] = {0, 0, 0}, count = 0;
+		for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
+			int nx = sizes[s][0], ny = sizes[s][1], nz = sizes[s][2], n = nx * ny * nz;
+			uint32_t *v32 = malloc((size_t)n * 4);
+			uint16_t *v16 = malloc((size_t)n * 2);
+			uint8_t *v8 = malloc((size_t)n);
+			for (int i = 0; i < n; i++) {
+				double r = uniform();
+				/* zero and full scale often, for the clamp below 0 and the largest values */
+				v32[i] = r < 0.1 ? 0 : r < 0.2 ? 0xffffffffu : (uint32_t)(uniform() * 4294967295.0);
+				v16[i] = (uint16_t)(v32[i] >> 16);
+				v8[i] = (uint8_t)(v32[i] >> 24);
+			}
+			const void *data = bits == 8 ? (const void *)v8 : bits == 16 ? (const void *)v16
+										   : (const void *)v32;
+			struct nb_grid *g = NULL;
+			nb_grid_from_data(pool, nx, ny, nz, bits, data, &g, &err);
+			free(v32), free(v16), free(v8);
+			for (int i = 0; i < POINTS; i++) {
+				x[i] = cell_point(pick_cell(nx), nx);
+				y[i] = cell_point(pick_cell(ny), ny);
+				z[i] = cell_point(pick_cell(nz), nz);
+			}
+			for (int m = 0; m < 3; m++) {
+				const struct nb_density *d = nb_density_grid(pool, g, m);
+				nb_density_eval_n(d, POINTS, x, y, z, t);
+				for (int i = 0; i < POINTS; i++) {
+					double want = ref_value(g, m, x[i], y[i], z[i]);
+					double one = nb_density_eval(d, x[i], y[i], z[i]);
+					if (memcmp(&want, &t[i], sizeof want) || memcmp(&want, &one, sizeof want)) {
+						if (!bad[m])
+							printf("# %d-bit %dx%dx%d mode %d at (%.17g, %.17g, %.17g): "
+							       "%.9g, want %.9g\n", bits, nx, ny, nz, m, x[i], y[i],
+							       z[i], t[i], want);
+						bad[m]++;
+					}
+				}
+			}
+			count += POINTS;
+		}
+		for (int m = 0; m < 3; m++)
+			tap_ok(!bad[m], "%d-bit, interpolate %d: %d points in border and inner cells of "
+			       "8 grids, the reference's bits (%d differ)", bits, m, count, bad[m]);
+	}
+	nb_density_pool_free(pool);
+}
+
+/* On a voxel every Catmull-Rom pass returns f1, so the tricubic value there is the voxel
+ * rounded to float: at inner voxels holding every 8-bit and every 16-bit value, that checks
+ * the voxel-to-float conversion of the inner fast path for each value. Sizes are powers of
+ * two so voxel coordinates are exact. */
+static void test_voxel_values(void)
+{
+	struct nb_density_pool *pool = nb_density_pool_new();
+	struct nb_error err;
+	for (int bits = 8; bits <= 16; bits += 8) {
+		int nx = bits == 8 ? 128 : 256, ny = bits == 8 ? 8 : 32, nz = bits == 8 ? 8 : 16;
+		size_t n = (size_t)nx * ny * nz;
+		uint16_t *v16 = malloc(n * 2);
+		uint8_t *v8 = malloc(n);
+		unsigned next = 0;
+		for (int k = 0; k < nz; k++)
+			for (int j = 0; j < ny; j++)
+				for (int i = 0; i < nx; i++) {
+					size_t q = ((size_t)k * ny + j) * nx + i;
+					int inner = i >= 1 && i + 2 < nx && j >= 1 && j + 2 < ny && k >= 1 &&
+						    k + 2 < nz;
+					unsigned r = inner ? next++ : (unsigned)(uniform() * 65536);
+					v16[q] = (uint16_t)r;
+					v8[q] = (uint8_t)r;
+				}
+		struct nb_grid *g = NULL;
+		nb_grid_from_data(pool, nx, ny, nz, bits, bits == 8 ? (void *)v8 : (void *)v16, &g, &err);
+		free(v16), free(v8);
+		const struct nb_density *d = nb_density_grid(pool, g, 2);
+		int bad = 0;
+		for (int k = 1; k + 2 < nz; k++)
+			for (int j = 1; j + 2 < ny; j++)
+				for (int i = 1; i + 2 < nx; i++) {
+					double got = nb_density_eval(d, (double)i / nx, (double)j / ny,
+								     (double)k / nz);
+					double want = (double)(float)nb_grid_voxel(g, i, j, k);
+					if (got != want && bad++ == 0)
+						printf("# voxel %d %d %d: %.9g, want %.9g\n", i, j, k, got, want);
+				}
+		tap_ok(!bad && next >= (1u << bits), "%d-bit, interpolate 2: on each of %u inner voxels "
+		       "(every raw value) the value is the voxel as float (%d differ)", bits, next, bad);
+	}
+	nb_density_pool_free(pool);
+}
+
 int main(void)
 {
 	const char *tmp = getenv("TMPDIR");
@@ -327,6 +507,8 @@ int main(void)
 	test_interpolation();
 	test_filters();
 	test_bounds();
+	test_reference();
+	test_voxel_values();
 	char cmd[300];
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
 	if (system(cmd) != 0)

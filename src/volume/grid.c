@@ -18,6 +18,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include "core/error.h"
 #include "volume/density_int.h"
 
@@ -34,6 +38,7 @@ struct nb_grid {
 	 * divisions done once, so the tables change no result) */
 	const double *lut;
 	const float *lutf;
+	int below[3];         /* (size_t)-1 % n per axis: the tricubic stencil's index below 0 */
 };
 
 static inline uint32_t raw_at(const void *v, int bits, size_t i)
@@ -49,6 +54,14 @@ static inline int wrap(int i, int n)
 {
 	i %= n;
 	return i < 0 ? i + n : i;
+}
+
+/* The stencil's cyclic index. POV-Ray computes it in size_t: the neighbour below voxel 0 is
+ * (size_t)-1 % n, which is n - 1 only for some n (4: 3, but 3: 0 and 5: 0), so that is the
+ * voxel it reads. Measured against povray 3.7 on 4x3x5 and 3x4x2 grids. */
+static inline int cyc(int i, int n)
+{
+	return i < 0 ? (int)(UINT64_MAX % (uint64_t)n) : i % n;
 }
 
 void nb_grid_size(const struct nb_grid *g, int *nx, int *ny, int *nz, int *bits)
@@ -128,6 +141,7 @@ static int grid_alloc(struct nb_density_pool *pool, int nx, int ny, int nz, int 
 	g->count = count;
 	g->v = v;
 	g->full = bits == 32 ? 4294967295.0 : (double)((1u << bits) - 1u);
+	g->below[0] = cyc(-1, nx), g->below[1] = cyc(-1, ny), g->below[2] = cyc(-1, nz);
 	*out = g;
 	*voxels = v;
 	return NB_OK;
@@ -364,16 +378,134 @@ static inline float catmull_rom(float t, float f0, float f1, float f2, float f3)
 	return ((c3 * t + c2) * t + m1) * t + f1;
 }
 
-/* The stencil's cyclic index. POV-Ray computes it in size_t: the neighbour below voxel 0 is
- * (size_t)-1 % n, which is n - 1 only for some n (4: 3, but 3: 0 and 5: 0), so that is the
- * voxel it reads. Measured against povray 3.7 on 4x3x5 and 3x4x2 grids. */
-static inline int cyc(int i, int n)
+/* The indices cyc(i - 1 .. i + 2, n) for 0 <= i < n without a division: i + 2 < n + 2, so
+ * one subtraction of n wraps it except on a 1-voxel axis, where every index is 0. below is
+ * cyc(-1, n), kept with the grid. */
+static inline void stencil_axis(int i, int n, int below, int out[4])
 {
-	return i < 0 ? (int)(UINT64_MAX % (uint64_t)n) : i % n;
+	out[0] = i > 0 ? i - 1 : below;
+	for (int a = 1; a < 4; a++) {
+		int q = i + a - 1;
+		out[a] = q < n ? q : n > 1 ? q - n : 0;
+	}
 }
 
-static inline double grid_value(const struct nb_grid *g, int bits, int mode, double x, double y,
-				double z)
+#ifdef __SSE2__
+/* Four catmull_rom at once, lane by lane the same IEEE operations in the same precision.
+ * The one change of form: (float)((double)d * 0.5) is computed as d * 0.5f, since halving a
+ * float is exact in double, so both round the same real number d / 2 to float once. */
+static inline __m128 catmull_rom4(__m128 t, __m128 f0, __m128 f1, __m128 f2, __m128 f3)
+{
+	const __m128 half = _mm_set1_ps(0.5f);
+	const __m128d two = _mm_set1_pd(2.0), m_three = _mm_set1_pd(-3.0);
+	__m128 m1 = _mm_mul_ps(_mm_sub_ps(f2, f0), half);
+	__m128 m2 = _mm_mul_ps(_mm_sub_ps(f3, f1), half);
+	__m128 d = _mm_sub_ps(f1, f2);
+	__m128d c3[2], c2[2];
+	for (int h = 0; h < 2; h++) {
+		/* lanes 0, 1, then 2, 3, in double */
+		__m128d dd = _mm_cvtps_pd(h ? _mm_movehl_ps(d, d) : d);
+		__m128d dm1 = _mm_cvtps_pd(h ? _mm_movehl_ps(m1, m1) : m1);
+		__m128d dm2 = _mm_cvtps_pd(h ? _mm_movehl_ps(m2, m2) : m2);
+		c3[h] = _mm_add_pd(_mm_add_pd(_mm_mul_pd(two, dd), dm1), dm2);
+		c2[h] = _mm_sub_pd(_mm_sub_pd(_mm_mul_pd(m_three, dd), _mm_mul_pd(two, dm1)), dm2);
+	}
+	__m128 c3f = _mm_movelh_ps(_mm_cvtpd_ps(c3[0]), _mm_cvtpd_ps(c3[1]));
+	__m128 c2f = _mm_movelh_ps(_mm_cvtpd_ps(c2[0]), _mm_cvtpd_ps(c2[1]));
+	__m128 r = _mm_add_ps(_mm_mul_ps(c3f, t), c2f);
+	r = _mm_add_ps(_mm_mul_ps(r, t), m1);
+	return _mm_add_ps(_mm_mul_ps(r, t), f1);
+}
+
+/* The tricubic value from its 64 voxels as floats, s[b][c] holding x = i - 1 .. i + 2 of
+ * the stencil's row j - 1 + b in slice k - 1 + c: z first (four rows of x at a time), then
+ * y, then x, as the scalar passes do. */
+static inline float cubic_passes(__m128 s[4][4], float tu, float tv, float tw)
+{
+	__m128 fz[4], t = _mm_set1_ps(tw);
+	for (int b = 0; b < 4; b++)
+		fz[b] = catmull_rom4(t, s[b][0], s[b][1], s[b][2], s[b][3]);
+	float fy[4];
+	_mm_storeu_ps(fy, catmull_rom4(_mm_set1_ps(tv), fz[0], fz[1], fz[2], fz[3]));
+	return catmull_rom(tu, fy[0], fy[1], fy[2], fy[3]);
+}
+
+/* Four voxels in a row of x as floats: raw / (2^bits - 1) rounded to float. In float
+ * directly, since for every 8 and 16-bit raw value that is the same float as the double
+ * quotient rounded (checked for all 65536 + 256 in test_grid). */
+static inline __m128 row8(const uint8_t *p)
+{
+	uint32_t r;
+	memcpy(&r, p, 4);
+	__m128i z = _mm_setzero_si128();
+	__m128i v = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128((int)r), z), z);
+	return _mm_div_ps(_mm_cvtepi32_ps(v), _mm_set1_ps(255.0f));
+}
+
+static inline __m128 row16(const uint16_t *p)
+{
+	__m128i v = _mm_unpacklo_epi16(_mm_loadl_epi64((const __m128i *)(const void *)p),
+				       _mm_setzero_si128());
+	return _mm_div_ps(_mm_cvtepi32_ps(v), _mm_set1_ps(65535.0f));
+}
+#endif
+
+/* Tricubic value at cell (i, j, k), 0 <= i < nx and so on, fractions u, v, w. Always
+ * inlined: GCC would otherwise keep one copy for every precision, testing bits per voxel. */
+static inline __attribute__((always_inline)) double grid_cubic(const struct nb_grid *g, int bits, int i, int j, int k,
+				double u, double v, double w)
+{
+	int nx = g->nx, ny = g->ny, nz = g->nz;
+	float d;
+#ifdef __SSE2__
+	__m128 s[4][4];
+	if (bits != 32 && i >= 1 && i + 2 < nx && j >= 1 && j + 2 < ny && k >= 1 && k + 2 < nz) {
+		/* inside: rows of four voxels in memory order */
+		size_t sy = (size_t)nx, sz = (size_t)nx * ny;
+		size_t base = ((size_t)(k - 1) * ny + (size_t)(j - 1)) * nx + (size_t)(i - 1);
+		for (int b = 0; b < 4; b++)
+			for (int c = 0; c < 4; c++) {
+				size_t o = base + b * sy + c * sz;
+				s[b][c] = bits == 8 ? row8((const uint8_t *)g->v + o)
+						    : row16((const uint16_t *)g->v + o);
+			}
+	} else {
+		int ii[4], jj[4], kk[4];
+		stencil_axis(i, nx, g->below[0], ii);
+		stencil_axis(j, ny, g->below[1], jj);
+		stencil_axis(k, nz, g->below[2], kk);
+		for (int b = 0; b < 4; b++)
+			for (int c = 0; c < 4; c++) {
+				size_t row = ((size_t)kk[c] * ny + (size_t)jj[b]) * nx;
+				s[b][c] = _mm_setr_ps(value_f(g, bits, row + ii[0]), value_f(g, bits, row + ii[1]),
+						      value_f(g, bits, row + ii[2]), value_f(g, bits, row + ii[3]));
+			}
+	}
+	d = cubic_passes(s, (float)u, (float)v, (float)w);
+#else
+	int ii[4], jj[4], kk[4];
+	stencil_axis(i, nx, g->below[0], ii);
+	stencil_axis(j, ny, g->below[1], jj);
+	stencil_axis(k, nz, g->below[2], kk);
+	float fz[4][4], fy[4], tw = (float)w;
+	for (int a = 0; a < 4; a++)
+		for (int b = 0; b < 4; b++) {
+			size_t c = (size_t)jj[b] * nx + ii[a], sz = (size_t)ny * nx;
+			fz[a][b] = catmull_rom(tw, value_f(g, bits, kk[0] * sz + c),
+					       value_f(g, bits, kk[1] * sz + c),
+					       value_f(g, bits, kk[2] * sz + c),
+					       value_f(g, bits, kk[3] * sz + c));
+		}
+	for (int a = 0; a < 4; a++)
+		fy[a] = catmull_rom((float)v, fz[a][0], fz[a][1], fz[a][2], fz[a][3]);
+	d = catmull_rom((float)u, fy[0], fy[1], fy[2], fy[3]);
+#endif
+	return d < 0.0f ? 0.0 : (double)d;
+}
+
+/* Always inlined, so each of grid_eval_n's loops has its precision and mode as constants. */
+static inline __attribute__((always_inline)) double grid_value(const struct nb_grid *g, int bits,
+							       int mode, double x, double y, double z)
 {
 	if (!(x >= 0.0 && x < 1.0 && y >= 0.0 && y < 1.0 && z >= 0.0 && z < 1.0))
 		return 0.0;
@@ -390,9 +522,10 @@ static inline double grid_value(const struct nb_grid *g, int bits, int mode, dou
 	if (i >= nx) i = nx - 1;
 	if (j >= ny) j = ny - 1;
 	if (k >= nz) k = nz - 1;
-	u -= floor(u);
-	v -= floor(v);
-	w -= floor(w);
+	/* floor(u) for 0 <= u < 2^31 is (int)u before the clamp above, without libm's floor */
+	u -= (double)(int)u;
+	v -= (double)(int)v;
+	w -= (double)(int)w;
 	if (mode == 1) {
 		int i2 = (i + 1) % nx, j2 = (j + 1) % ny, k2 = (k + 1) % nz;
 		double ui = 1.0 - u, vi = 1.0 - v;
@@ -402,24 +535,7 @@ static inline double grid_value(const struct nb_grid *g, int bits, int mode, dou
 			   (voxel_d(g, bits, i, j2, k2) * ui + voxel_d(g, bits, i2, j2, k2) * u) * v;
 		return a * (1.0 - w) + b * w;
 	}
-	size_t kk[4], jj[4];
-	int ii[4];
-	for (int a = 0; a < 4; a++) {
-		ii[a] = cyc(i + a - 1, nx);
-		jj[a] = (size_t)cyc(j + a - 1, ny) * nx;
-		kk[a] = (size_t)cyc(k + a - 1, nz) * ny * nx;
-	}
-	float fz[4][4], fy[4], tw = (float)w;
-	for (int a = 0; a < 4; a++)
-		for (int b = 0; b < 4; b++) {
-			size_t c = jj[b] + ii[a];
-			fz[a][b] = catmull_rom(tw, value_f(g, bits, kk[0] + c), value_f(g, bits, kk[1] + c),
-					       value_f(g, bits, kk[2] + c), value_f(g, bits, kk[3] + c));
-		}
-	for (int a = 0; a < 4; a++)
-		fy[a] = catmull_rom((float)v, fz[a][0], fz[a][1], fz[a][2], fz[a][3]);
-	double d = catmull_rom((float)u, fy[0], fy[1], fy[2], fy[3]);
-	return d < 0.0 ? 0.0 : d;
+	return grid_cubic(g, bits, i, j, k, u, v, w);
 }
 
 static double grid_eval(const struct nb_density *d, double x, double y, double z)
