@@ -38,7 +38,9 @@ struct nb_grid {
 	 * divisions done once, so the tables change no result) */
 	const double *lut;
 	const float *lutf;
-	int below[3];         /* (size_t)-1 % n per axis: the tricubic stencil's index below 0 */
+	/* per axis, the voxel offset (index times stride) of the tricubic stencil's neighbour
+	 * below index 0: index (size_t)-1 % n (cyc) */
+	size_t below[3];
 };
 
 static inline uint32_t raw_at(const void *v, int bits, size_t i)
@@ -141,7 +143,9 @@ static int grid_alloc(struct nb_density_pool *pool, int nx, int ny, int nz, int 
 	g->count = count;
 	g->v = v;
 	g->full = bits == 32 ? 4294967295.0 : (double)((1u << bits) - 1u);
-	g->below[0] = cyc(-1, nx), g->below[1] = cyc(-1, ny), g->below[2] = cyc(-1, nz);
+	g->below[0] = (size_t)cyc(-1, nx);
+	g->below[1] = (size_t)cyc(-1, ny) * nx;
+	g->below[2] = (size_t)cyc(-1, nz) * ny * nx;
 	*out = g;
 	*voxels = v;
 	return NB_OK;
@@ -378,16 +382,17 @@ static inline float catmull_rom(float t, float f0, float f1, float f2, float f3)
 	return ((c3 * t + c2) * t + m1) * t + f1;
 }
 
-/* The indices cyc(i - 1 .. i + 2, n) for 0 <= i < n without a division: i + 2 < n + 2, so
- * one subtraction of n wraps it except on a 1-voxel axis, where every index is 0. below is
- * cyc(-1, n), kept with the grid. */
-static inline void stencil_axis(int i, int n, int below, int out[4])
+/* The stencil's voxel offsets cyc(i - 1 .. i + 2, n) * stride along one axis, 0 <= i < n,
+ * without a division: i + 2 < n + 2, so one subtraction of n wraps an index except on a
+ * 1-voxel axis, where every index is 0. below is cyc(-1, n) * stride, kept with the grid. */
+static inline void stencil_axis(int i, int n, size_t stride, size_t below, size_t out[4])
 {
-	out[0] = i > 0 ? i - 1 : below;
-	for (int a = 1; a < 4; a++) {
-		int q = i + a - 1;
-		out[a] = q < n ? q : n > 1 ? q - n : 0;
-	}
+	int q = i + 2 - n;
+	size_t o = (size_t)i * stride;
+	out[0] = i > 0 ? o - stride : below;
+	out[1] = o;
+	out[2] = i + 1 < n ? o + stride : 0;
+	out[3] = q < 0 ? o + 2 * stride : q < n ? (size_t)q * stride : 0;
 }
 
 #ifdef __SSE2__
@@ -417,19 +422,6 @@ static inline __m128 catmull_rom4(__m128 t, __m128 f0, __m128 f1, __m128 f2, __m
 	return _mm_add_ps(_mm_mul_ps(r, t), f1);
 }
 
-/* The tricubic value from its 64 voxels as floats, s[b][c] holding x = i - 1 .. i + 2 of
- * the stencil's row j - 1 + b in slice k - 1 + c: z first (four rows of x at a time), then
- * y, then x, as the scalar passes do. */
-static inline float cubic_passes(__m128 s[4][4], float tu, float tv, float tw)
-{
-	__m128 fz[4], t = _mm_set1_ps(tw);
-	for (int b = 0; b < 4; b++)
-		fz[b] = catmull_rom4(t, s[b][0], s[b][1], s[b][2], s[b][3]);
-	float fy[4];
-	_mm_storeu_ps(fy, catmull_rom4(_mm_set1_ps(tv), fz[0], fz[1], fz[2], fz[3]));
-	return catmull_rom(tu, fy[0], fy[1], fy[2], fy[3]);
-}
-
 /* Four voxels in a row of x as floats: raw / (2^bits - 1) rounded to float. In float
  * directly, since for every 8 and 16-bit raw value that is the same float as the double
  * quotient rounded (checked for all 65536 + 256 in test_grid). */
@@ -450,51 +442,67 @@ static inline __m128 row16(const uint16_t *p)
 }
 #endif
 
+#ifdef __SSE2__
+/* Voxels o .. o + 3 as floats (8 or 16 bits). */
+static inline __m128 row_f(const void *v, int bits, size_t o)
+{
+	return bits == 8 ? row8((const uint8_t *)v + o) : row16((const uint16_t *)v + o);
+}
+
+/* The y and x passes over the z pass's results: lane a of fz[b] is the column at
+ * x = i - 1 + a, y = j - 1 + b. */
+static inline float cubic_yx(const __m128 fz[4], float tu, float tv)
+{
+	float fy[4];
+	_mm_storeu_ps(fy, catmull_rom4(_mm_set1_ps(tv), fz[0], fz[1], fz[2], fz[3]));
+	return catmull_rom(tu, fy[0], fy[1], fy[2], fy[3]);
+}
+#endif
+
 /* Tricubic value at cell (i, j, k), 0 <= i < nx and so on, fractions u, v, w. Always
  * inlined: GCC would otherwise keep one copy for every precision, testing bits per voxel. */
-static inline __attribute__((always_inline)) double grid_cubic(const struct nb_grid *g, int bits, int i, int j, int k,
-				double u, double v, double w)
+static inline __attribute__((always_inline)) double
+grid_cubic(const struct nb_grid *g, int bits, int i, int j, int k, double u, double v, double w)
 {
 	int nx = g->nx, ny = g->ny, nz = g->nz;
+	/* voxel (x, y, z) of the stencil is at x + jy[y - j + 1] + kz[z - k + 1] */
+	size_t jy[4], kz[4];
+	stencil_axis(j, ny, (size_t)nx, g->below[1], jy);
+	stencil_axis(k, nz, (size_t)nx * ny, g->below[2], kz);
 	float d;
 #ifdef __SSE2__
-	__m128 s[4][4];
-	if (bits != 32 && i >= 1 && i + 2 < nx && j >= 1 && j + 2 < ny && k >= 1 && k + 2 < nz) {
-		/* inside: rows of four voxels in memory order */
-		size_t sy = (size_t)nx, sz = (size_t)nx * ny;
-		size_t base = ((size_t)(k - 1) * ny + (size_t)(j - 1)) * nx + (size_t)(i - 1);
+	/* The z pass four columns of x at a time, as each row is read. */
+	__m128 fz[4], t = _mm_set1_ps((float)w);
+	if (bits != 32 && i >= 1 && i + 2 < nx) {
+		/* x = i - 1 .. i + 2 lie in one row: read as a run */
+		const void *p = (const char *)g->v + (size_t)(i - 1) * (size_t)(bits / 8);
+#pragma GCC unroll 4
 		for (int b = 0; b < 4; b++)
-			for (int c = 0; c < 4; c++) {
-				size_t o = base + b * sy + c * sz;
-				s[b][c] = bits == 8 ? row8((const uint8_t *)g->v + o)
-						    : row16((const uint16_t *)g->v + o);
-			}
+			fz[b] = catmull_rom4(t, row_f(p, bits, jy[b] + kz[0]), row_f(p, bits, jy[b] + kz[1]),
+					     row_f(p, bits, jy[b] + kz[2]), row_f(p, bits, jy[b] + kz[3]));
 	} else {
-		int ii[4], jj[4], kk[4];
-		stencil_axis(i, nx, g->below[0], ii);
-		stencil_axis(j, ny, g->below[1], jj);
-		stencil_axis(k, nz, g->below[2], kk);
-		for (int b = 0; b < 4; b++)
+		size_t ii[4];
+		stencil_axis(i, nx, 1, g->below[0], ii);
+		for (int b = 0; b < 4; b++) {
+			__m128 f[4];
 			for (int c = 0; c < 4; c++) {
-				size_t row = ((size_t)kk[c] * ny + (size_t)jj[b]) * nx;
-				s[b][c] = _mm_setr_ps(value_f(g, bits, row + ii[0]), value_f(g, bits, row + ii[1]),
-						      value_f(g, bits, row + ii[2]), value_f(g, bits, row + ii[3]));
+				size_t o = jy[b] + kz[c];
+				f[c] = _mm_setr_ps(value_f(g, bits, o + ii[0]), value_f(g, bits, o + ii[1]),
+						   value_f(g, bits, o + ii[2]), value_f(g, bits, o + ii[3]));
 			}
+			fz[b] = catmull_rom4(t, f[0], f[1], f[2], f[3]);
+		}
 	}
-	d = cubic_passes(s, (float)u, (float)v, (float)w);
+	d = cubic_yx(fz, (float)u, (float)v);
 #else
-	int ii[4], jj[4], kk[4];
-	stencil_axis(i, nx, g->below[0], ii);
-	stencil_axis(j, ny, g->below[1], jj);
-	stencil_axis(k, nz, g->below[2], kk);
+	size_t ii[4];
+	stencil_axis(i, nx, 1, g->below[0], ii);
 	float fz[4][4], fy[4], tw = (float)w;
 	for (int a = 0; a < 4; a++)
 		for (int b = 0; b < 4; b++) {
-			size_t c = (size_t)jj[b] * nx + ii[a], sz = (size_t)ny * nx;
-			fz[a][b] = catmull_rom(tw, value_f(g, bits, kk[0] * sz + c),
-					       value_f(g, bits, kk[1] * sz + c),
-					       value_f(g, bits, kk[2] * sz + c),
-					       value_f(g, bits, kk[3] * sz + c));
+			size_t c = jy[b] + ii[a];
+			fz[a][b] = catmull_rom(tw, value_f(g, bits, c + kz[0]), value_f(g, bits, c + kz[1]),
+					       value_f(g, bits, c + kz[2]), value_f(g, bits, c + kz[3]));
 		}
 	for (int a = 0; a < 4; a++)
 		fy[a] = catmull_rom((float)v, fz[a][0], fz[a][1], fz[a][2], fz[a][3]);
