@@ -422,9 +422,9 @@ static inline __m128 catmull_rom4(__m128 t, __m128 f0, __m128 f1, __m128 f2, __m
 	return _mm_add_ps(_mm_mul_ps(r, t), f1);
 }
 
-/* Four voxels in a row of x as floats: raw / (2^bits - 1) rounded to float. In float
- * directly, since for every 8 and 16-bit raw value that is the same float as the double
- * quotient rounded (checked for all 65536 + 256 in test_grid). */
+/* Four voxels in a row of x as floats: raw / (2^bits - 1) rounded to float (value_f). The
+ * quotient is taken in float directly: for every 8 and 16-bit raw value it is the same float
+ * as the double quotient rounded (test_grid reads every value back at inner voxels). */
 static inline __m128 row8(const uint8_t *p)
 {
 	uint32_t r;
@@ -440,9 +440,7 @@ static inline __m128 row16(const uint16_t *p)
 				       _mm_setzero_si128());
 	return _mm_div_ps(_mm_cvtepi32_ps(v), _mm_set1_ps(65535.0f));
 }
-#endif
 
-#ifdef __SSE2__
 /* Voxels o .. o + 3 as floats (8 or 16 bits). */
 static inline __m128 row_f(const void *v, int bits, size_t o)
 {
