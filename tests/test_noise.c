@@ -250,6 +250,90 @@ static void test_paths(void)
 	tap_ok(batch_same, "batched turbulence equals single-point turbulence bit for bit (%d points)", M);
 }
 
+/* An edge coordinate for test_pairs: on the lattice, just off it on either side, signed
+ * zeros, the saturation range of the cell conversion, and far out. */
+static double edge_coord(unsigned *seed, int k)
+{
+	static const double edges[] = {0.0, -0.0, 1.0, -1.0, 3.0, -7.0, 4096.0, -4096.0, 1e-10,
+				       -1e-10, 1.0 - 1e-10, -1.0 + 1e-10, -1e-11, 0.5, -0.5,
+				       2147483647.0, -2147483648.0, 2147483648.5, -2147483649.5,
+				       1e10, -1e10, 1e15, -1e15, 123456.789, -98765.4321};
+	enum { NE = sizeof edges / sizeof edges[0] };
+	return k % 3 == 2 ? test_coord(seed, k) : edges[(unsigned)k % NE];
+}
+
+/* The pair path (two octaves or two batch points per pass) must equal single calls bit for
+ * bit: nb_noise_eval_scaled against nb_noise_eval at each scaled point, the paired batch
+ * against single points, and scalar turbulence against its octaves summed in POV-Ray's
+ * order. */
+static void test_pairs(void)
+{
+	static const double fixed[] = {1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 512.0, 1024.0};
+	unsigned seed = 777u;
+	int same = 1, n = 0;
+	for (int i = 0; i < 4000; i++) {
+		nb_vec3 p = i < 1000 ? nb_v3(edge_coord(&seed, i), edge_coord(&seed, i / 3 + 1),
+					     edge_coord(&seed, i / 9 + 2))
+				     : nb_v3(test_coord(&seed, i), test_coord(&seed, i / 5),
+					     test_coord(&seed, i / 25));
+		double scale[11], out[11];
+		for (int k = 0; k < 11; k++) {
+			double r = test_coord(&seed, 0);
+			scale[k] = i % 2 ? fixed[k] : (i % 4 == 2 ? -r : r);
+		}
+		int gen = i % 4;
+		size_t m = 1 + (size_t)(i % 11);
+		nb_noise_eval_scaled(gen, p, m, scale, out);
+		for (size_t k = 0; k < m; k++) {
+			double one = nb_noise_eval(gen, nb_v3(p.x * scale[k], p.y * scale[k], p.z * scale[k]));
+			if (memcmp(&one, &out[k], sizeof one) != 0)
+				same = 0;
+			n++;
+		}
+	}
+	tap_ok(same, "scaled octaves equal single-point noise bit for bit (%d values)", n);
+
+	enum { M = 999 };
+	static double xs[M], ys[M], zs[M], out[M];
+	for (int i = 0; i < M; i++) {
+		xs[i] = edge_coord(&seed, i);
+		ys[i] = edge_coord(&seed, 7 * i + 1);
+		zs[i] = edge_coord(&seed, 13 * i + 2);
+	}
+	int batch_same = 1;
+	for (int g = 0; g <= 3; g++) {
+		nb_noise_eval_n(g, M, xs, ys, zs, out);
+		for (int i = 0; i < M; i++) {
+			double one = nb_noise_eval(g, nb_v3(xs[i], ys[i], zs[i]));
+			if (memcmp(&one, &out[i], sizeof one) != 0)
+				batch_same = 0;
+		}
+	}
+	tap_ok(batch_same, "paired batch equals single-point noise at edge points bit for bit (%d points)", M);
+
+	static const struct nb_turbulence turbs[] = {
+		{6, 0.5f, 2.0f}, {5, 0.45f, 2.7f}, {1, 0.5f, 2.0f}, {10, 0.6f, 1.9f}, {2, 0.3f, 3.1f}};
+	int turb_same = 1;
+	for (int i = 0; i < 2000; i++) {
+		nb_vec3 p = nb_v3(test_coord(&seed, i), test_coord(&seed, i / 5), test_coord(&seed, i / 25));
+		const struct nb_turbulence *t = &turbs[i % 5];
+		int gen = i % 4, original = gen != 2 && gen != 3;
+		double lambda = t->lambda, omega = t->omega, l = lambda, o = omega;
+		double n0 = nb_noise_eval(gen, p);
+		double v = original ? n0 : fmin(fmax(2.0 * n0 - 0.5, 0.0), 1.0);
+		for (int k = 2; k <= t->octaves; k++) {
+			double nk = nb_noise_eval(gen, nb_v3(p.x * l, p.y * l, p.z * l));
+			v += original ? o * nk : o * (2.0 * nk - 0.5);
+			l *= lambda;
+			o *= omega;
+		}
+		double got = nb_noise_turbulence(gen, p, t);
+		if (memcmp(&got, &v, sizeof v) != 0)
+			turb_same = 0;
+	}
+	tap_ok(turb_same, "scalar turbulence equals its octaves summed in order, bit for bit (2000 points)");
+}
+
 /* Facts that do not depend on povray's output: generator 0 is generator 1, octaves clamp,
  * the pattern random table starts with MT19937's well-known first output 3499211612. */
 static void test_invariants(void)
@@ -292,6 +376,7 @@ int main(void)
 	test_cells();
 	test_batch();
 	test_paths();
+	test_pairs();
 	test_invariants();
 	printf("# largest difference from povray: %.3g\n", max_err);
 	return tap_done();

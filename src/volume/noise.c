@@ -230,6 +230,30 @@ static inline unsigned lattice(double x, double *frac)
 	return ((unsigned)t + 10000u) & 0xFFFu; /* wraps as POV-Ray's build does */
 }
 
+/* lattice() for two points at once (one per lane): the cell indices go to i[0] and i[1]
+ * and the fractions are returned, bit for bit what lattice() gives for each. */
+static inline nb_v2d lattice2(nb_v2d x, unsigned *i)
+{
+#ifdef __SSE2__
+	__m128d v = (__m128d)x;
+	/* Negative lanes less 1 - 1e-10, the others less 0.0, which leaves every value (-0.0
+	 * and NaN included) as it is. */
+	__m128d neg = _mm_cmplt_pd(v, _mm_setzero_pd());
+	__m128d a = _mm_sub_pd(v, _mm_and_pd(neg, _mm_set1_pd(1 - 1e-10)));
+	/* cvttpd2dq converts as to_int does, integer indefinite included. */
+	__m128i t = _mm_cvttpd_epi32(a);
+	__m128i c = _mm_and_si128(_mm_add_epi32(t, _mm_set1_epi32(10000)), _mm_set1_epi32(0xFFF));
+	i[0] = (unsigned)_mm_cvtsi128_si32(c);
+	i[1] = (unsigned)_mm_cvtsi128_si32(_mm_shuffle_epi32(c, 1));
+	return (nb_v2d)_mm_sub_pd(v, _mm_cvtepi32_pd(t));
+#else
+	double f0, f1;
+	i[0] = lattice(x[0], &f0);
+	i[1] = lattice(x[1], &f1);
+	return (nb_v2d){f0, f1};
+#endif
+}
+
 static double scurve(double a)
 {
 	return a * a * (3.0 - 2.0 * a);
@@ -343,25 +367,116 @@ double nb_noise_eval(int gen, nb_vec3 p)
 	return eval_one(tables(), gen, p);
 }
 
+/* One corner of value_sum for two points (lanes 0 and 1; the corners' coefficients at
+ * offsets oa and ob): each lane the very products and sums corner() forms. */
+static inline nb_v2d corner2(const struct tables *t, unsigned oa, unsigned ob, nb_v2d w,
+			     nb_v2d x, nb_v2d y, nb_v2d z)
+{
+	const struct dnoise_coef *ca = dcoef_at(t, oa), *cb = dcoef_at(t, ob);
+	nb_v2d half = {ca->half01[0], cb->half01[0]}, cx = {ca->x01[0], cb->x01[0]};
+	nb_v2d cy = {ca->y01[0], cb->y01[0]}, cz = {ca->z01[0], cb->z01[0]};
+	return w * (((half + cx * x) + cy * y) + cz * z);
+}
+
+/* The eight corner offsets (see coff) of one point, in value_sum's corner order. */
+static inline void value_corners(const struct tables *t, unsigned ix, unsigned iy, unsigned iz,
+				 unsigned *off)
+{
+	const unsigned short *h = t->hash, *c = t->coff;
+	unsigned h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
+	unsigned h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
+	off[0] = c[h00 ^ iz];
+	off[1] = c[h10 ^ iz];
+	off[2] = c[h01 ^ iz];
+	off[3] = c[h11 ^ iz];
+	off[4] = c[h00 ^ (iz + 1)];
+	off[5] = c[h10 ^ (iz + 1)];
+	off[6] = c[h01 ^ (iz + 1)];
+	off[7] = c[h11 ^ (iz + 1)];
+}
+
+/* value_sum at two points (lanes 0 and 1 of px, py, pz), bit for bit two value_sum calls:
+ * the set-up and the corner arithmetic run in both lanes at once, only the lattice hash
+ * is per point. */
+static inline __attribute__((always_inline)) nb_v2d value_sum2(const struct tables *t,
+							       nb_v2d px, nb_v2d py, nb_v2d pz)
+{
+	unsigned ix[2], iy[2], iz[2], oa[8], ob[8];
+	const nb_v2d one = {1.0, 1.0}, two = {2.0, 2.0}, three = {3.0, 3.0};
+	nb_v2d fx = lattice2(px, ix), fy = lattice2(py, iy), fz = lattice2(pz, iz);
+	nb_v2d gx = fx - one, gy = fy - one, gz = fz - one;
+	nb_v2d sx = fx * fx * (three - two * fx), sy = fy * fy * (three - two * fy);
+	nb_v2d sz = fz * fz * (three - two * fz);
+	nb_v2d tx = one - sx, ty = one - sy, tz = one - sz;
+	nb_v2d txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
+	value_corners(t, ix[0], iy[0], iz[0], oa);
+	value_corners(t, ix[1], iy[1], iz[1], ob);
+	nb_v2d sum;
+	sum = corner2(t, oa[0], ob[0], txty * tz, fx, fy, fz);
+	sum += corner2(t, oa[1], ob[1], sxty * tz, gx, fy, fz);
+	sum += corner2(t, oa[2], ob[2], txsy * tz, fx, gy, fz);
+	sum += corner2(t, oa[3], ob[3], sxsy * tz, gx, gy, fz);
+	sum += corner2(t, oa[4], ob[4], txty * sz, fx, fy, gz);
+	sum += corner2(t, oa[5], ob[5], sxty * sz, gx, fy, gz);
+	sum += corner2(t, oa[6], ob[6], txsy * sz, fx, gy, gz);
+	sum += corner2(t, oa[7], ob[7], sxsy * sz, gx, gy, gz);
+	return sum;
+}
+
+/* clamp01 in both lanes, NaN kept as clamp01 keeps it. */
+static inline nb_v2d clamp01_2(nb_v2d v)
+{
+#ifdef __SSE2__
+	/* maxpd and minpd return their second operand unless the first compares greater
+	 * (less): 0 > v gives 0, 1 < v gives 1, anything else (NaN too) v, as clamp01. */
+	__m128d r = _mm_max_pd(_mm_setzero_pd(), (__m128d)v);
+	return (nb_v2d)_mm_min_pd(_mm_set1_pd(1.0), r);
+#else
+	return (nb_v2d){clamp01(v[0]), clamp01(v[1])};
+#endif
+}
+
+/* Generators 1 (and 0) or 2 at two points: eval_one's arithmetic in each lane. */
+static inline __attribute__((always_inline)) nb_v2d eval_two(const struct tables *t, int gen,
+							     nb_v2d px, nb_v2d py, nb_v2d pz)
+{
+	nb_v2d v = value_sum2(t, px, py, pz);
+	if (gen == NB_NOISE_RANGE_CORRECTED)
+		return clamp01_2((v + (nb_v2d){1.05242, 1.05242}) * (nb_v2d){0.48985582, 0.48985582});
+	return clamp01_2(v + (nb_v2d){0.5, 0.5});
+}
+
 void nb_noise_eval_n(int gen, size_t n, const double *xs, const double *ys, const double *zs,
 		     double *out)
 {
 	const struct tables *t = tables();
-	/* One dispatch per batch: the switch sits outside the loop. */
-	switch (gen) {
-	case NB_NOISE_PERLIN:
-		for (size_t i = 0; i < n; i++)
-			out[i] = clamp01(0.5 * (1.59 * solid_noise(t, nb_v3(xs[i], ys[i], zs[i])) + 0.985));
-		break;
-	case NB_NOISE_RANGE_CORRECTED:
-		for (size_t i = 0; i < n; i++)
-			out[i] = clamp01((value_sum(t, nb_v3(xs[i], ys[i], zs[i])) + 1.05242) * 0.48985582);
-		break;
-	default:
-		for (size_t i = 0; i < n; i++)
-			out[i] = clamp01(value_sum(t, nb_v3(xs[i], ys[i], zs[i])) + 0.5);
-		break;
+	size_t i = 0;
+	if (gen != NB_NOISE_PERLIN)
+		for (; i + 1 < n; i += 2) {
+			nb_v2d v = eval_two(t, gen, (nb_v2d){xs[i], xs[i + 1]}, (nb_v2d){ys[i], ys[i + 1]},
+					    (nb_v2d){zs[i], zs[i + 1]});
+			out[i] = v[0];
+			out[i + 1] = v[1];
+		}
+	for (; i < n; i++)
+		out[i] = eval_one(t, gen, nb_v3(xs[i], ys[i], zs[i]));
+}
+
+void nb_noise_eval_scaled(int gen, nb_vec3 p, size_t n, const double *scale, double *out)
+{
+	const struct tables *t = tables();
+	size_t i = 0;
+	if (gen != NB_NOISE_PERLIN) {
+		const nb_v2d x = {p.x, p.x}, y = {p.y, p.y}, z = {p.z, p.z};
+		for (; i + 1 < n; i += 2) {
+			nb_v2d s = {scale[i], scale[i + 1]};
+			nb_v2d v = eval_two(t, gen, x * s, y * s, z * s);
+			out[i] = v[0];
+			out[i + 1] = v[1];
+		}
 	}
+	for (; i < n; i++)
+		out[i] = eval_one(t, gen, nb_v3(p.x * scale[i], p.y * scale[i], p.z * scale[i]));
 }
 
 /* Adds one corner's three components (the value-table entries 4 and 8 further on give the
@@ -426,28 +541,6 @@ nb_vec3 nb_noise_dnoise(nb_vec3 p)
 	double r[3];
 	dnoise_at(tables(), p.x, p.y, p.z, r);
 	return nb_v3(r[0], r[1], r[2]);
-}
-
-/* lattice() for two points at once (one per lane): the cell indices go to i[0] and i[1]
- * and the fractions are returned, bit for bit what lattice() gives for each. */
-static inline nb_v2d lattice2(nb_v2d x, unsigned *i)
-{
-#ifdef __SSE2__
-	__m128d v = (__m128d)x;
-	__m128d pos = _mm_cmpge_pd(v, _mm_setzero_pd());
-	__m128d a = _mm_or_pd(_mm_and_pd(pos, v), _mm_andnot_pd(pos, _mm_sub_pd(v, _mm_set1_pd(1 - 1e-10))));
-	/* cvttpd2dq converts as to_int does, integer indefinite included. */
-	__m128i t = _mm_cvttpd_epi32(a);
-	__m128i c = _mm_and_si128(_mm_add_epi32(t, _mm_set1_epi32(10000)), _mm_set1_epi32(0xFFF));
-	i[0] = (unsigned)_mm_cvtsi128_si32(c);
-	i[1] = (unsigned)_mm_cvtsi128_si32(_mm_shuffle_epi32(c, 1));
-	return (nb_v2d)_mm_sub_pd(v, _mm_cvtepi32_pd(t));
-#else
-	double f0, f1;
-	i[0] = lattice(x[0], &f0);
-	i[1] = lattice(x[1], &f1);
-	return (nb_v2d){f0, f1};
-#endif
 }
 
 static inline nb_v2d lane(nb_v2d v, int i)
@@ -585,22 +678,17 @@ nb_vec3 nb_noise_dturbulence(nb_vec3 p, const struct nb_turbulence *t)
 
 double nb_noise_turbulence(int gen, nb_vec3 p, const struct nb_turbulence *t)
 {
-	const struct tables *tb = tables();
-	int octaves = clamp_octaves(t->octaves);
-	double lambda = t->lambda, omega = t->omega;
-	double l = lambda, o = omega;
+	double l[11], o[11], n[11];
+	int octaves = octave_scales(t, l, o);
 	int original = gen != NB_NOISE_RANGE_CORRECTED && gen != NB_NOISE_PERLIN;
+	/* Octave i is at p * l[i], independent of the others, so they go as one batch (two
+	 * per pass); p * 1.0 is p exactly. */
+	nb_noise_eval_scaled(gen, p, (size_t)octaves, l + 1, n + 1);
 	/* Generators 2 and 3 are stretched to 2N - 0.5; only the first octave is clamped, as
 	 * POV-Ray does. */
-	double v = original ? eval_one(tb, gen, p) : clamp01(2.0 * eval_one(tb, gen, p) - 0.5);
-	for (int i = 2; i <= octaves; i++) {
-		double n = eval_one(tb, gen, nb_v3(p.x * l, p.y * l, p.z * l));
-		v += original ? o * n : o * (2.0 * n - 0.5);
-		if (i < octaves) {
-			l *= lambda;
-			o *= omega;
-		}
-	}
+	double v = original ? n[1] : clamp01(2.0 * n[1] - 0.5);
+	for (int i = 2; i <= octaves; i++)
+		v += original ? o[i] * n[i] : o[i] * (2.0 * n[i] - 0.5);
 	return v;
 }
 

@@ -39,6 +39,11 @@ double nb_noise_eval(int gen, nb_vec3 p);
 void nb_noise_eval_n(int gen, size_t n, const double *xs, const double *ys, const double *zs,
 		     double *out);
 
+/* nb_noise_eval at the n points (p.x * scale[i], p.y * scale[i], p.z * scale[i]) into out[i],
+ * bit for bit: for the octave loops of granite, wrinkles and scalar turbulence, whose octave
+ * points do not depend on each other; generators 1 and 2 take two points per pass. */
+void nb_noise_eval_scaled(int gen, nb_vec3 p, size_t n, const double *scale, double *out);
+
 /* POV-Ray's vector noise DNoise at p: each component centred on 0, roughly in [-1,1]. Used
  * by all turbulence displacement whatever the noise generator. */
 nb_vec3 nb_noise_dnoise(nb_vec3 p);

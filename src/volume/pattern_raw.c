@@ -45,37 +45,42 @@ static int original_gen(int gen)
 	return gen != NB_NOISE_RANGE_CORRECTED && gen != NB_NOISE_PERLIN;
 }
 
+/* The octave scales of granite (on 4p) and wrinkles (on p): doubling, from 1. */
+static const double octave_scale[10] = {1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 512.0};
+
 static NOINLINE double granite(int gen, nb_vec3 p)
 {
-	double noise = 0.0, freq = 1.0;
-	nb_vec3 t1 = nb_v3(p.x * 4.0, p.y * 4.0, p.z * 4.0);
-	for (int i = 0; i < 6; freq *= 2.0, i++) {
-		double n = nb_noise_eval(gen, nb_v3(t1.x * freq, t1.y * freq, t1.z * freq)), t;
+	/* 4p * freq is POV-Ray's (p * 4) * freq; the six octaves are independent, so they are
+	 * evaluated as one batch. */
+	double n[6], noise = 0.0;
+	nb_noise_eval_scaled(gen, nb_v3(p.x * 4.0, p.y * 4.0, p.z * 4.0), 6, octave_scale, n);
+	for (int i = 0; i < 6; i++) {
+		double t;
 		if (original_gen(gen)) {
-			t = fabs(0.5 - n);
+			t = fabs(0.5 - n[i]);
 		} else {
-			t = fabs(1.0 - 2.0 * n);
+			t = fabs(1.0 - 2.0 * n[i]);
 			if (t > 0.5)
 				t = 0.5;
 		}
-		noise += t / freq;
+		noise += t / octave_scale[i];
 	}
 	return noise;
 }
 
-static double wrinkle_term(int gen, nb_vec3 p)
+static double wrinkle_term(int gen, double n)
 {
-	double n = nb_noise_eval(gen, p);
 	return original_gen(gen) ? n : fmin(fmax(n * 2.0 - 0.5, 0.0), 1.0);
 }
 
 static NOINLINE double wrinkles(int gen, nb_vec3 p)
 {
-	double lambda = 2.0, omega = 0.5;
-	double value = wrinkle_term(gen, p);
+	/* Octave i at p * 2^i (p * 1.0 is p) with weight 2^-i, as POV-Ray's running products. */
+	double n[10], omega = 0.5;
+	nb_noise_eval_scaled(gen, p, 10, octave_scale, n);
+	double value = wrinkle_term(gen, n[0]);
 	for (int i = 1; i < 10; i++) {
-		value += omega * wrinkle_term(gen, nb_v3(p.x * lambda, p.y * lambda, p.z * lambda));
-		lambda *= 2.0;
+		value += omega * wrinkle_term(gen, n[i]);
 		omega *= 0.5;
 	}
 	return value / 2.0;
