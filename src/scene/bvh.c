@@ -14,6 +14,9 @@
  * are visited nearest box first and boxes beyond the best hit so far are skipped.
  */
 #include <stdlib.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "scene/shape_int.h"
 
@@ -25,22 +28,33 @@
 
 struct entry {
 	const struct nb_object *obj;
-	struct nb_bbox box;         /* both boxes below: what the tree is built from */
-	struct nb_bbox cam, shadow; /* the object's bbox and shadow_bbox */
+	struct nb_bbox box;         /* the union of the two boxes below: what the tree is built from */
+	/* The object's bbox and shadow_bbox as [camera, shadow][lo x y z, hi x y z], so a ray
+	 * picks its box and each axis's near face by index. */
+	double bounds[2][6];
 	nb_vec3 centroid;
 	int no_shadow;
 };
 
-/* Interior nodes (count == 0) have their first child right after them and the second at
- * `index`; leaves hold entries [index, index + count). */
-struct node {
+/* The tree as built. Interior nodes (count == 0) have their first child right after them
+ * and the second at `index`; leaves hold entries [index, index + count). */
+struct build_node {
 	struct nb_bbox box;
+	int index, count;
+};
+
+/* The tree as traversed: the same nodes and numbering, but each interior node holds both
+ * children's boxes as [lo x y z, hi x y z][first, second child], so one 2-lane slab test
+ * (or two scalar ones, with the same arithmetic) serves both and a face is chosen by index. */
+struct node {
+	double box[12];
 	int index, count;
 };
 
 struct nb_bvh {
 	struct node *nodes;
 	int n_nodes;
+	double root[6]; /* the root's box as lo x y z, hi x y z */
 	struct entry *finite, *infinite;
 	int n_finite, n_infinite;
 };
@@ -52,6 +66,15 @@ struct builder {
 	int n, cap;
 	int failed;
 };
+
+/* Stores b as lo x y z, hi x y z at dst[0], dst[stride], ... (stride 2 interleaves the
+ * two children of a node, child selecting the lane). */
+static void put_box(double *dst, int child, int stride, struct nb_bbox b)
+{
+	const double v[6] = { b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z };
+	for (int k = 0; k < 6; k++)
+		dst[stride * k + child] = v[k];
+}
 
 static void add_entry(struct builder *b, const struct nb_object *o, int no_shadow)
 {
@@ -67,8 +90,10 @@ static void add_entry(struct builder *b, const struct nb_object *o, int no_shado
 	}
 	struct entry *e = &b->e[b->n++];
 	e->obj = o;
-	e->cam = o->bbox;
-	e->shadow = o->shadow_bbox;
+	const struct nb_bbox *boxes[2] = { &o->bbox, &o->shadow_bbox };
+	for (int k = 0; k < 2; k++) {
+		put_box(e->bounds[k], 0, 1, *boxes[k]);
+	}
 	e->box = nb_bbox_union(o->bbox, o->shadow_bbox);
 	e->centroid = nb_v3_scale(nb_v3_add(e->box.lo, e->box.hi), 0.5);
 	e->no_shadow = no_shadow;
@@ -171,10 +196,15 @@ static int sah_split(struct entry *e, int n, struct nb_bbox node_box)
 	return left;
 }
 
-static int build_node(struct nb_bvh *bvh, struct entry *base, int first, int n, int depth)
+struct tree {
+	struct build_node *nodes;
+	int n_nodes;
+};
+
+static int build_node(struct tree *bvh, struct entry *base, int first, int n, int depth)
 {
 	int id = bvh->n_nodes++;
-	struct node *nd = &bvh->nodes[id];
+	struct build_node *nd = &bvh->nodes[id];
 	nd->box = nb_bbox_empty();
 	for (int i = first; i < first + n; i++)
 		nd->box = nb_bbox_union(nd->box, base[i].box);
@@ -197,6 +227,23 @@ static int build_node(struct nb_bvh *bvh, struct entry *base, int first, int n, 
 	return id;
 }
 
+/* Copies the built tree into bvh->nodes, keeping its numbering. */
+static void pack(struct nb_bvh *bvh, const struct tree *t)
+{
+	for (int i = 0; i < t->n_nodes; i++) {
+		const struct build_node *b = &t->nodes[i];
+		struct node *nd = &bvh->nodes[i];
+		nd->index = b->index;
+		nd->count = b->count;
+		if (b->count == 0) {
+			put_box(nd->box, 0, 2, t->nodes[i + 1].box);
+			put_box(nd->box, 1, 2, t->nodes[b->index].box);
+		}
+	}
+	bvh->n_nodes = t->n_nodes;
+	put_box(bvh->root, 0, 1, t->nodes[0].box);
+}
+
 struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n)
 {
 	struct nb_bvh *bvh = calloc(1, sizeof *bvh);
@@ -212,9 +259,11 @@ struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n)
 	}
 	/* Infinite entries move to the back, keeping scene order in both parts. */
 	struct entry *sorted = malloc((size_t)(b.n ? b.n : 1) * sizeof *sorted);
+	struct tree t = { malloc((size_t)(b.n ? 2 * b.n : 1) * sizeof *t.nodes), 0 };
 	bvh->nodes = malloc((size_t)(b.n ? 2 * b.n : 1) * sizeof *bvh->nodes);
-	if (!sorted || !bvh->nodes) {
+	if (!sorted || !t.nodes || !bvh->nodes) {
 		free(sorted);
+		free(t.nodes);
 		free(b.e);
 		nb_bvh_free(bvh);
 		return NULL;
@@ -231,8 +280,11 @@ struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n)
 	bvh->finite = sorted;
 	bvh->infinite = sorted + bvh->n_finite;
 	bvh->n_infinite = b.n - bvh->n_finite;
-	if (bvh->n_finite > 0)
-		build_node(bvh, bvh->finite, 0, bvh->n_finite, 0);
+	if (bvh->n_finite > 0) {
+		build_node(&t, bvh->finite, 0, bvh->n_finite, 0);
+		pack(bvh, &t);
+	}
+	free(t.nodes);
 	return bvh;
 }
 
@@ -249,12 +301,17 @@ void nb_bvh_free(struct nb_bvh *bvh)
 
 struct query {
 	const struct nb_ray *ray;
-	nb_vec3 inv_d;   /* 1/d, with zero components replaced by +-1e300 */
-	int neg[3];      /* direction component negative: enter through the high face */
+	double o[3], inv_d[3]; /* inv_d: 1/d, with zero components replaced by +-1e300 */
+	/* Per axis k, where the face the ray enters (near) and leaves (far) by sits in a
+	 * lo-hi box: (0 or 3) + k; in a node's pair of boxes: twice that. */
+	int near[3], far[3];
 	double best, min_depth;
-	int shadow, found;
+	int shadow, found;     /* shadow is 0 or 1: it indexes an entry's bounds */
 	struct nb_isect *hit;
 	struct nb_isect_stack *st;
+#ifdef __SSE2__
+	__m128d o2[3], inv_d2[3]; /* o and inv_d in both lanes */
+#endif
 };
 
 /* A finite stand-in for 1/0: with it a box face exactly through the origin of an
@@ -269,20 +326,47 @@ static double safe_inverse(double d)
 static double max2(double a, double b) { return a > b ? a : b; }
 static double min2(double a, double b) { return a < b ? a : b; }
 
-/* Entry distance of the ray into b within [0, q->best], or INFINITY when it misses: the
- * slab test with each axis's near face chosen by the direction's sign. */
-static double enter(const struct query *q, const struct nb_bbox *b)
+/* Entry distance of the ray into the box b (lo x y z, hi x y z) within [0, q->best], or
+ * INFINITY when it misses: the slab test with each axis's near face chosen by the
+ * direction's sign. */
+static double enter(const struct query *q, const double *b)
 {
-	const nb_vec3 o = q->ray->o, id = q->inv_d;
-	double nx = ((q->neg[0] ? b->hi.x : b->lo.x) - o.x) * id.x;
-	double fx = ((q->neg[0] ? b->lo.x : b->hi.x) - o.x) * id.x;
-	double ny = ((q->neg[1] ? b->hi.y : b->lo.y) - o.y) * id.y;
-	double fy = ((q->neg[1] ? b->lo.y : b->hi.y) - o.y) * id.y;
-	double nz = ((q->neg[2] ? b->hi.z : b->lo.z) - o.z) * id.z;
-	double fz = ((q->neg[2] ? b->lo.z : b->hi.z) - o.z) * id.z;
+	double nx = (b[q->near[0]] - q->o[0]) * q->inv_d[0];
+	double fx = (b[q->far[0]] - q->o[0]) * q->inv_d[0];
+	double ny = (b[q->near[1]] - q->o[1]) * q->inv_d[1];
+	double fy = (b[q->far[1]] - q->o[1]) * q->inv_d[1];
+	double nz = (b[q->near[2]] - q->o[2]) * q->inv_d[2];
+	double fz = (b[q->far[2]] - q->o[2]) * q->inv_d[2];
 	double tmin = max2(max2(nx, ny), max2(nz, 0.0));
 	double tmax = min2(min2(fx, fy), min2(fz, q->best));
 	return tmin <= tmax ? tmin : INFINITY;
+}
+
+/* enter() for both children of the interior node nd, into t[0] and t[1]. The SSE2 lanes
+ * do exactly the scalar operations in the same order (maxpd and minpd return their second
+ * operand on ties and NaN, as max2 and min2 do), so the results are the same bits. */
+static void enter_children(const struct query *q, const struct node *nd, double t[2])
+{
+	const double *b = nd->box;
+#ifdef __SSE2__
+	__m128d nx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->near[0]), q->o2[0]), q->inv_d2[0]);
+	__m128d fx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->far[0]), q->o2[0]), q->inv_d2[0]);
+	__m128d ny = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->near[1]), q->o2[1]), q->inv_d2[1]);
+	__m128d fy = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->far[1]), q->o2[1]), q->inv_d2[1]);
+	__m128d nz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->near[2]), q->o2[2]), q->inv_d2[2]);
+	__m128d fz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->far[2]), q->o2[2]), q->inv_d2[2]);
+	__m128d tmin = _mm_max_pd(_mm_max_pd(nx, ny), _mm_max_pd(nz, _mm_setzero_pd()));
+	__m128d tmax = _mm_min_pd(_mm_min_pd(fx, fy), _mm_min_pd(fz, _mm_set1_pd(q->best)));
+	__m128d in = _mm_cmple_pd(tmin, tmax);
+	_mm_storeu_pd(t, _mm_or_pd(_mm_and_pd(in, tmin), _mm_andnot_pd(in, _mm_set1_pd(INFINITY))));
+#else
+	for (int c = 0; c < 2; c++) {
+		double box[6];
+		for (int k = 0; k < 6; k++)
+			box[k] = b[2 * k + c];
+		t[c] = enter(q, box);
+	}
+#endif
 }
 
 static int test_entry(struct query *q, const struct entry *e)
@@ -291,7 +375,7 @@ static int test_entry(struct query *q, const struct entry *e)
 		return 0;
 	/* Leaves hold several objects; their own boxes spare the costlier tests. Shadow rays
 	 * ignore bounded_by, as POV-Ray's do. */
-	if (enter(q, q->shadow ? &e->shadow : &e->cam) == INFINITY)
+	if (enter(q, e->bounds[q->shadow]) == INFINITY)
 		return 0;
 	struct nb_isect_stack *st = q->st;
 	int base = st->n;
@@ -316,7 +400,7 @@ static int traverse(const struct nb_bvh *bvh, struct query *q)
 {
 	int stack[STACK_SIZE], sp = 0;
 	double near[STACK_SIZE];
-	double t0 = enter(q, &bvh->nodes[0].box);
+	double t0 = enter(q, bvh->root);
 	if (t0 == INFINITY)
 		return 0;
 	stack[sp] = 0;
@@ -326,15 +410,18 @@ static int traverse(const struct nb_bvh *bvh, struct query *q)
 		/* q->best may have shrunk since this box was pushed. */
 		if (near[sp] > q->best)
 			continue;
-		const struct node *nd = &bvh->nodes[stack[sp]];
+		int id = stack[sp];
+		const struct node *nd = &bvh->nodes[id];
 		if (nd->count > 0) {
 			for (int i = nd->index; i < nd->index + nd->count; i++)
 				if (test_entry(q, &bvh->finite[i]) < 0)
 					return -1;
 			continue;
 		}
-		int a = (int)(nd - bvh->nodes) + 1, b = nd->index;
-		double ta = enter(q, &bvh->nodes[a].box), tb = enter(q, &bvh->nodes[b].box);
+		int a = id + 1, b = nd->index;
+		double tc[2];
+		enter_children(q, nd, tc);
+		double ta = tc[0], tb = tc[1];
 		if (ta > tb) {
 			int t = a;
 			a = b;
@@ -361,17 +448,23 @@ int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double 
 {
 	struct query q = {
 		.ray = ray,
-		.inv_d = nb_v3(safe_inverse(ray->d.x), safe_inverse(ray->d.y), safe_inverse(ray->d.z)),
+		.o = { ray->o.x, ray->o.y, ray->o.z },
+		.inv_d = { safe_inverse(ray->d.x), safe_inverse(ray->d.y), safe_inverse(ray->d.z) },
 		.best = tmax,
 		.min_depth = shadow_ray ? NB_SMALL_TOLERANCE : NB_MIN_ISECT_DEPTH,
-		.shadow = shadow_ray,
+		.shadow = shadow_ray != 0,
 		.found = 0,
 		.hit = hit,
 		.st = st,
 	};
-	q.neg[0] = q.inv_d.x < 0;
-	q.neg[1] = q.inv_d.y < 0;
-	q.neg[2] = q.inv_d.z < 0;
+	for (int k = 0; k < 3; k++) {
+		q.near[k] = (q.inv_d[k] < 0 ? 3 : 0) + k;
+		q.far[k] = (q.inv_d[k] < 0 ? 0 : 3) + k;
+#ifdef __SSE2__
+		q.o2[k] = _mm_set1_pd(q.o[k]);
+		q.inv_d2[k] = _mm_set1_pd(q.inv_d[k]);
+#endif
+	}
 	/* Unbounded objects first: a plane under the scene often bounds the search. */
 	for (int i = 0; i < bvh->n_infinite; i++)
 		if (test_entry(&q, &bvh->infinite[i]) < 0)
