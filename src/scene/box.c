@@ -23,19 +23,14 @@ struct slab_state {
 	int smin, smax;
 };
 
-/* How squarely the ray meets the face chosen so far, measured by the direction component
- * along that face's axis. */
-static double along(int side, nb_vec3 d)
-{
-	return fabs(nb_v3_get(d, side / 2));
-}
-
 /* Intersects one slab; returns 0 when the ray misses the box. `axis` > 0 enables the
- * tie-break with faces of earlier axes. */
-static int slab(struct slab_state *s, int axis, double lo, double hi, double p, double dd,
-		nb_vec3 d)
+ * tie-break with faces of earlier axes, which prefers the face the ray meets most head-on:
+ * ad[k] is |d| along axis k, so a face's squareness is ad[side / 2]. */
+static inline int slab(struct slab_state *s, int axis, double lo, double hi, double p, double dd,
+		       const double ad[3])
 {
-	if (!(fabs(dd) > NB_EPSILON))
+	double head_on = ad[axis];
+	if (!(head_on > NB_EPSILON))
 		return p >= lo && p <= hi;
 	/* Entering through `near`, leaving through `far`. */
 	double t_far = ((dd < 0 ? lo : hi) - p) / dd;
@@ -43,14 +38,13 @@ static int slab(struct slab_state *s, int axis, double lo, double hi, double p, 
 	int far_side = 2 * axis + (dd < 0 ? 0 : 1);
 	int near_side = 2 * axis + (dd < 0 ? 1 : 0);
 	double close = axis > 0 ? CLOSE_TOLERANCE : 0.0;
-	double head_on = fabs(dd);
 
 	if (t_far < s->tmin)
 		return 0;
 	if (t_far <= s->tmax - close) {
 		s->smax = far_side;
 		s->tmax = t_far;
-	} else if (axis > 0 && t_far <= s->tmax + close && head_on > along(s->smax, d)) {
+	} else if (axis > 0 && t_far <= s->tmax + close && head_on > ad[s->smax / 2]) {
 		s->smax = far_side;
 	}
 	if (t_near >= s->tmin + close) {
@@ -58,7 +52,7 @@ static int slab(struct slab_state *s, int axis, double lo, double hi, double p, 
 			return 0;
 		s->smin = near_side;
 		s->tmin = t_near;
-	} else if (axis > 0 && t_near >= s->tmin - close && head_on > along(s->smin, d)) {
+	} else if (axis > 0 && t_near >= s->tmin - close && head_on > ad[s->smin / 2]) {
 		s->smin = near_side;
 	}
 	return 1;
@@ -100,8 +94,9 @@ int nb_box_intersect(const struct nb_object *o, const struct nb_ray *r, double t
 	if (!frame(o, &lo, &hi))
 		nb_shape_local_ray(o, r, &p, &d);
 	struct slab_state s = {0.0, BOUND_HUGE, X0, X0};
-	if (!slab(&s, 0, lo.x, hi.x, p.x, d.x, d) || !slab(&s, 1, lo.y, hi.y, p.y, d.y, d) ||
-	    !slab(&s, 2, lo.z, hi.z, p.z, d.z, d))
+	const double ad[3] = { fabs(d.x), fabs(d.y), fabs(d.z) };
+	if (!slab(&s, 0, lo.x, hi.x, p.x, d.x, ad) || !slab(&s, 1, lo.y, hi.y, p.y, d.y, ad) ||
+	    !slab(&s, 2, lo.z, hi.z, p.z, d.z, ad))
 		return 0;
 	if (s.tmax < NB_DEPTH_TOLERANCE)
 		return 0;
