@@ -14,6 +14,7 @@
  * are visited nearest box first and boxes beyond the best hit so far are skipped.
  */
 #include <stdlib.h>
+#include <string.h>
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
@@ -32,6 +33,9 @@ struct entry {
 	/* The object's bbox and shadow_bbox as [camera, shadow][lo x y z, hi x y z], so a ray
 	 * picks its box and each axis's near face by index. */
 	double bounds[2][6];
+	/* Per box above: it is, bit for bit, the box of a leaf holding only this entry, so the
+	 * slab test that let the leaf be visited was this entry's own (see traverse). */
+	unsigned char is_leaf_box[2];
 	nb_vec3 centroid;
 	int no_shadow;
 };
@@ -91,12 +95,12 @@ static void add_entry(struct builder *b, const struct nb_object *o, int no_shado
 	struct entry *e = &b->e[b->n++];
 	e->obj = o;
 	const struct nb_bbox *boxes[2] = { &o->bbox, &o->shadow_bbox };
-	for (int k = 0; k < 2; k++) {
+	for (int k = 0; k < 2; k++)
 		put_box(e->bounds[k], 0, 1, *boxes[k]);
-	}
 	e->box = nb_bbox_union(o->bbox, o->shadow_bbox);
 	e->centroid = nb_v3_scale(nb_v3_add(e->box.lo, e->box.hi), 0.5);
 	e->no_shadow = no_shadow;
+	e->is_leaf_box[0] = e->is_leaf_box[1] = 0;
 }
 
 static void flatten(struct builder *b, const struct nb_object *o, int no_shadow)
@@ -241,6 +245,16 @@ static void pack(struct nb_bvh *bvh, const struct tree *t)
 		}
 	}
 	bvh->n_nodes = t->n_nodes;
+	for (int i = 0; i < t->n_nodes; i++) {
+		const struct build_node *b = &t->nodes[i];
+		if (b->count != 1)
+			continue;
+		double box[6];
+		put_box(box, 0, 1, b->box);
+		struct entry *e = &bvh->finite[b->index];
+		for (int k = 0; k < 2; k++)
+			e->is_leaf_box[k] = memcmp(box, e->bounds[k], sizeof box) == 0;
+	}
 	put_box(bvh->root, 0, 1, t->nodes[0].box);
 }
 
@@ -369,13 +383,14 @@ static void enter_children(const struct query *q, const struct node *nd, double 
 #endif
 }
 
-static int test_entry(struct query *q, const struct entry *e)
+/* `boxed`: the entry's box test is already known to pass. */
+static int test_entry(struct query *q, const struct entry *e, int boxed)
 {
 	if (q->shadow && e->no_shadow)
 		return 0;
 	/* Leaves hold several objects; their own boxes spare the costlier tests. Shadow rays
 	 * ignore bounded_by, as POV-Ray's do. */
-	if (enter(q, e->bounds[q->shadow]) == INFINITY)
+	if (!boxed && enter(q, e->bounds[q->shadow]) == INFINITY)
 		return 0;
 	struct nb_isect_stack *st = q->st;
 	int base = st->n;
@@ -412,9 +427,18 @@ static int traverse(const struct nb_bvh *bvh, struct query *q)
 			continue;
 		int id = stack[sp];
 		const struct node *nd = &bvh->nodes[id];
+		if (nd->count == 1) {
+			/* The leaf's box passed with the best hit at push time, and near <= best
+			 * now; enter() on the same box would pass again, as its far side is no
+			 * nearer than near. */
+			const struct entry *e = &bvh->finite[nd->index];
+			if (test_entry(q, e, e->is_leaf_box[q->shadow]) < 0)
+				return -1;
+			continue;
+		}
 		if (nd->count > 0) {
 			for (int i = nd->index; i < nd->index + nd->count; i++)
-				if (test_entry(q, &bvh->finite[i]) < 0)
+				if (test_entry(q, &bvh->finite[i], 0) < 0)
 					return -1;
 			continue;
 		}
@@ -467,7 +491,7 @@ int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double 
 	}
 	/* Unbounded objects first: a plane under the scene often bounds the search. */
 	for (int i = 0; i < bvh->n_infinite; i++)
-		if (test_entry(&q, &bvh->infinite[i]) < 0)
+		if (test_entry(&q, &bvh->infinite[i], 0) < 0)
 			return -1;
 	if (bvh->n_finite > 0 && traverse(bvh, &q) < 0)
 		return -1;
