@@ -13,6 +13,7 @@
  * shadows. Both floors are applied here; smaller depths still count inside CSG. Children
  * are visited nearest box first and boxes beyond the best hit so far are skipped.
  */
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #ifdef __SSE2__
@@ -30,10 +31,11 @@
 struct entry {
 	const struct nb_object *obj;
 	struct nb_bbox box;         /* the union of the two boxes below: what the tree is built from */
-	/* The object's bbox and shadow_bbox as [camera, shadow][lo x y z, hi x y z], so a ray
-	 * picks its box and each axis's near face by index. */
-	double bounds[2][6];
-	/* Per box above: it is, bit for bit, the box of a leaf holding only this entry, so the
+	/* The object's bbox and shadow_bbox interleaved as [lo x y z, hi x y z][camera, shadow],
+	 * the layout of a node's pair of boxes, so a ray picks its box and each axis's near
+	 * face by index. */
+	double bounds[12];
+	/* Per lane of bounds: that box is, bit for bit, the box of a leaf holding only this entry, so the
 	 * slab test that let the leaf be visited was this entry's own (see traverse). */
 	unsigned char is_leaf_box[2];
 	nb_vec3 centroid;
@@ -58,7 +60,7 @@ struct node {
 struct nb_bvh {
 	struct node *nodes;
 	int n_nodes;
-	double root[6]; /* the root's box as lo x y z, hi x y z */
+	double root[12]; /* the root's box in lane 0 of a node's layout */
 	struct entry *finite, *infinite;
 	int n_finite, n_infinite;
 };
@@ -71,8 +73,8 @@ struct builder {
 	int failed;
 };
 
-/* Stores b as lo x y z, hi x y z at dst[0], dst[stride], ... (stride 2 interleaves the
- * two children of a node, child selecting the lane). */
+/* Stores b as lo x y z, hi x y z at dst[child], dst[child + stride], ...: with stride 2,
+ * in lane `child` of a node's pair of boxes. */
 static void put_box(double *dst, int child, int stride, struct nb_bbox b)
 {
 	const double v[6] = { b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z };
@@ -96,7 +98,7 @@ static void add_entry(struct builder *b, const struct nb_object *o, int no_shado
 	e->obj = o;
 	const struct nb_bbox *boxes[2] = { &o->bbox, &o->shadow_bbox };
 	for (int k = 0; k < 2; k++)
-		put_box(e->bounds[k], 0, 1, *boxes[k]);
+		put_box(e->bounds, k, 2, *boxes[k]);
 	e->box = nb_bbox_union(o->bbox, o->shadow_bbox);
 	e->centroid = nb_v3_scale(nb_v3_add(e->box.lo, e->box.hi), 0.5);
 	e->no_shadow = no_shadow;
@@ -249,13 +251,16 @@ static void pack(struct nb_bvh *bvh, const struct tree *t)
 		const struct build_node *b = &t->nodes[i];
 		if (b->count != 1)
 			continue;
-		double box[6];
-		put_box(box, 0, 1, b->box);
+		double box[12];
+		put_box(box, 0, 2, b->box);
 		struct entry *e = &bvh->finite[b->index];
-		for (int k = 0; k < 2; k++)
-			e->is_leaf_box[k] = memcmp(box, e->bounds[k], sizeof box) == 0;
+		for (int k = 0; k < 2; k++) {
+			e->is_leaf_box[k] = 1;
+			for (int f = 0; f < 6; f++)
+				e->is_leaf_box[k] &= memcmp(&box[2 * f], &e->bounds[2 * f + k], sizeof box[0]) == 0;
+		}
 	}
-	put_box(bvh->root, 0, 1, t->nodes[0].box);
+	put_box(bvh->root, 0, 2, t->nodes[0].box);
 }
 
 struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n)
@@ -317,8 +322,8 @@ struct query {
 	const struct nb_ray *ray;
 	double o[3], inv_d[3]; /* inv_d: 1/d, with zero components replaced by +-1e300 */
 	/* Per axis k, where the face the ray enters (near) and leaves (far) by sits in a
-	 * lo-hi box: (0 or 3) + k; in a node's pair of boxes: twice that. */
-	int near[3], far[3];
+	 * node's pair of boxes: 2 * ((0 or 3) + k). */
+	ptrdiff_t near[3], far[3];
 	double best, min_depth;
 	int shadow, found;     /* shadow is 0 or 1: it indexes an entry's bounds */
 	struct nb_isect *hit;
@@ -340,7 +345,7 @@ static double safe_inverse(double d)
 static double max2(double a, double b) { return a > b ? a : b; }
 static double min2(double a, double b) { return a < b ? a : b; }
 
-/* Entry distance of the ray into the box b (lo x y z, hi x y z) within [0, q->best], or
+/* Entry distance of the ray into the box b (a lane of a node's layout) within [0, q->best], or
  * INFINITY when it misses: the slab test with each axis's near face chosen by the
  * direction's sign. */
 static double enter(const struct query *q, const double *b)
@@ -363,23 +368,19 @@ static void enter_children(const struct query *q, const struct node *nd, double 
 {
 	const double *b = nd->box;
 #ifdef __SSE2__
-	__m128d nx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->near[0]), q->o2[0]), q->inv_d2[0]);
-	__m128d fx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->far[0]), q->o2[0]), q->inv_d2[0]);
-	__m128d ny = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->near[1]), q->o2[1]), q->inv_d2[1]);
-	__m128d fy = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->far[1]), q->o2[1]), q->inv_d2[1]);
-	__m128d nz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->near[2]), q->o2[2]), q->inv_d2[2]);
-	__m128d fz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + 2 * q->far[2]), q->o2[2]), q->inv_d2[2]);
+	__m128d nx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + q->near[0]), q->o2[0]), q->inv_d2[0]);
+	__m128d fx = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + q->far[0]), q->o2[0]), q->inv_d2[0]);
+	__m128d ny = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + q->near[1]), q->o2[1]), q->inv_d2[1]);
+	__m128d fy = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + q->far[1]), q->o2[1]), q->inv_d2[1]);
+	__m128d nz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + q->near[2]), q->o2[2]), q->inv_d2[2]);
+	__m128d fz = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(b + q->far[2]), q->o2[2]), q->inv_d2[2]);
 	__m128d tmin = _mm_max_pd(_mm_max_pd(nx, ny), _mm_max_pd(nz, _mm_setzero_pd()));
 	__m128d tmax = _mm_min_pd(_mm_min_pd(fx, fy), _mm_min_pd(fz, _mm_set1_pd(q->best)));
 	__m128d in = _mm_cmple_pd(tmin, tmax);
 	_mm_storeu_pd(t, _mm_or_pd(_mm_and_pd(in, tmin), _mm_andnot_pd(in, _mm_set1_pd(INFINITY))));
 #else
-	for (int c = 0; c < 2; c++) {
-		double box[6];
-		for (int k = 0; k < 6; k++)
-			box[k] = b[2 * k + c];
-		t[c] = enter(q, box);
-	}
+	t[0] = enter(q, b);
+	t[1] = enter(q, b + 1);
 #endif
 }
 
@@ -390,7 +391,7 @@ static int test_entry(struct query *q, const struct entry *e, int boxed)
 		return 0;
 	/* Leaves hold several objects; their own boxes spare the costlier tests. Shadow rays
 	 * ignore bounded_by, as POV-Ray's do. */
-	if (!boxed && enter(q, e->bounds[q->shadow]) == INFINITY)
+	if (!boxed && enter(q, e->bounds + q->shadow) == INFINITY)
 		return 0;
 	struct nb_isect_stack *st = q->st;
 	int base = st->n;
@@ -482,8 +483,8 @@ int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double 
 		.st = st,
 	};
 	for (int k = 0; k < 3; k++) {
-		q.near[k] = (q.inv_d[k] < 0 ? 3 : 0) + k;
-		q.far[k] = (q.inv_d[k] < 0 ? 0 : 3) + k;
+		q.near[k] = 2 * ((q.inv_d[k] < 0 ? 3 : 0) + k);
+		q.far[k] = 2 * ((q.inv_d[k] < 0 ? 0 : 3) + k);
 #ifdef __SSE2__
 		q.o2[k] = _mm_set1_pd(q.o[k]);
 		q.inv_d2[k] = _mm_set1_pd(q.inv_d[k]);
