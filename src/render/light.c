@@ -49,8 +49,10 @@ static nb_vec3 light_axis(const struct nb_light *light)
 	return len > NB_EPSILON ? nb_v3_scale(d, 1.0 / len) : d;
 }
 
-int nb_light_ray_offset(const struct nb_light *light, nb_vec3 p, nb_vec3 offset, nb_vec3 *dir,
-			double *depth)
+/* nb_light_ray_offset's body, inlined into both entry points: per surface point and light,
+ * the call would cost as much as the arithmetic. */
+static inline int ray_to(const struct nb_light *light, nb_vec3 p, nb_vec3 offset, nb_vec3 *dir,
+			 double *depth)
 {
 	nb_vec3 centre = nb_v3_add(light->location, offset);
 	if (light->kind == NB_LIGHT_CYLINDER) {
@@ -81,6 +83,12 @@ int nb_light_ray_offset(const struct nb_light *light, nb_vec3 p, nb_vec3 offset,
 	return 1;
 }
 
+int nb_light_ray_offset(const struct nb_light *light, nb_vec3 p, nb_vec3 offset, nb_vec3 *dir,
+			double *depth)
+{
+	return ray_to(light, p, offset, dir, depth);
+}
+
 /* Unit direction from p towards the light and the length of the shadow ray; returns 0 when
  * there is no direction, and for a cylinder light when p lies outside its beam (behind the
  * light or farther than `falloff` from the axis), which gives a shadowless cylinder its
@@ -89,7 +97,8 @@ int nb_light_ray(const struct nb_light *light, nb_vec3 p, nb_vec3 *dir, double *
 {
 	if (light->kind == NB_LIGHT_CYLINDER && nb_light_beam(light, p) <= 0.0)
 		return 0;
-	return nb_light_ray_offset(light, p, nb_v3(0, 0, 0), dir, depth);
+	/* The zero offset is still added: it turns a -0 coordinate into +0, as before. */
+	return ray_to(light, p, nb_v3(0, 0, 0), dir, depth);
 }
 
 /* The cylinder light's cross-section at p (Attenuate_Light's CYLINDER_SOURCE case): 0
