@@ -53,13 +53,16 @@ static int world_sphere(const struct nb_object *o, nb_vec3 *c, double *r)
 	const struct nb_transform *t = o->trans;
 	if (!t)
 		return 1;
-	nb_vec3 col[3];
-	for (int k = 0; k < 3; k++)
-		col[k] = nb_v3(t->m[0][k], t->m[1][k], t->m[2][k]);
-	double s2 = nb_v3_dot(col[0], col[0]), tol = 1e-12 * s2;
-	if (!(s2 > 0) || fabs(nb_v3_dot(col[1], col[1]) - s2) > tol ||
-	    fabs(nb_v3_dot(col[2], col[2]) - s2) > tol || fabs(nb_v3_dot(col[0], col[1])) > tol ||
-	    fabs(nb_v3_dot(col[0], col[2])) > tol || fabs(nb_v3_dot(col[1], col[2])) > tol)
+	/* Tested per ray (objects keep no mode), so the columns' products are read straight
+	 * from the matrix, most likely failure first as before. */
+	const double (*m)[4] = t->m;
+	double s2 = m[0][0] * m[0][0] + m[1][0] * m[1][0] + m[2][0] * m[2][0], tol = 1e-12 * s2;
+	if (!(s2 > 0) ||
+	    fabs(m[0][1] * m[0][1] + m[1][1] * m[1][1] + m[2][1] * m[2][1] - s2) > tol ||
+	    fabs(m[0][2] * m[0][2] + m[1][2] * m[1][2] + m[2][2] * m[2][2] - s2) > tol ||
+	    fabs(m[0][0] * m[0][1] + m[1][0] * m[1][1] + m[2][0] * m[2][1]) > tol ||
+	    fabs(m[0][0] * m[0][2] + m[1][0] * m[1][2] + m[2][0] * m[2][2]) > tol ||
+	    fabs(m[0][1] * m[0][2] + m[1][1] * m[1][2] + m[2][1] * m[2][2]) > tol)
 		return 0;
 	*c = nb_transform_point(t, *c);
 	*r = fabs(*r) * sqrt(s2);
