@@ -412,60 +412,60 @@ static int test_entry(struct query *q, const struct entry *e, int boxed)
 	return 0;
 }
 
+/* Visits the nodes nearest box first. A node whose box was just found to pass goes on
+ * without the stack: popping it would test near > best, which cannot hold yet (its entry
+ * was at most best when computed). Only deferred boxes are tested again on popping. */
 static int traverse(const struct nb_bvh *bvh, struct query *q)
 {
 	int stack[STACK_SIZE], sp = 0;
 	double near[STACK_SIZE];
-	double t0 = enter(q, bvh->root);
-	if (t0 == INFINITY)
+	if (enter(q, bvh->root) == INFINITY)
 		return 0;
-	stack[sp] = 0;
-	near[sp++] = t0;
-	while (sp > 0) {
-		sp--;
-		/* q->best may have shrunk since this box was pushed. */
-		if (near[sp] > q->best)
-			continue;
-		int id = stack[sp];
+	int id = 0;
+	for (;;) {
 		const struct node *nd = &bvh->nodes[id];
 		if (nd->count == 1) {
-			/* The leaf's box passed with the best hit at push time, and near <= best
+			/* The leaf's box passed with the best hit at that time, and near <= best
 			 * now; enter() on the same box would pass again, as its far side is no
 			 * nearer than near. */
 			const struct entry *e = &bvh->finite[nd->index];
 			if (test_entry(q, e, e->is_leaf_box[q->shadow]) < 0)
 				return -1;
-			continue;
-		}
-		if (nd->count > 0) {
+		} else if (nd->count > 0) {
 			for (int i = nd->index; i < nd->index + nd->count; i++)
 				if (test_entry(q, &bvh->finite[i], 0) < 0)
 					return -1;
-			continue;
+		} else {
+			int a = id + 1, b = nd->index;
+			double tc[2];
+			enter_children(q, nd, tc);
+			double ta = tc[0], tb = tc[1];
+			if (ta > tb) {
+				int t = a;
+				a = b;
+				b = t;
+				double s = ta;
+				ta = tb;
+				tb = s;
+			}
+			/* ta <= tb, so when the nearer misses both do. */
+			if (ta != INFINITY) {
+				if (tb != INFINITY) {
+					stack[sp] = b;
+					near[sp++] = tb;
+				}
+				id = a;
+				continue;
+			}
 		}
-		int a = id + 1, b = nd->index;
-		double tc[2];
-		enter_children(q, nd, tc);
-		double ta = tc[0], tb = tc[1];
-		if (ta > tb) {
-			int t = a;
-			a = b;
-			b = t;
-			double s = ta;
-			ta = tb;
-			tb = s;
-		}
-		/* The farther child goes below the nearer, so the nearer pops first. */
-		if (tb != INFINITY) {
-			stack[sp] = b;
-			near[sp++] = tb;
-		}
-		if (ta != INFINITY) {
-			stack[sp] = a;
-			near[sp++] = ta;
-		}
+		/* q->best may have shrunk since these boxes were deferred. */
+		do {
+			if (sp == 0)
+				return 0;
+			sp--;
+		} while (near[sp] > q->best);
+		id = stack[sp];
 	}
-	return 0;
 }
 
 int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double tmax,
