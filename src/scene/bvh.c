@@ -471,17 +471,21 @@ static int traverse(const struct nb_bvh *bvh, struct query *q)
 int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double tmax,
 		     int shadow_ray, struct nb_isect *hit, struct nb_isect_stack *st)
 {
-	struct query q = {
-		.ray = ray,
-		.o = { ray->o.x, ray->o.y, ray->o.z },
-		.inv_d = { safe_inverse(ray->d.x), safe_inverse(ray->d.y), safe_inverse(ray->d.z) },
-		.best = tmax,
-		.min_depth = shadow_ray ? NB_SMALL_TOLERANCE : NB_MIN_ISECT_DEPTH,
-		.shadow = shadow_ray != 0,
-		.found = 0,
-		.hit = hit,
-		.st = st,
-	};
+	/* Field by field: an initialiser would first clear the whole struct, per ray. */
+	struct query q;
+	q.ray = ray;
+	q.o[0] = ray->o.x;
+	q.o[1] = ray->o.y;
+	q.o[2] = ray->o.z;
+	q.inv_d[0] = safe_inverse(ray->d.x);
+	q.inv_d[1] = safe_inverse(ray->d.y);
+	q.inv_d[2] = safe_inverse(ray->d.z);
+	q.best = tmax;
+	q.min_depth = shadow_ray ? NB_SMALL_TOLERANCE : NB_MIN_ISECT_DEPTH;
+	q.shadow = shadow_ray != 0;
+	q.found = 0;
+	q.hit = hit;
+	q.st = st;
 	for (int k = 0; k < 3; k++) {
 		q.near[k] = 2 * ((q.inv_d[k] < 0 ? 3 : 0) + k);
 		q.far[k] = 2 * ((q.inv_d[k] < 0 ? 0 : 3) + k);
