@@ -1,14 +1,16 @@
 /* test_bvh.c: the first hit through the BVH equals brute force over every top-level object,
  * for 10 000 random rays (camera-like, shadow rays with no_shadow objects, and rays leaving
  * surfaces, where the minimum depths matter) over a few hundred random objects: primitives,
- * transformed primitives, CSG, planes, and a top-level union that the BVH splits. */
+ * transformed primitives, CSG, planes, a top-level union that the BVH splits, and
+ * primitives bounded_by a smaller sphere, whose camera box is then smaller than their
+ * shadow box (shadow rays ignore bounded_by). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
-#include "scene/shape.h"
+#include "scene/shape_int.h"
 #include "tap.h"
 
 #define N_OBJECTS 300
@@ -124,6 +126,7 @@ static struct nb_object *csg_of(enum nb_shape_kind k, int n, nb_vec3 c, double s
 }
 
 static struct nb_object *objects[N_OBJECTS];
+static int n_bounded;
 
 static void build_scene(void)
 {
@@ -153,6 +156,16 @@ static void build_scene(void)
 			o = csg_of(pick < 0.05 ? NB_SHAPE_MERGE : NB_SHAPE_INTERSECTION, 2, c, size);
 		else
 			o = primitive(c, size);
+		if (rnd() < 0.1 && o->kind != NB_SHAPE_MERGE &&
+		    o->kind != NB_SHAPE_INTERSECTION) {
+			struct nb_object *b = new_obj(NB_SHAPE_SPHERE);
+			b->u.sphere.center = c;
+			b->u.sphere.radius = 0.6 * size;
+			kids[n_kids] = b;
+			o->bound = &kids[n_kids++];
+			o->n_bound = 1;
+			n_bounded++;
+		}
 		o->no_shadow = rnd() < 0.1;
 		objects[n++] = o;
 	}
@@ -182,7 +195,7 @@ static void brute_object(const struct nb_object *o, const struct nb_ray *r, doub
 	if (shadow && no_shadow)
 		return;
 	st.n = 0;
-	nb_object_intersect(o, r, tmax, &st);
+	nb_object_intersect_flip(o, r, tmax, shadow ? NB_FLIP_SHADOW : 0, &st);
 	for (int i = 0; i < st.n; i++) {
 		double t = st.v[i].t;
 		int deep = shadow ? t > 1e-3 : t >= 1e-4;
@@ -254,7 +267,7 @@ int main(void)
 	nb_bvh_free(empty);
 
 	struct nb_bvh *bvh = nb_bvh_build(objects, N_OBJECTS);
-	tap_ok(bvh != NULL, "BVH over %d objects", N_OBJECTS);
+	tap_ok(bvh != NULL, "BVH over %d objects, %d of them bounded_by", N_OBJECTS, n_bounded);
 
 	static int want_found[N_RAYS];
 	static struct nb_isect want[N_RAYS];
