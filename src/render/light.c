@@ -44,6 +44,8 @@ static int is_parallel(const struct nb_light *light)
 /* POV-Ray's Light->Direction: the unit axis from the light towards point_at. */
 static nb_vec3 light_axis(const struct nb_light *light)
 {
+	if (light->trig_ready)
+		return light->axis;
 	nb_vec3 d = nb_v3_sub(light->point_at, light->location);
 	double len = nb_v3_len(d);
 	return len > NB_EPSILON ? nb_v3_scale(d, 1.0 / len) : d;

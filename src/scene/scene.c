@@ -65,6 +65,10 @@ int nb_scene_prepare(struct nb_scene *scene, struct nb_error *err)
 		struct nb_light *l = scene->lights[i];
 		l->cos_radius = cos(l->radius * M_PI / 180.0);
 		l->cos_falloff = cos(l->falloff * M_PI / 180.0);
+		/* The arithmetic of light.c's light_axis, which uses this once trig_ready is set. */
+		nb_vec3 d = nb_v3_sub(l->point_at, l->location);
+		double len = nb_v3_len(d);
+		l->axis = len > 1.0e-10 /* NB_EPSILON */ ? nb_v3_scale(d, 1.0 / len) : d;
 		l->trig_ready = 1;
 	}
 	/* Media first: their checks report bad settings before any work on geometry, and

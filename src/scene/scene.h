@@ -235,9 +235,11 @@ struct nb_light {
 	int shadowless;
 	double fade_distance, fade_power;  /* 0 = no fade */
 	int media_interaction, media_attenuation; /* defaults on, off */
-	/* cos(radius) and cos(falloff) of a spotlight, filled by nb_scene_prepare (trig_ready
-	 * set); lights made without it are computed on the fly. */
+	/* cos(radius) and cos(falloff) of a spotlight, and the unit axis from location towards
+	 * point_at (left as is when shorter than NB_EPSILON), filled by nb_scene_prepare
+	 * (trig_ready set); lights made without it are computed on the fly. */
 	double cos_radius, cos_falloff;
+	nb_vec3 axis;
 	int trig_ready;
 
 	/* area_light <axis1>, <axis2>, size1, size2 */
