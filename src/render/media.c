@@ -107,9 +107,6 @@ static struct nb_media_scratch *scratch_of(struct nb_tracer *t)
 	for (int i = 0; i < t->scene->n_lights; i++) {
 		const struct nb_light *l = t->scene->lights[i];
 		struct light_cache *c = &s->lc[i];
-		nb_vec3 d = nb_v3_sub(l->point_at, l->location);
-		double len = nb_v3_len(d);
-		c->axis = len > NB_EPSILON ? nb_v3_scale(d, 1.0 / len) : d;
 		c->parallel = l->kind == NB_LIGHT_PARALLEL || l->parallel;
 		c->simple = (l->kind == NB_LIGHT_POINT || l->kind == NB_LIGHT_SPOT || c->parallel) &&
 			    l->kind != NB_LIGHT_CYLINDER && !l->area;
@@ -240,11 +237,11 @@ static double simple_light(const struct nb_light *l, const struct light_cache *c
 	if (c->parallel) {
 		/* Rays along the axis, ending at the plane through the light; a parallel spot's
 		 * cone never dims it (nb_light_ray_offset, nb_light_attenuation). */
-		nb_vec3 back = nb_v3_neg(c->axis);
+		nb_vec3 back = nb_v3_neg(l->axis);
 		*depth *= nb_v3_dot(back, *dir);
 		*dir = back;
 	} else if (l->kind == NB_LIGHT_SPOT) {
-		double cs = -nb_v3_dot(*dir, c->axis);
+		double cs = -nb_v3_dot(*dir, l->axis);
 		if (cs <= 0.0)
 			return 0.0;
 		att = l->tightness == 0.0 ? 1.0 : l->tightness == 1.0 ? cs : pow(cs, l->tightness);
@@ -412,7 +409,7 @@ static int roots(double qa, double qb, double qc, double *lo, double *hi, double
 static int spot_range(const struct nb_light *l, const struct light_cache *c, nb_vec3 o, nb_vec3 d,
 		      double *t1, double *t2)
 {
-	const nb_vec3 axis = c->axis, v = nb_v3_sub(o, l->location);
+	const nb_vec3 axis = l->axis, v = nb_v3_sub(o, l->location);
 	const double cf = l->cos_falloff;
 	const double k1 = nb_v3_dot(d, axis), k2 = nb_v3_dot(v, axis), len = nb_v3_len(v);
 	const int origin_inside = len > NB_EPSILON && k2 / len >= cf;
@@ -470,7 +467,7 @@ static int spot_range(const struct nb_light *l, const struct light_cache *c, nb_
 static int cylinder_range(const struct nb_light *l, const struct light_cache *c, nb_vec3 o,
 			  nb_vec3 d, double *t1, double *t2)
 {
-	const nb_vec3 axis = c->axis, v = nb_v3_sub(o, l->location);
+	const nb_vec3 axis = l->axis, v = nb_v3_sub(o, l->location);
 	const double k1 = nb_v3_dot(d, axis), k2 = nb_v3_dot(v, axis);
 	if (k1 <= 0.0 && k2 < 0.0)
 		return 0;

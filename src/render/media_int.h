@@ -40,10 +40,9 @@ struct thresholds {
 	double *v; /* samples_max entries */
 };
 
-/* What a media sample needs of a light, worked out once per tracer (the spotlight cosines
- * come with the light, from nb_scene_prepare, which nb_render requires). */
+/* What a media sample needs of a light, worked out once per tracer (the spotlight axis and
+ * cosines come with the light, from nb_scene_prepare, which nb_render requires). */
 struct light_cache {
-	nb_vec3 axis;           /* unit, location -> point_at */
 	int simple;             /* point, spot or parallel, not area: handled here */
 	int parallel;
 };
