@@ -214,6 +214,30 @@ static void test_image_map(void)
 	im.gamma = 1.0f;
 	nb_image_map_eval(&im, nb_v3(0.75, 0.25, 0), &c);
 	color_near(c, (struct nb_color){0.5, 0.5, 0.5, 0, 0.5}, 1e-7, "gamma 1: the file values");
+	{
+		/* Every value an image can hold (v16 / 65535, 8-bit files as v8 * 257): decoded
+		 * through the map, bit for bit what the curve gives, with gamma 1 and with the sRGB
+		 * table of 8-bit values (the fast paths of image_map.c's decode). */
+		float one[4] = {0, 0, 0, 1};
+		struct nb_image img1 = {.width = 1, .height = 1, .rgba = one};
+		struct nb_image_map m1 = {.image = &img1};
+		int ok1 = 1, ok2 = 1;
+		volatile double p1 = 1.0;
+		for (int k = 0; k <= 65535; k++) {
+			one[0] = (float)k / 65535.0f;
+			double x = one[0];
+			m1.gamma = 1.0f;
+			nb_image_map_eval(&m1, nb_v3(0.5, 0.5, 0), &c);
+			if (c.r != pow(x, p1))
+				ok1 = 0;
+			m1.gamma = 0.0f;
+			nb_image_map_eval(&m1, nb_v3(0.5, 0.5, 0), &c);
+			if (c.r != (x <= 0.04045 ? x / 12.92 : pow((x + 0.055) / 1.055, 2.4)))
+				ok2 = 0;
+		}
+		tap_ok(ok1, "gamma 1 decodes all 65536 image values as pow(v, 1)");
+		tap_ok(ok2, "the sRGB curve decodes all 65536 image values as the formula");
+	}
 	im.gamma = 0.0f;
 	nb_image_map_eval(&im, nb_v3(1.75, -0.25, 0), &c);
 	color_near(c, rgb(0, 1, 0), 0, "planar repeats");

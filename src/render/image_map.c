@@ -4,6 +4,8 @@
 #include "render/pigment.h"
 
 #include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
 
 /* POV-Ray adds this to image coordinates before wrapping them (its EPSILON). */
 #define IMAGE_EPSILON 1.0e-10
@@ -86,12 +88,48 @@ static int map_coords(const struct nb_image_map *im, nb_vec3 q, double w, double
 /* A file value as linear light: POV-Ray 3.7 decodes PNG images without gamma information
  * with the sRGB curve (measured: test.png's palette value 85/255 renders as 0.0908 with
  * assumed_gamma 1), and with `gamma g` as v^g. */
+static double srgb_decode(double x)
+{
+	return x <= 0.04045 ? x / 12.92 : pow((x + 0.055) / 1.055, 2.4);
+}
+
+/* The sRGB curve at the 256 values an 8-bit file gives (images hold v16 / 65535 and libspng
+ * widens 8-bit samples to v8 * 257): each key with its decoded value, the same pow, so a
+ * lookup that finds its key equal gives the same bits as the curve. */
+static struct {
+	float key[256];
+	double value[256];
+} srgb8;
+static pthread_once_t srgb8_once = PTHREAD_ONCE_INIT;
+static _Atomic int srgb8_ready;
+
+static void build_srgb8(void)
+{
+	for (int k = 0; k < 256; k++) {
+		srgb8.key[k] = (float)(k * 257) / 65535.0f;
+		srgb8.value[k] = srgb_decode(srgb8.key[k]);
+	}
+	atomic_store_explicit(&srgb8_ready, 1, memory_order_release);
+}
+
 static double decode(const struct nb_image_map *im, float v)
 {
 	double x = v;
+	/* pow(x, 1) is x for every value an image holds (v16 / 65535; test_texture checks all
+	 * 65536 against libm), and gamma 1 is what scenes before #version 3.7 get. */
+	if (im->gamma == 1.0f)
+		return x;
 	if (im->gamma > 0.0f)
 		return pow(x, (double)im->gamma);
-	return x <= 0.04045 ? x / 12.92 : pow((x + 0.055) / 1.055, 2.4);
+	float s = v * 255.0f;
+	if (s >= 0.0f && s <= 255.0f) {
+		if (!atomic_load_explicit(&srgb8_ready, memory_order_acquire))
+			pthread_once(&srgb8_once, build_srgb8);
+		int k = (int)(s + 0.5f);
+		if (srgb8.key[k] == v)
+			return srgb8.value[k];
+	}
+	return srgb_decode(x);
 }
 
 /* Pixel (ix, iy), row 0 at the top, decoded to linear, with alpha as transmit and the
