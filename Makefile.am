@@ -58,6 +58,7 @@ include bench/local.mk
 include src/volume/local.mk
 include tests/volume.mk
 include src/volume/density.mk
+include tests/scalar.mk
 include src/volume/material.mk
 include src/render/media.mk
 include src/sdl/media.mk
