@@ -36,11 +36,6 @@ static double rgb_distance(struct nb_rgb a, struct nb_rgb b)
 	return fabs(a.r - b.r) + fabs(a.g - b.g) + fabs(a.b - b.b);
 }
 
-static int is_parallel(const struct nb_light *light)
-{
-	return light->kind == NB_LIGHT_PARALLEL || light->parallel;
-}
-
 /* POV-Ray's Light->Direction: the unit axis from the light towards point_at. */
 static nb_vec3 light_axis(const struct nb_light *light)
 {
@@ -73,7 +68,7 @@ static inline int ray_to(const struct nb_light *light, nb_vec3 p, nb_vec3 offset
 			return 0; /* a surface point exactly at the light has no direction to it */
 		*dir = nb_v3_scale(to, 1.0 / *depth);
 	}
-	if (is_parallel(light)) {
+	if (nb_light_is_parallel(light)) {
 		/* Parallel rays end at the plane through the light perpendicular to them, so
 		 * objects behind that plane cast no shadow. An area light's samples each shine
 		 * from their own point towards point_at. */

@@ -68,8 +68,6 @@ void nb_media_scratch_free(struct nb_media_scratch *s)
 	for (int i = 0; i < s->n_thr; i++)
 		free(s->thr[i].v);
 	free(s->thr);
-	free(s->lc);
-	free(s->lcs);
 	free(s->lights);
 	free(s->a);
 	free(s->b);
@@ -91,25 +89,16 @@ static struct nb_media_scratch *scratch_of(struct nb_tracer *t)
 	if (s) {
 		s->cap_lights = n;
 		s->lights = calloc((size_t)n, sizeof *s->lights);
-		s->lcs = calloc((size_t)n, sizeof *s->lcs);
-		s->lc = calloc((size_t)n, sizeof *s->lc);
 		s->a = calloc((size_t)n, sizeof *s->a);
 		s->b = calloc((size_t)n, sizeof *s->b);
 		s->sa = calloc((size_t)n, sizeof *s->sa);
 		s->sb = calloc((size_t)n, sizeof *s->sb);
 		s->parts = calloc((size_t)(2 * n + 1), sizeof *s->parts);
 	}
-	if (!s || !s->lights || !s->lcs || !s->lc || !s->a || !s->b || !s->sa || !s->sb || !s->parts) {
+	if (!s || !s->lights || !s->a || !s->b || !s->sa || !s->sb || !s->parts) {
 		nb_media_scratch_free(s);
 		t->status = NB_ERR_NOMEM;
 		return NULL;
-	}
-	for (int i = 0; i < t->scene->n_lights; i++) {
-		const struct nb_light *l = t->scene->lights[i];
-		struct light_cache *c = &s->lc[i];
-		c->parallel = l->kind == NB_LIGHT_PARALLEL || l->parallel;
-		c->simple = (l->kind == NB_LIGHT_POINT || l->kind == NB_LIGHT_SPOT || c->parallel) &&
-			    l->kind != NB_LIGHT_CYLINDER && !l->area;
 	}
 	t->media = s;
 	return s;
@@ -223,10 +212,17 @@ static double phase_average(const struct segment *sg, double mu)
 	return k / sg->n_media;
 }
 
+/* Point, spot and parallel lights that are not area lights: simple_light handles them. */
+static int light_simple(const struct nb_light *l)
+{
+	return (l->kind == NB_LIGHT_POINT || l->kind == NB_LIGHT_SPOT || nb_light_is_parallel(l)) &&
+	       l->kind != NB_LIGHT_CYLINDER && !l->area;
+}
+
 /* nb_light_ray and nb_light_attenuation for plain point and spot lights, with the light's
- * cosines worked out once: the media hot path calls this for every sample and light. */
-static double simple_light(const struct nb_light *l, const struct light_cache *c, nb_vec3 p,
-			   nb_vec3 *dir, double *depth)
+ * axis and cosines from nb_scene_prepare: the media hot path calls this for every sample
+ * and light. */
+static double simple_light(const struct nb_light *l, nb_vec3 p, nb_vec3 *dir, double *depth)
 {
 	nb_vec3 to = nb_v3_sub(l->location, p);
 	*depth = nb_v3_len(to);
@@ -234,7 +230,7 @@ static double simple_light(const struct nb_light *l, const struct light_cache *c
 		return -1.0;
 	*dir = nb_v3_scale(to, 1.0 / *depth);
 	double att = 1.0;
-	if (c->parallel) {
+	if (nb_light_is_parallel(l)) {
 		/* Rays along the axis, ending at the plane through the light; a parallel spot's
 		 * cone never dims it (nb_light_ray_offset, nb_light_attenuation). */
 		nb_vec3 back = nb_v3_neg(l->axis);
@@ -259,13 +255,13 @@ static double simple_light(const struct nb_light *l, const struct light_cache *c
 
 /* Light l arriving at p: colour x attenuation x visibility (MEDIA.md 3), with the unit
  * direction towards the light. Returns 0 when nothing arrives. */
-static int light_at(struct segment *sg, const struct nb_light *l, const struct light_cache *c,
-		    nb_vec3 p, struct nb_rgb *lc, nb_vec3 *dir)
+static int light_at(struct segment *sg, const struct nb_light *l, nb_vec3 p, struct nb_rgb *lc,
+		    nb_vec3 *dir)
 {
 	struct nb_tracer *t = sg->t;
 	double depth, att;
-	if (c->simple) {
-		att = simple_light(l, c, p, dir, &depth);
+	if (light_simple(l)) {
+		att = simple_light(l, p, dir, &depth);
 		if (att < 0.0)
 			return 0;
 	} else {
@@ -318,7 +314,7 @@ void nb_media_sample(struct segment *sg, int n, const double *u, double *c, doub
 					continue;
 				struct nb_rgb lc;
 				nb_vec3 dir;
-				if (!light_at(sg, sg->s->lights[l], sg->s->lcs[l], p, &lc, &dir))
+				if (!light_at(sg, sg->s->lights[l], p, &lc, &dir))
 					continue;
 				double k = phase_average(sg, nb_v3_dot(dir, sg->d));
 				r += k * sr * lc.r;
@@ -406,8 +402,7 @@ static int roots(double qa, double qb, double qc, double *lo, double *hi, double
 /* The part of the ray inside a spotlight's cone of half-angle falloff (the forward nappe,
  * apex at the light), open ends at MAX_DISTANCE, as POV-Ray's ComputeSpotLightInterval
  * decides it (case by case, including its tangent and degenerate cases). */
-static int spot_range(const struct nb_light *l, const struct light_cache *c, nb_vec3 o, nb_vec3 d,
-		      double *t1, double *t2)
+static int spot_range(const struct nb_light *l, nb_vec3 o, nb_vec3 d, double *t1, double *t2)
 {
 	const nb_vec3 axis = l->axis, v = nb_v3_sub(o, l->location);
 	const double cf = l->cos_falloff;
@@ -464,8 +459,8 @@ static int spot_range(const struct nb_light *l, const struct light_cache *c, nb_
 /* The part of the ray inside a cylinder light's beam (radius falloff around the axis, in
  * front of the light), as POV-Ray's ComputeCylinderLightInterval decides it: a crossing
  * behind the light moves the start to 0 (not to the light's plane). */
-static int cylinder_range(const struct nb_light *l, const struct light_cache *c, nb_vec3 o,
-			  nb_vec3 d, double *t1, double *t2)
+static int cylinder_range(const struct nb_light *l, nb_vec3 o, nb_vec3 d, double *t1,
+			  double *t2)
 {
 	const nb_vec3 axis = l->axis, v = nb_v3_sub(o, l->location);
 	const double k1 = nb_v3_dot(d, axis), k2 = nb_v3_dot(v, axis);
@@ -512,17 +507,16 @@ static int lit_parts(struct segment *sg, double depth)
 		double t1 = 0.0, t2 = depth;
 		int insert;
 		if (l->kind == NB_LIGHT_SPOT)
-			insert = spot_range(l, &s->lc[i], sg->o, sg->d, &t1, &t2) && t1 < depth &&
+			insert = spot_range(l, sg->o, sg->d, &t1, &t2) && t1 < depth &&
 				 t2 > NB_SMALL_TOLERANCE;
 		else if (l->kind == NB_LIGHT_CYLINDER)
-			insert = cylinder_range(l, &s->lc[i], sg->o, sg->d, &t1, &t2) && t1 < depth &&
+			insert = cylinder_range(l, sg->o, sg->d, &t1, &t2) && t1 < depth &&
 				 t2 > NB_SMALL_TOLERANCE;
 		else
 			insert = 1; /* point, parallel and area lights light the whole segment */
 		if (!insert)
 			continue;
 		s->lights[n] = l;
-		s->lcs[n] = &s->lc[i];
 		s->a[n] = s->sa[n] = fmax(t1, 0.0);
 		s->b[n] = s->sb[n] = fmin(t2, depth);
 		n++;

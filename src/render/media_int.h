@@ -40,22 +40,13 @@ struct thresholds {
 	double *v; /* samples_max entries */
 };
 
-/* What a media sample needs of a light, worked out once per tracer (the spotlight axis and
- * cosines come with the light, from nb_scene_prepare, which nb_render requires). */
-struct light_cache {
-	int simple;             /* point, spot or parallel, not area: handled here */
-	int parallel;
-};
-
 struct nb_media_scratch {
 	struct batch level[2];
-	struct light_cache *lc; /* one per scene light */
 	/* the atmosphere when its densities are all constant: sigma_t everywhere */
 	int atmos_known, atmos_constant;
 	double atmos_sigma_t[3];
 	int cap_lights;
 	const struct nb_light **lights; /* lights with a lit range in the current eye segment */
-	const struct light_cache **lcs; /* and their caches */
 	double *a, *b;                  /* their ranges */
 	double *sa, *sb;                /* the same, sorted */
 	struct part *parts;             /* 2 * cap_lights + 1 */

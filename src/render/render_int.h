@@ -136,6 +136,12 @@ struct nb_interior_ref nb_interior_of(const struct nb_object *obj);
 
 /* ---- light.c ---- */
 
+/* Parallel lights and lights with the `parallel` keyword send rays along their axis. */
+static inline int nb_light_is_parallel(const struct nb_light *l)
+{
+	return l->kind == NB_LIGHT_PARALLEL || l->parallel;
+}
+
 /* 0 below lo, 1 from hi up, the smooth cubic 3u^2 - 2u^3 between (POV-Ray's cubic_spline,
  * shaping spotlight cones and cylinder beams for surfaces and media alike). */
 static inline double nb_light_smooth(double lo, double hi, double v)
