@@ -1,7 +1,7 @@
 /* scene_text.h: helpers for the tests that parse scene text (test_parse, test_parse_texture,
- * test_parse_media, test_fog): load a scene from a string while collecting its messages, and
- * check that it parses, or fails where and how it should. Header-only, static: each test
- * program includes it once. */
+ * test_parse_media, test_fog, test_palette): load a scene from a string while collecting its messages, and
+ * check that it parses, or fails where and how it should. Header-only, static inline: each
+ * test program includes it once and uses what it needs. */
 #ifndef NB_TESTS_SCENE_TEXT_H
 #define NB_TESTS_SCENE_TEXT_H
 
@@ -14,7 +14,7 @@
 /* The warnings and debug output of the last load, one per line. */
 static char messages[8192];
 
-static void collect(void *user, enum nb_message_kind kind, const char *text)
+static inline void collect(void *user, enum nb_message_kind kind, const char *text)
 {
 	(void)user;
 	(void)kind;
@@ -23,7 +23,7 @@ static void collect(void *user, enum nb_message_kind kind, const char *text)
 }
 
 /* Parses `text` as test.pov; NULL (err filled) when it fails. */
-static struct nb_scene *load(const char *text, struct nb_error *err)
+static inline struct nb_scene *load(const char *text, struct nb_error *err)
 {
 	struct nb_parse_options o;
 	struct nb_scene *s = NULL;
@@ -37,7 +37,7 @@ static struct nb_scene *load(const char *text, struct nb_error *err)
 }
 
 /* Loads a scene that must parse; reports the error otherwise. */
-static struct nb_scene *ok_scene(const char *text, const char *what)
+static inline struct nb_scene *ok_scene(const char *text, const char *what)
 {
 	struct nb_error err;
 	struct nb_scene *s = load(text, &err);
@@ -48,7 +48,7 @@ static struct nb_scene *ok_scene(const char *text, const char *what)
 
 /* A scene that must fail with `status` at line:column (column 0: any), with `msg` in the
  * message. */
-static void fails(const char *text, int status, int line, int column, const char *msg)
+static inline void fails(const char *text, int status, int line, int column, const char *msg)
 {
 	struct nb_error err;
 	struct nb_scene *s = load(text, &err);

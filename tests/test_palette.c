@@ -14,19 +14,30 @@
 
 #include "nimbus/image.h"
 #include "scene/scene.h"
+#include "scene_text.h"
 #include "tap.h"
 
 #define PALETTE NB_SRCDIR "/tests/pov/palette.png"
 
-static struct nb_scene *load(const char *text, struct nb_error *err)
+/* Writes a 2x2 grey truecolour PNG to a new file named from the template `path` (which
+ * it fills in); 0 when it cannot. */
+static int truecolour_png(char *path, struct nb_error *err)
 {
-	struct nb_parse_options o;
-	struct nb_scene *s = NULL;
-	nb_parse_options_init(&o);
-	nb_error_clear(err);
-	if (nb_scene_load_string(text, "test.pov", &o, &s, err) != NB_OK)
-		return NULL;
-	return s;
+	struct nb_image *rgb = nb_image_new(2, 2, 0);
+	struct nb_encoding enc = nb_encoding_default();
+	int fd = mkstemp(path), ok = 0;
+	if (fd >= 0) {
+		close(fd);
+		if (rgb) {
+			for (int i = 0; i < 16; i++)
+				rgb->rgba[i] = 0.5f;
+			ok = nb_image_write_png(rgb, path, 8, 0, &enc, err) == NB_OK;
+		}
+		if (!ok)
+			unlink(path);
+	}
+	nb_image_free(rgb);
+	return ok;
 }
 
 static int entry_of(int x, int y)
@@ -71,22 +82,14 @@ static void test_read(void)
 	nb_image_free(img);
 
 	/* A truecolour image has none of it. */
-	struct nb_image *rgb = nb_image_new(2, 2, 0);
 	char path[] = "/tmp/nb_palette_rgbXXXXXX";
-	int fd = mkstemp(path);
-	struct nb_encoding enc = nb_encoding_default();
-	if (rgb && fd >= 0) {
-		close(fd);
-		for (int i = 0; i < 16; i++)
-			rgb->rgba[i] = 0.5f;
-		tap_ok(nb_image_write_png(rgb, path, 8, 0, &enc, &err) == NB_OK &&
-			       nb_image_read_png(path, &img, &err) == NB_OK && !img->index &&
-			       !img->palette && img->n_palette == 0,
+	if (tap_ok(truecolour_png(path, &err), "a truecolour PNG written")) {
+		tap_ok(nb_image_read_png(path, &img, &err) == NB_OK && !img->index && !img->palette &&
+			       img->n_palette == 0,
 		       "a truecolour PNG has no palette");
 		nb_image_free(img);
 		unlink(path);
 	}
-	nb_image_free(rgb);
 }
 
 /* The image_map of the first object of a scene made of `mods` inside image_map { }. */
@@ -154,13 +157,8 @@ static void test_parse(void)
 	nb_scene_free(s);
 
 	/* truecolour: only `all` */
-	struct nb_image *rgb = nb_image_new(2, 2, 0);
 	char path[] = "/tmp/nb_palette_rgbXXXXXX";
-	int fd = mkstemp(path);
-	struct nb_encoding enc = nb_encoding_default();
-	if (rgb && fd >= 0) {
-		close(fd);
-		nb_image_write_png(rgb, path, 8, 0, &enc, &err);
+	if (truecolour_png(path, &err)) {
 		s = with_mods(path, "filter 1, 0.5", &err);
 		tap_ok(!s && err.status == NB_ERR_PARSE &&
 			       strstr(err.message, "Keyword 'filter' cannot be used with non color-mapped image."),
@@ -172,7 +170,6 @@ static void test_parse(void)
 		nb_scene_free(s);
 		unlink(path);
 	}
-	nb_image_free(rgb);
 }
 
 int main(void)
