@@ -490,21 +490,22 @@ static inline void dcorner(const struct dnoise_coef *c, nb_v2d *r01, double *r2,
 	*r2 += w * (((c->half2 + c->x2 * x) + c->y2 * y) + c->z2 * z);
 }
 
-/* The eight corner offsets (see coff) of one point, in DNoise's corner order. */
+/* The eight corner offsets (see coff) of one point, in DNoise's corner order: value_sum's
+ * corners walked round each face of the cell (00, 10, 11, 01 at z, then 01, 11, 10, 00 at
+ * z + 1). */
 static inline void dnoise_corners(const struct tables *t, unsigned ix, unsigned iy, unsigned iz,
 				  unsigned *off)
 {
-	const unsigned short *h = t->hash, *c = t->coff;
-	unsigned h00 = h[h[ix] ^ iy], h10 = h[h[ix + 1] ^ iy];
-	unsigned h01 = h[h[ix] ^ (iy + 1)], h11 = h[h[ix + 1] ^ (iy + 1)];
-	off[0] = c[h00 ^ iz];
-	off[1] = c[h10 ^ iz];
-	off[2] = c[h11 ^ iz];
-	off[3] = c[h01 ^ iz];
-	off[4] = c[h01 ^ (iz + 1)];
-	off[5] = c[h11 ^ (iz + 1)];
-	off[6] = c[h10 ^ (iz + 1)];
-	off[7] = c[h00 ^ (iz + 1)];
+	unsigned v[8];
+	value_corners(t, ix, iy, iz, v);
+	off[0] = v[0];
+	off[1] = v[1];
+	off[2] = v[3];
+	off[3] = v[2];
+	off[4] = v[6];
+	off[5] = v[7];
+	off[6] = v[5];
+	off[7] = v[4];
 }
 
 /* DNoise at (px, py, pz) into r[0..2]; inlined into the octave loop of turbulence. */
