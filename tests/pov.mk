@@ -3,7 +3,7 @@
 # Every scene in tests/pov/ is compared (test_povray.sh lists the folder), so the whole folder
 # is distributed rather than a list that would fall behind.
 TESTS += tests/test_povray.sh
-EXTRA_DIST += tests/test_povray.sh tests/pov \
+EXTRA_DIST += tests/test_povray.sh tests/pov_lib.sh tests/pov \
 	tests/fuzz/README tests/fuzz/run.sh tests/fuzz/fuzz_parser.c
 # The showcase scenes are compared with POV-Ray by the same test.
 EXTRA_DIST += scenes/README scenes/default.pov scenes/pawns.pov scenes/desk_lamp.pov \

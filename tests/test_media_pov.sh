@@ -19,6 +19,7 @@
 # NB_MEDIA_POV_SCENES (names without .pov, to run only those).
 
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/pov_lib.sh"
 : "${top_srcdir:=$(dirname "$here")}"
 : "${top_builddir:=$(pwd)}"
 : "${POVRAY:=$(command -v povray 2>/dev/null)}"
@@ -62,14 +63,6 @@ mkdir -p "$cache" || { echo "Bail out! cannot create $cache"; exit 1; }
 pov_version=$("$POVRAY" --version 2>&1 | grep -m 1 '^POV-Ray')
 pov_args="+W$W +H$H +FN8 +WT1 -GA"
 
-checksum() {
-	if command -v sha256sum >/dev/null 2>&1; then
-		sha256sum < "$1" | cut -d' ' -f1
-	else
-		cksum < "$1" | tr ' ' '-'
-	fi
-}
-
 # cache_key SCENE: see the top. The files a scene names are the "..." strings of the scene
 # that exist beside it or in POV-Ray's include folder (includes, df3 files, images).
 cache_key() {
@@ -89,18 +82,6 @@ cache_key() {
 	} > "$k_tmp"
 	checksum "$k_tmp"
 	rm -f "$k_tmp"
-}
-
-run_timeout() {
-	if command -v timeout >/dev/null 2>&1; then
-		timeout "$NB_POV_TIMEOUT" "$@"
-	else
-		"$@"
-	fi
-}
-
-comment_file() {
-	[ -s "$1" ] && head -n 20 "$1" | sed 's/^/#   /'
 }
 
 i=0
@@ -142,8 +123,7 @@ for s in $scenes; do
 		continue
 	fi
 	echo "# $name: PSNR $psnr dB (nimbus $took s$from)"
-	if awk -v p="$psnr" -v t="$NB_POV_MIN_PSNR" \
-		'BEGIN { if (p == "inf" || p == "+inf" || p + 0 >= t + 0) exit 0; exit 1 }'; then
+	if psnr_at_least "$psnr" "$NB_POV_MIN_PSNR"; then
 		echo "ok $i - $name: PSNR $psnr dB >= $NB_POV_MIN_PSNR"
 	else
 		echo "not ok $i - $name: PSNR $psnr dB < $NB_POV_MIN_PSNR"

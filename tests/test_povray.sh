@@ -30,6 +30,7 @@
 #   NB_POV_CACHE (see above).
 
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/pov_lib.sh"
 : "${top_srcdir:=$(dirname "$here")}"
 : "${top_builddir:=$(pwd)}"
 : "${POVRAY:=$(command -v povray 2>/dev/null)}"
@@ -61,20 +62,6 @@ label() {
 	*/scenes/*) echo "scenes/$(basename "$1" .pov)" ;;
 	*) basename "$1" .pov ;;
 	esac
-}
-
-# Prints a file as TAP comments (at most 20 lines), so a failure's cause shows in the log.
-comment_file() {
-	[ -s "$1" ] && head -n 20 "$1" | sed 's/^/#   /'
-}
-
-# checksum FILE: prints the file's checksum (sha256sum, or POSIX cksum where that is missing).
-checksum() {
-	if command -v sha256sum >/dev/null 2>&1; then
-		sha256sum < "$1" | cut -d' ' -f1
-	else
-		cksum < "$1" | tr ' ' '-'
-	fi
 }
 
 # deps FILE DIR: prints, one per line, the files FILE names in double-quoted strings that
@@ -144,14 +131,6 @@ fi
 	echo "|---|---:|---|"
 } > "$tmp_table"
 
-run_timeout() {
-	if command -v timeout >/dev/null 2>&1; then
-		timeout "$NB_POV_TIMEOUT" "$@"
-	else
-		"$@"
-	fi
-}
-
 i=0
 failed=0
 for s in $scenes; do
@@ -203,9 +182,7 @@ for s in $scenes; do
 		continue
 	fi
 	echo "# $name: PSNR $psnr dB${opts:+ (options: $opts)}$cached"
-	# awk reads "inf" (identical images) as a number larger than any threshold.
-	if awk -v p="$psnr" -v t="$min" \
-		'BEGIN { if (p == "inf" || p == "+inf" || p + 0 >= t + 0) exit 0; exit 1 }'; then
+	if psnr_at_least "$psnr" "$min"; then
 		echo "ok $i - $name: PSNR $psnr dB >= $min"
 		echo "| $name | $psnr | pass (>= $min) |" >> "$tmp_table"
 	else
