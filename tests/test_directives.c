@@ -257,6 +257,21 @@ static void test_options(void)
 	log_is("W S #declare C = clock; C #declare R = image_width / image_height; R "
 	       "#declare N = input_file_name; N", "W=5 S=\"hi\" C=0.25 R=1.33333 N=\"d.pov\"",
 	       "--declare, clock, image size and input_file_name");
+	/* Vectors, and which declarations the scene named (nimbus study's check). */
+	static const char *const vec[] = {"V=<1, 2.5,3>", "U=1", "T=2", "Q=<1,2>"};
+	unsigned char used[4] = {9, 9, 9, 9};
+	opts.declares = vec;
+	opts.n_declares = 4;
+	opts.declares_used = used;
+	log_is("V #ifdef (T) #end Q", "V=<1,2.5,3> Q=<1,2>", "a vector --declare");
+	tap_ok(used[0] == 1 && used[1] == 0 && used[2] == 1 && used[3] == 1,
+	       "declares_used: read, tested with #ifdef, never named");
+	opts.declares_used = NULL;
+	static const char *const bad_vec[] = {"V=<1,2"};
+	opts.declares = bad_vec;
+	opts.n_declares = 1;
+	tap_ok(run("x") == NB_ERR_INVALID && strstr(E.message, "vector"),
+	       "an unclosed vector --declare is NB_ERR_INVALID");
 	static const char *const bad[] = {"3x=1"};
 	opts.declares = bad;
 	opts.n_declares = 1;

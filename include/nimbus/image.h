@@ -83,6 +83,12 @@ NB_API struct nb_encoding nb_encoding_default(void);
  * precision, as POV-Ray does, so 16-bit codes match its files exactly. */
 NB_API double nb_encoding_apply(const struct nb_encoding *enc, double v);
 
+/* The samples nb_image_write_png would store, without writing a file: width*height pixels
+ * row by row from the top, 3 channels (4 with_alpha), 8-bit bytes or 16-bit values in host
+ * order for bits 16. */
+NB_API void nb_image_encode(const struct nb_image *img, int bits, int with_alpha,
+			    const struct nb_encoding *enc, void *out);
+
 /* Writes `img` as PNG with 8 or 16 bits per channel, RGB or (with_alpha) RGBA, encoded with
  * `enc`, with gAMA/sRGB chunks as POV-Ray writes them. Integer rounding is to nearest.
  * With alpha the file holds rgb/alpha (alpha 0 taken as 1e-6) and alpha itself unencoded,

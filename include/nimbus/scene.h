@@ -46,8 +46,13 @@ typedef void (*nb_message_fn)(void *user, enum nb_message_kind kind, const char 
 struct nb_parse_options {
 	const char *const *include_dirs; /* searched after the scene's folder, in order */
 	int n_include_dirs;
-	const char *const *declares; /* "NAME=VALUE" strings, VALUE a float or a "string" */
+	/* POV-Ray's Declare=: "NAME=VALUE" strings, VALUE a float, a "string", or (nimbus
+	 * only) a vector "<x, y, z>" of 2 to 5 numbers. */
+	const char *const *declares;
 	int n_declares;
+	/* NULL, or n_declares flags the parse sets: 1 for each declared identifier the scene
+	 * named afterwards (read it, tested it with #ifdef, ...), 0 for one it never did. */
+	unsigned char *declares_used;
 	double clock;     /* value of `clock` (default 0) */
 	/* Animation values POV-Ray predeclares (clock_delta, clock_on, frame_number,
 	 * initial_frame, final_frame, initial_clock, final_clock). For a still image POV-Ray

@@ -16,6 +16,7 @@
 #include "cli/heatmap.h"
 #include "cli/options.h"
 #include "cli/render.h"
+#include "cli/study.h"
 
 /* `nimbus compare ...` (compare.h); --help anywhere prints the usage. */
 static int compare(int argc, char **argv)
@@ -36,6 +37,25 @@ static int compare(int argc, char **argv)
 	return r;
 }
 
+/* `nimbus study ...` (study.h). */
+static int study(int argc, char **argv)
+{
+	for (int i = 0; i < argc; i++) {
+		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+			nb_cli_usage(stdout);
+			return 0;
+		}
+	}
+	struct nb_cli_study s;
+	char msg[1024];
+	int r = nb_cli_study_parse(&s, argc, argv, msg, sizeof msg) != 0
+			? nb_cli_usage_error("%s", msg)
+			: nb_cli_study_run(&s);
+	nb_cli_study_release(&s);
+	nb_heat_release_fonts();
+	return r;
+}
+
 int main(int argc, char **argv)
 {
 	struct nb_cli_options o;
@@ -43,6 +63,8 @@ int main(int argc, char **argv)
 	int r;
 	if (argc > 1 && !strcmp(argv[1], "compare"))
 		return compare(argc - 2, argv + 2);
+	if (argc > 1 && !strcmp(argv[1], "study"))
+		return study(argc - 2, argv + 2);
 	if (nb_cli_options_parse(&o, argc, argv, msg, sizeof msg) != 0) {
 		r = nb_cli_usage_error("%s", msg);
 		nb_cli_options_release(&o);

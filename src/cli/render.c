@@ -258,8 +258,7 @@ static void print_summary(struct nb_cli_streams *out, const struct nb_render_sta
 
 /* Checks everything that can be checked without parsing: size, threads, scene file,
  * output name and folder. */
-int nb_cli_check_render(const struct nb_cli_options *o, struct nb_render_options *ro, char *out,
-			size_t n, int *exr, int *bits)
+int nb_cli_render_options(const struct nb_cli_options *o, struct nb_render_options *ro)
 {
 	struct nb_error err;
 	nb_render_options_init(ro);
@@ -280,7 +279,15 @@ int nb_cli_check_render(const struct nb_cli_options *o, struct nb_render_options
 			err.message[0] ? err.message : "bad render options");
 		return NB_CLI_EXIT_USAGE;
 	}
-	int r = resolve_output(o, out, n, exr, bits);
+	return 0;
+}
+
+int nb_cli_check_render(const struct nb_cli_options *o, struct nb_render_options *ro, char *out,
+			size_t n, int *exr, int *bits)
+{
+	int r = nb_cli_render_options(o, ro);
+	if (r == 0)
+		r = resolve_output(o, out, n, exr, bits);
 	if (r == 0)
 		r = nb_cli_check_scene(o->scene);
 	if (r == 0)
@@ -372,7 +379,8 @@ void nb_cli_parse_setup(const struct nb_cli_options *o, const struct nb_cli_fram
 	po->message_user = st;
 }
 
-int nb_cli_render_image(const char *scene_path, const struct nb_parse_options *po,
+int nb_cli_render_image(const char *scene_path, const char *scene_text,
+			const struct nb_parse_options *po,
 			const struct nb_render_options *ro, double file_gamma,
 			struct nb_image **img, struct nb_encoding *enc,
 			struct nb_render_stats *stats, struct nb_error *err)
@@ -381,7 +389,8 @@ int nb_cli_render_image(const char *scene_path, const struct nb_parse_options *p
 	*img = NULL;
 	memset(stats, 0, sizeof *stats);
 	nb_error_clear(err);
-	int status = nb_scene_load(scene_path, po, &scene, err);
+	int status = scene_text ? nb_scene_load_string(scene_text, scene_path, po, &scene, err)
+				: nb_scene_load(scene_path, po, &scene, err);
 	if (status != NB_OK)
 		return status;
 	status = nb_render(scene, ro, img, stats, err);
@@ -412,7 +421,7 @@ int nb_cli_render_frame(const struct nb_cli_options *o, struct nb_render_options
 	struct nb_encoding enc;
 	struct nb_render_stats stats;
 	int status =
-		nb_cli_render_image(o->scene, &po, ro, o->file_gamma, &img, &enc, &stats, &err);
+		nb_cli_render_image(o->scene, NULL, &po, ro, o->file_gamma, &img, &enc, &stats, &err);
 	nb_cli_progress_finish(&bar);
 	ro->progress = NULL;
 	if (status == NB_OK)

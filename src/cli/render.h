@@ -44,6 +44,10 @@ void nb_cli_print_error(struct nb_cli_streams *st, const struct nb_error *err);
 /* An nb_message_fn for nb_parse_options.message with `user` a struct nb_cli_streams. */
 void nb_cli_on_message(void *user, enum nb_message_kind kind, const char *text);
 
+/* Fills `ro` from the options and checks it; returns 0 or NB_CLI_EXIT_USAGE after printing
+ * why. */
+int nb_cli_render_options(const struct nb_cli_options *o, struct nb_render_options *ro);
+
 /* Fills `ro` from the options and checks it, the scene file, the output's name, format and
  * folder; `out` receives the output path, *exr and *bits its format. Returns 0 or
  * NB_CLI_EXIT_USAGE after printing why. */
@@ -79,10 +83,12 @@ void nb_cli_parse_setup(const struct nb_cli_options *o, const struct nb_cli_fram
 			const char *out_dir, struct nb_cli_streams *st,
 			struct nb_parse_options *po);
 
-/* Loads and renders one scene: *img (free with nb_image_free; NULL on failure), *enc the
+/* Loads and renders one scene, the file `scene_path` or, when scene_text is not NULL, that
+ * text under the name scene_path: *img (free with nb_image_free; NULL on failure), *enc the
  * file encoding the scene asks for with File_Gamma applied, *stats. Prints nothing; returns
  * an NB_ status with `err` filled. Safe to call from several threads at once. */
-int nb_cli_render_image(const char *scene_path, const struct nb_parse_options *po,
+int nb_cli_render_image(const char *scene_path, const char *scene_text,
+			const struct nb_parse_options *po,
 			const struct nb_render_options *ro, double file_gamma,
 			struct nb_image **img, struct nb_encoding *enc,
 			struct nb_render_stats *stats, struct nb_error *err);

@@ -69,6 +69,12 @@ static void encode_pixels(const struct nb_image *img, int bits, int with_alpha,
 	}
 }
 
+void nb_image_encode(const struct nb_image *img, int bits, int with_alpha,
+		     const struct nb_encoding *enc, void *out)
+{
+	encode_pixels(img, bits == 16 ? 16 : 8, with_alpha, enc, out);
+}
+
 /* The colour-space chunks POV-Ray writes for this encoding. */
 static int set_gamma_chunks(spng_ctx *ctx, const struct nb_encoding *enc)
 {

@@ -95,6 +95,7 @@ struct nb_lang {
 	struct nb_strtab strs;
 	struct nb_symtab syms;
 	struct nb_parse_options opts;
+	struct nb_symbol **declared; /* the symbols of opts.declares, in order (NULL: failed) */
 	const char *scene_dir;  /* folder of the scene file */
 
 	struct nb_source **sources; /* every text read, kept to the end of the parse */

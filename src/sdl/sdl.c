@@ -178,7 +178,33 @@ static int valid_name(const char *s, size_t n)
 }
 
 /* One "NAME=VALUE" from opts->declares: a float, or a "quoted string". */
-static int declare_option(struct nb_parser *p, const char *decl)
+/* A vector option, "<x, y, z>" with 2 to 5 numbers (a nimbus extension: POV-Ray's
+ * Declare= takes numbers and strings only). Returns the count, or 0 if it is not one. */
+static int parse_vector_option(const char *val, double *v)
+{
+	const char *q = val + 1;
+	int n = 0;
+	for (;;) {
+		char *end;
+		while (*q == ' ')
+			q++;
+		double x = strtod(q, &end);
+		if (end == q || n == 5)
+			return 0;
+		v[n++] = x;
+		q = end;
+		while (*q == ' ')
+			q++;
+		if (*q == '>')
+			return q[1] == '\0' && n >= 2 ? n : 0;
+		if (*q++ != ',')
+			return 0;
+	}
+}
+
+/* One Declare=NAME=VALUE option; the symbol is recorded so the caller can learn whether the
+ * scene ever named it (nb_parse_options.declares_used). */
+static int declare_option(struct nb_parser *p, const char *decl, struct nb_symbol **sym)
 {
 	const char *eq = decl ? strchr(decl, '=') : NULL;
 	if (!eq || !valid_name(decl, (size_t)(eq - decl))) {
@@ -192,17 +218,35 @@ static int declare_option(struct nb_parser *p, const char *decl)
 	snprintf(name, sizeof name, "%.*s", (int)(eq - decl), decl);
 	const char *val = eq + 1;
 	size_t n = strlen(val);
-	if (n >= 2 && val[0] == '"' && val[n - 1] == '"')
-		return declare_string(p, name, val + 1, n - 2);
-	char *end;
-	double v = strtod(val, &end);
-	if (end == val || *end != '\0') {
-		p->err->status = NB_ERR_INVALID;
-		snprintf(p->err->message, sizeof p->err->message,
-			 "Invalid declaration '%s': the value must be a number or a \"string\"", decl);
-		return NB_ERR_INVALID;
+	int s;
+	double v[5];
+	int dim = val[0] == '<' ? parse_vector_option(val, v) : 0;
+	if (n >= 2 && val[0] == '"' && val[n - 1] == '"') {
+		s = declare_string(p, name, val + 1, n - 2);
+	} else if (dim > 0) {
+		struct nb_symbol *vs = declare_global(p, name);
+		if (!vs)
+			return nomem(p);
+		vs->value = (struct nb_value){.kind = NB_VAL_VECTOR, .dim = dim};
+		memcpy(vs->value.v, v, sizeof v);
+		s = NB_OK;
+	} else {
+		char *end;
+		double x = strtod(val, &end);
+		if (end == val || *end != '\0') {
+			p->err->status = NB_ERR_INVALID;
+			snprintf(p->err->message, sizeof p->err->message,
+				 "Invalid declaration '%s': the value must be a number, a \"string\" "
+				 "or a vector <x, y, z>", decl);
+			return NB_ERR_INVALID;
+		}
+		s = declare_float(p, name, x);
 	}
-	return declare_float(p, name, v);
+	struct nb_lang *c = nb_lang_of(p);
+	const char *iname = s ? NULL : nb_strtab_intern(&c->strs, name, strlen(name));
+	if (iname)
+		*sym = nb_symtab_find(&c->syms, iname);
+	return s;
 }
 
 /* What POV-Ray 3.7 declares before the scene starts (the animation values from the
@@ -225,8 +269,16 @@ static int predeclare(struct nb_parser *p, const char *name)
 		s = declare_string(p, "input_file_name", name, strlen(name));
 	if (!s)
 		s = declare_float(p, "nimbus_version", NB_VERSION_MAJOR + NB_VERSION_MINOR / 10.0);
-	for (int i = 0; i < o->n_declares && !s; i++)
-		s = declare_option(p, o->declares[i]);
+	struct nb_lang *c = nb_lang_of(p);
+	if (o->n_declares > 0) {
+		c->declared = nb_arena_alloc(&c->arena, (size_t)o->n_declares * sizeof *c->declared);
+		if (!c->declared)
+			return nomem(p);
+	}
+	for (int i = 0; i < o->n_declares && !s; i++) {
+		c->declared[i] = NULL;
+		s = declare_option(p, o->declares[i], &c->declared[i]);
+	}
 	return s;
 }
 
@@ -268,6 +320,8 @@ void nb_parser_release(struct nb_parser *p)
 	if (!c)
 		return;
 	nb_fileio_finish(p, 0);
+	for (int i = 0; c->opts.declares_used && c->declared && i < c->opts.n_declares; i++)
+		c->opts.declares_used[i] = c->declared[i] && c->declared[i]->used;
 	free(c->rand_state);
 	for (int i = 0; i < c->n_sources; i++)
 		free(c->sources[i]->text);
@@ -430,6 +484,8 @@ void nb_lang_resolve(struct nb_parser *p, struct nb_token *t)
 		return;
 	struct nb_symbol *s = nb_symtab_target(nb_symtab_find(&nb_lang_of(p)->syms, t->text));
 	t->value = s ? &s->value : NULL;
+	if (s)
+		s->used = 1;
 }
 
 int nb_lang_pop_file(struct nb_parser *p)

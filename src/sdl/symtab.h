@@ -29,6 +29,8 @@ struct nb_symbol {
 	const char *deprecated;        /* `#declare deprecated [once] "message" X = ...`: the
 	                                  warning each use gives (once: only the first) */
 	int deprecated_once, warned;
+	int used;                      /* the scene has named it since it was declared
+	                                  (nb_lang_resolve): reported for Declare= options */
 };
 
 struct nb_symtab {
