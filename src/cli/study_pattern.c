@@ -8,9 +8,12 @@
  *   anti-aliasing unless asked for); study.c maps it through the colour map and counts
  *   the histogram;
  * - the swatch: the same values as the density of a medium filling the cube -0.5..0.5
- *   (the density scaled by 0.5, so the cube's middle section is the slice's -1..1), lit
- *   by a parallel sun from the upper left through shadow rays, over a checkered floor
- *   under a sky_sphere gradient.
+ *   (the density scaled by 0.5, so the cube's middle section is the slice's -1..1):
+ *   isotropic scattering 4 and absorption 0.5 per unit at density 1, method 3 with 8
+ *   samples, lit by a parallel sun from the upper left through shadow rays, over a dark
+ *   checkered floor under a sky_sphere gradient. (Weaker scattering over a light floor
+ *   left the structure of a medium whose values stay between 0.2 and 0.7, granite's, as a
+ *   uniform haze; this shows its self-shadowed surface.)
  *
  * Presets (textures/clouds.inc, fire.inc, smoke.inc) are studied through their own
  * identifiers, declared for each cell as a scene study declares them: the slice shows
@@ -391,7 +394,7 @@ char *nb_study_pattern_scene(const char *pattern, int kind, const char *const *n
 		swatch_setting(&t, -0.5);
 		put(&t, "box { -0.5, 0.5 hollow pigment { rgbt 1 }\n"
 			"\tinterior { media { method 3 intervals 1 samples 8\n"
-			"\t\tscattering { 1, rgb 2.5 } absorption rgb 1\n\t\tdensity { ");
+			"\t\tscattering { 1, rgb 4 } absorption rgb 0.5\n\t\tdensity { ");
 		pattern_body(&t, pi, names, values, n, "density");
 		if (pi->family != BLOCK)
 			put(&t, " color_map { [0 rgb 0] [1 rgb 1] }");
