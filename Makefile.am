@@ -76,7 +76,8 @@ include bench/local.mk
 # nimbus's include files for scenes (media presets), installed where nimbus looks for
 # includes after the scene's own folders ($(pkgdatadir)/textures, src/sdl/fileio.c).
 nimbustexturesdir = $(pkgdatadir)/textures
-dist_nimbustextures_DATA = textures/nimbus_media.inc
+dist_nimbustextures_DATA = textures/nimbus_media.inc textures/clouds.inc textures/fire.inc \
+	textures/smoke.inc
 
 # Test, benchmark and make compare output (renders, logs, tables, reports) lives here.
 clean-local:

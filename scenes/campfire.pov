@@ -1,15 +1,15 @@
 // campfire.pov: a camp fire of crossed logs in a ring of stones, at night.
 //
-// Media features: emission with absorption (textures/nimbus_media.inc, Nb_Fire_Media) in a
-// hollow, transparent sphere stretched upward; the density is a spherical falloff torn
-// into tongues by a turbulence warp (Nb_Fire_Density) through the fire colour map, times a
-// second density block (a gradient) that makes the flames thin out with height; a dimmer
-// outer medium for the glow. The fire's light is a faded point light with
+// Media features: the Campfire preset of textures/fire.inc (over nimbus_media.inc):
+// emission with absorption in a hollow, transparent box; the density is a function (a
+// cone of heat whose height is torn into tongues by noise stretched upward and moved
+// sideways by a second noise, rising over the clock) through a colour map of heat; a
+// dimmer outer medium for the glow. The fire's light is a faded point light with
 // media_interaction off. Method 3, no jitter. A line of trees closes the view.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 
-#include "nimbus_media.inc"
+#include "fire.inc"
 
 camera {
 	location <0, 2.6, -8>
@@ -82,26 +82,9 @@ plane {
 	object { Log rotate <-60, 0, 0> translate <0, 0.78, -0.45> rotate <0, I * 72 + 36, 0> }
 #end
 
-// The flames.
-sphere {
-	0, 1
-	pigment { rgbt 1 }
-	hollow
-	interior {
-		media {
-			Nb_Fire_Media(3, 1, 8)
-			density { Nb_Fire_Density(0.45) scale 0.85 translate <0, -0.25, 0> }
-			density {
-				gradient y
-				color_map { [0 rgb 1] [0.5 rgb 0.9] [1 rgb 0] }
-				scale 2
-				translate <0, -1, 0>
-			}
-		}
-	}
-	scale <0.9, 1.7, 0.9>
-	translate <0, 1.05, 0>
-}
+// The flames: the unit preset scaled by 1.4, its foot in the logs.
+#declare Campfire_Scale = 1.4;
+object { Campfire() scale Campfire_Scale translate <0, 0.15, 0> }
 // The glow about it.
 sphere {
 	0, 1

@@ -1,15 +1,15 @@
 // candle.pov: a lit candle on a wooden table in a dark room.
 //
-// Media features: a flame of emission with absorption (textures/nimbus_media.inc,
-// Nb_Fire_Media) in a hollow, transparent, stretched sphere; two density blocks that
-// multiply: a spherical falloff through a fire colour map (Nb_Fire_Map: white-yellow core,
-// orange, red rim) times a gradient that dims the flame's foot to a blue glow, both
-// transformed with the container. The flame's light is an ordinary point light with fade
+// Media features: the Candle preset of textures/fire.inc (over nimbus_media.inc): emission
+// with absorption in a hollow, transparent box; the density is a function (a teardrop
+// whose tip is torn by rising noise, swaying and flickering over the clock: render
+// +KFI0 +KFF24 for an animation) through a colour map of heat (white-yellow core, orange,
+// red rim); a faint spherical glow around it. The flame's light is a point light with fade
 // and media_interaction off (it lights the table, not the flame). Method 3, no jitter.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 
-#include "nimbus_media.inc"
+#include "fire.inc"
 
 camera {
 	location <0, 3.4, -9>
@@ -68,31 +68,9 @@ cylinder {
 	finish { diffuse 0.5 ambient 0 }
 }
 
-// The flame: a unit sphere stretched to a tall drop, its densities moving with it.
-sphere {
-	0, 1
-	pigment { rgbt 1 }
-	hollow
-	interior {
-		media {
-			Nb_Fire_Media(9, 1, 8)
-			density { Nb_Fire_Density(0) translate <0, -0.25, 0> }
-			density {
-				gradient y
-				color_map {
-					[0.0 rgb <0.1, 0.2, 0.9>]
-					[0.35 rgb <0.4, 0.5, 1.0>]
-					[0.6 rgb 1]
-					[1.0 rgb 1]
-				}
-				translate <0, -1, 0>
-				scale 0.5
-			}
-		}
-	}
-	scale <0.15, 0.55, 0.15>
-	translate Flame_Pos
-}
+// The flame: the unit preset, half a unit tall, on the wick (it sways over the clock).
+#declare Candle_Scale = 0.5;
+object { Candle() scale Candle_Scale translate Flame_Pos + <0, -0.28, 0> }
 
 // A faint glow around the flame: emission only, fading with the square of the spherical
 // falloff.

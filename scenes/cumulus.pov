@@ -1,16 +1,16 @@
 // cumulus.pov: a summer cumulus over a meadow.
 //
-// Media features: contained media in a hollow, transparent sphere; Henyey-Greenstein
-// scattering (type 5, eccentricity 0.7) with a little absorption, lit by a parallel "sun"
-// whose shadow rays run through the cloud (self-shadowing: bright sunlit tops, grey base)
-// and cast the cloud's shadow on the ground; density from a spherical falloff eroded by
-// turbulent bozo noise and flattened at the base (textures/nimbus_media.inc,
-// Nb_Cloud_Density), a POV-Ray function clamped to [0, 1]. Method 3, no jitter, so POV-Ray
-// and nimbus draw the same pixels. Sky: a sky_sphere gradient.
+// Media features: the Cumulus preset of textures/clouds.inc (over nimbus_media.inc):
+// contained media in a hollow, transparent sphere; Henyey-Greenstein scattering (type 5,
+// eccentricity 0.7) with a little absorption and emission for the skylight, lit by a
+// parallel sun whose shadow rays run through the cloud (self-shadowing: bright sunlit
+// tops, a grey flat base) and cast the cloud's shadow on the ground; the density is a
+// function: blobs for the dome and its turrets with billow noise on their edge,
+// clamped to [0, 1]. Method 3, no jitter. Sky: a sky_sphere gradient.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 
-#include "nimbus_media.inc"
+#include "clouds.inc"
 
 camera {
 	location <0, 1.6, -16>
@@ -18,15 +18,14 @@ camera {
 	angle 58
 }
 
-// The sun, low in the west and a little behind the cloud, so the forward-scattering
-// lobe lights its rim.
+// The sun, high on the left and a little behind the viewer.
 light_source {
-	<-60, 45, 5>
+	<-60, 70, -25>
 	color rgb <2.2, 2.05, 1.85>
 	parallel
 	point_at <0, 0, 0>
 }
-// Sky fill for the ground only: no shadows, and shadowless lights never light media.
+// Sky fill for the ground only: shadowless lights never light media.
 light_source { <0, 100, -50> color rgb <0.25, 0.3, 0.4> shadowless }
 
 sky_sphere {
@@ -51,20 +50,9 @@ plane {
 	finish { diffuse 0.5 ambient 0 }
 }
 
-// The cloud: a unit sphere holding the density, scaled to a wide, flat-based heap.
-sphere {
-	0, 1
-	pigment { rgbt 1 }
-	hollow
-	interior {
-		media {
-			Nb_Cloud_Media(1.2, 0.7, rgb <0.10, 0.12, 0.16>, 6)
-			density { Nb_Cloud_Density(-0.45, 0.1, 0.15) }
-		}
-	}
-	scale <8, 5, 5>
-	translate <0, 6.5, 6>
-}
+// The cloud: the unit preset scaled 11 times (its coefficients follow Cumulus_Scale).
+#declare Cumulus_Scale = 11;
+object { Cumulus() scale Cumulus_Scale translate <-1, 8.5, 16> }
 
 // Low hills on the horizon.
 #declare Hill = sphere { 0, 1 scale <30, 4, 12> }

@@ -10,4 +10,12 @@ EXTRA_DIST += tests/test_scenes.sh scenes/README scenes/ammonite.df3 \
 	scenes/campfire.pov scenes/candle.pov scenes/cumulus.pov scenes/default.pov \
 	scenes/desk_lamp.pov scenes/df3_volume.pov scenes/emitter_cloud.pov \
 	scenes/ground_fog.pov scenes/marbles.pov scenes/pawns.pov scenes/smoke.pov \
-	scenes/spotlight_beams.pov
+	scenes/spotlight_beams.pov scenes/stratocumulus.pov scenes/stratus.pov \
+	scenes/cirrus.pov scenes/cumulonimbus.pov scenes/torch.pov scenes/fireball.pov \
+	scenes/plume.pov scenes/wisps.pov scenes/steam.pov scenes/fog_bank.pov scenes/haze.pov
+
+# The preset libraries (textures/clouds.inc, fire.inc, smoke.inc): each of the 14 presets
+# renders through its uniform interface with its study parameters changed, and agrees with
+# POV-Ray.
+TESTS += tests/test_presets.sh
+EXTRA_DIST += tests/test_presets.sh

@@ -4,8 +4,8 @@
 #   2. scenes/mkdf3 writes exactly the committed scenes/ammonite.df3 (the data can be
 #      remade from its generator);
 #   3. every media scene in scenes/ says in its header what it shows and which media
-#      features it uses ("Media features:"), and includes textures/nimbus_media.inc or
-#      says why not.
+#      features it uses ("Media features:"), and includes textures/nimbus_media.inc or one
+#      of the preset libraries built on it (clouds.inc, fire.inc, smoke.inc).
 # Environment: top_srcdir, top_builddir (set by `make check`).
 here=$(cd "$(dirname "$0")" && pwd)
 : "${top_srcdir:=$(dirname "$here")}"
@@ -43,15 +43,17 @@ fi
 
 # 3: header comments of the media scenes.
 bad=
-for n in cumulus candle campfire smoke ground_fog spotlight_beams df3_volume emitter_cloud; do
+media="cumulus stratocumulus stratus cirrus cumulonimbus candle campfire torch fireball plume
+	wisps steam fog_bank haze smoke ground_fog spotlight_beams df3_volume emitter_cloud"
+for n in $media; do
 	f=$top_srcdir/scenes/$n.pov
 	if ! [ -f "$f" ] || ! head -n 15 "$f" | grep -q '^// Media features:' ||
-		! grep -q '#include "nimbus_media.inc"' "$f"; then
+		! grep -Eq '#include "(nimbus_media|clouds|fire|smoke).inc"' "$f"; then
 		bad="$bad $n"
 	fi
 done
 if [ -z "$bad" ]; then
-	echo "ok 3 - the eight media scenes describe their features and use nimbus_media.inc"
+	echo "ok 3 - the $(echo $media | wc -w) media scenes describe their features and use the presets"
 else
 	echo "not ok 3 - scenes without a 'Media features:' header or the presets:$bad"
 fi
