@@ -96,3 +96,9 @@ compatibility: nimbus$(EXEEXT)
 		NB_COMPAT_OUT=$(abs_top_builddir)/tests/out/compat \
 		sh $(top_srcdir)/docs/compatibility.sh
 .PHONY: compatibility
+
+# Renders the study sheets of docs/studies/ (the README's gallery): each preset's scene over
+# its two study parameters, the candle over its clock, five pattern studies (a few minutes).
+studies: nimbus$(EXEEXT)
+	NIMBUS=$(abs_top_builddir)/nimbus$(EXEEXT) sh $(top_srcdir)/docs/studies.sh
+.PHONY: studies

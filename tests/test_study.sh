@@ -212,5 +212,43 @@ for p in $pats; do
 done
 check "every pattern's default sheet renders" '[ -z "$failed_pats" ] || { echo "# failed:$failed_pats"; exit 1; }'
 
+# ---- presets: the default sheet is the include file's "// study:" line ----
+textures=$top_srcdir/textures
+bad_presets=
+for line in $(grep -h '^// study:' "$textures"/*.inc | sed 's/^\/\/ study: *//; s/  */|/g'); do
+	name=$(echo "$line" | cut -d'|' -f1)
+	a=$(echo "$line" | cut -d'|' -f2)
+	b=$(echo "$line" | cut -d'|' -f3)
+	want=$("$NIMBUS" study s.pov --dry-run --vary "$a" --vary "$b" 2>/dev/null | cut -d' ' -f3-)
+	got=$("$NIMBUS" study --pattern "$name" --dry-run -L "$textures" 2>/dev/null | cut -d' ' -f3-)
+	lower=$(echo "$name" | tr 'A-Z' 'a-z')
+	[ -n "$want" ] && [ "$got" = "$want" ] || bad_presets="$bad_presets $name"
+	"$NIMBUS" study --pattern "$lower" --cell 8x6 -L "$textures" -o "pr_$lower.png" --quiet \
+		>/dev/null 2>"pr_$lower.err" || bad_presets="$bad_presets $name(render)"
+done
+check "every preset's default study is its // study: line, and renders" \
+	'[ -n "$line" ] && [ -z "$bad_presets" ] || { echo "# failed:$bad_presets"; exit 1; }'
+
+# ---- the clock is varied as +K sets it ----
+cat >clk.pov <<'EOF'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 0, -3> look_at 0 }
+light_source { <-5, 5, -5> rgb 1 }
+sphere { <clock - 0.5, 0, 0>, 0.6 pigment { rgb <1, clock, 0.2> } }
+EOF
+run study clk.pov --vary clock=0:1:3 --cell 32x24 -o clk.png --stats clk.csv
+if [ -n "$PYTHON" ] && [ "$rc" -eq 0 ]; then
+	i=0
+	for k in 0 0.5 1; do
+		"$NIMBUS" render clk.pov -W 32 -H 24 --quiet +K$k -o "k$i.png"
+		i=$((i + 1))
+	done
+	check "--vary clock: each cell is the render with +K of its value" \
+		'[ "$("$PYTHON" cells.py clk.csv clk.png k)" = ok ]'
+else
+	skip "--vary clock" "no Python with numpy and scikit-image, or the study failed ($rc)"
+fi
+
 echo "1..$n"
 [ "$failed" -eq 0 ]

@@ -68,11 +68,15 @@ static void cell_values(const struct nb_cli_study *s, int i, int *a, int *b)
 	}
 }
 
-/* "NAME=value" for each vary of cell i, after the options' own --declare entries. */
+/* "NAME=value" for each vary of cell i, after the options' own --declare entries; `clock`
+ * is not declared but sets the clock, as +K does. */
 struct decls {
 	const char *list[256];
 	char own[2][NB_STUDY_VALUE_LEN + 70];
 	int n;
+	int slot[2]; /* each vary's index in list, or -1 */
+	int has_clock;
+	double clock;
 };
 
 static void cell_declares(const struct nb_cli_study *s, int i, struct decls *d)
@@ -84,10 +88,18 @@ static void cell_declares(const struct nb_cli_study *s, int i, struct decls *d)
 		d->list[d->n++] = s->o.declares[k];
 	/* a pattern study writes a plain pattern's values into its scene text */
 	int declared = !s->pattern || nb_study_pattern_is_preset(s->pattern);
-	for (int k = 0; declared && k < s->n_vary; k++) {
-		snprintf(d->own[k], sizeof d->own[k], "%s=%s", s->vary[k].name,
-			 s->vary[k].value[idx[k]]);
-		d->list[d->n++] = d->own[k];
+	d->has_clock = 0;
+	for (int k = 0; k < s->n_vary; k++) {
+		d->slot[k] = -1;
+		if (declared && !strcmp(s->vary[k].name, "clock")) {
+			d->has_clock = 1;
+			d->clock = strtod(s->vary[k].value[idx[k]], NULL);
+		} else if (declared) {
+			snprintf(d->own[k], sizeof d->own[k], "%s=%s", s->vary[k].name,
+				 s->vary[k].value[idx[k]]);
+			d->slot[k] = d->n;
+			d->list[d->n++] = d->own[k];
+		}
 	}
 }
 
@@ -157,6 +169,10 @@ static int render_one(struct run *r, int i, const char *text, int forward, struc
 	po.n_declares = d.n;
 	po.image_width = s->cell_w;
 	po.image_height = s->cell_h;
+	if (d.has_clock) {
+		po.clock = d.clock;
+		po.clock_on = 1;
+	}
 	struct msg_ctx m = {r, forward, &pool->lock};
 	po.message = cell_message;
 	po.message_user = &m;
@@ -253,6 +269,10 @@ static int check_scene_uses(struct run *r)
 	po.declares_used = used;
 	po.image_width = s->cell_w;
 	po.image_height = s->cell_h;
+	if (d.has_clock) {
+		po.clock = d.clock;
+		po.clock_on = 1;
+	}
 	po.message = NULL; /* the first cell prints them */
 	struct nb_scene *scene = NULL;
 	struct nb_error err;
@@ -267,7 +287,7 @@ static int check_scene_uses(struct run *r)
 	}
 	nb_scene_free(scene);
 	for (int k = 0; k < s->n_vary; k++)
-		if (!used[d.n - s->n_vary + k]) {
+		if (d.slot[k] >= 0 && !used[d.slot[k]]) {
 			fprintf(stderr,
 				"nimbus: %s never uses the identifier '%s' (--vary %s): "
 				"the cells would all be the same\n",
@@ -490,6 +510,8 @@ static void dry_run(const struct run *r)
 		printf("cell %d:", i);
 		for (int k = r->s->o.n_declares; k < d.n; k++)
 			printf(" %s", d.list[k]);
+		if (d.has_clock)
+			printf(" +K%.15g", d.clock);
 		putchar('\n');
 	}
 }
