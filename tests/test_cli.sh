@@ -157,7 +157,9 @@ check "+KFI1 +KFF5 +SF3 +EF4: frames 3 and 4 at clock 0.5 and 0.75" '[ $rc -eq 0
 check "animation frames are written as anim3.png and anim4.png" '[ -s anim3.png ] && [ -s anim4.png ] && [ ! -e anim.png ]'
 run render clock.pov -o cyc.png -W 16 -H 12 +KFI1 +KFF12 +KC +KI0 +KF2 +SF2 +EF2
 check "+KC: cyclic clock 2/12, frame names with two digits" '[ $rc -eq 0 ] && grep -q "^clock=0.167 frame=2 delta=0.167" err && [ -s cyc02.png ]'
-expect_fail 2 "are not within 1 to 5" "+SF outside the frames rejected" render clock.pov +KFF5 +SF7 +EF8
+run render clock.pov -o out.png -W 16 -H 12 +KFF5 +SF7 +EF8
+# POV-Ray renders a subset past the final frame too, the clock going on (measured).
+check "+SF/+EF past the final frame: frames 7 and 8 at clock 1.5 and 1.75" '[ $rc -eq 0 ] && grep -q "^clock=1.500 frame=7" err && grep -q "^clock=1.750 frame=8" err && [ -s out7.png ] && [ -s out8.png ]'
 
 # ---- .ini files ----
 cat >a.ini <<'EOF2'

@@ -180,10 +180,18 @@ static int set_clock(struct parser *p, const char *what, const char *v, double *
 	return set_double(p, what, v, out);
 }
 
-static int set_frame(struct parser *p, const char *what, const char *v, int *out)
+static int set_frame(struct parser *p, const char *what, const char *v, int *out, int *given)
 {
-	p->o->have_clock = 1;
+	*given = 1;
 	return set_int(p, what, v, out);
+}
+
+/* +SF/+EF take a frame number or, below 1, a fraction of the frames ("+SF0.5"). */
+static int set_subset(struct parser *p, const char *what, const char *v, double *out,
+		      int *given)
+{
+	*given = 1;
+	return set_double(p, what, v, out);
 }
 
 /* The stream a +G letter (or an INI key's prefix) names; NB_CLI_N_STREAMS for "all". */
@@ -249,16 +257,17 @@ static int clock_switch(struct parser *p, const char *arg, int plus)
 	struct nb_cli_options *o = p->o;
 	const char *s = arg + 2;
 	if (!strncasecmp(s, "FI", 2))
-		return set_frame(p, "+KFI (initial frame)", s + 2, &o->initial_frame);
+		return set_frame(p, "+KFI (initial frame)", s + 2, &o->initial_frame,
+				 &o->given_initial_frame);
 	if (!strncasecmp(s, "FF", 2))
-		return set_frame(p, "+KFF (final frame)", s + 2, &o->final_frame);
+		return set_frame(p, "+KFF (final frame)", s + 2, &o->final_frame,
+				 &o->given_final_frame);
 	if (toupper((unsigned char)s[0]) == 'I')
-		return set_clock(p, "+KI (initial clock)", s + 1, &o->initial_clock);
+		return set_double(p, "+KI (initial clock)", s + 1, &o->initial_clock);
 	if (toupper((unsigned char)s[0]) == 'F')
-		return set_clock(p, "+KF (final clock)", s + 1, &o->final_clock);
+		return set_double(p, "+KF (final clock)", s + 1, &o->final_clock);
 	if (toupper((unsigned char)s[0]) == 'C' && !s[1]) {
 		o->cyclic = plus;
-		o->have_clock = 1;
 		return 0;
 	}
 	return set_clock(p, "+K (clock)", s, &o->clock);
@@ -279,9 +288,11 @@ static int pov_switch(struct parser *p, const char *arg)
 		return 0;
 	}
 	if (!strncasecmp(s, "SF", 2))
-		return set_frame(p, "+SF (subset start frame)", s + 2, &o->subset_start);
+		return set_subset(p, "+SF (subset start frame)", s + 2, &o->subset_start,
+				  &o->given_subset_start);
 	if (!strncasecmp(s, "EF", 2))
-		return set_frame(p, "+EF (subset end frame)", s + 2, &o->subset_end);
+		return set_subset(p, "+EF (subset end frame)", s + 2, &o->subset_end,
+				  &o->given_subset_end);
 	switch (c) {
 	case 'I':
 		if (!s[1])
@@ -324,7 +335,11 @@ static int pov_switch(struct parser *p, const char *arg)
 	case 'V': /* verbose */
 	case 'B': /* output buffer size */
 	case 'X': /* allow interruption */
-	case 'C': /* continue an interrupted trace: nimbus always renders everything */
+		return 0;
+	case 'C': /* continue an interrupted animation: keep the complete frame files */
+		if (s[1])
+			break;
+		o->continue_trace = plus;
 		return 0;
 	}
 	/* +MB bounding threshold, +SP/+EP mosaic preview sizes: no effect on the image. */
@@ -341,7 +356,7 @@ static const char *const ignored_keys[] = {
 	"Preview_End_Size", "Test_Abort", "Test_Abort_Count", "Create_Ini",
 	"Render_Block_Step", "Render_Pattern", "Histogram_Type", "Palette", "Video_Mode",
 	"Warning_Level", "Max_Image_Buffer_Memory", "High_Reproducibility", "Output_To_File",
-	"Compression", "Continue_Trace", "Field_Render", "Odd_Field", "Version",
+	"Compression", "Field_Render", "Odd_Field", "Version",
 	"Clockless_Animation", "Frame_Step",
 	/* Shell commands around scenes and frames: nimbus never runs them. */
 	"Pre_Scene_Command", "Pre_Frame_Command", "Post_Frame_Command", "Post_Scene_Command",
@@ -438,21 +453,24 @@ static int ini_option(struct parser *p, const char *arg, const char *eq)
 	if (KEY("Clock"))
 		return set_clock(p, "Clock", v, &o->clock);
 	if (KEY("Initial_Frame"))
-		return set_frame(p, "Initial_Frame", v, &o->initial_frame);
+		return set_frame(p, "Initial_Frame", v, &o->initial_frame,
+				 &o->given_initial_frame);
 	if (KEY("Final_Frame"))
-		return set_frame(p, "Final_Frame", v, &o->final_frame);
+		return set_frame(p, "Final_Frame", v, &o->final_frame, &o->given_final_frame);
 	if (KEY("Initial_Clock"))
-		return set_clock(p, "Initial_Clock", v, &o->initial_clock);
+		return set_double(p, "Initial_Clock", v, &o->initial_clock);
 	if (KEY("Final_Clock"))
-		return set_clock(p, "Final_Clock", v, &o->final_clock);
+		return set_double(p, "Final_Clock", v, &o->final_clock);
 	if (KEY("Subset_Start_Frame"))
-		return set_frame(p, "Subset_Start_Frame", v, &o->subset_start);
+		return set_subset(p, "Subset_Start_Frame", v, &o->subset_start,
+				  &o->given_subset_start);
 	if (KEY("Subset_End_Frame"))
-		return set_frame(p, "Subset_End_Frame", v, &o->subset_end);
-	if (KEY("Cyclic_Animation")) {
-		o->have_clock = 1;
+		return set_subset(p, "Subset_End_Frame", v, &o->subset_end,
+				  &o->given_subset_end);
+	if (KEY("Cyclic_Animation"))
 		return set_bool(p, "Cyclic_Animation", v, &o->cyclic);
-	}
+	if (KEY("Continue_Trace"))
+		return set_bool(p, "Continue_Trace", v, &o->continue_trace);
 	if (KEY("Antialias"))
 		return set_bool(p, "Antialias", v, &o->antialias);
 	if (KEY("Antialias_Threshold"))
@@ -516,6 +534,10 @@ static int own_option(struct parser *p, const char *arg)
 		o->quiet = 1;
 		return 1;
 	}
+	if (!strcmp(arg, "--continue")) {
+		o->continue_trace = 1;
+		return 1;
+	}
 	if (!strcmp(arg, "--alpha")) {
 		o->alpha = 1;
 		return 1;
@@ -547,7 +569,7 @@ static int own_option(struct parser *p, const char *arg)
 	if (WITH_VALUE("--file-gamma"))
 		return set_file_gamma(p, v) == 0 ? 1 : -1;
 	if (WITH_VALUE("--clock"))
-		return parse_double(v, &o->clock) == 0 ? 1 : fail(p, "--clock: bad value '%s'", v);
+		return set_clock(p, "--clock", v, &o->clock) == 0 ? 1 : -1;
 	if (matches(arg, "-L") || matches(arg, "--include")) {
 		const char *name = arg[1] == '-' ? "--include" : "-L";
 		if (!(v = value_of(p, arg, name)))
@@ -792,6 +814,13 @@ int nb_cli_options_parse(struct nb_cli_options *o, int argc, char **argv, char *
 	if (o->quality < 0 || o->quality > 11)
 		return fail(&p, "quality %d: must be 0 to 11 (+Q)", o->quality);
 	return 0;
+}
+
+int nb_cli_options_animated(const struct nb_cli_options *o)
+{
+	int i = o->given_initial_frame ? o->initial_frame : 0;
+	int f = o->given_final_frame ? o->final_frame : 0;
+	return !((i == 0 && f == 0) || (i == 1 && f == 1));
 }
 
 void nb_cli_options_release(struct nb_cli_options *o)

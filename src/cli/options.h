@@ -51,12 +51,16 @@ struct nb_cli_options {
 	int alpha;          /* +UA */
 	int quiet;
 	double clock;       /* +K */
-	int have_clock;     /* any clock or animation option was given (POV-Ray's clock_on) */
-	/* Animation: frames initial_frame..final_frame, clock from initial_clock to
-	 * final_clock (+KFI +KFF +KI +KF, +KC cyclic); subset_start/end (+SF +EF) choose
-	 * frames, 0 = all. More than one frame renders one image per frame. */
-	int initial_frame, final_frame, subset_start, subset_end, cyclic;
+	int have_clock;     /* +K, Clock= or --clock was given: POV-Ray's clock_on for a still */
+	/* Animation, as given (+KFI +KFF +KI +KF, +KC cyclic, +SF +EF); render.c's
+	 * nb_cli_plan_frames turns them into frames and clocks the way POV-Ray does
+	 * (docs/povray-media.md 7). given_* say which were given: POV-Ray decides between a
+	 * still and an animation from the frame options as given, not from their defaults. */
+	int initial_frame, final_frame, cyclic;
+	int given_initial_frame, given_final_frame, given_subset_start, given_subset_end;
+	double subset_start, subset_end; /* a frame number, or a fraction in (0, 1) */
 	double initial_clock, final_clock;
+	int continue_trace; /* +C, --continue, Continue_Trace=on: keep complete frame files */
 	/* Anti-aliasing (+A[t] -A +AMn +Rn +J[n] -J Antialias_Gamma) and +Q */
 	int antialias, aa_method, aa_depth, jitter, quality;
 	double aa_threshold, jitter_amount, aa_gamma;
@@ -86,6 +90,10 @@ struct nb_cli_options {
 int nb_cli_options_parse(struct nb_cli_options *o, int argc, char **argv, char *msg, size_t n);
 
 void nb_cli_options_release(struct nb_cli_options *o);
+
+/* Whether the options make an animation rather than a still: POV-Ray's rule, on the
+ * frame numbers as given (absent = 0): a still when both are 0 or both are 1. */
+int nb_cli_options_animated(const struct nb_cli_options *o);
 
 /* Prints the --help text to `out`. */
 void nb_cli_usage(FILE *out);

@@ -408,7 +408,7 @@ static int prepare(struct nb_cli_povray *p, const char *povray, char *msg, size_
 				  "compare --povray names the images itself (in --report DIR); "
 				  "drop '%s'",
 				  o.output);
-	if (r == 0 && o.initial_frame != o.final_frame)
+	if (r == 0 && nb_cli_options_animated(&o))
 		r = nb_cli_reason(msg, n,
 				  "compare --povray renders one frame; drop the animation options");
 	if (r == 0 && !realpath(c->scene, p->scene))

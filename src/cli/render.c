@@ -305,33 +305,58 @@ void nb_cli_apply_file_gamma(struct nb_encoding *enc, double file_gamma)
 /* The frames to render: POV-Ray's animation clock (docs/povray-media.md 7). A still image is
  * the one frame 0 with clock = +K. */
 
+/* +SF/+EF's value as a frame: a number below 1 (but above 0) is a fraction of the frames,
+ * taken in single precision and truncated, as POV-Ray does; others are truncated. */
+static int subset_frame(double v, int initial, int final)
+{
+	float x = v > 0.0 ? (float)v : 0.0f;
+	if (x == 0.0f || x >= 1.0f)
+		return (int)x;
+	return (int)((float)(final - initial + 1) * x);
+}
+
 int nb_cli_plan_frames(const struct nb_cli_options *o, struct nb_cli_frames *f)
 {
 	memset(f, 0, sizeof *f);
-	f->animated = o->final_frame != o->initial_frame || o->subset_start || o->subset_end;
+	f->animated = nb_cli_options_animated(o);
 	if (!f->animated)
 		return 0;
-	if (o->final_frame < o->initial_frame)
-		return nb_cli_usage_error("final frame %d is before the initial frame %d",
-					  o->final_frame, o->initial_frame);
-	f->first = o->subset_start ? o->subset_start : o->initial_frame;
-	f->last = o->subset_end ? o->subset_end : o->final_frame;
-	if (f->first < o->initial_frame || f->last > o->final_frame || f->first > f->last)
-		return nb_cli_usage_error(
-			"frames %d to %d (+SF/+EF) are not within %d to %d (+KFI/+KFF)", f->first,
-			f->last, o->initial_frame, o->final_frame);
-	int span = o->final_frame - o->initial_frame + (o->cyclic ? 1 : 0);
-	f->delta = span > 0 ? (o->final_clock - o->initial_clock) / span : 0.0;
-	f->digits = snprintf(NULL, 0, "%d", o->final_frame);
+	/* Absent frame options are 1; negative frames become 0 and a final frame before the
+	 * initial one becomes it (a one-frame animation, whose clock is NaN in POV-Ray). */
+	f->initial = o->given_initial_frame && o->initial_frame > 0 ? o->initial_frame
+		   : o->given_initial_frame ? 0 : 1;
+	int final = o->given_final_frame ? o->final_frame : 1;
+	f->final = final > f->initial ? final : f->initial;
+	if (o->cyclic)
+		f->final++;
+	f->first = f->initial;
+	if (o->given_subset_start) {
+		f->first = subset_frame(o->subset_start, f->initial, f->final);
+		if (f->first < f->initial)
+			f->first = f->initial;
+	}
+	f->last = o->cyclic ? f->final - 1 : f->final;
+	if (o->given_subset_end)
+		f->last = subset_frame(o->subset_end, f->initial, f->final);
+	if (f->last < f->first)
+		f->last = f->first; /* POV-Ray always renders the first frame of the subset */
+	f->clock0 = (float)o->initial_clock;
+	f->clock1 = (float)o->final_clock;
+	f->delta = (f->clock1 - f->clock0) / (double)(f->final - f->initial);
+	f->digits = snprintf(NULL, 0, "%d", f->final);
 	return 0;
 }
 
-/* POV-Ray numbers animation frames before the extension: out.png -> out07.png. */
 void nb_cli_frame_name(const char *base, int frame, int digits, char *out, size_t n)
 {
 	const char *ext = extension_of(base);
 	size_t stem = ext ? (size_t)(ext - base) : strlen(base);
-	snprintf(out, n, "%.*s%0*d%s", (int)stem, base, digits, frame, ext ? ext : "");
+	char number[32];
+	int len = snprintf(number, sizeof number, "%0*d", digits, frame);
+	size_t slash = strrchr(base, '/') ? (size_t)(strrchr(base, '/') - base) + 1 : 0;
+	size_t over = (size_t)(len - digits); /* digits the name must give up */
+	size_t keep = stem - slash > over ? stem - over : slash;
+	snprintf(out, n, "%.*s%s%s", (int)keep, base, number, ext ? ext : "");
 }
 
 /* The folder of `path` ("." when it has none). */
@@ -344,6 +369,13 @@ void nb_cli_folder_of(const char *path, char *out, size_t n)
 		snprintf(out, n, "%.*s", slash == path ? 1 : (int)(slash - path), path);
 }
 
+static double six_digits(double v)
+{
+	char text[64];
+	snprintf(text, sizeof text, "%g", v);
+	return strtod(text, NULL);
+}
+
 void nb_cli_parse_setup(const struct nb_cli_options *o, const struct nb_cli_frames *fr, int frame,
 			const char *out_dir, struct nb_cli_streams *st, struct nb_parse_options *po)
 {
@@ -352,16 +384,19 @@ void nb_cli_parse_setup(const struct nb_cli_options *o, const struct nb_cli_fram
 	po->n_include_dirs = o->n_include_dirs;
 	po->declares = o->declares;
 	po->n_declares = o->n_declares;
-	po->clock = o->clock;
+	/* POV-Ray holds the clock in single precision and declares the other values through
+	 * six significant digits (measured: clock_delta 1/6 is 0.166667). */
+	po->clock = (float)o->clock;
 	po->clock_on = o->have_clock;
-	po->initial_frame = o->initial_frame;
-	po->final_frame = o->final_frame;
-	po->initial_clock = o->initial_clock;
-	po->final_clock = o->final_clock;
 	if (fr->animated) {
+		po->clock_on = 1;
 		po->frame_number = frame;
-		po->clock = o->initial_clock + (frame - o->initial_frame) * fr->delta;
-		po->clock_delta = fr->delta;
+		po->initial_frame = fr->initial;
+		po->final_frame = fr->final;
+		po->clock = (float)(fr->delta * (double)(frame - fr->initial) + fr->clock0);
+		po->clock_delta = six_digits((float)fr->delta);
+		po->initial_clock = six_digits(fr->clock0);
+		po->final_clock = six_digits(fr->clock1);
 	}
 	po->output_dir = out_dir;
 	po->allow_write = o->allow_write;

@@ -59,15 +59,20 @@ void nb_cli_apply_file_gamma(struct nb_encoding *enc, double file_gamma);
  * the one frame 0 with clock = +K. */
 struct nb_cli_frames {
 	int animated;
-	int first, last; /* frame numbers rendered (subset) */
-	int digits;      /* frame number width in file names: that of the final frame */
-	double delta;    /* clock_delta */
+	int initial, final; /* initial_frame, final_frame (one more than +KFF under +KC) */
+	int first, last;    /* the frames rendered: +SF..+EF, last >= first */
+	int digits;         /* frame number width in file names: that of `final` */
+	double delta;       /* clock_delta as computed, before POV-Ray rounds what it declares */
+	double clock0, clock1; /* initial and final clock in single precision, as POV-Ray */
 };
 
-/* Returns 0, or NB_CLI_EXIT_USAGE after printing why. */
+/* Fills `f` from the options. POV-Ray accepts every combination (it clamps frames rather
+ * than refusing them), so this cannot fail; returns 0. */
 int nb_cli_plan_frames(const struct nb_cli_options *o, struct nb_cli_frames *f);
 
-/* POV-Ray numbers animation frames before the extension: out.png -> out07.png. */
+/* POV-Ray's frame file name: `digits` digits before the extension (out.png -> out07.png);
+ * a longer number overwrites the end of the name, as POV-Ray's does (frame 10 of
+ * +KFF9 +EF10 is o10.png for "oo.png"). */
 void nb_cli_frame_name(const char *base, int frame, int digits, char *out, size_t n);
 
 /* The folder of `path` ("." when it has none). */
