@@ -115,6 +115,13 @@ NB_API int nb_image_read_exr(const char *path, struct nb_image **out, struct nb_
  * they are; a palette image's palette keeps its file values. */
 NB_API void nb_image_linearize(struct nb_image *img);
 
+/* Removes the temporary files that writes of `path` left behind when their process was
+ * killed before renaming them into place (every writer here writes a hidden temporary
+ * beside the target first). Only temporaries of processes that no longer run are removed,
+ * so a write in progress elsewhere is safe. Returns how many files were removed. Never
+ * touches `path` itself. */
+NB_API int nb_image_remove_stale_temporaries(const char *path);
+
 /* Writes by file extension (".png" or ".exr", case-insensitive). bits 0 means the default
  * (8 for PNG, half for EXR); for EXR 16 means half and 32 float, and with_alpha is ignored
  * (EXR always holds RGBA). */

@@ -1,11 +1,11 @@
 # cli: the nimbus command over the public API: render, compare (images, or POV-Ray against
 # nimbus with an HTML report), options, progress, man page.
 bin_PROGRAMS += nimbus
-nimbus_SOURCES = src/cli/main.c src/cli/render.c src/cli/pool.c src/cli/options.c src/cli/progress.c src/cli/compare.c \
+nimbus_SOURCES = src/cli/main.c src/cli/render.c src/cli/animate.c src/cli/pool.c src/cli/options.c src/cli/progress.c src/cli/compare.c \
 	src/cli/heatmap.c src/cli/povray.c src/cli/report.c
 nimbus_CPPFLAGS = $(AM_CPPFLAGS) $(CAIRO_CFLAGS) $(FONTCONFIG_CFLAGS)
 nimbus_LDADD = libnimbus_core.la $(CAIRO_LIBS) $(FONTCONFIG_LIBS) -lm
-noinst_HEADERS += src/cli/render.h src/cli/pool.h src/cli/options.h src/cli/progress.h src/cli/compare.h src/cli/heatmap.h \
+noinst_HEADERS += src/cli/render.h src/cli/animate.h src/cli/pool.h src/cli/options.h src/cli/progress.h src/cli/compare.h src/cli/heatmap.h \
 	src/cli/povray.h src/cli/report.h
 dist_man_MANS += src/cli/nimbus.1
 EXTRA_DIST += src/cli/README

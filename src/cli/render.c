@@ -15,6 +15,7 @@
 #include "nimbus/render.h"
 #include "nimbus/scene.h"
 
+#include "cli/animate.h"
 #include "cli/options.h"
 #include "cli/progress.h"
 #include "cli/render.h"
@@ -69,9 +70,54 @@ void nb_cli_streams_close(struct nb_cli_streams *st)
 	}
 }
 
+static void hold(struct nb_cli_held *h, int kind, const char *fmt, va_list ap)
+{
+	va_list copy;
+	va_copy(copy, ap);
+	int n = vsnprintf(NULL, 0, fmt, copy);
+	va_end(copy);
+	size_t need = h->len + (size_t)(n > 0 ? n : 0) + 2;
+	if (need > h->cap) {
+		size_t cap = need > 2 * h->cap ? need : 2 * h->cap;
+		char *grown = realloc(h->text, cap);
+		if (!grown) {
+			h->failed = 1;
+			return;
+		}
+		h->text = grown;
+		h->cap = cap;
+	}
+	h->text[h->len] = (char)kind;
+	vsnprintf(h->text + h->len + 1, need - h->len - 1, fmt, ap);
+	h->len = need;
+}
+
+void nb_cli_held_flush(struct nb_cli_held *h, struct nb_cli_streams *st)
+{
+	for (size_t at = 0; at < h->len; at += strlen(h->text + at + 1) + 2)
+		nb_cli_emit(st, h->text[at], "%s", h->text + at + 1);
+	if (h->failed)
+		nb_cli_emit(st, NB_CLI_STREAM_WARNING,
+			    "warning: out of memory: some messages of this frame are lost\n");
+	h->len = 0;
+	h->failed = 0;
+}
+
+void nb_cli_held_release(struct nb_cli_held *h)
+{
+	free(h->text);
+	memset(h, 0, sizeof *h);
+}
+
 void nb_cli_emit(struct nb_cli_streams *st, int kind, const char *fmt, ...)
 {
 	va_list ap;
+	if (st->held) {
+		va_start(ap, fmt);
+		hold(st->held, kind, fmt, ap);
+		va_end(ap);
+		return;
+	}
 	if (st->console[kind]) {
 		va_start(ap, fmt);
 		vfprintf(stderr, fmt, ap);
@@ -438,7 +484,8 @@ int nb_cli_render_frame(const struct nb_cli_options *o, struct nb_render_options
 	struct nb_cli_progress bar;
 	nb_cli_progress_init(&bar, stderr);
 	ro->progress = NULL;
-	if (!o->quiet && st->console[NB_CLI_STREAM_STATISTIC] && isatty(STDERR_FILENO)) {
+	if (!o->quiet && !st->held && st->console[NB_CLI_STREAM_STATISTIC] &&
+	    isatty(STDERR_FILENO)) {
 		ro->progress = nb_cli_progress_update;
 		ro->progress_user = &bar;
 	}
@@ -475,14 +522,8 @@ int nb_cli_render(const struct nb_cli_options *o)
 		return r;
 	struct nb_cli_streams st;
 	r = nb_cli_streams_open(&st, o);
-	for (int frame = fr.first; r == 0 && frame <= fr.last; frame++) {
-		char name[1200];
-		if (fr.animated)
-			nb_cli_frame_name(out, frame, fr.digits, name, sizeof name);
-		else
-			snprintf(name, sizeof name, "%s", out);
-		r = nb_cli_render_frame(o, &ro, &st, &fr, frame, name, bits);
-	}
+	if (r == 0)
+		r = nb_cli_animate(o, &ro, &st, &fr, out, exr, bits);
 	nb_cli_streams_close(&st);
 	return r;
 }

@@ -30,7 +30,20 @@ struct nb_cli_streams {
 	int console[NB_CLI_N_STREAMS];
 	FILE *file[NB_CLI_N_STREAMS];
 	int quiet; /* --quiet: no render status on the console */
+	struct nb_cli_held *held; /* when set, messages are kept here, not printed */
 };
+
+/* Messages kept for printing later, in the order they came: a frame rendered beside
+ * others holds its messages until the frames before it have printed theirs. */
+struct nb_cli_held {
+	char *text; /* records: the stream kind as one byte, the text, a NUL; owned */
+	size_t len, cap;
+	int failed; /* an allocation failed: the messages are incomplete */
+};
+
+/* Prints the held messages through `st` (which must not hold), then empties `h`. */
+void nb_cli_held_flush(struct nb_cli_held *h, struct nb_cli_streams *st);
+void nb_cli_held_release(struct nb_cli_held *h);
 
 int nb_cli_streams_open(struct nb_cli_streams *st, const struct nb_cli_options *o);
 void nb_cli_streams_close(struct nb_cli_streams *st);

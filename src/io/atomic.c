@@ -2,7 +2,9 @@
 #include "io/atomic.h"
 #include "core/error.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <signal.h>
 #include <fcntl.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -127,4 +129,43 @@ void nb_atomic_abort(struct nb_atomic *a)
 	if (a->tmp)
 		unlink(a->tmp);
 	release(a);
+}
+
+/* Whether `entry` is one of temp_name's names for the file `base`, made by a process that
+ * no longer runs. */
+static int is_stale_temporary(const char *entry, const char *base)
+{
+	size_t n = strlen(base);
+	if (entry[0] != '.' || strncmp(entry + 1, base, n) != 0 ||
+	    strncmp(entry + 1 + n, ".tmp-", 5) != 0)
+		return 0;
+	char *end;
+	long pid = strtol(entry + n + 6, &end, 10);
+	if (pid <= 0 || *end != '-')
+		return 0;
+	return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+int nb_atomic_remove_stale(const char *path)
+{
+	char dir[4096];
+	const char *slash = strrchr(path, '/');
+	const char *base = slash ? slash + 1 : path;
+	if (slash)
+		snprintf(dir, sizeof dir, "%.*s", slash == path ? 1 : (int)(slash - path), path);
+	else
+		snprintf(dir, sizeof dir, ".");
+	DIR *d = opendir(dir);
+	if (!d)
+		return 0;
+	int removed = 0;
+	for (struct dirent *e = readdir(d); e; e = readdir(d)) {
+		if (!is_stale_temporary(e->d_name, base))
+			continue;
+		char victim[8192];
+		snprintf(victim, sizeof victim, "%s/%s", dir, e->d_name);
+		removed += unlink(victim) == 0;
+	}
+	closedir(d);
+	return removed;
 }

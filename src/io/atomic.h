@@ -37,4 +37,11 @@ int nb_atomic_commit(struct nb_atomic *a, struct nb_error *err);
  * object. */
 void nb_atomic_abort(struct nb_atomic *a);
 
+/* Removes the temporaries left beside `path` by writers that died before committing (a
+ * killed process): files named as nb_atomic_open names them for `path` whose process id
+ * no longer belongs to a running process. Temporaries of running processes, this one
+ * included, are left alone. Returns how many were removed (0 when the folder cannot be
+ * read). */
+int nb_atomic_remove_stale(const char *path);
+
 #endif

@@ -7,6 +7,7 @@
  */
 #include "nimbus/image.h"
 #include "core/error.h"
+#include "io/atomic.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -92,6 +93,11 @@ double nb_encoding_apply(const struct nb_encoding *enc, double v)
 	return x < 1.0f ? x : 1.0;
 }
 
+
+int nb_image_remove_stale_temporaries(const char *path)
+{
+	return path ? nb_atomic_remove_stale(path) : 0;
+}
 
 static int has_extension(const char *path, const char *ext)
 {
