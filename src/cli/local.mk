@@ -10,7 +10,8 @@ noinst_HEADERS += src/cli/render.h src/cli/animate.h src/cli/pool.h src/cli/opti
 dist_man_MANS += src/cli/nimbus.1
 EXTRA_DIST += src/cli/README
 
-TESTS += tests/test_cli.sh tests/test_compare_cli.sh tests/test_compare_skimage.sh \
+TESTS += tests/test_cli.sh tests/test_animation.sh tests/test_compare_cli.sh tests/test_compare_skimage.sh \
 	tests/test_report.sh
-EXTRA_DIST += tests/test_cli.sh tests/test_compare_cli.sh tests/test_compare_skimage.sh \
+EXTRA_DIST += tests/test_cli.sh tests/test_animation.sh tests/data/anim/povray_clock.txt \
+	tests/test_compare_cli.sh tests/test_compare_skimage.sh \
 	tests/test_report.sh tests/cli_lib.sh
