@@ -159,12 +159,21 @@ int nb_heat_write(const float *map, int width, int height, double scale, const c
 	cairo_destroy(cr);
 	cairo_surface_flush(surf);
 
+	int st = nb_heat_write_surface(surf, path, err);
+	cairo_surface_destroy(surf);
+	return st;
+}
+
+int nb_heat_write_surface(cairo_surface_t *surf, const char *path, struct nb_error *err)
+{
+	cairo_surface_flush(surf);
+	const int W = cairo_image_surface_get_width(surf), H = cairo_image_surface_get_height(surf);
+	const unsigned char *data = cairo_image_surface_get_data(surf);
+	const int stride = cairo_image_surface_get_stride(surf);
 	/* Through the library's writer: its values are the file's (written unchanged). */
 	struct nb_image *img = nb_image_new(W, H, 0);
-	if (!img) {
-		cairo_surface_destroy(surf);
-		return fail(err, NB_ERR_NOMEM, "out of memory for the heat map");
-	}
+	if (!img)
+		return fail(err, NB_ERR_NOMEM, "out of memory for the picture");
 	for (int y = 0; y < H; y++)
 		for (int x = 0; x < W; x++) {
 			uint32_t v = ((const uint32_t *)(data + (size_t)y * stride))[x];
@@ -174,7 +183,6 @@ int nb_heat_write(const float *map, int width, int height, double scale, const c
 			p[2] = (float)(v & 255) / 255.0f;
 			p[3] = 1.0f;
 		}
-	cairo_surface_destroy(surf);
 	struct nb_encoding unchanged = {NB_GAMMA_NONE, 1.0, 1.0};
 	int st = nb_image_write_png(img, path, 8, 0, &unchanged, err);
 	nb_image_free(img);

@@ -9,6 +9,8 @@
 #ifndef NB_CLI_HEATMAP_H
 #define NB_CLI_HEATMAP_H
 
+#include <cairo.h>
+
 #include "nimbus/image.h"
 
 /* The map's colour at t in [0, 1] (clamped) as 8-bit sRGB. */
@@ -20,6 +22,10 @@ void nb_heat_color(double t, unsigned char rgb[3]);
  * as every image nimbus writes). Returns NB_OK or an nb_status with err filled. */
 int nb_heat_write(const float *map, int width, int height, double scale, const char *title,
 		  const char *unit, const char *path, struct nb_error *err);
+
+/* Writes an RGB24 cairo surface as an 8-bit PNG holding its pixel values unchanged, with
+ * sRGB chunks (the library's writer: atomic). Returns NB_OK or a status with err filled. */
+int nb_heat_write_surface(cairo_surface_t *surf, const char *path, struct nb_error *err);
 
 /* Frees what drawing text left in cairo's and fontconfig's process-wide caches; call once,
  * after the last nb_heat_write, before the program ends (leak checkers then see nothing). */

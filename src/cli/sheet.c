@@ -13,6 +13,7 @@
 #include "nimbus/image.h"
 #include "nimbus/nimbus.h"
 
+#include "cli/heatmap.h"
 #include "cli/sheet.h"
 
 enum {
@@ -93,15 +94,21 @@ static void cell_origin(const struct nb_sheet *s, const struct geometry *g, int 
 	*y = g->grid_y + r * (g->block_h + GAP_Y);
 }
 
-void nb_sheet_layout(const struct nb_sheet *s, int i, int *width, int *height, int *x, int *y,
-		     int *x2)
+/* measure() on a scratch surface, for callers without a cairo context. */
+static void geometry_of(const struct nb_sheet *s, struct geometry *g)
 {
 	cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
 	cairo_t *cr = cairo_create(surf);
-	struct geometry g;
-	measure(s, cr, &g);
+	measure(s, cr, g);
 	cairo_destroy(cr);
 	cairo_surface_destroy(surf);
+}
+
+void nb_sheet_layout(const struct nb_sheet *s, int i, int *width, int *height, int *x, int *y,
+		     int *x2)
+{
+	struct geometry g;
+	geometry_of(s, &g);
 	int cx, cy;
 	cell_origin(s, &g, i, &cx, &cy);
 	if (width)
@@ -234,12 +241,8 @@ static void place_cells(const struct nb_sheet *s, const struct geometry *g, unsi
 
 int nb_sheet_write(const struct nb_sheet *s, const char *path, struct nb_error *err)
 {
-	cairo_surface_t *probe = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
-	cairo_t *pcr = cairo_create(probe);
 	struct geometry g;
-	measure(s, pcr, &g);
-	cairo_destroy(pcr);
-	cairo_surface_destroy(probe);
+	geometry_of(s, &g);
 
 	cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, g.width, g.height);
 	cairo_t *cr = cairo_create(surf);
@@ -254,29 +257,11 @@ int nb_sheet_write(const struct nb_sheet *s, const char *path, struct nb_error *
 	draw_text(s, cr, &g);
 	cairo_destroy(cr);
 	cairo_surface_flush(surf);
-	unsigned char *data = cairo_image_surface_get_data(surf);
-	const int stride = cairo_image_surface_get_stride(surf);
-	place_cells(s, &g, data, stride);
+	place_cells(s, &g, cairo_image_surface_get_data(surf),
+		    cairo_image_surface_get_stride(surf));
+	cairo_surface_mark_dirty(surf);
 
-	struct nb_image *img = nb_image_new(g.width, g.height, 0);
-	if (!img) {
-		cairo_surface_destroy(surf);
-		err->status = NB_ERR_NOMEM;
-		snprintf(err->message, sizeof err->message, "out of memory for the sheet");
-		return NB_ERR_NOMEM;
-	}
-	for (int y = 0; y < g.height; y++)
-		for (int x = 0; x < g.width; x++) {
-			uint32_t v = ((const uint32_t *)(data + (size_t)y * stride))[x];
-			float *p = img->rgba + 4 * ((size_t)y * g.width + x);
-			p[0] = (float)((v >> 16) & 255) / 255.0f;
-			p[1] = (float)((v >> 8) & 255) / 255.0f;
-			p[2] = (float)(v & 255) / 255.0f;
-			p[3] = 1.0f;
-		}
+	int st = nb_heat_write_surface(surf, path, err);
 	cairo_surface_destroy(surf);
-	struct nb_encoding unchanged = {NB_GAMMA_NONE, 1.0, 1.0};
-	int st = nb_image_write_png(img, path, 8, 0, &unchanged, err);
-	nb_image_free(img);
 	return st;
 }

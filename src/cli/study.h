@@ -33,6 +33,9 @@ struct nb_study_vary {
 	int bare[NB_STUDY_MAX_VALUES]; /* a bare word (a pattern study's keyword value) */
 };
 
+/* Writes a reason into msg (n bytes) and returns -1: how the study's parsers fail. */
+int nb_study_fail(char *msg, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
 /* Parses NAME=VALUES: a list split at commas outside <> and quotes (numbers, "strings",
  * <vectors>, and bare words when `words` is set), an integer range a:b (a <= b, both ends
  * included) or lo:hi:steps (steps >= 2 evenly spaced values, both ends included). Returns 0,

@@ -16,8 +16,7 @@
 #include "cli/options.h"
 #include "cli/study.h"
 
-static int fail(char *msg, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static int fail(char *msg, size_t n, const char *fmt, ...)
+int nb_study_fail(char *msg, size_t n, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
@@ -80,9 +79,11 @@ static int add_value(struct nb_study_vary *v, const char *value, const char *lab
 		     char *msg, size_t n)
 {
 	if (v->n == NB_STUDY_MAX_VALUES)
-		return fail(msg, n, "--vary %s: more than %d values", v->name, NB_STUDY_MAX_VALUES);
+		return nb_study_fail(msg, n, "--vary %s: more than %d values", v->name,
+				     NB_STUDY_MAX_VALUES);
 	if (strlen(value) >= NB_STUDY_VALUE_LEN)
-		return fail(msg, n, "--vary %s: the value '%s' is too long", v->name, value);
+		return nb_study_fail(msg, n, "--vary %s: the value '%s' is too long", v->name,
+				     value);
 	snprintf(v->value[v->n], NB_STUDY_VALUE_LEN, "%.*s", NB_STUDY_VALUE_LEN - 1, value);
 	snprintf(v->label[v->n], NB_STUDY_VALUE_LEN, "%.*s", NB_STUDY_VALUE_LEN - 1, label);
 	v->bare[v->n] = bare;
@@ -100,33 +101,34 @@ static int list_value(struct nb_study_vary *v, const char *s, size_t len, int wo
 		len--;
 	char buf[NB_STUDY_VALUE_LEN * 2];
 	if (len == 0)
-		return fail(msg, n, "--vary %s: an empty value in the list", v->name);
+		return nb_study_fail(msg, n, "--vary %s: an empty value in the list", v->name);
 	if (len >= sizeof buf)
-		return fail(msg, n, "--vary %s: a value is too long", v->name);
+		return nb_study_fail(msg, n, "--vary %s: a value is too long", v->name);
 	snprintf(buf, sizeof buf, "%.*s", (int)len, s);
 	double d;
 	if (parse_number(buf, &d))
 		return add_value(v, buf, buf, 0, msg, n);
 	if (len >= 2 && buf[0] == '"' && buf[len - 1] == '"') {
 		if (memchr(buf + 1, '"', len - 2))
-			return fail(msg, n, "--vary %s: a quote inside the string %s", v->name,
-				    buf);
+			return nb_study_fail(msg, n, "--vary %s: a quote inside the string %s",
+					     v->name, buf);
 		char label[NB_STUDY_VALUE_LEN * 2];
 		snprintf(label, sizeof label, "%.*s", (int)len - 2, buf + 1);
 		return add_value(v, buf, label, 0, msg, n);
 	}
 	if (buf[0] == '<') {
 		if (!is_vector(buf))
-			return fail(msg, n,
-				    "--vary %s: '%s' is not a vector <x, y, z> of 2 to 5 "
-				    "numbers",
-				    v->name, buf);
+			return nb_study_fail(msg, n,
+					     "--vary %s: '%s' is not a vector <x, y, z> of 2 to 5 "
+					     "numbers",
+					     v->name, buf);
 		return add_value(v, buf, buf, 0, msg, n);
 	}
 	if (words && is_identifier(buf, len))
 		return add_value(v, buf, buf, 1, msg, n);
-	return fail(msg, n, "--vary %s: '%s' is not a number, a \"string\" or a <vector>%s",
-		    v->name, buf, words ? " or a keyword" : "");
+	return nb_study_fail(msg, n,
+			     "--vary %s: '%s' is not a number, a \"string\" or a <vector>%s",
+			     v->name, buf, words ? " or a keyword" : "");
 }
 
 /* lo:hi or lo:hi:steps. */
@@ -144,20 +146,22 @@ static int range_values(struct nb_study_vary *v, const char *spec, char *msg, si
 		*q = '\0';
 	}
 	if (k > 3 || strchr(part[k - 1], ':'))
-		return fail(msg, n, "--vary %s=%s: a range is a:b or lo:hi:steps", v->name, spec);
+		return nb_study_fail(msg, n, "--vary %s=%s: a range is a:b or lo:hi:steps", v->name,
+				     spec);
 	if (k == 2) {
 		long a, b;
 		if (!parse_integer(part[0], &a) || !parse_integer(part[1], &b))
-			return fail(msg, n,
-				    "--vary %s=%s: a range a:b takes two integers (lo:hi:steps "
-				    "for decimals)",
-				    v->name, spec);
+			return nb_study_fail(
+				msg, n,
+				"--vary %s=%s: a range a:b takes two integers (lo:hi:steps "
+				"for decimals)",
+				v->name, spec);
 		if (a > b)
-			return fail(msg, n, "--vary %s=%s: the range is empty (%ld > %ld)", v->name,
-				    spec, a, b);
+			return nb_study_fail(msg, n, "--vary %s=%s: the range is empty (%ld > %ld)",
+					     v->name, spec, a, b);
 		if (b - a >= NB_STUDY_MAX_VALUES)
-			return fail(msg, n, "--vary %s=%s: %ld values, more than %d", v->name, spec,
-				    b - a + 1, NB_STUDY_MAX_VALUES);
+			return nb_study_fail(msg, n, "--vary %s=%s: %ld values, more than %d",
+					     v->name, spec, b - a + 1, NB_STUDY_MAX_VALUES);
 		for (long i = a; i <= b; i++) {
 			char t[32];
 			snprintf(t, sizeof t, "%ld", i);
@@ -170,18 +174,20 @@ static int range_values(struct nb_study_vary *v, const char *spec, char *msg, si
 	long steps;
 	if (!parse_number(part[0], &lo) || !parse_number(part[1], &hi) ||
 	    !parse_integer(part[2], &steps))
-		return fail(msg, n, "--vary %s=%s: lo:hi:steps takes two numbers and an integer",
-			    v->name, spec);
+		return nb_study_fail(msg, n,
+				     "--vary %s=%s: lo:hi:steps takes two numbers and an integer",
+				     v->name, spec);
 	if (steps < 2)
-		return fail(msg, n,
-			    "--vary %s=%s: steps must be at least 2 (both ends are "
-			    "included)",
-			    v->name, spec);
+		return nb_study_fail(msg, n,
+				     "--vary %s=%s: steps must be at least 2 (both ends are "
+				     "included)",
+				     v->name, spec);
 	if (steps > NB_STUDY_MAX_VALUES)
-		return fail(msg, n, "--vary %s=%s: %ld steps, more than %d", v->name, spec, steps,
-			    NB_STUDY_MAX_VALUES);
+		return nb_study_fail(msg, n, "--vary %s=%s: %ld steps, more than %d", v->name, spec,
+				     steps, NB_STUDY_MAX_VALUES);
 	if (!(lo != hi))
-		return fail(msg, n, "--vary %s=%s: the range is empty (lo = hi)", v->name, spec);
+		return nb_study_fail(msg, n, "--vary %s=%s: the range is empty (lo = hi)", v->name,
+				     spec);
 	for (long i = 0; i < steps; i++) {
 		/* The last value is hi itself; the others are written to 15 digits, so a value
 		 * like 0.4 is declared as "0.4" (the value --declare NAME=0.4 gives). */
@@ -202,14 +208,14 @@ int nb_study_parse_vary(const char *spec, int words, struct nb_study_vary *v, ch
 	memset(v, 0, sizeof *v);
 	const char *eq = strchr(spec, '=');
 	if (!eq)
-		return fail(msg, n, "--vary '%s': expected NAME=VALUES", spec);
+		return nb_study_fail(msg, n, "--vary '%s': expected NAME=VALUES", spec);
 	if (!is_identifier(spec, (size_t)(eq - spec)))
-		return fail(msg, n, "--vary '%s': '%.*s' is not an identifier", spec,
-			    (int)(eq - spec), spec);
+		return nb_study_fail(msg, n, "--vary '%s': '%.*s' is not an identifier", spec,
+				     (int)(eq - spec), spec);
 	snprintf(v->name, sizeof v->name, "%.*s", (int)(eq - spec), spec);
 	const char *vals = eq + 1;
 	if (!*vals)
-		return fail(msg, n, "--vary %s: no values after '='", v->name);
+		return nb_study_fail(msg, n, "--vary %s: no values after '='", v->name);
 	/* Split at commas outside <> and quotes; a colon outside them makes a range. */
 	int depth = 0, quoted = 0, commas = 0, colons = 0;
 	for (const char *p = vals; *p; p++) {
@@ -225,12 +231,12 @@ int nb_study_parse_vary(const char *spec, int words, struct nb_study_vary *v, ch
 			colons++;
 	}
 	if (quoted || depth != 0)
-		return fail(msg, n, "--vary %s=%s: an unclosed %s", v->name, vals,
-			    quoted ? "quote" : "<");
+		return nb_study_fail(msg, n, "--vary %s=%s: an unclosed %s", v->name, vals,
+				     quoted ? "quote" : "<");
 	if (colons > 0) {
 		if (commas > 0)
-			return fail(msg, n, "--vary %s=%s: a list or a range, not both", v->name,
-				    vals);
+			return nb_study_fail(msg, n, "--vary %s=%s: a list or a range, not both",
+					     v->name, vals);
 		return range_values(v, vals, msg, n);
 	}
 	const char *start = vals;
@@ -280,15 +286,15 @@ static int parse_cell(const char *v, int *w, int *h, char *msg, size_t n)
 	char *end;
 	long a = strtol(v, &end, 10);
 	if (end == v || (*end != 'x' && *end != 'X'))
-		return fail(msg, n, "--cell '%s': expected WIDTHxHEIGHT, e.g. 160x120", v);
+		return nb_study_fail(msg, n, "--cell '%s': expected WIDTHxHEIGHT, e.g. 160x120", v);
 	const char *hs = end + 1;
 	long b = strtol(hs, &end, 10);
 	if (end == hs || *end != '\0')
-		return fail(msg, n, "--cell '%s': expected WIDTHxHEIGHT, e.g. 160x120", v);
+		return nb_study_fail(msg, n, "--cell '%s': expected WIDTHxHEIGHT, e.g. 160x120", v);
 	if (a <= 0 || b <= 0)
-		return fail(msg, n, "--cell %s: the cell size must be at least 1x1", v);
+		return nb_study_fail(msg, n, "--cell %s: the cell size must be at least 1x1", v);
 	if (a > 4096 || b > 4096)
-		return fail(msg, n, "--cell %s: cells are at most 4096x4096", v);
+		return nb_study_fail(msg, n, "--cell %s: cells are at most 4096x4096", v);
 	*w = (int)a;
 	*h = (int)b;
 	return 0;
@@ -302,7 +308,7 @@ int nb_cli_study_parse(struct nb_cli_study *s, int argc, char **argv, char *msg,
 	/* argv for the render parser: "nimbus", "render", [+I placeholder], the rest. */
 	s->argv = calloc((size_t)argc + 4, sizeof *s->argv);
 	if (!s->argv)
-		return fail(msg, n, "out of memory");
+		return nb_study_fail(msg, n, "out of memory");
 	int rc = 0;
 	s->argv[rc++] = "nimbus";
 	s->argv[rc++] = "render";
@@ -313,39 +319,41 @@ int nb_cli_study_parse(struct nb_cli_study *s, int argc, char **argv, char *msg,
 		int vary = option_value("--vary", argc, argv, &i, &v);
 		if (vary) {
 			if (!v)
-				return fail(msg, n, "--vary needs NAME=VALUES");
+				return nb_study_fail(msg, n, "--vary needs NAME=VALUES");
 			if (s->n_vary == 2)
-				return fail(msg, n, "at most two --vary (rows and columns)");
+				return nb_study_fail(msg, n,
+						     "at most two --vary (rows and columns)");
 			varies[s->n_vary++] = v;
 		} else if (!strcmp(a, "-o") || option_value("--output", argc, argv, &i, &v)) {
 			if (!strcmp(a, "-o"))
 				v = i + 1 < argc ? argv[++i] : NULL;
 			if (!v || !*v)
-				return fail(msg, n, "%s needs a file name", a);
+				return nb_study_fail(msg, n, "%s needs a file name", a);
 			s->output = v;
 		} else if (option_value("--cell", argc, argv, &i, &v)) {
 			if (!v || parse_cell(v, &s->cell_w, &s->cell_h, msg, n))
-				return v ? -1 : fail(msg, n, "--cell needs WIDTHxHEIGHT");
+				return v ? -1 : nb_study_fail(msg, n, "--cell needs WIDTHxHEIGHT");
 		} else if (option_value("--exr-dir", argc, argv, &i, &v)) {
 			if (!v || !*v)
-				return fail(msg, n, "--exr-dir needs a folder");
+				return nb_study_fail(msg, n, "--exr-dir needs a folder");
 			s->exr_dir = v;
 		} else if (option_value("--stats", argc, argv, &i, &v)) {
 			if (!v || !*v)
-				return fail(msg, n, "--stats needs a file name");
+				return nb_study_fail(msg, n, "--stats needs a file name");
 			s->stats = v;
 		} else if (option_value("--title", argc, argv, &i, &v)) {
 			if (!v)
-				return fail(msg, n, "--title needs a text");
+				return nb_study_fail(msg, n, "--title needs a text");
 			s->title = v;
 		} else if (option_value("--pattern", argc, argv, &i, &v)) {
 			if (!v || !*v)
-				return fail(msg, n, "--pattern needs a pattern name");
+				return nb_study_fail(msg, n, "--pattern needs a pattern name");
 			s->pattern = v;
 		} else if (option_value("--colormap", argc, argv, &i, &v)) {
 			if (!v || !nb_study_colormap_known(v))
-				return fail(msg, n, "--colormap '%s': use grey, fire or heat",
-					    v ? v : "");
+				return nb_study_fail(msg, n,
+						     "--colormap '%s': use grey, fire or heat",
+						     v ? v : "");
 			s->colormap = v;
 		} else if (!strcmp(a, "--dry-run")) {
 			s->dry_run = 1;
@@ -366,28 +374,31 @@ int nb_cli_study_parse(struct nb_cli_study *s, int argc, char **argv, char *msg,
 	if (nb_cli_options_parse(&s->o, rc, s->argv, msg, n) != 0)
 		return -1;
 	if (s->o.command != NB_CLI_RENDER)
-		return fail(msg, n, "study: --help and --version are commands of their own");
+		return nb_study_fail(msg, n,
+				     "study: --help and --version are commands of their own");
 	if (s->pattern && strcmp(s->o.scene, placeholder + 2))
-		return fail(msg, n, "a pattern study (--pattern %s) takes no scene file (got '%s')",
-			    s->pattern, s->o.scene);
+		return nb_study_fail(
+			msg, n, "a pattern study (--pattern %s) takes no scene file (got '%s')",
+			s->pattern, s->o.scene);
 	s->scene = s->pattern ? NULL : s->o.scene;
 	if (s->o.alpha)
-		return fail(msg, n, "study sheets are opaque: +UA (alpha) cannot be used");
+		return nb_study_fail(msg, n, "study sheets are opaque: +UA (alpha) cannot be used");
 	for (int k = 0; k < s->n_vary; k++)
 		if (nb_study_parse_vary(varies[k], s->pattern != NULL, &s->vary[k], msg, n))
 			return -1;
 	if (s->n_vary == 2 && !strcmp(s->vary[0].name, s->vary[1].name))
-		return fail(msg, n, "--vary %s is given twice", s->vary[0].name);
+		return nb_study_fail(msg, n, "--vary %s is given twice", s->vary[0].name);
 	for (int k = 0; k < s->n_vary; k++)
 		for (int d = 0; d < s->o.n_declares; d++) {
 			size_t len = strlen(s->vary[k].name);
 			if (!strncmp(s->o.declares[d], s->vary[k].name, len) &&
 			    s->o.declares[d][len] == '=')
-				return fail(msg, n, "%s is both declared (%s) and varied",
-					    s->vary[k].name, s->o.declares[d]);
+				return nb_study_fail(msg, n, "%s is both declared (%s) and varied",
+						     s->vary[k].name, s->o.declares[d]);
 		}
 	if (!s->pattern && s->n_vary == 0)
-		return fail(msg, n, "a scene study needs --vary NAME=VALUES (at most two)");
+		return nb_study_fail(msg, n,
+				     "a scene study needs --vary NAME=VALUES (at most two)");
 	return 0;
 }
 

@@ -111,16 +111,6 @@ static const char *const PARAMS[] = {"turbulence", "octaves",         "omega",
 static const char *const WAVES[] = {"ramp_wave",    "sine_wave",  "triangle_wave",
 				    "scallop_wave", "cubic_wave", "poly_wave"};
 
-static int fail(char *msg, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static int fail(char *msg, size_t n, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(msg, n, fmt, ap);
-	va_end(ap);
-	return -1;
-}
-
 static int known_param(const char *p)
 {
 	for (size_t i = 0; i < sizeof PARAMS / sizeof PARAMS[0]; i++)
@@ -174,8 +164,9 @@ int nb_study_pattern_check(const char *pattern, struct nb_study_vary *vary, int 
 	if (!pi && !pr) {
 		char list[1200];
 		pattern_list(list, sizeof list);
-		return fail(msg, n, "--pattern %s: no such pattern or preset (patterns: %s)",
-			    pattern, list);
+		return nb_study_fail(msg, n,
+				     "--pattern %s: no such pattern or preset (patterns: %s)",
+				     pattern, list);
 	}
 	if (*n_vary == 0) {
 		const char *const *d = pr ? pr->vary : family_defaults(pi->family);
@@ -187,31 +178,34 @@ int nb_study_pattern_check(const char *pattern, struct nb_study_vary *vary, int 
 	for (int k = 0; k < *n_vary && pi; k++) {
 		const struct nb_study_vary *v = &vary[k];
 		if (!known_param(v->name))
-			return fail(msg, n,
-				    "--vary %s: %s has no parameter '%s' (turbulence, octaves, "
-				    "omega, lambda, noise_generator, scale, frequency, phase, "
-				    "wave)",
-				    v->name, pattern, v->name);
+			return nb_study_fail(
+				msg, n,
+				"--vary %s: %s has no parameter '%s' (turbulence, octaves, "
+				"omega, lambda, noise_generator, scale, frequency, phase, "
+				"wave)",
+				v->name, pattern, v->name);
 		int is_wave = !strcmp(v->name, "wave");
 		if (pi->family == BLOCK &&
 		    (is_wave || !strcmp(v->name, "frequency") || !strcmp(v->name, "phase")))
-			return fail(msg, n,
-				    "--vary %s: %s is a block pattern, without waves "
-				    "(frequency, phase and wave do not change it)",
-				    v->name, pattern);
+			return nb_study_fail(msg, n,
+					     "--vary %s: %s is a block pattern, without waves "
+					     "(frequency, phase and wave do not change it)",
+					     v->name, pattern);
 		for (int i = 0; i < v->n; i++) {
 			if (is_wave && !known_wave(v->value[i]))
-				return fail(msg, n,
-					    "--vary wave: '%s' is not a wave type (ramp_wave, "
-					    "sine_wave, triangle_wave, scallop_wave, cubic_wave, "
-					    "poly_wave)",
-					    v->value[i]);
+				return nb_study_fail(
+					msg, n,
+					"--vary wave: '%s' is not a wave type (ramp_wave, "
+					"sine_wave, triangle_wave, scallop_wave, cubic_wave, "
+					"poly_wave)",
+					v->value[i]);
 			if (!is_wave && v->bare[i])
-				return fail(msg, n, "--vary %s: '%s' is not a number", v->name,
-					    v->value[i]);
+				return nb_study_fail(msg, n, "--vary %s: '%s' is not a number",
+						     v->name, v->value[i]);
 			if (!is_wave && v->value[i][0] == '"')
-				return fail(msg, n, "--vary %s: %s takes numbers, not strings",
-					    v->name, v->name);
+				return nb_study_fail(msg, n,
+						     "--vary %s: %s takes numbers, not strings",
+						     v->name, v->name);
 		}
 	}
 	return 0;
