@@ -70,6 +70,8 @@ expect_fail 2 "never uses the identifier 'Nope'" "a name the scene never uses" \
 	study s.pov --vary Nope=1,2 -o bad.png --stats bad.csv --exr-dir .
 check "... leaves no sheet, no stats and no EXR" '[ ! -e bad.png ] && [ ! -e bad.csv ] && ! ls *.exr 2>/dev/null'
 expect_fail 2 "at least 1x1" "a cell size of zero" study s.pov --vary Oct=1,2 --cell 0x120 -o bad.png
+expect_fail 2 "size of each cell is --cell" "-W instead of --cell" study s.pov --vary Oct=1,2 -W 320 -o bad.png
+expect_fail 2 "size of each cell is --cell" "+H instead of --cell" study s.pov --vary Oct=1,2 +H240 -o bad.png
 expect_fail 2 "WIDTHxHEIGHT" "a malformed cell size" study s.pov --vary Oct=1,2 --cell 160 -o bad.png
 expect_fail 2 "no such pattern or preset" "an unknown pattern" study --pattern marbel -o bad.png
 expect_fail 2 "has no parameter 'sharpness'" "a parameter a pattern lacks" \

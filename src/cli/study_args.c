@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cli/options.h"
 #include "cli/study.h"
@@ -300,6 +301,18 @@ static int parse_cell(const char *v, int *w, int *h, char *msg, size_t n)
 	return 0;
 }
 
+/* -W/-H, +W/+H, --width/--height and Width=/Height=: the cell size is --cell's. */
+static int is_size_option(const char *a)
+{
+	if (!strcmp(a, "-W") || !strcmp(a, "-H") || !strncmp(a, "--width", 7) ||
+	    !strncmp(a, "--height", 8) || !strncasecmp(a, "width=", 6) ||
+	    !strncasecmp(a, "height=", 7))
+		return 1;
+	return (a[0] == '+' || a[0] == '-') &&
+	       (a[1] == 'W' || a[1] == 'w' || a[1] == 'H' || a[1] == 'h') &&
+	       isdigit((unsigned char)a[2]);
+}
+
 int nb_cli_study_parse(struct nb_cli_study *s, int argc, char **argv, char *msg, size_t n)
 {
 	memset(s, 0, sizeof *s);
@@ -357,6 +370,11 @@ int nb_cli_study_parse(struct nb_cli_study *s, int argc, char **argv, char *msg,
 			s->colormap = v;
 		} else if (!strcmp(a, "--dry-run")) {
 			s->dry_run = 1;
+		} else if (is_size_option(a)) {
+			return nb_study_fail(msg, n,
+					     "study: the size of each cell is --cell WxH (%s "
+					     "would set the image size)",
+					     a);
 		} else {
 			s->argv[rc++] = argv[i];
 		}
