@@ -1,4 +1,4 @@
-// cirrus.pov: cirrus streaks high over snowy mountains.
+// cirrus.pov: cirrus streaks high over rolling country.
 //
 // Media features: the Cirrus preset of textures/clouds.inc: a wide, thin hollow box of
 // Henyey-Greenstein scattering (type 5, eccentricity 0.4 for ice) lit by a parallel sun;
@@ -22,21 +22,21 @@ sky_sphere {
 	}
 }
 
-// Mountains: snowy tops above a line, rock below.
-#declare R = seed(5);
+// Rolling ground: low, wide hills of grass fading into the distance.
+#declare Hill = sphere { 0, 1 scale <45, 5, 20> }
 union {
-	#for (I, 0, 8)
-		cone { <-120 + 30 * I + 10 * rand(R), -1, 140>, 30 + 10 * rand(R),
-		       <-120 + 30 * I + 10 * rand(R), 18 + 14 * rand(R), 150>, 0 }
-	#end
-	pigment {
-		gradient y
-		color_map { [0 rgb <0.3, 0.28, 0.26>] [0.6 rgb <0.3, 0.28, 0.26>] [0.65 rgb 0.9] [1 rgb 0.95] }
-		scale 30
-	}
-	finish { diffuse 0.7 ambient 0 }
+	object { Hill translate <-70, -2, 150> }
+	object { Hill scale <0.8, 1.4, 1> translate <-5, -3, 175> }
+	object { Hill translate <60, -1.5, 160> }
+	object { Hill scale <0.6, 0.7, 0.8> translate <25, -1.5, 110> }
+	pigment { bozo color_map { [0 rgb <0.2, 0.3, 0.12>] [1 rgb <0.3, 0.36, 0.16>] } scale 8 }
+	finish { diffuse 0.6 ambient 0 }
 }
-plane { y, 0 pigment { color rgb <0.25, 0.3, 0.15> } finish { diffuse 0.6 ambient 0 } }
+plane {
+	y, 0
+	pigment { bozo color_map { [0 rgb <0.22, 0.3, 0.12>] [1 rgb <0.32, 0.36, 0.16>] } scale <12, 1, 4> }
+	finish { diffuse 0.6 ambient 0 }
+}
 
 // The cirrus sheet, 240 units across, 30 up.
 #declare Cirrus_Scale = 120;

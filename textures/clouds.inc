@@ -210,15 +210,28 @@
 
 #macro Cirrus_Density()
 	#local O = Cirrus_Seed * 1.7;
-	// Streaks: noise stretched 12 times along x; patches: noise at the scale of the sheet.
-	#local Streak = function { pattern {
-		bozo scale <1.2, 0.02, 0.05>
-		warp { turbulence <0.6, 0.2, 0.6> * Cirrus_Curl octaves 3 lambda 2.5 }
-		translate <O, 0, 0> rotate <0, Cirrus_Angle, 0>
-	} }
+	#local C = Cirrus_Curl;
+	#local Ca = cos(radians(Cirrus_Angle));
+	#local Sa = sin(radians(Cirrus_Angle));
+	// Wind coordinates: u along the streaks, v across them.
+	#local U = function { x * Ca + z * Sa }
+	#local V0 = function { z * Ca - x * Sa }
+	// The streaks bend where a slow noise pushes them sideways: crossing the sheet they
+	// curve into hooks (the mares' tails' commas) and fan out.
+	#local V = function {
+		V0(x, y, z) + 0.45 * C * f_snoise3d(1.1 * U(x, y, z) + O, 0, 1.3 * V0(x, y, z))
+		+ 0.1 * C * f_snoise3d(4 * U(x, y, z), 0, 4 * V0(x, y, z) + O)
+	}
+	// A streak: noise stretched 22 times along the wind; its fibres: much finer noise
+	// across the wind, stretched further along it.
+	#local Streak = function { f_noise3d(0.9 * U(x, y, z) + O, 0, 20 * V(x, y, z)) }
+	// Tails: the streaks break into pieces of finite length, each thinning downwind.
+	#local Tail = function { f_noise3d(2.2 * U(x, y, z) + O, 0, 5 * V(x, y, z)) }
+	#local Fibre = function { f_noise3d(2.5 * U(x, y, z), 8 * y, 70 * V(x, y, z) + O) }
 	#local Patch = function { f_noise3d(1.5 * x + O, 0, 1.5 * z) }
 	function {
-		min(1, max(0, (Streak(x, y, z) + 0.8 * Patch(x, y, z) - 1.5 + Cirrus_Coverage) * 4))
+		min(1, max(0, (Streak(x, y, z) + 0.8 * Patch(x, y, z) - 1.3 + Cirrus_Coverage) * 4))
+		* min(1, max(0, 3 * Fibre(x, y, z) - 1)) * min(1, max(0, 4 * (Tail(x, y, z) - 0.42)))
 		* min(1, max(0, 1 - abs(y - 0.025) / 0.025))
 	}
 #end
