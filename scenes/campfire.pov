@@ -1,4 +1,4 @@
-// campfire.pov: a camp fire of crossed logs in a ring of stones, at night.
+// campfire.pov: a camp fire on a star of logs in a ring of stones, at night.
 //
 // Media features: the Campfire preset of textures/fire.inc (over nimbus_media.inc):
 // emission with absorption in a hollow, transparent box; the density is a function (a
@@ -61,30 +61,32 @@ plane {
 	}
 #end
 
-// Logs leaning together, charred at their ends.
+// Logs, charred at their ends.
 #declare Log = cylinder {
-	<0, 0, -0.9>, <0, 0, 0.9>, 0.13
+	<0, 0, -0.9>, <0, 0, 0.9>, 0.15
 	pigment {
 		gradient z
 		color_map {
 			[0.0 rgb 0.02]
-			[0.2 rgb <0.25, 0.14, 0.07>]
-			[0.8 rgb <0.25, 0.14, 0.07>]
+			[0.2 rgb <0.2, 0.12, 0.06>]
+			[0.8 rgb <0.2, 0.12, 0.06>]
 			[1.0 rgb 0.02]
 		}
 		scale 1.8
 		translate <0, 0, -0.9>
 	}
-	normal { wood 0.5 scale 0.05 rotate <90, 0, 0> }
+	normal { bumps 0.6 scale <0.04, 0.04, 0.3> }
 	finish { diffuse 0.8 ambient 0 }
 }
+// Five logs laid in a star, their charred inner ends raised on one another, low enough
+// that the flames rise clear above them.
 #for (I, 0, 4)
-	object { Log rotate <-60, 0, 0> translate <0, 0.78, -0.45> rotate <0, I * 72 + 36, 0> }
+	object { Log rotate <12, 0, 0> translate <0, 0.17, 0.92> rotate <0, I * 72 + 18, 0> }
 #end
 
-// The flames: the unit preset scaled by 1.4, its foot in the logs.
-#declare Campfire_Scale = 1.4;
-object { Campfire() scale Campfire_Scale translate <0, 0.15, 0> }
+// The flames: the unit preset scaled by 1.6, its foot among the logs.
+#declare Campfire_Scale = 1.6;
+object { Campfire() scale Campfire_Scale translate <0, 0.12, 0> }
 // The glow about it.
 sphere {
 	0, 1
@@ -92,7 +94,7 @@ sphere {
 	hollow
 	interior {
 		media {
-			emission rgb <1, 0.4, 0.1> * 0.12
+			emission rgb <1, 0.4, 0.1> * 0.08
 			density { spherical poly_wave 2 }
 		}
 	}

@@ -95,36 +95,59 @@
 	}
 #end
 
-// ---- Campfire: tongues of flame over a heap of logs ----
-// Container: box { <-1, 0, -1>, <1, 2, 1> }; the fire's foot a disc of radius 0.7 on
-// y = 0, the tongues rising to about Campfire_Height.
-//   Campfire_Height      0.6-1.9  height of the tallest tongues (container units)
-//   Campfire_Turbulence  0-1      how torn the tongues are (0: one smooth cone of flame)
+// ---- Campfire: tongues of flame rising from a bed of embers ----
+// Container: box { <-1, 0, -1>, <1, 2, 1> }; the fire's foot a disc of radius about 0.5 on
+// y = 0, six tongues rising from it, the tallest to about Campfire_Height. Each tongue is
+// white-yellow at its foot, where they crowd together, and orange to red toward its tip;
+// a rising noise tears the tips and changes their heights, a second one makes them lick
+// sideways (more with height).
+//   Campfire_Height      0.6-1.9  height of the tallest tongue (container units)
+//   Campfire_Turbulence  0-1      how torn and licking the tongues are (0: six smooth
+//                                 teardrops)
 //   Campfire_Glow        2-12     emission per container unit
 //   Campfire_Seed        0-100    moves the noise: another fire
 //   Campfire_Samples, _Scale  as for Candle
 #ifndef (Campfire_Height) #declare Campfire_Height = 1.3; #end
 #ifndef (Campfire_Turbulence) #declare Campfire_Turbulence = 0.6; #end
-#ifndef (Campfire_Glow) #declare Campfire_Glow = 3; #end
+#ifndef (Campfire_Glow) #declare Campfire_Glow = 5; #end
 #ifndef (Campfire_Seed) #declare Campfire_Seed = 0; #end
 #ifndef (Campfire_Samples) #declare Campfire_Samples = 8; #end
 #ifndef (Campfire_Scale) #declare Campfire_Scale = 1; #end
+
+// The tongues: <x, z, height as a share of Campfire_Height, radius at the foot>.
+#declare Campfire_Tongues = array[6] {
+	<0, 0, 1, 0.2>, <0.22, 0.08, 0.72, 0.15>, <-0.2, 0.12, 0.8, 0.15>,
+	<0.06, -0.22, 0.62, 0.14>, <-0.14, -0.16, 0.55, 0.13>, <0.16, 0.26, 0.5, 0.12>
+}
 
 #macro Campfire_Density()
 	#local H = Campfire_Height;
 	#local U = Campfire_Turbulence;
 	#local T = clock;
 	#local O = Campfire_Seed * 1.7;
-	// Tongues: noise stretched upward and rising with the clock, the points moved
-	// sideways by a second noise (the licking of the flames).
-	#local Dx = function { 0.25 * U * f_snoise3d(2 * x + O, 2 * y - 3 * T, 2 * z) * y }
-	#local Dz = function { 0.25 * U * f_snoise3d(2 * x + 7, 2 * y - 3 * T, 2 * z + O) * y }
-	#local Tongue = function {
-		f_noise3d(6 * (x + Dx(x, y, z)) + O, 1.2 * y - 4 * T, 6 * (z + Dz(x, y, z)))
+	// Licking: the points are moved sideways by noise rising with the clock, more with
+	// height.
+	#local Dx = function { 0.4 * U * y * f_snoise3d(2.5 * x + O, 2.5 * y - 3 * T, 2.5 * z) }
+	#local Dz = function { 0.4 * U * y * f_snoise3d(2.5 * x + 7, 2.5 * y - 3 * T, 2.5 * z + O) }
+	// Tearing: each tongue's height varies with a rising noise, so tips break off.
+	#local Tear = function {
+		1 - 0.4 * U + 0.8 * U * f_noise3d(5 * x + O, 1.6 * y - 4 * T, 5 * z)
+	}
+	// One tongue at distance Cf_R from its axis, Cf_Q up it (0 at the foot, 1 at the
+	// tip), Cf_W its radius at the foot. (Parameter names a scene will not have declared:
+	// POV-Ray refuses a parameter named like an existing identifier.)
+	#local Flame = function (Cf_R, Cf_Q, Cf_W) {
+		max(0, 1 - Cf_R / (Cf_W * sqrt(max(0.01, 1 - Cf_Q)))) * max(0, 1 - Cf_Q)
 	}
 	function {
-		min(1, max(0, 2 * max(0, 1 - sqrt(x * x + z * z) / (0.7 * (1 - 0.5 * min(1, y / H))))
-		              * max(0, 1 - y / (H * (1 - U * 0.8 + 1.6 * U * Tongue(x, y, z) * Tongue(x, y, z))))))
+		min(1, max(0, 1.5 * (0
+		#for (I, 0, 5)
+			#local L = Campfire_Tongues[I];
+			#local Cx = L.x; #local Cz = L.y; #local Hh = L.z * H; #local Wd = L.t;
+			+ Flame(sqrt(pow(x + Dx(x, y, z) - Cx, 2) + pow(z + Dz(x, y, z) - Cz, 2)),
+			        y / (Hh * Tear(x, y, z)), Wd)
+		#end
+		)))
 	}
 	color_map { Fire_Heat_Map }
 #end
