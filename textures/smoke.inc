@@ -143,16 +143,17 @@
 #end
 
 // ---- Steam: white vapour rising from hot water and fading fast ----
-// Container: box { <-0.5, 0, -0.5>, <0.5, 1.5, 0.5> }; the source a disc of radius 0.3
-// on y = 0 (a cup, a pot), the steam rising, swirling and evaporating within Steam_Fade.
-//   Steam_Fade        0.1-1     height over which the steam has mostly gone (e-folding
+// Container: box { <-0.5, 0, -0.5>, <0.5, 1.5, 0.5> }; the source a disc of radius 0.28
+// on y = 0 (a cup, a pot), the steam forming just above it in thin curling wisps that
+// widen, swirl and evaporate: e-folding height Steam_Fade, gone at 4 Steam_Fade.
+//   Steam_Fade        0.1-0.4   height over which the steam has mostly gone (e-folding
 //                               length, container units)
-//   Steam_Turbulence  0-1       swirling and tearing
-//   Steam_Opacity     2-30      scattering per container unit (white: no absorption)
+//   Steam_Turbulence  0-1       swirling, and how thin the wisps are (0: an even veil)
+//   Steam_Opacity     0.5-10    scattering per container unit (white: no absorption)
 //   Steam_Seed, _Samples, _Scale  as for Plume
 #ifndef (Steam_Fade) #declare Steam_Fade = 0.3; #end
 #ifndef (Steam_Turbulence) #declare Steam_Turbulence = 0.6; #end
-#ifndef (Steam_Opacity) #declare Steam_Opacity = 4; #end
+#ifndef (Steam_Opacity) #declare Steam_Opacity = 1.5; #end
 #ifndef (Steam_Seed) #declare Steam_Seed = 0; #end
 #ifndef (Steam_Samples) #declare Steam_Samples = 6; #end
 #ifndef (Steam_Scale) #declare Steam_Scale = 1; #end
@@ -162,14 +163,21 @@
 	#local Fd = Steam_Fade;
 	#local O = Steam_Seed * 1.7;
 	#local T = clock;
-	#local Dx = function { 0.3 * U * y * f_snoise3d(3 * x + O, 2 * y - 2 * T, 3 * z) }
-	#local Dz = function { 0.3 * U * y * f_snoise3d(3 * x + 4, 2 * y - 2 * T, 3 * z + O) }
+	// Curling: the points swirl about a noise that grows with height.
+	#local Dx = function { 0.5 * U * y * f_snoise3d(3 * x + O, 2 * y - 2 * T, 3 * z) }
+	#local Dz = function { 0.5 * U * y * f_snoise3d(3 * x + 4, 2 * y - 2 * T, 3 * z + O) }
+	// Wisps: thin curved sheets where a noise crosses its middle, thinner with more
+	// turbulence; at 0 the vapour is an even veil.
+	#local Wisp = function {
+		max(0, 1 - abs(f_snoise3d(5 * (x + Dx(x, y, z)) + O, 2.5 * y - 2.5 * T, 5 * (z + Dz(x, y, z))))
+		           / (0.08 + 0.8 * (1 - U)))
+	}
+	// Over the source, widening a little; forming just above the water, gone within a
+	// Steam_Fade, gone at 4 Steam_Fade.
 	function {
 		min(1, max(0, (1 - sqrt(pow(x + Dx(x, y, z), 2) + pow(z + Dz(x, y, z), 2))
-		                   / (0.3 + 0.15 * y))
-		              * exp(-y / Fd)
-		              * (1 - U + U * 2 * f_noise3d(6 * (x + Dx(x, y, z)), 3 * y - 3 * T, 6 * z))
-		              * 1.3))
+		                   / (0.28 + 0.25 * y))
+		              * Wisp(x, y, z) * exp(-y / Fd) * max(0, 1 - y / (4 * Fd)) * min(1, y / 0.04) * 1.5))
 	}
 #end
 
