@@ -35,5 +35,7 @@ plane {
 }
 
 // The sheet, 150 units across, its base 10 units up.
+#declare Stratocumulus_Cell = 0.14;
+#declare Stratocumulus_Coverage = 0.68;
 #declare Stratocumulus_Scale = 75;
 object { Stratocumulus() scale Stratocumulus_Scale translate <0, 8.5, 60> }

@@ -113,15 +113,15 @@
 // bases at y = 0.02 and rounded tops up to y = 0.09, with gaps of clear sky between them.
 //   Stratocumulus_Coverage  0.2-1     share of the sheet covered by cloudlets
 //   Stratocumulus_Cell      0.08-0.5  cloudlet size (container units)
-//   Stratocumulus_Scatter   10-80     scattering per container unit
+//   Stratocumulus_Scatter   20-100    scattering per container unit (with 3 intervals)
 //   Stratocumulus_Ecc, _Sky, _Seed, _Samples, _Scale  as for Cumulus
 #ifndef (Stratocumulus_Coverage) #declare Stratocumulus_Coverage = 0.6; #end
 #ifndef (Stratocumulus_Cell) #declare Stratocumulus_Cell = 0.25; #end
-#ifndef (Stratocumulus_Scatter) #declare Stratocumulus_Scatter = 30; #end
+#ifndef (Stratocumulus_Scatter) #declare Stratocumulus_Scatter = 60; #end
 #ifndef (Stratocumulus_Ecc) #declare Stratocumulus_Ecc = 0.65; #end
 #ifndef (Stratocumulus_Sky) #declare Stratocumulus_Sky = rgb <0.05, 0.055, 0.07>; #end
 #ifndef (Stratocumulus_Seed) #declare Stratocumulus_Seed = 0; #end
-#ifndef (Stratocumulus_Samples) #declare Stratocumulus_Samples = 6; #end
+#ifndef (Stratocumulus_Samples) #declare Stratocumulus_Samples = 4; #end
 #ifndef (Stratocumulus_Scale) #declare Stratocumulus_Scale = 1; #end
 
 #macro Stratocumulus_Density()
@@ -140,8 +140,14 @@
 #end
 
 #macro Stratocumulus_Media()
-	Nb_Cloud_Media(Stratocumulus_Scatter / Stratocumulus_Scale, Stratocumulus_Ecc,
-	               Stratocumulus_Sky, Stratocumulus_Samples)
+	// Three intervals, so the sunlit tops behind a cloudlet's base do not shine through
+	// it (method 3 attenuates between intervals, not within one).
+	method 3
+	intervals 3
+	samples Stratocumulus_Samples
+	scattering { 5, rgb Stratocumulus_Scatter / Stratocumulus_Scale eccentricity Stratocumulus_Ecc }
+	absorption rgb 0.05 * Stratocumulus_Scatter / Stratocumulus_Scale
+	emission Stratocumulus_Sky * Stratocumulus_Scatter / Stratocumulus_Scale
 	density { Stratocumulus_Density() }
 #end
 
