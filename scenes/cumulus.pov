@@ -51,8 +51,10 @@ plane {
 }
 
 // The cloud: the unit preset scaled 11 times (its coefficients follow Cumulus_Scale).
-#declare Cumulus_Scale = 11;
-object { Cumulus() scale Cumulus_Scale translate <-1, 8.5, 16> }
+#declare Cumulus_Scale = 15;
+#declare Cumulus_Billow = 0.8;
+#declare Cumulus_Coverage = 0.65;
+object { Cumulus() scale Cumulus_Scale translate <-1, 10, 22> }
 
 // Low hills on the horizon.
 #declare Hill = sphere { 0, 1 scale <30, 4, 12> }

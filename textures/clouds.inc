@@ -89,10 +89,11 @@
 			               pow(z / K - Cz, 2)) / R2)
 		#end
 	}
-	// The bulges grow with height above the base; the base stays flat and smooth.
+	// The bulges grow with height above the base; the base stays flat and smooth. They
+	// fade away from the heap, so no stray cloudlets float about it.
 	function {
 		min(1, max(0, (Heap(x, y, z) - 0.25
-		               + B * min(1, 2 * (y - Y0)) * 0.45
+		               + B * min(1, 2 * (y - Y0)) * 0.6 * min(1, 3 * Heap(x, y, z))
 		                 * (Cloud_Billow_Noise(S * x + O, S * y, S * z) - 0.35)) / 0.08))
 		* min(1, max(0, (y - Y0) / 0.03))
 	}
