@@ -89,10 +89,11 @@
 			               pow(z / K - Cz, 2)) / R2)
 		#end
 	}
-	// The bulges grow with height above the base; the base stays flat and smooth.
+	// The bulges grow with height above the base; the base stays flat and smooth. They
+	// fade away from the heap, so no stray cloudlets float about it.
 	function {
 		min(1, max(0, (Heap(x, y, z) - 0.25
-		               + B * min(1, 2 * (y - Y0)) * 0.45
+		               + B * min(1, 2 * (y - Y0)) * 0.6 * min(1, 3 * Heap(x, y, z))
 		                 * (Cloud_Billow_Noise(S * x + O, S * y, S * z) - 0.35)) / 0.08))
 		* min(1, max(0, (y - Y0) / 0.03))
 	}
@@ -113,15 +114,15 @@
 // bases at y = 0.02 and rounded tops up to y = 0.09, with gaps of clear sky between them.
 //   Stratocumulus_Coverage  0.2-1     share of the sheet covered by cloudlets
 //   Stratocumulus_Cell      0.08-0.5  cloudlet size (container units)
-//   Stratocumulus_Scatter   10-80     scattering per container unit
+//   Stratocumulus_Scatter   20-100    scattering per container unit (with 3 intervals)
 //   Stratocumulus_Ecc, _Sky, _Seed, _Samples, _Scale  as for Cumulus
 #ifndef (Stratocumulus_Coverage) #declare Stratocumulus_Coverage = 0.6; #end
 #ifndef (Stratocumulus_Cell) #declare Stratocumulus_Cell = 0.25; #end
-#ifndef (Stratocumulus_Scatter) #declare Stratocumulus_Scatter = 30; #end
+#ifndef (Stratocumulus_Scatter) #declare Stratocumulus_Scatter = 60; #end
 #ifndef (Stratocumulus_Ecc) #declare Stratocumulus_Ecc = 0.65; #end
 #ifndef (Stratocumulus_Sky) #declare Stratocumulus_Sky = rgb <0.05, 0.055, 0.07>; #end
 #ifndef (Stratocumulus_Seed) #declare Stratocumulus_Seed = 0; #end
-#ifndef (Stratocumulus_Samples) #declare Stratocumulus_Samples = 6; #end
+#ifndef (Stratocumulus_Samples) #declare Stratocumulus_Samples = 4; #end
 #ifndef (Stratocumulus_Scale) #declare Stratocumulus_Scale = 1; #end
 
 #macro Stratocumulus_Density()
@@ -140,8 +141,14 @@
 #end
 
 #macro Stratocumulus_Media()
-	Nb_Cloud_Media(Stratocumulus_Scatter / Stratocumulus_Scale, Stratocumulus_Ecc,
-	               Stratocumulus_Sky, Stratocumulus_Samples)
+	// Three intervals, so the sunlit tops behind a cloudlet's base do not shine through
+	// it (method 3 attenuates between intervals, not within one).
+	method 3
+	intervals 3
+	samples Stratocumulus_Samples
+	scattering { 5, rgb Stratocumulus_Scatter / Stratocumulus_Scale eccentricity Stratocumulus_Ecc }
+	absorption rgb 0.05 * Stratocumulus_Scatter / Stratocumulus_Scale
+	emission Stratocumulus_Sky * Stratocumulus_Scatter / Stratocumulus_Scale
 	density { Stratocumulus_Density() }
 #end
 
@@ -210,15 +217,28 @@
 
 #macro Cirrus_Density()
 	#local O = Cirrus_Seed * 1.7;
-	// Streaks: noise stretched 12 times along x; patches: noise at the scale of the sheet.
-	#local Streak = function { pattern {
-		bozo scale <1.2, 0.02, 0.05>
-		warp { turbulence <0.6, 0.2, 0.6> * Cirrus_Curl octaves 3 lambda 2.5 }
-		translate <O, 0, 0> rotate <0, Cirrus_Angle, 0>
-	} }
+	#local C = Cirrus_Curl;
+	#local Ca = cos(radians(Cirrus_Angle));
+	#local Sa = sin(radians(Cirrus_Angle));
+	// Wind coordinates: u along the streaks, v across them.
+	#local U = function { x * Ca + z * Sa }
+	#local V0 = function { z * Ca - x * Sa }
+	// The streaks bend where a slow noise pushes them sideways: crossing the sheet they
+	// curve into hooks (the mares' tails' commas) and fan out.
+	#local V = function {
+		V0(x, y, z) + 0.45 * C * f_snoise3d(1.1 * U(x, y, z) + O, 0, 1.3 * V0(x, y, z))
+		+ 0.1 * C * f_snoise3d(4 * U(x, y, z), 0, 4 * V0(x, y, z) + O)
+	}
+	// A streak: noise stretched 22 times along the wind; its fibres: much finer noise
+	// across the wind, stretched further along it.
+	#local Streak = function { f_noise3d(0.9 * U(x, y, z) + O, 0, 20 * V(x, y, z)) }
+	// Tails: the streaks break into pieces of finite length, each thinning downwind.
+	#local Tail = function { f_noise3d(2.2 * U(x, y, z) + O, 0, 5 * V(x, y, z)) }
+	#local Fibre = function { f_noise3d(2.5 * U(x, y, z), 8 * y, 70 * V(x, y, z) + O) }
 	#local Patch = function { f_noise3d(1.5 * x + O, 0, 1.5 * z) }
 	function {
-		min(1, max(0, (Streak(x, y, z) + 0.8 * Patch(x, y, z) - 1.5 + Cirrus_Coverage) * 4))
+		min(1, max(0, (Streak(x, y, z) + 0.8 * Patch(x, y, z) - 1.3 + Cirrus_Coverage) * 4))
+		* min(1, max(0, 3 * Fibre(x, y, z) - 1)) * min(1, max(0, 4 * (Tail(x, y, z) - 0.42)))
 		* min(1, max(0, 1 - abs(y - 0.025) / 0.025))
 	}
 #end
