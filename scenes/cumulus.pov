@@ -10,6 +10,9 @@
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 
+// This scene's values; a study (nimbus study --vary) or --declare may set them instead.
+#ifndef (Cumulus_Billow) #declare Cumulus_Billow = 0.8; #end
+#ifndef (Cumulus_Coverage) #declare Cumulus_Coverage = 0.65; #end
 #include "clouds.inc"
 
 camera {
@@ -52,8 +55,6 @@ plane {
 
 // The cloud: the unit preset scaled 11 times (its coefficients follow Cumulus_Scale).
 #declare Cumulus_Scale = 15;
-#declare Cumulus_Billow = 0.8;
-#declare Cumulus_Coverage = 0.65;
 object { Cumulus() scale Cumulus_Scale translate <-1, 10, 22> }
 
 // Low hills on the horizon.

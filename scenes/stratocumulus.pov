@@ -9,6 +9,9 @@
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 
+// This scene's values; a study (nimbus study --vary) or --declare may set them instead.
+#ifndef (Stratocumulus_Cell) #declare Stratocumulus_Cell = 0.14; #end
+#ifndef (Stratocumulus_Coverage) #declare Stratocumulus_Coverage = 0.68; #end
 #include "clouds.inc"
 
 camera { location <0, 1.5, -10> look_at <0, 9, 30> angle 70 }
@@ -35,7 +38,5 @@ plane {
 }
 
 // The sheet, 150 units across, its base 10 units up.
-#declare Stratocumulus_Cell = 0.14;
-#declare Stratocumulus_Coverage = 0.68;
 #declare Stratocumulus_Scale = 75;
 object { Stratocumulus() scale Stratocumulus_Scale translate <0, 8.5, 60> }

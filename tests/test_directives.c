@@ -266,6 +266,11 @@ static void test_options(void)
 	log_is("V #ifdef (T) #end Q", "V=<1,2.5,3> Q=<1,2>", "a vector --declare");
 	tap_ok(used[0] == 1 && used[1] == 0 && used[2] == 1 && used[3] == 1,
 	       "declares_used: read, tested with #ifdef, never named");
+	used[0] = used[1] = 9;
+	log_is("#declare V = 2; #ifndef (U) #declare U = 3; #end T", "T=2",
+	       "declarations replaced or kept");
+	tap_ok(used[0] == 2 && used[1] == 1 && used[2] == 1,
+	       "declares_used: 2 for a value the scene replaced, 1 for one #ifndef kept");
 	opts.declares_used = NULL;
 	static const char *const bad_vec[] = {"V=<1,2"};
 	opts.declares = bad_vec;

@@ -88,6 +88,15 @@ printf 'old' >keep.png
 expect_fail 1 "error" "a scene error in the cells" study s.pov --vary 'Col="text"' -o keep.png
 check "... leaves an earlier file of that name alone" '[ "$(cat keep.png)" = old ]'
 
+cat >ow.pov <<'EOF'
+#version 3.7;
+#declare X = 0.5;
+camera { location -3*z look_at 0 } sphere { 0, 1 pigment { rgb X } }
+EOF
+run study ow.pov --vary X=0.1,0.9 -o ow.png --cell 20x15
+check "a scene that replaces a varied value is warned about, and so are identical cells" \
+	'[ "$rc" -eq 0 ] && grep -q "replaces the value of .X." err && grep -q "all 2 cells are the same" err'
+
 # ---- a sheet ----
 run study s.pov --vary Turb=0:1:3 --vary 'Col=<1,0.5,0.2>,<0.2,0.5,1>' --cell 64x48 -o sheet.png \
 	--stats sheet.csv --exr-dir . --threads 2
@@ -230,6 +239,26 @@ for line in $(grep -h '^// study:' "$textures"/*.inc | sed 's/^\/\/ study: *//; 
 done
 check "every preset's default study is its // study: line, and renders" \
 	'[ -n "$line" ] && [ -z "$bad_presets" ] || { echo "# failed:$bad_presets"; exit 1; }'
+
+# ---- each preset scene responds to each of its study parameters ----
+# (a scene that sets a parameter with a plain #declare would override the study's value
+# and make every cell the same)
+flat_params=
+for line in $(grep -h '^// study:' "$textures"/*.inc | sed 's/^\/\/ study: *//; s/  */|/g'); do
+	name=$(echo "$line" | cut -d'|' -f1 | tr 'A-Z' 'a-z')
+	for k in 2 3; do
+		spec=$(echo "$line" | cut -d'|' -f$k)
+		first=$("$NIMBUS" study s.pov --dry-run --vary "$spec" 2>/dev/null | head -n 1 | cut -d' ' -f3)
+		last=$("$NIMBUS" study s.pov --dry-run --vary "$spec" 2>/dev/null | tail -n 1 | cut -d' ' -f3)
+		"$NIMBUS" study "$top_srcdir/scenes/$name.pov" -L "$textures" --quiet --cell 80x60 \
+			--vary "$first,${last#*=}" -o "e_$name.png" --stats "e_$name.csv" 2>"e_$name.err"
+		a=$(sed -n 2p "e_$name.csv" | awk -F, '{print $(NF-8), $(NF-7), $(NF-6)}')
+		b=$(sed -n 3p "e_$name.csv" | awk -F, '{print $(NF-8), $(NF-7), $(NF-6)}')
+		[ -n "$a" ] && [ "$a" != "$b" ] || flat_params="$flat_params $name:${spec%%=*}"
+	done
+done
+check "every preset scene changes with each of its two study parameters" \
+	'[ -z "$flat_params" ] || { echo "# no change:$flat_params"; exit 1; }'
 
 # ---- the clock is varied as +K sets it ----
 cat >clk.pov <<'EOF'

@@ -50,8 +50,10 @@ struct nb_parse_options {
 	 * only) a vector "<x, y, z>" of 2 to 5 numbers. */
 	const char *const *declares;
 	int n_declares;
-	/* NULL, or n_declares flags the parse sets: 1 for each declared identifier the scene
-	 * named afterwards (read it, tested it with #ifdef, ...), 0 for one it never did. */
+	/* NULL, or n_declares flags the parse sets: 0 for a declared identifier the scene never
+	 * named, 1 for one it named (read it, tested it with #ifdef, ...), 2 for one it named
+	 * and whose value it had replaced by the end (a #declare without #ifndef: the option
+	 * may have had no effect). */
 	unsigned char *declares_used;
 	double clock;     /* value of `clock` (default 0) */
 	/* Animation values POV-Ray predeclares (clock_delta, clock_on, frame_number,

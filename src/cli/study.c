@@ -294,6 +294,13 @@ static int check_scene_uses(struct run *r)
 				s->scene ? s->scene : s->pattern, s->vary[k].name, s->vary[k].name);
 			return NB_CLI_EXIT_USAGE;
 		}
+	for (int k = 0; k < s->n_vary; k++)
+		if (d.slot[k] >= 0 && used[d.slot[k]] == 2)
+			fprintf(stderr,
+				"nimbus: warning: %s replaces the value of '%s' that the study "
+				"declares (a #declare without #ifndef?); its cells may not "
+				"differ\n",
+				s->scene ? s->scene : s->pattern, s->vary[k].name);
 	return 0;
 }
 
@@ -487,6 +494,17 @@ static void build_sheet(const struct run *r, struct nb_sheet *sh, struct nb_shee
 	sh->n_cells = r->n_cells;
 }
 
+static int cells_identical(const struct run *r)
+{
+	size_t bytes = (size_t)r->s->cell_w * (size_t)r->s->cell_h * 3;
+	int images = r->s->pattern ? 2 : 1;
+	for (int i = 1; i < r->n_cells; i++)
+		for (int k = 0; k < images; k++)
+			if (memcmp(r->cells[i].rgb[k], r->cells[0].rgb[k], bytes))
+				return 0;
+	return 1;
+}
+
 static int write_exrs(const struct run *r)
 {
 	for (int i = 0; i < r->n_cells; i++) {
@@ -570,6 +588,11 @@ int nb_cli_study_run(struct nb_cli_study *s)
 	if (!e)
 		e = render_cells(&r);
 	double total = now() - t0;
+	if (!e && r.n_cells > 1 && cells_identical(&r))
+		fprintf(stderr,
+			"nimbus: warning: all %d cells are the same image: does the scene "
+			"use the varied values?\n",
+			r.n_cells);
 	struct nb_sheet sh;
 	struct nb_sheet_cell *cells = e ? NULL : calloc((size_t)r.n_cells, sizeof *cells);
 	struct texts *t = e ? NULL : calloc(1, sizeof *t);

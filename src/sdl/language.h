@@ -96,6 +96,7 @@ struct nb_lang {
 	struct nb_symtab syms;
 	struct nb_parse_options opts;
 	struct nb_symbol **declared; /* the symbols of opts.declares, in order (NULL: failed) */
+	struct nb_value *declared_values; /* their values as declared */
 	const char *scene_dir;  /* folder of the scene file */
 
 	struct nb_source **sources; /* every text read, kept to the end of the parse */

@@ -279,6 +279,15 @@ static int predeclare(struct nb_parser *p, const char *name)
 		c->declared[i] = NULL;
 		s = declare_option(p, o->declares[i], &c->declared[i]);
 	}
+	if (!s && o->n_declares > 0) {
+		/* the values as declared, to tell at the end whether the scene replaced them */
+		c->declared_values = nb_arena_alloc(&c->arena, (size_t)o->n_declares *
+								       sizeof *c->declared_values);
+		if (!c->declared_values)
+			return nomem(p);
+		for (int i = 0; i < o->n_declares; i++)
+			c->declared_values[i] = c->declared[i]->value;
+	}
 	return s;
 }
 
@@ -320,8 +329,15 @@ void nb_parser_release(struct nb_parser *p)
 	if (!c)
 		return;
 	nb_fileio_finish(p, 0);
-	for (int i = 0; c->opts.declares_used && c->declared && i < c->opts.n_declares; i++)
-		c->opts.declares_used[i] = c->declared[i] && c->declared[i]->used;
+	for (int i = 0; c->opts.declares_used && c->declared_values && i < c->opts.n_declares;
+	     i++) {
+		const struct nb_symbol *sym = c->declared[i];
+		const struct nb_value *was = &c->declared_values[i];
+		int same = sym->value.kind == was->kind && sym->value.dim == was->dim &&
+			   sym->value.str == was->str &&
+			   !memcmp(sym->value.v, was->v, sizeof was->v);
+		c->opts.declares_used[i] = !sym->used ? 0 : same ? 1 : 2;
+	}
 	free(c->rand_state);
 	for (int i = 0; i < c->n_sources; i++)
 		free(c->sources[i]->text);
