@@ -27,8 +27,8 @@ for line in $(grep -h '^// study:' "$textures"/*.inc | sed 's/^\/\/ study: *//; 
 	study "$name" "$top_srcdir/scenes/$name.pov" --vary "$a" --vary "$b" --cell "$NB_STUDY_CELL" \
 		-o "$out/$name.png"
 done
-study "candle over clock" "$top_srcdir/scenes/candle.pov" --vary clock=0:1:8 --cell 90x120 \
-	-o "$out/candle-clock.png" --title "candle.pov: the flame over one period of the clock"
+study "candle over clock" "$top_srcdir/scenes/candle.pov" --vary clock=0:0.875:8 --cell 90x120 \
+	-o "$out/candle-clock.png" --title "candle.pov: the flame as the clock runs from 0 to 0.875"
 for p in granite bozo crackle wood spherical; do
 	study "pattern $p" --pattern "$p" --cell "$NB_STUDY_CELL" -o "$out/pattern-$p.png"
 done

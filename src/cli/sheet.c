@@ -56,6 +56,7 @@ struct geometry {
 	int block_w;        /* a cell's images side by side */
 	int block_h;        /* images, caption line, histogram */
 	int gutter;         /* row labels' width (two axes) */
+	int text_lines;     /* under a cell: 1 (caption and time side by side) or 2 */
 };
 
 /* Every measure of the sheet; text widths need a cairo context (`cr`, any surface). */
@@ -65,7 +66,13 @@ static void measure(const struct nb_sheet *s, cairo_t *cr, struct geometry *g)
 	for (int i = 0; i < s->n_cells; i++)
 		has_hist |= s->cells[i].histogram != NULL;
 	g->block_w = s->images * s->cell_w + (s->images - 1) * GAP_IMAGES;
-	g->block_h = s->cell_h + SMALL_LINE + (has_hist ? HIST_H + 2 : 0);
+	g->text_lines = 1;
+	double time_w = text_width(cr, "00.00 s", SMALL_SIZE, 0);
+	for (int i = 0; i < s->n_cells; i++)
+		if (s->cells[i].caption &&
+		    text_width(cr, s->cells[i].caption, SMALL_SIZE, 0) + time_w + 6 > g->block_w)
+			g->text_lines = 2; /* a narrow cell: the time goes under its caption */
+	g->block_h = s->cell_h + g->text_lines * SMALL_LINE + (has_hist ? HIST_H + 2 : 0);
 	int top = MARGIN + TITLE_LINE + (s->subtitle ? TEXT_LINE : 0) + 8;
 	g->gutter = 0;
 	if (two_axes(s)) {
@@ -208,12 +215,13 @@ static void draw_text(const struct nb_sheet *s, cairo_t *cr, const struct geomet
 		char t[32];
 		snprintf(t, sizeof t, cell->seconds < 10 ? "%.2f s" : "%.1f s", cell->seconds);
 		double tw = text_width(cr, t, SMALL_SIZE, 0);
-		show(cr, x + g->block_w - tw, ty, t, SMALL_SIZE, 0, FAINT);
+		show(cr, x + g->block_w - tw, ty + (g->text_lines - 1) * SMALL_LINE, t, SMALL_SIZE, 0,
+		     FAINT);
 		if (cell->caption)
 			show(cr, x, ty, cell->caption, SMALL_SIZE, 0, INK);
 		if (cell->histogram)
-			draw_histogram(cr, cell->histogram, x, cy + s->cell_h + SMALL_LINE + 2,
-				       g->block_w);
+			draw_histogram(cr, cell->histogram, x,
+				       cy + s->cell_h + g->text_lines * SMALL_LINE + 2, g->block_w);
 	}
 	if (s->footer)
 		show(cr, MARGIN, g->height - MARGIN, s->footer, SMALL_SIZE, 0, FAINT);

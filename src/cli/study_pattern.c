@@ -41,10 +41,10 @@ struct pattern_info {
 };
 
 static const struct pattern_info PATTERNS[] = {
-	{"bozo", NOISE, ""},
-	{"spotted", NOISE, ""},
-	{"bumps", NOISE, ""},
-	{"dents", NOISE, ""},
+	{"bozo", NOISE, " scale 0.35"},
+	{"spotted", NOISE, " scale 0.35"},
+	{"bumps", NOISE, " scale 0.35"},
+	{"dents", NOISE, " scale 0.35"},
 	{"granite", NOISE, ""},
 	{"wrinkles", NOISE, ""},
 	{"agate", NOISE, ""},
