@@ -7,7 +7,7 @@
 #   bench/bench.sh [SCENE.pov ...]          (default: tests/pov/*.pov and scenes/*.pov but
 #                                           the media scenes)
 #   BENCH_SET=media bench/bench.sh          the media scenes: POV-Ray's ten in
-#                                           $POV_MEDIA_DIR and the eight media scenes of
+#                                           $POV_MEDIA_DIR and the 19 media scenes of
 #                                           scenes/ (writes bench/out/bench_media.md)
 #
 # Environment: top_srcdir, top_builddir (default: the source tree of this script and the
@@ -43,7 +43,8 @@ warm_note=" after a warm-up"
 [ "${BENCH_WARMUP:-1}" = 0 ] && { runs=${runs#warmup }; warm_note=" (no warm-up)"; }
 : "${POV_MEDIA_DIR:=/usr/share/povray-3.7/scenes/interior/media}"
 textures=$top_srcdir/textures
-media_scenes="cumulus candle campfire smoke ground_fog spotlight_beams df3_volume emitter_cloud"
+media_scenes="cumulus stratocumulus stratus cirrus cumulonimbus candle campfire torch fireball plume
+	wisps steam fog_bank haze smoke ground_fog spotlight_beams df3_volume emitter_cloud"
 
 die() {
 	echo "bench.sh: $*" >&2
