@@ -396,6 +396,8 @@ static void test_sdl(void)
 		  "clock and pi are constants in a function (povray +K0.5: 4.1415926536)");
 	scene_clock = 0;
 	sdl_error("#declare F = function { 2^3 }", "operator", "^ is refused as in POV-Ray 3.7");
+	sdl_error("#declare R = 3; #declare F = function (R) { R * 2 }", "parameter identifier",
+		  "a declared identifier as a parameter is refused as in POV-Ray 3.7");
 	sdl_error("#declare F = function { !x }", "sign or operand", "! is refused as in POV-Ray 3.7");
 	sdl_error("#declare F = function { x + y + z } #declare G = function { F(x, y) }",
 		  "Invalid number of parameters: 2 supplied, 3 required!", "argument count checked");

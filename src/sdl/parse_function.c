@@ -481,8 +481,10 @@ static int parse_params(struct fparse *fp)
 	for (;;) {
 		if ((s = nb_parser_next(fp->p, &t)))
 			return s;
-		if (t.kind != NB_TOK_IDENT && !(t.kind == NB_TOK_KEYWORD && member_index(&t) >= 0 &&
-						strlen(t.text) == 1))
+		/* A declared identifier is refused, as POV-Ray 3.7 refuses it ("Expected
+		 * 'parameter identifier', float function 'float identifier' found instead"). */
+		if ((t.kind != NB_TOK_IDENT || t.value) &&
+		    !(t.kind == NB_TOK_KEYWORD && member_index(&t) >= 0 && strlen(t.text) == 1))
 			return nb_parser_expected(fp->p, &t, "parameter identifier");
 		if (fp->n_params == MAX_PARAMS)
 			return nb_parser_error(fp->p, &t, NB_ERR_PARSE, "too many function parameters");
