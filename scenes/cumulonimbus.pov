@@ -3,8 +3,9 @@
 // Media features: the Cumulonimbus preset of textures/clouds.inc: Henyey-Greenstein
 // scattering (type 5) in a hollow box, lit by a parallel afternoon sun whose shadow rays
 // run through the tower (its sunlit side bright, its base and the anvil's underside dark),
-// and casting a shadow on the plain; the density is a function: a billowing column
-// merged with a flat, frayed anvil blown downwind, clamped to [0, 1]. Method 3, no jitter.
+// and casting a shadow on the plain; the density is a function: a solid of revolution
+// whose column, with cauliflower turrets, widens smoothly into a flat, frayed anvil blown
+// downwind, clamped to [0, 1]. Method 3 in two intervals, no jitter.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 

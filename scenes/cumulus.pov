@@ -17,7 +17,7 @@ global_settings { assumed_gamma 1.0 }
 
 camera {
 	location <0, 1.6, -16>
-	look_at <0, 5.2, 0>
+	look_at <0, 7, 0>
 	angle 58
 }
 
@@ -55,7 +55,7 @@ plane {
 
 // The cloud: the unit preset scaled 11 times (its coefficients follow Cumulus_Scale).
 #declare Cumulus_Scale = 15;
-object { Cumulus() scale Cumulus_Scale translate <-1, 10, 22> }
+object { Cumulus() scale Cumulus_Scale translate <-1, 13, 22> }
 
 // Low hills on the horizon.
 #declare Hill = sphere { 0, 1 scale <30, 4, 12> }

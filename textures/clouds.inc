@@ -49,6 +49,8 @@
 // ---- Cumulus: a fair-weather heap cloud ----
 // Container: sphere { 0, 1 }. A dome with a flat base at y = Cumulus_Base, billowing at its
 // edge, fully dense inside: the sun lights its top and its self-shadow darkens the base.
+// The container is cut at the base and 1 above it, and the medium has two intervals, so
+// the sunlit inside does not shine through the base.
 //   Cumulus_Coverage  0.2-0.9   size of the heap (0.5: radius 0.5 of the container)
 //   Cumulus_Billow    0-1       height of the cauliflower bulges (0: a smooth dome)
 //   Cumulus_Base      -0.6-0    height of the flat base (container units)
@@ -56,7 +58,8 @@
 //   Cumulus_Ecc       0.5-0.85  HG eccentricity (forward scattering: the silver lining)
 //   Cumulus_Sky       rgb       skylight in the shade, as emission per unit scattering
 //   Cumulus_Seed      0-100     moves the noise: another cloud of the same kind
-//   Cumulus_Samples   4-12      method 3 samples (cost grows with their square)
+//   Cumulus_Samples   2-6       method 3 samples in each of the two intervals (cost grows
+//                               with the square of their total)
 //   Cumulus_Scale     > 0       the scale the scene gives the object (world units)
 #ifndef (Cumulus_Coverage) #declare Cumulus_Coverage = 0.5; #end
 #ifndef (Cumulus_Billow) #declare Cumulus_Billow = 0.6; #end
@@ -65,7 +68,7 @@
 #ifndef (Cumulus_Ecc) #declare Cumulus_Ecc = 0.7; #end
 #ifndef (Cumulus_Sky) #declare Cumulus_Sky = rgb <0.07, 0.085, 0.12>; #end
 #ifndef (Cumulus_Seed) #declare Cumulus_Seed = 0; #end
-#ifndef (Cumulus_Samples) #declare Cumulus_Samples = 7; #end
+#ifndef (Cumulus_Samples) #declare Cumulus_Samples = 3; #end
 #ifndef (Cumulus_Scale) #declare Cumulus_Scale = 1; #end
 
 // The heap: blobs (Nb_Falloff2, the emitter falloff) for the main dome and its turrets,
@@ -93,19 +96,34 @@
 	// fade away from the heap, so no stray cloudlets float about it.
 	function {
 		min(1, max(0, (Heap(x, y, z) - 0.25
-		               + B * min(1, 2 * (y - Y0)) * 0.6 * min(1, 3 * Heap(x, y, z))
+		               + B * min(1, 2 * (y - Y0)) * 0.8 * min(1, 3 * Heap(x, y, z))
 		                 * (Cloud_Billow_Noise(S * x + O, S * y, S * z) - 0.35)) / 0.08))
 		* min(1, max(0, (y - Y0) / 0.03))
 	}
 #end
 
 #macro Cumulus_Media()
-	Nb_Cloud_Media(Cumulus_Scatter / Cumulus_Scale, Cumulus_Ecc, Cumulus_Sky, Cumulus_Samples)
+	// Two intervals, so the sunlit inside does not shine through the flat base (method 3
+	// attenuates between intervals, not within one); the first starts at the base (the
+	// container is cut there).
+	method 3
+	intervals 2
+	samples Cumulus_Samples
+	scattering { 5, rgb Cumulus_Scatter / Cumulus_Scale eccentricity Cumulus_Ecc }
+	absorption rgb 0.05 * Cumulus_Scatter / Cumulus_Scale
+	emission Cumulus_Sky * Cumulus_Scatter / Cumulus_Scale
 	density { Cumulus_Density() }
 #end
 
 #macro Cumulus()
-	sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { Cumulus_Media() } } }
+	// The unit sphere cut at the flat base, so method 3's first interval starts there, and
+	// above the highest turret, so no samples are spent on the empty top.
+	intersection {
+		sphere { 0, 1 }
+		plane { -y, -Cumulus_Base }
+		plane { y, Cumulus_Base + 1 }
+		pigment { rgbt 1 } hollow interior { media { Cumulus_Media() } }
+	}
 #end
 
 // ---- Stratocumulus: a lumpy sheet of cloudlets ----
@@ -256,13 +274,16 @@
 #end
 
 // ---- Cumulonimbus: a thunderstorm tower with an anvil ----
-// Container: box { <-1, 0, -1>, <1, 1, 1> }. A billowing tower rising from a flat dark base
-// at y = 0.08 to the anvil, which spreads at y = 0.75-0.92 and is blown downwind (+x).
+// Container: box { <-1, 0, -1>, <1, 1, 1> }. A tower with cauliflower turrets rising from
+// a flat dark base at y = 0.08; from y = 0.45 it widens ever faster, like a trumpet's bell,
+// into the anvil, flat on top at y = 0.92 (an overshooting dome above the core), blown
+// downwind (+x) and frayed at its edge. Two intervals of Cumulonimbus_Samples each.
 //   Cumulonimbus_Anvil    0-1     anvil spread (0: none, 1: across the container)
-//   Cumulonimbus_Billow   0-1     height of the bulges on the tower
+//   Cumulonimbus_Billow   0-1     size of the cauliflower turrets on the tower
 //   Cumulonimbus_Width    0.15-0.4  radius of the tower (container units)
 //   Cumulonimbus_Scatter  5-40    scattering per container unit
-//   Cumulonimbus_Ecc, _Sky, _Seed, _Samples, _Scale  as for Cumulus
+//   Cumulonimbus_Samples  2-6     method 3 samples in each of the two intervals
+//   Cumulonimbus_Ecc, _Sky, _Seed, _Scale  as for Cumulus
 #ifndef (Cumulonimbus_Anvil) #declare Cumulonimbus_Anvil = 0.8; #end
 #ifndef (Cumulonimbus_Billow) #declare Cumulonimbus_Billow = 0.6; #end
 #ifndef (Cumulonimbus_Width) #declare Cumulonimbus_Width = 0.32; #end
@@ -270,38 +291,50 @@
 #ifndef (Cumulonimbus_Ecc) #declare Cumulonimbus_Ecc = 0.7; #end
 #ifndef (Cumulonimbus_Sky) #declare Cumulonimbus_Sky = rgb <0.09, 0.1, 0.13>; #end
 #ifndef (Cumulonimbus_Seed) #declare Cumulonimbus_Seed = 0; #end
-#ifndef (Cumulonimbus_Samples) #declare Cumulonimbus_Samples = 8; #end
+#ifndef (Cumulonimbus_Samples) #declare Cumulonimbus_Samples = 3; #end
 #ifndef (Cumulonimbus_Scale) #declare Cumulonimbus_Scale = 1; #end
 
 #macro Cumulonimbus_Density()
 	#local W = Cumulonimbus_Width;
-	#local B = 0.5 * Cumulonimbus_Billow;
+	#local B = Cumulonimbus_Billow;
 	#local Ra = W + 0.7 * Cumulonimbus_Anvil;
 	#local O = Cumulonimbus_Seed * 1.7;
-	#local S = 7;
-	// The tower: a column a little wider at its base, bulging, its top a dome merging
-	// into the anvil at y = 0.9.
-	#local Tower = function {
-		W * (1.15 - 0.4 * y + 2 * max(0, y - 0.6)) * (1 + B * (Cloud_Billow_Noise(S * x + O, S * y, S * z) - 0.3))
-		- sqrt(x * x + z * z + pow(max(0, y - 0.9 + W) * 1.3, 2))
+	#local S = 5;
+	// How far up the tower has flared into the anvil: 0 below y = 0.45, 1 at y = 0.9,
+	// rising ever faster, so the column widens smoothly, like a trumpet's bell, into the
+	// anvil, and the anvil's underside slopes down to the tower.
+	#local Flare = function { pow(min(1, max(0, (y - 0.45) / 0.45)), 2.5) }
+	// The profile: the column narrowing a little with height, then the bell; the anvil
+	// is blown downwind (+x) and drawn out along the wind (narrower across it, in z).
+	#local Rad = function { W * (1.15 - 0.2 * y) + (Ra - W) * Flare(x, y, z) }
+	#local Ax = function { x - 0.6 * (Ra - W) * Flare(x, y, z) }
+	#local Ar = function { sqrt(pow(Ax(x, y, z), 2) + pow(z * (1 + 0.3 * Flare(x, y, z)), 2)) }
+	// Cauliflower turrets on the tower, growing with height and fading out on the anvil,
+	// which is smoother and frayed at its edge.
+	#local Turret = function {
+		B * (1 - 0.8 * Flare(x, y, z)) * min(1, 3 * y)
+		* (Cloud_Billow_Noise(S * x + O, S * y, S * z) - 0.45)
 	}
-	// The anvil: flat on top at y = 0.93, thinning toward its frayed edge, blown
-	// downwind (+x).
-	#local Ar = function { sqrt(pow(x - 0.45 * (Ra - W), 2) + 1.4 * z * z) }
-	#local Anvil = function {
-		min(Ra * (1 + 0.3 * f_snoise3d(3 * x + O, 6 * y, 3 * z)) - Ar(x, y, z),
-		    min(0.93 - y, y - 0.93 + 0.035 + 0.13 * max(0, 1 - Ar(x, y, z) / Ra)
-		        + 0.02 * f_snoise3d(9 * x, 9 * y, 9 * z)))
-	}
+	#local Fray = function { 0.2 * Flare(x, y, z) * f_snoise3d(4 * x + O, 6 * y, 4 * z) }
 	function {
-		min(1, max(0, max(Tower(x, y, z), Anvil(x, y, z)) / 0.03))
-		* min(1, max(0, (y - 0.08) / 0.02))
+		min(1, max(0, (Rad(x, y, z) * (1 + Turret(x, y, z) + Fray(x, y, z)) - Ar(x, y, z)) / 0.025))
+		// The flat top of the anvil at y = 0.92, an overshooting dome above the core.
+		* min(1, max(0, (0.92 + 0.06 * max(0, 1 - pow(Ar(x, y, z) / (0.8 * W), 2))
+		                 + 0.015 * f_snoise3d(9 * x, 3 * y, 9 * z) - y) / 0.02))
+		// The flat dark base at y = 0.08.
+		* min(1, max(0, (y - 0.08) / 0.015))
 	}
 #end
 
 #macro Cumulonimbus_Media()
-	Nb_Cloud_Media(Cumulonimbus_Scatter / Cumulonimbus_Scale, Cumulonimbus_Ecc,
-	               Cumulonimbus_Sky, Cumulonimbus_Samples)
+	// Two intervals, so the sunlit side does not shine through the shaded one and the
+	// base (method 3 attenuates between intervals, not within one).
+	method 3
+	intervals 2
+	samples Cumulonimbus_Samples
+	scattering { 5, rgb Cumulonimbus_Scatter / Cumulonimbus_Scale eccentricity Cumulonimbus_Ecc }
+	absorption rgb 0.05 * Cumulonimbus_Scatter / Cumulonimbus_Scale
+	emission Cumulonimbus_Sky * Cumulonimbus_Scatter / Cumulonimbus_Scale
 	density { Cumulonimbus_Density() }
 #end
 
