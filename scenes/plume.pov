@@ -4,7 +4,8 @@
 // absorption with isotropic scattering (type 1) in a hollow, transparent box, lit by a
 // parallel sun whose shadow rays run through the smoke; the density is a function: a
 // column widening, thinning and bent downwind as it rises, its points moved by noise that
-// grows with height, clamped to [0, 1]. Method 3, no jitter.
+// grows with height and broken into puffs by a noise rising with the smoke, dense enough
+// to shade its own far side, clamped to [0, 1]. Method 3, no jitter.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 

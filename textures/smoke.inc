@@ -41,9 +41,11 @@
 // Container: box { <-1, 0, -1>, <2, 3, 1> }; the source (radius Plume_Radius) at the
 // origin, the smoke rising 3 units and drifting to +x with the wind.
 //   Plume_Wind        0-1      drift at the top (1: 1.5 units to +x)
-//   Plume_Turbulence  0-1      how much the column breaks into puffs and billows
+//   Plume_Turbulence  0-1      how much the column breaks into distinct puffs and billows
+//                              (0: a smooth column)
 //   Plume_Radius      0.05-0.4 radius at the source (container units)
-//   Plume_Opacity     1-10     extinction per container unit (absorption + scattering)
+//   Plume_Opacity     2-20     extinction per container unit (absorption + scattering);
+//                              10 shades the puffs' far side (self-shadowing)
 //   Plume_Albedo      0-1      share of the extinction that scatters (0: black soot,
 //                              1: white)
 //   Plume_Seed        0-100    moves the noise: another plume
@@ -52,7 +54,7 @@
 #ifndef (Plume_Wind) #declare Plume_Wind = 0.5; #end
 #ifndef (Plume_Turbulence) #declare Plume_Turbulence = 0.5; #end
 #ifndef (Plume_Radius) #declare Plume_Radius = 0.15; #end
-#ifndef (Plume_Opacity) #declare Plume_Opacity = 4; #end
+#ifndef (Plume_Opacity) #declare Plume_Opacity = 10; #end
 #ifndef (Plume_Albedo) #declare Plume_Albedo = 0.35; #end
 #ifndef (Plume_Seed) #declare Plume_Seed = 0; #end
 #ifndef (Plume_Samples) #declare Plume_Samples = 7; #end
@@ -73,10 +75,17 @@
 		sqrt(pow(x + Dx(x, y, z) - Wd * y * y, 2) + pow(z + Dz(x, y, z), 2))
 		/ Rad(x, y, z)
 	}
+	// Puffs: the smoke leaves the fire in gusts, so a noise moving up with the smoke
+	// splits the column into billows with clear gaps between them, more so with more
+	// turbulence; the puffs grow as the column widens.
+	#local Puff = function {
+		f_noise3d(3.5 * (x + Dx(x, y, z)) / (1 + 0.6 * y) + O, 3 * y / (1 + 0.6 * y) - 2 * T,
+		          3.5 * (z + Dz(x, y, z)) / (1 + 0.6 * y))
+		+ 0.3 * f_noise3d(7 * x + O, 7 * y - 3 * T, 7 * z + 3)
+	}
 	function {
-		min(1, max(0, (1 - Dist(x, y, z)) * 2.5 * R0 / Rad(x, y, z)
-		              * (1 - U + U * 1.6 * f_noise3d(4 * x + O, 4 * y - 2 * T, 4 * z))
-		              * min(1, (3 - y) / 0.5)))
+		min(1, max(0, 5 * ((1 - Dist(x, y, z)) * 0.8 + U * (1.5 * Puff(x, y, z) - 1.05))))
+		* min(1, max(0, 1.6 * R0 / Rad(x, y, z) * min(1, (3 - y) / 0.5)))
 	}
 #end
 
