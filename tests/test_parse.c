@@ -466,8 +466,13 @@ static void test_errors(void)
 	      "photons is not supported yet");
 	fails("global_settings { radiosity { } }\n", NB_ERR_UNSUPPORTED, 1, 19, "radiosity is not supported yet");
 	fails("rainbow { angle 42 }\n", NB_ERR_UNSUPPORTED, 1, 1, "rainbow is not supported yet");
-	fails("union { sphere { 0, 1 } blob { threshold 1 } }\n", NB_ERR_UNSUPPORTED, 1, 25,
-	      "blob is not supported yet");
+	fails("union { sphere { 0, 1 } julia_fractal { <1, 0, 0, 0> } }\n", NB_ERR_UNSUPPORTED, 1, 25,
+	      "julia_fractal is not supported yet");
+	fails("blob { threshold 1 }\n", NB_ERR_PARSE, 1, 20, "Need at least one component in a blob.");
+	fails("blob { cylinder { 0, 0, 1, 1 } }\n", NB_ERR_PARSE, 1, 8,
+	      "Degenerate cylindrical component in blob.");
+	fails("sphere { 0, 1 hierarchy }\n", NB_ERR_PARSE, 1, 15,
+	      "Keyword 'hierarchy' cannot be used with this object.");
 	fails("camera { fisheye }\n", NB_ERR_UNSUPPORTED, 1, 10, "fisheye is not supported yet");
 	fails("cylinder { 0, 0, 1 }\n", NB_ERR_PARSE, 1, 0, "Degenerate cylinder, base point = apex point.");
 	fails("cone { 0, 1, 0, 0.5 }\n", NB_ERR_PARSE, 1, 0, "Degenerate cone/cylinder.");

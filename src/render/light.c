@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "render/media.h"
+#include "scene/blob.h"
 #include "texture/texture.h"
 
 /* Area-light grid points remembered per shadow test; larger grids recompute shared corners
@@ -343,6 +344,30 @@ static double projected_reach(struct nb_tracer *t, const struct nb_light *light,
 	return nearest - NB_SMALL_TOLERANCE;
 }
 
+/* A multi-textured blob lets through its textures' share, each times its weight. */
+struct blob_through {
+	struct nb_rgb sum;
+	nb_vec3 p;
+	int quality;
+};
+
+static void add_blob_through(const struct nb_texture *tex, double w, void *user)
+{
+	struct blob_through *bt = user;
+	struct nb_rgb c = nb_texture_through(tex, bt->p, bt->quality);
+	bt->sum = nb_rgb_make(bt->sum.r + w * c.r, bt->sum.g + w * c.g, bt->sum.b + w * c.b);
+}
+
+static struct nb_rgb surface_through(const struct nb_tracer *t, const struct nb_isect *hit,
+				     const struct nb_texture *tex)
+{
+	if (hit->obj->kind != NB_SHAPE_BLOB || !hit->obj->u.blob.textures)
+		return nb_texture_through(tex, hit->p, t->quality);
+	struct blob_through bt = {nb_rgb_make(0, 0, 0), hit->p, t->quality};
+	nb_blob_textures(hit->obj, hit->p, tex, t->adc_bailout, add_blob_through, &bt);
+	return bt.sum;
+}
+
 /* Filters *light by everything between p and the light. The shadow ray walks from surface to
  * surface: each surface multiplies the light by what its pigment lets through (rgb*filter +
  * transmit, over all layers) and, when the ray travelled inside that object, by its fade; an
@@ -375,7 +400,7 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 	while (nb_trace_hit(t, &ray, depth - beyond, 1, &hit)) {
 		const struct nb_texture *tex = hit.obj->texture ? hit.obj->texture
 								 : sc->default_texture;
-		struct nb_rgb through = nb_texture_through(tex, hit.p, t->quality);
+		struct nb_rgb through = surface_through(t, &hit, tex);
 
 		struct nb_interior_ref ref = nb_interior_of(hit.obj);
 		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "scene/blob.h"
 #include "texture/texture.h"
 
 static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
@@ -377,6 +378,29 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 	sf->transm += leaf->weight * leaf_transm;
 }
 
+static void surface_texture(struct surface *sf, const struct nb_texture *tex)
+{
+	if (tex && nb_texture_is_plain(tex)) {
+		const struct nb_texture_leaf leaf = {1.0, tex, sf->hit->p, NULL, 0};
+		lighted_texture(&leaf, sf);
+	} else {
+		nb_texture_leaves(tex, sf->hit->p, lighted_texture, sf);
+	}
+}
+
+/* One texture of a multi-textured blob, shaded whole and added times its weight (POV-Ray's
+ * ComputeTextureColour over Determine_Textures' list; scene/blob.h). */
+static void blob_texture(const struct nb_texture *tex, double w, void *user)
+{
+	struct surface *sf = user;
+	struct surface one = *sf;
+	one.col = nb_rgb_make(0, 0, 0);
+	one.transm = 0.0;
+	surface_texture(&one, tex);
+	rgb_add_to(&sf->col, rgb_scale(one.col, w));
+	sf->transm += w * one.transm;
+}
+
 void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const struct nb_isect *hit,
 		      double weight, struct nb_rgb *col, double *transm)
 {
@@ -389,12 +413,10 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 
 	const struct nb_texture *tex = texture_of(sc, hit->obj);
 	struct surface sf = {t, path, hit, n, weight, nb_rgb_make(0, 0, 0), 0.0};
-	if (tex && nb_texture_is_plain(tex)) {
-		const struct nb_texture_leaf leaf = {1.0, tex, hit->p, NULL, 0};
-		lighted_texture(&leaf, &sf);
-	} else {
-		nb_texture_leaves(tex, hit->p, lighted_texture, &sf);
-	}
+	if (hit->obj->kind == NB_SHAPE_BLOB && hit->obj->u.blob.textures)
+		nb_blob_textures(hit->obj, hit->p, tex, t->adc_bailout, blob_texture, &sf);
+	else
+		surface_texture(&sf, tex);
 	*col = sf.col;
 	*transm = sf.transm;
 }

@@ -49,7 +49,7 @@ int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double t
 		if (!nb_bbox_hit(nb_cull_box(c, flip), r->o, inv_d, 0.0, tmax))
 			continue;
 		int start = st->n;
-		int k = nb_object_intersect_flip(c, r, tmax, inv | mode, st);
+		int k = nb_object_intersect_flip(c, r, tmax, inv | mode | NB_FLIP_CHILD, st);
 		if (k < 0)
 			return -1;
 		if (kind != NB_SHAPE_UNION) {

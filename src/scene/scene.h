@@ -47,7 +47,8 @@ enum nb_shape_kind {
 	NB_SHAPE_INTERSECTION,
 	NB_SHAPE_QUADRIC,
 	NB_SHAPE_POLYGON,
-	NB_SHAPE_PRISM
+	NB_SHAPE_PRISM,
+	NB_SHAPE_BLOB
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -76,6 +77,14 @@ struct nb_object {
 			int open, sturm;
 			void *data;      /* the shape module's precomputed spline segments */
 		} prism;
+		/* scene/blob.h: the components in blob space (shared by copies); textures[i]
+		 * is component i's own texture (as written) or NULL, and the array is NULL
+		 * when no component has one (the blob is then textured as a whole). */
+		struct {
+			const struct nb_blob *data;
+			struct nb_texture **textures;
+			int sturm, hierarchy;
+		} blob;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

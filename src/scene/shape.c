@@ -1,6 +1,6 @@
 /* shape.c: the intersection stack, dispatch over object kinds, normals and bounds
  * (see shape.h; the per-kind maths lives in sphere.c, box.c, plane.c, cone.c, disc.c,
- * torus.c, quadric.c, polygon.c, prism.c and csg.c), and the object modifiers every kind
+ * torus.c, quadric.c, polygon.c, prism.c, blob.c and csg.c), and the object modifiers every kind
  * shares: clipped_by and bounded_by.
  *
  * Clipping and bounding are POV-Ray's: a hit of a clipped object survives only where it is
@@ -140,6 +140,7 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_QUADRIC: return nb_quadric_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_POLYGON: return nb_polygon_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_PRISM: return nb_prism_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_BLOB: return nb_blob_intersect(obj, ray, tmax, flip, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -169,6 +170,7 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_QUADRIC: return nb_quadric_inside(obj, p, inv);
 	case NB_SHAPE_POLYGON: return nb_polygon_inside(obj, p, inv);
 	case NB_SHAPE_PRISM: return nb_prism_inside(obj, p, inv);
+	case NB_SHAPE_BLOB: return nb_blob_inside(obj, p, inv);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -196,6 +198,7 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_QUADRIC: n = nb_quadric_normal(o, hit); break;
 	case NB_SHAPE_POLYGON: n = nb_polygon_normal(o, hit); break;
 	case NB_SHAPE_PRISM: n = nb_prism_normal(o, hit); break;
+	case NB_SHAPE_BLOB: n = nb_blob_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -268,6 +271,7 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_QUADRIC: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_POLYGON: b = nb_polygon_bbox(obj); break;
 	case NB_SHAPE_PRISM: b = nb_prism_bbox(obj); break;
+	case NB_SHAPE_BLOB: b = nb_blob_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

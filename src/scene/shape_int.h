@@ -88,6 +88,14 @@ int nb_prism_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_prism_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_prism_bbox(const struct nb_object *o);
 
+/* Blobs (blob.c, blob_ray.c) take the `flip` of the _flip functions below rather than
+ * `inv`: a blob that is not a CSG child (NB_FLIP_CHILD) stops at its first hits. */
+int nb_blob_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		      int flip, struct nb_isect_stack *st);
+int nb_blob_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_blob_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_blob_bbox(const struct nb_object *o);
+
 /* CSG (csg.c). `flip` is the inversion inherited from enclosing CSG nodes. */
 int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		     int flip, struct nb_isect_stack *st);
@@ -102,6 +110,8 @@ struct nb_bbox nb_csg_solid_bounds(const struct nb_object *c, int flip);
  * ignored, as POV-Ray's shadow rays ignore it (measured: a bounded object casts the
  * shadow of the whole object), and shadow_bbox culls instead of bbox. */
 #define NB_FLIP_SHADOW 2
+/* Set by csg.c for its children: every hit counts, not only the first ones. */
+#define NB_FLIP_CHILD 4
 #define NB_FLIP_INV(flip) ((flip) & 1)
 
 static inline const struct nb_bbox *nb_cull_box(const struct nb_object *o, int flip)

@@ -377,6 +377,15 @@ int nb_grammar_parse_interior(struct nb_parser *p, const struct nb_token *kw, st
 /* Puts `top` (a new texture, possibly layered) over *old, as POV-Ray's Link_Textures. */
 void nb_grammar_texture_link(struct nb_texture **old, struct nb_texture *top);
 
+/* ---- blobs (parse_blob.c) ---- */
+
+/* After `blob`: `{ [ID] threshold and components, modifiers }` into *it. */
+int nb_grammar_parse_blob(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_item *it);
+/* Gives the blob o (a fresh shallow copy) its own copies of its components' textures. */
+int nb_grammar_blob_copy(struct nb_parser *p, struct nb_object *o);
+/* Applies t to the blob's component textures (the blob's own texture is the caller's). */
+int nb_grammar_blob_transform(struct nb_parser *p, struct nb_object *o, const struct nb_transform *t);
+
 /* ---- primitives (parse_primitive.c) ---- */
 
 /* If t is a primitive's keyword (sphere, box, ..., prism): `{ [ID] parameters modifiers }`

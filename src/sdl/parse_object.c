@@ -19,7 +19,7 @@
 
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
-	"bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal",
+	"bicubic_patch", "cubic", "height_field", "isosurface", "julia_fractal",
 	"lathe", "light_group", "mesh", "mesh2", "ovus", "parametric", "poly",
 	"polynom", "quartic", "smooth_triangle", "sor", "sphere_sweep",
 	"superellipsoid", "text", "triangle", NULL
@@ -129,6 +129,8 @@ struct nb_grammar_object *nb_grammar_object_copy(struct nb_parser *p, const stru
 		return NULL;
 	if (src->obj.interior && !(o->obj.interior = nb_grammar_interior_copy(p, src->obj.interior, rc)))
 		return NULL;
+	if (src->obj.kind == NB_SHAPE_BLOB && (*rc = nb_grammar_blob_copy(p, &o->obj)))
+		return NULL;
 	if (nb_object_is_csg(&src->obj)) {
 		int n = src->obj.u.csg.n;
 		o->obj.u.csg.children = nb_arena_alloc(p->arena, array_cap(n) * sizeof(struct nb_object *));
@@ -169,6 +171,8 @@ static int move_attached(struct nb_object *obj, const struct nb_transform *t, vo
 		for (int i = 0; i < o->n_lights; i++)
 			nb_grammar_light_transform(o->lights[i], t);
 	if (obj->interior && (rc = nb_grammar_interior_transform(p, obj->interior, t)))
+		return rc;
+	if (obj->kind == NB_SHAPE_BLOB && (rc = nb_grammar_blob_transform(p, obj, t)))
 		return rc;
 	return obj->texture ? nb_grammar_texture_transform(p, obj->texture, t) : NB_OK;
 }
@@ -214,18 +218,25 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 	} else if (nb_tok_is_kw(t, "no_radiosity")) {
 		rc = nb_grammar_allow_float(p, 1, &v); /* no radiosity in nimbus: nothing to skip */
 	} else if (nb_tok_is_kw(t, "sturm")) {
-		if (o->obj.kind != NB_SHAPE_TORUS && o->obj.kind != NB_SHAPE_PRISM)
+		if (o->obj.kind != NB_SHAPE_TORUS && o->obj.kind != NB_SHAPE_PRISM &&
+		    o->obj.kind != NB_SHAPE_BLOB)
 			return nb_grammar_error(p, t, NB_ERR_PARSE,
 						"Keyword 'sturm' cannot be used with this object.");
 		if ((rc = nb_grammar_allow_float(p, 1, &v)))
 			return rc;
 		if (o->obj.kind == NB_SHAPE_TORUS)
 			o->obj.u.torus.sturm = v > 0;
+		else if (o->obj.kind == NB_SHAPE_BLOB)
+			o->obj.u.blob.sturm = v > 0;
 		else
 			o->obj.u.prism.sturm = v > 0;
 	} else if (nb_tok_is_kw(t, "hierarchy")) {
-		return nb_grammar_error(p, t, NB_ERR_PARSE,
-					"Keyword 'hierarchy' cannot be used with this object.");
+		if (o->obj.kind != NB_SHAPE_BLOB)
+			return nb_grammar_error(p, t, NB_ERR_PARSE,
+						"Keyword 'hierarchy' cannot be used with this object.");
+		if ((rc = nb_grammar_allow_float(p, 1, &v)))
+			return rc;
+		o->obj.u.blob.hierarchy = v > 0;
 	} else if (nb_tok_is_kw(t, "split_union")) {
 		if (o->obj.kind != NB_SHAPE_UNION)
 			return nb_grammar_error(p, t, NB_ERR_PARSE, "split_union found in non-union object.");
@@ -435,6 +446,8 @@ static int parse_shape_kw(struct nb_parser *p, const struct nb_token *t, struct 
 	if (rc || *hit)
 		return rc;
 	*hit = 1;
+	if (nb_tok_is_kw(t, "blob"))
+		return nb_grammar_parse_blob(p, t, out);
 	if (nb_tok_is_kw(t, "union"))
 		return nb_grammar_parse_csg(p, t, NB_SHAPE_UNION, 0, out, depth);
 	if (nb_tok_is_kw(t, "composite")) {

@@ -6,6 +6,7 @@
  */
 #include <string.h>
 
+#include "scene/blob.h"
 #include "sdl/grammar.h"
 
 /* Bounds normal-in-normal_map recursion on hostile input. */
@@ -497,6 +498,9 @@ static void finish_object(const struct nb_object *o, const struct nb_global_sett
 	if (!o || depth > 4 * MAX_NORMAL_DEPTH)
 		return;
 	finish_texture(o->texture, g, 0);
+	if (o->kind == NB_SHAPE_BLOB && o->u.blob.textures)
+		for (int i = 0; i < o->u.blob.data->n_components; i++)
+			finish_texture(o->u.blob.textures[i], g, 0);
 	if (o->kind == NB_SHAPE_UNION || o->kind == NB_SHAPE_MERGE || o->kind == NB_SHAPE_INTERSECTION)
 		for (int i = 0; i < o->u.csg.n; i++)
 			finish_object(o->u.csg.children[i], g, depth + 1);

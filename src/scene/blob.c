@@ -1,0 +1,335 @@
+/* blob.c: POV-Ray 3.7's blob (see blob.h): building the elements from the components as
+ * written, the field, the inside test, the normal from the field's gradient, the bounds,
+ * and the texture blend. The ray intersection is blob_ray.c's.
+ *
+ * With `hierarchy` (POV-Ray's default) POV-Ray looks elements up through a tree of
+ * bounding spheres, so an element counts only where its own bounding sphere says it can;
+ * the bounding sphere of a transformed element is a little odd (blob.h), and where it is
+ * too small POV-Ray cuts the element off. nimbus keeps the spheres and tests them per
+ * element, which gives the same elements without the tree (docs/povray-behaviour.md,
+ * "Blobs").
+ */
+#include "scene/blob.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "scene/shape_int.h"
+
+/* ---- components ---- */
+
+int nb_blob_component_move(struct nb_blob_component *c, const char *kw,
+			   const struct nb_transform *t, struct nb_arena *arena)
+{
+	int similar = !strcmp(kw, "translate") || !strcmp(kw, "rotate");
+	if (!strcmp(kw, "scale") && t->m[0][0] == t->m[1][1] && t->m[0][0] == t->m[2][2])
+		similar = 2;
+	if (!c->trans && similar) {
+		/* A sphere stays a sphere: its centre moves, a scale scales its radius. */
+		c->center = nb_transform_point(t, c->center);
+		if (similar == 2)
+			c->radius2 *= t->m[0][0] * t->m[0][0];
+		return 0;
+	}
+	struct nb_transform *r = nb_arena_alloc(arena, sizeof *r);
+	if (!r)
+		return -1;
+	if (c->trans)
+		nb_transform_compose(r, c->trans, t);
+	else
+		*r = *t;
+	c->trans = r;
+	return 0;
+}
+
+/* Rotation by `angle` radians about unit axis a, the same matrix as
+ * nb_transform_axis_rotate without its trip through degrees. */
+static void axis_rotation(struct nb_transform *t, nb_vec3 a, double angle)
+{
+	double c = cos(angle), s = sin(angle), k = 1.0 - c;
+	double m[3][3] = {
+		{a.x * a.x * k + c, a.x * a.y * k - a.z * s, a.x * a.z * k + a.y * s},
+		{a.y * a.x * k + a.z * s, a.y * a.y * k + c, a.y * a.z * k - a.x * s},
+		{a.z * a.x * k - a.y * s, a.z * a.y * k + a.x * s, a.z * a.z * k + c},
+	};
+	nb_transform_identity(t);
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			t->m[i][j] = m[i][j];
+			t->inv[j][i] = m[i][j];
+		}
+}
+
+int nb_blob_component_cylinder(struct nb_blob_component *c, nb_vec3 base, nb_vec3 apex,
+			       struct nb_arena *arena)
+{
+	nb_vec3 axis = nb_v3_sub(apex, base);
+	c->cylinder = 1;
+	c->len = nb_v3_len(axis);
+	axis = nb_v3(axis.x / c->len, axis.y / c->len, axis.z / c->len);
+	/* POV-Ray's Compute_Coordinate_Transform: the local z axis turned onto the axis about
+	 * z x axis, then moved to the base. */
+	nb_vec3 about;
+	if (fabs(axis.z) > 1.0 - NB_EPSILON) {
+		about = nb_v3(1, 0, 0);
+		axis.z = axis.z < 0.0 ? -1.0 : 1.0;
+	} else {
+		about = nb_v3_norm(nb_v3(-axis.y, axis.x, 0.0));
+	}
+	struct nb_transform *r = nb_arena_alloc(arena, sizeof *r), move;
+	if (!r)
+		return -1;
+	axis_rotation(r, about, acos(axis.z));
+	nb_transform_translate(&move, base);
+	nb_transform_compose(r, r, &move);
+	c->trans = r;
+	return 0;
+}
+
+/* POV-Ray's bounding sphere of an element: for a transformed one, the transformed centre
+ * and the largest side of the box around the image of the cube [0, r]^3. */
+static void bounding_sphere(struct nb_blob_element *e)
+{
+	nb_vec3 c = e->o;
+	double r2 = e->rad2;
+	switch (e->kind) {
+	case NB_BLOB_SPHERE:
+	case NB_BLOB_ELLIPSOID: break;
+	case NB_BLOB_BASE: c = nb_v3(0, 0, 0); break;
+	case NB_BLOB_APEX: c = nb_v3(0, 0, e->len); break;
+	case NB_BLOB_CYLINDER:
+		c = nb_v3(0, 0, 0.5 * e->len);
+		r2 = e->rad2 + 0.25 * e->len * e->len;
+		break;
+	}
+	if (e->trans) {
+		double r = sqrt(r2), side = 0.0;
+		c = nb_transform_point(e->trans, c);
+		for (int k = 0; k < 3; k++) {
+			const double *m = e->trans->m[k];
+			side = fmax(side, r * (fabs(m[0]) + fabs(m[1]) + fabs(m[2])));
+		}
+		r2 = side * side + NB_EPSILON;
+	}
+	e->bc = c;
+	e->br2 = r2;
+}
+
+static void element_init(struct nb_blob_element *e, enum nb_blob_kind kind, int comp,
+			 const struct nb_blob_component *c)
+{
+	e->kind = kind;
+	e->comp = comp;
+	e->rad2 = c->radius2;
+	e->len = c->len;
+	e->o = c->center;
+	e->trans = c->trans;
+	e->c0 = c->strength / (c->radius2 * c->radius2);
+	e->c1 = -(2.0 * c->strength) / c->radius2;
+	e->c2 = c->strength;
+	bounding_sphere(e);
+}
+
+struct nb_blob *nb_blob_new(struct nb_arena *arena, double threshold,
+			    const struct nb_blob_component *comps, int n)
+{
+	struct nb_blob *b = nb_arena_alloc(arena, sizeof *b);
+	int count = n;
+	for (int i = 0; i < n; i++)
+		count += comps[i].cylinder ? 2 : 0;
+	if (!b || !(b->e = nb_arena_alloc(arena, (size_t)count * sizeof *b->e)))
+		return NULL;
+	b->threshold = threshold;
+	b->n_components = n;
+	b->n = count;
+	/* POV-Ray keeps the components in a list it builds by prepending. */
+	struct nb_blob_element *e = b->e;
+	for (int i = n - 1; i >= 0; i--) {
+		const struct nb_blob_component *c = &comps[i];
+		if (!c->cylinder) {
+			element_init(e++, c->trans ? NB_BLOB_ELLIPSOID : NB_BLOB_SPHERE, i, c);
+			continue;
+		}
+		element_init(e++, NB_BLOB_CYLINDER, i, c);
+		element_init(e++, NB_BLOB_BASE, i, c);
+		element_init(e++, NB_BLOB_APEX, i, c);
+	}
+	struct nb_bbox box = nb_bbox_empty();
+	for (int i = 0; i < count; i++) {
+		if (!(b->e[i].c2 > 0.0))
+			continue;
+		double r = sqrt(b->e[i].br2);
+		nb_vec3 h = nb_v3(r, r, r);
+		struct nb_bbox s = {nb_v3_sub(b->e[i].bc, h), nb_v3_add(b->e[i].bc, h)};
+		box = nb_bbox_union(box, s);
+	}
+	b->bounds = box;
+	return b;
+}
+
+/* ---- the field ---- */
+
+/* Whether the element may count at blob-space point p (its bounding sphere holds p). */
+static int near(const struct nb_blob_element *e, nb_vec3 p, int hierarchy)
+{
+	if (!hierarchy)
+		return 1;
+	nb_vec3 v = nb_v3_sub(p, e->bc);
+	return nb_v3_dot(v, v) <= e->br2;
+}
+
+static double element_field(const struct nb_blob_element *e, nb_vec3 p)
+{
+	nb_vec3 q = e->trans ? nb_transform_inv_point(e->trans, p) : p;
+	double d;
+	switch (e->kind) {
+	case NB_BLOB_SPHERE:
+	case NB_BLOB_ELLIPSOID:
+		q = nb_v3_sub(q, e->o);
+		d = nb_v3_dot(q, q);
+		return d < e->rad2 ? d * (d * e->c0 + e->c1) + e->c2 : 0.0;
+	case NB_BLOB_BASE:
+		if (!(q.z <= 0.0))
+			return 0.0;
+		break;
+	case NB_BLOB_APEX:
+		q.z -= e->len;
+		if (!(q.z >= 0.0))
+			return 0.0;
+		break;
+	case NB_BLOB_CYLINDER:
+		if (!(q.z >= 0.0 && q.z <= e->len))
+			return 0.0;
+		d = q.x * q.x + q.y * q.y;
+		return d <= e->rad2 ? d * (d * e->c0 + e->c1) + e->c2 : 0.0;
+	}
+	d = nb_v3_dot(q, q);
+	return d <= e->rad2 ? d * (d * e->c0 + e->c1) + e->c2 : 0.0;
+}
+
+double nb_blob_field(const struct nb_blob *b, nb_vec3 p, int hierarchy)
+{
+	double f = 0.0;
+	for (int i = 0; i < b->n; i++)
+		if (near(&b->e[i], p, hierarchy))
+			f += element_field(&b->e[i], p);
+	return f;
+}
+
+int nb_blob_inside(const struct nb_object *o, nb_vec3 p, int inv)
+{
+	const struct nb_blob *b = o->u.blob.data;
+	double f = nb_blob_field(b, nb_shape_local_point(o, p), o->u.blob.hierarchy);
+	int in = f > b->threshold - 1.0e-6;
+	return in != !!inv;
+}
+
+/* ---- the normal ---- */
+
+/* Adds the element's part of minus half the gradient at p (blob space) to *n. */
+static void element_normal(const struct nb_blob_element *e, nb_vec3 p, nb_vec3 *n)
+{
+	nb_vec3 q = e->trans ? nb_transform_inv_point(e->trans, p) : p;
+	double d;
+	switch (e->kind) {
+	case NB_BLOB_SPHERE:
+	case NB_BLOB_ELLIPSOID: q = nb_v3_sub(q, e->o); break;
+	case NB_BLOB_BASE:
+		if (!(q.z <= 0.0))
+			return;
+		break;
+	case NB_BLOB_APEX:
+		q.z -= e->len;
+		if (!(q.z >= 0.0))
+			return;
+		break;
+	case NB_BLOB_CYLINDER:
+		if (!(q.z >= 0.0 && q.z <= e->len))
+			return;
+		d = q.x * q.x + q.y * q.y;
+		if (!(d <= e->rad2))
+			return;
+		q.z = 0.0;
+		q = nb_transform_normal(e->trans, q);
+		*n = nb_v3_madd(*n, q, -2.0 * e->c0 * d - e->c1);
+		return;
+	}
+	d = nb_v3_dot(q, q);
+	if (!(d <= e->rad2))
+		return;
+	if (e->trans)
+		q = nb_transform_normal(e->trans, q);
+	*n = nb_v3_madd(*n, q, -2.0 * e->c0 * d - e->c1);
+}
+
+static nb_vec3 divided(nb_vec3 v, double s)
+{
+	return nb_v3(v.x / s, v.y / s, v.z / s);
+}
+
+nb_vec3 nb_blob_normal(const struct nb_object *o, const struct nb_isect *h)
+{
+	const struct nb_blob *b = o->u.blob.data;
+	nb_vec3 p = nb_shape_local_point(o, h->p), n = nb_v3(0, 0, 0);
+	for (int i = 0; i < b->n; i++)
+		if (near(&b->e[i], p, o->u.blob.hierarchy))
+			element_normal(&b->e[i], p, &n);
+	double l2 = nb_v3_dot(n, n);
+	if (l2 == 0.0)
+		n = nb_v3(1, 0, 0);
+	else
+		n = nb_v3_scale(n, 1.0 / sqrt(l2));
+	if (o->trans) {
+		n = nb_transform_normal(o->trans, n);
+		n = divided(n, nb_v3_len(n));
+	}
+	return n;
+}
+
+/* ---- bounds ---- */
+
+struct nb_bbox nb_blob_bbox(const struct nb_object *o)
+{
+	struct nb_bbox b = o->u.blob.data->bounds;
+	if (nb_bbox_is_empty(b))
+		return b;
+	if (o->trans)
+		b = nb_transform_bbox(o->trans, b);
+	/* A hair wider, for hits rounded just outside. */
+	double e = 1e-9 * (1.0 + fmax(fmax(fabs(b.lo.x), fabs(b.hi.x)),
+				      fmax(fmax(fabs(b.lo.y), fabs(b.hi.y)),
+					   fmax(fabs(b.lo.z), fabs(b.hi.z)))));
+	b.lo = nb_v3(b.lo.x - e, b.lo.y - e, b.lo.z - e);
+	b.hi = nb_v3(b.hi.x + e, b.hi.y + e, b.hi.z + e);
+	return b;
+}
+
+/* ---- textures ---- */
+
+void nb_blob_textures(const struct nb_object *o, nb_vec3 p, const struct nb_texture *fallback,
+		      double bailout, nb_blob_texture_visit *visit, void *user)
+{
+	const struct nb_blob *b = o->u.blob.data;
+	int hierarchy = o->u.blob.hierarchy;
+	nb_vec3 q = nb_shape_local_point(o, p);
+	float sum = 0.0f;
+	for (int i = 0; i < b->n; i++) {
+		double f = near(&b->e[i], q, hierarchy) ? fabs(element_field(&b->e[i], q)) : 0.0;
+		if (f > 0.0)
+			sum += (float)f;
+	}
+	if (!(sum > 0.0f))
+		return;
+	float scale = (float)(1.0 / sum);
+	for (int i = 0; i < b->n; i++) {
+		const struct nb_blob_element *e = &b->e[i];
+		double f = near(e, q, hierarchy) ? fabs(element_field(e, q)) : 0.0;
+		if (!(f > 0.0))
+			continue;
+		float w = (float)f * scale;
+		if (w < bailout)
+			continue;
+		const struct nb_texture *tex = o->u.blob.textures[e->comp];
+		visit(tex ? tex : fallback, w, user);
+	}
+}
