@@ -11,6 +11,9 @@ EXTRA_DIST += src/scene/README
 
 check_PROGRAMS += tests/test_shapes tests/test_csg tests/test_bvh tests/test_build
 TESTS += tests/test_shapes tests/test_csg tests/test_bvh tests/test_build
+check_PROGRAMS += tests/test_blob
+TESTS += tests/test_blob
+tests_test_blob_LDADD = $(TEST_LIBS)
 tests_test_shapes_LDADD = $(TEST_LIBS)
 tests_test_csg_LDADD = $(TEST_LIBS)
 tests_test_bvh_LDADD = $(TEST_LIBS)
