@@ -130,6 +130,73 @@ static void element_init(struct nb_blob_element *e, enum nb_blob_kind kind, int 
 	bounding_sphere(e);
 }
 
+/* ---- the box tree ---- */
+
+static struct nb_bbox sphere_box(const struct nb_blob_element *e)
+{
+	double r = sqrt(e->br2) * (1.0 + 1e-12) + 1e-12;
+	nb_vec3 h = nb_v3(r, r, r);
+	struct nb_bbox s = {nb_v3_sub(e->bc, h), nb_v3_add(e->bc, h)};
+	return s;
+}
+
+struct tree_build {
+	const struct nb_blob *b;
+	struct nb_blob_node *nodes;
+	int *order, n_nodes;
+};
+
+/* Node `at` over order[first .. first + count - 1]: split at the median of the sphere
+ * centres along the widest axis until leaves hold 4 or the depth runs out. */
+static void build_node(struct tree_build *tb, int at, int first, int count, int depth)
+{
+	struct nb_blob_node *node = &tb->nodes[at];
+	struct nb_bbox box = nb_bbox_empty(), cen = nb_bbox_empty();
+	for (int i = first; i < first + count; i++) {
+		const struct nb_blob_element *e = &tb->b->e[tb->order[i]];
+		struct nb_bbox c = {e->bc, e->bc};
+		box = nb_bbox_union(box, sphere_box(e));
+		cen = nb_bbox_union(cen, c);
+	}
+	node->box = box;
+	node->first = first;
+	node->count = count;
+	if (count <= 4 || depth >= NB_BLOB_TREE_DEPTH - 2)
+		return;
+	nb_vec3 ext = nb_v3_sub(cen.hi, cen.lo);
+	int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
+	/* Insertion sort on the axis: trees are built once, from modest counts. */
+	for (int i = first + 1; i < first + count; i++) {
+		int k = tb->order[i], j = i;
+		double v = nb_v3_get(tb->b->e[k].bc, axis);
+		while (j > first && nb_v3_get(tb->b->e[tb->order[j - 1]].bc, axis) > v) {
+			tb->order[j] = tb->order[j - 1];
+			j--;
+		}
+		tb->order[j] = k;
+	}
+	int half = count / 2, child = tb->n_nodes;
+	tb->n_nodes += 2;
+	node->first = child;
+	node->count = 0;
+	build_node(tb, child, first, half, depth + 1);
+	build_node(tb, child + 1, first + half, count - half, depth + 1);
+}
+
+static int build_tree(struct nb_blob *b, struct nb_arena *arena)
+{
+	struct tree_build tb = {b, nb_arena_alloc(arena, (size_t)(2 * b->n) * sizeof *tb.nodes),
+				nb_arena_alloc(arena, (size_t)b->n * sizeof *tb.order), 1};
+	if (!tb.nodes || !tb.order)
+		return -1;
+	for (int i = 0; i < b->n; i++)
+		tb.order[i] = i;
+	build_node(&tb, 0, 0, b->n, 0);
+	b->nodes = tb.nodes;
+	b->order = tb.order;
+	return 0;
+}
+
 struct nb_blob *nb_blob_new(struct nb_arena *arena, double threshold,
 			    const struct nb_blob_component *comps, int n)
 {
@@ -164,6 +231,10 @@ struct nb_blob *nb_blob_new(struct nb_arena *arena, double threshold,
 		box = nb_bbox_union(box, s);
 	}
 	b->bounds = box;
+	b->nodes = NULL;
+	b->order = NULL;
+	if (count > NB_BLOB_TREE_MIN && build_tree(b, arena) != 0)
+		return NULL;
 	return b;
 }
 
@@ -176,6 +247,43 @@ static int near(const struct nb_blob_element *e, nb_vec3 p, int hierarchy)
 		return 1;
 	nb_vec3 v = nb_v3_sub(p, e->bc);
 	return nb_v3_dot(v, v) <= e->br2;
+}
+
+static int in_box(const struct nb_bbox *b, nb_vec3 p)
+{
+	return p.x >= b->lo.x && p.x <= b->hi.x && p.y >= b->lo.y && p.y <= b->hi.y &&
+	       p.z >= b->lo.z && p.z <= b->hi.z;
+}
+
+typedef void near_fn(const struct nb_blob_element *e, nb_vec3 p, void *user);
+
+/* fn for every element that counts at p: all of them without `hierarchy`, else those whose
+ * bounding sphere holds p (found through the box tree when there is one). */
+static void near_point(const struct nb_blob *b, nb_vec3 p, int hierarchy, near_fn *fn, void *user)
+{
+	if (!hierarchy || !b->nodes) {
+		for (int i = 0; i < b->n; i++)
+			if (near(&b->e[i], p, hierarchy))
+				fn(&b->e[i], p, user);
+		return;
+	}
+	int stack[NB_BLOB_TREE_DEPTH], n = 0;
+	stack[n++] = 0;
+	while (n > 0) {
+		const struct nb_blob_node *node = &b->nodes[stack[--n]];
+		if (!in_box(&node->box, p))
+			continue;
+		if (node->count == 0) {
+			stack[n++] = node->first + 1;
+			stack[n++] = node->first;
+			continue;
+		}
+		for (int i = node->first; i < node->first + node->count; i++) {
+			const struct nb_blob_element *e = &b->e[b->order[i]];
+			if (near(e, p, 1))
+				fn(e, p, user);
+		}
+	}
 }
 
 static double element_field(const struct nb_blob_element *e, nb_vec3 p)
@@ -207,12 +315,15 @@ static double element_field(const struct nb_blob_element *e, nb_vec3 p)
 	return d <= e->rad2 ? d * (d * e->c0 + e->c1) + e->c2 : 0.0;
 }
 
+static void add_field(const struct nb_blob_element *e, nb_vec3 p, void *user)
+{
+	*(double *)user += element_field(e, p);
+}
+
 double nb_blob_field(const struct nb_blob *b, nb_vec3 p, int hierarchy)
 {
 	double f = 0.0;
-	for (int i = 0; i < b->n; i++)
-		if (near(&b->e[i], p, hierarchy))
-			f += element_field(&b->e[i], p);
+	near_point(b, p, hierarchy, add_field, &f);
 	return f;
 }
 
@@ -227,8 +338,9 @@ int nb_blob_inside(const struct nb_object *o, nb_vec3 p, int inv)
 /* ---- the normal ---- */
 
 /* Adds the element's part of minus half the gradient at p (blob space) to *n. */
-static void element_normal(const struct nb_blob_element *e, nb_vec3 p, nb_vec3 *n)
+static void element_normal(const struct nb_blob_element *e, nb_vec3 p, void *user)
 {
+	nb_vec3 *n = user;
 	nb_vec3 q = e->trans ? nb_transform_inv_point(e->trans, p) : p;
 	double d;
 	switch (e->kind) {
@@ -271,9 +383,7 @@ nb_vec3 nb_blob_normal(const struct nb_object *o, const struct nb_isect *h)
 {
 	const struct nb_blob *b = o->u.blob.data;
 	nb_vec3 p = nb_shape_local_point(o, h->p), n = nb_v3(0, 0, 0);
-	for (int i = 0; i < b->n; i++)
-		if (near(&b->e[i], p, o->u.blob.hierarchy))
-			element_normal(&b->e[i], p, &n);
+	near_point(b, p, o->u.blob.hierarchy, element_normal, &n);
 	double l2 = nb_v3_dot(n, n);
 	if (l2 == 0.0)
 		n = nb_v3(1, 0, 0);
@@ -306,30 +416,45 @@ struct nb_bbox nb_blob_bbox(const struct nb_object *o)
 
 /* ---- textures ---- */
 
+struct blend {
+	const struct nb_object *o;
+	const struct nb_texture *fallback;
+	double bailout;
+	nb_blob_texture_visit *visit;
+	void *user;
+	float sum, scale;
+};
+
+static void add_weight(const struct nb_blob_element *e, nb_vec3 p, void *user)
+{
+	struct blend *bl = user;
+	double f = fabs(element_field(e, p));
+	if (f > 0.0)
+		bl->sum += (float)f;
+}
+
+static void visit_weight(const struct nb_blob_element *e, nb_vec3 p, void *user)
+{
+	struct blend *bl = user;
+	double f = fabs(element_field(e, p));
+	if (!(f > 0.0))
+		return;
+	float w = (float)f * bl->scale;
+	if (w < bl->bailout)
+		return;
+	const struct nb_texture *tex = bl->o->u.blob.textures[e->comp];
+	bl->visit(tex ? tex : bl->fallback, w, bl->user);
+}
+
 void nb_blob_textures(const struct nb_object *o, nb_vec3 p, const struct nb_texture *fallback,
 		      double bailout, nb_blob_texture_visit *visit, void *user)
 {
 	const struct nb_blob *b = o->u.blob.data;
-	int hierarchy = o->u.blob.hierarchy;
+	struct blend bl = {o, fallback, bailout, visit, user, 0.0f, 0.0f};
 	nb_vec3 q = nb_shape_local_point(o, p);
-	float sum = 0.0f;
-	for (int i = 0; i < b->n; i++) {
-		double f = near(&b->e[i], q, hierarchy) ? fabs(element_field(&b->e[i], q)) : 0.0;
-		if (f > 0.0)
-			sum += (float)f;
-	}
-	if (!(sum > 0.0f))
+	near_point(b, q, o->u.blob.hierarchy, add_weight, &bl);
+	if (!(bl.sum > 0.0f))
 		return;
-	float scale = (float)(1.0 / sum);
-	for (int i = 0; i < b->n; i++) {
-		const struct nb_blob_element *e = &b->e[i];
-		double f = near(e, q, hierarchy) ? fabs(element_field(e, q)) : 0.0;
-		if (!(f > 0.0))
-			continue;
-		float w = (float)f * scale;
-		if (w < bailout)
-			continue;
-		const struct nb_texture *tex = o->u.blob.textures[e->comp];
-		visit(tex ? tex : fallback, w, user);
-	}
+	bl.scale = (float)(1.0 / bl.sum);
+	near_point(b, q, o->u.blob.hierarchy, visit_weight, &bl);
 }

@@ -46,6 +46,14 @@ struct nb_blob_element {
 	double br2;
 };
 
+/* A node of nimbus's own box tree over the elements' bounding spheres (for `hierarchy`;
+ * which elements count is still decided by each one's sphere). A leaf (count > 0) holds
+ * order[first .. first + count - 1]; an inner node's children are nodes first, first + 1. */
+struct nb_blob_node {
+	struct nb_bbox box;
+	int first, count;
+};
+
 struct nb_blob {
 	double threshold;
 	int n;                      /* elements, in POV-Ray's order: components last written
@@ -53,7 +61,10 @@ struct nb_blob {
 	struct nb_blob_element *e;
 	int n_components;
 	struct nb_bbox bounds;      /* blob space: the elements of positive strength */
+	struct nb_blob_node *nodes; /* NULL for small blobs: every element is tried */
+	int *order;
 };
+
 
 /* Moves component c by t: `kw` is the transform's keyword ("translate", "rotate", "scale",
  * or anything else for `matrix` and `transform`). A plain sphere stays one under
@@ -71,6 +82,11 @@ int nb_blob_component_cylinder(struct nb_blob_component *c, nb_vec3 base, nb_vec
  * Returns NULL when out of memory. */
 struct nb_blob *nb_blob_new(struct nb_arena *arena, double threshold,
 			    const struct nb_blob_component *comps, int n);
+
+/* Blobs with more elements than this get a box tree. */
+#define NB_BLOB_TREE_MIN 8
+/* The deepest box tree nb_blob_new builds (its traversals keep a stack this deep). */
+#define NB_BLOB_TREE_DEPTH 48
 
 /* The field at a point of blob space (`hierarchy` as the object has it). */
 double nb_blob_field(const struct nb_blob *b, nb_vec3 p, int hierarchy);

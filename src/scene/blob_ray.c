@@ -4,7 +4,7 @@
  * where the ray enters and leaves the element's support. So, as in POV-Ray: the ray goes to
  * blob space with its direction normalised; every element gives the interval of depths
  * where it has influence (clamped at 0 below a depth of 1e-2), sorted into one list of
- * entries and exits; the ray is restarted at the first entry (unless that is within 1e-3)
+ * entries and exits (ties in POV-Ray's order, which its insertion sort decides); the ray is restarted at the first entry (unless that is within 1e-3)
  * and its depths rescaled so the last exit is at 1; walking the list, the quartic of the
  * elements active so far (minus the threshold) is kept up to date by adding each element's
  * coefficients as it enters and subtracting them as it leaves, and on each stretch between
@@ -32,6 +32,9 @@ struct bound {
 	double t;
 	int exit;
 	int elem;
+	int seq;       /* the order bounds were found in */
+	int back;      /* an entry whose exit (at t_exit < t) follows it */
+	double t_exit;
 };
 
 static nb_vec3 divided(nb_vec3 v, double s)
@@ -178,40 +181,100 @@ static int influence(const struct nb_blob_element *e, nb_vec3 P, nb_vec3 D, doub
 	return 0;
 }
 
-/* Puts t before the first bound >= t at or after position `from`; returns its position. */
-static int insert(struct bound *b, int n, int from, double t, int exit, int elem)
+/* POV-Ray inserts each new bound before the first one >= it, and an exit after its own
+ * entry, so the list is sorted by depth with equal depths in the reverse of the order they
+ * were found in. An interval that ends before it starts (a hemisphere behind the ray,
+ * clamped at 0, gives one) has its exit right after its entry and otherwise sorts by its
+ * entry: such a pair is kept as one item until the sort is done. */
+static int cmp_bound(const void *pa, const void *pb)
 {
-	int k = from;
-	while (k < n && t > b[k].t)
-		k++;
-	for (int j = n; j > k; j--)
-		b[j] = b[j - 1];
-	b[k] = (struct bound){t, exit, elem};
-	return k;
+	const struct bound *a = pa, *b = pb;
+	if (a->t != b->t)
+		return a->t < b->t ? -1 : 1;
+	return (a->seq < b->seq) - (a->seq > b->seq);
 }
 
-/* The sorted entries and exits of every element the ray meets (with `hierarchy`, those
- * whose bounding sphere the ray's line meets). Returns how many bounds. */
+/* Sorts the n items of b, then expands the n_back backwards pairs in place (b has room);
+ * returns how many bounds there are. */
+static int sort_bounds(struct bound *b, int n, int n_back)
+{
+	if (n > 24) {
+		qsort(b, (size_t)n, sizeof *b, cmp_bound);
+	} else {
+		for (int i = 1; i < n; i++) {
+			struct bound x = b[i];
+			int j = i;
+			while (j > 0 && cmp_bound(&b[j - 1], &x) > 0) {
+				b[j] = b[j - 1];
+				j--;
+			}
+			b[j] = x;
+		}
+	}
+	int w = n + n_back;
+	for (int i = n - 1; i >= 0 && w > i + 1; i--) {
+		if (b[i].back)
+			b[--w] = (struct bound){b[i].t_exit, 1, b[i].elem, 0, 0, 0.0};
+		b[--w] = b[i];
+	}
+	return n + n_back;
+}
+
+struct gather {
+	struct bound *b;
+	int n, n_back, seq;
+};
+
+static void add_element(const struct nb_blob *bl, int i, int hierarchy, nb_vec3 P, nb_vec3 D,
+			struct gather *g)
+{
+	const struct nb_blob_element *e = &bl->e[i];
+	if (hierarchy) {
+		nb_vec3 v = nb_v3_sub(e->bc, P);
+		double s = nb_v3_dot(v, D), t = nb_v3_dot(v, v);
+		if (!(t - s * s <= e->br2))
+			return;
+	}
+	double t0, t1;
+	if (!influence(e, P, D, &t0, &t1))
+		return;
+	int seq = g->seq;
+	g->seq += 2;
+	if (!(t0 <= t1)) {
+		g->b[g->n++] = (struct bound){t0, 0, i, seq, 1, t1};
+		g->n_back++;
+		return;
+	}
+	g->b[g->n++] = (struct bound){t0, 0, i, seq, 0, 0.0};
+	g->b[g->n++] = (struct bound){t1, 1, i, seq + 1, 0, 0.0};
+}
+
 static int influences(const struct nb_blob *bl, int hierarchy, nb_vec3 P, nb_vec3 D,
 		      struct bound *b)
 {
-	int n = 0;
-	for (int i = 0; i < bl->n; i++) {
-		const struct nb_blob_element *e = &bl->e[i];
-		if (hierarchy) {
-			nb_vec3 v = nb_v3_sub(e->bc, P);
-			double s = nb_v3_dot(v, D), t = nb_v3_dot(v, v);
-			if (!(t - s * s <= e->br2))
-				continue;
-		}
-		double t0, t1;
-		if (!influence(e, P, D, &t0, &t1))
-			continue;
-		int k = insert(b, n, 0, t0, 0, i);
-		insert(b, n + 1, k + 1, t1, 1, i);
-		n += 2;
+	struct gather g = {b, 0, 0, 0};
+	if (!hierarchy || !bl->nodes) {
+		for (int i = 0; i < bl->n; i++)
+			add_element(bl, i, hierarchy, P, D, &g);
+		return sort_bounds(b, g.n, g.n_back);
 	}
-	return n;
+	/* The tree's boxes hold the bounding spheres, which are tested as lines. */
+	nb_vec3 inv_d = nb_shape_inv_dir(D);
+	int stack[NB_BLOB_TREE_DEPTH], top = 0;
+	stack[top++] = 0;
+	while (top > 0) {
+		const struct nb_blob_node *node = &bl->nodes[stack[--top]];
+		if (!nb_bbox_hit(&node->box, P, inv_d, -INFINITY, INFINITY))
+			continue;
+		if (node->count == 0) {
+			stack[top++] = node->first + 1;
+			stack[top++] = node->first;
+			continue;
+		}
+		for (int i = node->first; i < node->first + node->count; i++)
+			add_element(bl, bl->order[i], 1, P, D, &g);
+	}
+	return sort_bounds(b, g.n, g.n_back);
 }
 
 /* The element's quartic along the ray p + t d (d of length sqrt(dd) when the element has
