@@ -6,8 +6,8 @@
  * bounding spheres, so an element counts only where its own bounding sphere says it can;
  * the bounding sphere of a transformed element is a little odd (blob.h), and where it is
  * too small POV-Ray cuts the element off. nimbus keeps the spheres and tests them per
- * element, which gives the same elements without the tree (docs/povray-behaviour.md,
- * "Blobs").
+ * element, which gives the same elements whatever the tree, and finds the candidates
+ * through a box tree of its own over the spheres (docs/povray-behaviour.md, "Blobs").
  */
 #include "scene/blob.h"
 
