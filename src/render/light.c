@@ -373,9 +373,16 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 		return;
 	/* The geometry ignores hits within NB_SMALL_TOLERANCE of the start. */
 	while (nb_trace_hit(t, &ray, depth - beyond, 1, &hit)) {
-		const struct nb_texture *tex = hit.obj->texture ? hit.obj->texture
-								 : sc->default_texture;
-		struct nb_rgb through = nb_texture_through(tex, hit.p, t->quality);
+		const struct nb_texture *tex = nb_object_hit_texture(&hit);
+		if (!tex)
+			tex = hit.obj->texture ? hit.obj->texture : sc->default_texture;
+		nb_vec3 at = hit.p;
+		if (hit.obj->uv_mapping) {
+			double uv[2];
+			nb_object_hit_uv(&hit, uv);
+			at = nb_v3(uv[0], uv[1], 0.0);
+		}
+		struct nb_rgb through = nb_texture_through(tex, at, t->quality);
 
 		struct nb_interior_ref ref = nb_interior_of(hit.obj);
 		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&

@@ -387,13 +387,23 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 	if (nb_v3_dot(n, path->ray.d) > 0.0)
 		n = nb_v3_neg(n);
 
-	const struct nb_texture *tex = texture_of(sc, hit->obj);
+	/* A mesh triangle's own texture first; a uv_mapping object's textures are evaluated
+	 * at (u, v, 0) (POV-Ray's ComputeTextureColour). */
+	const struct nb_texture *tex = nb_object_hit_texture(hit);
+	if (!tex)
+		tex = texture_of(sc, hit->obj);
+	nb_vec3 at = hit->p;
+	if (hit->obj->uv_mapping) {
+		double uv[2];
+		nb_object_hit_uv(hit, uv);
+		at = nb_v3(uv[0], uv[1], 0.0);
+	}
 	struct surface sf = {t, path, hit, n, weight, nb_rgb_make(0, 0, 0), 0.0};
 	if (tex && nb_texture_is_plain(tex)) {
-		const struct nb_texture_leaf leaf = {1.0, tex, hit->p, NULL, 0};
+		const struct nb_texture_leaf leaf = {1.0, tex, at, NULL, 0};
 		lighted_texture(&leaf, &sf);
 	} else {
-		nb_texture_leaves(tex, hit->p, lighted_texture, &sf);
+		nb_texture_leaves(tex, at, lighted_texture, &sf);
 	}
 	*col = sf.col;
 	*transm = sf.transm;

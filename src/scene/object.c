@@ -4,6 +4,7 @@
 #include "scene/scene.h"
 
 #include "math/transform.h"
+#include "scene/shape.h"
 
 int nb_object_is_csg(const struct nb_object *o)
 {
@@ -27,6 +28,10 @@ int nb_object_move(struct nb_object *obj, const struct nb_transform *t,
 		for (int i = 0; i < obj->u.csg.n; i++)
 			if ((rc = nb_object_move(obj->u.csg.children[i], t, each, user)))
 				return rc;
+	} else if (obj->kind == NB_SHAPE_TRIANGLE) {
+		/* POV-Ray moves a triangle's vertices (triangle.c). */
+		if ((rc = nb_triangle_move(obj, t)))
+			return rc;
 	} else {
 		struct nb_transform *r = nb_arena_alloc(&obj->scene->arena, sizeof *r);
 		if (!r)

@@ -34,6 +34,20 @@ struct nb_interior {
 
 /* ---- objects ---- */
 
+/* POV-Ray's Triangle and SmoothTriangle after Compute_Triangle (triangle.c), in world
+ * space: p[0] and p[1] (and their normals) may be swapped from the order written. */
+struct nb_triangle {
+	nb_vec3 p[3];
+	nb_vec3 n[3];       /* smooth: unit vertex normals */
+	nb_vec3 normal;     /* unit plane normal: normal . x + distance = 0 */
+	double distance;
+	nb_vec3 perp;       /* smooth: scaled from p[0] towards the far side, for u */
+	int axis, vaxis;    /* dominant axis of the normal; of p[2] - p[1] */
+	int smooth;
+	int degenerate;     /* never hit */
+};
+struct nb_mesh;         /* mesh.c */
+
 enum nb_shape_kind {
 	NB_SHAPE_SPHERE,
 	NB_SHAPE_BOX,
@@ -47,7 +61,9 @@ enum nb_shape_kind {
 	NB_SHAPE_INTERSECTION,
 	NB_SHAPE_QUADRIC,
 	NB_SHAPE_POLYGON,
-	NB_SHAPE_PRISM
+	NB_SHAPE_PRISM,
+	NB_SHAPE_TRIANGLE,        /* triangle and smooth_triangle (triangle.c) */
+	NB_SHAPE_MESH             /* mesh and mesh2 (mesh.c) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -76,6 +92,15 @@ struct nb_object {
 			int open, sturm;
 			void *data;      /* the shape module's precomputed spline segments */
 		} prism;
+		/* World-space data (moving an object replaces it with a moved copy). */
+		struct { const struct nb_triangle *t; } triangle;
+		/* The geometry and its tree are shared by copies and never change; the
+		 * textures (texture_list or per-triangle `texture { T }`) are this object's. */
+		struct {
+			const struct nb_mesh *data;
+			struct nb_texture **textures;
+			int n_textures;
+		} mesh;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */
@@ -103,6 +128,8 @@ struct nb_object {
 	struct nb_scene *scene;       /* the scene whose arena holds the object */
 	int hollow_set; /* hollow was given for this object (a CSG's hollow skips it) */
 	int placed;     /* built in C: already a CSG's child or in the scene (build.c) */
+	int uv_mapping; /* the `uv_mapping` object modifier: textures are evaluated at the hit's
+	                   (u, v, 0) and object transforms no longer move them */
 };
 
 /* ---- lights and camera ---- */

@@ -140,6 +140,8 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_QUADRIC: return nb_quadric_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_POLYGON: return nb_polygon_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_PRISM: return nb_prism_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_TRIANGLE: return nb_triangle_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_MESH: return nb_mesh_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -169,6 +171,8 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_QUADRIC: return nb_quadric_inside(obj, p, inv);
 	case NB_SHAPE_POLYGON: return nb_polygon_inside(obj, p, inv);
 	case NB_SHAPE_PRISM: return nb_prism_inside(obj, p, inv);
+	case NB_SHAPE_TRIANGLE: return 0; /* POV-Ray: never inside, inverted or not */
+	case NB_SHAPE_MESH: return nb_mesh_inside(obj, p, inv);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -196,6 +200,8 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_QUADRIC: n = nb_quadric_normal(o, hit); break;
 	case NB_SHAPE_POLYGON: n = nb_polygon_normal(o, hit); break;
 	case NB_SHAPE_PRISM: n = nb_prism_normal(o, hit); break;
+	case NB_SHAPE_TRIANGLE: n = nb_triangle_normal(o, hit); break;
+	case NB_SHAPE_MESH: n = nb_mesh_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -268,6 +274,8 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_QUADRIC: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_POLYGON: b = nb_polygon_bbox(obj); break;
 	case NB_SHAPE_PRISM: b = nb_prism_bbox(obj); break;
+	case NB_SHAPE_TRIANGLE: b = nb_triangle_bbox(obj); break;
+	case NB_SHAPE_MESH: b = nb_mesh_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

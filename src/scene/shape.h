@@ -18,6 +18,7 @@ struct nb_isect {
 	nb_vec3 p;                   /* world-space point */
 	const struct nb_object *obj; /* the primitive hit (never a CSG node) */
 	int part;                    /* which face or part of the primitive, for its normal */
+	int elem;                    /* a mesh's triangle (set by mesh.c only) */
 };
 
 struct nb_isect_stack {
@@ -71,5 +72,46 @@ void nb_bvh_free(struct nb_bvh *bvh);
  * of memory. `st` is scratch. */
 int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double tmax,
 		     int shadow_ray, struct nb_isect *hit, struct nb_isect_stack *st);
+
+/* ---- triangles and meshes (triangle.c, mesh.c) ---- */
+
+/* POV-Ray's Compute_Triangle on t->p (and t->n with t->smooth, unit normals): the plane,
+ * the swap of p[0] and p[1], the smooth frame. Returns 0, or -1 when t is degenerate (a
+ * zero cross product, or vertex normals not all on one side of the plane), which is then
+ * never hit. */
+int nb_triangle_setup(struct nb_triangle *t);
+/* Moves a triangle object by tr (nb_object_move does it instead of composing a
+ * transform): a moved copy of its data from the scene's arena. NB_ERR_NOMEM. */
+int nb_triangle_move(struct nb_object *o, const struct nb_transform *tr);
+
+/* One face of a mesh as read: vertex, normal (-1: flat) and uv indices, and the texture
+ * index (-1: the object's texture). */
+struct nb_mesh_face {
+	int v[3], n[3], uv[3];
+	int tex;
+};
+/* What nb_mesh_new builds a mesh from. Vertices and normals are single precision, as
+ * POV-Ray stores them; normals must be unit length. `inside` of length < NB_EPSILON per
+ * axis means none: the mesh is then not solid. */
+struct nb_mesh_input {
+	const float (*vert)[3];
+	int n_verts;
+	const float (*nrm)[3];
+	int n_normals;
+	const double (*uv)[2];
+	int n_uvs;
+	const struct nb_mesh_face *faces;
+	int n_faces;
+	nb_vec3 inside;
+};
+/* Builds a mesh in `arena` (POV-Ray's Compute_Mesh_Triangle on every face, then the
+ * mesh's own bounding tree). Faces whose normals all agree become flat. The input is
+ * copied. Returns NULL when out of memory. */
+struct nb_mesh *nb_mesh_new(struct nb_arena *arena, const struct nb_mesh_input *in);
+int nb_mesh_triangle_count(const struct nb_mesh *m);
+/* The texture of the triangle a hit found (NULL: the object's own), and POV-Ray's UV
+ * coordinates of the hit (for other objects: the point's x and y). */
+const struct nb_texture *nb_object_hit_texture(const struct nb_isect *h);
+void nb_object_hit_uv(const struct nb_isect *h, double uv[2]);
 
 #endif

@@ -204,4 +204,81 @@ static inline nb_vec3 nb_shape_inv_dir(nb_vec3 d)
 	return nb_v3(1.0 / d.x, 1.0 / d.y, 1.0 / d.z);
 }
 
+/* Triangles (triangle.c) and meshes (mesh.c). */
+int nb_triangle_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			  int inv, struct nb_isect_stack *st);
+nb_vec3 nb_triangle_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_triangle_bbox(const struct nb_object *o);
+int nb_mesh_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		      int inv, struct nb_isect_stack *st);
+int nb_mesh_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_mesh_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_mesh_bbox(const struct nb_object *o);
+
+/* POV-Ray's ray-triangle test (Intersect_Triangle, intersect_mesh_triangle): the plane
+ * n . x + dist = 0 meets the ray at depth t when |n . d| >= NB_EPSILON and t lies in
+ * [1e-6, NB_MAX_DISTANCE]; the point then counts when, projected along the dominant `axis`
+ * of n, it is on the inner side of all three edges or on one (a comparison of two
+ * products, `<` failing, so edges and vertices belong to every triangle that has them).
+ * Vertices must be in POV-Ray's order (see nb_triangle_setup). */
+static inline int nb_tri_hit(nb_vec3 o, nb_vec3 d, nb_vec3 n, double dist, int axis,
+			     const double *p1, const double *p2, const double *p3, double *depth)
+{
+	double nd = n.x * d.x + n.y * d.y + n.z * d.z;
+	if (fabs(nd) < NB_EPSILON)
+		return 0;
+	double no = n.x * o.x + n.y * o.y + n.z * o.z;
+	double t = -(dist + no) / nd;
+	if (t < 1e-6 || t > NB_MAX_DISTANCE)
+		return 0;
+	/* The two coordinates kept after dropping the dominant axis. */
+	int a = axis == 0 ? 1 : 0, b = axis == 2 ? 1 : 2;
+	const double oo[3] = {o.x, o.y, o.z}, dd[3] = {d.x, d.y, d.z};
+	double s = oo[a] + t * dd[a], u = oo[b] + t * dd[b];
+	if ((p2[a] - s) * (p2[b] - p1[b]) < (p2[b] - u) * (p2[a] - p1[a]))
+		return 0;
+	if ((p3[a] - s) * (p3[b] - p2[b]) < (p3[b] - u) * (p3[a] - p2[a]))
+		return 0;
+	if ((p1[a] - s) * (p1[b] - p3[b]) < (p1[b] - u) * (p1[a] - p3[a]))
+		return 0;
+	*depth = t;
+	return 1;
+}
+
+/* POV-Ray's smooth-normal interpolation (SmoothTriangle::Normal, Smooth_Mesh_Normal), not
+ * normalised: u from the point's offset from p1 along perp (n1 alone below NB_EPSILON),
+ * v along p2 -> p3 on axis vaxis. */
+static inline nb_vec3 nb_tri_smooth(nb_vec3 ip, const double *p1, const double *p2,
+				    const double *p3, nb_vec3 perp, int vaxis, nb_vec3 n1,
+				    nb_vec3 n2, nb_vec3 n3)
+{
+	nb_vec3 d = nb_v3(ip.x - p1[0], ip.y - p1[1], ip.z - p1[2]);
+	double u = nb_v3_dot(d, perp);
+	if (u < NB_EPSILON)
+		return n1;
+	double dv = vaxis == 0 ? d.x : vaxis == 1 ? d.y : d.z;
+	double v = (dv / u + p1[vaxis] - p2[vaxis]) / (p3[vaxis] - p2[vaxis]);
+	return nb_v3(n1.x + u * (n2.x - n1.x + v * (n3.x - n2.x)),
+		     n1.y + u * (n2.y - n1.y + v * (n3.y - n2.y)),
+		     n1.z + u * (n2.z - n1.z + v * (n3.z - n2.z)));
+}
+
+/* POV-Ray's dominant axis: the largest of x, y, z (ties to the later one: z over y over x
+ * only where the comparisons say so). */
+static inline int nb_tri_axis(double x, double y, double z)
+{
+	return x > y ? (x > z ? 0 : 2) : (y > z ? 1 : 2);
+}
+
+/* Whether POV-Ray's Compute_Triangle swaps p1 and p2 so the edge tests face inwards. */
+static inline int nb_tri_swap(int axis, const double *p1, const double *p2, const double *p3)
+{
+	int a = axis == 0 ? 1 : 0, b = axis == 2 ? 1 : 2;
+	return (p2[a] - p3[a]) * (p2[b] - p1[b]) < (p2[b] - p3[b]) * (p2[a] - p1[a]);
+}
+
+/* POV-Ray's Compute_Smooth_Triangle frame: vaxis and perp from p1, p2, p3. */
+void nb_tri_perp(const double *p1, const double *p2, const double *p3, nb_vec3 *perp,
+		 int *vaxis);
+
 #endif

@@ -384,6 +384,14 @@ void nb_grammar_texture_link(struct nb_texture **old, struct nb_texture *top);
 int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, struct nb_grammar_item *out,
 			       int *hit);
 
+/* Parameters of triangle, smooth_triangle, mesh and mesh2 (parse_mesh.c): after the
+ * '{' (and an identifier, if any), up to the object modifiers. */
+int nb_grammar_triangle_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+int nb_grammar_smooth_triangle_params(struct nb_parser *p, const struct nb_token *kw,
+				      struct nb_object *o);
+int nb_grammar_mesh_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+int nb_grammar_mesh2_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 
 /* After union, merge, intersection or difference (kw; difference: kind intersection and

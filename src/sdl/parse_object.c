@@ -20,9 +20,9 @@
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
 	"bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal",
-	"lathe", "light_group", "mesh", "mesh2", "ovus", "parametric", "poly",
-	"polynom", "quartic", "smooth_triangle", "sor", "sphere_sweep",
-	"superellipsoid", "text", "triangle", NULL
+	"lathe", "light_group", "ovus", "parametric", "poly",
+	"polynom", "quartic", "sor", "sphere_sweep",
+	"superellipsoid", "text", NULL
 };
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
@@ -144,6 +144,16 @@ struct nb_grammar_object *nb_grammar_object_copy(struct nb_parser *p, const stru
 	}
 	if ((*rc = copy_clip_bound(p, o, src)))
 		return NULL;
+	if (src->obj.kind == NB_SHAPE_MESH && src->obj.u.mesh.n_textures) {
+		/* The geometry is shared; the textures are the copy's own, as in POV-Ray. */
+		int n = src->obj.u.mesh.n_textures;
+		o->obj.u.mesh.textures = nb_arena_alloc(p->arena, array_cap(n) * sizeof(struct nb_texture *));
+		if (!o->obj.u.mesh.textures)
+			goto nomem;
+		for (int i = 0; i < n; i++)
+			if (!(o->obj.u.mesh.textures[i] = nb_grammar_texture_copy(p, src->obj.u.mesh.textures[i], rc)))
+				return NULL;
+	}
 	if (src->n_lights) {
 		o->lights = nb_arena_alloc(p->arena, array_cap(src->n_lights) * sizeof *o->lights);
 		if (!o->lights)
@@ -170,6 +180,13 @@ static int move_attached(struct nb_object *obj, const struct nb_transform *t, vo
 			nb_grammar_light_transform(o->lights[i], t);
 	if (obj->interior && (rc = nb_grammar_interior_transform(p, obj->interior, t)))
 		return rc;
+	/* POV-Ray's Transform_Object leaves the textures of a uv_mapping object alone. */
+	if (obj->uv_mapping)
+		return NB_OK;
+	if (obj->kind == NB_SHAPE_MESH)
+		for (int i = 0; i < obj->u.mesh.n_textures; i++)
+			if ((rc = nb_grammar_texture_transform(p, obj->u.mesh.textures[i], t)))
+				return rc;
 	return obj->texture ? nb_grammar_texture_transform(p, obj->texture, t) : NB_OK;
 }
 
@@ -223,6 +240,12 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 			o->obj.u.torus.sturm = v > 0;
 		else
 			o->obj.u.prism.sturm = v > 0;
+	} else if (nb_tok_is_kw(t, "hierarchy") && o->obj.kind == NB_SHAPE_MESH) {
+		rc = nb_grammar_allow_float(p, 1, &v); /* nimbus always builds the mesh's tree */
+	} else if (nb_tok_is_kw(t, "uv_mapping")) {
+		if (o->obj.texture)
+			return nb_grammar_error(p, t, NB_ERR_PARSE, "uv_mapping must be specified before texture.");
+		o->obj.uv_mapping = 1;
 	} else if (nb_tok_is_kw(t, "hierarchy")) {
 		return nb_grammar_error(p, t, NB_ERR_PARSE,
 					"Keyword 'hierarchy' cannot be used with this object.");

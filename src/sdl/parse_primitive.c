@@ -349,6 +349,10 @@ int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, st
 		{ "quadric", NB_SHAPE_QUADRIC, quadric_params },
 		{ "polygon", NB_SHAPE_POLYGON, polygon_params },
 		{ "prism", NB_SHAPE_PRISM, prism_params },
+		{ "triangle", NB_SHAPE_TRIANGLE, nb_grammar_triangle_params },
+		{ "smooth_triangle", NB_SHAPE_TRIANGLE, nb_grammar_smooth_triangle_params },
+		{ "mesh", NB_SHAPE_MESH, nb_grammar_mesh_params },
+		{ "mesh2", NB_SHAPE_MESH, nb_grammar_mesh2_params },
 	};
 	*hit = 1;
 	for (size_t i = 0; i < sizeof prims / sizeof prims[0]; i++)
