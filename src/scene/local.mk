@@ -12,6 +12,9 @@ EXTRA_DIST += src/scene/README
 
 check_PROGRAMS += tests/test_shapes tests/test_csg tests/test_bvh tests/test_build
 TESTS += tests/test_shapes tests/test_csg tests/test_bvh tests/test_build
+check_PROGRAMS += tests/test_mesh
+TESTS += tests/test_mesh
+tests_test_mesh_LDADD = $(TEST_LIBS)
 tests_test_shapes_LDADD = $(TEST_LIBS)
 tests_test_csg_LDADD = $(TEST_LIBS)
 tests_test_bvh_LDADD = $(TEST_LIBS)
