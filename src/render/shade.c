@@ -269,6 +269,7 @@ struct surface {
 	double weight;
 	struct nb_rgb col;
 	double transm;
+	nb_vec3 at; /* where textures are evaluated: the hit, or (u, v, 0) under uv_mapping */
 };
 
 /* One plain texture (a leaf of the object's texture at this point) lit and traced as
@@ -381,10 +382,10 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 static void surface_texture(struct surface *sf, const struct nb_texture *tex)
 {
 	if (tex && nb_texture_is_plain(tex)) {
-		const struct nb_texture_leaf leaf = {1.0, tex, sf->hit->p, NULL, 0};
+		const struct nb_texture_leaf leaf = {1.0, tex, sf->at, NULL, 0};
 		lighted_texture(&leaf, sf);
 	} else {
-		nb_texture_leaves(tex, sf->hit->p, lighted_texture, sf);
+		nb_texture_leaves(tex, sf->at, lighted_texture, sf);
 	}
 }
 
@@ -411,8 +412,18 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 	if (nb_v3_dot(n, path->ray.d) > 0.0)
 		n = nb_v3_neg(n);
 
-	const struct nb_texture *tex = texture_of(sc, hit->obj);
-	struct surface sf = {t, path, hit, n, weight, nb_rgb_make(0, 0, 0), 0.0};
+	/* A mesh triangle's own texture first; a uv_mapping object's textures are evaluated
+	 * at (u, v, 0) (POV-Ray's ComputeTextureColour). */
+	const struct nb_texture *tex = nb_object_hit_texture(hit);
+	if (!tex)
+		tex = texture_of(sc, hit->obj);
+	nb_vec3 at = hit->p;
+	if (hit->obj->uv_mapping) {
+		double uv[2];
+		nb_object_hit_uv(hit, uv);
+		at = nb_v3(uv[0], uv[1], 0.0);
+	}
+	struct surface sf = {t, path, hit, n, weight, nb_rgb_make(0, 0, 0), 0.0, at};
 	if (hit->obj->kind == NB_SHAPE_BLOB && hit->obj->u.blob.textures)
 		nb_blob_textures(hit->obj, hit->p, tex, t->adc_bailout, blob_texture, &sf);
 	else
