@@ -57,6 +57,11 @@ struct nb_render_options {
 	/* POV-Ray's +Q (0..11, default 9): lower levels skip shading features (nimbus(1)
 	 * lists POV-Ray's table and which levels nimbus honours). */
 	int quality;
+	/* Warnings about the render, such as POV-Ray's end-of-render isosurface max_gradient
+	 * messages (NB_MSG_WARNING): called on the thread that called nb_render, after the
+	 * image is done and before nb_render returns. NULL (the default) drops them. */
+	nb_message_fn message;
+	void *message_user;
 };
 
 /* What a render measured (all filled by nb_render when stats is not NULL). */

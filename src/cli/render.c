@@ -474,7 +474,14 @@ int nb_cli_render_image(const char *scene_path, const char *scene_text,
 				: nb_scene_load(scene_path, po, &scene, err);
 	if (status != NB_OK)
 		return status;
-	status = nb_render(scene, ro, img, stats, err);
+	/* Render warnings (POV-Ray's isosurface max_gradient messages) go where the scene's
+	 * own messages go. */
+	struct nb_render_options rop = *ro;
+	if (!rop.message && po) {
+		rop.message = po->message;
+		rop.message_user = po->message_user;
+	}
+	status = nb_render(scene, &rop, img, stats, err);
 	*enc = nb_scene_encoding(scene);
 	nb_cli_apply_file_gamma(enc, file_gamma);
 	nb_scene_free(scene);

@@ -113,6 +113,9 @@ static void render_tile(struct job *job, struct worker *w, int tile)
 	int x1 = x0 + job->tile_size < job->img->width ? x0 + job->tile_size : job->img->width;
 	int y1 = y0 + job->tile_size < job->img->height ? y0 + job->tile_size : job->img->height;
 
+	/* POV-Ray's isosurface cache carries over from the thread's previous ray; a tile's
+	 * first ray gets none, so the image does not depend on which thread had which tile. */
+	nb_iso_state_forget(w->tracer.stack.iso);
 	nb_aa_render_tile(&job->view, &w->tracer, &w->scratch, job->img, x0, y0, x1, y1);
 
 	pthread_mutex_lock(&job->progress_lock);
@@ -148,6 +151,18 @@ static double now_seconds(void)
 	return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+/* POV-Ray's end-of-render isosurface warnings, from what every thread measured. */
+static void iso_messages(struct job *job, struct worker *workers, int n)
+{
+	struct nb_iso_state **states = malloc((size_t)n * sizeof *states);
+	if (!states)
+		return;
+	for (int i = 0; i < n; i++)
+		states[i] = workers[i].tracer.stack.iso;
+	nb_iso_warnings(job->scene, states, n, job->opts->message, job->opts->message_user);
+	free(states);
+}
+
 /* Runs the job on up to n_threads threads, the calling thread being one of them. Threads
  * that cannot be started are simply not used: the tile queue serves whoever is there. */
 static int run_workers(struct job *job, int n_threads, struct nb_render_stats *stats)
@@ -180,6 +195,8 @@ static int run_workers(struct job *job, int n_threads, struct nb_render_stats *s
 
 release:;
 	int64_t rays = 0, samples = 0, supersampled = 0;
+	if (status == NB_OK && job->scene->n_isosurfaces > 0 && job->opts->message)
+		iso_messages(job, workers, n_threads);
 	for (int i = 0; i < n_threads; i++) {
 		rays += workers[i].tracer.rays;
 		samples += workers[i].scratch.samples;

@@ -31,10 +31,14 @@ void nb_tracer_init(struct nb_tracer *t, const struct nb_scene *scene, int alpha
 	t->n_layers = t->cap_layers = 0;
 	t->slots = NULL;
 	t->n_slots = t->top_slot = 0;
+	/* Isosurfaces remember things between rays (their cache, the gradients they met). */
+	if (scene->n_isosurfaces > 0 && !(t->stack.iso = nb_iso_state_new(scene)))
+		t->status = NB_ERR_NOMEM;
 }
 
 void nb_tracer_release(struct nb_tracer *t)
 {
+	free(t->stack.iso);
 	nb_isect_stack_release(&t->stack);
 	nb_media_scratch_free(t->media);
 	t->media = NULL;

@@ -34,6 +34,8 @@ struct nb_interior {
 
 /* ---- objects ---- */
 
+struct nb_function; /* pattern/function.h */
+
 enum nb_shape_kind {
 	NB_SHAPE_SPHERE,
 	NB_SHAPE_BOX,
@@ -47,7 +49,8 @@ enum nb_shape_kind {
 	NB_SHAPE_INTERSECTION,
 	NB_SHAPE_QUADRIC,
 	NB_SHAPE_POLYGON,
-	NB_SHAPE_PRISM
+	NB_SHAPE_PRISM,
+	NB_SHAPE_ISOSURFACE
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -76,6 +79,25 @@ struct nb_object {
 			int open, sturm;
 			void *data;      /* the shape module's precomputed spline segments */
 		} prism;
+		/* f(x, y, z) - threshold = 0 inside the container (isosurface.c) */
+		struct {
+			const struct nb_function *fn; /* compiled float function of x, y, z */
+			int sphere;        /* container: 0 box lo..hi (sorted), 1 sphere */
+			nb_vec3 lo, hi;    /* default <-1,-1,-1>, <1,1,1> */
+			nb_vec3 center;
+			double radius;
+			double threshold;    /* default 0 */
+			double accuracy;     /* default 0.001 */
+			double max_gradient; /* default 1.1 */
+			double eval[3];      /* `evaluate` P0, P1, P2 when `evaluate` is set */
+			int evaluate;
+			int max_trace;       /* 1..10; all_intersections is 10 */
+			int closed;          /* 0 with `open` */
+			int index;           /* its slot in struct nb_iso_state, 0..n_isosurfaces-1 */
+			int copy;            /* a copy (object { Declared }): POV-Ray never warns for it */
+			const char *file;    /* where `isosurface` was written, for the warning */
+			int line;
+		} iso;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */
@@ -218,6 +240,9 @@ struct nb_scene {
 	struct nb_medium **all_media;
 	int n_all_media;
 	struct nb_bvh *bvh;         /* built by nb_scene_prepare; owned by the scene */
+	/* Isosurfaces made for this scene (copies share their original's index): the size of
+	 * a thread's struct nb_iso_state (shape.h). */
+	int n_isosurfaces;
 	int prepared;               /* nb_scene_prepare succeeded and nothing changed since (the
 	                               C builder clears it on every change): nb_render checks */
 };

@@ -1,6 +1,6 @@
 /* shape.c: the intersection stack, dispatch over object kinds, normals and bounds
  * (see shape.h; the per-kind maths lives in sphere.c, box.c, plane.c, cone.c, disc.c,
- * torus.c, quadric.c, polygon.c, prism.c and csg.c), and the object modifiers every kind
+ * torus.c, quadric.c, polygon.c, prism.c, isosurface.c and csg.c), and the object modifiers every kind
  * shares: clipped_by and bounded_by.
  *
  * Clipping and bounding are POV-Ray's: a hit of a clipped object survives only where it is
@@ -23,6 +23,7 @@ void nb_isect_stack_init(struct nb_isect_stack *s)
 	s->v = NULL;
 	s->n = 0;
 	s->cap = 0;
+	s->iso = NULL;
 }
 
 void nb_isect_stack_release(struct nb_isect_stack *s)
@@ -94,7 +95,7 @@ static int ray_in_bound(const struct nb_object *obj, const struct nb_ray *ray,
 	return 1;
 }
 
-static int in_clip(const struct nb_object *obj, nb_vec3 p)
+int nb_shape_in_clip(const struct nb_object *obj, nb_vec3 p)
 {
 	for (int i = 0; i < obj->n_clip; i++)
 		if (!nb_object_inside(obj->clip[i], p))
@@ -119,7 +120,7 @@ int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *r
 		return n;
 	int keep = start;
 	for (int h = start; h < st->n; h++)
-		if (in_clip(obj, st->v[h].p))
+		if (nb_shape_in_clip(obj, st->v[h].p))
 			st->v[keep++] = st->v[h];
 	st->n = keep;
 	return keep - start;
@@ -140,6 +141,8 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_QUADRIC: return nb_quadric_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_POLYGON: return nb_polygon_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_PRISM: return nb_prism_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_ISOSURFACE:
+		return nb_isosurface_intersect(obj, ray, tmax, inv, (flip & NB_FLIP_SHADOW) != 0, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -156,7 +159,7 @@ int nb_object_intersect(const struct nb_object *obj, const struct nb_ray *ray, d
 int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 {
 	int inv = obj->inverse ^ NB_FLIP_INV(flip);
-	if (obj->n_clip > 0 && !in_clip(obj, p))
+	if (obj->n_clip > 0 && !nb_shape_in_clip(obj, p))
 		return 0;
 	switch (obj->kind) {
 	case NB_SHAPE_SPHERE: return nb_sphere_inside(obj, p, inv);
@@ -169,6 +172,7 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_QUADRIC: return nb_quadric_inside(obj, p, inv);
 	case NB_SHAPE_POLYGON: return nb_polygon_inside(obj, p, inv);
 	case NB_SHAPE_PRISM: return nb_prism_inside(obj, p, inv);
+	case NB_SHAPE_ISOSURFACE: return nb_isosurface_inside(obj, p, inv);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -196,6 +200,7 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_QUADRIC: n = nb_quadric_normal(o, hit); break;
 	case NB_SHAPE_POLYGON: n = nb_polygon_normal(o, hit); break;
 	case NB_SHAPE_PRISM: n = nb_prism_normal(o, hit); break;
+	case NB_SHAPE_ISOSURFACE: n = nb_isosurface_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -268,6 +273,7 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_QUADRIC: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_POLYGON: b = nb_polygon_bbox(obj); break;
 	case NB_SHAPE_PRISM: b = nb_prism_bbox(obj); break;
+	case NB_SHAPE_ISOSURFACE: b = nb_isosurface_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

@@ -20,9 +20,15 @@ struct nb_isect {
 	int part;                    /* which face or part of the primitive, for its normal */
 };
 
+struct nb_iso_state;
+
 struct nb_isect_stack {
 	struct nb_isect *v;
 	int n, cap;
+	/* The isosurfaces' per-thread state (below), or NULL: then no isosurface remembers
+	 * anything between rays (no cache, no statistics). nb_isect_stack_init sets NULL; the
+	 * owner of the stack attaches one and frees it. */
+	struct nb_iso_state *iso;
 };
 
 void nb_isect_stack_init(struct nb_isect_stack *s);
@@ -54,6 +60,46 @@ void nb_object_update_bbox(struct nb_object *obj);
  * points in prism.") or "out of memory". */
 struct nb_arena;
 int nb_prism_setup(struct nb_object *o, struct nb_arena *arena, int degenerate, const char **msg);
+
+/* ---- isosurfaces (isosurface.c) ---- */
+
+/* What POV-Ray 3.7 keeps per isosurface while rendering: the largest gradient the root
+ * finder met, and with `evaluate` the max_gradient it has adapted to and its statistics
+ * (POV-Ray keeps these in the object, shared by all threads; nimbus keeps them per thread
+ * and merges them after the render). */
+struct nb_iso_slot {
+	double gradient;      /* largest |df/dt| seen between two samples */
+	double max_gradient;  /* the max_gradient in force (changes only with evaluate) */
+	double eval_max, eval_cnt, eval_sum, eval_var;
+};
+
+/* One thread's isosurface state: POV-Ray's ISO_ThreadData (the last ray segment that had
+ * no root, which lets the next ray nearby skip its search) and a slot per isosurface. */
+struct nb_iso_state {
+	const struct nb_object *current; /* the isosurface the cache belongs to */
+	int cache;
+	nb_vec3 p, d;                    /* the cached segment's ends (local space) */
+	double fmax;                     /* the smallest value sampled on it */
+	int n;
+	struct nb_iso_slot slot[];       /* n of them */
+};
+
+/* A state for `scene`'s isosurfaces, slots initialised from their max_gradient; NULL when
+ * out of memory. Free with free(). */
+struct nb_iso_state *nb_iso_state_new(const struct nb_scene *scene);
+
+/* Forgets the cached segment (the start of a tile: the next ray has no neighbour). */
+static inline void nb_iso_state_forget(struct nb_iso_state *s)
+{
+	if (s)
+		s->cache = 0;
+}
+
+/* POV-Ray's end-of-render messages about max_gradient for the scene's top-level
+ * isosurfaces that are not copies, from the merged states of every thread: calls
+ * `message` (when not NULL) with NB_MSG_WARNING and each text, as POV-Ray words it. */
+void nb_iso_warnings(const struct nb_scene *scene, struct nb_iso_state *const *states, int n,
+		     nb_message_fn message, void *user);
 
 /* Bounding volume hierarchy over a scene's top-level objects. Objects with infinite bounds
  * are kept in a separate list and always tested. */

@@ -88,6 +88,18 @@ int nb_prism_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_prism_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_prism_bbox(const struct nb_object *o);
 
+/* Isosurfaces (isosurface.c): `shadow` says the ray is a shadow ray (it may read the
+ * thread's cache in st->iso but never fills it, as in POV-Ray). The hits it pushes have
+ * already passed the object's clip objects, which POV-Ray tests during the search. */
+int nb_isosurface_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			    int inv, int shadow, struct nb_isect_stack *st);
+int nb_isosurface_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_isosurface_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_isosurface_bbox(const struct nb_object *o);
+
+/* Whether world point p is inside every clip object of o (POV-Ray's Point_In_Clip). */
+int nb_shape_in_clip(const struct nb_object *o, nb_vec3 p);
+
 /* CSG (csg.c). `flip` is the inversion inherited from enclosing CSG nodes. */
 int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		     int flip, struct nb_isect_stack *st);

@@ -703,6 +703,11 @@ int nb_function_call(struct nb_parser *p, const struct nb_sdl_function *fn, doub
 	return NB_OK;
 }
 
+const struct nb_function *nb_function_of(const struct nb_sdl_function *fn)
+{
+	return &fn->f;
+}
+
 void nb_function_as_pattern(const struct nb_sdl_function *fn, struct nb_pattern *pattern)
 {
 	pattern->kind = NB_PAT_CALLBACK;

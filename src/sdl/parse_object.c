@@ -19,7 +19,7 @@
 
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
-	"bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal",
+	"bicubic_patch", "blob", "cubic", "height_field", "julia_fractal",
 	"lathe", "light_group", "mesh", "mesh2", "ovus", "parametric", "poly",
 	"polynom", "quartic", "smooth_triangle", "sor", "sphere_sweep",
 	"superellipsoid", "text", "triangle", NULL
@@ -125,6 +125,9 @@ struct nb_grammar_object *nb_grammar_object_copy(struct nb_parser *p, const stru
 	if (!o)
 		goto nomem;
 	*rc = NB_OK;
+	/* POV-Ray gives no max_gradient warning for copies of an isosurface. */
+	if (o->obj.kind == NB_SHAPE_ISOSURFACE)
+		o->obj.u.iso.copy = 1;
 	if (src->obj.texture && !(o->obj.texture = nb_grammar_texture_copy(p, src->obj.texture, rc)))
 		return NULL;
 	if (src->obj.interior && !(o->obj.interior = nb_grammar_interior_copy(p, src->obj.interior, rc)))

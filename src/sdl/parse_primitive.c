@@ -1,5 +1,6 @@
 /* parse_primitive.c: the primitive shapes and their parameters as POV-Ray 3.7 reads them:
- * sphere, box, plane, cylinder, cone, disc, torus, quadric, polygon and prism, with
+ * sphere, box, plane, cylinder, cone, disc, torus, quadric, polygon and prism (and
+ * isosurface, whose parameters parse_isosurface.c reads), with
  * POV-Ray's checks for degenerate input and its closing of open polygons and linear prisms.
  * The modifiers after the parameters are parse_object.c's.
  */
@@ -349,6 +350,7 @@ int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, st
 		{ "quadric", NB_SHAPE_QUADRIC, quadric_params },
 		{ "polygon", NB_SHAPE_POLYGON, polygon_params },
 		{ "prism", NB_SHAPE_PRISM, prism_params },
+		{ "isosurface", NB_SHAPE_ISOSURFACE, nb_grammar_isosurface_params },
 	};
 	*hit = 1;
 	for (size_t i = 0; i < sizeof prims / sizeof prims[0]; i++)

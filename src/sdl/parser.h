@@ -173,6 +173,9 @@ int nb_function_parse(struct nb_parser *p, const struct nb_token *kw, struct nb_
  * 5; the caller's `.x`/`.red` suffix selects a component). */
 int nb_function_call(struct nb_parser *p, const struct nb_sdl_function *fn, double out[5], int *dim);
 
+/* The compiled function (pattern/function.h) of a parsed one; it lives as long as fn. */
+const struct nb_function *nb_function_of(const struct nb_sdl_function *fn);
+
 /* A float function as a pattern value source (pigment { function { } }, density
  * { function { } }): fills pattern->u.callback. */
 void nb_function_as_pattern(const struct nb_sdl_function *fn, struct nb_pattern *pattern);
