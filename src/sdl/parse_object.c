@@ -19,7 +19,7 @@
 
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
-	"bicubic_patch", "blob", "cubic", "height_field", "julia_fractal",
+	"bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal",
 	"lathe", "light_group", "mesh", "mesh2", "ovus", "parametric", "poly",
 	"polynom", "quartic", "smooth_triangle", "sor", "sphere_sweep",
 	"superellipsoid", "text", "triangle", NULL
@@ -477,7 +477,7 @@ int nb_grammar_parse_item(struct nb_parser *p, const struct nb_token *t, struct 
 		*hit = 1;
 		return (out->light = nb_grammar_light_copy(p, t->value->ptr)) ? NB_OK : nb_grammar_nomem(p);
 	}
-	if (nb_grammar_kw_in(t, object_unsupported))
+	if (nb_grammar_kw_in(t, object_unsupported) && !nb_tok_is_kw(t, "isosurface"))
 		return nb_grammar_unsupported(p, t);
 	return parse_shape_kw(p, t, out, hit, depth);
 }
