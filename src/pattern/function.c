@@ -546,8 +546,11 @@ static int any_le(const double *a, const double *b, int lanes)
 }
 
 /* Runs fn's program over `lanes` lanes of register file R (register r, lane i at
- * R[r*stride+i]); the parameters are already in place. */
-static void run(const struct nb_function *fn, double *R, int lanes, int stride)
+ * R[r*stride+i]); the parameters are already in place. Always inlined into run() and
+ * run1(), so the one-point program (isosurfaces call it millions of times per image)
+ * compiles without its lane loops. */
+static inline __attribute__((always_inline)) void run_lanes(const struct nb_function *fn,
+							     double *R, int lanes, int stride)
 {
 	const struct nb_fn_insn *code = fn->code;
 	for (int pc = 0; pc < fn->n_code; pc++) {
@@ -610,6 +613,16 @@ static void run(const struct nb_function *fn, double *R, int lanes, int stride)
 	}
 }
 
+static void run(const struct nb_function *fn, double *R, int lanes, int stride)
+{
+	run_lanes(fn, R, lanes, stride);
+}
+
+static void run1(const struct nb_function *fn, double *R)
+{
+	run_lanes(fn, R, 1, 1);
+}
+
 static int lanes_for(const struct nb_function *fn)
 {
 	int l = fn->n_regs > 0 ? FILE_DOUBLES / fn->n_regs : MAX_LANES;
@@ -625,7 +638,27 @@ double nb_function_eval(const struct nb_function *fn, const double *args)
 		return v[0];
 	}
 	memcpy(R, args, (size_t)fn->n_params * sizeof *R);
-	run(fn, R, 1, 1);
+	run1(fn, R);
+	return R[fn->result];
+}
+
+double nb_function_eval_xyz(const struct nb_function *fn, double x, double y, double z)
+{
+	double R[NB_FN_MAX_REGS];
+	if (fn->dim > 1 || fn->n_params != 3) {
+		double a[NB_FN_MAX_REGS];
+		int n = fn->n_params < NB_FN_MAX_REGS ? fn->n_params : NB_FN_MAX_REGS;
+		a[0] = x;
+		a[1] = y;
+		a[2] = z;
+		for (int i = 3; i < n; i++)
+			a[i] = 0.0;
+		return nb_function_eval(fn, a);
+	}
+	R[0] = x;
+	R[1] = y;
+	R[2] = z;
+	run1(fn, R);
 	return R[fn->result];
 }
 

@@ -102,6 +102,10 @@ int nb_function_compile(struct nb_function *fn, struct nb_arena *arena, struct n
 /* The value of a compiled float function for args[0..n_params-1]. */
 double nb_function_eval(const struct nb_function *fn, const double *args);
 
+/* nb_function_eval at (x, y, z), further parameters 0, bit for bit; the fast path of one
+ * point of a function of x, y, z (isosurfaces). */
+double nb_function_eval_xyz(const struct nb_function *fn, double x, double y, double z);
+
 /* nb_function_eval over n points: args[k][i] is parameter k of point i; out[i] is bit for
  * bit what nb_function_eval gives. `out` may not alias the inputs. */
 void nb_function_eval_n(const struct nb_function *fn, size_t n, const double *const *args,

@@ -20,8 +20,9 @@
  *  - a failed search is remembered per thread (POV-Ray's isosurface cache): the next
  *    search of the same isosurface skips at once when the smallest value sampled on the
  *    failed segment exceeds max_gradient times how far the new segment's ends are from the
- *    old one's. It is a shortcut that changes images (a ray beside one that missed can miss
- *    a thin sliver of surface), so it is kept: tiles start with no cache;
+ *    old one's. With a max_gradient that really bounds the function that only saves time,
+ *    but with one too small it can drop surface, so it is kept, in POV-Ray's order of rays
+ *    within a tile; a tile's first ray has no cache;
  *  - inside is f(p) - threshold <= 0 within the container; normals are forward
  *    differences with step `accuracy`, or the container's face normal on its faces.
  */
@@ -34,22 +35,18 @@
 
 #define BOUND_HUGE 2.0e10
 #define CLOSE_TOLERANCE 1.0e-6
-#define MAX_ARGS 64
+
+/* std::min and std::max, as POV-Ray compares (a NaN goes as they let it). */
+static inline double min2(double a, double b) { return b < a ? b : a; }
+static inline double max2(double a, double b) { return a < b ? b : a; }
 
 /* Container face numbers as POV-Ray's (0: no face, the function's own surface). */
 enum { SIDE_NONE, SIDE_X0, SIDE_X1, SIDE_Y0, SIDE_Y1, SIDE_Z0, SIDE_Z1 };
 
-/* The function at local point v. */
+/* The function at local point v (further parameters 0). */
 static double eval_fn(const struct nb_object *o, nb_vec3 v)
 {
-	const struct nb_function *fn = o->u.iso.fn;
-	double a[MAX_ARGS];
-	a[0] = v.x;
-	a[1] = v.y;
-	a[2] = v.z;
-	for (int i = 3; i < fn->n_params && i < MAX_ARGS; i++)
-		a[i] = 0.0;
-	return nb_function_eval(fn, a);
+	return nb_function_eval_xyz(o->u.iso.fn, v.x, v.y, v.z);
 }
 
 /* POV-Ray's Vector_Function: f - threshold. */
@@ -188,7 +185,7 @@ static int find_root_r(struct search *s, const struct pair *e1, const struct pai
 	dt *= 0.5;
 	struct pair mid = {e1->t + t21, 0.0};
 	mid.f = at(s, mid.t);
-	s->fmax = fmin(mid.f, s->fmax);
+	s->fmax = min2(mid.f, s->fmax);
 	if (find_root_r(s, e1, &mid, dt, t21, len * 2.0))
 		return 1;
 	return find_root_r(s, &mid, e2, dt, t21, len * 2.0);
@@ -204,7 +201,7 @@ static int find_root(struct search *s, nb_vec3 p, nb_vec3 d, double *t1, double 
 	if (st && st->cache && st->current == o) {
 		double lb = nb_v3_len(nb_v3_sub(nb_v3_madd(p, d, *t1), st->p));
 		double le = nb_v3_len(nb_v3_sub(nb_v3_madd(p, d, *t2), st->d));
-		if (st->fmax - s->maxg * fmax(lb, le) > 0.0)
+		if (st->fmax - s->maxg * max2(lb, le) > 0.0)
 			return 0;
 	}
 	s->pg = p;
@@ -219,7 +216,7 @@ static int find_root(struct search *s, nb_vec3 p, nb_vec3 d, double *t1, double 
 	}
 	e2.t = *t2;
 	e2.f = at(s, *t2);
-	s->fmax = fmin(e2.f, s->fmax);
+	s->fmax = min2(e2.f, s->fmax);
 	double oldmg = s->maxg, t21 = *t2 - *t1;
 	if (o->u.iso.evaluate && oldmg > o->u.iso.eval[0])
 		s->maxg = oldmg * o->u.iso.eval[2];
@@ -315,8 +312,8 @@ int nb_isosurface_intersect(const struct nb_object *o, const struct nb_ray *r, d
 		}
 	}
 
-	double t2 = d2 = fmin(d2, BOUND_HUGE);
-	double t1 = d1 = fmin(d2, d1);
+	double t2 = d2 = min2(d2, BOUND_HUGE);
+	double t1 = d1 = min2(d2, d1);
 	if (t2 - t1 < acc) {
 		/* POV-Ray takes the container hit back. */
 		if (found && last_pushed)
@@ -343,7 +340,7 @@ int nb_isosurface_intersect(const struct nb_object *o, const struct nb_ray *r, d
 		s.inv3 = -s.inv3;
 	}
 	if (o->u.iso.evaluate && s.slot)
-		s.slot->max_gradient = fmax(s.slot->max_gradient, s.maxg);
+		s.slot->max_gradient = max2(s.slot->max_gradient, s.maxg);
 	return n;
 }
 

@@ -21,3 +21,6 @@ TESTS += tests/test_bvh_scalar
 tests_test_bvh_scalar_SOURCES = tests/test_bvh.c $(SCALAR_SOURCES)
 tests_test_bvh_scalar_CFLAGS = $(SCALAR_CFLAGS)
 tests_test_bvh_scalar_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_isosurface
+TESTS += tests/test_isosurface
+tests_test_isosurface_LDADD = $(TEST_LIBS)
