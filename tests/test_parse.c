@@ -455,8 +455,8 @@ static void test_settings(void)
 
 static void test_errors(void)
 {
-	fails("sphere { 0, 1 }\nisosurface { function { x } }\n", NB_ERR_UNSUPPORTED, 2, 1,
-	      "isosurface is not supported yet");
+	fails("sphere { 0, 1 }\njulia_fractal { <0.4, 0.4, 0.1, 0.1> }\n", NB_ERR_UNSUPPORTED, 2, 1,
+	      "julia_fractal is not supported yet");
 	fails("sphere { 0, 1\n  interior_texture { pigment { rgb 1 } } }\n", NB_ERR_UNSUPPORTED, 2, 3,
 	      "interior_texture is not supported yet");
 	fails("sphere { 0, 1 pigment { object { sphere { 0, 1 } } } }\n", NB_ERR_UNSUPPORTED, 1, 25,

@@ -444,7 +444,8 @@ struct nb_iso_state *nb_iso_state_new(const struct nb_scene *scene)
 		if (scene->lights[i]->projected_through)
 			count_isosurfaces(scene->lights[i]->projected_through, seen, n);
 	for (int i = 0; i < n; i++)
-		s->slot[i].max_gradient = seen[i] ? seen[i]->u.iso.max_gradient : 1.1;
+		s->slot[i].max_gradient = s->slot[i].initial =
+			seen[i] ? seen[i]->u.iso.max_gradient : 1.1;
 	free(seen);
 	return s;
 }

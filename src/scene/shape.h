@@ -70,6 +70,7 @@ int nb_prism_setup(struct nb_object *o, struct nb_arena *arena, int degenerate, 
 struct nb_iso_slot {
 	double gradient;      /* largest |df/dt| seen between two samples */
 	double max_gradient;  /* the max_gradient in force (changes only with evaluate) */
+	double initial;       /* the isosurface's own max_gradient */
 	double eval_max, eval_cnt, eval_sum, eval_var;
 };
 
@@ -88,11 +89,16 @@ struct nb_iso_state {
  * out of memory. Free with free(). */
 struct nb_iso_state *nb_iso_state_new(const struct nb_scene *scene);
 
-/* Forgets the cached segment (the start of a tile: the next ray has no neighbour). */
+/* The start of a tile: forgets the cached segment (the next ray has no neighbour) and
+ * what evaluate adapted, so a tile renders the same whichever thread has it. The
+ * statistics are kept. */
 static inline void nb_iso_state_forget(struct nb_iso_state *s)
 {
-	if (s)
-		s->cache = 0;
+	if (!s)
+		return;
+	s->cache = 0;
+	for (int i = 0; i < s->n; i++)
+		s->slot[i].max_gradient = s->slot[i].initial;
 }
 
 /* POV-Ray's end-of-render messages about max_gradient for the scene's top-level
