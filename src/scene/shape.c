@@ -1,6 +1,7 @@
 /* shape.c: the intersection stack, dispatch over object kinds, normals and bounds
  * (see shape.h; the per-kind maths lives in sphere.c, box.c, plane.c, cone.c, disc.c,
- * torus.c, quadric.c, polygon.c, prism.c, blob.c and csg.c), and the object modifiers every kind
+ * torus.c, quadric.c, polygon.c, prism.c, blob.c, triangle.c, mesh.c, isosurface.c and
+ * csg.c), and the object modifiers every kind
  * shares: clipped_by and bounded_by.
  *
  * Clipping and bounding are POV-Ray's: a hit of a clipped object survives only where it is
@@ -23,6 +24,7 @@ void nb_isect_stack_init(struct nb_isect_stack *s)
 	s->v = NULL;
 	s->n = 0;
 	s->cap = 0;
+	s->iso = NULL;
 }
 
 void nb_isect_stack_release(struct nb_isect_stack *s)
@@ -94,7 +96,7 @@ static int ray_in_bound(const struct nb_object *obj, const struct nb_ray *ray,
 	return 1;
 }
 
-static int in_clip(const struct nb_object *obj, nb_vec3 p)
+int nb_shape_in_clip(const struct nb_object *obj, nb_vec3 p)
 {
 	for (int i = 0; i < obj->n_clip; i++)
 		if (!nb_object_inside(obj->clip[i], p))
@@ -119,7 +121,7 @@ int nb_object_intersect_flip(const struct nb_object *obj, const struct nb_ray *r
 		return n;
 	int keep = start;
 	for (int h = start; h < st->n; h++)
-		if (in_clip(obj, st->v[h].p))
+		if (nb_shape_in_clip(obj, st->v[h].p))
 			st->v[keep++] = st->v[h];
 	st->n = keep;
 	return keep - start;
@@ -143,6 +145,8 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_BLOB: return nb_blob_intersect(obj, ray, tmax, flip, st);
 	case NB_SHAPE_TRIANGLE: return nb_triangle_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_MESH: return nb_mesh_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_ISOSURFACE:
+		return nb_isosurface_intersect(obj, ray, tmax, inv, (flip & NB_FLIP_SHADOW) != 0, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -159,7 +163,7 @@ int nb_object_intersect(const struct nb_object *obj, const struct nb_ray *ray, d
 int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 {
 	int inv = obj->inverse ^ NB_FLIP_INV(flip);
-	if (obj->n_clip > 0 && !in_clip(obj, p))
+	if (obj->n_clip > 0 && !nb_shape_in_clip(obj, p))
 		return 0;
 	switch (obj->kind) {
 	case NB_SHAPE_SPHERE: return nb_sphere_inside(obj, p, inv);
@@ -175,6 +179,7 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_BLOB: return nb_blob_inside(obj, p, inv);
 	case NB_SHAPE_TRIANGLE: return 0; /* POV-Ray: never inside, inverted or not */
 	case NB_SHAPE_MESH: return nb_mesh_inside(obj, p, inv);
+	case NB_SHAPE_ISOSURFACE: return nb_isosurface_inside(obj, p, inv);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -205,6 +210,7 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_BLOB: n = nb_blob_normal(o, hit); break;
 	case NB_SHAPE_TRIANGLE: n = nb_triangle_normal(o, hit); break;
 	case NB_SHAPE_MESH: n = nb_mesh_normal(o, hit); break;
+	case NB_SHAPE_ISOSURFACE: n = nb_isosurface_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -280,6 +286,7 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_BLOB: b = nb_blob_bbox(obj); break;
 	case NB_SHAPE_TRIANGLE: b = nb_triangle_bbox(obj); break;
 	case NB_SHAPE_MESH: b = nb_mesh_bbox(obj); break;
+	case NB_SHAPE_ISOSURFACE: b = nb_isosurface_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

@@ -125,6 +125,9 @@ struct nb_grammar_object *nb_grammar_object_copy(struct nb_parser *p, const stru
 	if (!o)
 		goto nomem;
 	*rc = NB_OK;
+	/* POV-Ray gives no max_gradient warning for copies of an isosurface. */
+	if (o->obj.kind == NB_SHAPE_ISOSURFACE)
+		o->obj.u.iso.copy = 1;
 	if (src->obj.texture && !(o->obj.texture = nb_grammar_texture_copy(p, src->obj.texture, rc)))
 		return NULL;
 	if (src->obj.interior && !(o->obj.interior = nb_grammar_interior_copy(p, src->obj.interior, rc)))
@@ -510,7 +513,7 @@ int nb_grammar_parse_item(struct nb_parser *p, const struct nb_token *t, struct 
 		*hit = 1;
 		return (out->light = nb_grammar_light_copy(p, t->value->ptr)) ? NB_OK : nb_grammar_nomem(p);
 	}
-	if (nb_grammar_kw_in(t, object_unsupported))
+	if (nb_grammar_kw_in(t, object_unsupported) && !nb_tok_is_kw(t, "isosurface"))
 		return nb_grammar_unsupported(p, t);
 	return parse_shape_kw(p, t, out, hit, depth);
 }
