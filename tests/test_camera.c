@@ -80,9 +80,45 @@ static void test_orthographic(void)
 	check_vec(r.o, nb_v3(0, 1, -10), 1e-15, "orthographic: centre pixel starts at location");
 }
 
+/* The angular cameras against their definitions: a fisheye of angle A maps the radius r of
+ * the image's unit circle to the angle r * A / 2 from the view axis; a panoramic camera's
+ * columns are longitudes over 180 degrees; a spherical camera's over h_angle. */
+static void test_angular(void)
+{
+	struct nb_camera c;
+	struct nb_ray r;
+	nb_camera_default(&c);
+	c.right = nb_v3(1, 0, 0); /* a square image: the unit circle touches the edges */
+	c.kind = NB_CAMERA_FISHEYE;
+	c.angle = 180;
+	tap_ok(nb_camera_ray(&c, 101, 101, 50, 50, &r) == 1, "fisheye: the centre has a ray");
+	check_vec(r.d, nb_v3(0, 0, 1), 1e-12, "fisheye: the centre looks along direction");
+	tap_ok(nb_camera_ray(&c, 101, 101, 0, 0, &r) == 0, "fisheye: a corner is outside the circle");
+	/* the pixel centre at x = 100 of 101 lies at radius 2 * 100.5 / 101 - 1 */
+	nb_camera_ray(&c, 101, 101, 100, 50, &r);
+	double rad = 2.0 * 100.5 / 101 - 1, th = rad * M_PI / 2;
+	check_vec(r.d, nb_v3(sin(th), 0, cos(th)), 1e-9, "fisheye: radius to angle, rad * angle / 2");
+	c.kind = NB_CAMERA_PANORAMIC;
+	nb_camera_ray(&c, 100, 50, 49.5, 24.5, &r);
+	check_vec(r.d, nb_v3(0, 0, 1), 1e-9, "panoramic: the middle looks along direction");
+	nb_camera_ray(&c, 100, 50, -0.5, 24.5, &r);
+	check_vec(r.d, nb_v3(-1, 0, 0), 1e-9, "panoramic: the left edge looks 90 degrees left");
+	c.kind = NB_CAMERA_SPHERICAL;
+	c.h_angle = 360;
+	c.v_angle = 180;
+	nb_camera_ray(&c, 100, 50, 74.5, 24.5, &r);
+	check_vec(r.d, nb_v3(1, 0, 0), 1e-9, "spherical: three quarters across is 90 degrees right");
+	c.kind = NB_CAMERA_CYLINDER_3;
+	c.angle = 180;
+	nb_camera_ray(&c, 100, 50, 49.5, -0.5, &r);
+	check_vec(r.o, nb_v3(0, 0.5, 0), 1e-12, "cylinder 3: the top row starts half an up higher");
+	tap_ok(!nb_camera_shared_origin(&c), "cylinder 3: its rays do not share an origin");
+}
+
 int main(void)
 {
 	test_perspective();
 	test_orthographic();
+	test_angular();
 	return tap_done();
 }

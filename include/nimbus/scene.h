@@ -127,7 +127,21 @@ NB_API int nb_scene_prepare(struct nb_scene *scene, struct nb_error *err);
 
 /* -- camera -- */
 
-enum nb_camera_kind { NB_CAMERA_PERSPECTIVE, NB_CAMERA_ORTHOGRAPHIC };
+/* POV-Ray 3.7's camera types (the C builder below makes perspective and orthographic
+ * cameras; scene files reach the others). */
+enum nb_camera_kind {
+	NB_CAMERA_PERSPECTIVE,
+	NB_CAMERA_ORTHOGRAPHIC,
+	NB_CAMERA_FISHEYE,
+	NB_CAMERA_ULTRA_WIDE_ANGLE,
+	NB_CAMERA_OMNIMAX,
+	NB_CAMERA_PANORAMIC,
+	NB_CAMERA_CYLINDER_1, /* `cylinder 1`: axis along up */
+	NB_CAMERA_CYLINDER_2, /* axis along right */
+	NB_CAMERA_CYLINDER_3, /* axis along up, orthographic along up */
+	NB_CAMERA_CYLINDER_4, /* axis along right, orthographic along right */
+	NB_CAMERA_SPHERICAL
+};
 
 /* A camera as POV-Ray's `camera { location look_at angle sky right up }` sets it up. */
 struct nb_camera_desc {

@@ -252,7 +252,7 @@ int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts
 	 * once, in a slot of a tracer of their own that the workers only read. */
 	struct nb_tracer origin;
 	struct nb_interiors camera_inside;
-	int shared_origin = scene->camera.kind == NB_CAMERA_PERSPECTIVE;
+	int shared_origin = nb_camera_shared_origin(&scene->camera);
 	nb_tracer_init(&origin, scene, 0);
 	if (shared_origin && nb_interiors_init(&camera_inside, &origin, NULL) == NB_OK)
 		nb_interiors_at(&origin, scene->camera.location, &camera_inside);

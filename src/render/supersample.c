@@ -124,11 +124,11 @@ static struct nb_rgbt sample(const struct nb_view *v, struct nb_tracer *t,
 	struct nb_rgb c;
 	double transm;
 
-	nb_camera_ray(&sc->camera, v->width, v->height, x, y, &path.ray);
+	int traced = nb_camera_ray(&sc->camera, v->width, v->height, x, y, &path.ray);
 	double d = INFINITY;
 	c = nb_rgb_make(0, 0, 0);
-	transm = 0.0;
-	if (nb_interiors_init(&path.inside, t, v->camera_inside) == NB_OK) {
+	transm = traced ? 0.0 : 1.0; /* no ray: black and fully transparent, as POV-Ray has it */
+	if (traced && nb_interiors_init(&path.inside, t, v->camera_inside) == NB_OK) {
 		if (!v->camera_inside)
 			nb_interiors_at(t, path.ray.o, &path.inside);
 		path.below_reflection = 0;

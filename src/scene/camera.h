@@ -11,10 +11,14 @@
 
 /* Final camera vectors. A primary ray through image coordinates (u, v) in [-0.5, 0.5] (u to
  * the right, v up) is: perspective: origin = location, direction = direction + u*right +
- * v*up; orthographic: origin = location + u*right + v*up, direction = direction. */
+ * v*up; orthographic: origin = location + u*right + v*up, direction = direction. The other
+ * types map the image to angles (docs/povray-behaviour.md, "Cameras"): `angle` (degrees,
+ * default 90) is their field of view, and the spherical camera's h_angle and v_angle
+ * (default 360 and 180). */
 struct nb_camera {
 	enum nb_camera_kind kind;
 	nb_vec3 location, direction, up, right;
+	double angle, h_angle, v_angle;
 };
 
 /* POV-Ray's default camera: at the origin looking along +z, direction <0,0,1>, up y and
@@ -37,8 +41,14 @@ void nb_camera_transform(struct nb_camera *c, const struct nb_transform *t);
 /* The camera ray for image position (x, y) of a width x height image, row 0 at the top:
  * integer x, y give the ray through the centre of that pixel, as POV-Ray shoots it without
  * anti-aliasing (fractional values address sub-pixel positions). The direction is unit
- * length; for orthographic cameras the origin moves across the image plane instead. */
-void nb_camera_ray(const struct nb_camera *cam, int width, int height, double x, double y,
-		   struct nb_ray *out);
+ * length; for orthographic cameras (and cylinder 3 and 4) the origin moves across the
+ * image instead. Returns 0 where the camera sees nothing (outside a fisheye's or omnimax's
+ * circle): POV-Ray traces no ray there and the pixel is black and fully transparent. */
+int nb_camera_ray(const struct nb_camera *cam, int width, int height, double x, double y,
+		  struct nb_ray *out);
+
+/* Whether every primary ray of the camera starts at its location (so the interiors the
+ * camera is in can be found once). */
+int nb_camera_shared_origin(const struct nb_camera *cam);
 
 #endif

@@ -7,6 +7,7 @@
  * orthographic resize, then the transforms), so their order in the file does not matter;
  * older versions apply each modifier where it stands.
  */
+#include <stdio.h>
 #include <string.h>
 
 #include "sdl/grammar.h"
@@ -16,10 +17,33 @@
 /* POV-Ray caps max_trace_level here. */
 #define MAX_TRACE_LEVEL_LIMIT 256
 
-static const char *const camera_types_unsupported[] = {
-	"cylinder", "fisheye", "mesh_camera", "omnimax", "panoramic", "spherical",
-	"ultra_wide_angle", NULL
+static const char *const camera_types_unsupported[] = {"mesh_camera", NULL};
+
+/* The camera types besides perspective and orthographic, by keyword (cylinder takes its
+ * number). */
+static const struct {
+	const char *name;
+	enum nb_camera_kind kind;
+} camera_kinds[] = {
+	{"fisheye", NB_CAMERA_FISHEYE},	    {"ultra_wide_angle", NB_CAMERA_ULTRA_WIDE_ANGLE},
+	{"omnimax", NB_CAMERA_OMNIMAX},	    {"panoramic", NB_CAMERA_PANORAMIC},
+	{"spherical", NB_CAMERA_SPHERICAL},
 };
+
+/* POV-Ray's name of a camera type in "Expected '<type> camera modifier'". */
+static const char *camera_kind_name(enum nb_camera_kind k)
+{
+	switch (k) {
+	case NB_CAMERA_PERSPECTIVE: return "perspective";
+	case NB_CAMERA_ORTHOGRAPHIC: return "orthographic";
+	case NB_CAMERA_FISHEYE: return "fisheye";
+	case NB_CAMERA_ULTRA_WIDE_ANGLE: return "ultra_wide_angle";
+	case NB_CAMERA_OMNIMAX: return "omnimax";
+	case NB_CAMERA_PANORAMIC: return "panoramic";
+	case NB_CAMERA_SPHERICAL: return "spherical";
+	default: return "cylinder";
+	}
+}
 
 static const char *const settings_unsupported[] = {
 	"photons", "radiosity", "subsurface", NULL
@@ -248,15 +272,54 @@ static int camera_blur_mod(struct nb_parser *p, const struct nb_token *t, struct
 static int camera_type(struct nb_parser *p, const struct nb_token *t, struct nb_camera_decl *c, int *hit)
 {
 	*hit = 1;
+	for (size_t i = 0; i < sizeof camera_kinds / sizeof camera_kinds[0]; i++)
+		if (nb_tok_is_kw(t, camera_kinds[i].name)) {
+			c->cam.kind = camera_kinds[i].kind;
+			return NB_OK;
+		}
 	if (nb_tok_is_kw(t, "perspective")) {
 		c->cam.kind = NB_CAMERA_PERSPECTIVE;
 	} else if (nb_tok_is_kw(t, "orthographic")) {
 		c->cam.kind = NB_CAMERA_ORTHOGRAPHIC;
+	} else if (nb_tok_is_kw(t, "cylinder")) {
+		double v;
+		int rc = nb_expr_float(p, &v);
+		if (rc)
+			return rc;
+		int n = (int)v;
+		if (n < 1 || n > 4)
+			return nb_grammar_error(p, t, NB_ERR_PARSE, "Invalid cylinder camera type, "
+								   "valid are types 1 to 4.");
+		c->cam.kind = (enum nb_camera_kind)(NB_CAMERA_CYLINDER_1 + n - 1);
 	} else if (nb_grammar_kw_in(t, camera_types_unsupported)) {
 		return nb_grammar_unsupported(p, t);
 	} else {
 		*hit = 0;
 	}
+	return NB_OK;
+}
+
+/* A spherical camera's `angle H [, V]`: horizontal and vertical fields of view in degrees,
+ * V half of H when not given. */
+static int spherical_angles(struct nb_parser *p, const struct nb_token *kw, struct nb_camera *cam)
+{
+	double h, v;
+	struct nb_token t;
+	int rc = nb_expr_float(p, &h);
+	if (rc)
+		return rc;
+	if (h < 0)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Negative horizontal angle not allowed.");
+	if ((rc = nb_parser_next(p, &t)))
+		return rc;
+	if (!nb_tok_is_punct(&t, ','))
+		nb_parser_unget(p, &t);
+	if ((rc = nb_grammar_allow_float(p, h * 0.5, &v)))
+		return rc;
+	if (v < 0)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Negative vertical angle not allowed.");
+	cam->h_angle = h;
+	cam->v_angle = v;
 	return NB_OK;
 }
 
@@ -282,6 +345,11 @@ static int camera_modern(struct nb_parser *p, const struct nb_token *kw, struct 
 			return rc;
 		if (nb_tok_is_punct(&t, '}'))
 			break;
+		if (nb_tok_is_kw(&t, "angle") && c->cam.kind == NB_CAMERA_SPHERICAL) {
+			if ((rc = spherical_angles(p, &t, &c->cam)))
+				return rc;
+			continue;
+		}
 		if (nb_tok_is_kw(&t, "angle")) {
 			angle_tok = t;
 			had_angle = 1;
@@ -298,10 +366,11 @@ static int camera_modern(struct nb_parser *p, const struct nb_token *kw, struct 
 		enum nb_camera_kind kind = c->cam.kind; /* the type the modifiers belong to */
 		if ((rc = camera_type(p, &t, c, &hit)))
 			return rc;
-		if (hit)
-			return nb_parser_expected(p, &t, kind == NB_CAMERA_ORTHOGRAPHIC ?
-							 "orthographic camera modifier" :
-							 "perspective camera modifier");
+		if (hit) {
+			char what[64];
+			snprintf(what, sizeof what, "%s camera modifier", camera_kind_name(kind));
+			return nb_parser_expected(p, &t, what);
+		}
 		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
 			return rc;
 		if (hit) {
@@ -324,13 +393,17 @@ static int camera_modern(struct nb_parser *p, const struct nb_token *kw, struct 
 		if (!hit)
 			return nb_grammar_end_error(p, kw, &t);
 	}
-	if (had_angle) {
+	if (had_angle && (c->cam.kind == NB_CAMERA_PERSPECTIVE ||
+			  c->cam.kind == NB_CAMERA_ORTHOGRAPHIC)) {
 		if (angle >= 180)
 			return nb_grammar_error(p, &angle_tok, NB_ERR_PARSE,
 						"Viewing angle has to be smaller than 180 degrees.");
 		if (angle > 0)
 			nb_camera_angle(&c->cam, angle);
+	}
+	if (had_angle) {
 		c->angle = angle;
+		c->cam.angle = angle;
 	}
 	if (had_look_at && (rc = camera_look_at(p, &look_at_tok, c, 1)))
 		return rc;
@@ -372,6 +445,7 @@ static int camera_legacy(struct nb_parser *p, const struct nb_token *kw, struct 
 				nb_camera_angle(&c->cam, angle);
 			}
 			c->angle = angle;
+			c->cam.angle = angle;
 			continue;
 		}
 		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
