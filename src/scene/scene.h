@@ -66,7 +66,9 @@ enum nb_shape_kind {
 	NB_SHAPE_BLOB,
 	NB_SHAPE_TRIANGLE,        /* triangle and smooth_triangle (triangle.c) */
 	NB_SHAPE_MESH,            /* mesh and mesh2 (mesh.c) */
-	NB_SHAPE_ISOSURFACE
+	NB_SHAPE_ISOSURFACE,
+	NB_SHAPE_LATHE,           /* lathe.c */
+	NB_SHAPE_SOR              /* sor.c */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -131,6 +133,13 @@ struct nb_object {
 			const char *file;    /* where `isosurface` was written, for the warning */
 			int line;
 		} iso;
+		/* Segments in the module's own form (shared by copies, never changed). */
+		struct {
+			int spline;      /* 0 linear, 1 quadratic, 2 cubic, 3 bezier */
+			int sturm;
+			const void *data;
+		} lathe;
+		struct { int open, sturm; const void *data; } sor;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -19,6 +19,7 @@ struct nb_isect {
 	const struct nb_object *obj; /* the primitive hit (never a CSG node) */
 	int part;                    /* which face or part of the primitive, for its normal */
 	int elem;                    /* a mesh's triangle (set by mesh.c only) */
+	double w;                    /* a lathe's spline parameter (set by lathe.c only) */
 };
 
 struct nb_iso_state;
@@ -61,6 +62,15 @@ void nb_object_update_bbox(struct nb_object *obj);
  * points in prism.") or "out of memory". */
 struct nb_arena;
 int nb_prism_setup(struct nb_object *o, struct nb_arena *arena, int degenerate, const char **msg);
+
+/* Computes the segments of a lathe (o->u.lathe.spline set) from its n points p (x the
+ * radius, y the height; counts already checked by the parser) into o->u.lathe.data, in
+ * `arena`. Returns 0, or -1 when out of memory. */
+int nb_lathe_setup(struct nb_object *o, struct nb_arena *arena, const double (*p)[2], int n);
+/* Computes the n - 3 segments of a sor from its n >= 4 points. Returns 0, -1 when two
+ * points that bound a slope have (almost) the same height (POV-Ray's "Incorrect point in
+ * surface of revolution."), -2 when out of memory. */
+int nb_sor_setup(struct nb_object *o, struct nb_arena *arena, const double (*p)[2], int n);
 
 /* ---- isosurfaces (isosurface.c) ---- */
 

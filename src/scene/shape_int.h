@@ -104,6 +104,24 @@ int nb_isosurface_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_isosurface_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_isosurface_bbox(const struct nb_object *o);
 
+/* Lathes (lathe.c) and surfaces of revolution (sor.c), set up with nb_lathe_setup and
+ * nb_sor_setup (shape.h). */
+int nb_lathe_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		       int inv, struct nb_isect_stack *st);
+int nb_lathe_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_lathe_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_lathe_bbox(const struct nb_object *o);
+int nb_sor_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		     int inv, struct nb_isect_stack *st);
+int nb_sor_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_sor_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_sor_bbox(const struct nb_object *o);
+
+/* POV-Ray's bounding-cylinder test of a lathe or sor segment (bcyl.c): whether the local
+ * ray p + k d (|d| = 1) is tested against the segment bounded by radii r1..r2 and heights
+ * h1..h2. */
+int nb_bcyl_admits(double r1, double r2, double h1, double h2, nb_vec3 p, nb_vec3 d);
+
 /* Whether world point p is inside every clip object of o (POV-Ray's Point_In_Clip). */
 int nb_shape_in_clip(const struct nb_object *o, nb_vec3 p);
 
