@@ -42,38 +42,38 @@ static double cubic(const struct sor_segment *s, double y)
 	return y * (y * (y * s->a + s->b) + s->c) + s->d;
 }
 
-/* Solves M x = k for 4x4 M by Gaussian elimination with partial pivoting; 0 when singular. */
-static int solve4(double m[4][4], double *k, double *x)
+/* The determinant of the 3x3 minor of m without row r and column c, by the rule of Sarrus
+ * with its products taken in the order POV-Ray's MInvers takes them (so the coefficients
+ * round the same way). */
+static double minor3(double m[4][4], int r, int c)
 {
-	for (int col = 0; col < 4; col++) {
-		int piv = col;
-		for (int r = col + 1; r < 4; r++)
-			if (fabs(m[r][col]) > fabs(m[piv][col]))
-				piv = r;
-		if (m[piv][col] == 0.0)
-			return 0;
-		if (piv != col) {
-			for (int j = 0; j < 4; j++) {
-				double t = m[col][j];
-				m[col][j] = m[piv][j];
-				m[piv][j] = t;
-			}
-			double t = k[col];
-			k[col] = k[piv];
-			k[piv] = t;
-		}
-		for (int r = col + 1; r < 4; r++) {
-			double f = m[r][col] / m[col][col];
-			for (int j = col; j < 4; j++)
-				m[r][j] -= f * m[col][j];
-			k[r] -= f * k[col];
-		}
-	}
-	for (int r = 3; r >= 0; r--) {
-		double s = k[r];
-		for (int j = r + 1; j < 4; j++)
-			s -= m[r][j] * x[j];
-		x[r] = s / m[r][r];
+	double x[9];
+	int n = 0;
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			if (i != r && j != c)
+				x[n++] = m[i][j];
+	double a = x[0], b = x[1], cc = x[2], d = x[3], e = x[4], f = x[5], g = x[6], h = x[7],
+	       k = x[8];
+	return a * e * k + b * f * g + cc * d * h - g * e * cc - h * f * a - k * d * b;
+}
+
+/* x = M^-1 k with M inverted through its cofactors; 0 when M is singular. */
+static int solve4(double m[4][4], const double *k, double *x)
+{
+	double cof[4][4];
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++)
+			cof[i][j] = minor3(m, i, j);
+	double det = m[0][0] * cof[0][0] - m[0][1] * cof[0][1] + m[0][2] * cof[0][2] -
+		     m[0][3] * cof[0][3];
+	if (det == 0.0)
+		return 0;
+	for (int i = 0; i < 4; i++) {
+		double inv[4];
+		for (int j = 0; j < 4; j++)
+			inv[j] = (((i + j) & 1) ? -cof[j][i] : cof[j][i]) / det;
+		x[i] = k[0] * inv[0] + k[1] * inv[1] + k[2] * inv[2] + k[3] * inv[3];
 	}
 	return 1;
 }
