@@ -25,6 +25,7 @@ PKG_CHECK_MODULES([SPNG], [spng])
 # its text goes through fontconfig, which the command shuts down at exit (no leak reports).
 PKG_CHECK_MODULES([CAIRO], [cairo])
 PKG_CHECK_MODULES([FONTCONFIG], [fontconfig])
+PKG_CHECK_MODULES([FREETYPE], [freetype2])
 PKG_CHECK_MODULES([OPENEXR], [OpenEXR >= 3.1], [have_openexr=yes], [have_openexr=no])
 AS_IF([test "x$have_openexr" = xyes], [
   AC_DEFINE([HAVE_OPENEXR], [1], [Define to 1 if the OpenEXR C API is available.])

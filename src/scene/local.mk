@@ -5,9 +5,11 @@ libnimbus_core_la_SOURCES += src/scene/scene.c src/scene/object.c src/scene/buil
 	src/scene/cone.c src/scene/disc.c src/scene/torus.c src/scene/csg.c \
 	src/scene/bvh.c src/scene/polysolve.c src/scene/quadric.c \
 	src/scene/polygon.c src/scene/prism.c src/scene/blob.c src/scene/blob_ray.c \
-	src/scene/triangle.c src/scene/mesh.c src/scene/mesh_tree.c src/scene/isosurface.c
+	src/scene/triangle.c src/scene/mesh.c src/scene/mesh_tree.c src/scene/isosurface.c \
+	src/scene/glyph.c
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
-	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h
+	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
+	src/scene/glyph.h
 EXTRA_DIST += src/scene/README
 
 check_PROGRAMS += tests/test_shapes tests/test_csg tests/test_bvh tests/test_build

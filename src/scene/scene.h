@@ -47,6 +47,7 @@ struct nb_triangle {
 	int degenerate;     /* never hit */
 };
 struct nb_mesh;         /* mesh.c */
+struct nb_glyph;        /* glyph.c */
 struct nb_function; /* pattern/function.h */
 
 enum nb_shape_kind {
@@ -66,7 +67,8 @@ enum nb_shape_kind {
 	NB_SHAPE_BLOB,
 	NB_SHAPE_TRIANGLE,        /* triangle and smooth_triangle (triangle.c) */
 	NB_SHAPE_MESH,            /* mesh and mesh2 (mesh.c) */
-	NB_SHAPE_ISOSURFACE
+	NB_SHAPE_ISOSURFACE,
+	NB_SHAPE_GLYPH            /* one character of `text` (glyph.c) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -131,6 +133,8 @@ struct nb_object {
 			const char *file;    /* where `isosurface` was written, for the warning */
 			int line;
 		} iso;
+		/* scene/glyph.h: the outline (shared by copies), extruded from z 0 to depth */
+		struct { const struct nb_glyph *g; double depth; } glyph;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -104,6 +104,13 @@ int nb_isosurface_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_isosurface_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_isosurface_bbox(const struct nb_object *o);
 
+/* One character of `text` (glyph.c, scene/glyph.h). */
+int nb_glyph_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		       int inv, struct nb_isect_stack *st);
+int nb_glyph_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_glyph_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_glyph_bbox(const struct nb_object *o);
+
 /* Whether world point p is inside every clip object of o (POV-Ray's Point_In_Clip). */
 int nb_shape_in_clip(const struct nb_object *o, nb_vec3 p);
 

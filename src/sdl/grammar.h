@@ -391,6 +391,8 @@ int nb_grammar_blob_transform(struct nb_parser *p, struct nb_object *o, const st
 /* The parameters of `isosurface` after its '{', up to the object modifiers
  * (parse_isosurface.c). */
 int nb_grammar_isosurface_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+/* parse_text.c: text's parameters into the union o (its glyphs as children). */
+int nb_grammar_text_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 /* If t is a primitive's keyword (sphere, box, ..., prism): `{ [ID] parameters modifiers }`
  * into *out, *hit = 1; otherwise *hit = 0 and nothing is consumed. */
 int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, struct nb_grammar_item *out,

@@ -22,7 +22,7 @@ static const char *const object_unsupported[] = {
 	"bicubic_patch", "cubic", "height_field", "isosurface", "julia_fractal",
 	"lathe", "light_group", "ovus", "parametric", "poly",
 	"polynom", "quartic", "sor", "sphere_sweep",
-	"superellipsoid", "text", NULL
+	"superellipsoid", NULL
 };
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
