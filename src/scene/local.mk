@@ -33,3 +33,6 @@ tests_test_bvh_scalar_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_isosurface
 TESTS += tests/test_isosurface
 tests_test_isosurface_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_glyph
+TESTS += tests/test_glyph
+tests_test_glyph_LDADD = $(TEST_LIBS)
