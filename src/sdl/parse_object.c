@@ -19,10 +19,8 @@
 
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
-	"bicubic_patch", "cubic", "height_field", "isosurface", "julia_fractal",
-	"light_group", "ovus", "parametric", "poly",
-	"polynom", "quartic", "sphere_sweep",
-	"superellipsoid", "text", NULL
+	"bicubic_patch", "cubic", "height_field", "julia_fractal", "light_group", "ovus",
+	"parametric", "poly", "polynom", "quartic", "sphere_sweep", "superellipsoid", NULL
 };
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
@@ -518,7 +516,7 @@ int nb_grammar_parse_item(struct nb_parser *p, const struct nb_token *t, struct 
 		*hit = 1;
 		return (out->light = nb_grammar_light_copy(p, t->value->ptr)) ? NB_OK : nb_grammar_nomem(p);
 	}
-	if (nb_grammar_kw_in(t, object_unsupported) && !nb_tok_is_kw(t, "isosurface"))
+	if (nb_grammar_kw_in(t, object_unsupported))
 		return nb_grammar_unsupported(p, t);
 	return parse_shape_kw(p, t, out, hit, depth);
 }
