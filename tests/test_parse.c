@@ -249,7 +249,10 @@ static void test_flags(void)
 		"merge { sphere { 0, 1 hollow off } sphere { x, 1 } union { sphere { 0, 1 } sphere { y, 1 } } hollow }\n"
 		"sphere { 0, 1 hollow no_image off no_reflection off }\n"
 		"sphere { 0, 1 interior { ior 1.5 fade_distance 2 } interior { fade_power 3 } }\n"
-		"sphere { 0, 1 interior { } }\n", "flags");
+		"sphere { 0, 1 interior { } }\n"
+		"union { sphere { 0, 1 } sphere { x, 1 double_illuminate off } no_image no_reflection\n"
+		"  double_illuminate pigment { rgb 1 } interior_texture { pigment { rgb x } } }\n"
+		"sphere { 0, 1 no_image 0 no_reflection 1 double_illuminate 0 }\n", "flags");
 	if (!s)
 		return;
 	struct nb_object *m = s->objects[0];
@@ -265,6 +268,15 @@ static void test_flags(void)
 	tap_ok(in && in->ior == 1.5 && in->fade_distance == 2 && in->fade_power == 3,
 	       "second interior block modifies the first");
 	tap_near(s->objects[3]->interior->ior, 1, 0, "interior ior defaults to 1");
+	tap_ok(s->n_objects == 7, "the union is split into its children");
+	struct nb_object *c0 = s->objects[4], *c1 = s->objects[5];
+	tap_ok(c0->no_image && c0->no_reflection && c0->double_illuminate && c0->interior_texture,
+	       "a union's children take its no_image, no_reflection, interior_texture");
+	tap_ok(c1->no_image && c1->double_illuminate && c1->interior_texture == c0->interior_texture,
+	       "double_illuminate is set on the whole tree at once, over a child's own");
+	struct nb_object *o5 = s->n_objects == 7 ? s->objects[6] : c1;
+	tap_ok(!o5->no_image && o5->no_reflection && !o5->double_illuminate,
+	       "the flags take an optional boolean");
 	nb_scene_free(s);
 }
 
@@ -446,9 +458,8 @@ static void test_settings(void)
 	fails("global_settings { noise_generator 1e400 }\n", NB_ERR_PARSE, 1, 19,
 	      "must be 1, 2, or 3");
 	/* Flags and finishes the renderer does not honour yet are refused, never ignored. */
-	fails("sphere { 0, 1 no_image }\n", NB_ERR_UNSUPPORTED, 1, 15, "no_image is not supported yet");
-	fails("sphere { 0, 1 no_reflection }\n", NB_ERR_UNSUPPORTED, 1, 15,
-	      "no_reflection is not supported yet");
+	fails("sphere { 0, 1 cutaway_textures }\n", NB_ERR_UNSUPPORTED, 1, 15,
+	      "cutaway_textures is not supported yet");
 	fails("sphere { 0, 1 finish { irid { 0.3 } } }\n", NB_ERR_UNSUPPORTED, 1, 24,
 	      "irid is not supported yet");
 }
@@ -457,8 +468,8 @@ static void test_errors(void)
 {
 	fails("sphere { 0, 1 }\njulia_fractal { <0.4, 0.4, 0.1, 0.1> }\n", NB_ERR_UNSUPPORTED, 2, 1,
 	      "julia_fractal is not supported yet");
-	fails("sphere { 0, 1\n  interior_texture { pigment { rgb 1 } } }\n", NB_ERR_UNSUPPORTED, 2, 3,
-	      "interior_texture is not supported yet");
+	fails("sphere { 0, 1\n  interior_texture { pigment { rgb 1 } } }\n", NB_ERR_PARSE, 2, 42,
+	      "Interior texture requires an exterior texture.");
 	fails("sphere { 0, 1 pigment { object { sphere { 0, 1 } } } }\n", NB_ERR_UNSUPPORTED, 1, 25,
 	      "object is not supported yet");
 	fails("sphere { 0, 1 normal { facets } }\n", NB_ERR_UNSUPPORTED, 1, 24, "facets is not supported yet");

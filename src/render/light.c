@@ -398,9 +398,8 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 		return;
 	/* The geometry ignores hits within NB_SMALL_TOLERANCE of the start. */
 	while (nb_trace_hit(t, &ray, depth - beyond, 1, &hit)) {
-		const struct nb_texture *tex = nb_object_hit_texture(&hit);
-		if (!tex)
-			tex = hit.obj->texture ? hit.obj->texture : sc->default_texture;
+		const struct nb_texture *tex = nb_shade_texture(
+			sc, &hit, hit.obj->interior_texture && nb_v3_dot(nb_object_normal(&hit), dir) > 0.0);
 		nb_vec3 at = hit.p;
 		if (hit.obj->uv_mapping) {
 			double uv[2];

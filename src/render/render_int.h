@@ -160,10 +160,17 @@ double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weig
 		    struct nb_rgb *col, double *transm);
 
 /* Nearest hit before tmax (world units along the unit ray) beyond POV-Ray's minimum depth
- * for the ray kind; `shadow` selects shadow-ray rules (no_shadow objects skipped). Returns 1
+ * for the ray kind; `shadow` holds the ray's NB_HIT_* kinds (NB_HIT_SHADOW: shadow-ray rules,
+ * no_shadow objects skipped; NB_HIT_IMAGE, NB_HIT_REFLECTION: no_image, no_reflection ones). Returns 1
  * and fills *hit, else 0 (also when out of memory, which sets t->status). */
 int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmax, int shadow,
 		 struct nb_isect *hit);
+
+/* The texture a hit shows: the object's interior_texture where the ray meets the surface
+ * from `inside` (the normal, after inverse, pointing along the ray), else a mesh triangle's
+ * own texture, else the object's (or the scene's default). */
+const struct nb_texture *nb_shade_texture(const struct nb_scene *sc, const struct nb_isect *hit,
+					  int inside);
 
 /* Traces the mirror ray at p for the incident `path`, about `normal` (kept on the side of
  * `raw`, the geometric normal facing the incident ray), into *col. */

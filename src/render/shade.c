@@ -140,7 +140,7 @@ static double crand_number(nb_vec3 p, int light, int lightlet)
  * area_illumination (from +Q5) are shadowed once and then lit lightlet by lightlet
  * (ComputeFullAreaDiffuseLight), each lightlet with its own back-face test. */
 static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 n,
-		       const struct nb_finish *f, struct nb_rgb pigment, double att,
+		       const struct nb_finish *f, struct nb_rgb pigment, double att, int both,
 		       struct nb_rgb *out)
 {
 	const struct nb_scene *sc = t->scene;
@@ -157,8 +157,9 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 					: rgb_scale(light->color, nb_light_attenuation(light, dir, depth));
 		if (rgb_near_zero(lc))
 			continue;
-		/* The light behind the surface as seen from the eye gives nothing. */
-		if (!full && nb_v3_dot(n, dir) < NB_EPSILON)
+		/* The light behind the surface as seen from the eye gives nothing, unless the
+		 * object is double_illuminate (then diffuse light takes |cos|). */
+		if (!full && !both && nb_v3_dot(n, dir) < NB_EPSILON)
 			continue;
 		/* Below +Q4 POV-Ray casts no shadows. projected_through still limits a shadowless
 		 * light to what passes through its object. */
@@ -176,7 +177,7 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 			double ldepth, w;
 			if (!nb_light_lightlet(light, p, k, &ldir, &ldepth, &w))
 				continue;
-			if (nb_v3_dot(n, ldir) < NB_EPSILON)
+			if (!both && nb_v3_dot(n, ldir) < NB_EPSILON)
 				continue;
 			light_contribution(f, d, n, ldir, rgb_scale(lc, w), pigment, att,
 					   light->shadowless,
@@ -334,7 +335,7 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 		struct nb_rgb own = rgb_scale(rgb_mul(rgb_mul(pig, f->ambient), sc->global.ambient_light), att);
 		rgb_add_to(&own, rgb_scale(rgb_mul(pig, f->emission), att));
 		if (f->diffuse != 0.0 || f->specular != 0.0 || f->phong != 0.0)
-			add_lights(t, path, hit->p, n, f, pig, att, &own);
+			add_lights(t, path, hit->p, n, f, pig, att, hit->obj->double_illuminate, &own);
 		rgb_add_to(&result, rgb_mul(own, filter));
 
 		filter = rgb_mul(filter, color_through(pc));
@@ -402,6 +403,18 @@ static void blob_texture(const struct nb_texture *tex, double w, void *user)
 	sf->transm += w * one.transm;
 }
 
+const struct nb_texture *nb_shade_texture(const struct nb_scene *sc, const struct nb_isect *hit,
+					  int inside)
+{
+	const struct nb_object *o = hit->obj;
+	/* A blob textured by its components never shows the interior texture (POV-Ray's
+	 * Blob::Determine_Textures); a mesh does, before its triangles' own. */
+	if (inside && o->interior_texture && !(o->kind == NB_SHAPE_BLOB && o->u.blob.textures))
+		return o->interior_texture;
+	const struct nb_texture *tex = nb_object_hit_texture(hit);
+	return tex ? tex : texture_of(sc, o);
+}
+
 void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const struct nb_isect *hit,
 		      double weight, struct nb_rgb *col, double *transm)
 {
@@ -409,14 +422,13 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 
 	/* Shading happens on the side the ray arrives from. */
 	nb_vec3 n = nb_object_normal(hit);
-	if (nb_v3_dot(n, path->ray.d) > 0.0)
+	const int inside = nb_v3_dot(n, path->ray.d) > 0.0;
+	if (inside)
 		n = nb_v3_neg(n);
 
-	/* A mesh triangle's own texture first; a uv_mapping object's textures are evaluated
-	 * at (u, v, 0) (POV-Ray's ComputeTextureColour). */
-	const struct nb_texture *tex = nb_object_hit_texture(hit);
-	if (!tex)
-		tex = texture_of(sc, hit->obj);
+	/* A uv_mapping object's textures are evaluated at (u, v, 0) (POV-Ray's
+	 * ComputeTextureColour). */
+	const struct nb_texture *tex = nb_shade_texture(sc, hit, inside);
 	nb_vec3 at = hit->p;
 	if (hit->obj->uv_mapping) {
 		double uv[2];

@@ -296,7 +296,10 @@ double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weig
 		return INFINITY;
 
 	struct nb_isect hit;
-	int found = nb_trace_hit(t, &path->ray, NB_BOUND_HUGE, 0, &hit);
+	/* POV-Ray's ray kinds: rays that were never reflected are image rays (no_image objects
+	 * are not seen), the others reflection rays (no_reflection objects are not seen). */
+	int found = nb_trace_hit(t, &path->ray, NB_BOUND_HUGE,
+				 path->below_reflection ? NB_HIT_REFLECTION : NB_HIT_IMAGE, &hit);
 	if (!continued)
 		t->level++;
 	if (found)

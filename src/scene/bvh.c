@@ -41,7 +41,8 @@ struct entry {
 	 * slab test that let the leaf be visited was this entry's own (see traverse). */
 	unsigned char is_leaf_box[2];
 	nb_vec3 centroid;
-	int no_shadow;
+	int skip; /* NB_HIT_* bits of the rays that pass it by: no_shadow (NB_HIT_SHADOW),
+	             no_image, no_reflection, each inherited from enclosing unions */
 };
 
 /* The tree as built. Interior nodes (count == 0) have their first child right after them
@@ -84,7 +85,7 @@ static void put_box(double *dst, int child, int stride, struct nb_bbox b)
 		dst[stride * k + child] = v[k];
 }
 
-static void add_entry(struct builder *b, const struct nb_object *o, int no_shadow)
+static void add_entry(struct builder *b, const struct nb_object *o, int skip)
 {
 	if (b->n == b->cap) {
 		int cap = b->cap ? 2 * b->cap : 64;
@@ -103,24 +104,25 @@ static void add_entry(struct builder *b, const struct nb_object *o, int no_shado
 		put_box(e->bounds, k, 2, *boxes[k]);
 	e->box = nb_bbox_union(o->bbox, o->shadow_bbox);
 	e->centroid = nb_v3_scale(nb_v3_add(e->box.lo, e->box.hi), 0.5);
-	e->no_shadow = no_shadow;
+	e->skip = skip;
 	e->is_leaf_box[0] = e->is_leaf_box[1] = 0;
 }
 
-static void flatten(struct builder *b, const struct nb_object *o, int no_shadow)
+static void flatten(struct builder *b, const struct nb_object *o, int skip)
 {
-	no_shadow |= o->no_shadow;
+	skip |= (o->no_shadow ? NB_HIT_SHADOW : 0) | (o->no_image ? NB_HIT_IMAGE : 0) |
+		(o->no_reflection ? NB_HIT_REFLECTION : 0);
 	/* Clipping and bounding act on the union as a whole. */
 	if (o->kind == NB_SHAPE_UNION && !o->inverse && o->n_clip == 0 && o->n_bound == 0 &&
 	    !o->bound_bbox_only) {
 		for (int i = 0; i < o->u.csg.n; i++)
-			flatten(b, o->u.csg.children[i], no_shadow);
+			flatten(b, o->u.csg.children[i], skip);
 		return;
 	}
 	/* An empty box has no surface to hit. */
 	if (nb_bbox_is_empty(o->bbox) && nb_bbox_is_empty(o->shadow_bbox))
 		return;
-	add_entry(b, o, no_shadow);
+	add_entry(b, o, skip);
 }
 
 static double area(struct nb_bbox b)
@@ -328,6 +330,7 @@ struct query {
 	ptrdiff_t near[3], far[3];
 	double best, min_depth;
 	int shadow, found;     /* shadow is 0 or 1: it indexes an entry's bounds */
+	int skip;              /* the ray's NB_HIT_* bits: entries sharing one are passed by */
 	struct nb_isect *hit;
 	struct nb_isect_stack *st;
 #ifdef __SSE2__
@@ -389,7 +392,7 @@ static void enter_children(const struct query *q, const struct node *nd, double 
 /* `boxed`: the entry's box test is already known to pass. */
 static int test_entry(struct query *q, const struct entry *e, int boxed)
 {
-	if (q->shadow && e->no_shadow)
+	if (e->skip & q->skip)
 		return 0;
 	/* Leaves hold several objects; their own boxes spare the costlier tests. Shadow rays
 	 * ignore bounded_by, as POV-Ray's do. */
@@ -483,8 +486,9 @@ int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double 
 	q.inv_d[1] = safe_inverse(ray->d.y);
 	q.inv_d[2] = safe_inverse(ray->d.z);
 	q.best = tmax;
-	q.min_depth = shadow_ray ? NB_SMALL_TOLERANCE : NB_MIN_ISECT_DEPTH;
-	q.shadow = shadow_ray != 0;
+	q.min_depth = (shadow_ray & NB_HIT_SHADOW) ? NB_SMALL_TOLERANCE : NB_MIN_ISECT_DEPTH;
+	q.shadow = (shadow_ray & NB_HIT_SHADOW) != 0;
+	q.skip = shadow_ray;
 	q.found = 0;
 	q.hit = hit;
 	q.st = st;

@@ -96,6 +96,9 @@ void nb_object_inherit(struct nb_object *obj, const struct nb_object *parent)
 		obj->no_shadow |= parent->no_shadow;
 		obj->no_image |= parent->no_image;
 		obj->no_reflection |= parent->no_reflection;
+		obj->double_illuminate |= parent->double_illuminate;
+		if (!obj->interior_texture)
+			obj->interior_texture = parent->interior_texture;
 	}
 	if (obj->interior && obj->interior->ior == 0)
 		obj->interior->ior = 1; /* the atmosphere's index */

@@ -136,7 +136,7 @@ struct nb_object {
 	int inverse;   /* inside and outside swapped */
 	int hollow;    /* `hollow` (1), `hollow off` (0) */
 	int no_shadow;
-	int no_image, no_reflection; /* reserved for later issues; parsed when present */
+	int no_image, no_reflection; /* not seen by image rays, by reflection rays (bvh.c) */
 	struct nb_texture *texture;   /* NULL means the default texture */
 	struct nb_interior *interior; /* NULL means the default interior (ior 1) */
 	struct nb_bbox bbox;          /* world-space bounds, set by nb_object_update_bbox */
@@ -160,6 +160,10 @@ struct nb_object {
 	int placed;     /* built in C: already a CSG's child or in the scene (build.c) */
 	int uv_mapping; /* the `uv_mapping` object modifier: textures are evaluated at the hit's
 	                   (u, v, 0) and object transforms no longer move them */
+	int double_illuminate; /* lit from both sides: no back-face test against the lights */
+	/* `interior_texture`: the texture where a ray meets the surface from inside (its
+	 * normal, after `inverse`, pointing away from the viewer); NULL = the texture. */
+	struct nb_texture *interior_texture;
 };
 
 /* ---- lights and camera ---- */

@@ -118,9 +118,15 @@ void nb_bvh_free(struct nb_bvh *bvh);
 #define NB_MIN_ISECT_DEPTH 1e-4
 #define NB_SMALL_TOLERANCE 1e-3
 
+/* What a ray is, for nb_bvh_first_hit's `shadow_ray` (bits): a shadow ray, which passes
+ * no_shadow objects by; an image ray (POV-Ray's: the camera's, or one refracted from it,
+ * never reflected), which passes no_image objects by; a reflection ray (one reflected at
+ * least once), which passes no_reflection objects by. 0 is a ray that sees everything. */
+enum { NB_HIT_SHADOW = 1, NB_HIT_IMAGE = 2, NB_HIT_REFLECTION = 4 };
+
 /* Closest intersection with t < tmax above the floor above (NB_SMALL_TOLERANCE when
- * `shadow_ray`, else NB_MIN_ISECT_DEPTH). With `shadow_ray` set, objects marked no_shadow
- * are skipped. Returns 1 and fills *hit when found, 0 when not, -1 when out
+ * `shadow_ray` has NB_HIT_SHADOW, else NB_MIN_ISECT_DEPTH). Objects marked for the ray's
+ * kinds (NB_HIT_* bits of `shadow_ray`) are skipped. Returns 1 and fills *hit when found, 0 when not, -1 when out
  * of memory. `st` is scratch. */
 int nb_bvh_first_hit(const struct nb_bvh *bvh, const struct nb_ray *ray, double tmax,
 		     int shadow_ray, struct nb_isect *hit, struct nb_isect_stack *st);

@@ -27,7 +27,7 @@ static const char *const object_unsupported[] = {
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const modifier_unsupported[] = {
-	"cutaway_textures", "double_illuminate", "interior_texture",
+	"cutaway_textures",
 	"normal", "photons", "radiosity", "uv_mapping", NULL
 };
 
@@ -130,6 +130,9 @@ struct nb_grammar_object *nb_grammar_object_copy(struct nb_parser *p, const stru
 		o->obj.u.iso.copy = 1;
 	if (src->obj.texture && !(o->obj.texture = nb_grammar_texture_copy(p, src->obj.texture, rc)))
 		return NULL;
+	if (src->obj.interior_texture &&
+	    !(o->obj.interior_texture = nb_grammar_texture_copy(p, src->obj.interior_texture, rc)))
+		return NULL;
 	if (src->obj.interior && !(o->obj.interior = nb_grammar_interior_copy(p, src->obj.interior, rc)))
 		return NULL;
 	if (src->obj.kind == NB_SHAPE_BLOB && (*rc = nb_grammar_blob_copy(p, &o->obj)))
@@ -194,6 +197,8 @@ static int move_attached(struct nb_object *obj, const struct nb_transform *t, vo
 		for (int i = 0; i < obj->u.mesh.n_textures; i++)
 			if ((rc = nb_grammar_texture_transform(p, obj->u.mesh.textures[i], t)))
 				return rc;
+	if (obj->interior_texture && (rc = nb_grammar_texture_transform(p, obj->interior_texture, t)))
+		return rc;
 	return obj->texture ? nb_grammar_texture_transform(p, obj->texture, t) : NB_OK;
 }
 
@@ -219,6 +224,14 @@ static int ensure_texture(struct nb_parser *p, struct nb_grammar_object *o, int 
 	return NB_OK;
 }
 
+static void set_double_illuminate(struct nb_object *obj, int on, int depth)
+{
+	obj->double_illuminate = on;
+	if (nb_object_is_csg(obj) && depth < MAX_DEPTH)
+		for (int i = 0; i < obj->u.csg.n; i++)
+			set_double_illuminate(obj->u.csg.children[i], on, depth + 1);
+}
+
 static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct nb_grammar_object *o,
 			  int *hit)
 {
@@ -231,10 +244,16 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 		nb_object_set_hollow(&o->obj, v > 0);
 	} else if (nb_tok_is_kw(t, "no_shadow")) {
 		o->obj.no_shadow = 1; /* takes no boolean in POV-Ray */
-	} else if (nb_tok_is_kw(t, "no_image") || nb_tok_is_kw(t, "no_reflection")) {
-		/* The renderer does not honour these flags yet: refuse rather than ignore them. */
-		if (!(rc = nb_grammar_allow_float(p, 1, &v)) && v > 0)
-			rc = nb_grammar_unsupported(p, t);
+	} else if (nb_tok_is_kw(t, "no_image")) {
+		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
+			o->obj.no_image = v > 0;
+	} else if (nb_tok_is_kw(t, "no_reflection")) {
+		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
+			o->obj.no_reflection = v > 0;
+	} else if (nb_tok_is_kw(t, "double_illuminate")) {
+		/* POV-Ray sets (or clears) it at once on a CSG's whole tree. */
+		if (!(rc = nb_grammar_allow_float(p, 1, &v)))
+			set_double_illuminate(&o->obj, v > 0, 0);
 	} else if (nb_tok_is_kw(t, "no_radiosity")) {
 		rc = nb_grammar_allow_float(p, 1, &v); /* no radiosity in nimbus: nothing to skip */
 	} else if (nb_tok_is_kw(t, "sturm")) {
@@ -293,6 +312,10 @@ static int parse_surface_mod(struct nb_parser *p, const struct nb_token *t, stru
 	} else if (nb_tok_is_kw(t, "finish")) {
 		if (!(rc = ensure_texture(p, o, &fresh)))
 			rc = nb_grammar_parse_finish(p, t, &o->obj.texture->finish);
+	} else if (nb_tok_is_kw(t, "interior_texture")) {
+		struct nb_texture *tex;
+		if (!(rc = nb_grammar_parse_texture(p, t, &tex)))
+			nb_grammar_texture_link(&o->obj.interior_texture, tex);
 	} else if (nb_tok_is_kw(t, "interior")) {
 		rc = nb_grammar_parse_interior(p, t, &o->obj.interior);
 	} else if (nb_grammar_is_color_start(t)) {
@@ -381,8 +404,12 @@ int nb_grammar_object_mods(struct nb_parser *p, const struct nb_token *kw, struc
 		int hit, rc = nb_parser_next(p, &t);
 		if (rc)
 			return rc;
-		if (nb_tok_is_punct(&t, '}'))
+		if (nb_tok_is_punct(&t, '}')) {
+			if (o->obj.interior_texture && !o->obj.texture)
+				return nb_grammar_error(p, &t, NB_ERR_PARSE,
+							"Interior texture requires an exterior texture.");
 			return NB_OK;
+		}
 		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
 			return rc;
 		if (hit) {

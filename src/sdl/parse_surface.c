@@ -498,6 +498,7 @@ static void finish_object(const struct nb_object *o, const struct nb_global_sett
 	if (!o || depth > 4 * MAX_NORMAL_DEPTH)
 		return;
 	finish_texture(o->texture, g, 0);
+	finish_texture(o->interior_texture, g, 0);
 	if (o->kind == NB_SHAPE_BLOB && o->u.blob.textures)
 		for (int i = 0; i < o->u.blob.data->n_components; i++)
 			finish_texture(o->u.blob.textures[i], g, 0);
