@@ -603,6 +603,57 @@ static void test_includes(void)
 	}
 }
 
+/* pigment_pattern's value is the grey 0.297 r + 0.589 g + 0.114 b of its pigment at the
+ * warped point; image_pattern has frequency 0 (POV-Ray's ParseImagePattern). */
+static void test_pattern_sources(void)
+{
+	char dir[] = "/tmp/test_parse_texture.XXXXXX", path[512], text[2048];
+	struct nb_error err;
+	struct nb_encoding enc = { NB_GAMMA_NONE, 1.0, 1.0 };
+	struct nb_image *img;
+	if (!mkdtemp(dir) || !(img = nb_image_new(4, 2, 0))) {
+		tap_ok(0, "temporary image");
+		return;
+	}
+	for (int i = 0; i < 4 * 2 * 4; i++)
+		img->rgba[i] = 1.0f;
+	img->rgba[0] = 0.0f; /* the top left pixel is cyan */
+	snprintf(path, sizeof path, "%s/ip.png", dir);
+	tap_ok(nb_image_write_png(img, path, 8, 0, &enc, &err) == NB_OK, "test PNG written");
+	nb_image_free(img);
+	snprintf(text, sizeof text,
+		 PLANE "pigment { pigment_pattern { checker rgb <1, 0, 0>, rgbt <0, 1, 0, 1> } scale 2 } }\n"
+		 "global_settings { noise_generator 1 }\n"
+		 "plane { y, 0 pigment { pigment_pattern { bozo } } }\n"
+		 "plane { y, 0 pigment { image_pattern { png \"%s\" once } } }\n", path);
+	struct nb_scene *s = ok_scene(text, "pigment_pattern and image_pattern");
+	if (s) {
+		const struct nb_pigment *pg = pig0(s);
+		if (tap_ok(pg && pg->pattern.kind == NB_PAT_CALLBACK, "pigment_pattern is a callback pattern")) {
+			tap_near(nb_pattern_eval(&pg->pattern, nb_v3(0.5, 0.5, 0.5)), 0.297, 1e-12,
+				 "red square: 0.297");
+			tap_near(nb_pattern_eval(&pg->pattern, nb_v3(2.5, 0.5, 0.5)), 0.589, 1e-12,
+				 "green square through the pattern's scale: 0.589, transmit ignored");
+			tap_near(pg->pattern.frequency, 1, 0, "pigment_pattern: frequency 1");
+		}
+		const struct nb_pigment *p1 = s->objects[1]->texture->pigment;
+		const struct nb_pigment *inner = p1->pattern.u.callback.data;
+		tap_ok(inner && inner->pattern.noise_generator == 1,
+		       "the inner pigment takes the noise generator set later in the file");
+		const struct nb_pigment *p2 = s->objects[2]->texture->pigment;
+		tap_near(p2->pattern.frequency, 0, 0, "image_pattern: frequency 0");
+		tap_near(nb_pattern_eval(&p2->pattern, nb_v3(0.1, 0.9, 0)), 0.703, 1e-6,
+			 "image_pattern: the grey of the top left pixel");
+		tap_near(nb_pattern_eval(&p2->pattern, nb_v3(0.9, 0.1, 0)), 1, 1e-6, "a white pixel: 1");
+		tap_near(nb_pattern_eval(&p2->pattern, nb_v3(2, 2, 0)), 0, 0, "off a once image: 0");
+		nb_scene_free(s);
+	}
+	snprintf(text, sizeof text, PLANE "pigment { image_pattern { png \"%s\" filter all 0.5 } } }", path);
+	fails(text, NB_ERR_PARSE, 2, 0, "filter");
+	unlink(path);
+	rmdir(dir);
+}
+
 int main(void)
 {
 	test_bozo_defaults();
@@ -620,5 +671,6 @@ int main(void)
 	test_image_map();
 	test_function_pigment();
 	test_includes();
+	test_pattern_sources();
 	return tap_done();
 }

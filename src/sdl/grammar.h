@@ -157,6 +157,10 @@ int nb_grammar_pattern_blocks(enum nb_pattern_kind kind);
  * *hit = 1. Unimplemented pattern keywords fail with NB_ERR_UNSUPPORTED. */
 int nb_grammar_pattern_keyword(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
 			       int *hit);
+/* pigment_pattern { } and image_pattern { } (parse_pattern_source.c): when t is one, reads
+ * the block into a callback pattern (warps and turbulence kept); *hit = 1. */
+int nb_grammar_pattern_source(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
+			      int *hit);
 /* If t is a pattern modifier (transforms, warp {}, turbulence, octaves, omega, lambda,
  * frequency, phase, wave types, noise_generator, the kind-specific ones), applies it. */
 int nb_grammar_pattern_modifier(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,

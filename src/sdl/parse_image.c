@@ -55,6 +55,7 @@ static int load_png(struct nb_parser *p, const struct nb_token *at, const char *
 		copy->palette = dup_or_null(p, img->palette,
 					    (size_t)img->n_palette * 4 * sizeof *img->palette, &ok);
 		copy->n_palette = img->n_palette;
+		copy->has_alpha = img->has_alpha;
 	}
 	nb_image_free(img);
 	if (!copy || !ok)

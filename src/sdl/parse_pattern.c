@@ -20,8 +20,8 @@
 
 /* Pattern keywords of POV-Ray 3.7 that nimbus does not evaluate yet. */
 static const char *const pattern_unsupported[] = {
-	"aoi", "cubic", "density_file", "facets", "image_pattern", "magnet", "object",
-	"pavement", "pigment_pattern", "slope", "square", "tiling", "triangular", "uv_mapping",
+	"aoi", "cubic", "density_file", "facets", "magnet", "object",
+	"pavement", "slope", "square", "tiling", "triangular", "uv_mapping",
 	NULL
 };
 
@@ -185,6 +185,8 @@ int nb_grammar_pattern_keyword(struct nb_parser *p, const struct nb_token *t, st
 		return nb_grammar_unsupported(p, t);
 	if (nb_tok_is_kw(t, "function"))
 		return function_pattern(p, t, pat, hit);
+	if ((rc = nb_grammar_pattern_source(p, t, pat, hit)) || *hit)
+		return rc;
 	if (!kind_of(t, &kind))
 		return NB_OK;
 	*hit = 1;

@@ -8,6 +8,7 @@
 
 #include "scene/blob.h"
 #include "sdl/grammar.h"
+#include "texture/pattern_source.h"
 
 /* Bounds normal-in-normal_map recursion on hostile input. */
 #define MAX_NORMAL_DEPTH 100
@@ -438,12 +439,18 @@ int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, st
 
 static void finish_texture(const struct nb_texture *t, const struct nb_global_settings *g, int depth);
 
+static void finish_pigment(struct nb_pigment *pig, const struct nb_global_settings *g, int depth);
+
 static void finish_pattern(struct nb_pattern *pat, const struct nb_global_settings *g)
 {
 	if (pat->noise_generator == 0)
 		pat->noise_generator = g->noise_generator;
 	if (pat->kind == NB_PAT_RIPPLES || pat->kind == NB_PAT_WAVES)
 		pat->u.number_of_waves = g->number_of_waves;
+	/* pigment_pattern's pigment (built by this grammar, so not really const). The
+	 * pigment's own nesting was bounded when it was parsed. */
+	if (pat->kind == NB_PAT_CALLBACK && pat->u.callback.fn == nb_pigment_pattern_value)
+		finish_pigment((struct nb_pigment *)pat->u.callback.data, g, 0);
 }
 
 /* Maps are shared and reached more than once: resolving is idempotent. Depth bounds the
