@@ -72,6 +72,11 @@ struct nb_parse_options {
 	int image_height;
 	nb_message_fn message; /* may be NULL: messages are dropped */
 	void *message_user;
+	/* nimbus --lenient: an unsupported object, object modifier or block (photons {},
+	 * radiosity {}, ...) is skipped, braces and all, with one located warning per keyword
+	 * ("file:line:col: warning: KEYWORD is not supported; skipped"), instead of the
+	 * default NB_ERR_UNSUPPORTED error. An unsupported object becomes an empty union. */
+	int lenient;
 };
 
 /* Fills `opts` with the defaults (no extra include folders, clock 0, 160x120). */

@@ -16,6 +16,8 @@ EXTRA_DIST += src/cli/README
 
 TESTS += tests/test_cli.sh tests/test_animation.sh tests/test_compare_cli.sh \
 	tests/test_compare_skimage.sh tests/test_report.sh tests/test_study.sh
+TESTS += tests/test_lenient.sh
+EXTRA_DIST += tests/test_lenient.sh
 EXTRA_DIST += tests/test_cli.sh tests/test_animation.sh tests/data/anim/povray_clock.txt \
 	tests/test_compare_cli.sh tests/test_compare_skimage.sh tests/test_report.sh \
 	tests/test_study.sh tests/cli_lib.sh

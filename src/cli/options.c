@@ -538,6 +538,10 @@ static int own_option(struct parser *p, const char *arg)
 		o->continue_trace = 1;
 		return 1;
 	}
+	if (!strcmp(arg, "--lenient")) {
+		o->lenient = 1;
+		return 1;
+	}
 	if (!strcmp(arg, "--alpha")) {
 		o->alpha = 1;
 		return 1;
@@ -867,6 +871,9 @@ void nb_cli_usage(FILE *out)
 		"                       Continue_Trace=on); render the missing or cut ones\n"
 		"      --allow-write DIR  let #fopen write inside DIR (besides the scene's and\n"
 		"                       the output's folders)\n"
+		"      --lenient        skip unsupported objects, object modifiers and blocks\n"
+		"                       (photons {}, radiosity {}, ...) with a located warning\n"
+		"                       instead of stopping with an error\n"
 		"  -q, --quiet          no progress bar and no summary line\n"
 		"  -h, --help           this help\n"
 		"  -V, --version        the version\n"

@@ -82,6 +82,7 @@ struct nb_cli_options {
 	int n_include_dirs;
 	const char **declares;     /* owned array of "NAME=VALUE" pointers into argv */
 	int n_declares;
+	int lenient; /* --lenient: skip unsupported objects, modifiers and blocks with a warning */
 };
 
 /* Parses argv. Returns 0 on success; on a usage error returns -1 with a one-line reason in

@@ -456,6 +456,7 @@ void nb_cli_parse_setup(const struct nb_cli_options *o, const struct nb_cli_fram
 	po->n_allow_write = o->n_allow_write;
 	po->image_width = o->width;
 	po->image_height = o->height;
+	po->lenient = o->lenient;
 	po->message = nb_cli_on_message;
 	po->message_user = st;
 }

@@ -70,6 +70,9 @@ struct nb_grammar_state {
 	int default_pinned;      /* scene objects [0, default_pinned) hold the default texture
 	                            of when they were added, if they had none (#default) */
 	struct nb_grammar_media *media; /* parse_media.c's state, NULL until media appear */
+	/* nb_parse_options.lenient: the keywords already warned about (parse_lenient.c). */
+	const char **lenient_warned;
+	int n_lenient_warned;
 };
 
 /* The parse's grammar state, made in p->arena on first use (parse_scene.c); NULL when out
@@ -304,6 +307,14 @@ int nb_grammar_error(struct nb_parser *p, const struct nb_token *at, int status,
 	__attribute__((format(printf, 4, 5)));
 /* "X is not supported yet" at t, NB_ERR_UNSUPPORTED. */
 int nb_grammar_unsupported(struct nb_parser *p, const struct nb_token *t);
+/* For t, an unsupported keyword just consumed: under nb_parse_options.lenient skips what
+ * belongs to it - the { } block that follows, nested braces included, or nothing when
+ * `bare` allows a keyword without one - warns once per keyword, and returns NB_OK;
+ * otherwise (and for a block-less keyword that is not `bare`) nb_grammar_unsupported's
+ * error (parse_lenient.c). */
+int nb_grammar_skip_unsupported(struct nb_parser *p, const struct nb_token *t, int bare);
+/* Under nb_parse_options.lenient. */
+int nb_grammar_lenient(struct nb_parser *p);
 /* Out of memory while building the scene. */
 int nb_grammar_nomem(struct nb_parser *p);
 /* POV-Ray's name of a token in "found instead" messages ("undeclared identifier 'foo'",

@@ -592,8 +592,11 @@ int nb_grammar_parse_global_settings(struct nb_parser *p, const struct nb_token 
 			return rc;
 		if (hit)
 			continue;
-		if (nb_grammar_kw_in(&t, settings_unsupported))
-			return nb_grammar_unsupported(p, &t);
+		if (nb_grammar_kw_in(&t, settings_unsupported)) {
+			if ((rc = nb_grammar_skip_unsupported(p, &t, 0)))
+				return rc;
+			continue;
+		}
 		return nb_grammar_end_error(p, kw, &t);
 	}
 }

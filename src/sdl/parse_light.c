@@ -261,8 +261,11 @@ static int parse_light_body(struct nb_parser *p, const struct nb_token *kw, stru
 			nb_grammar_light_transform(l, &tr);
 			continue;
 		}
-		if (nb_grammar_kw_in(&t, light_unsupported))
-			return nb_grammar_unsupported(p, &t);
+		if (nb_grammar_kw_in(&t, light_unsupported)) {
+			if ((rc = nb_grammar_skip_unsupported(p, &t, 0)))
+				return rc;
+			continue;
+		}
 		return nb_grammar_end_error(p, kw, &t);
 	}
 	if (l->circular && (l->size1 <= 1 || l->size2 <= 1))

@@ -440,8 +440,11 @@ int nb_grammar_object_mods(struct nb_parser *p, const struct nb_token *kw, struc
 		}
 		if (nb_tok_is_kw(&t, "light_source"))
 			return nb_grammar_error(p, &t, NB_ERR_PARSE, "Light source must be defined using new syntax.");
-		if (nb_grammar_kw_in(&t, modifier_unsupported))
-			return nb_grammar_unsupported(p, &t);
+		if (nb_grammar_kw_in(&t, modifier_unsupported)) {
+			if ((rc = nb_grammar_skip_unsupported(p, &t, nb_tok_is_kw(&t, "cutaway_textures"))))
+				return rc;
+			continue;
+		}
 		return nb_grammar_end_error(p, kw, &t);
 	}
 }
@@ -540,7 +543,13 @@ int nb_grammar_parse_item(struct nb_parser *p, const struct nb_token *t, struct 
 		*hit = 1;
 		return (out->light = nb_grammar_light_copy(p, t->value->ptr)) ? NB_OK : nb_grammar_nomem(p);
 	}
-	if (nb_grammar_kw_in(t, object_unsupported) && !nb_tok_is_kw(t, "isosurface"))
-		return nb_grammar_unsupported(p, t);
+	if (nb_grammar_kw_in(t, object_unsupported) && !nb_tok_is_kw(t, "isosurface")) {
+		/* --lenient: the object's block is skipped and an empty union stands in. */
+		if ((rc = nb_grammar_skip_unsupported(p, t, 0)))
+			return rc;
+		*hit = 1;
+		out->obj = nb_grammar_object_new(p, NB_SHAPE_UNION);
+		return out->obj ? NB_OK : nb_grammar_nomem(p);
+	}
 	return parse_shape_kw(p, t, out, hit, depth);
 }

@@ -151,7 +151,7 @@ int nb_grammar_statement(struct nb_parser *p, const struct nb_token *t)
 	if (nb_tok_is_kw(t, "media"))
 		return nb_grammar_scene_media(p, t);
 	if (nb_grammar_kw_in(t, statement_unsupported))
-		return nb_grammar_unsupported(p, t);
+		return nb_grammar_skip_unsupported(p, t, 0);
 	if ((rc = nb_grammar_parse_item(p, t, &it, &hit, 0)))
 		return rc;
 	if (!hit)
