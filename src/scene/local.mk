@@ -5,7 +5,8 @@ libnimbus_core_la_SOURCES += src/scene/scene.c src/scene/object.c src/scene/buil
 	src/scene/cone.c src/scene/disc.c src/scene/torus.c src/scene/csg.c \
 	src/scene/bvh.c src/scene/polysolve.c src/scene/quadric.c \
 	src/scene/polygon.c src/scene/prism.c src/scene/blob.c src/scene/blob_ray.c \
-	src/scene/triangle.c src/scene/mesh.c src/scene/mesh_tree.c src/scene/isosurface.c
+	src/scene/triangle.c src/scene/mesh.c src/scene/mesh_tree.c src/scene/isosurface.c \
+	src/scene/poly.c src/scene/superellipsoid.c
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h
 EXTRA_DIST += src/scene/README

@@ -1,10 +1,10 @@
-/* polysolve.h (private to src/scene): real roots of polynomials up to degree 8, the way
+/* polysolve.h (private to src/scene): real roots of polynomials up to degree 35 (POV-Ray's MAX_ORDER), the way
  * POV-Ray's Solve_Polynomial finds them, so shapes built on it (the torus) hit the same
  * points, including where POV-Ray's solvers lose or keep marginal roots. */
 #ifndef NB_POLYSOLVE_H
 #define NB_POLYSOLVE_H
 
-#define NB_POLYSOLVE_MAX_ORDER 8
+#define NB_POLYSOLVE_MAX_ORDER 35
 
 /* Solves c[0] x^n + c[1] x^(n-1) + ... + c[n] = 0 (1 <= n <= NB_POLYSOLVE_MAX_ORDER) and
  * stores the real roots found in r (room for n), returning how many.

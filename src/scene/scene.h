@@ -49,6 +49,13 @@ struct nb_triangle {
 struct nb_mesh;         /* mesh.c */
 struct nb_function; /* pattern/function.h */
 
+/* POV-Ray's highest poly order (MAX_ORDER) and its number of coefficients. */
+#define NB_POLY_MAX_ORDER 35
+static inline int nb_poly_term_count(int order)
+{
+	return (order + 1) * (order + 2) * (order + 3) / 6;
+}
+
 enum nb_shape_kind {
 	NB_SHAPE_SPHERE,
 	NB_SHAPE_BOX,
@@ -66,7 +73,9 @@ enum nb_shape_kind {
 	NB_SHAPE_BLOB,
 	NB_SHAPE_TRIANGLE,        /* triangle and smooth_triangle (triangle.c) */
 	NB_SHAPE_MESH,            /* mesh and mesh2 (mesh.c) */
-	NB_SHAPE_ISOSURFACE
+	NB_SHAPE_ISOSURFACE,
+	NB_SHAPE_POLY,            /* poly, cubic and quartic (poly.c) */
+	NB_SHAPE_SUPERELLIPSOID   /* superellipsoid.c */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -131,6 +140,11 @@ struct nb_object {
 			const char *file;    /* where `isosurface` was written, for the warning */
 			int line;
 		} iso;
+		/* sum of coeffs[t] x^i y^j z^k = 0 in POV-Ray's term order (poly.c); the
+		 * nb_poly_term_count(order) coefficients live in the scene's arena */
+		struct { int order; const double *coeffs; int sturm; } poly;
+		/* POV-Ray's exponents 2/e, e/n, 2/n from `<e, n>` */
+		struct { double power[3]; } superellipsoid;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -147,6 +147,8 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_MESH: return nb_mesh_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_ISOSURFACE:
 		return nb_isosurface_intersect(obj, ray, tmax, inv, (flip & NB_FLIP_SHADOW) != 0, st);
+	case NB_SHAPE_POLY: return nb_poly_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_SUPERELLIPSOID: return nb_superellipsoid_intersect(obj, ray, tmax, flip, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -180,6 +182,8 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_TRIANGLE: return 0; /* POV-Ray: never inside, inverted or not */
 	case NB_SHAPE_MESH: return nb_mesh_inside(obj, p, inv);
 	case NB_SHAPE_ISOSURFACE: return nb_isosurface_inside(obj, p, inv);
+	case NB_SHAPE_POLY: return nb_poly_inside(obj, p, inv);
+	case NB_SHAPE_SUPERELLIPSOID: return nb_superellipsoid_inside(obj, p, inv);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -211,6 +215,8 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_TRIANGLE: n = nb_triangle_normal(o, hit); break;
 	case NB_SHAPE_MESH: n = nb_mesh_normal(o, hit); break;
 	case NB_SHAPE_ISOSURFACE: n = nb_isosurface_normal(o, hit); break;
+	case NB_SHAPE_POLY: n = nb_poly_normal(o, hit); break;
+	case NB_SHAPE_SUPERELLIPSOID: n = nb_superellipsoid_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -287,6 +293,8 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_TRIANGLE: b = nb_triangle_bbox(obj); break;
 	case NB_SHAPE_MESH: b = nb_mesh_bbox(obj); break;
 	case NB_SHAPE_ISOSURFACE: b = nb_isosurface_bbox(obj); break;
+	case NB_SHAPE_POLY: b = nb_bbox_infinite(); break;
+	case NB_SHAPE_SUPERELLIPSOID: b = nb_superellipsoid_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

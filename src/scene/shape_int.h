@@ -302,4 +302,25 @@ static inline int nb_tri_swap(int axis, const double *p1, const double *p2, cons
 void nb_tri_perp(const double *p1, const double *p2, const double *p3, nb_vec3 *perp,
 		 int *vaxis);
 
+/* Polynomial surfaces (poly.c): poly, cubic and quartic. */
+int nb_poly_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax, int inv,
+		      struct nb_isect_stack *st);
+int nb_poly_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_poly_normal(const struct nb_object *o, const struct nb_isect *h);
+/* The polynomial's value at local point q. */
+double nb_poly_value(int order, const double *coeffs, nb_vec3 q);
+/* The polynomial along p + t d: eqn[h] is the coefficient of t^(order - h), as POV-Ray
+ * sums it (eqn has room for order + 1). */
+void nb_poly_ray_coeffs(int order, const double *coeffs, nb_vec3 p, nb_vec3 d, double *eqn);
+
+/* Superellipsoids (superellipsoid.c) take `flip`, as blobs do: one that is not a CSG
+ * child stops at its first hit. */
+int nb_superellipsoid_intersect(const struct nb_object *o, const struct nb_ray *r,
+				double tmax, int flip, struct nb_isect_stack *st);
+int nb_superellipsoid_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_superellipsoid_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_superellipsoid_bbox(const struct nb_object *o);
+/* The implicit function at local point p: negative inside, 0 on the surface. */
+double nb_superellipsoid_value(const struct nb_object *o, nb_vec3 p);
+
 #endif

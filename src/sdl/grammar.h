@@ -404,6 +404,13 @@ int nb_grammar_smooth_triangle_params(struct nb_parser *p, const struct nb_token
 int nb_grammar_mesh_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 int nb_grammar_mesh2_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 
+/* The parameters of cubic, quartic, poly and superellipsoid (parse_poly.c). */
+int nb_grammar_cubic_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+int nb_grammar_quartic_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+int nb_grammar_poly_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token *kw,
+				     struct nb_object *o);
+
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 
 /* After union, merge, intersection or difference (kw; difference: kind intersection and

@@ -19,10 +19,10 @@
 
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
-	"bicubic_patch", "cubic", "height_field", "isosurface", "julia_fractal",
-	"lathe", "light_group", "ovus", "parametric", "poly",
-	"polynom", "quartic", "sor", "sphere_sweep",
-	"superellipsoid", "text", NULL
+	"bicubic_patch", "height_field", "isosurface", "julia_fractal",
+	"lathe", "light_group", "ovus", "parametric",
+	"polynom", "sor", "sphere_sweep",
+	"text", NULL
 };
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
@@ -239,7 +239,7 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 		rc = nb_grammar_allow_float(p, 1, &v); /* no radiosity in nimbus: nothing to skip */
 	} else if (nb_tok_is_kw(t, "sturm")) {
 		if (o->obj.kind != NB_SHAPE_TORUS && o->obj.kind != NB_SHAPE_PRISM &&
-		    o->obj.kind != NB_SHAPE_BLOB)
+		    o->obj.kind != NB_SHAPE_BLOB && o->obj.kind != NB_SHAPE_POLY)
 			return nb_grammar_error(p, t, NB_ERR_PARSE,
 						"Keyword 'sturm' cannot be used with this object.");
 		if ((rc = nb_grammar_allow_float(p, 1, &v)))
@@ -248,6 +248,8 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 			o->obj.u.torus.sturm = v > 0;
 		else if (o->obj.kind == NB_SHAPE_BLOB)
 			o->obj.u.blob.sturm = v > 0;
+		else if (o->obj.kind == NB_SHAPE_POLY)
+			o->obj.u.poly.sturm = v > 0;
 		else
 			o->obj.u.prism.sturm = v > 0;
 	} else if (nb_tok_is_kw(t, "hierarchy") && o->obj.kind == NB_SHAPE_MESH) {

@@ -355,6 +355,10 @@ int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, st
 		{ "mesh", NB_SHAPE_MESH, nb_grammar_mesh_params },
 		{ "mesh2", NB_SHAPE_MESH, nb_grammar_mesh2_params },
 		{ "isosurface", NB_SHAPE_ISOSURFACE, nb_grammar_isosurface_params },
+		{ "cubic", NB_SHAPE_POLY, nb_grammar_cubic_params },
+		{ "quartic", NB_SHAPE_POLY, nb_grammar_quartic_params },
+		{ "poly", NB_SHAPE_POLY, nb_grammar_poly_params },
+		{ "superellipsoid", NB_SHAPE_SUPERELLIPSOID, nb_grammar_superellipsoid_params },
 	};
 	*hit = 1;
 	for (size_t i = 0; i < sizeof prims / sizeof prims[0]; i++)

@@ -29,6 +29,8 @@ static int bound_removable(const struct nb_object *o)
 {
 	if (nb_object_is_csg(o))
 		return 0;
+	if (o->kind == NB_SHAPE_POLY)
+		return 0;
 	return o->kind != NB_SHAPE_QUADRIC || o->n_clip > 0;
 }
 

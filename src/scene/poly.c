@@ -1,0 +1,206 @@
+/* poly.c: the algebraic surfaces poly, cubic and quartic: a polynomial f(x, y, z) of
+ * total degree `order` (2..35) whose zero set is the surface and whose negative side
+ * (f < 1e-4) is the inside.
+ *
+ * As in POV-Ray 3.7 (read in its poly.cpp):
+ * - the coefficients run over the monomials x^i y^j z^k with i + j + k <= order, i from
+ *   order down to 0, then j from order - i down to 0, then k from order - i - j down to
+ *   0 (so a quartic's 35 start with x^4, x^3 y, x^3 z, x^3, x^2 y^2 and end with z, 1);
+ * - the ray goes to local space with its direction normalised; order 2 is solved by the
+ *   quadratic formula directly (a linear equation when the t^2 term is below 1e-20);
+ *   higher orders substitute the ray into every monomial with binomial expansions, drop
+ *   exactly-zero leading terms of the polynomial in t, and hand it to Solve_Polynomial
+ *   (nb_polysolve_roots) with a root tolerance of 1e-4 when its degree is above 1 (a ray
+ *   along which the polynomial is linear misses);
+ * - depths must exceed 1e-4 in that normalised local t, and a depth equal to an earlier
+ *   root is dropped;
+ * - the normal is the gradient, <1,0,0> when it vanishes;
+ * - the bounds are infinite; only clipped_by or bounded_by narrow them.
+ * The order of the floating-point sums follows POV-Ray's, so the same roots come out.
+ */
+#include "scene/polysolve.h"
+#include "scene/shape_int.h"
+
+#define POLY_DEPTH_TOLERANCE 1.0e-4
+#define POLY_INSIDE_TOLERANCE 1.0e-4
+#define POLY_ROOT_TOLERANCE 1.0e-4
+#define POLY_COEFF_LIMIT 1.0e-20
+#define MAXO NB_POLY_MAX_ORDER
+
+/* out[h] = binom(n, h) d^(n-h) p^h for h = 0..n: (p + t d)^n by powers of t, highest
+ * first. The binomial is built up exactly (every step's quotient is an integer). */
+static void expand(int n, const double *dv, const double *pv, double *out)
+{
+	double b = 1.0;
+	for (int h = 0; h <= n; h++) {
+		out[h] = b * dv[n - h] * pv[h];
+		b = b * (n - h) / (h + 1);
+	}
+}
+
+/* Powers v[0..n] of x by repeated multiplication. */
+static void powers(double x, int n, double *v)
+{
+	v[0] = 1.0;
+	if (n >= 1)
+		v[1] = x;
+	for (int i = 2; i <= n; i++)
+		v[i] = x * v[i - 1];
+}
+
+/* The ray's t^2, t and 1 coefficients for order 2 (POV-Ray's intersect_quadratic). */
+static int quadratic_roots(const double *a, nb_vec3 p, nb_vec3 d, double *t)
+{
+	double x = p.x, y = p.y, z = p.z, xx = d.x, yy = d.y, zz = d.z;
+	double ac = a[0] * xx * xx + a[1] * xx * yy + a[2] * xx * zz + a[4] * yy * yy +
+		    a[5] * yy * zz + a[7] * zz * zz;
+	double bc = 2 * a[0] * x * xx + a[1] * (x * yy + xx * y) + a[2] * (x * zz + xx * z) +
+		    a[3] * xx + 2 * a[4] * y * yy + a[5] * (y * zz + yy * z) + a[6] * yy +
+		    2 * a[7] * z * zz + a[8] * zz;
+	double cc = a[0] * x * x + a[1] * x * y + a[2] * x * z + a[3] * x + a[4] * y * y +
+		    a[5] * y * z + a[6] * y + a[7] * z * z + a[8] * z + a[9];
+	if (fabs(ac) < POLY_COEFF_LIMIT) {
+		if (fabs(bc) < POLY_COEFF_LIMIT)
+			return 0;
+		t[0] = -cc / bc;
+		return 1;
+	}
+	double disc = bc * bc - 4.0 * ac * cc;
+	if (disc < 0.0)
+		return 0;
+	disc = sqrt(disc);
+	t[0] = (-bc + disc) / (2.0 * ac);
+	t[1] = (-bc - disc) / (2.0 * ac);
+	return 2;
+}
+
+void nb_poly_ray_coeffs(int order, const double *coef, nb_vec3 p, nb_vec3 d, double *eqn)
+{
+	double pv[3][MAXO + 1], dv[3][MAXO + 1], tx[MAXO + 1], ty[MAXO + 1], tz[MAXO + 1];
+	const double po[3] = {p.x, p.y, p.z}, dd[3] = {d.x, d.y, d.z};
+	for (int a = 0; a < 3; a++) {
+		powers(po[a], order, pv[a]);
+		powers(dd[a], order, dv[a]);
+	}
+	for (int h = 0; h <= order; h++)
+		eqn[h] = 0.0;
+	/* Each factor (p + t d)^n expands to sum binom(n, h) d^(n-h) p^h t^(n-h); eqn[h]
+	 * holds the coefficient of t^(order - h). */
+	int term = 0;
+	for (int i = order; i >= 0; i--) {
+		expand(i, dv[0], pv[0], tx);
+		for (int j = order - i; j >= 0; j--) {
+			expand(j, dv[1], pv[1], ty);
+			for (int k = order - i - j; k >= 0; k--, term++) {
+				double c = coef[term];
+				if (c == 0)
+					continue;
+				expand(k, dv[2], pv[2], tz);
+				int off = order - (i + j + k);
+				for (int i1 = 0; i1 <= i; i1++)
+					for (int j1 = 0; j1 <= j; j1++)
+						for (int k1 = 0; k1 <= k; k1++)
+							eqn[off + i1 + j1 + k1] +=
+								c * tx[i1] * ty[j1] * tz[k1];
+			}
+		}
+	}
+}
+
+/* Roots along the local ray (direction unit length) as POV-Ray's Poly::intersect. */
+static int ray_roots(const struct nb_object *o, nb_vec3 p, nb_vec3 d, double *t)
+{
+	int order = o->u.poly.order;
+	if (order == 2)
+		return quadratic_roots(o->u.poly.coeffs, p, d, t);
+	double eqn[MAXO + 1];
+	nb_poly_ray_coeffs(order, o->u.poly.coeffs, p, d, eqn);
+	int i = 0;
+	while (i <= order && eqn[i] == 0.0)
+		i++;
+	int deg = order - i;
+	if (deg <= 1)
+		return 0;
+	return nb_polysolve_roots(deg, eqn + i, t, o->u.poly.sturm, POLY_ROOT_TOLERANCE);
+}
+
+int nb_poly_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax, int inv,
+		      struct nb_isect_stack *st)
+{
+	nb_vec3 p, d;
+	nb_shape_local_ray(o, r, &p, &d);
+	double len = nb_v3_len(d);
+	if (!(len > 0))
+		return 0;
+	d = nb_v3_scale(d, 1.0 / len);
+	double t[MAXO];
+	int nr = ray_roots(o, p, d, t);
+	int n = 0, part = inv ? NB_PART_INVERTED : 0;
+	for (int i = 0; i < nr; i++) {
+		if (!(t[i] > POLY_DEPTH_TOLERANCE))
+			continue;
+		int same = 0;
+		for (int j = 0; j < i && !same; j++)
+			same = t[j] == t[i];
+		if (same)
+			continue;
+		int k = nb_shape_push(st, o, r, t[i] / len, tmax, part);
+		if (k < 0)
+			return -1;
+		n += k;
+	}
+	return n;
+}
+
+double nb_poly_value(int order, const double *coef, nb_vec3 q)
+{
+	double x[MAXO + 1], y[MAXO + 1], z[MAXO + 1];
+	powers(q.x, order, x);
+	powers(q.y, order, y);
+	powers(q.z, order, z);
+	double v = 0.0;
+	int term = 0;
+	for (int i = order; i >= 0; i--)
+		for (int j = order - i; j >= 0; j--)
+			for (int k = order - i - j; k >= 0; k--, term++)
+				if (coef[term] != 0.0)
+					v += coef[term] * x[i] * y[j] * z[k];
+	return v;
+}
+
+int nb_poly_inside(const struct nb_object *o, nb_vec3 p, int inv)
+{
+	nb_vec3 q = nb_shape_local_point(o, p);
+	int in = nb_poly_value(o->u.poly.order, o->u.poly.coeffs, q) < POLY_INSIDE_TOLERANCE;
+	return in != !!inv;
+}
+
+nb_vec3 nb_poly_normal(const struct nb_object *o, const struct nb_isect *h)
+{
+	int order = o->u.poly.order;
+	const double *a = o->u.poly.coeffs;
+	nb_vec3 q = nb_shape_local_point(o, h->p);
+	double x[MAXO + 1], y[MAXO + 1], z[MAXO + 1];
+	powers(q.x, order, x);
+	powers(q.y, order, y);
+	powers(q.z, order, z);
+	nb_vec3 g = nb_v3(0, 0, 0);
+	int term = 0;
+	for (int i = order; i >= 0; i--)
+		for (int j = order - i; j >= 0; j--)
+			for (int k = order - i - j; k >= 0; k--, term++) {
+				if (a[term] == 0.0)
+					continue;
+				if (i >= 1)
+					g.x += i * a[term] * (x[i - 1] * y[j] * z[k]);
+				if (j >= 1)
+					g.y += j * a[term] * (x[i] * y[j - 1] * z[k]);
+				if (k >= 1)
+					g.z += k * a[term] * (x[i] * y[j] * z[k - 1]);
+			}
+	nb_vec3 w = o->trans ? nb_transform_normal(o->trans, g) : g;
+	double l2 = nb_v3_dot(w, w);
+	if (!(l2 > 0.0))
+		return nb_v3(1, 0, 0);
+	return nb_v3_scale(w, 1.0 / sqrt(l2));
+}
