@@ -32,3 +32,6 @@ tests_test_bvh_scalar_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_isosurface
 TESTS += tests/test_isosurface
 tests_test_isosurface_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_poly
+TESTS += tests/test_poly
+tests_test_poly_LDADD = $(TEST_LIBS)
