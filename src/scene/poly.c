@@ -147,6 +147,11 @@ int nb_poly_intersect(const struct nb_object *o, const struct nb_ray *r, double 
 		int k = nb_shape_push(st, o, r, t[i] / len, tmax, part);
 		if (k < 0)
 			return -1;
+		/* POV-Ray's hit point: the local ray's, moved to world space. */
+		if (k > 0 && o->trans)
+			st->v[st->n - 1].p = nb_transform_point(o->trans, nb_v3_madd(p, d, t[i]));
+		else if (k > 0)
+			st->v[st->n - 1].p = nb_v3_madd(p, d, t[i]);
 		n += k;
 	}
 	return n;
@@ -175,11 +180,45 @@ int nb_poly_inside(const struct nb_object *o, nb_vec3 p, int inv)
 	return in != !!inv;
 }
 
-nb_vec3 nb_poly_normal(const struct nb_object *o, const struct nb_isect *h)
+/* POV-Ray's expanded gradients for orders 2, 3 and 4 (its normal1); they round
+ * differently from the general sum, which shows where the gradient nearly vanishes. */
+static nb_vec3 gradient_low(int order, const double *a, nb_vec3 q)
 {
-	int order = o->u.poly.order;
-	const double *a = o->u.poly.coeffs;
-	nb_vec3 q = nb_shape_local_point(o, h->p);
+	double x = q.x, y = q.y, z = q.z;
+	double x2 = x * x, y2 = y * y, z2 = z * z;
+	double x3 = x * x2, y3 = y * y2, z3 = z * z2;
+	if (order == 2)
+		return nb_v3(2 * a[0] * x + a[1] * y + a[2] * z + a[3],
+			     a[1] * x + 2 * a[4] * y + a[5] * z + a[6],
+			     a[2] * x + a[5] * y + 2 * a[7] * z + a[8]);
+	if (order == 3)
+		return nb_v3(3 * a[0] * x2 + 2 * x * (a[1] * y + a[2] * z + a[3]) + a[4] * y2 +
+				     y * (a[5] * z + a[6]) + a[7] * z2 + a[8] * z + a[9],
+			     a[1] * x2 + x * (2 * a[4] * y + a[5] * z + a[6]) + 3 * a[10] * y2 +
+				     2 * y * (a[11] * z + a[12]) + a[13] * z2 + a[14] * z + a[15],
+			     a[2] * x2 + x * (a[5] * y + 2 * a[7] * z + a[8]) + a[11] * y2 +
+				     y * (2 * a[13] * z + a[14]) + 3 * a[16] * z2 + 2 * a[17] * z + a[18]);
+	return nb_v3(4 * a[0] * x3 + 3 * x2 * (a[1] * y + a[2] * z + a[3]) +
+			     2 * x * (a[4] * y2 + y * (a[5] * z + a[6]) + a[7] * z2 + a[8] * z + a[9]) +
+			     a[10] * y3 + y2 * (a[11] * z + a[12]) + y * (a[13] * z2 + a[14] * z + a[15]) +
+			     a[16] * z3 + a[17] * z2 + a[18] * z + a[19],
+		     a[1] * x3 + x2 * (2 * a[4] * y + a[5] * z + a[6]) +
+			     x * (3 * a[10] * y2 + 2 * y * (a[11] * z + a[12]) + a[13] * z2 + a[14] * z +
+				  a[15]) +
+			     4 * a[20] * y3 + 3 * y2 * (a[21] * z + a[22]) +
+			     2 * y * (a[23] * z2 + a[24] * z + a[25]) + a[26] * z3 + a[27] * z2 +
+			     a[28] * z + a[29],
+		     a[2] * x3 + x2 * (a[5] * y + 2 * a[7] * z + a[8]) +
+			     x * (a[11] * y2 + y * (2 * a[13] * z + a[14]) + 3 * a[16] * z2 +
+				  2 * a[17] * z + a[18]) +
+			     a[21] * y3 + y2 * (2 * a[23] * z + a[24]) +
+			     y * (3 * a[26] * z2 + 2 * a[27] * z + a[28]) + 4 * a[30] * z3 +
+			     3 * a[31] * z2 + 2 * a[32] * z + a[33]);
+}
+
+/* The general gradient (POV-Ray's normal0), term by term. */
+static nb_vec3 gradient(int order, const double *a, nb_vec3 q)
+{
 	double x[MAXO + 1], y[MAXO + 1], z[MAXO + 1];
 	powers(q.x, order, x);
 	powers(q.y, order, y);
@@ -189,8 +228,6 @@ nb_vec3 nb_poly_normal(const struct nb_object *o, const struct nb_isect *h)
 	for (int i = order; i >= 0; i--)
 		for (int j = order - i; j >= 0; j--)
 			for (int k = order - i - j; k >= 0; k--, term++) {
-				if (a[term] == 0.0)
-					continue;
 				if (i >= 1)
 					g.x += i * a[term] * (x[i - 1] * y[j] * z[k]);
 				if (j >= 1)
@@ -198,6 +235,15 @@ nb_vec3 nb_poly_normal(const struct nb_object *o, const struct nb_isect *h)
 				if (k >= 1)
 					g.z += k * a[term] * (x[i] * y[j] * z[k - 1]);
 			}
+	return g;
+}
+
+nb_vec3 nb_poly_normal(const struct nb_object *o, const struct nb_isect *h)
+{
+	int order = o->u.poly.order;
+	const double *a = o->u.poly.coeffs;
+	nb_vec3 q = nb_shape_local_point(o, h->p);
+	nb_vec3 g = order <= 4 ? gradient_low(order, a, q) : gradient(order, a, q);
 	nb_vec3 w = o->trans ? nb_transform_normal(o->trans, g) : g;
 	double l2 = nb_v3_dot(w, w);
 	if (!(l2 > 0.0))
