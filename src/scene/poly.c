@@ -27,17 +27,6 @@
 #define POLY_COEFF_LIMIT 1.0e-20
 #define MAXO NB_POLY_MAX_ORDER
 
-/* out[h] = binom(n, h) d^(n-h) p^h for h = 0..n: (p + t d)^n by powers of t, highest
- * first. The binomial is built up exactly (every step's quotient is an integer). */
-static void expand(int n, const double *dv, const double *pv, double *out)
-{
-	double b = 1.0;
-	for (int h = 0; h <= n; h++) {
-		out[h] = b * dv[n - h] * pv[h];
-		b = b * (n - h) / (h + 1);
-	}
-}
-
 /* Powers v[0..n] of x by repeated multiplication. */
 static void powers(double x, int n, double *v)
 {
@@ -74,34 +63,53 @@ static int quadratic_roots(const double *a, nb_vec3 p, nb_vec3 d, double *t)
 	return 2;
 }
 
+/* Scalar code: vector loads of the powers just stored one by one stall on store
+ * forwarding (measured: a third of the time in this function). */
+__attribute__((optimize("no-tree-vectorize")))
 void nb_poly_ray_coeffs(int order, const double *coef, nb_vec3 p, nb_vec3 d, double *eqn)
 {
-	double pv[3][MAXO + 1], dv[3][MAXO + 1], tx[MAXO + 1], ty[MAXO + 1], tz[MAXO + 1];
+	/* ex[a][n][h] = binom(n, h) d^(n-h) p^h on axis a: (p + t d)^n by powers of t,
+	 * highest first, each formed as POV-Ray forms it (binomial, then d's power, then
+	 * p's). */
+	double ex[3][MAXO + 1][MAXO + 1], pascal[MAXO + 1];
 	const double po[3] = {p.x, p.y, p.z}, dd[3] = {d.x, d.y, d.z};
 	for (int a = 0; a < 3; a++) {
-		powers(po[a], order, pv[a]);
-		powers(dd[a], order, dv[a]);
+		double pv[MAXO + 1], dv[MAXO + 1];
+		powers(po[a], order, pv);
+		powers(dd[a], order, dv);
+		for (int n = 0; n <= order; n++) {
+			/* Row n of Pascal's triangle, updated in place from row n - 1. */
+			pascal[n] = 1.0;
+			for (int k = n - 1; k > 0; k--)
+				pascal[k] += pascal[k - 1];
+			for (int h = 0; h <= n; h++)
+				ex[a][n][h] = pascal[h] * dv[n - h] * pv[h];
+		}
 	}
 	for (int h = 0; h <= order; h++)
 		eqn[h] = 0.0;
-	/* Each factor (p + t d)^n expands to sum binom(n, h) d^(n-h) p^h t^(n-h); eqn[h]
-	 * holds the coefficient of t^(order - h). */
+	/* eqn[h] holds the coefficient of t^(order - h); every term adds its products in
+	 * POV-Ray's order, ((c tx) ty) tz, with the partial products hoisted. */
 	int term = 0;
 	for (int i = order; i >= 0; i--) {
-		expand(i, dv[0], pv[0], tx);
+		const double *tx = ex[0][i];
 		for (int j = order - i; j >= 0; j--) {
-			expand(j, dv[1], pv[1], ty);
+			const double *ty = ex[1][j];
 			for (int k = order - i - j; k >= 0; k--, term++) {
 				double c = coef[term];
 				if (c == 0)
 					continue;
-				expand(k, dv[2], pv[2], tz);
-				int off = order - (i + j + k);
-				for (int i1 = 0; i1 <= i; i1++)
-					for (int j1 = 0; j1 <= j; j1++)
+				const double *tz = ex[2][k];
+				double *e = eqn + order - (i + j + k);
+				for (int i1 = 0; i1 <= i; i1++) {
+					double cx = c * tx[i1];
+					for (int j1 = 0; j1 <= j; j1++) {
+						double cxy = cx * ty[j1];
+						double *ee = e + i1 + j1;
 						for (int k1 = 0; k1 <= k; k1++)
-							eqn[off + i1 + j1 + k1] +=
-								c * tx[i1] * ty[j1] * tz[k1];
+							ee[k1] += cxy * tz[k1];
+					}
+				}
 			}
 		}
 	}

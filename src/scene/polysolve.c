@@ -152,8 +152,11 @@ static int quartic(const double *x, double *out)
  * after dropping near-zero top coefficients (0 when r is a constant). */
 static int remainder_of(const struct poly *u, const struct poly *v, struct poly *r)
 {
-	*r = *u;
 	int du = u->ord, dv = v->ord;
+	/* Only the live coefficients: the struct has room for POV-Ray's order 35. */
+	r->ord = du;
+	for (int i = 0; i <= du; i++)
+		r->c[i] = u->c[i];
 	if (v->c[dv] < 0.0) {
 		for (int k = du - dv - 1; k >= 0; k -= 2)
 			r->c[k] = -r->c[k];
