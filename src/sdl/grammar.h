@@ -404,10 +404,12 @@ int nb_grammar_smooth_triangle_params(struct nb_parser *p, const struct nb_token
 int nb_grammar_mesh_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 int nb_grammar_mesh2_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 
-/* The parameters of cubic, quartic, poly and superellipsoid (parse_poly.c). */
+/* The parameters of cubic, quartic, poly, polynomial and superellipsoid (parse_poly.c). */
 int nb_grammar_cubic_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 int nb_grammar_quartic_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 int nb_grammar_poly_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+int nb_grammar_polynomial_params(struct nb_parser *p, const struct nb_token *kw,
+				 struct nb_object *o);
 int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token *kw,
 				     struct nb_object *o);
 

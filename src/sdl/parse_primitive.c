@@ -358,6 +358,7 @@ int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, st
 		{ "cubic", NB_SHAPE_POLY, nb_grammar_cubic_params },
 		{ "quartic", NB_SHAPE_POLY, nb_grammar_quartic_params },
 		{ "poly", NB_SHAPE_POLY, nb_grammar_poly_params },
+		{ "polynomial", NB_SHAPE_POLY, nb_grammar_polynomial_params },
 		{ "superellipsoid", NB_SHAPE_SUPERELLIPSOID, nb_grammar_superellipsoid_params },
 	};
 	*hit = 1;

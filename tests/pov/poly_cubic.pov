@@ -24,3 +24,7 @@ intersection {
 	cubic { <1, 0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0> }
 	box { <-1.6, -1.5, -1>, <1.6, 1.5, 1> }
 	scale 0.6 translate <0, -1.2, -3> pigment { rgb <0.9, 0.9, 0.3> } }
+// POV-Ray 3.7's polynomial { order, xyz(i, j, k): coefficient ... } form of a cubic
+polynomial { 3, xyz(2, 0, 0): 1, xyz(0, 2, 0): 1, xyz(0, 0, 2): 1, xyz(1, 1, 1): 1.5, xyz(0, 0, 0): -0.4
+	clipped_by { sphere { 0, 1.5 } } bounded_by { clipped_by }
+	rotate 30*y translate <2.6, -1.4, -3> pigment { rgb <0.9, 0.5, 0.8> } }
