@@ -64,8 +64,14 @@ static int quadratic_roots(const double *a, nb_vec3 p, nb_vec3 d, double *t)
 }
 
 /* Scalar code: vector loads of the powers just stored one by one stall on store
- * forwarding (measured: a third of the time in this function). */
-__attribute__((optimize("no-tree-vectorize")))
+ * forwarding (measured with GCC 12: a third of the time in this function). */
+#if defined(__GNUC__) && !defined(__clang__)
+#define SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
+#else
+#define SCALAR_LOOPS
+#endif
+
+SCALAR_LOOPS
 void nb_poly_ray_coeffs(int order, const double *coef, nb_vec3 p, nb_vec3 d, double *eqn)
 {
 	/* ex[a][n][h] = binom(n, h) d^(n-h) p^h on axis a: (p + t d)^n by powers of t,
