@@ -7,7 +7,8 @@ libnimbus_core_la_SOURCES += src/scene/scene.c src/scene/object.c src/scene/buil
 	src/scene/polygon.c src/scene/prism.c src/scene/blob.c src/scene/blob_ray.c \
 	src/scene/triangle.c src/scene/mesh.c src/scene/mesh_tree.c src/scene/isosurface.c \
 	src/scene/glyph.c
-libnimbus_core_la_SOURCES += src/scene/lathe.c src/scene/sor.c src/scene/bcyl.c
+libnimbus_core_la_SOURCES += src/scene/lathe.c src/scene/sor.c src/scene/bcyl.c \
+	src/scene/poly.c src/scene/superellipsoid.c
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
 	src/scene/glyph.h
@@ -40,3 +41,6 @@ tests_test_lathe_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_glyph
 TESTS += tests/test_glyph
 tests_test_glyph_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_poly
+TESTS += tests/test_poly
+tests_test_poly_LDADD = $(TEST_LIBS)

@@ -358,6 +358,11 @@ int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, st
 		{ "lathe", NB_SHAPE_LATHE, nb_grammar_lathe_params },
 		{ "sor", NB_SHAPE_SOR, nb_grammar_sor_params },
 		{ "text", NB_SHAPE_UNION, nb_grammar_text_params },
+		{ "cubic", NB_SHAPE_POLY, nb_grammar_cubic_params },
+		{ "quartic", NB_SHAPE_POLY, nb_grammar_quartic_params },
+		{ "poly", NB_SHAPE_POLY, nb_grammar_poly_params },
+		{ "polynomial", NB_SHAPE_POLY, nb_grammar_polynomial_params },
+		{ "superellipsoid", NB_SHAPE_SUPERELLIPSOID, nb_grammar_superellipsoid_params },
 	};
 	*hit = 1;
 	for (size_t i = 0; i < sizeof prims / sizeof prims[0]; i++)
