@@ -143,11 +143,5 @@ struct nb_bbox nb_box_bbox(const struct nb_object *o)
 	struct nb_bbox b = {o->u.box.lo, o->u.box.hi};
 	if (o->trans)
 		b = nb_transform_bbox(o->trans, b);
-	/* Widen by a hair, as the other shapes are, for flat boxes and rounding. */
-	double e = 1e-9 * (1.0 + fmax(fmax(fabs(b.lo.x), fabs(b.hi.x)),
-				      fmax(fmax(fabs(b.lo.y), fabs(b.hi.y)),
-					   fmax(fabs(b.lo.z), fabs(b.hi.z)))));
-	b.lo = nb_v3(b.lo.x - e, b.lo.y - e, b.lo.z - e);
-	b.hi = nb_v3(b.hi.x + e, b.hi.y + e, b.hi.z + e);
-	return b;
+	return nb_bbox_pad(b);
 }

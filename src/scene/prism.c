@@ -496,10 +496,5 @@ struct nb_bbox nb_prism_bbox(const struct nb_object *o)
 			    nb_v3(pd->x2, o->u.prism.height2, pd->y2)};
 	if (o->trans)
 		b = nb_transform_bbox(o->trans, b);
-	double e = 1e-9 * (1.0 + fmax(fmax(fabs(b.lo.x), fabs(b.hi.x)),
-				      fmax(fmax(fabs(b.lo.y), fabs(b.hi.y)),
-					   fmax(fabs(b.lo.z), fabs(b.hi.z)))));
-	b.lo = nb_v3(b.lo.x - e, b.lo.y - e, b.lo.z - e);
-	b.hi = nb_v3(b.hi.x + e, b.hi.y + e, b.hi.z + e);
-	return b;
+	return nb_bbox_pad(b);
 }

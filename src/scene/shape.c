@@ -364,7 +364,7 @@ int nb_bbox_is_infinite(struct nb_bbox b)
 
 /* Rounding in the intersection code can put a hit a few ulps outside exact bounds, and a
  * flat shape (a disc, a flat box) has a zero-width box; a relative pad keeps both found. */
-static struct nb_bbox pad(struct nb_bbox b)
+struct nb_bbox nb_bbox_pad(struct nb_bbox b)
 {
 	double e = 1e-9 * (1.0 + fmax(fmax(fabs(b.lo.x), fabs(b.hi.x)),
 				      fmax(fmax(fabs(b.lo.y), fabs(b.hi.y)),
@@ -393,7 +393,7 @@ static nb_vec3 apply(const struct nb_transform *t, nb_vec3 p)
 static struct nb_bbox around(nb_vec3 c, nb_vec3 h)
 {
 	struct nb_bbox b = {nb_v3_sub(c, h), nb_v3_add(c, h)};
-	return pad(b);
+	return nb_bbox_pad(b);
 }
 
 struct nb_bbox nb_shape_sphere_bounds(const struct nb_transform *t, nb_vec3 c, double r)

@@ -28,6 +28,10 @@
 /* Bounds larger than this on any axis are treated as infinite (POV's CRITICAL_LENGTH). */
 #define NB_CRITICAL_LENGTH 1.0e6
 
+/* `b` widened on every side by 1e-9 (1 + its largest coordinate): a flat shape's box keeps
+ * a width, and hits rounded just outside stay inside (shape.c). */
+struct nb_bbox nb_bbox_pad(struct nb_bbox b);
+
 #define NB_PART_INVERTED 0x100
 #define NB_PART_FACE(part) ((part) & 0xff)
 

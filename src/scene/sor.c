@@ -286,10 +286,5 @@ struct nb_bbox nb_sor_bbox(const struct nb_object *o)
 	struct nb_bbox b = {nb_v3(-sd->r2, sd->h1, -sd->r2), nb_v3(sd->r2, sd->h2, sd->r2)};
 	if (o->trans)
 		b = nb_transform_bbox(o->trans, b);
-	double e = 1e-9 * (1.0 + fmax(fmax(fabs(b.lo.x), fabs(b.hi.x)),
-				      fmax(fmax(fabs(b.lo.y), fabs(b.hi.y)),
-					   fmax(fabs(b.lo.z), fabs(b.hi.z)))));
-	b.lo = nb_v3(b.lo.x - e, b.lo.y - e, b.lo.z - e);
-	b.hi = nb_v3(b.hi.x + e, b.hi.y + e, b.hi.z + e);
-	return b;
+	return nb_bbox_pad(b);
 }
