@@ -50,3 +50,15 @@ int nb_bcyl_admits(double r1, double r2, double h1, double h2, nb_vec3 p, nb_vec
 		return far > NB_EPSILON;
 	return 1;
 }
+
+int nb_revolution_ray(const struct nb_object *o, const struct nb_ray *ray, double h1, double h2,
+		      double r2, nb_vec3 *p, nb_vec3 *d, double *len)
+{
+	nb_shape_local_ray(o, ray, p, d);
+	*len = nb_v3_len(*d);
+	if (!(*len > 0))
+		return 0;
+	*d = nb_v3_scale(*d, 1.0 / *len);
+	return !((d->y >= 0.0 && p->y > h2) || (d->y <= 0.0 && p->y < h1) ||
+		 (d->x >= 0.0 && p->x > r2) || (d->x <= 0.0 && p->x < -r2));
+}

@@ -233,13 +233,8 @@ int nb_lathe_intersect(const struct nb_object *o, const struct nb_ray *ray, doub
 	if (!ld || ld->n == 0)
 		return 0;
 	nb_vec3 p, d;
-	nb_shape_local_ray(o, ray, &p, &d);
-	double len = nb_v3_len(d);
-	if (!(len > 0))
-		return 0;
-	d = nb_v3_scale(d, 1.0 / len);
-	if ((d.y >= 0.0 && p.y > ld->h2) || (d.y <= 0.0 && p.y < ld->h1) ||
-	    (d.x >= 0.0 && p.x > ld->r2) || (d.x <= 0.0 && p.x < -ld->r2))
+	double len;
+	if (!nb_revolution_ray(o, ray, ld->h1, ld->h2, ld->r2, &p, &d, &len))
 		return 0;
 	double r = d.x * d.x + d.z * d.z;
 	double r0 = fabs(p.x * d.z - p.z * d.x);

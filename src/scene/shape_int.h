@@ -125,6 +125,12 @@ struct nb_bbox nb_sor_bbox(const struct nb_object *o);
  * ray p + k d (|d| = 1) is tested against the segment bounded by radii r1..r2 and heights
  * h1..h2. */
 int nb_bcyl_admits(double r1, double r2, double h1, double h2, nb_vec3 p, nb_vec3 d);
+
+/* The ray in a lathe's or sor's own space with a unit direction (*len the local length of
+ * the world direction), and POV-Ray's first cull against the heights h1..h2 and radius r2
+ * along x: 0 when the ray cannot meet the object. */
+int nb_revolution_ray(const struct nb_object *o, const struct nb_ray *ray, double h1, double h2,
+		      double r2, nb_vec3 *p, nb_vec3 *d, double *len);
 /* One character of `text` (glyph.c, scene/glyph.h). */
 int nb_glyph_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		       int inv, struct nb_isect_stack *st);

@@ -198,13 +198,8 @@ int nb_sor_intersect(const struct nb_object *o, const struct nb_ray *ray, double
 	if (!sd || sd->n == 0)
 		return 0;
 	nb_vec3 p, d;
-	nb_shape_local_ray(o, ray, &p, &d);
-	double len = nb_v3_len(d);
-	if (!(len > 0))
-		return 0;
-	d = nb_v3_scale(d, 1.0 / len);
-	if ((d.y >= 0.0 && p.y > sd->h2) || (d.y <= 0.0 && p.y < sd->h1) ||
-	    (d.x >= 0.0 && p.x > sd->r2) || (d.x <= 0.0 && p.x < -sd->r2))
+	double len;
+	if (!nb_revolution_ray(o, ray, sd->h1, sd->h2, sd->r2, &p, &d, &len))
 		return 0;
 	/* POV-Ray takes this distance signed, so only one side of the axis is culled. */
 	double r0 = p.x * d.z - p.z * d.x, a = d.x * d.x + d.z * d.z;
