@@ -385,6 +385,24 @@ static void test_camera(void)
 		vec_is(s->camera.direction, V(0, 0, 1), 1e-12, "direction unchanged by translate");
 		nb_scene_free(s);
 	}
+	/* #default { camera } (povray 3.7.0 renders these three scenes' images identically). */
+	s = ok_scene("#default { camera { location <0,1,-5> angle 60 } }\ncamera { look_at 0 }", "#default camera");
+	if (s) {
+		vec_is(s->camera.location, V(0, 1, -5), 0, "a camera statement starts from #default's");
+		vec_is(s->camera.direction, V(0, -0.225889268, 1.129446342), 1e-9, "with its angle");
+		nb_scene_free(s);
+	}
+	s = ok_scene("#default { camera { location <0,1,-5> } }\nsphere { 0, 1 }", "#default camera, no statement");
+	if (s) {
+		vec_is(s->camera.location, V(0, 0, 0), 0, "without a camera statement the built-in camera stays");
+		nb_scene_free(s);
+	}
+	s = ok_scene("#default { camera { location <0,1,-5> } }\n#declare C = camera { }\ncamera { C }",
+		     "#default camera, declared");
+	if (s) {
+		vec_is(s->camera.location, V(0, 1, -5), 0, "a declared camera starts from #default's too");
+		nb_scene_free(s);
+	}
 }
 
 static void test_lights(void)
@@ -484,6 +502,8 @@ static void test_errors(void)
 	      "Degenerate cylindrical component in blob.");
 	fails("sphere { 0, 1 hierarchy }\n", NB_ERR_PARSE, 1, 15,
 	      "Keyword 'hierarchy' cannot be used with this object.");
+	fails("#default { media { absorption 1 } }\n", NB_ERR_PARSE, 1, 12,
+	      "No matching } in 'default', media found instead");
 	fails("camera { mesh_camera { 1, 0 } }\n", NB_ERR_UNSUPPORTED, 1, 10, "mesh_camera is not supported yet");
 	fails("camera { cylinder 5 }\n", NB_ERR_PARSE, 1, 10, "Invalid cylinder camera type, valid are types 1 to 4.");
 	fails("cylinder { 0, 0, 1 }\n", NB_ERR_PARSE, 1, 0, "Degenerate cylinder, base point = apex point.");

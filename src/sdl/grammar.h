@@ -70,6 +70,8 @@ struct nb_grammar_state {
 	int default_pinned;      /* scene objects [0, default_pinned) hold the default texture
 	                            of when they were added, if they had none (#default) */
 	struct nb_grammar_media *media; /* parse_media.c's state, NULL until media appear */
+	/* #default { camera }: where camera statements start, NULL for the built-in camera. */
+	const struct nb_camera_decl *default_camera;
 	/* nb_parse_options.lenient: the keywords already warned about (parse_lenient.c). */
 	const char **lenient_warned;
 	int n_lenient_warned;
@@ -455,6 +457,8 @@ void nb_grammar_light_transform(struct nb_light *l, const struct nb_transform *t
 /* ---- camera and settings (parse_camera.c) ---- */
 
 void nb_grammar_camera_default(struct nb_camera_decl *c);
+/* The camera a camera statement or declaration starts from: #default's, else the built-in. */
+void nb_grammar_camera_start(struct nb_parser *p, struct nb_camera_decl *c);
 /* After `camera`: parses { ... } into *c, which starts as the camera to modify. */
 int nb_grammar_parse_camera(struct nb_parser *p, const struct nb_token *kw, struct nb_camera_decl *c);
 int nb_grammar_parse_global_settings(struct nb_parser *p, const struct nb_token *kw);

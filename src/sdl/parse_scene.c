@@ -102,6 +102,15 @@ struct nb_grammar_state *nb_grammar_state_of(struct nb_parser *p)
 	return p->grammar;
 }
 
+void nb_grammar_camera_start(struct nb_parser *p, struct nb_camera_decl *c)
+{
+	const struct nb_grammar_state *g = nb_grammar_state_of(p);
+	if (g && g->default_camera)
+		*c = *g->default_camera;
+	else
+		nb_grammar_camera_default(c);
+}
+
 static int parse_camera_statement(struct nb_parser *p, const struct nb_token *kw)
 {
 	struct nb_grammar_state *g = nb_grammar_state_of(p);
@@ -112,7 +121,7 @@ static int parse_camera_statement(struct nb_parser *p, const struct nb_token *kw
 	/* Since 3.5 each camera statement starts again from the default camera, and POV-Ray
 	 * warns from the second such statement on (povray 3.7.0: also for `camera { }` twice;
 	 * a camera read under #version 3.1 is not counted). */
-	nb_grammar_camera_default(&c);
+	nb_grammar_camera_start(p, &c);
 	if (nb_parser_version(p) < 3.5) {
 		c.cam = p->scene->camera;
 	} else {
@@ -222,7 +231,7 @@ static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct
 		out->kind = NB_VAL_CAMERA;
 		if (!c)
 			return nb_grammar_nomem(p);
-		nb_grammar_camera_default(c);
+		nb_grammar_camera_start(p, c);
 		rc = nb_grammar_parse_camera(p, t, c);
 		out->ptr = c;
 	} else if (nb_tok_is_kw(t, "transform")) {

@@ -185,7 +185,8 @@ int nb_grammar_parse_normal(struct nb_parser *p, const struct nb_token *kw, stru
 
 /* ---- #default ---- */
 
-static int default_item(struct nb_parser *p, const struct nb_token *t, struct nb_texture *d)
+static int default_item(struct nb_parser *p, const struct nb_token *kw, const struct nb_token *t,
+			struct nb_texture *d)
 {
 	int rc;
 	if (nb_tok_is_kw(t, "texture")) {
@@ -225,10 +226,22 @@ static int default_item(struct nb_parser *p, const struct nb_token *t, struct nb
 		d->finish = f;
 		return NB_OK;
 	}
-	if (nb_tok_is_kw(t, "camera") || nb_tok_is_kw(t, "light_source") ||
-	    nb_tok_is_kw(t, "media") || nb_tok_is_kw(t, "density") || nb_tok_is_kw(t, "interior"))
-		return nb_grammar_unsupported(p, t);
-	return nb_parser_expected(p, t, "texture, pigment, normal or finish");
+	if (nb_tok_is_kw(t, "camera")) {
+		/* The camera statements after this one start from this camera (and so do
+		 * declared cameras); a scene without a camera statement keeps the built-in one. */
+		struct nb_grammar_state *g = nb_grammar_state_of(p);
+		struct nb_camera_decl *c = g ? nb_arena_alloc(p->arena, sizeof *c) : NULL;
+		if (!c)
+			return nb_grammar_nomem(p);
+		nb_grammar_camera_start(p, c);
+		if ((rc = nb_grammar_parse_camera(p, t, c)))
+			return rc;
+		g->default_camera = c;
+		return NB_OK;
+	}
+	/* POV-Ray 3.7's #default knows nothing else (not media, interior or light_source): it
+	 * then looks for the block's closing brace. */
+	return nb_grammar_end_error(p, kw, t);
 }
 
 /* An object without a texture, and its CSG children without one, get `d` (the clip and
@@ -276,7 +289,7 @@ int nb_grammar_default(struct nb_parser *p, const struct nb_token *kw)
 		/* A new record each time: objects keep the default they pointed to. */
 		if (!(d = nb_arena_dup(p->arena, p->scene->default_texture, sizeof *d)))
 			return nb_grammar_nomem(p);
-		if ((rc = default_item(p, &t, d)))
+		if ((rc = default_item(p, kw, &t, d)))
 			return rc;
 		p->scene->default_texture = d;
 	}
