@@ -346,12 +346,12 @@ static void test_refusals(void)
 	nb_error_clear(&err);
 	tap_ok(nb_scene_prepare(s, &err) == NB_ERR_INVALID && strstr(err.message, "intervals"),
 	       "a medium with 0 intervals is refused when prepared: \"%s\"", err.message);
-	const struct nb_color_entry bad[2] = {{0.5, rgb(1, 1, 1)}, {0.2, rgb(0, 0, 0)}};
+	const struct nb_color_entry disorder[2] = {{0.5, rgb(1, 1, 1)}, {0.2, rgb(0, 0, 0)}};
 	nb_error_clear(&err);
 	tap_ok(nb_object_set_pigment(box, nb_pattern_new(nb_scene_density_pool(s), NB_PAT_BOZO,
 							 NULL),
-				     bad, 2, &err) == NB_ERR_INVALID,
-	       "a colour map out of order: \"%s\"", err.message);
+				     disorder, 2, &err) == NB_OK,
+	       "a colour map out of order is accepted, as in POV-Ray: \"%s\"", err.message);
 	struct nb_render_options o;
 	nb_render_options_init(&o);
 	struct nb_image *img = NULL;

@@ -157,10 +157,6 @@ static void test_errors(void)
 	fails(V37 BOX "media {\n confidence 1 } } }", NB_ERR_PARSE, 3, 2, "Illegal confidence value in media.");
 	fails(V37 BOX "media {\n confidence -0.1 } } }", NB_ERR_PARSE, 3, 2, "Illegal confidence value in media.");
 	fails(V37 BOX "media {\n aa_level 0 } } }", NB_ERR_PARSE, 3, 2, "aa_level in media must be at least one.");
-	fails(V37 BOX "media {\n density { gradient x color_map { [0 rgb 0] [0.5 rgb 1]\n  [0.25 rgb 0] } } } } }",
-	      NB_ERR_PARSE, 4, 3, "color_map entries out of order: 0.25 after 0.5");
-	fails(V37 BOX "media {\n density { gradient x density_map { [0.5 rgb 0]\n [0.2 rgb 1] } } } } }",
-	      NB_ERR_PARSE, 4, 2, "density_map entries out of order: 0.2 after 0.5");
 	fails(V37 BOX "media {\n density { average } } } }", NB_ERR_PARSE, 3, 2, "Average must have map.");
 	fails(V37 BOX "media {\n density { checker density { rgb 1 } } } } }", NB_ERR_PARSE, 3, 12,
 	      "Missing pigment: checker in a density needs 2 density {} entries.");

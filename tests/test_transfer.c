@@ -333,18 +333,29 @@ static void test_mapped_general(void)
 static void test_errors(void)
 {
 	struct nb_error err;
-	static const float bad[][4] = {{0, 1, 0, 0}, {0.5f, 0, 1, 0}, {0.25f, 0, 0, 1}};
+	/* Entries out of order are POV-Ray's too: its search scans from the first entry to the
+	 * first value at or above v (blending it with the one before), and anything at or above
+	 * the last entry's value takes the last. */
+	static const float disorder[][4] = {{0, 1, 0, 0}, {0.5f, 0, 1, 0}, {0.25f, 0, 0, 1}};
 	struct nb_transfer_entry e[3];
-	for (int i = 0; i < 3; i++)
-		e[i] = (struct nb_transfer_entry){.value = bad[i][0]};
+	for (int i = 0; i < 3; i++) {
+		e[i] = (struct nb_transfer_entry){.value = disorder[i][0]};
+		memcpy(e[i].rgb, &disorder[i][1], sizeof e[i].rgb);
+	}
 	nb_error_clear(&err);
 	const struct nb_transfer *tf = nb_transfer_new(pool, NB_TRANSFER_COLOR_MAP, e, 3, 0, &err);
-	tap_ok(!tf && err.status == NB_ERR_INVALID &&
-		       strstr(err.message, "density_map entries out of order: 0.25 after 0.5"),
-	       "out of order: NB_ERR_INVALID \"%s\"", err.message);
-	nb_error_clear(&err);
-	tf = nb_transfer_new(pool, NB_TRANSFER_MAPPED, e, 3, 0, &err);
-	tap_ok(!tf && err.status == NB_ERR_INVALID, "mapped entries out of order rejected");
+	tap_ok(tf != NULL, "entries out of order are accepted, as in POV-Ray: \"%s\"", err.message);
+	if (tf) {
+		float c[3];
+		nb_transfer_eval(tf, 0.2, 0, 0, 0, c);
+		tap_ok(near3(c, 0.6, 0.4, 0, 1e-6), "out of order, 0.2: blends 0 and 0.5, skipping 0.25");
+		nb_transfer_eval(tf, 0.1, 0, 0, 0, c);
+		tap_ok(near3(c, 0.8, 0.2, 0, 1e-6), "0.1: 0 and 0.5 too");
+		nb_transfer_eval(tf, 0.25, 0, 0, 0, c);
+		tap_ok(near3(c, 0, 0, 1, 0), "0.25, the last entry's value: the last entry");
+		nb_transfer_eval(tf, 0.4, 0, 0, 0, c);
+		tap_ok(near3(c, 0, 0, 1, 0), "0.4, above the last entry's value: the last entry");
+	}
 	for (int i = 0; i < 3; i++)
 		e[i].value = 0.0f;
 	nb_error_clear(&err);
@@ -363,8 +374,14 @@ static void test_errors(void)
 	struct nb_map m = {NB_MAP_COLOR, 2, me, 0};
 	nb_error_clear(&err);
 	tf = nb_transfer_from_map(pool, &m, &err);
-	tap_ok(!tf && strstr(err.message, "out of order: 0.2 after 0.6"),
-	       "a colour map out of order from the parser: \"%s\"", err.message);
+	tap_ok(tf != NULL, "a colour map out of order from the parser is kept: \"%s\"", err.message);
+	if (tf) {
+		float c[3];
+		nb_transfer_eval(tf, 0.1, 0, 0, 0, c);
+		tap_ok(near3(c, 1, 1, 1, 0), "below the first entry: the first");
+		nb_transfer_eval(tf, 0.3, 0, 0, 0, c);
+		tap_ok(near3(c, 0, 0, 0, 0), "at or above the last entry's value (0.2): the last");
+	}
 	m.kind = NB_MAP_PIGMENT;
 	nb_error_clear(&err);
 	tf = nb_transfer_from_map(pool, &m, &err);

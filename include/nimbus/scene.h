@@ -264,10 +264,10 @@ NB_API int nb_object_transform(struct nb_object *obj, const struct nb_transform 
 NB_API int nb_object_set_color(struct nb_object *obj, struct nb_color c, struct nb_error *err);
 
 /* A pattern pigment: `pat`'s value at the point (world space: give the pattern its own
- * transforms) looked up in a colour map of n entries (value, colour) sorted by value, or
- * in POV-Ray's default map for the pattern when n is 0 (`pigment { bozo }`). The pattern
- * must come from the scene's pool; the entries are copied. NB_ERR_INVALID for entries out
- * of order. */
+ * transforms) looked up in a colour map of n entries (value, colour), or in POV-Ray's
+ * default map for the pattern when n is 0 (`pigment { bozo }`). The pattern must come from
+ * the scene's pool; the entries are copied. Entries out of order are searched as POV-Ray
+ * searches them (the first entry at or above the value, scanning from the first). */
 struct nb_color_entry {
 	double value;
 	struct nb_color color;

@@ -5,9 +5,10 @@
  *   CONSTANT  one colour whatever v is (POV-Ray's `density { rgb c }`): the density is not
  *             even evaluated, so to scale a colour by a density use a COLOR_MAP from 0 to the
  *             colour, or no transfer at all (NULL: the grey ramp, v as it is);
- *   COLOR_MAP entries (value, colour) sorted by value: below the first entry the first colour,
+ *   COLOR_MAP entries (value, colour) in ascending order: below the first entry the first colour,
  *             at or above the last the last, in between the two neighbours blended linearly by
- *             v (POV-Ray's color_map/density_map, docs/povray-media.md 4.1 step 5; entry values
+ *             v; entries out of order are kept and searched as POV-Ray searches them (the
+ *             first entry at or above v, scanning from the first) (POV-Ray's color_map/density_map, docs/povray-media.md 4.1 step 5; entry values
  *             are 32-bit floats, as in POV-Ray). A "list" map selects entry clamp(floor(v), 0,
  *             n-1) without blending (POV-Ray's block patterns: checker, brick, hexagon);
  *   MAPPED    the same search, but each entry is a nested (density, transfer) pair: the two
@@ -70,9 +71,8 @@ struct nb_transfer {
 
 /* Constructors (entries copied into the pool; n >= 1; rgb is copied). nb_transfer_constant
  * returns NULL only when out of memory. nb_transfer_new fails with NULL and err filled:
- * NB_ERR_INVALID on no entries, an unknown kind, entries out of order for COLOR_MAP and
- * MAPPED (a later value below an earlier one; equal values are allowed and make a step) or
- * a GENERAL total weight of 0; NB_ERR_NOMEM. is_list (COLOR_MAP and MAPPED) selects blocks
+ * NB_ERR_INVALID on no entries, an unknown kind or a GENERAL total weight of 0 (equal values
+ * in COLOR_MAP and MAPPED make a step; values out of order are accepted, as in POV-Ray); NB_ERR_NOMEM. is_list (COLOR_MAP and MAPPED) selects blocks
  * without blending; CONSTANT takes entries[0].rgb. */
 NB_API struct nb_transfer *nb_transfer_constant(struct nb_density_pool *pool, const float rgb[3]);
 NB_API struct nb_transfer *nb_transfer_new(struct nb_density_pool *pool, enum nb_transfer_kind kind,

@@ -388,10 +388,6 @@ int nb_object_set_pigment(struct nb_object *obj, const struct nb_pattern *pat,
 	if (!pat || n < 0 || (n > 0 && !map))
 		return nb_error_set(err, NB_ERR_INVALID, "a pattern pigment needs a pattern and "
 				    "n >= 0 map entries");
-	for (int i = 1; i < n; i++)
-		if ((float)map[i].value < (float)map[i - 1].value)
-			return nb_error_set(err, NB_ERR_INVALID, "color map entries out of order: %g "
-					    "after %g", map[i].value, map[i - 1].value);
 	struct nb_scene *s = obj->scene;
 	struct nb_map *m = NULL;
 	if (n > 0) {

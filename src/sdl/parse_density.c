@@ -164,12 +164,6 @@ static int make_holder(struct nb_parser *p, struct nb_grammar_density *d, const 
 
 /* ---- maps ---- */
 
-static int out_of_order(struct nb_parser *p, const struct nb_token *at, const char *map, double v,
-			double prev)
-{
-	return nb_grammar_error(p, at, NB_ERR_PARSE, "%s entries out of order: %g after %g.", map, v, prev);
-}
-
 static struct dens_entry *entry_push(struct nb_parser *p, struct dens_entry **e, int *n)
 {
 	if (*n % 16 == 0) {
@@ -190,7 +184,8 @@ static void rgb_of(const struct nb_color *c, float rgb[3])
 	rgb[2] = (float)c->b;
 }
 
-/* After color_map (kw): { [ID] | entries }, the entries in order (checked at each entry). */
+/* After color_map (kw): { [ID] | entries }, kept in the order written (POV-Ray takes entries
+ * out of order: its search, nb_map_search_values, then skips some of them). */
 static int parse_color_map(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_density *d)
 {
 	struct dens_entry *e = NULL;
@@ -208,8 +203,6 @@ static int parse_color_map(struct nb_parser *p, const struct nb_token *kw, struc
 				return nb_grammar_nomem(p);
 			x->value = m->entries[i].value;
 			rgb_of(&m->entries[i].color, x->rgb);
-			if (i && x->value < e[i - 1].value)
-				return out_of_order(p, &t, "color_map", x->value, e[i - 1].value);
 		}
 		if ((rc = nb_grammar_end(p, kw)))
 			return rc;
@@ -250,8 +243,6 @@ static int parse_color_map(struct nb_parser *p, const struct nb_token *kw, struc
 					return rc;
 				x->value = (float)(k ? v2 : v);
 				rgb_of(&c, x->rgb);
-				if (n > 1 && x->value < e[n - 2].value)
-					return out_of_order(p, &open, "color_map", x->value, e[n - 2].value);
 			}
 			if ((rc = nb_parser_expect_punct(p, ']')))
 				return rc;
@@ -315,8 +306,6 @@ static int parse_density_map(struct nb_parser *p, const struct nb_token *kw, str
 		if (!x)
 			return nb_grammar_nomem(p);
 		x->value = (float)v;
-		if (!average && n > 1 && x->value < e[n - 2].value)
-			return out_of_order(p, &open, "density_map", x->value, e[n - 2].value);
 		if ((rc = map_entry_density(p, kw, x, depth)))
 			return rc;
 	}

@@ -1,5 +1,5 @@
 /* map.h: POV-Ray's blend maps, the lookup half of every transfer function: a pattern value
- * chooses among sorted entries and blends the two around it. One search serves colour,
+ * chooses among the entries and blends the two around it. One search serves colour,
  * pigment, normal, slope, texture and density maps (pigments, normals and textures in
  * src/texture/, density maps in transfer.c), so a `pigment { P }` and a `density { P }`
  * with the same map give the same colour, and POV-Ray's default maps live here once.
@@ -41,7 +41,7 @@ struct nb_map_entry {
 	struct nb_texture *texture;
 };
 
-/* Entries sorted by value, as written. A block pattern's list (`checker pigment {A}
+/* Entries as written (normally ascending; POV-Ray accepts them out of order). A block pattern's list (`checker pigment {A}
  * pigment {B}`) and an `average`'s entries have is_list set: no blending. */
 struct nb_map {
 	enum nb_map_kind kind;
@@ -57,10 +57,12 @@ struct nb_map_pick {
 	double w_prev, w_cur;
 };
 
-/* POV-Ray's blend-map search over n >= 1 sorted values spaced `stride` bytes apart (the
- * `value` member of an array of entries of any struct), so every kind of map, and the
- * transfer functions' entries, share it. A value below the first entry takes the first, at
- * or above the last the last; in between the two neighbours are blended linearly, the
+/* POV-Ray's blend-map search over n >= 1 values spaced `stride` bytes apart (the `value`
+ * member of an array of entries of any struct), so every kind of map, and the transfer
+ * functions' entries, share it. A value below the first entry takes the first, at or above
+ * the last the last; otherwise the scan from the first entry stops at the first value at or
+ * above v and blends it linearly with the one before it (so with entries out of order, as
+ * POV-Ray allows, the entries the scan passes are skipped), the
  * values compared as doubles against the float entries; equal neighbours make a step
  * (docs/povray-media.md 4.1). A list selects entry clamp(floor(v), 0, n-1) without
  * blending; NaN selects the first entry (both ways). Inline: media look colour maps up at

@@ -54,14 +54,6 @@ struct nb_transfer *nb_transfer_constant(struct nb_density_pool *pool, const flo
 static int check_entries(enum nb_transfer_kind kind, const struct nb_transfer_entry *entries,
 			 int n, struct nb_error *err)
 {
-	if (kind == NB_TRANSFER_COLOR_MAP || kind == NB_TRANSFER_MAPPED) {
-		for (int i = 1; i < n; i++)
-			if (entries[i].value < entries[i - 1].value)
-				return nb_error_set(err, NB_ERR_INVALID,
-						    "density_map entries out of order: %g after %g",
-						    (double)entries[i].value,
-						    (double)entries[i - 1].value);
-	}
 	if (kind == NB_TRANSFER_GENERAL) {
 		float total = 0.0f;
 		for (int i = 0; i < n; i++)

@@ -20,8 +20,8 @@ const struct nb_transfer *nb_transfer_pov_default_kind(struct nb_density_pool *p
 /* A COLOR_MAP transfer from an NB_MAP_COLOR map (a color_map, density_map of colours or a
  * block pattern's colour list, is_list kept). Entry colours become 32-bit floats, as POV-Ray
  * stores them; filter and transmit are dropped (a density's colour is its RGB). Fails with
- * NULL and err filled: NB_ERR_INVALID for a map of another kind, no entries or entries out
- * of order ("density_map entries out of order: X after Y"), NB_ERR_NOMEM. */
+ * NULL and err filled: NB_ERR_INVALID for a map of another kind or no entries, NB_ERR_NOMEM
+ * (entries out of order are kept, as POV-Ray keeps them). */
 const struct nb_transfer *nb_transfer_from_map(struct nb_density_pool *pool,
 					       const struct nb_map *map, struct nb_error *err);
 
