@@ -213,6 +213,35 @@ static void test_alpha_vs_povray(void)
 	nb_image_free(img);
 }
 
+/* Where the premultiplied colour's grey exceeds alpha (an emitting medium over a
+ * transparent background), POV-Ray's encoder raises alpha to that grey before dividing;
+ * measured on a flame (tests/pov/alpha_emission.pov is identical to povray +UA). */
+static void test_alpha_boost(void)
+{
+	struct nb_image *img = nb_image_new(3, 1, 0);
+	const float px[3][4] = {
+		{ 0.9f, 0.6f, 0.3f, 0.4f },  /* grey 0.6549 > 0.4: alpha 0.6549 */
+		{ 2.0f, 1.5f, 1.0f, 0.2f },  /* grey 1.6 > 1: alpha 1, colour clipped */
+		{ 0.2f, 0.1f, 0.05f, 0.4f }, /* grey 0.1240 < 0.4: unchanged */
+	};
+	memcpy(img->rgba, px, sizeof px);
+	struct nb_encoding none = encoding(NB_GAMMA_NONE, 1.0, 1.0);
+	struct nb_image *back = write_read(img, 16, 1, &none);
+	if (!tap_ok(back != NULL, "boosted alpha: written and read"))
+		return;
+	float g0 = (float)(0.297 * 0.9f + 0.589 * 0.6f + 0.114 * 0.3f);
+	tap_ok(code(back->rgba[3], 16) == code(g0, 16), "alpha raised to the colour's grey (%u, want %u)",
+	       code(back->rgba[3], 16), code(g0, 16));
+	/* The file holds straight colour: the film value over the raised alpha. */
+	tap_ok(code(back->rgba[1], 16) == code(0.6f / g0, 16), "colour divided by the raised alpha (%.6f)",
+	       back->rgba[1]);
+	tap_ok(code(back->rgba[7], 16) == 65535 && code(back->rgba[4], 16) == 65535,
+	       "grey above 1: alpha 1 and the colour clipped");
+	tap_ok(code(back->rgba[11], 16) == code(0.4f, 16), "a dim colour keeps its alpha");
+	nb_image_free(back);
+	nb_image_free(img);
+}
+
 /* Exact round trips with NB_GAMMA_NONE: every code must come back as itself. */
 static void test_round_trips(void)
 {
@@ -235,9 +264,15 @@ static void test_round_trips(void)
 			int ok = back && back->width == 37 && back->height == 29;
 			double worst = 0;
 			for (size_t i = 0; ok && i < n; i++) {
-				float a = img->rgba[4 * i + 3];
+				const float *p = img->rgba + 4 * i;
+				float a = p[3];
+				/* Colour brighter than alpha raises alpha to its grey
+				 * (test_alpha_boost). */
+				float bright = (float)(0.297 * p[0] + 0.589 * p[1] + 0.114 * p[2]);
+				if (alpha && bright > a)
+					a = bright < 1.0f ? bright : 1.0f;
 				for (int c = 0; c < 4; c++) {
-					float want = img->rgba[4 * i + c];
+					float want = c == 3 ? a : img->rgba[4 * i + c];
 					float got = back->rgba[4 * i + c];
 					if (a == 1.0f || c == 3) {
 						ok = ok && code(got, bits) == code(want, bits);
@@ -493,6 +528,7 @@ int main(void)
 	test_measured_constants();
 	test_ramps();
 	test_alpha_vs_povray();
+	test_alpha_boost();
 	test_round_trips();
 	test_chunks();
 	test_read_kinds();

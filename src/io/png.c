@@ -4,7 +4,9 @@
  * - a channel is encoded with nb_encoding_apply and quantised as floor(e*max + 0.5) in
  *   float, no dithering;
  * - with alpha, the file holds straight (unassociated) colour: the premultiplied film value
- *   is divided by alpha before encoding, and alpha itself is quantised linearly;
+ *   is divided by alpha before encoding, and alpha itself is quantised linearly; where the
+ *   colour's grey (0.297 r + 0.589 g + 0.114 b) exceeds alpha, alpha is first raised to
+ *   that grey, at most 1 (POV-Ray 3.7's encoder does this to keep highlights and glows);
  * - chunks: gAMA 45455 plus sRGB (intent 0) for the sRGB curve, gAMA 100000/file_gamma
  *   for a power curve, and sBIT. POV-Ray also writes tIME, oFFs and a Comment with the
  *   render date; nimbus leaves those out so that the same render gives the same bytes.
@@ -25,6 +27,11 @@
 /* POV-Ray's stand-in for alpha 0 when un-premultiplying, so a fully transparent pixel
  * with some colour still gets a defined (clipped) value. */
 #define ALPHA_EPSILON 1.0e-6f
+
+/* POV-Ray's greyscale weights (RED_INTENSITY and its kin), as doubles. */
+#define NB_POV_GREY_R 0.297
+#define NB_POV_GREY_G 0.589
+#define NB_POV_GREY_B 0.114
 
 /* Largest PNG accepted for reading: 2^28 pixels (1 GiB of 16-bit RGBA before decoding). */
 #define PNG_MAX_PIXELS (1ull << 28)
@@ -55,6 +62,15 @@ static void encode_pixels(const struct nb_image *img, int bits, int with_alpha,
 		unsigned q[4];
 		float a = clip01(p[3]);
 		float scale = 1.0f;
+		if (with_alpha) {
+			/* A premultiplied colour brighter than its alpha (an emitting medium
+			 * in front of a transparent background) would lose its brightness to
+			 * clipping; POV-Ray raises alpha to the colour's grey instead. */
+			float bright = (float)(NB_POV_GREY_R * p[0] + NB_POV_GREY_G * p[1] +
+					       NB_POV_GREY_B * p[2]);
+			if (bright > a)
+				a = bright < 1.0f ? bright : 1.0f;
+		}
 		if (with_alpha && a < 1.0f)
 			scale = a > 0.0f ? a : ALPHA_EPSILON;
 		for (int c = 0; c < 3; c++)
