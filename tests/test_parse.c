@@ -470,9 +470,7 @@ static void test_errors(void)
 	      "julia_fractal is not supported yet");
 	fails("sphere { 0, 1\n  interior_texture { pigment { rgb 1 } } }\n", NB_ERR_PARSE, 2, 42,
 	      "Interior texture requires an exterior texture.");
-	fails("sphere { 0, 1 pigment { object { sphere { 0, 1 } } } }\n", NB_ERR_UNSUPPORTED, 1, 25,
-	      "object is not supported yet");
-	fails("sphere { 0, 1 normal { facets } }\n", NB_ERR_UNSUPPORTED, 1, 24, "facets is not supported yet");
+	fails("sphere { 0, 1 photons { } }\n", NB_ERR_UNSUPPORTED, 1, 15, "photons is not supported yet");
 	fails("light_source { 0, 1 photons { } }\n", NB_ERR_UNSUPPORTED, 1, 21,
 	      "photons is not supported yet");
 	fails("global_settings { radiosity { } }\n", NB_ERR_UNSUPPORTED, 1, 19, "radiosity is not supported yet");

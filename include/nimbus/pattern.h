@@ -56,7 +56,11 @@ enum nb_pattern_kind {
 	 * `function {}`, density trees inside `density {}`), and `average` (a pigment, normal or
 	 * texture averaging its map entries). nb_pattern_new does not make these. */
 	NB_PAT_CALLBACK,
-	NB_PAT_AVERAGE
+	NB_PAT_AVERAGE,
+	/* The scene language's patterns of a surface (src/pattern/pattern_surface.c): slope and
+	 * aoi read the intersection's normal and ray, object tests a point against an object
+	 * (2 blocks), facets is a normal only. As densities their value is 0. */
+	NB_PAT_SLOPE, NB_PAT_AOI, NB_PAT_OBJECT, NB_PAT_FACETS
 };
 
 enum nb_wave_kind {

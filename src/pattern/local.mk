@@ -24,3 +24,10 @@ tests_test_noise_scalar_LDADD = $(TEST_LIBS)
 tests_test_pattern_scalar_SOURCES = tests/test_pattern.c $(SCALAR_SOURCES)
 tests_test_pattern_scalar_CFLAGS = $(SCALAR_CFLAGS)
 tests_test_pattern_scalar_LDADD = $(TEST_LIBS)
+
+# Surface patterns (slope, aoi, facets) and their test.
+libnimbus_core_la_SOURCES += src/pattern/pattern_surface.c
+noinst_HEADERS += src/pattern/pattern_surface.h
+check_PROGRAMS += tests/test_pattern_surface
+TESTS += tests/test_pattern_surface
+tests_test_pattern_surface_LDADD = $(TEST_LIBS)

@@ -116,6 +116,7 @@ int nb_pattern_blocks(enum nb_pattern_kind kind)
 	switch (kind) {
 	case NB_PAT_CHECKER:
 	case NB_PAT_BRICK:
+	case NB_PAT_OBJECT:
 		return 2;
 	case NB_PAT_HEXAGON:
 		return 3;

@@ -115,7 +115,19 @@ struct nb_pattern {
 			                          nb_pattern_eval_n */
 			const void *data;
 			enum nb_callback_rules rules;
-		} callback;
+		} callback;            /* also NB_PAT_OBJECT: fn gives 1 inside, 0 outside */
+		/* NB_PAT_SLOPE (pattern_surface.h): dir and alt unit (or zero) vectors, their
+		 * shares slope_len + alt_len = 1, the [lo, lo + width] ranges (width 0: none),
+		 * axis +-1..3 when the vector is exactly +-x, +-y or +-z (else 0); point_at: dir
+		 * is a point the normals are compared with. */
+		struct {
+			nb_vec3 dir, alt;
+			double slope_len, alt_len, slope_lo, slope_width, alt_lo, alt_width;
+			int slope_axis, alt_axis, point_at;
+		} slope;
+		/* NB_PAT_FACETS: `coords` (0: the normal's facets), `size` (default 0.1),
+		 * `metric` (default 2). */
+		struct { double coords, size, metric; } facets;
 	} u;
 };
 

@@ -849,6 +849,11 @@ double nb_pattern_raw(const struct nb_pattern *pat, nb_vec3 q)
 			v = fmod(v, 1.0);
 		return v;
 	}
+	case NB_PAT_OBJECT:
+		return pat->u.callback.fn ? pat->u.callback.fn(pat->u.callback.data, q) : 0.0;
+	case NB_PAT_SLOPE: /* without an intersection (pattern_surface.h) */
+	case NB_PAT_AOI:
+	case NB_PAT_FACETS:
 	case NB_PAT_NONE:
 	case NB_PAT_AVERAGE:
 		break;

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "pattern/pattern_surface.h"
 #include "scene/blob.h"
 #include "texture/texture.h"
 
@@ -271,7 +272,10 @@ struct surface {
 	struct nb_rgb col;
 	double transm;
 	nb_vec3 at; /* where textures are evaluated: the hit, or (u, v, 0) under uv_mapping */
+	const struct nb_pattern_surface *ps; /* what slope, aoi and uv_mapping pigments read */
 };
+
+static void hit_uv(const void *hit, double uv[2]) { nb_object_hit_uv(hit, uv); }
 
 /* One plain texture (a leaf of the object's texture at this point) lit and traced as
  * POV-Ray's ComputeLightedTexture does: each layer with its own perturbed normal for light,
@@ -312,7 +316,7 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 		nb_vec3 n = t->quality >= 8 ? nb_texture_layer_normal(leaf, layer, raw) : raw;
 		if (n_layers == 0)
 			top = n;
-		struct nb_color pc = nb_pigment_eval_quality(layer->pigment, leaf->p, t->quality);
+		struct nb_color pc = nb_pigment_eval_surface(layer->pigment, leaf->p, t->quality, sf->ps);
 		struct nb_rgb pig = color_rgb(pc);
 
 		if (t->quality <= 1) {
@@ -386,7 +390,7 @@ static void surface_texture(struct surface *sf, const struct nb_texture *tex)
 		const struct nb_texture_leaf leaf = {1.0, tex, sf->at, NULL, 0};
 		lighted_texture(&leaf, sf);
 	} else {
-		nb_texture_leaves(tex, sf->at, lighted_texture, sf);
+		nb_texture_leaves_surface(tex, sf->at, sf->ps, lighted_texture, sf);
 	}
 }
 
@@ -435,7 +439,9 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 		nb_object_hit_uv(hit, uv);
 		at = nb_v3(uv[0], uv[1], 0.0);
 	}
-	struct surface sf = {t, path, hit, n, weight, nb_rgb_make(0, 0, 0), 0.0, at};
+	/* POV-Ray's PNormal: the raw normal turned to the ray, before any perturbation. */
+	const struct nb_pattern_surface ps = {hit->p, n, path->ray.d, hit_uv, hit};
+	struct surface sf = {t, path, hit, n, weight, nb_rgb_make(0, 0, 0), 0.0, at, &ps};
 	if (hit->obj->kind == NB_SHAPE_BLOB && hit->obj->u.blob.textures)
 		nb_blob_textures(hit->obj, hit->p, tex, t->adc_bailout, blob_texture, &sf);
 	else

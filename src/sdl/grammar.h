@@ -164,6 +164,14 @@ int nb_grammar_pattern_keyword(struct nb_parser *p, const struct nb_token *t, st
  * the block into a callback pattern (warps and turbulence kept); *hit = 1. */
 int nb_grammar_pattern_source(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
 			      int *hit);
+/* slope, aoi, object, facets and density_file (parse_pattern_surface.c): when t is one,
+ * reads its arguments into pat (warps and turbulence kept); *hit = 1. An object pattern's
+ * block stays open for its list: nb_grammar_parse_list closes it. */
+int nb_grammar_surface_pattern(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
+			       int *hit);
+/* Their modifiers: facets' coords, size and metric, density_file's interpolate. */
+int nb_grammar_surface_modifier(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
+				int *hit);
 /* If t is a pattern modifier (transforms, warp {}, turbulence, octaves, omega, lambda,
  * frequency, phase, wave types, noise_generator, the kind-specific ones), applies it. */
 int nb_grammar_pattern_modifier(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,

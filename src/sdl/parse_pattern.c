@@ -20,8 +20,8 @@
 
 /* Pattern keywords of POV-Ray 3.7 that nimbus does not evaluate yet. */
 static const char *const pattern_unsupported[] = {
-	"aoi", "cubic", "density_file", "facets", "magnet", "object",
-	"pavement", "slope", "square", "tiling", "triangular", "uv_mapping",
+	"cubic", "magnet",
+	"pavement", "square", "tiling", "triangular",
 	NULL
 };
 
@@ -78,7 +78,7 @@ static void set_kind(struct nb_pattern *pat, enum nb_pattern_kind kind)
 int nb_grammar_pattern_blocks(enum nb_pattern_kind kind)
 {
 	switch (kind) {
-	case NB_PAT_CHECKER: case NB_PAT_BRICK: return 2;
+	case NB_PAT_CHECKER: case NB_PAT_BRICK: case NB_PAT_OBJECT: return 2;
 	case NB_PAT_HEXAGON: return 3;
 	default: return 0;
 	}
@@ -186,6 +186,8 @@ int nb_grammar_pattern_keyword(struct nb_parser *p, const struct nb_token *t, st
 	if (nb_tok_is_kw(t, "function"))
 		return function_pattern(p, t, pat, hit);
 	if ((rc = nb_grammar_pattern_source(p, t, pat, hit)) || *hit)
+		return rc;
+	if ((rc = nb_grammar_surface_pattern(p, t, pat, hit)) || *hit)
 		return rc;
 	if (!kind_of(t, &kind))
 		return NB_OK;
@@ -483,6 +485,8 @@ int nb_grammar_pattern_modifier(struct nb_parser *p, const struct nb_token *t, s
 	if ((rc = read_turb_params(p, t, &pat->turb_params, hit)) || *hit)
 		return rc;
 	if ((rc = wave_mod(p, t, pat, hit)) || *hit)
+		return rc;
+	if ((rc = nb_grammar_surface_modifier(p, t, pat, hit)) || *hit)
 		return rc;
 	*hit = 1;
 	if (nb_tok_is_kw(t, "turbulence")) {
@@ -820,6 +824,9 @@ int nb_grammar_parse_list(struct nb_parser *p, enum nb_pattern_kind pattern, enu
 			return nb_grammar_nomem(p);
 	}
 	*out = m;
+	/* The object pattern's list is inside its block (parse_pattern_surface.c). */
+	if (pattern == NB_PAT_OBJECT)
+		return nb_parser_expect_punct(p, '}');
 	return NB_OK;
 }
 

@@ -516,6 +516,25 @@ static int pigment_mods(struct nb_parser *p, const struct nb_token *kw, struct n
 }
 
 static int pigment_inner(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
+			 int fresh, int term);
+
+/* `uv_mapping` first in a pigment: the rest of the block is a pigment of its own, evaluated
+ * at the hit's uv point (POV-Ray's UV_MAP_PATTERN and Parse_Item_Into_Blend_List). */
+static int uv_pigment(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment *pig, int term)
+{
+	struct nb_pigment *sub = nb_grammar_pigment_new(p);
+	if (!sub)
+		return nb_grammar_nomem(p);
+	int rc = pigment_inner(p, kw, &sub, 1, term);
+	if (rc)
+		return rc;
+	pig->kind = NB_PIGMENT_UV;
+	pig->uv = sub;
+	pig->map = NULL;
+	return NB_OK;
+}
+
+static int pigment_inner(struct nb_parser *p, const struct nb_token *kw, struct nb_pigment **pig,
 			 int fresh, int term)
 {
 	struct nb_token t;
@@ -530,6 +549,8 @@ static int pigment_inner(struct nb_parser *p, const struct nb_token *kw, struct 
 		if ((rc = nb_parser_next(p, &t)))
 			return rc;
 	}
+	if (nb_tok_is_kw(&t, "uv_mapping"))
+		return uv_pigment(p, kw, *pig, term);
 	if ((rc = pigment_pattern(p, &t, *pig, &hit)))
 		return rc;
 	if (hit)

@@ -3,9 +3,12 @@
  * quilted), every other pattern by the slope of its value, normal_map and average. */
 #include "texture/normal.h"
 
+#include "pattern/pattern_surface.h"
+
 #include <math.h>
 
 #include "pattern/noise.h"
+#include "pattern/pattern_surface.h"
 
 /* POV-Ray's EPSILON, for the degenerate frame of a bump map. */
 #define NB_BUMP_EPSILON 1.0e-10
@@ -121,7 +124,7 @@ static int normal_only(enum nb_pattern_kind kind)
 {
 	switch (kind) {
 	case NB_PAT_BUMPS: case NB_PAT_DENTS: case NB_PAT_WRINKLES: case NB_PAT_RIPPLES:
-	case NB_PAT_WAVES: case NB_PAT_QUILTED: case NB_PAT_AVERAGE:
+	case NB_PAT_WAVES: case NB_PAT_QUILTED: case NB_PAT_AVERAGE: case NB_PAT_FACETS:
 		return 1;
 	default:
 		return 0;
@@ -279,6 +282,9 @@ static nb_vec3 perturb(const struct nb_normal *nm, nb_vec3 n, nb_vec3 p)
 			break;
 		case NB_PAT_QUILTED:
 			w = nb_v3_madd(w, quilted(pat, q), amount);
+			break;
+		case NB_PAT_FACETS: /* pattern/pattern_surface.c; no amount */
+			w = nb_pattern_facets(pat, q, w);
 			break;
 		default: /* average */
 			w = average_normals(nm->map, w, q);

@@ -25,7 +25,8 @@
 enum nb_pigment_kind {
 	NB_PIGMENT_SOLID,   /* `color` */
 	NB_PIGMENT_PATTERN, /* a pattern looked up in `map` (color_map/pigment_map/list/average) */
-	NB_PIGMENT_IMAGE    /* `image_map` placed by `pattern`'s warps */
+	NB_PIGMENT_IMAGE,   /* `image_map` placed by `pattern`'s warps */
+	NB_PIGMENT_UV       /* `uv_mapping PIGMENT`: `uv` at the hit's (u, v, 0) */
 };
 
 struct nb_pigment {
@@ -39,6 +40,8 @@ struct nb_pigment {
 	struct nb_color quick_color;      /* `quick_color`: used in place of the pigment at
 	                                     render quality +Q5 and below */
 	int has_quick_color;
+	const struct nb_pigment *uv;      /* NB_PIGMENT_UV: evaluated at the uv point, the
+	                                     pattern's warps unused (POV-Ray's UV_MAP_PATTERN) */
 };
 
 /* Colour (with filter and transmit) of `pg` at world point p (NULL: black). */
@@ -48,5 +51,11 @@ struct nb_color nb_pigment_eval(const struct nb_pigment *pg, nb_vec3 p);
 #define NB_QUICK_COLOR_QUALITY 5
 /* nb_pigment_eval at render quality `quality` (+Qn): quick colours below +Q6. */
 struct nb_color nb_pigment_eval_quality(const struct nb_pigment *pg, nb_vec3 p, int quality);
+/* nb_pigment_eval_quality at a surface hit: slope and aoi read `surface`, uv_mapping
+ * pigments its uv coordinates (NULL: as nb_pigment_eval_quality, slope and aoi 0 and
+ * uv_mapping at (x, y, 0) of p). */
+struct nb_pattern_surface;
+struct nb_color nb_pigment_eval_surface(const struct nb_pigment *pg, nb_vec3 p, int quality,
+					const struct nb_pattern_surface *surface);
 
 #endif

@@ -4,6 +4,8 @@
  * resolves to weighted leaves that shade.c lights one by one. */
 #include "texture/texture.h"
 
+#include "pattern/pattern_surface.h"
+
 void nb_finish_init(struct nb_finish *f)
 {
 	*f = (struct nb_finish){0};
@@ -20,6 +22,7 @@ void nb_finish_init(struct nb_finish *f)
 struct walk {
 	nb_texture_visit *visit;
 	void *user;
+	const struct nb_pattern_surface *surface; /* NULL off a surface */
 };
 
 static void walk_patterned(const struct walk *w, const struct nb_texture *tex, nb_vec3 p,
@@ -60,7 +63,7 @@ static void walk_patterned(const struct walk *w, const struct nb_texture *tex, n
 			     n_parents + 1);
 		return;
 	}
-	struct nb_map_pick k = nb_map_search(map, nb_pattern_wave(pat, nb_pattern_raw(pat, q)));
+	struct nb_map_pick k = nb_map_search(map, nb_pattern_wave(pat, nb_pattern_raw_surface(pat, q, w->surface)));
 	walk(w, map->entries[k.cur].texture, q, weight * k.w_cur, &here, n_parents + 1);
 	if (k.prev != k.cur)
 		walk(w, map->entries[k.prev].texture, q, weight * k.w_prev, &here, n_parents + 1);
@@ -68,7 +71,14 @@ static void walk_patterned(const struct walk *w, const struct nb_texture *tex, n
 
 void nb_texture_leaves(const struct nb_texture *tex, nb_vec3 p, nb_texture_visit *visit, void *user)
 {
-	const struct walk w = {visit, user};
+	nb_texture_leaves_surface(tex, p, NULL, visit, user);
+}
+
+void nb_texture_leaves_surface(const struct nb_texture *tex, nb_vec3 p,
+			       const struct nb_pattern_surface *surface, nb_texture_visit *visit,
+			       void *user)
+{
+	const struct walk w = {visit, user, surface};
 	walk(&w, tex, p, 1.0, NULL, 0);
 }
 

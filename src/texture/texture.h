@@ -69,6 +69,12 @@ typedef void nb_texture_visit(const struct nb_texture_leaf *leaf, void *user);
  * recurses once per patterned level, on the caller's stack, and stores nothing); the
  * texture must not contain itself. */
 void nb_texture_leaves(const struct nb_texture *tex, nb_vec3 p, nb_texture_visit *visit, void *user);
+/* nb_texture_leaves at a surface hit: patterns that read the intersection (slope, aoi;
+ * pattern/pattern_surface.h) select entries from `surface` (NULL: as nb_texture_leaves). */
+struct nb_pattern_surface;
+void nb_texture_leaves_surface(const struct nb_texture *tex, nb_vec3 p,
+			       const struct nb_pattern_surface *surface, nb_texture_visit *visit,
+			       void *user);
 
 /* The shading normal of one layer of a leaf: `n` through the parents' warps, perturbed by
  * the layer's normal at the leaf's point, and back (ComputeLightedTexture's layNormal). */

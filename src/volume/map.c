@@ -60,7 +60,7 @@ const struct nb_map *nb_map_pov_default(enum nb_pattern_kind kind)
 	case NB_PAT_AGATE: return &agate_map;
 	case NB_PAT_RADIAL: return &radial_map;
 	case NB_PAT_MANDEL: return &mandel_map;
-	case NB_PAT_CHECKER: return &checker_map;
+	case NB_PAT_CHECKER: case NB_PAT_OBJECT: return &checker_map;
 	case NB_PAT_HEXAGON: return &hexagon_map;
 	case NB_PAT_BRICK: return &brick_map;
 	default: return &grey_map;
