@@ -164,6 +164,37 @@ static double metric_dist(nb_vec3 d, double metric)
 	return pow(fabs(d.x), metric) + pow(fabs(d.y), metric) + pow(fabs(d.z), metric);
 }
 
+/* The 81 random points around one cell, kept per thread for the last cell asked (POV-Ray
+ * keeps the same cache): neighbouring pixels mostly fall in the same cell. The cache holds
+ * only values computed from the cell, so results never depend on the order of calls. */
+struct facets_cells {
+	int valid, cx, cy, cz;
+	nb_vec3 pt[81];
+};
+static _Thread_local struct facets_cells facets_cache;
+
+/* The cells of the 5x5x5 block around t's cell that are at most one step of 2 away along
+ * one axis (81 of them), in POV-Ray's order (x outer, z inner). */
+static const struct facets_cells *cells_around(nb_vec3 t)
+{
+	struct facets_cells *c = &facets_cache;
+	int cx = (int)floor(t.x - NB_PATTERN_EPSILON), cy = (int)floor(t.y - NB_PATTERN_EPSILON),
+	    cz = (int)floor(t.z - NB_PATTERN_EPSILON);
+	if (c->valid && c->cx == cx && c->cy == cy && c->cz == cz)
+		return c;
+	int n = 0;
+	for (int ax = -2; ax <= 2; ax++)
+		for (int ay = -2; ay <= 2; ay++)
+			for (int az = -2; az <= 2; az++)
+				if ((abs(ax) == 2) + (abs(ay) == 2) + (abs(az) == 2) <= 1)
+					c->pt[n++] = pick_in_cube(nb_v3_add(t, nb_v3(ax, ay, az)));
+	c->valid = 1;
+	c->cx = cx;
+	c->cy = cy;
+	c->cz = cz;
+	return c;
+}
+
 nb_vec3 nb_pattern_facets(const struct nb_pattern *pat, nb_vec3 q, nb_vec3 n)
 {
 	const double coords = pat->u.facets.coords, size = pat->u.facets.size;
@@ -172,24 +203,17 @@ nb_vec3 nb_pattern_facets(const struct nb_pattern *pat, nb_vec3 q, nb_vec3 n)
 	nb_vec3 t = coords != 0.0 ? q : n;
 	t = nb_v3_scale(t, size < 1e-6 ? 1e6 : 1.0 / size);
 
-	/* The cells of the 5x5x5 block around t that are at most one step of 2 away along
-	 * one axis (81 of them), in POV-Ray's order: the first nearest wins ties. */
-	nb_vec3 best = {0, 0, 0};
-	double best_d = 0.0;
-	int first = 1;
-	for (int ax = -2; ax <= 2; ax++)
-		for (int ay = -2; ay <= 2; ay++)
-			for (int az = -2; az <= 2; az++) {
-				if ((abs(ax) == 2) + (abs(ay) == 2) + (abs(az) == 2) > 1)
-					continue;
-				nb_vec3 c = pick_in_cube(nb_v3_add(t, nb_v3(ax, ay, az)));
-				double d = metric_dist(nb_v3_sub(c, t), metric);
-				if (first || d < best_d) {
-					best = c;
-					best_d = d;
-					first = 0;
-				}
-			}
+	/* The first nearest wins ties. */
+	const struct facets_cells *c = cells_around(t);
+	nb_vec3 best = c->pt[0];
+	double best_d = metric_dist(nb_v3_sub(best, t), metric);
+	for (int i = 1; i < 81; i++) {
+		double d = metric_dist(nb_v3_sub(c->pt[i], t), metric);
+		if (d < best_d) {
+			best = c->pt[i];
+			best_d = d;
+		}
+	}
 	if (coords == 0.0)
 		return best;
 	nb_vec3 pert = nb_noise_dnoise(best);
