@@ -145,7 +145,8 @@ enum nb_camera_kind {
 	NB_CAMERA_CYLINDER_2, /* axis along right */
 	NB_CAMERA_CYLINDER_3, /* axis along up, orthographic along up */
 	NB_CAMERA_CYLINDER_4, /* axis along right, orthographic along right */
-	NB_CAMERA_SPHERICAL
+	NB_CAMERA_SPHERICAL,
+	NB_CAMERA_MESH /* mesh_camera (scene files only) */
 };
 
 /* A camera as POV-Ray's `camera { location look_at angle sky right up }` sets it up. */

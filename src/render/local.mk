@@ -5,6 +5,8 @@ libnimbus_core_la_SOURCES += src/render/trace.c src/render/shade.c \
 	src/render/media_chi2.c src/render/fog.c src/render/supersample.c src/render/render.c
 noinst_HEADERS += src/render/render_int.h src/render/media.h src/render/media_int.h \
 	src/render/fog.h src/render/supersample.h
+libnimbus_core_la_SOURCES += src/render/focal_blur.c
+noinst_HEADERS += src/render/focal_blur.h
 EXTRA_DIST += src/render/README
 
 # test_media checks the integrator against closed forms and POV-Ray's values.

@@ -16,6 +16,7 @@
 
 #include "render/render_int.h"
 #include "render/supersample.h"
+#include "render/focal_blur.h"
 
 #define DEFAULT_TILE_SIZE 32
 #define MAX_THREADS 1024
@@ -257,6 +258,12 @@ int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts
 	if (shared_origin && nb_interiors_init(&camera_inside, &origin, NULL) == NB_OK)
 		nb_interiors_at(&origin, scene->camera.location, &camera_inside);
 	nb_view_init(&job.view, scene, opts, shared_origin ? &camera_inside : NULL);
+	struct nb_focal_blur blur = { 0 };
+	if (nb_camera_has_blur(&scene->camera)) {
+		if (nb_focal_blur_init(&blur, &scene->camera) != NB_OK)
+			origin.status = NB_ERR_NOMEM;
+		job.view.blur = &blur;
+	}
 
 	int n_threads = opts->threads > 0 ? opts->threads : core_count();
 	if (n_threads > job.n_tiles)
@@ -265,6 +272,7 @@ int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts
 	if (status == NB_OK)
 		status = run_workers(&job, n_threads, stats);
 	nb_tracer_release(&origin);
+	nb_focal_blur_release(&blur);
 	pthread_mutex_destroy(&job.progress_lock);
 	if (status != NB_OK) {
 		nb_image_free(job.img);

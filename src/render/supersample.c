@@ -4,6 +4,8 @@
  * and the jitter table are POV-Ray's, so non-jittered and jittered images both match it. */
 #include "render/supersample.h"
 #include "pattern/noise.h"
+#include "render/focal_blur.h"
+#include "scene/mesh_camera.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -115,30 +117,103 @@ void nb_aa_scratch_release(struct nb_aa_scratch *s)
 
 /* ---- samples ---- */
 
-/* One camera ray through image position (x, y) (pixel centres at integers). */
-static struct nb_rgbt sample(const struct nb_view *v, struct nb_tracer *t,
-			     struct nb_aa_scratch *s, double x, double y, float *depth)
+/* Traces one camera ray (traced = 0: the camera shot none there). */
+static struct nb_rgbt trace_camera_ray(const struct nb_view *v, struct nb_tracer *t,
+				       struct nb_path *path, int traced, float *depth)
 {
-	const struct nb_scene *sc = v->scene;
-	struct nb_path path;
-	struct nb_rgb c;
-	double transm;
-
-	int traced = nb_camera_ray(&sc->camera, v->width, v->height, x, y, &path.ray);
+	struct nb_rgb c = nb_rgb_make(0, 0, 0);
+	double transm = traced ? 0.0 : 1.0; /* no ray: black and fully transparent, as POV-Ray has it */
 	double d = INFINITY;
-	c = nb_rgb_make(0, 0, 0);
-	transm = traced ? 0.0 : 1.0; /* no ray: black and fully transparent, as POV-Ray has it */
-	if (traced && nb_interiors_init(&path.inside, t, v->camera_inside) == NB_OK) {
+	if (traced && nb_interiors_init(&path->inside, t, v->camera_inside) == NB_OK) {
 		if (!v->camera_inside)
-			nb_interiors_at(t, path.ray.o, &path.inside);
-		path.below_reflection = 0;
-		d = nb_trace_ray(t, &path, 1.0, 0, &c, &transm);
-		nb_interiors_release(&path.inside, t);
+			nb_interiors_at(t, path->ray.o, &path->inside);
+		path->below_reflection = 0;
+		d = nb_trace_ray(t, path, 1.0, 0, &c, &transm);
+		nb_interiors_release(&path->inside, t);
 	}
 	if (depth)
 		*depth = (float)d;
-	s->samples++;
 	return (struct nb_rgbt){ (float)c.r, (float)c.g, (float)c.b, (float)transm };
+}
+
+/* POV-Ray's TraceRayWithFocalBlur: samples in batches (the grid's, then 4 at a time) from
+ * sub-pixel cells hashed from the position, until the variance of the mean is below the
+ * confidence threshold in every channel or the samples run out. Sums in float as
+ * POV-Ray's colours are; samples where the camera shoots no ray add to the statistics
+ * only. */
+static struct nb_rgbt blurred(const struct nb_view *v, struct nb_tracer *t, double x, double y,
+			      float *depth)
+{
+	const struct nb_focal_blur *fb = v->blur;
+	float col[4] = { 0 }, s1[4] = { 0 }, s2[4] = { 0 };
+	int nr = 0, level = 0;
+	if (depth)
+		*depth = INFINITY;
+	do {
+		int batch = 4;
+		if (fb->batches && fb->batches[level] > 0)
+			batch = fb->batches[level++];
+		for (int i = 0; i < batch && nr < fb->samples; i++, nr++) {
+			double dx, dy, lens[2];
+			struct nb_path path;
+			nb_focal_blur_offset(x, y, nr, &dx, &dy);
+			double sx = x + dx, sy = y + dy;
+			nb_focal_blur_lens(fb, nr, sx + 0.5, sy - 0.5, lens);
+			int traced = nb_camera_ray_lens(&v->scene->camera, v->width, v->height, sx, sy,
+							lens, nr, &path.ray);
+			struct nb_rgbt c = trace_camera_ray(v, t, &path, traced, nr == 0 ? depth : NULL);
+			float ch[4] = { c.r, c.g, c.b, c.t };
+			for (int k = 0; k < 4; k++) {
+				if (traced)
+					col[k] += ch[k];
+				s1[k] += ch[k];
+				s2[k] = (float)(s2[k] + (double)ch[k] * (double)ch[k]);
+			}
+		}
+		double n = nr;
+		int settled = nr >= fb->samples_min;
+		for (int k = 0; k < 4 && settled; k++) {
+			double mean = s1[k] / n;
+			float var = (float)((s2[k] / n - mean * mean) / n);
+			settled = var < fb->threshold[nr - 1];
+		}
+		if (settled)
+			break;
+	} while (nr < fb->samples);
+	return (struct nb_rgbt){ (float)(col[0] / (double)nr), (float)(col[1] / (double)nr),
+				 (float)(col[2] / (double)nr), (float)(col[3] / (double)nr) };
+}
+
+/* One camera sample at image position (x, y) (pixel centres at integers): one ray, the
+ * mean of a mesh camera's rays_per_pixel rays (over those it shoots), or focal blur. */
+static struct nb_rgbt sample(const struct nb_view *v, struct nb_tracer *t,
+			     struct nb_aa_scratch *s, double x, double y, float *depth)
+{
+	const struct nb_camera *cam = &v->scene->camera;
+	struct nb_path path;
+	s->samples++;
+	if (v->blur)
+		return blurred(v, t, x, y, depth);
+	int rays = cam->mesh ? cam->mesh->rays_per_pixel : 1;
+	if (rays == 1) {
+		int traced = nb_camera_ray(cam, v->width, v->height, x, y, &path.ray);
+		return trace_camera_ray(v, t, &path, traced, depth);
+	}
+	float sum[4] = { 0 };
+	int n = 0;
+	if (depth)
+		*depth = INFINITY;
+	for (int i = 0; i < rays; i++) {
+		if (!nb_camera_ray_lens(cam, v->width, v->height, x, y, NULL, i, &path.ray))
+			continue;
+		struct nb_rgbt c = trace_camera_ray(v, t, &path, 1, n == 0 ? depth : NULL);
+		sum[0] += c.r, sum[1] += c.g, sum[2] += c.b, sum[3] += c.t;
+		n++;
+	}
+	if (n == 0)
+		return (struct nb_rgbt){ 0, 0, 0, 1 };
+	return (struct nb_rgbt){ (float)(sum[0] / (double)n), (float)(sum[1] / (double)n),
+				 (float)(sum[2] / (double)n), (float)(sum[3] / (double)n) };
 }
 
 /* A sample moved by POV-Ray's jitter, looked up at the unjittered position. */

@@ -15,6 +15,8 @@
 #include "nimbus/render.h"
 #include "render/render_int.h"
 
+struct nb_focal_blur;
+
 /* A camera sample as POV-Ray's anti-aliasing handles it: working-space colour and the
  * transmittance (the fraction of the background seen), in float as POV-Ray keeps them. */
 struct nb_rgbt {
@@ -34,6 +36,7 @@ struct nb_view {
 	double jitter;        /* jitter amount, 0 = off (before POV-Ray's division per method) */
 	float decode_gamma;   /* the scene's working gamma, undone before comparing (1 = none) */
 	float encode_power;   /* 1 / Antialias_Gamma (1 = compare unencoded) */
+	const struct nb_focal_blur *blur; /* focal blur's plan, NULL without blur */
 };
 
 /* Fills `v` from the options and the prepared scene (clipping values as POV-Ray does). */

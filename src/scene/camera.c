@@ -5,6 +5,8 @@
 #include <math.h>
 
 #include "math/transform.h"
+#include "scene/mesh_camera.h"
+#include "texture/normal.h"
 
 /* POV-Ray's EPSILON for degenerate camera vectors. */
 #define CAMERA_EPSILON 1e-10
@@ -19,6 +21,10 @@ void nb_camera_default(struct nb_camera *c)
 	c->angle = 90;
 	c->h_angle = 360;
 	c->v_angle = 180;
+	c->blur = (struct nb_camera_blur){ .confidence = 0.9, .variance = 1.0 / 10000.0,
+					   .focal_distance = 1.0 };
+	c->normal = NULL;
+	c->mesh = NULL;
 }
 
 void nb_camera_angle(struct nb_camera *c, double angle)
@@ -71,6 +77,8 @@ void nb_camera_transform(struct nb_camera *c, const struct nb_transform *t)
 
 int nb_camera_shared_origin(const struct nb_camera *cam)
 {
+	if (nb_camera_has_blur(cam) || cam->kind == NB_CAMERA_MESH)
+		return 0;
 	return cam->kind != NB_CAMERA_ORTHOGRAPHIC && cam->kind != NB_CAMERA_CYLINDER_3 &&
 	       cam->kind != NB_CAMERA_CYLINDER_4;
 }
@@ -118,7 +126,7 @@ static double polar_phi(double x0, double y0, double rad)
 /* The angular cameras (TracePixel::CreateCameraRay of POV-Ray 3.7): px, py are the pixel
  * position moved to the pixel's centre. */
 static int angular_ray(const struct nb_camera *cam, int width, int height, double px, double py,
-		       struct nb_ray *out)
+		       struct nb_ray *out, double *nx, double *ny)
 {
 	const double deg = 0.01745329251994329576; /* POV-Ray's M_PI_180 */
 	double lr = nb_v3_len(cam->right), lu = nb_v3_len(cam->up);
@@ -138,6 +146,7 @@ static int angular_ray(const struct nb_camera *cam, int width, int height, doubl
 			return 0;
 		phi = polar_phi(x1, y1, rad);
 		th = rad * cam->angle * 0.00872664625997164788; /* M_PI_360 */
+		*nx = phi, *ny = th;
 		dir = comb3(cos(phi) * sin(th), r, sin(phi) * sin(th), u, cos(th), d);
 		break;
 	case NB_CAMERA_OMNIMAX: {
@@ -160,6 +169,7 @@ static int angular_ray(const struct nb_camera *cam, int width, int height, doubl
 		/* nothing below 45 degrees under the projection axis */
 		if (sin(phi) * sin(th) < tan(135.0 * deg) * cos(th))
 			return 0;
+		*nx = phi, *ny = th;
 		dir = comb3(cos(phi) * sin(th), r, sin(phi) * sin(th), u, cos(th), d);
 		break;
 	}
@@ -170,17 +180,20 @@ static int angular_ray(const struct nb_camera *cam, int width, int height, doubl
 		else
 			ty = tan(b);
 		/* POV-Ray's panoramic camera keeps right, up and direction as they are */
+		*nx = a, *ny = b;
 		dir = comb3(cos(a), cam->right, ty, cam->up, sin(a), cam->direction);
 		break;
 	}
 	case NB_CAMERA_ULTRA_WIDE_ANGLE: {
 		double a = x0 * (cam->angle * deg), b = y0 * (cam->angle * (lu / lr) * deg);
+		*nx = a, *ny = b;
 		dir = comb3(sin(a), r, sin(b), u, cos(a) * cos(b), d);
 		break;
 	}
 	case NB_CAMERA_CYLINDER_1:
 	case NB_CAMERA_CYLINDER_3: {
 		double a = x0 * (cam->angle * deg), h = y0 * lu;
+		*nx = a, *ny = h;
 		if (cam->kind == NB_CAMERA_CYLINDER_1) {
 			dir = comb3(sin(a), r, h, u, cos(a), d);
 		} else {
@@ -192,6 +205,7 @@ static int angular_ray(const struct nb_camera *cam, int width, int height, doubl
 	case NB_CAMERA_CYLINDER_2:
 	case NB_CAMERA_CYLINDER_4: {
 		double b = y0 * (cam->angle * deg), w = x0 * lr;
+		*nx = w, *ny = b;
 		if (cam->kind == NB_CAMERA_CYLINDER_2) {
 			dir = comb3(w, r, sin(b), u, cos(b), d);
 		} else {
@@ -205,26 +219,77 @@ static int angular_ray(const struct nb_camera *cam, int width, int height, doubl
 		const double two_pi = 6.283185307179586476925286766560;
 		double b = y0 * (cam->v_angle / 360 * two_pi);
 		double a = x0 * (cam->h_angle / 360 * two_pi);
+		*nx = a, *ny = b;
 		dir = axis_rotate(cam->up, a, axis_rotate(cam->right, -b, cam->direction));
 		break;
 	}
 	default:
 		return 0;
 	}
-	out->d = nb_v3_norm(dir);
+	out->d = dir;
 	return 1;
+}
+
+int nb_camera_has_blur(const struct nb_camera *cam)
+{
+	return cam->blur.aperture != 0.0 && cam->blur.samples > 0;
+}
+
+/* TracePixel::JitterCameraRay: the origin moves across the lens in the plane through the
+ * location perpendicular to the view ("+" of up x direction and direction x that), and
+ * the direction turns back by as much, so the ray still passes where the unblurred one
+ * is at the focal distance (measured along the direction). */
+static void through_lens(const struct nb_camera *cam, const double *lens, struct nb_ray *r)
+{
+	double radius = cam->blur.aperture * 0.5;
+	nb_vec3 xperp = nb_v3_norm(nb_v3_cross(cam->up, cam->direction));
+	nb_vec3 yperp = nb_v3_norm(nb_v3_cross(cam->direction, xperp));
+	double focal = cam->blur.focal_distance / nb_v3_len(cam->direction);
+	double xlen = radius * lens[0], ylen = radius * lens[1];
+	nb_vec3 deflection = nb_v3_sub(nb_v3_scale(xperp, xlen), nb_v3_scale(yperp, ylen));
+	/* POV-Ray sets the origin from the location for every camera type, orthographic
+	 * included (whose rays then all start near the location). */
+	r->o = nb_v3_add(cam->location, deflection);
+	r->d = nb_v3_norm(nb_v3_sub(nb_v3_scale(r->d, focal), deflection));
+}
+
+/* The end of CreateCameraRay: the lens, the camera's normal perturbation (evaluated at
+ * the image-plane point (nx, ny, 0) of the camera type) and the final normalisation. */
+static void finish_ray(const struct nb_camera *cam, const double *lens, double nx, double ny,
+		       struct nb_ray *out)
+{
+	if (lens)
+		through_lens(cam, lens, out);
+	if (cam->normal) {
+		out->d = nb_v3_norm(out->d);
+		out->d = nb_normal_perturb(cam->normal, out->d, nb_v3(nx, ny, 0.0));
+	}
+	out->d = nb_v3_norm(out->d);
 }
 
 int nb_camera_ray(const struct nb_camera *cam, int width, int height, double x, double y,
 		  struct nb_ray *out)
+{
+	return nb_camera_ray_lens(cam, width, height, x, y, NULL, 0, out);
+}
+
+int nb_camera_ray_lens(const struct nb_camera *cam, int width, int height, double x, double y,
+		       const double *lens, int ray_number, struct nb_ray *out)
 {
 	/* POV-Ray moves to the pixel centre with x + 0.5 and y - 0.5 and then flips y with
 	 * (height - 1 - y); the same operations in the same order keep us bit-compatible with
 	 * its image-plane coordinates u, v in [-0.5, 0.5]. */
 	double px = x + 0.5;
 	double py = y - 0.5;
-	if (cam->kind != NB_CAMERA_PERSPECTIVE && cam->kind != NB_CAMERA_ORTHOGRAPHIC)
-		return angular_ray(cam, width, height, px, py, out);
+	double nx = 0.0, ny = 0.0;
+	if (cam->kind == NB_CAMERA_MESH)
+		return nb_mesh_camera_ray(cam, width, height, px, py, ray_number, out);
+	if (cam->kind != NB_CAMERA_PERSPECTIVE && cam->kind != NB_CAMERA_ORTHOGRAPHIC) {
+		if (!angular_ray(cam, width, height, px, py, out, &nx, &ny))
+			return 0;
+		finish_ray(cam, lens, nx, ny, out);
+		return 1;
+	}
 	double u = px / width - 0.5;
 	double v = ((height - 1) - py) / height - 0.5;
 	nb_vec3 offset = nb_v3_add(nb_v3_scale(cam->right, u), nb_v3_scale(cam->up, v));
@@ -232,13 +297,14 @@ int nb_camera_ray(const struct nb_camera *cam, int width, int height, double x, 
 	switch (cam->kind) {
 	case NB_CAMERA_ORTHOGRAPHIC:
 		out->o = nb_v3_add(cam->location, offset);
-		out->d = nb_v3_norm(cam->direction);
+		out->d = cam->direction;
 		break;
 	case NB_CAMERA_PERSPECTIVE:
 	default:
 		out->o = cam->location;
-		out->d = nb_v3_norm(nb_v3_add(cam->direction, offset));
+		out->d = nb_v3_add(cam->direction, offset);
 		break;
 	}
+	finish_ray(cam, lens, u, v, out);
 	return 1;
 }

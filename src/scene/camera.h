@@ -9,6 +9,23 @@
 #include "math/vec.h"
 #include "nimbus/scene.h"
 
+struct nb_normal;
+struct nb_pigment;
+struct nb_mesh_camera;
+
+/* Focal blur (docs/povray-behaviour.md, "Focal blur"): on when aperture != 0 and samples > 0.
+ * focal_distance is POV-Ray's: the distance from the location to focal_point measured
+ * before the camera's transforms, or the direction's length when no focal_point was
+ * given (1 when that is 0). */
+struct nb_camera_blur {
+	double aperture;        /* 0 = no blur */
+	int samples, samples_min; /* blur_samples [min,] max; min 0 = none */
+	double confidence;      /* default 0.9 */
+	double variance;        /* default 1/10000 */
+	double focal_distance;
+	const struct nb_pigment *bokeh; /* NULL: POV-Ray's hexagonal grids */
+};
+
 /* Final camera vectors. A primary ray through image coordinates (u, v) in [-0.5, 0.5] (u to
  * the right, v up) is: perspective: origin = location, direction = direction + u*right +
  * v*up; orthographic: origin = location + u*right + v*up, direction = direction. The other
@@ -19,6 +36,11 @@ struct nb_camera {
 	enum nb_camera_kind kind;
 	nb_vec3 location, direction, up, right;
 	double angle, h_angle, v_angle;
+	struct nb_camera_blur blur;
+	/* `normal { }` perturbing every primary ray (NULL: none); in the scene's arena. */
+	const struct nb_normal *normal;
+	/* mesh_camera's meshes and settings (NULL unless kind is NB_CAMERA_MESH). */
+	const struct nb_mesh_camera *mesh;
 };
 
 /* POV-Ray's default camera: at the origin looking along +z, direction <0,0,1>, up y and
@@ -46,6 +68,16 @@ void nb_camera_transform(struct nb_camera *c, const struct nb_transform *t);
  * circle): POV-Ray traces no ray there and the pixel is black and fully transparent. */
 int nb_camera_ray(const struct nb_camera *cam, int width, int height, double x, double y,
 		  struct nb_ray *out);
+
+/* The same ray seen through a point of the lens: `lens` (two numbers, in units of the
+ * aperture's radius, NULL for none) moves the origin across the lens, perpendicular to the
+ * view, and turns the direction so that it still meets the unblurred ray at the focal
+ * distance (TracePixel::JitterCameraRay). ray_number picks a mesh camera's mesh. */
+int nb_camera_ray_lens(const struct nb_camera *cam, int width, int height, double x, double y,
+		       const double *lens, int ray_number, struct nb_ray *out);
+
+/* Whether focal blur is on. */
+int nb_camera_has_blur(const struct nb_camera *cam);
 
 /* Whether every primary ray of the camera starts at its location (so the interiors the
  * camera is in can be found once). */

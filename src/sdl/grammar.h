@@ -457,6 +457,9 @@ void nb_grammar_light_transform(struct nb_light *l, const struct nb_transform *t
 void nb_grammar_camera_default(struct nb_camera_decl *c);
 /* After `camera`: parses { ... } into *c, which starts as the camera to modify. */
 int nb_grammar_parse_camera(struct nb_parser *p, const struct nb_token *kw, struct nb_camera_decl *c);
+/* After `mesh_camera` (parse_mesh_camera.c): its block; makes c a mesh camera. */
+int nb_grammar_parse_mesh_camera(struct nb_parser *p, const struct nb_token *kw,
+				 struct nb_camera_decl *c);
 int nb_grammar_parse_global_settings(struct nb_parser *p, const struct nb_token *kw);
 int nb_grammar_parse_background(struct nb_parser *p, const struct nb_token *kw);
 /* Top-level max_trace_level (POV-Ray accepts it outside global_settings with a warning). */

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "scene/mesh_camera.h"
 #include "sdl/grammar.h"
 
 /* Bounds transform-in-transform recursion on hostile input. */
@@ -17,7 +18,6 @@
 /* POV-Ray caps max_trace_level here. */
 #define MAX_TRACE_LEVEL_LIMIT 256
 
-static const char *const camera_types_unsupported[] = {"mesh_camera", NULL};
 
 /* The camera types besides perspective and orthographic, by keyword (cylinder takes its
  * number). */
@@ -205,6 +205,7 @@ void nb_grammar_camera_default(struct nb_camera_decl *c)
 	c->sky = nb_v3(0, 1, 0);
 	c->look_at = nb_v3(0, 0, 1);
 	c->angle = 90;
+	c->cam.blur.focal_distance = -1; /* not given: set when the statement ends */
 }
 
 /* look_at through the scene's camera rules (scene/camera.c), with POV-Ray's messages;
@@ -222,9 +223,17 @@ static int camera_look_at(struct nb_parser *p, const struct nb_token *at, struct
 
 /* Modifiers shared by both syntaxes; *hit = 0 when t is none of them. */
 struct camera_extra {
-	double aperture;
-	struct nb_token aperture_at;
+	int had_focal_point;
+	nb_vec3 focal_point;
+	double direction_length; /* POV-Ray's Direction_Length: set by angle and look_at */
 };
+
+/* POV-Ray's focal distance: from the location to focal_point, at the time the point is
+ * applied (before the camera's transforms). */
+static void camera_focal_point(struct nb_camera_decl *c, const struct camera_extra *x)
+{
+	c->cam.blur.focal_distance = nb_v3_len(nb_v3_sub(x->focal_point, c->cam.location));
+}
 
 static int camera_vector_mod(struct nb_parser *p, const struct nb_token *t, struct nb_camera_decl *c,
 			     int *which, int *hit)
@@ -243,25 +252,73 @@ static int camera_vector_mod(struct nb_parser *p, const struct nb_token *t, stru
 	return NB_OK;
 }
 
-static int camera_blur_mod(struct nb_parser *p, const struct nb_token *t, struct camera_extra *x, int modern,
-			   int *hit)
+/* `blur_samples [min,] max` (before 3.5: one number). */
+static int blur_samples(struct nb_parser *p, const struct nb_token *t, struct nb_camera_blur *b,
+			int modern)
 {
+	double lo, hi;
+	int rc = nb_expr_float(p, &lo);
+	if (rc)
+		return rc;
+	if (!modern) {
+		b->samples = (int)lo;
+		if (b->samples <= 0)
+			return nb_grammar_error(p, t, NB_ERR_PARSE, "Illegal number of focal blur samples.");
+		return NB_OK;
+	}
+	b->samples_min = (int)lo;
+	if (b->samples_min <= 0)
+		return nb_grammar_error(p, t, NB_ERR_PARSE, "Illegal number of focal blur samples.");
+	if ((rc = nb_grammar_comma(p)) || (rc = nb_grammar_allow_float(p, 0, &hi)))
+		return rc;
+	b->samples = (int)hi;
+	if (b->samples == 0) { /* one number: the maximum, no minimum */
+		b->samples = b->samples_min;
+		b->samples_min = 0;
+	} else if (b->samples_min > b->samples) {
+		return nb_grammar_error(p, t, NB_ERR_PARSE,
+					"Focal blur samples minimum must not be larger than maximum.");
+	}
+	return NB_OK;
+}
+
+static int camera_blur_mod(struct nb_parser *p, const struct nb_token *t, struct nb_camera_decl *c,
+			   struct camera_extra *x, int modern, int *hit)
+{
+	struct nb_camera_blur *b = &c->cam.blur;
 	double v;
-	nb_vec3 fp;
 	int rc = NB_OK;
 	*hit = 1;
-	/* Focal blur needs a non-zero aperture; the other settings alone change nothing. */
 	if (nb_tok_is_kw(t, "blur_samples")) {
-		if (!(rc = nb_expr_float(p, &v)) && modern && !(rc = nb_grammar_comma(p)))
-			rc = nb_grammar_allow_float(p, 0, &v);
-	} else if (nb_tok_is_kw(t, "confidence") || nb_tok_is_kw(t, "variance")) {
-		rc = nb_expr_float(p, &v);
+		rc = blur_samples(p, t, b, modern);
+	} else if (nb_tok_is_kw(t, "confidence")) {
+		if ((rc = nb_expr_float(p, &v)))
+			return rc;
+		if (v > 0.0 && v < 1.0)
+			b->confidence = v;
+		else
+			nb_parser_warning(p, t, "Illegal confidence value. Default is used.");
+	} else if (nb_tok_is_kw(t, "variance")) {
+		if ((rc = nb_expr_float(p, &v)))
+			return rc;
+		if (v >= 0.0 && v <= 1.0)
+			b->variance = v;
+		else
+			nb_parser_warning(p, t, "Illegal variance value. Default is used.");
 	} else if (nb_tok_is_kw(t, "aperture")) {
-		x->aperture_at = *t;
-		rc = nb_expr_float(p, &x->aperture);
+		rc = nb_expr_float(p, &b->aperture);
 	} else if (nb_tok_is_kw(t, "focal_point")) {
-		rc = nb_expr_vector(p, &fp);
-	} else if (nb_tok_is_kw(t, "normal") || nb_tok_is_kw(t, "bokeh")) {
+		if (!(rc = nb_expr_vector(p, &x->focal_point))) {
+			x->had_focal_point = 1;
+			if (!modern)
+				camera_focal_point(c, x);
+		}
+	} else if (nb_tok_is_kw(t, "normal")) {
+		struct nb_normal *n = NULL;
+		if ((rc = nb_grammar_parse_normal(p, t, &n)))
+			return rc;
+		c->cam.normal = n;
+	} else if (nb_tok_is_kw(t, "bokeh")) {
 		return nb_grammar_unsupported(p, t);
 	} else {
 		*hit = 0;
@@ -291,8 +348,8 @@ static int camera_type(struct nb_parser *p, const struct nb_token *t, struct nb_
 			return nb_grammar_error(p, t, NB_ERR_PARSE, "Invalid cylinder camera type, "
 								   "valid are types 1 to 4.");
 		c->cam.kind = (enum nb_camera_kind)(NB_CAMERA_CYLINDER_1 + n - 1);
-	} else if (nb_grammar_kw_in(t, camera_types_unsupported)) {
-		return nb_grammar_unsupported(p, t);
+	} else if (nb_tok_is_kw(t, "mesh_camera")) {
+		return nb_grammar_parse_mesh_camera(p, t, c);
 	} else {
 		*hit = 0;
 	}
@@ -388,7 +445,7 @@ static int camera_modern(struct nb_parser *p, const struct nb_token *kw, struct 
 			}
 			continue;
 		}
-		if ((rc = camera_blur_mod(p, &t, x, 1, &hit)))
+		if ((rc = camera_blur_mod(p, &t, c, x, 1, &hit)))
 			return rc;
 		if (!hit)
 			return nb_grammar_end_error(p, kw, &t);
@@ -398,17 +455,24 @@ static int camera_modern(struct nb_parser *p, const struct nb_token *kw, struct 
 		if (angle >= 180)
 			return nb_grammar_error(p, &angle_tok, NB_ERR_PARSE,
 						"Viewing angle has to be smaller than 180 degrees.");
-		if (angle > 0)
+		if (angle > 0) {
+			x->direction_length = nb_v3_len(c->cam.right) / tan(angle * M_PI / 360.0) / 2.0;
 			nb_camera_angle(&c->cam, angle);
+		}
 	}
 	if (had_angle) {
 		c->angle = angle;
 		c->cam.angle = angle;
 	}
-	if (had_look_at && (rc = camera_look_at(p, &look_at_tok, c, 1)))
-		return rc;
+	if (had_look_at) {
+		x->direction_length = nb_v3_len(c->cam.direction);
+		if ((rc = camera_look_at(p, &look_at_tok, c, 1)))
+			return rc;
+	}
 	if (c->cam.kind == NB_CAMERA_ORTHOGRAPHIC && ((!had_up && !had_right) || had_angle))
 		nb_camera_ortho_resize(&c->cam, c->look_at);
+	if (x->had_focal_point)
+		camera_focal_point(c, x);
 	nb_camera_transform(&c->cam, &trans);
 	return NB_OK;
 }
@@ -442,6 +506,7 @@ static int camera_legacy(struct nb_parser *p, const struct nb_token *kw, struct 
 				if (angle >= 180)
 					return nb_grammar_error(p, &t, NB_ERR_PARSE,
 								"Viewing angle has to be smaller than 180 degrees.");
+				x->direction_length = nb_v3_len(c->cam.right) / tan(angle * M_PI / 360.0) / 2.0;
 				nb_camera_angle(&c->cam, angle);
 			}
 			c->angle = angle;
@@ -457,11 +522,14 @@ static int camera_legacy(struct nb_parser *p, const struct nb_token *kw, struct 
 		if ((rc = camera_vector_mod(p, &t, c, &which, &hit)))
 			return rc;
 		if (hit) {
-			if (which == 5 && (rc = camera_look_at(p, &t, c, 0)))
-				return rc;
+			if (which == 5) {
+				x->direction_length = nb_v3_len(c->cam.direction);
+				if ((rc = camera_look_at(p, &t, c, 0)))
+					return rc;
+			}
 			continue;
 		}
-		if ((rc = camera_blur_mod(p, &t, x, 0, &hit)))
+		if ((rc = camera_blur_mod(p, &t, c, x, 0, &hit)))
 			return rc;
 		if (!hit)
 			return nb_grammar_end_error(p, kw, &t);
@@ -493,7 +561,7 @@ static int camera_only_mods(struct nb_parser *p, const struct nb_token *kw, stru
 
 int nb_grammar_parse_camera(struct nb_parser *p, const struct nb_token *kw, struct nb_camera_decl *c)
 {
-	struct camera_extra x = { 0 };
+	struct camera_extra x = { .direction_length = 1.0 };
 	struct nb_token t;
 	int rc, modern = nb_parser_version(p) >= 3.5, only_mods = 0;
 
@@ -513,9 +581,12 @@ int nb_grammar_parse_camera(struct nb_parser *p, const struct nb_token *kw, stru
 		rc = camera_legacy(p, kw, c, &x);
 	if (rc)
 		return rc;
-	if (x.aperture != 0)
-		return nb_grammar_error(p, &x.aperture_at, NB_ERR_UNSUPPORTED,
-					"focal blur (aperture) is not supported yet");
+	/* Without focal_point the focal distance is the direction's length as angle or
+	 * look_at left it (else 1), and never 0. */
+	if (c->cam.blur.focal_distance < 0.0)
+		c->cam.blur.focal_distance = x.direction_length;
+	if (c->cam.blur.focal_distance == 0.0)
+		c->cam.blur.focal_distance = 1.0;
 	const struct nb_camera *k = &c->cam;
 	if (fabs(nb_v3_dot(k->right, k->up)) > NB_GRAMMAR_EPSILON ||
 	    fabs(nb_v3_dot(k->right, k->direction)) > NB_GRAMMAR_EPSILON ||
