@@ -484,7 +484,8 @@ static void test_errors(void)
 	      "Degenerate cylindrical component in blob.");
 	fails("sphere { 0, 1 hierarchy }\n", NB_ERR_PARSE, 1, 15,
 	      "Keyword 'hierarchy' cannot be used with this object.");
-	fails("camera { mesh_camera { 1, 0 } }\n", NB_ERR_UNSUPPORTED, 1, 10, "mesh_camera is not supported yet");
+	fails("camera { mesh_camera { 0 0 } }\n", NB_ERR_PARSE, 1, 10, "Rays per pixel may not be 0");
+	fails("camera { bokeh { pigment { rgb 1 } } }\n", NB_ERR_UNSUPPORTED, 1, 10, "bokeh is not supported yet");
 	fails("camera { cylinder 5 }\n", NB_ERR_PARSE, 1, 10, "Invalid cylinder camera type, valid are types 1 to 4.");
 	fails("cylinder { 0, 0, 1 }\n", NB_ERR_PARSE, 1, 0, "Degenerate cylinder, base point = apex point.");
 	fails("cone { 0, 1, 0, 0.5 }\n", NB_ERR_PARSE, 1, 0, "Degenerate cone/cylinder.");

@@ -32,7 +32,8 @@ static int parse_numbers(struct nb_parser *p, const struct nb_token *kw, struct 
 	mc->rays_per_pixel = (int)(unsigned)v;
 	if (mc->rays_per_pixel == 0)
 		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Rays per pixel may not be 0");
-	if ((rc = nb_grammar_comma(p)) || (rc = nb_expr_float(p, &v)))
+	/* POV-Ray reads the numbers without commas between them (one would end the block). */
+	if ((rc = nb_expr_float(p, &v)))
 		return rc;
 	if (v < 0 || v >= 4)
 		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Unrecognized distribution method");
@@ -40,8 +41,6 @@ static int parse_numbers(struct nb_parser *p, const struct nb_token *kw, struct 
 	if (mc->method >= 2 && mc->rays_per_pixel != 1)
 		return nb_grammar_error(p, kw, NB_ERR_PARSE,
 					"Rays per pixel must be 1 for distribution method #2 or #3");
-	if ((rc = nb_grammar_comma(p)))
-		return rc;
 	return nb_grammar_allow_float(p, 0.0, &mc->max_distance);
 }
 
