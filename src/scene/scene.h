@@ -49,6 +49,15 @@ struct nb_triangle {
 struct nb_mesh;         /* mesh.c */
 struct nb_glyph;        /* glyph.c */
 struct nb_function; /* pattern/function.h */
+struct nb_bicubic;  /* bicubic.c */
+
+/* julia_fractal's functions, in POV-Ray's order (its STYPE numbers). */
+enum nb_julia_func {
+	NB_JULIA_EXP, NB_JULIA_LN, NB_JULIA_SIN, NB_JULIA_ASIN, NB_JULIA_COS, NB_JULIA_ACOS,
+	NB_JULIA_TAN, NB_JULIA_ATAN, NB_JULIA_SINH, NB_JULIA_ASINH, NB_JULIA_COSH,
+	NB_JULIA_ACOSH, NB_JULIA_TANH, NB_JULIA_ATANH, NB_JULIA_PWR, NB_JULIA_SQR,
+	NB_JULIA_CUBE, NB_JULIA_RECIPROCAL
+};
 
 /* POV-Ray's highest poly order (MAX_ORDER) and its number of coefficients. */
 #define NB_POLY_MAX_ORDER 35
@@ -79,7 +88,9 @@ enum nb_shape_kind {
 	NB_SHAPE_SOR,             /* sor.c */
 	NB_SHAPE_GLYPH,           /* one character of `text` (glyph.c) */
 	NB_SHAPE_POLY,            /* poly, cubic and quartic (poly.c) */
-	NB_SHAPE_SUPERELLIPSOID   /* superellipsoid.c */
+	NB_SHAPE_SUPERELLIPSOID,  /* superellipsoid.c */
+	NB_SHAPE_JULIA,           /* julia_fractal (julia.c, julia_math.c) */
+	NB_SHAPE_BICUBIC          /* bicubic_patch (bicubic.c) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -158,6 +169,23 @@ struct nb_object {
 		struct { int order; const double *coeffs; int sturm; } poly;
 		/* POV-Ray's exponents 2/e, e/n, 2/n from `<e, n>` */
 		struct { double power[3]; } superellipsoid;
+		/* julia_fractal: the set of points whose iteration z -> f(z) + c stays within
+		 * exit_value (squared norm) for `iterations` steps, z's fourth component taken
+		 * from the slice plane (julia.c) */
+		struct {
+			double c[4];          /* the Julia parameter */
+			double slice[4];      /* unit normal of the 3-D slice through 4-D space */
+			double slice_dist;
+			double exit_value;    /* escape bound on the squared norm */
+			double radius2;       /* squared radius of the bounding sphere at 0 */
+			double precision;     /* the smallest step, 1 / `precision` */
+			double exponent[2];   /* pwr's complex exponent */
+			int iterations;       /* max_iteration, at least 1 */
+			int hypercomplex;     /* 0 quaternion, 1 hypercomplex */
+			int func;             /* enum nb_julia_func */
+		} julia;
+		/* bicubic_patch: 16 control points, row by row (bicubic.c) */
+		struct { const struct nb_bicubic *data; } bicubic;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

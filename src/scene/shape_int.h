@@ -357,4 +357,12 @@ struct nb_bbox nb_superellipsoid_bbox(const struct nb_object *o);
 /* The implicit function at local point p: negative inside, 0 on the surface. */
 double nb_superellipsoid_value(const struct nb_object *o, nb_vec3 p);
 
+/* julia_fractal (julia.c) takes `flip`, as blobs do: one that is not a CSG child stops at
+ * its first hit. Its normal is found with the hit (h->n). */
+int nb_julia_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax, int flip,
+		       struct nb_isect_stack *st);
+int nb_julia_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_julia_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_julia_bbox(const struct nb_object *o);
+
 #endif

@@ -433,6 +433,9 @@ int nb_grammar_polynomial_params(struct nb_parser *p, const struct nb_token *kw,
 int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token *kw,
 				     struct nb_object *o);
 
+/* The parameters of julia_fractal (parse_julia.c). */
+int nb_grammar_julia_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 
 /* After union, merge, intersection or difference (kw; difference: kind intersection and
