@@ -289,7 +289,9 @@ static enum rule rule_of(const struct nb_object *o)
 
 /* The squared norm POV-Ray tests before step i: quaternions and hypercomplex `sqr` sum
  * their parts in their own orders. */
-static double norm2(enum rule r, struct hc v)
+#define HOT static inline __attribute__((always_inline))
+
+HOT double norm2(enum rule r, struct hc v)
 {
 	switch (r) {
 	case Q_SQR:
@@ -301,7 +303,7 @@ static double norm2(enum rule r, struct hc v)
 
 /* One step v -> f(v) + c. *raw holds f(v) of the previous step and keeps it where 1/v
  * does not exist, as POV-Ray's local does. */
-static struct hc step(const struct nb_object *o, enum rule r, struct hc v, struct hc *raw)
+HOT struct hc step(const struct nb_object *o, enum rule r, struct hc v, struct hc *raw)
 {
 	const double *c = o->u.julia.c;
 	struct hc n;
@@ -341,8 +343,8 @@ static struct hc step(const struct nb_object *o, enum rule r, struct hc v, struc
 
 /* Iterates from v; returns the step at which the orbit escaped (its norm then in *norm),
  * or 0 when it never did. */
-static int orbit(const struct nb_object *o, enum rule r, struct hc v, struct nb_julia_stack *s,
-		 double *norm)
+HOT int orbit_rule(const struct nb_object *o, enum rule r, struct hc v, struct nb_julia_stack *s,
+		   double *norm)
 {
 	int n = o->u.julia.iterations;
 	double exit = o->u.julia.exit_value;
@@ -358,6 +360,20 @@ static int orbit(const struct nb_object *o, enum rule r, struct hc v, struct nb_
 		stack_put(s, i, v);
 	}
 	return 0;
+}
+
+/* orbit_rule specialised for each rule (the hot loop of the search). */
+static int orbit(const struct nb_object *o, enum rule r, struct hc v, struct nb_julia_stack *s,
+		 double *norm)
+{
+	switch (r) {
+	case Q_SQR: return orbit_rule(o, Q_SQR, v, s, norm);
+	case Q_CUBE: return orbit_rule(o, Q_CUBE, v, s, norm);
+	case H_SQR: return orbit_rule(o, H_SQR, v, s, norm);
+	case H_CUBE: return orbit_rule(o, H_CUBE, v, s, norm);
+	case H_RECIP: return orbit_rule(o, H_RECIP, v, s, norm);
+	default: return orbit_rule(o, H_FUNC, v, s, norm);
+	}
 }
 
 int nb_julia_iterate(const struct nb_object *o, nb_vec3 p, struct nb_julia_stack *s)

@@ -49,7 +49,6 @@ struct nb_triangle {
 struct nb_mesh;         /* mesh.c */
 struct nb_glyph;        /* glyph.c */
 struct nb_function; /* pattern/function.h */
-struct nb_bicubic;  /* bicubic.c */
 
 /* julia_fractal's functions, in POV-Ray's order (its STYPE numbers). */
 enum nb_julia_func {
@@ -89,8 +88,7 @@ enum nb_shape_kind {
 	NB_SHAPE_GLYPH,           /* one character of `text` (glyph.c) */
 	NB_SHAPE_POLY,            /* poly, cubic and quartic (poly.c) */
 	NB_SHAPE_SUPERELLIPSOID,  /* superellipsoid.c */
-	NB_SHAPE_JULIA,           /* julia_fractal (julia.c, julia_math.c) */
-	NB_SHAPE_BICUBIC          /* bicubic_patch (bicubic.c) */
+	NB_SHAPE_JULIA            /* julia_fractal (julia.c, julia_math.c) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -184,8 +182,6 @@ struct nb_object {
 			int hypercomplex;     /* 0 quaternion, 1 hypercomplex */
 			int func;             /* enum nb_julia_func */
 		} julia;
-		/* bicubic_patch: 16 control points, row by row (bicubic.c) */
-		struct { const struct nb_bicubic *data; } bicubic;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -20,10 +20,9 @@ struct nb_isect {
 	int part;                    /* which face or part of the primitive, for its normal */
 	int elem;                    /* a mesh's triangle (set by mesh.c only) */
 	double w;                    /* a lathe's spline parameter (set by lathe.c only) */
-	/* Set only by the primitives that find their normal (unit, world space) and surface
-	 * coordinates with the hit: julia_fractal (n) and bicubic_patch (n, uv). */
+	/* Set only by the primitives that find their normal with the hit (unit, world space):
+	 * julia_fractal. */
 	nb_vec3 n;
-	double uv[2];
 };
 
 struct nb_iso_state;
