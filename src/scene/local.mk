@@ -11,6 +11,8 @@ libnimbus_core_la_SOURCES += src/scene/lathe.c src/scene/sor.c src/scene/bcyl.c 
 	src/scene/poly.c src/scene/superellipsoid.c
 libnimbus_core_la_SOURCES += src/scene/mesh_camera.c
 noinst_HEADERS += src/scene/mesh_camera.h
+libnimbus_core_la_SOURCES += src/scene/julia.c src/scene/julia_math.c
+noinst_HEADERS += src/scene/julia.h
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
 	src/scene/glyph.h
@@ -46,3 +48,6 @@ tests_test_glyph_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_poly
 TESTS += tests/test_poly
 tests_test_poly_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_julia
+TESTS += tests/test_julia
+tests_test_julia_LDADD = $(TEST_LIBS)
