@@ -159,6 +159,28 @@ static void test_bbox(void)
 	tap_ok(isinf(r.lo.x) && isinf(r.hi.z) && !isnan(r.lo.y), "infinite bbox stays infinite");
 }
 
+/* POV-Ray's Compute_Coordinate_Transform, which cones, cylinders and discs use. */
+static void test_coordinate_frame(void)
+{
+	struct nb_transform t;
+	nb_vec3 up = nb_v3_norm(nb_v3(0.2, 1, 0.1)), o = nb_v3(1, 2, 3);
+	nb_transform_coordinate_frame(&t, o, up, 0.5, 2.0);
+	tap_ok(consistent(&t), "coordinate frame: m * inv = identity");
+	expect3(nb_transform_point(&t, nb_v3(0, 0, 1)), nb_v3_madd(o, up, 2.0), 1e-12,
+		"canonical z = 1 is origin + length * up");
+	nb_vec3 x = nb_v3_sub(nb_transform_point(&t, nb_v3(1, 0, 0)), o);
+	tap_ok(fabs(nb_v3_len(x) - 0.5) < 1e-12 && fabs(nb_v3_dot(x, up)) < 1e-12,
+	       "canonical x is a radius across the axis");
+	nb_transform_coordinate_frame(&t, o, nb_v3(0, 0, -1), 1.0, 1.0);
+	expect3(nb_transform_point(&t, nb_v3(0, 0, 1)), nb_v3(1, 2, 2), 1e-15,
+		"up within EPSILON of -z: rotation about x by pi");
+	/* The rotation by acos(0) keeps cos(pi/2) = 6.1e-17 where an exact frame has 0: the
+	 * residue that decides which of two coincident surfaces a ray meets first. */
+	nb_transform_coordinate_frame(&t, nb_v3(0, 0, 0), nb_v3(0, 1, 0), 1.0, 1.0);
+	double zz = nb_transform_inv_direction(&t, nb_v3(0, 0, 1)).z;
+	tap_ok(zz != 0.0 && fabs(zz) < 1e-16, "up = y: POV-Ray's cos(pi/2) residue kept (%g)", zz);
+}
+
 int main(void)
 {
 	test_basic();
@@ -166,5 +188,6 @@ int main(void)
 	test_matrix();
 	test_compose_invert();
 	test_bbox();
+	test_coordinate_frame();
 	return tap_done();
 }

@@ -145,6 +145,44 @@ void nb_transform_axis_rotate(struct nb_transform *t, nb_vec3 axis, double degre
 	mat_transpose3(t->inv, t->m);
 }
 
+void nb_transform_coordinate_frame(struct nb_transform *t, nb_vec3 origin, nb_vec3 up,
+				   double radius, double length)
+{
+	struct nb_transform scale, rot, move;
+	nb_transform_scale(&scale, nb_v3(radius, radius, length));
+	nb_vec3 axis;
+	double uz = up.z;
+	if (fabs(uz) > 1.0 - 1.0e-10 /* POV-Ray's EPSILON */) {
+		axis = nb_v3(1, 0, 0);
+		uz = uz < 0.0 ? -1.0 : 1.0;
+	} else {
+		axis = nb_v3(-up.y, up.x, 0);
+	}
+	double l = sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z), il = 1.0 / l;
+	nb_vec3 v = nb_v3(axis.x * il, axis.y * il, axis.z * il);
+	double ang = acos(uz), c = cos(ang), s = sin(ang);
+	/* The rotation as POV-Ray writes it for row vectors (r[i][j] takes component i to
+	 * component j); this library's matrices act on columns, so m is its transpose and the
+	 * inverse (a rotation's transpose) is r itself. */
+	double r[3][3] = {
+		{v.x * v.x + c * (1.0 - v.x * v.x), v.x * v.y * (1.0 - c) + v.z * s,
+		 v.x * v.z * (1.0 - c) - v.y * s},
+		{v.x * v.y * (1.0 - c) - v.z * s, v.y * v.y + c * (1.0 - v.y * v.y),
+		 v.y * v.z * (1.0 - c) + v.x * s},
+		{v.x * v.z * (1.0 - c) + v.y * s, v.y * v.z * (1.0 - c) - v.x * s,
+		 v.z * v.z + c * (1.0 - v.z * v.z)},
+	};
+	nb_transform_identity(&rot);
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			rot.m[j][i] = r[i][j];
+			rot.inv[i][j] = r[i][j];
+		}
+	nb_transform_translate(&move, origin);
+	nb_transform_compose(t, &scale, &rot);
+	nb_transform_compose(t, t, &move);
+}
+
 void nb_transform_compose(struct nb_transform *t, const struct nb_transform *a,
 			  const struct nb_transform *b)
 {

@@ -9,8 +9,12 @@
  * tolerances apply there (roots beyond 1e-9, EPSILON for parallel rays); depths are scaled
  * back to the ray's own units.
  *
- * The frame is rebuilt per call from base, cap and radii: no field of struct nb_object can
- * cache it, and it costs two square roots.
+ * The frame is one matrix, built as POV-Ray builds it (nb_transform_coordinate_frame, then
+ * the object's own transform composed after it), and world points go through its inverse
+ * in one step, as in POV-Ray's Cone::Intersect. The same arithmetic gives the same
+ * roundings, so where a cylinder's end lies exactly on a plane (a flame's container
+ * standing on the floor) the same pixels find the cap or the plane first as in POV-Ray.
+ * nb_scene_prepare caches the frame; parse-time calls (trace, inside) build it per call.
  */
 #include "scene/shape_int.h"
 
@@ -18,16 +22,16 @@
 
 enum { BASE_HIT = 1, CAP_HIT = 2, SIDE_HIT = 3 };
 
-struct frame {
+struct geometry {
 	nb_vec3 origin, axis; /* canonical z = 0 and unit z direction, local space */
 	double radius, length; /* canonical unit x (and y) and unit z, in local units */
 	double dist;           /* canonical z of the small end (0 for cylinders) */
 	int cylinder, closed;
 };
 
-/* Returns 0 for degenerate input (coincident ends, zero radius): such a shape has no
- * surface. */
-static int frame_init(struct frame *f, const struct nb_object *o)
+/* The shape's axis, radii and extent in local space, for its bounds. Returns 0 for
+ * degenerate input (coincident ends, zero radius): such a shape has no surface. */
+static int geometry_init(struct geometry *f, const struct nb_object *o)
 {
 	nb_vec3 base, cap;
 	double rb, rc;
@@ -79,14 +83,97 @@ static int frame_init(struct frame *f, const struct nb_object *o)
 	return f->radius > 0 && isfinite(f->radius) && isfinite(f->length);
 }
 
-/* A local point or direction in canonical coordinates: the part across the axis (a local
- * vector divided by the radius, whose length is the canonical x-y length) and z. */
-static void to_canonical(const struct frame *f, nb_vec3 v, int point, nb_vec3 *xy, double *z)
+struct nb_cone_frame {
+	struct nb_transform t; /* canonical space to world space (object transform included) */
+	const struct nb_transform *for_trans; /* the object's trans when built */
+	double dist;           /* canonical z of the small end (0 for cylinders) */
+	int cylinder, closed, valid;
+};
+
+/* POV-Ray's Compute_Cone_Data and Compute_Cylinder_Data. valid is 0 for degenerate input
+ * (coincident ends, zero radius): such a shape has no surface. */
+static void frame_build(struct nb_cone_frame *f, const struct nb_object *o)
 {
-	nb_vec3 w = point ? nb_v3_sub(v, f->origin) : v;
-	double h = nb_v3_dot(w, f->axis);
-	*xy = nb_v3_scale(nb_v3_madd(w, f->axis, -h), 1.0 / f->radius);
-	*z = h / f->length;
+	/* POV-Ray names the first point of `cone { }` and `cylinder { }` the apex and the
+	 * second the base, and its frame runs from the base to the apex: here `cap` is that
+	 * apex (the first point as written) and `base` the second. */
+	nb_vec3 base, cap;
+	double rb, rc;
+	f->valid = 0;
+	f->for_trans = o->trans;
+	if (o->kind == NB_SHAPE_CYLINDER) {
+		cap = o->u.cylinder.base;
+		base = o->u.cylinder.cap;
+		rb = rc = o->u.cylinder.radius;
+		f->closed = !o->u.cylinder.open;
+	} else {
+		cap = o->u.cone.base;
+		base = o->u.cone.cap;
+		rc = o->u.cone.base_radius;
+		rb = o->u.cone.cap_radius;
+		f->closed = !o->u.cone.open;
+	}
+	nb_vec3 axis = nb_v3_sub(cap, base);
+	double len = nb_v3_len(axis);
+	if (!(len >= NB_EPSILON) || !(fmax(rb, rc) > 0) || !isfinite(rb + rc + len))
+		return;
+	axis = nb_v3_scale(axis, 1.0 / len);
+	struct nb_transform canon;
+	f->cylinder = 1;
+	f->dist = 0.0;
+	if (fabs(rc - rb) < NB_EPSILON) {
+		nb_transform_coordinate_frame(&canon, base, axis, rc, len);
+	} else {
+		if (rc < rb) {
+			nb_vec3 t = base;
+			base = cap;
+			cap = t;
+			double s = rb;
+			rb = rc;
+			rc = s;
+			axis = nb_v3_scale(axis, -1.0);
+		}
+		double apex = rb * len / (rc - rb); /* from the small end back to the apex */
+		double tlen = apex + len;
+		if ((rc - rb) * len / tlen < NB_EPSILON) {
+			/* Compute_Cylinder_Data along the swapped ends. */
+			nb_vec3 a2 = nb_v3_sub(cap, base);
+			double l2 = nb_v3_len(a2);
+			nb_transform_coordinate_frame(&canon, base, nb_v3_scale(a2, 1.0 / l2), rc, l2);
+		} else {
+			nb_vec3 origin = nb_v3_sub(base, nb_v3_scale(axis, apex));
+			f->cylinder = 0;
+			f->dist = apex / tlen;
+			nb_transform_coordinate_frame(&canon, origin, axis, rc, tlen);
+		}
+	}
+	if (o->trans)
+		nb_transform_compose(&f->t, &canon, o->trans);
+	else
+		f->t = canon;
+	f->valid = 1;
+}
+
+/* The cached frame when it is for the object's current transform, else `tmp`, built. */
+static const struct nb_cone_frame *frame_of(const struct nb_object *o, struct nb_cone_frame *tmp)
+{
+	const struct nb_cone_frame *c =
+		o->kind == NB_SHAPE_CYLINDER ? o->u.cylinder.frame : o->u.cone.frame;
+	if (c && c->for_trans == o->trans)
+		return c;
+	frame_build(tmp, o);
+	return tmp;
+}
+
+void nb_cone_prepare(struct nb_object *o)
+{
+	struct nb_cone_frame *f = o->scene ? nb_arena_alloc(&o->scene->arena, sizeof *f) : NULL;
+	if (f)
+		frame_build(f, o);
+	if (o->kind == NB_SHAPE_CYLINDER)
+		o->u.cylinder.frame = f;
+	else
+		o->u.cone.frame = f;
 }
 
 struct hits {
@@ -96,91 +183,91 @@ struct hits {
 
 static void add(struct hits *h, double t, int part)
 {
-	if (t > CONE_TOLERANCE && t < NB_MAX_DISTANCE) {
-		h->t[h->n] = t;
-		h->part[h->n++] = part;
-	}
+	h->t[h->n] = t;
+	h->part[h->n++] = part;
 }
 
-static void side_hits(const struct frame *f, nb_vec3 pp, double pz, nb_vec3 dp, double dz,
-		      struct hits *h)
+static int root_ok(double t) { return t > CONE_TOLERANCE && t < NB_MAX_DISTANCE; }
+
+/* Cone::Intersect's roots, in its order and arithmetic (P, D canonical, D unit). */
+static void side_hits(const struct nb_cone_frame *f, nb_vec3 P, nb_vec3 D, struct hits *h)
 {
+	double a, b, c, d, z;
 	if (f->cylinder) {
-		double a = nb_v3_dot(dp, dp);
+		a = D.x * D.x + D.y * D.y;
 		if (!(a > NB_EPSILON))
 			return;
-		double b = nb_v3_dot(pp, dp), c = nb_v3_dot(pp, pp) - 1.0;
-		double d = b * b - a * c;
+		b = P.x * D.x + P.y * D.y;
+		c = P.x * P.x + P.y * P.y - 1.0;
+		d = b * b - a * c;
 		if (!(d >= 0.0))
 			return;
 		d = sqrt(d);
 		double ts[2] = {(-b + d) / a, (-b - d) / a};
 		for (int i = 0; i < 2; i++) {
-			double z = pz + ts[i] * dz;
-			if (z >= 0.0 && z <= 1.0)
+			z = P.z + ts[i] * D.z;
+			if (root_ok(ts[i]) && z >= 0.0 && z <= 1.0)
 				add(h, ts[i], SIDE_HIT);
 		}
 		return;
 	}
-	double a = nb_v3_dot(dp, dp) - dz * dz;
-	double b = nb_v3_dot(dp, pp) - dz * pz;
-	double c = nb_v3_dot(pp, pp) - pz * pz;
+	a = D.x * D.x + D.y * D.y - D.z * D.z;
+	b = D.x * P.x + D.y * P.y - D.z * P.z;
+	c = P.x * P.x + P.y * P.y - P.z * P.z;
 	if (fabs(a) < NB_EPSILON) {
 		/* Parallel to the surface's slope: one root at most. */
 		if (fabs(b) > NB_EPSILON) {
-			double t = -0.5 * c / b, z = pz + t * dz;
-			if (z >= f->dist && z <= 1.0)
+			double t = -0.5 * c / b;
+			z = P.z + t * D.z;
+			if (root_ok(t) && z >= f->dist && z <= 1.0)
 				add(h, t, SIDE_HIT);
 		}
 		return;
 	}
-	double d = b * b - a * c;
+	d = b * b - a * c;
 	if (!(d >= 0.0))
 		return;
 	d = sqrt(d);
 	double ts[2] = {(-b - d) / a, (-b + d) / a};
 	for (int i = 0; i < 2; i++) {
-		double z = pz + ts[i] * dz;
-		if (z >= f->dist && z <= 1.0)
+		z = P.z + ts[i] * D.z;
+		if (root_ok(ts[i]) && z >= f->dist && z <= 1.0)
 			add(h, ts[i], SIDE_HIT);
 	}
 }
 
-static void end_hits(const struct frame *f, nb_vec3 pp, double pz, nb_vec3 dp, double dz,
-		     struct hits *h)
+static void end_hits(const struct nb_cone_frame *f, nb_vec3 P, nb_vec3 D, struct hits *h)
 {
-	if (!f->closed || !(fabs(dz) > NB_EPSILON))
+	if (!f->closed || !(fabs(D.z) > NB_EPSILON))
 		return;
-	double t = (1.0 - pz) / dz;
-	nb_vec3 q = nb_v3_madd(pp, dp, t);
-	if (nb_v3_dot(q, q) <= 1.0)
-		add(h, t, CAP_HIT);
-	t = (f->dist - pz) / dz;
-	q = nb_v3_madd(pp, dp, t);
-	if (nb_v3_dot(q, q) <= (f->cylinder ? 1.0 : f->dist * f->dist))
-		add(h, t, BASE_HIT);
+	double d = (1.0 - P.z) / D.z;
+	double a = P.x + d * D.x, b = P.y + d * D.y;
+	if (a * a + b * b <= 1.0 && root_ok(d))
+		add(h, d, CAP_HIT);
+	d = (f->dist - P.z) / D.z;
+	a = P.x + d * D.x;
+	b = P.y + d * D.y;
+	if (a * a + b * b <= (f->cylinder ? 1.0 : f->dist * f->dist) && root_ok(d))
+		add(h, d, BASE_HIT);
 }
 
 int nb_cone_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		      int inv, struct nb_isect_stack *st)
 {
-	struct frame f;
-	if (!frame_init(&f, o))
+	struct nb_cone_frame tmp;
+	const struct nb_cone_frame *f = frame_of(o, &tmp);
+	if (!f->valid)
 		return 0;
-	nb_vec3 p, d, pp, dp;
-	double pz, dz;
-	nb_shape_local_ray(o, r, &p, &d);
-	to_canonical(&f, p, 1, &pp, &pz);
-	to_canonical(&f, d, 0, &dp, &dz);
-	double len = sqrt(nb_v3_dot(dp, dp) + dz * dz);
+	nb_vec3 P = nb_transform_inv_point(&f->t, r->o);
+	nb_vec3 D = nb_transform_inv_direction(&f->t, r->d);
+	double len = nb_v3_len(D);
 	if (!(len > 0))
 		return 0;
-	dp = nb_v3_scale(dp, 1.0 / len);
-	dz /= len;
+	D = nb_v3_scale(D, 1.0 / len);
 
 	struct hits h = {.n = 0};
-	side_hits(&f, pp, pz, dp, dz, &h);
-	end_hits(&f, pp, pz, dp, dz, &h);
+	side_hits(f, P, D, &h);
+	end_hits(f, P, D, &h);
 	int n = 0, flag = inv ? NB_PART_INVERTED : 0;
 	for (int i = 0; i < h.n; i++) {
 		int k = nb_shape_push(st, o, r, h.t[i] / len, tmax, h.part[i] | flag);
@@ -193,54 +280,41 @@ int nb_cone_intersect(const struct nb_object *o, const struct nb_ray *r, double 
 
 int nb_cone_inside(const struct nb_object *o, nb_vec3 p, int inv)
 {
-	struct frame f;
-	if (!frame_init(&f, o))
+	struct nb_cone_frame tmp;
+	const struct nb_cone_frame *f = frame_of(o, &tmp);
+	if (!f->valid)
 		return inv;
-	nb_vec3 xy;
-	double z;
-	to_canonical(&f, nb_shape_local_point(o, p), 1, &xy, &z);
+	nb_vec3 q = nb_transform_inv_point(&f->t, p);
 	/* POV-Ray shrinks a capped shape and grows an open one by EPSILON. */
-	double off = f.closed ? -NB_EPSILON : NB_EPSILON;
-	double w2 = nb_v3_dot(xy, xy);
+	double off = f->closed ? -NB_EPSILON : NB_EPSILON;
+	double w2 = q.x * q.x + q.y * q.y;
 	int out;
-	if (f.cylinder)
-		out = w2 > 1.0 + off || z < 0.0 - off || z > 1.0 + off;
+	if (f->cylinder)
+		out = w2 > 1.0 + off || q.z < 0.0 - off || q.z > 1.0 + off;
 	else
-		out = w2 > z * z + off || z < f.dist - off || z > 1.0 + off;
+		out = w2 > q.z * q.z + off || q.z < f->dist - off || q.z > 1.0 + off;
 	return !out != !!inv;
 }
 
 nb_vec3 nb_cone_normal(const struct nb_object *o, const struct nb_isect *h)
 {
-	struct frame f;
-	if (!frame_init(&f, o))
+	struct nb_cone_frame tmp;
+	const struct nb_cone_frame *f = frame_of(o, &tmp);
+	if (!f->valid)
 		return nb_v3(0, 0, 1);
-	nb_vec3 xy;
-	double z, nz;
-	to_canonical(&f, nb_shape_local_point(o, h->p), 1, &xy, &z);
+	nb_vec3 n = nb_transform_inv_point(&f->t, h->p);
 	switch (NB_PART_FACE(h->part)) {
-	case BASE_HIT:
-		xy = nb_v3(0, 0, 0);
-		nz = -1.0;
-		break;
-	case CAP_HIT:
-		xy = nb_v3(0, 0, 0);
-		nz = 1.0;
-		break;
-	default:
-		nz = f.cylinder ? 0.0 : -z;
-		break;
+	case BASE_HIT: n = nb_v3(0, 0, -1); break;
+	case CAP_HIT: n = nb_v3(0, 0, 1); break;
+	default: n.z = f->cylinder ? 0.0 : -n.z; break;
 	}
-	/* Canonical normal (xy, nz) back to local space: the inverse transpose of the frame
-	 * divides each canonical axis by its scale. */
-	nb_vec3 n = nb_v3_madd(nb_v3_scale(xy, 1.0 / f.radius), f.axis, nz / f.length);
-	return nb_shape_world_normal(o, n);
+	return nb_v3_norm(nb_transform_normal(&f->t, n));
 }
 
 struct nb_bbox nb_cone_bbox(const struct nb_object *o)
 {
-	struct frame f;
-	if (!frame_init(&f, o))
+	struct geometry f;
+	if (!geometry_init(&f, o))
 		return nb_bbox_empty();
 	nb_vec3 small = nb_v3_madd(f.origin, f.axis, f.dist * f.length);
 	nb_vec3 big = nb_v3_madd(f.origin, f.axis, f.length);

@@ -47,6 +47,8 @@ struct nb_triangle {
 	int degenerate;     /* never hit */
 };
 struct nb_mesh;         /* mesh.c */
+struct nb_cone_frame;   /* cone.c */
+struct nb_disc_frame;   /* disc.c */
 struct nb_glyph;        /* glyph.c */
 struct nb_function; /* pattern/function.h */
 
@@ -98,9 +100,20 @@ struct nb_object {
 		struct { nb_vec3 center; double radius; } sphere;
 		struct { nb_vec3 lo, hi; } box;              /* corners sorted lo <= hi */
 		struct { nb_vec3 normal; double distance; } plane; /* normal . p = distance */
-		struct { nb_vec3 base, cap; double radius; int open; } cylinder;
-		struct { nb_vec3 base, cap; double base_radius, cap_radius; int open; } cone;
-		struct { nb_vec3 center, normal; double radius, hole_radius; } disc;
+		/* frame: cone.c's canonical frame, cached by nb_scene_prepare (NULL: built
+		 * per call); it records the trans it was built for. */
+		struct {
+			nb_vec3 base, cap; double radius; int open;
+			const struct nb_cone_frame *frame;
+		} cylinder;
+		struct {
+			nb_vec3 base, cap; double base_radius, cap_radius; int open;
+			const struct nb_cone_frame *frame;
+		} cone;
+		struct {
+			nb_vec3 center, normal; double radius, hole_radius;
+			const struct nb_disc_frame *frame; /* disc.c's, as for cylinders */
+		} disc;
 		struct { double major, minor; int sturm; } torus; /* centred at 0, in the xz plane */
 		struct { struct nb_object **children; int n; } csg;
 		/* a x^2 + b y^2 + c z^2 + d xy + e xz + f yz + g x + h y + i z + j = 0, in

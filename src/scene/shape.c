@@ -295,8 +295,14 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_BOX: b = nb_box_bbox(obj); break;
 	case NB_SHAPE_PLANE: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_CYLINDER:
-	case NB_SHAPE_CONE: b = nb_cone_bbox(obj); break;
-	case NB_SHAPE_DISC: b = nb_disc_bbox(obj); break;
+	case NB_SHAPE_CONE:
+		nb_cone_prepare(obj);
+		b = nb_cone_bbox(obj);
+		break;
+	case NB_SHAPE_DISC:
+		nb_disc_prepare(obj);
+		b = nb_disc_bbox(obj);
+		break;
 	case NB_SHAPE_TORUS: b = nb_torus_bbox(obj); break;
 	case NB_SHAPE_QUADRIC: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_POLYGON: b = nb_polygon_bbox(obj); break;

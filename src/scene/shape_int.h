@@ -58,6 +58,10 @@ int nb_cone_intersect(const struct nb_object *o, const struct nb_ray *r, double 
 int nb_cone_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_cone_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_cone_bbox(const struct nb_object *o);
+/* Caches the canonical frame for the object's current trans (nb_scene_prepare); without
+ * it, or when out of memory, each call builds the frame itself. */
+void nb_cone_prepare(struct nb_object *o);
+void nb_disc_prepare(struct nb_object *o);
 
 int nb_disc_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		      int inv, struct nb_isect_stack *st);

@@ -79,10 +79,16 @@ static int cone_params(struct nb_parser *p, const struct nb_token *kw, struct nb
 	if (nb_v3_len(nb_v3_sub(b, a)) < NB_GRAMMAR_EPSILON)
 		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Degenerate cone/cylinder.");
 	double big = fmax(ra, rb), small = fmin(ra, rb);
+	/* POV-Ray's Compute_Cone_Data (which calls the first point the apex): radii within
+	 * EPSILON make a cylinder of the first point's radius; a slope too small makes one of
+	 * the larger radius with the larger end first (the ends swapped when the second is the
+	 * larger). cone.c builds the canonical frame, whose rounding decides coincident
+	 * surfaces, from the second point towards the first, as POV-Ray does. */
 	if (fabs(ra - rb) < NB_GRAMMAR_EPSILON || (big - small) * (big - small) / big < NB_GRAMMAR_EPSILON) {
+		int swap = !(fabs(ra - rb) < NB_GRAMMAR_EPSILON) && rb > ra;
 		o->kind = NB_SHAPE_CYLINDER;
-		o->u.cylinder.base = a;
-		o->u.cylinder.cap = b;
+		o->u.cylinder.base = swap ? b : a;
+		o->u.cylinder.cap = swap ? a : b;
 		o->u.cylinder.radius = fabs(ra - rb) < NB_GRAMMAR_EPSILON ? ra : big;
 		o->u.cylinder.open = open;
 		return NB_OK;
