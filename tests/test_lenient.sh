@@ -22,9 +22,9 @@ global_settings { assumed_gamma 1.0
 	photons { spacing 0.01 media 100 { } } radiosity { brightness 1 } }
 camera { location <0, 1, -4> look_at 0 }
 light_source { <2, 4, -3> rgb 1 photons { reflection on } }
-ovus { 1, 0.65 pigment { rgb 1 } }
+light_group { sphere { 0, 1 pigment { rgb 1 } } }
 union { sphere { 0, 1 photons { target } pigment { rgb x } }
-	ovus { 0.5, 0.25 } }
+	light_group { sphere { 0, 0.5 } } }
 sphere { x, 0.5 cutaway_textures pigment { rgb y } photons { collect off } }
 SCENE
 cat >plain.pov <<'SCENE'
@@ -43,11 +43,11 @@ check "a located warning for the photons block in global_settings" \
 check "a located warning for radiosity" \
 	'grep -qx "full.pov:3:41: warning: radiosity is not supported; skipped" err'
 check "a located warning for the unsupported object" \
-	'grep -qx "full.pov:6:1: warning: ovus is not supported; skipped" err'
+	'grep -qx "full.pov:6:1: warning: light_group is not supported; skipped" err'
 check "a located warning for the unsupported modifier" \
 	'grep -qx "full.pov:9:17: warning: cutaway_textures is not supported; skipped" err'
 check "one warning per keyword, no error" \
-	'[ "$(grep -c "warning: photons" err)" -eq 1 ] && [ "$(grep -c "warning: ovus" err)" -eq 1 ] &&
+	'[ "$(grep -c "warning: photons" err)" -eq 1 ] && [ "$(grep -c "warning: light_group" err)" -eq 1 ] &&
 	 [ "$(wc -l <err)" -eq 4 ]'
 run render plain.pov -o plain.png -W 40 -H 30 -q
 run compare plain.png full.png

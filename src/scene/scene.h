@@ -79,7 +79,9 @@ enum nb_shape_kind {
 	NB_SHAPE_SOR,             /* sor.c */
 	NB_SHAPE_GLYPH,           /* one character of `text` (glyph.c) */
 	NB_SHAPE_POLY,            /* poly, cubic and quartic (poly.c) */
-	NB_SHAPE_SUPERELLIPSOID   /* superellipsoid.c */
+	NB_SHAPE_SUPERELLIPSOID,  /* superellipsoid.c */
+	NB_SHAPE_SPHERE_SWEEP,    /* sphere_sweep.c */
+	NB_SHAPE_OVUS             /* ovus.c */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -158,6 +160,15 @@ struct nb_object {
 		struct { int order; const double *coeffs; int sturm; } poly;
 		/* POV-Ray's exponents 2/e, e/n, 2/n from `<e, n>` */
 		struct { double power[3]; } superellipsoid;
+		/* sphere_sweep.c: 0 linear_spline, 1 cubic_spline (Catmull-Rom), 2 b_spline;
+		 * `tolerance` (default 1e-6) is the smallest world depth kept; the segments
+		 * (nb_sphere_sweep_setup, shape.h) are shared by copies and never change. */
+		struct { int spline; double tolerance; const void *data; } sweep;
+		/* ovus.c: the bottom sphere of radius `bottom` at the origin, the top one of
+		 * radius `top` at <0, bottom, 0>, joined between heights y_lo and y_hi by the
+		 * spindle torus of tube radius `conn` around the circle of radius `hpos` at
+		 * height `vpos` (POV-Ray's derived values, nb_ovus_setup, shape.h). */
+		struct { double bottom, top, conn, hpos, vpos, y_lo, y_hi; int sturm; } ovus;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -72,6 +72,21 @@ int nb_lathe_setup(struct nb_object *o, struct nb_arena *arena, const double (*p
  * surface of revolution."), -2 when out of memory. */
 int nb_sor_setup(struct nb_object *o, struct nb_arena *arena, const double (*p)[2], int n);
 
+/* One modeling sphere of a sphere_sweep, as written. */
+struct nb_sweep_sphere {
+	nb_vec3 center;
+	double radius;
+};
+/* Computes a sphere_sweep's segments (o->u.sweep.spline set) from its n modeling spheres
+ * (n >= 2 for linear_spline, n >= 4 for the others: the parser checks) into
+ * o->u.sweep.data, in `arena`; the spheres are copied. Returns 0, or -1 when out of
+ * memory. */
+int nb_sphere_sweep_setup(struct nb_object *o, struct nb_arena *arena,
+			  const struct nb_sweep_sphere *s, int n);
+/* Fills an ovus's derived values from o->u.ovus.bottom and top (both >= 0 and
+ * top < 2 bottom: the parser checks, and makes a sphere otherwise). */
+void nb_ovus_setup(struct nb_object *o);
+
 /* ---- isosurfaces (isosurface.c) ---- */
 
 /* What POV-Ray 3.7 keeps per isosurface while rendering: the largest gradient the root

@@ -357,4 +357,19 @@ struct nb_bbox nb_superellipsoid_bbox(const struct nb_object *o);
 /* The implicit function at local point p: negative inside, 0 on the surface. */
 double nb_superellipsoid_value(const struct nb_object *o, nb_vec3 p);
 
+
+/* Sphere sweeps (sphere_sweep.c), set up with nb_sphere_sweep_setup (shape.h). */
+int nb_sphere_sweep_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			      int inv, struct nb_isect_stack *st);
+int nb_sphere_sweep_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_sphere_sweep_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_sphere_sweep_bbox(const struct nb_object *o);
+
+/* The ovus (ovus.c), set up with nb_ovus_setup (shape.h). */
+int nb_ovus_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		      int inv, struct nb_isect_stack *st);
+int nb_ovus_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_ovus_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_ovus_bbox(const struct nb_object *o);
+
 #endif

@@ -433,6 +433,11 @@ int nb_grammar_polynomial_params(struct nb_parser *p, const struct nb_token *kw,
 int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token *kw,
 				     struct nb_object *o);
 
+/* The parameters of sphere_sweep and ovus (parse_sweep.c). */
+int nb_grammar_sphere_sweep_params(struct nb_parser *p, const struct nb_token *kw,
+				   struct nb_object *o);
+int nb_grammar_ovus_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 
 /* After union, merge, intersection or difference (kw; difference: kind intersection and

@@ -19,8 +19,8 @@
 
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
-	"bicubic_patch", "height_field", "julia_fractal", "light_group", "ovus", "parametric",
-	"polynom", "sphere_sweep", NULL
+	"bicubic_patch", "height_field", "julia_fractal", "light_group", "parametric",
+	"polynom", NULL
 };
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
@@ -257,7 +257,8 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 	} else if (nb_tok_is_kw(t, "sturm")) {
 		if (o->obj.kind != NB_SHAPE_TORUS && o->obj.kind != NB_SHAPE_PRISM &&
 		    o->obj.kind != NB_SHAPE_BLOB && o->obj.kind != NB_SHAPE_LATHE &&
-		    o->obj.kind != NB_SHAPE_SOR && o->obj.kind != NB_SHAPE_POLY)
+		    o->obj.kind != NB_SHAPE_SOR && o->obj.kind != NB_SHAPE_POLY &&
+		    o->obj.kind != NB_SHAPE_OVUS)
 			return nb_grammar_error(p, t, NB_ERR_PARSE,
 						"Keyword 'sturm' cannot be used with this object.");
 		if ((rc = nb_grammar_allow_float(p, 1, &v)))
@@ -272,6 +273,8 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 			o->obj.u.sor.sturm = v > 0;
 		else if (o->obj.kind == NB_SHAPE_POLY)
 			o->obj.u.poly.sturm = v > 0;
+		else if (o->obj.kind == NB_SHAPE_OVUS)
+			o->obj.u.ovus.sturm = v > 0;
 		else
 			o->obj.u.prism.sturm = v > 0;
 	} else if (nb_tok_is_kw(t, "hierarchy") && o->obj.kind == NB_SHAPE_MESH) {
