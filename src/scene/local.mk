@@ -9,7 +9,8 @@ libnimbus_core_la_SOURCES += src/scene/scene.c src/scene/object.c src/scene/buil
 	src/scene/glyph.c
 libnimbus_core_la_SOURCES += src/scene/lathe.c src/scene/sor.c src/scene/bcyl.c \
 	src/scene/poly.c src/scene/superellipsoid.c
-libnimbus_core_la_SOURCES += src/scene/sphere_sweep.c src/scene/ovus.c
+libnimbus_core_la_SOURCES += src/scene/sphere_sweep.c src/scene/ovus.c \
+	src/scene/parametric.c
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
 	src/scene/glyph.h
@@ -48,3 +49,6 @@ tests_test_poly_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_sphere_sweep
 TESTS += tests/test_sphere_sweep
 tests_test_sphere_sweep_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_parametric
+TESTS += tests/test_parametric
+tests_test_parametric_LDADD = $(TEST_LIBS)

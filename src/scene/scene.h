@@ -81,7 +81,8 @@ enum nb_shape_kind {
 	NB_SHAPE_POLY,            /* poly, cubic and quartic (poly.c) */
 	NB_SHAPE_SUPERELLIPSOID,  /* superellipsoid.c */
 	NB_SHAPE_SPHERE_SWEEP,    /* sphere_sweep.c */
-	NB_SHAPE_OVUS             /* ovus.c */
+	NB_SHAPE_OVUS,            /* ovus.c */
+	NB_SHAPE_PARAMETRIC       /* parametric.c */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -169,6 +170,17 @@ struct nb_object {
 		 * spindle torus of tube radius `conn` around the circle of radius `hpos` at
 		 * height `vpos` (POV-Ray's derived values, nb_ovus_setup, shape.h). */
 		struct { double bottom, top, conn, hpos, vpos, y_lo, y_hi; int sturm; } ovus;
+		/* parametric.c: the point <fn[0], fn[1], fn[2]> (u, v) over [umin, umax] x
+		 * [vmin, vmax], searched inside the container (0 box lo..hi, 1 sphere); `pre` is
+		 * the `precompute` table (nb_parametric_precompute, shape.h) or NULL. */
+		struct {
+			const struct nb_function *fn[3];
+			double umin, umax, vmin, vmax;
+			int sphere;
+			nb_vec3 lo, hi, center;
+			double radius, accuracy, max_gradient;
+			const void *pre;
+		} param;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -154,6 +154,7 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_SUPERELLIPSOID: return nb_superellipsoid_intersect(obj, ray, tmax, flip, st);
 	case NB_SHAPE_SPHERE_SWEEP: return nb_sphere_sweep_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_OVUS: return nb_ovus_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_PARAMETRIC: return nb_parametric_intersect(obj, ray, tmax, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -194,6 +195,7 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_SUPERELLIPSOID: return nb_superellipsoid_inside(obj, p, inv);
 	case NB_SHAPE_SPHERE_SWEEP: return nb_sphere_sweep_inside(obj, p, inv);
 	case NB_SHAPE_OVUS: return nb_ovus_inside(obj, p, inv);
+	case NB_SHAPE_PARAMETRIC: return 0; /* POV-Ray: never inside, inverted or not */
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -232,6 +234,7 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_SUPERELLIPSOID: n = nb_superellipsoid_normal(o, hit); break;
 	case NB_SHAPE_SPHERE_SWEEP: n = nb_sphere_sweep_normal(o, hit); break;
 	case NB_SHAPE_OVUS: n = nb_ovus_normal(o, hit); break;
+	case NB_SHAPE_PARAMETRIC: n = nb_parametric_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -315,6 +318,7 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_SUPERELLIPSOID: b = nb_superellipsoid_bbox(obj); break;
 	case NB_SHAPE_SPHERE_SWEEP: b = nb_sphere_sweep_bbox(obj); break;
 	case NB_SHAPE_OVUS: b = nb_ovus_bbox(obj); break;
+	case NB_SHAPE_PARAMETRIC: b = nb_parametric_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

@@ -20,6 +20,7 @@ struct nb_isect {
 	int part;                    /* which face or part of the primitive, for its normal */
 	int elem;                    /* a mesh's triangle (set by mesh.c only) */
 	double w;                    /* a lathe's spline parameter (set by lathe.c only) */
+	double w2;                   /* a parametric's v, its u in w (parametric.c only) */
 };
 
 struct nb_iso_state;
@@ -86,6 +87,12 @@ int nb_sphere_sweep_setup(struct nb_object *o, struct nb_arena *arena,
 /* Fills an ovus's derived values from o->u.ovus.bottom and top (both >= 0 and
  * top < 2 bottom: the parser checks, and makes a sphere otherwise). */
 void nb_ovus_setup(struct nb_object *o);
+
+/* POV-Ray's `precompute depth, x, y, z` of a parametric (o->u.param set): the bounds of
+ * the coordinates whose bit (1 x, 2 y, 4 z) is in `axes` over the first `depth` (1..20)
+ * levels of the (u, v) subdivision, into o->u.param.pre, in `arena`. Returns 0, or -1
+ * when out of memory. */
+int nb_parametric_precompute(struct nb_object *o, struct nb_arena *arena, int axes, int depth);
 
 /* ---- isosurfaces (isosurface.c) ---- */
 

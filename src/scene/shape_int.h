@@ -372,4 +372,11 @@ int nb_ovus_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_ovus_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_ovus_bbox(const struct nb_object *o);
 
+/* Parametric surfaces (parametric.c): one hit at most, never inside, and `inverse` does
+ * nothing (POV-Ray's). */
+int nb_parametric_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			    struct nb_isect_stack *st);
+nb_vec3 nb_parametric_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_parametric_bbox(const struct nb_object *o);
+
 #endif

@@ -437,6 +437,8 @@ int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token 
 int nb_grammar_sphere_sweep_params(struct nb_parser *p, const struct nb_token *kw,
 				   struct nb_object *o);
 int nb_grammar_ovus_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+int nb_grammar_parametric_params(struct nb_parser *p, const struct nb_token *kw,
+				 struct nb_object *o);
 
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 

@@ -365,6 +365,7 @@ int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, st
 		{ "superellipsoid", NB_SHAPE_SUPERELLIPSOID, nb_grammar_superellipsoid_params },
 		{ "sphere_sweep", NB_SHAPE_SPHERE_SWEEP, nb_grammar_sphere_sweep_params },
 		{ "ovus", NB_SHAPE_OVUS, nb_grammar_ovus_params },
+		{ "parametric", NB_SHAPE_PARAMETRIC, nb_grammar_parametric_params },
 	};
 	*hit = 1;
 	for (size_t i = 0; i < sizeof prims / sizeof prims[0]; i++)
