@@ -13,6 +13,8 @@ libnimbus_core_la_SOURCES += src/scene/mesh_camera.c
 noinst_HEADERS += src/scene/mesh_camera.h
 libnimbus_core_la_SOURCES += src/scene/julia.c src/scene/julia_math.c
 noinst_HEADERS += src/scene/julia.h
+libnimbus_core_la_SOURCES += src/scene/sphere_sweep.c src/scene/ovus.c \
+	src/scene/parametric.c
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
 	src/scene/glyph.h
@@ -51,3 +53,9 @@ tests_test_poly_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_julia
 TESTS += tests/test_julia
 tests_test_julia_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_sphere_sweep
+TESTS += tests/test_sphere_sweep
+tests_test_sphere_sweep_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_parametric
+TESTS += tests/test_parametric
+tests_test_parametric_LDADD = $(TEST_LIBS)

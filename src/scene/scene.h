@@ -90,7 +90,10 @@ enum nb_shape_kind {
 	NB_SHAPE_GLYPH,           /* one character of `text` (glyph.c) */
 	NB_SHAPE_POLY,            /* poly, cubic and quartic (poly.c) */
 	NB_SHAPE_SUPERELLIPSOID,  /* superellipsoid.c */
-	NB_SHAPE_JULIA            /* julia_fractal (julia.c, julia_math.c) */
+	NB_SHAPE_JULIA,           /* julia_fractal (julia.c, julia_math.c) */
+	NB_SHAPE_SPHERE_SWEEP,    /* sphere_sweep.c */
+	NB_SHAPE_OVUS,            /* ovus.c */
+	NB_SHAPE_PARAMETRIC       /* parametric.c */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -195,6 +198,26 @@ struct nb_object {
 			int hypercomplex;     /* 0 quaternion, 1 hypercomplex */
 			int func;             /* enum nb_julia_func */
 		} julia;
+		/* sphere_sweep.c: 0 linear_spline, 1 cubic_spline (Catmull-Rom), 2 b_spline;
+		 * `tolerance` (default 1e-6) is the smallest world depth kept; the segments
+		 * (nb_sphere_sweep_setup, shape.h) are shared by copies and never change. */
+		struct { int spline; double tolerance; const void *data; } sweep;
+		/* ovus.c: the bottom sphere of radius `bottom` at the origin, the top one of
+		 * radius `top` at <0, bottom, 0>, joined between heights y_lo and y_hi by the
+		 * spindle torus of tube radius `conn` around the circle of radius `hpos` at
+		 * height `vpos` (POV-Ray's derived values, nb_ovus_setup, shape.h). */
+		struct { double bottom, top, conn, hpos, vpos, y_lo, y_hi; int sturm; } ovus;
+		/* parametric.c: the point <fn[0], fn[1], fn[2]> (u, v) over [umin, umax] x
+		 * [vmin, vmax], searched inside the container (0 box lo..hi, 1 sphere); `pre` is
+		 * the `precompute` table (nb_parametric_precompute, shape.h) or NULL. */
+		struct {
+			const struct nb_function *fn[3];
+			double umin, umax, vmin, vmax;
+			int sphere;
+			nb_vec3 lo, hi, center;
+			double radius, accuracy, max_gradient;
+			const void *pre;
+		} param;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -23,6 +23,7 @@ struct nb_isect {
 	/* Set only by the primitives that find their normal with the hit (unit, world space):
 	 * julia_fractal. */
 	nb_vec3 n;
+	double w2;                   /* a parametric's v, its u in w (parametric.c only) */
 };
 
 struct nb_iso_state;
@@ -74,6 +75,27 @@ int nb_lathe_setup(struct nb_object *o, struct nb_arena *arena, const double (*p
  * points that bound a slope have (almost) the same height (POV-Ray's "Incorrect point in
  * surface of revolution."), -2 when out of memory. */
 int nb_sor_setup(struct nb_object *o, struct nb_arena *arena, const double (*p)[2], int n);
+
+/* One modeling sphere of a sphere_sweep, as written. */
+struct nb_sweep_sphere {
+	nb_vec3 center;
+	double radius;
+};
+/* Computes a sphere_sweep's segments (o->u.sweep.spline set) from its n modeling spheres
+ * (n >= 2 for linear_spline, n >= 4 for the others: the parser checks) into
+ * o->u.sweep.data, in `arena`; the spheres are copied. Returns 0, or -1 when out of
+ * memory. */
+int nb_sphere_sweep_setup(struct nb_object *o, struct nb_arena *arena,
+			  const struct nb_sweep_sphere *s, int n);
+/* Fills an ovus's derived values from o->u.ovus.bottom and top (both >= 0 and
+ * top < 2 bottom: the parser checks, and makes a sphere otherwise). */
+void nb_ovus_setup(struct nb_object *o);
+
+/* POV-Ray's `precompute depth, x, y, z` of a parametric (o->u.param set): the bounds of
+ * the coordinates whose bit (1 x, 2 y, 4 z) is in `axes` over the first `depth` (1..20)
+ * levels of the (u, v) subdivision, into o->u.param.pre, in `arena`. Returns 0, or -1
+ * when out of memory. */
+int nb_parametric_precompute(struct nb_object *o, struct nb_arena *arena, int axes, int depth);
 
 /* ---- isosurfaces (isosurface.c) ---- */
 

@@ -369,4 +369,25 @@ int nb_julia_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_julia_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_julia_bbox(const struct nb_object *o);
 
+/* Sphere sweeps (sphere_sweep.c), set up with nb_sphere_sweep_setup (shape.h). */
+int nb_sphere_sweep_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			      int inv, struct nb_isect_stack *st);
+int nb_sphere_sweep_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_sphere_sweep_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_sphere_sweep_bbox(const struct nb_object *o);
+
+/* The ovus (ovus.c), set up with nb_ovus_setup (shape.h). */
+int nb_ovus_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+		      int inv, struct nb_isect_stack *st);
+int nb_ovus_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_ovus_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_ovus_bbox(const struct nb_object *o);
+
+/* Parametric surfaces (parametric.c): one hit at most, never inside, and `inverse` does
+ * nothing (POV-Ray's). */
+int nb_parametric_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			    struct nb_isect_stack *st);
+nb_vec3 nb_parametric_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_parametric_bbox(const struct nb_object *o);
+
 #endif

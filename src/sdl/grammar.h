@@ -445,6 +445,12 @@ int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token 
 
 /* The parameters of julia_fractal (parse_julia.c). */
 int nb_grammar_julia_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+/* The parameters of sphere_sweep and ovus (parse_sweep.c). */
+int nb_grammar_sphere_sweep_params(struct nb_parser *p, const struct nb_token *kw,
+				   struct nb_object *o);
+int nb_grammar_ovus_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+int nb_grammar_parametric_params(struct nb_parser *p, const struct nb_token *kw,
+				 struct nb_object *o);
 
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 
