@@ -9,6 +9,8 @@ libnimbus_core_la_SOURCES += src/scene/scene.c src/scene/object.c src/scene/buil
 	src/scene/glyph.c
 libnimbus_core_la_SOURCES += src/scene/lathe.c src/scene/sor.c src/scene/bcyl.c \
 	src/scene/poly.c src/scene/superellipsoid.c
+libnimbus_core_la_SOURCES += src/scene/hfield.c src/scene/hfield_ray.c
+noinst_HEADERS += src/scene/hfield.h
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
 	src/scene/glyph.h

@@ -48,6 +48,7 @@ struct nb_triangle {
 };
 struct nb_mesh;         /* mesh.c */
 struct nb_glyph;        /* glyph.c */
+struct nb_hfield;       /* scene/hfield.h */
 struct nb_function; /* pattern/function.h */
 
 /* POV-Ray's highest poly order (MAX_ORDER) and its number of coefficients. */
@@ -79,7 +80,8 @@ enum nb_shape_kind {
 	NB_SHAPE_SOR,             /* sor.c */
 	NB_SHAPE_GLYPH,           /* one character of `text` (glyph.c) */
 	NB_SHAPE_POLY,            /* poly, cubic and quartic (poly.c) */
-	NB_SHAPE_SUPERELLIPSOID   /* superellipsoid.c */
+	NB_SHAPE_SUPERELLIPSOID,  /* superellipsoid.c */
+	NB_SHAPE_HFIELD           /* height_field (hfield.c, hfield_ray.c, scene/hfield.h) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -158,6 +160,8 @@ struct nb_object {
 		struct { int order; const double *coeffs; int sturm; } poly;
 		/* POV-Ray's exponents 2/e, e/n, 2/n from `<e, n>` */
 		struct { double power[3]; } superellipsoid;
+		/* scene/hfield.h: the grid (shared by copies); trans starts with its scale */
+		struct { const struct nb_hfield *data; int hierarchy; } hfield;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -152,6 +152,7 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_GLYPH: return nb_glyph_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_POLY: return nb_poly_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_SUPERELLIPSOID: return nb_superellipsoid_intersect(obj, ray, tmax, flip, st);
+	case NB_SHAPE_HFIELD: return nb_hfield_intersect(obj, ray, tmax, flip, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -190,6 +191,7 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_GLYPH: return nb_glyph_inside(obj, p, inv);
 	case NB_SHAPE_POLY: return nb_poly_inside(obj, p, inv);
 	case NB_SHAPE_SUPERELLIPSOID: return nb_superellipsoid_inside(obj, p, inv);
+	case NB_SHAPE_HFIELD: return nb_hfield_inside(obj, p, inv);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -226,6 +228,7 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_GLYPH: n = nb_glyph_normal(o, hit); break;
 	case NB_SHAPE_POLY: n = nb_poly_normal(o, hit); break;
 	case NB_SHAPE_SUPERELLIPSOID: n = nb_superellipsoid_normal(o, hit); break;
+	case NB_SHAPE_HFIELD: n = nb_hfield_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -307,6 +310,7 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_GLYPH: b = nb_glyph_bbox(obj); break;
 	case NB_SHAPE_POLY: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_SUPERELLIPSOID: b = nb_superellipsoid_bbox(obj); break;
+	case NB_SHAPE_HFIELD: b = nb_hfield_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

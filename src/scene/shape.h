@@ -18,7 +18,7 @@ struct nb_isect {
 	nb_vec3 p;                   /* world-space point */
 	const struct nb_object *obj; /* the primitive hit (never a CSG node) */
 	int part;                    /* which face or part of the primitive, for its normal */
-	int elem;                    /* a mesh's triangle (set by mesh.c only) */
+	int elem;                    /* a mesh's triangle (mesh.c), a height field's cell (hfield_ray.c) */
 	double w;                    /* a lathe's spline parameter (set by lathe.c only) */
 };
 

@@ -357,4 +357,13 @@ struct nb_bbox nb_superellipsoid_bbox(const struct nb_object *o);
 /* The implicit function at local point p: negative inside, 0 on the surface. */
 double nb_superellipsoid_value(const struct nb_object *o, nb_vec3 p);
 
+/* Height fields (hfield.c, hfield_ray.c): `flip` as for blobs (a height field that is
+ * not a CSG child stops at the first grid cell with a hit, as POV-Ray's does). A hit's
+ * elem is its grid cell (z * nx + x) and its face 0 or 1 the triangle. */
+int nb_hfield_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			int flip, struct nb_isect_stack *st);
+int nb_hfield_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_hfield_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_hfield_bbox(const struct nb_object *o);
+
 #endif

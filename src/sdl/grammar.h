@@ -432,6 +432,8 @@ int nb_grammar_polynomial_params(struct nb_parser *p, const struct nb_token *kw,
 				 struct nb_object *o);
 int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token *kw,
 				     struct nb_object *o);
+/* The parameters of height_field (parse_hfield.c). */
+int nb_grammar_hfield_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 

@@ -19,7 +19,7 @@
 
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
-	"bicubic_patch", "height_field", "julia_fractal", "light_group", "ovus", "parametric",
+	"bicubic_patch", "julia_fractal", "light_group", "ovus", "parametric",
 	"polynom", "sphere_sweep", NULL
 };
 
@@ -281,12 +281,15 @@ static int parse_flag_mod(struct nb_parser *p, const struct nb_token *t, struct 
 			return nb_grammar_error(p, t, NB_ERR_PARSE, "uv_mapping must be specified before texture.");
 		o->obj.uv_mapping = 1;
 	} else if (nb_tok_is_kw(t, "hierarchy")) {
-		if (o->obj.kind != NB_SHAPE_BLOB)
+		if (o->obj.kind != NB_SHAPE_BLOB && o->obj.kind != NB_SHAPE_HFIELD)
 			return nb_grammar_error(p, t, NB_ERR_PARSE,
 						"Keyword 'hierarchy' cannot be used with this object.");
 		if ((rc = nb_grammar_allow_float(p, 1, &v)))
 			return rc;
-		o->obj.u.blob.hierarchy = v > 0;
+		if (o->obj.kind == NB_SHAPE_HFIELD)
+			o->obj.u.hfield.hierarchy = v > 0;
+		else
+			o->obj.u.blob.hierarchy = v > 0;
 	} else if (nb_tok_is_kw(t, "split_union")) {
 		if (o->obj.kind != NB_SHAPE_UNION)
 			return nb_grammar_error(p, t, NB_ERR_PARSE, "split_union found in non-union object.");

@@ -363,6 +363,7 @@ int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, st
 		{ "poly", NB_SHAPE_POLY, nb_grammar_poly_params },
 		{ "polynomial", NB_SHAPE_POLY, nb_grammar_polynomial_params },
 		{ "superellipsoid", NB_SHAPE_SUPERELLIPSOID, nb_grammar_superellipsoid_params },
+		{ "height_field", NB_SHAPE_HFIELD, nb_grammar_hfield_params },
 	};
 	*hit = 1;
 	for (size_t i = 0; i < sizeof prims / sizeof prims[0]; i++)

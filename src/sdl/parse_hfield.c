@@ -1,0 +1,224 @@
+/* parse_hfield.c: `height_field { }` as POV-Ray 3.7 reads it (Parse_HField and the
+ * height-field side of Parse_Image): a picture ([png] "file", found on the #include
+ * search path) or `function W, H { ... }`, then `water_level` and `smooth` in any order,
+ * then the object modifiers (`hierarchy` among them, parse_object.c).
+ *
+ * The picture becomes 16-bit heights the way POV-Ray's image_height_at maps each kind of
+ * picture, never gamma-decoded: a palette picture gives index * 256; a grey one its value
+ * scaled to 0..65535 in single precision; a 16-bit colour one its grey (0.297 r + 0.589 g
+ * + 0.114 b) scaled; an 8-bit colour one red as the high byte and green as the low byte.
+ * A function is sampled at x = column / (W - 1), y = row / (H - 1), z = 0 into a 16-bit
+ * grey picture (a pigment function into a 16-bit RGBA one), stored by truncation; row 0
+ * of a picture is its top, which the height field puts at z = 1.
+ * docs/povray-behaviour.md ("Height fields") has how this was established.
+ */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "pattern/function.h"
+#include "scene/hfield.h"
+#include "sdl/grammar.h"
+
+static const char *const hf_types[] = {
+	"exr", "gif", "hdr", "iff", "jpeg", "pgm", "png", "pot", "ppm", "sys", "tga", "tiff", NULL
+};
+
+/* A picture's heights as POV-Ray reads them, nx by nz with row z = 0 its bottom row. */
+struct heights {
+	int nx, nz;
+	uint16_t *v; /* malloc'ed */
+};
+
+/* A float stored into an unsigned 16-bit pixel by a plain C++ conversion, as POV-Ray's
+ * images store function values: truncated through a 32-bit integer on x86-64, so values
+ * outside 0..1 wrap around rather than clip. */
+static uint16_t store16(float f)
+{
+	if (!(f > -2147483648.0f && f < 2147483648.0f))
+		return 0;
+	return (uint16_t)(uint32_t)(int32_t)f;
+}
+
+/* The PNG's colour type from its IHDR chunk (always first, at byte 25); -1 if unreadable. */
+static int png_colour_type(const char *path)
+{
+	unsigned char b[26];
+	FILE *fp = fopen(path, "rb");
+	if (!fp)
+		return -1;
+	size_t n = fread(b, 1, sizeof b, fp);
+	fclose(fp);
+	return n == sizeof b ? b[25] : -1;
+}
+
+/* Height of pixel i of a read PNG with colour type ct. */
+static uint16_t png_height(const struct nb_image *img, int ct, size_t i)
+{
+	const float *c = img->rgba + 4 * i;
+	if (img->index)
+		return (uint16_t)(img->index[i] * 256);
+	if (!(ct & 2)) { /* grey, with or without alpha */
+		float max = img->bits > 8 ? 65535.0f : 255.0f;
+		float g = (float)(unsigned)(c[0] * max + 0.5f) / max;
+		return (uint16_t)(g * 65535.0f);
+	}
+	if (img->bits > 8) {
+		float r = (float)(unsigned)(c[0] * 65535.0f + 0.5f) / 65535.0f;
+		float g = (float)(unsigned)(c[1] * 65535.0f + 0.5f) / 65535.0f;
+		float b = (float)(unsigned)(c[2] * 65535.0f + 0.5f) / 65535.0f;
+		return (uint16_t)((0.297 * r + 0.589 * g + 0.114 * b) * 65535.0f);
+	}
+	float r = (float)(unsigned)(c[0] * 255.0f + 0.5f) / 255.0f;
+	float g = (float)(unsigned)(c[1] * 255.0f + 0.5f) / 255.0f;
+	return (uint16_t)(((double)r * 256.0 + (double)g) * 255.0);
+}
+
+static int load_png(struct nb_parser *p, const struct nb_token *at, const char *name,
+		    struct heights *h)
+{
+	char path[4096];
+	struct nb_image *img = NULL;
+	struct nb_error err;
+	if (!nb_parser_find_file(p, name, path, sizeof path))
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open PNG file %s.", name);
+	memset(&err, 0, sizeof err);
+	if (nb_image_read_png(path, &img, &err) != NB_OK)
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read PNG file %s: %s", name,
+					err.message);
+	int ct = png_colour_type(path);
+	h->nx = img->width;
+	h->nz = img->height;
+	h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v);
+	if (!h->v) {
+		nb_image_free(img);
+		return nb_grammar_nomem(p);
+	}
+	for (int z = 0; z < h->nz; z++)
+		for (int x = 0; x < h->nx; x++)
+			h->v[(size_t)z * h->nx + x] =
+				png_height(img, ct, (size_t)(h->nz - 1 - z) * h->nx + x);
+	nb_image_free(img);
+	return NB_OK;
+}
+
+/* `function W, H { body }`: the body sampled over the W by H picture. */
+static int load_function(struct nb_parser *p, const struct nb_token *kw, struct heights *h)
+{
+	double w, ht;
+	struct nb_sdl_function *fn;
+	struct nb_token t;
+	int rc;
+	if ((rc = nb_expr_float(p, &w)) || (rc = nb_grammar_comma(p)) ||
+	    (rc = nb_expr_float(p, &ht)) || (rc = nb_parser_peek(p, &t)))
+		return rc;
+	if (!nb_tok_is_punct(&t, '{'))
+		return nb_grammar_error(p, &t, NB_ERR_PARSE, "Missing { after expression");
+	if ((rc = nb_function_parse(p, kw, &fn)))
+		return rc;
+	const struct nb_function *f = nb_function_of(fn);
+	if (f->dim != 1 && f->dim != 5)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Unsupported function type in function image.");
+	h->nx = (int)(w + 0.5);
+	h->nz = (int)(ht + 0.5);
+	if (h->nx < 2 || h->nz < 2 || h->nx > 65536 || h->nz > 65536)
+		return nb_grammar_error(p, kw, NB_ERR_PARSE,
+					"height_field function size %d, %d is not supported (2 to 65536)",
+					h->nx, h->nz);
+	h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v);
+	if (!h->v)
+		return nb_grammar_nomem(p);
+	for (int row = 0; row < h->nz; row++) {
+		double args[3] = {0.0, (double)row / (h->nz - 1.0), 0.0};
+		uint16_t *dst = h->v + (size_t)(h->nz - 1 - row) * h->nx;
+		for (int col = 0; col < h->nx; col++) {
+			args[0] = (double)col / (h->nx - 1.0);
+			double out[5];
+			nb_function_eval_vector(f, args, out);
+			if (f->dim == 1) {
+				float g = (float)store16((float)out[0] * 65535.0f) / 65535.0f;
+				dst[col] = (uint16_t)(g * 65535.0f);
+				continue;
+			}
+			float c[3];
+			for (int k = 0; k < 3; k++)
+				c[k] = (float)store16((float)out[k] * 65535.0f) / 65535.0f;
+			dst[col] = (uint16_t)((0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]) * 65535.0f);
+		}
+	}
+	return NB_OK;
+}
+
+static int has_suffix(const char *s, const char *suffix)
+{
+	size_t n = strlen(s), m = strlen(suffix);
+	return n >= m && strcasecmp(s + n - m, suffix) == 0;
+}
+
+/* The picture: `function W, H { }`, [type] "file". */
+static int load_heights(struct nb_parser *p, struct heights *h)
+{
+	struct nb_token t;
+	const char *name;
+	int rc = nb_parser_next(p, &t), typed = 0;
+	if (rc)
+		return rc;
+	if (nb_tok_is_kw(&t, "function"))
+		return load_function(p, &t, h);
+	if (nb_grammar_kw_in(&t, hf_types)) {
+		if (!nb_tok_is_kw(&t, "png"))
+			return nb_grammar_unsupported(p, &t);
+		typed = 1;
+	} else {
+		nb_parser_unget(p, &t);
+	}
+	if ((rc = nb_parser_peek(p, &t)) || (rc = nb_expr_string(p, &name)))
+		return rc;
+	if (!typed && !has_suffix(name, ".png")) {
+		const char *dot = strrchr(name, '.');
+		return nb_grammar_error(p, &t, NB_ERR_UNSUPPORTED, "%s images are not supported yet",
+					dot ? dot + 1 : name);
+	}
+	return load_png(p, &t, name, h);
+}
+
+int nb_grammar_hfield_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
+{
+	struct heights h = {0, 0, NULL};
+	double water = 0.0;
+	int smooth = 0, rc = load_heights(p, &h);
+	(void)kw;
+	for (;;) {
+		struct nb_token t;
+		if (rc || (rc = nb_parser_next(p, &t)))
+			break;
+		if (nb_tok_is_kw(&t, "water_level")) {
+			if ((rc = nb_expr_float(p, &water)))
+				break;
+			/* Before 2.0 the level was a fraction of 256. */
+			if (nb_parser_version(p) < 2.0)
+				water /= 256.0;
+		} else if (nb_tok_is_kw(&t, "smooth")) {
+			smooth = 1;
+		} else {
+			nb_parser_unget(p, &t);
+			break;
+		}
+	}
+	if (rc) {
+		free(h.v);
+		return rc;
+	}
+	if (h.nx < 2 || h.nz < 2) {
+		free(h.v);
+		return nb_grammar_error(p, kw, NB_ERR_PARSE,
+					"height_field needs a picture at least 2 pixels wide and high");
+	}
+	struct nb_hfield *hf = nb_hfield_new(p->arena, h.nx, h.nz, h.v, water, smooth);
+	free(h.v);
+	if (!hf || nb_hfield_attach(o, p->arena, hf) != 0)
+		return nb_grammar_nomem(p);
+	return NB_OK;
+}
