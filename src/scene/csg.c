@@ -97,8 +97,15 @@ struct nb_bbox nb_csg_solid_bounds(const struct nb_object *c, int flip)
 	if (c->n_bound > 0 || c->bound_bbox_only)
 		b = nb_bbox_infinite();
 	for (int i = 0; i < c->n_clip; i++)
-		b = nb_bbox_intersect(b, nb_csg_solid_bounds(c->clip[i], 0));
+		b = nb_bbox_intersect(b, nb_csg_clip_bounds(c->clip[i]));
 	return b;
+}
+
+struct nb_bbox nb_csg_clip_bounds(const struct nb_object *clip)
+{
+	if (clip->kind == NB_SHAPE_HFIELD && !clip->inverse)
+		return clip->bbox;
+	return nb_csg_solid_bounds(clip, 0);
 }
 
 /* A polygon is never inside, but its surface still lies in its bbox, which is what an
@@ -125,6 +132,8 @@ static struct nb_bbox own_solid_bounds(const struct nb_object *c, int flip)
 		}
 		return b;
 	}
+	case NB_SHAPE_HFIELD: /* inside below its whole surface, however deep */
+		return nb_bbox_infinite();
 	default:
 		return inv ? nb_bbox_infinite() : c->bbox;
 	}

@@ -262,7 +262,7 @@ void nb_object_update_bbox(struct nb_object *obj)
 	struct nb_bbox b = obj->bbox, sb = obj->shadow_bbox;
 	for (int i = 0; i < obj->n_clip; i++) {
 		nb_object_update_bbox(obj->clip[i]);
-		struct nb_bbox c = nb_csg_solid_bounds(obj->clip[i], 0);
+		struct nb_bbox c = nb_csg_clip_bounds(obj->clip[i]);
 		b = nb_bbox_intersect(b, c);
 		sb = nb_bbox_intersect(sb, c);
 	}

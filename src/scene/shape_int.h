@@ -149,6 +149,10 @@ void nb_csg_update_bbox(struct nb_object *o);
 /* Bounds of an object's solid (where its inside test can be true), with inversion flip;
  * the object's own bbox must be up to date. Used for intersections and clipping. */
 struct nb_bbox nb_csg_solid_bounds(const struct nb_object *c, int flip);
+/* The bounds a clip object puts on what it clips: its solid's, but a height field's box
+ * (its solid reaches down without end, but POV-Ray gives a clipped object the
+ * intersection of its box and the clip's, which its bounding hierarchy culls rays with). */
+struct nb_bbox nb_csg_clip_bounds(const struct nb_object *clip);
 
 /* The `flip` of the _flip functions carries the inversion inherited from enclosing CSG in
  * bit 0 and the ray's kind above it: with NB_FLIP_SHADOW (a shadow ray) bounded_by is

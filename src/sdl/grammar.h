@@ -149,6 +149,10 @@ int nb_grammar_declare_surface(struct nb_parser *p, const struct nb_token *t, st
 int nb_grammar_noise_generator(struct nb_parser *p);
 void nb_grammar_pattern_init(struct nb_parser *p, struct nb_pattern *pat, enum nb_pattern_kind kind);
 void nb_grammar_surfaces_finish(struct nb_parser *p);
+/* Resolves a pigment's `noise_generator 0` (the global one) with the setting as it stands
+ * at this point of the file, for a pigment evaluated while parsing (a height_field's
+ * pigment function). */
+void nb_grammar_pigment_finish_now(struct nb_parser *p, struct nb_pigment *pig);
 /* Copies src into dst with its own warp array. */
 int nb_grammar_pattern_copy(struct nb_parser *p, struct nb_pattern *dst, const struct nb_pattern *src);
 /* Appends a transform warp, merged into the last warp when that is a transform. */

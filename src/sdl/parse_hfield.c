@@ -60,10 +60,19 @@ static uint16_t png_height(const struct nb_image *img, int ct, size_t i)
 	const float *c = img->rgba + 4 * i;
 	if (img->index)
 		return (uint16_t)(img->index[i] * 256);
-	if (!(ct & 2)) { /* grey, with or without alpha */
-		float max = img->bits > 8 ? 65535.0f : 255.0f;
-		float g = (float)(unsigned)(c[0] * max + 0.5f) / max;
+	if (!(ct & 2) && img->bits > 8) { /* 16-bit grey, with or without alpha */
+		float g = (float)(unsigned)(c[0] * 65535.0f + 0.5f) / 65535.0f;
 		return (uint16_t)(g * 65535.0f);
+	}
+	if (!(ct & 2)) {
+		/* POV-Ray reads grey of 8 bits or fewer as a palette of greys v / max that it
+		 * stores into an 8-bit grey picture through its RGB-to-grey weights, in single
+		 * precision and truncated. */
+		float max = (float)((1u << img->bits) - 1u);
+		float g = (float)(unsigned)(c[0] * max + 0.5f) / max;
+		float grey = g * 0.297f + g * 0.589f + g * 0.114f;
+		float stored = (float)(unsigned char)(grey * 255.0f) / 255.0f;
+		return (uint16_t)(stored * 65535.0f);
 	}
 	if (img->bits > 8) {
 		float r = (float)(unsigned)(c[0] * 65535.0f + 0.5f) / 65535.0f;
@@ -121,6 +130,9 @@ static int load_function(struct nb_parser *p, const struct nb_token *kw, struct 
 	const struct nb_function *f = nb_function_of(fn);
 	if (f->dim != 1 && f->dim != 5)
 		return nb_grammar_error(p, kw, NB_ERR_PARSE, "Unsupported function type in function image.");
+	/* A pigment body is sampled now, so its patterns take the noise generator now. */
+	if (f->dim == 5 && f->vector && f->vector_data)
+		nb_grammar_pigment_finish_now(p, (struct nb_pigment *)f->vector_data);
 	h->nx = (int)(w + 0.5);
 	h->nz = (int)(ht + 0.5);
 	if (h->nx < 2 || h->nz < 2 || h->nx > 65536 || h->nz > 65536)

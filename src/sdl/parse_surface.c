@@ -518,6 +518,13 @@ static void finish_object(const struct nb_object *o, const struct nb_global_sett
 		finish_object(o->bound[i], g, depth + 1);
 }
 
+void nb_grammar_pigment_finish_now(struct nb_parser *p, struct nb_pigment *pig)
+{
+	struct nb_global_settings g = p->scene->global;
+	g.noise_generator = nb_grammar_noise_generator(p);
+	finish_pigment(pig, &g, 0);
+}
+
 void nb_grammar_surfaces_finish(struct nb_parser *p)
 {
 	struct nb_scene *s = p->scene;
