@@ -46,3 +46,6 @@ tests_test_glyph_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_poly
 TESTS += tests/test_poly
 tests_test_poly_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_hfield
+TESTS += tests/test_hfield
+tests_test_hfield_LDADD = $(TEST_LIBS)
