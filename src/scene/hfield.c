@@ -28,30 +28,18 @@ static nb_vec3 unit_or_up(nb_vec3 v)
 	return fabs(len) > NB_EPSILON ? nb_v3_scale(v, 1.0 / len) : nb_v3(0.0, 1.0, 0.0);
 }
 
-static int on_grid(const struct nb_hfield *hf, int x, int z)
+/* The upward unit normal of one triangle of the fan around a grid point, from its two
+ * edges' height differences: with edge vectors of length 1 across the grid, the cross
+ * product POV-Ray forms, (c - a) x (b - a), has y = 1 and x, z the differences with
+ * their signs (the zero products drop out exactly), so these are its values bit for bit. */
+static nb_vec3 fan_normal(double nx, double nz)
 {
-	return x >= 0 && z >= 0 && x < hf->nx && z < hf->nz;
+	return unit_or_up(nb_v3(nx, 1.0, nz));
 }
 
-/* Adds to *sum the upward unit normal of the triangle of grid points a, b, c (the
- * cross product (c - a) x (b - a)); 0 when a point is off the grid. */
-static int add_corner(const struct nb_hfield *hf, const int a[2], const int b[2], const int c[2],
-		      nb_vec3 *sum)
-{
-	if (!on_grid(hf, a[0], a[1]) || !on_grid(hf, b[0], b[1]) || !on_grid(hf, c[0], c[1]))
-		return 0;
-	nb_vec3 pa = nb_v3(a[0], height_at(hf, a[0], a[1]), a[1]);
-	nb_vec3 pb = nb_v3(b[0], height_at(hf, b[0], b[1]), b[1]);
-	nb_vec3 pc = nb_v3(c[0], height_at(hf, c[0], c[1]), c[1]);
-	nb_vec3 n = unit_or_up(nb_v3_cross(nb_v3_sub(pc, pa), nb_v3_sub(pb, pa)));
-	if (n.y < 0.0)
-		n = nb_v3_neg(n);
-	*sum = nb_v3_add(*sum, n);
-	return 1;
-}
-
-/* Each point's normal: the mean direction of the four triangles that fan around it to
- * its neighbours right, up, left and down, stored as shorts (times 32767, truncated). */
+/* Each point's normal: the sum of the unit normals of the four triangles that fan around
+ * it to its neighbours right, up, left and down (those on the grid), made unit and stored
+ * as shorts (times 32767, truncated). */
 static int16_t (*smooth_normals(struct nb_arena *arena, const struct nb_hfield *hf))[3]
 {
 	int16_t (*out)[3] = nb_arena_alloc(arena, (size_t)hf->nx * (size_t)hf->nz * sizeof *out);
@@ -59,13 +47,22 @@ static int16_t (*smooth_normals(struct nb_arena *arena, const struct nb_hfield *
 		return NULL;
 	for (int z = 0; z < hf->nz; z++)
 		for (int x = 0; x < hf->nx; x++) {
-			const int p[2] = {x, z}, r[2] = {x + 1, z}, u[2] = {x, z + 1};
-			const int l[2] = {x - 1, z}, d[2] = {x, z - 1};
+			double h = height_at(hf, x, z);
+			int r = x + 1 < hf->nx, l = x > 0, u = z + 1 < hf->nz, d = z > 0;
+			double dr = r ? height_at(hf, x + 1, z) - h : 0.0;
+			double dl = l ? height_at(hf, x - 1, z) - h : 0.0;
+			double du = u ? height_at(hf, x, z + 1) - h : 0.0;
+			double dd = d ? height_at(hf, x, z - 1) - h : 0.0;
 			nb_vec3 sum = nb_v3(0, 0, 0);
-			add_corner(hf, p, r, u, &sum);
-			add_corner(hf, p, u, l, &sum);
-			add_corner(hf, p, l, d, &sum);
-			add_corner(hf, p, d, r, &sum);
+			/* right-up, up-left, left-down, down-right */
+			if (r && u)
+				sum = nb_v3_add(sum, fan_normal(-dr, -du));
+			if (u && l)
+				sum = nb_v3_add(sum, fan_normal(dl, -du));
+			if (l && d)
+				sum = nb_v3_add(sum, fan_normal(dl, dd));
+			if (d && r)
+				sum = nb_v3_add(sum, fan_normal(-dr, dd));
 			/* nx, nz >= 2: every point has a neighbour on two sides. */
 			nb_vec3 n = unit_or_up(sum);
 			int16_t *o = out[(size_t)z * (size_t)hf->nx + (size_t)x];

@@ -66,6 +66,17 @@ static int clip_to_box(const struct nb_hfield *hf, nb_vec3 p, nb_vec3 d, double 
 	return 1;
 }
 
+/* std::max and std::min, which POV-Ray uses (inlined, unlike fmax and fmin). */
+static inline double max2(double a, double b)
+{
+	return a < b ? b : a;
+}
+
+static inline double min2(double a, double b)
+{
+	return b < a ? b : a;
+}
+
 static double h_at(const struct nb_hfield *hf, int x, int z)
 {
 	return (double)hf->map[(size_t)z * (size_t)hf->nx + (size_t)x];
@@ -110,13 +121,13 @@ static int cell(struct walk *w, int x, int z, double y1, double y2)
 	z = z > hf->nz - 2 ? hf->nz - 2 : z;
 	double a = h_at(hf, x, z), b = h_at(hf, x + 1, z);
 	double c = h_at(hf, x, z + 1), e = h_at(hf, x + 1, z + 1);
-	double lo_bc = fmin(b, c), hi_bc = fmax(b, c);
-	if (fmax(fmax(a, e), hi_bc) < y1 || fmin(fmin(a, e), lo_bc) > y2)
+	double lo_bc = min2(b, c), hi_bc = max2(b, c);
+	if (max2(max2(a, e), hi_bc) < y1 || min2(min2(a, e), lo_bc) > y2)
 		return 0;
 	int idx = z * hf->nx + x, found = 0;
-	if (fmax(a, hi_bc) >= y1 && fmin(a, lo_bc) <= y2)
+	if (max2(a, hi_bc) >= y1 && min2(a, lo_bc) <= y2)
 		found |= triangle(w, nb_v3(x, a, z), nb_v3(a - b, 1.0, a - c), x, z, 0, idx);
-	if (fmax(e, hi_bc) >= y1 && fmin(e, lo_bc) <= y2)
+	if (max2(e, hi_bc) >= y1 && min2(e, lo_bc) <= y2)
 		found |= triangle(w, nb_v3(x + 1, e, z + 1), nb_v3(c - e, 1.0, b - e), x, z, 1, idx);
 	return found;
 }
@@ -180,7 +191,7 @@ static int dda(struct walk *w, nb_vec3 start, const struct nb_hfield_block *blk)
 	double far = near + dy;
 	int found = 0;
 	do {
-		double y1 = fmin(near, far), y2 = fmax(near, far);
+		double y1 = min2(near, far), y2 = max2(near, far);
 		if (cell(w, x_drives ? ia : ib, x_drives ? ib : ia, y1, y2)) {
 			if (!w->all)
 				return 1;
@@ -249,7 +260,7 @@ static int blocks(struct walk *w, nb_vec3 start)
 			nz += sz;
 		}
 		nb_vec3 far_p = nb_v3_madd(w->p, w->d, dist);
-		double y1 = fmin(near_p.y, far_p.y), y2 = fmax(near_p.y, far_p.y);
+		double y1 = min2(near_p.y, far_p.y), y2 = max2(near_p.y, far_p.y);
 		if (y1 <= b->ymax + NB_EPSILON && y2 >= b->ymin - NB_EPSILON && dda(w, near_p, b)) {
 			if (!w->all)
 				return 1;

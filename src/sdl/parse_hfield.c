@@ -12,11 +12,13 @@
  * of a picture is its top, which the height field puts at z = 1.
  * docs/povray-behaviour.md ("Height fields") has how this was established.
  */
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <unistd.h>
 
 #include "pattern/function.h"
 #include "scene/hfield.h"
@@ -113,6 +115,88 @@ static int load_png(struct nb_parser *p, const struct nb_token *at, const char *
 	return NB_OK;
 }
 
+/* Sampling a function over the picture, rows shared out among threads (a 2048 by 2048
+ * field is four million evaluations; the functions are thread-safe). */
+struct sampler {
+	const struct nb_function *f;
+	struct heights *h;
+	int first, step; /* the rows first, first + step, ... */
+};
+
+/* One row of the picture (row 0 its top) into heights row nz - 1 - row. */
+static void sample_row(const struct nb_function *f, struct heights *h, int row, double *buf)
+{
+	uint16_t *dst = h->v + (size_t)(h->nz - 1 - row) * h->nx;
+	double *xs = buf, *ys = buf + h->nx, *zs = buf + 2 * (size_t)h->nx, *out = buf + 3 * (size_t)h->nx;
+	for (int col = 0; col < h->nx; col++) {
+		xs[col] = (double)col / (h->nx - 1.0);
+		ys[col] = (double)row / (h->nz - 1.0);
+		zs[col] = 0.0;
+	}
+	if (f->dim == 1 && f->n_params == 3) {
+		const double *const args[3] = {xs, ys, zs};
+		nb_function_eval_n(f, (size_t)h->nx, args, out);
+		for (int col = 0; col < h->nx; col++) {
+			float g = (float)store16((float)out[col] * 65535.0f) / 65535.0f;
+			dst[col] = (uint16_t)(g * 65535.0f);
+		}
+		return;
+	}
+	for (int col = 0; col < h->nx; col++) {
+		double args[3] = {xs[col], ys[col], 0.0}, v[5];
+		nb_function_eval_vector(f, args, v);
+		if (f->dim == 1) {
+			float g = (float)store16((float)v[0] * 65535.0f) / 65535.0f;
+			dst[col] = (uint16_t)(g * 65535.0f);
+			continue;
+		}
+		float c[3];
+		for (int k = 0; k < 3; k++)
+			c[k] = (float)store16((float)v[k] * 65535.0f) / 65535.0f;
+		dst[col] = (uint16_t)((0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]) * 65535.0f);
+	}
+}
+
+static void *sample_rows(void *arg)
+{
+	struct sampler *s = arg;
+	double *buf = malloc(4 * (size_t)s->h->nx * sizeof *buf);
+	if (!buf)
+		return s; /* non-NULL: failed */
+	for (int row = s->first; row < s->h->nz; row += s->step)
+		sample_row(s->f, s->h, row, buf);
+	free(buf);
+	return NULL;
+}
+
+/* Returns 0, or -1 when out of memory. */
+static int sample(const struct nb_function *f, struct heights *h)
+{
+	enum { MAX_THREADS = 8 };
+	long cores = sysconf(_SC_NPROCESSORS_ONLN);
+	int n = cores < 1 ? 1 : cores > MAX_THREADS ? MAX_THREADS : (int)cores;
+	if ((size_t)h->nx * (size_t)h->nz < 65536)
+		n = 1;
+	struct sampler s[MAX_THREADS];
+	pthread_t tid[MAX_THREADS];
+	int started[MAX_THREADS] = {0}, failed = 0;
+	for (int i = 0; i < n; i++) {
+		s[i] = (struct sampler){f, h, i, n};
+		if (i > 0)
+			started[i] = pthread_create(&tid[i], NULL, sample_rows, &s[i]) == 0;
+	}
+	/* Rows of threads that could not start are sampled here. */
+	for (int i = 0; i < n; i++)
+		if (i == 0 || !started[i])
+			failed |= sample_rows(&s[i]) != NULL;
+	for (int i = 1; i < n; i++) {
+		void *r = NULL;
+		if (started[i] && pthread_join(tid[i], &r) == 0)
+			failed |= r != NULL;
+	}
+	return failed ? -1 : 0;
+}
+
 /* `function W, H { body }`: the body sampled over the W by H picture. */
 static int load_function(struct nb_parser *p, const struct nb_token *kw, struct heights *h)
 {
@@ -140,26 +224,8 @@ static int load_function(struct nb_parser *p, const struct nb_token *kw, struct 
 					"height_field function size %d, %d is not supported (2 to 65536)",
 					h->nx, h->nz);
 	h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v);
-	if (!h->v)
+	if (!h->v || sample(f, h) != 0)
 		return nb_grammar_nomem(p);
-	for (int row = 0; row < h->nz; row++) {
-		double args[3] = {0.0, (double)row / (h->nz - 1.0), 0.0};
-		uint16_t *dst = h->v + (size_t)(h->nz - 1 - row) * h->nx;
-		for (int col = 0; col < h->nx; col++) {
-			args[0] = (double)col / (h->nx - 1.0);
-			double out[5];
-			nb_function_eval_vector(f, args, out);
-			if (f->dim == 1) {
-				float g = (float)store16((float)out[0] * 65535.0f) / 65535.0f;
-				dst[col] = (uint16_t)(g * 65535.0f);
-				continue;
-			}
-			float c[3];
-			for (int k = 0; k < 3; k++)
-				c[k] = (float)store16((float)out[k] * 65535.0f) / 65535.0f;
-			dst[col] = (uint16_t)((0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]) * 65535.0f);
-		}
-	}
 	return NB_OK;
 }
 
