@@ -20,6 +20,7 @@
 #include <strings.h>
 #include <unistd.h>
 
+#include "io/gif.h"
 #include "pattern/function.h"
 #include "scene/hfield.h"
 #include "sdl/grammar.h"
@@ -85,6 +86,48 @@ static uint16_t png_height(const struct nb_image *img, int ct, size_t i)
 	float r = (float)(unsigned)(c[0] * 255.0f + 0.5f) / 255.0f;
 	float g = (float)(unsigned)(c[1] * 255.0f + 0.5f) / 255.0f;
 	return (uint16_t)(((double)r * 256.0 + (double)g) * 255.0);
+}
+
+/* A GIF file (`gif`: index * 256, as a palette picture) or a POT file (`pot`: a GIF twice
+ * as wide whose right half holds the low bytes of 16-bit values, read as 16-bit grey). */
+static int load_gif(struct nb_parser *p, const struct nb_token *at, const char *name, int pot,
+		    struct heights *h)
+{
+	char path[4096];
+	unsigned char *idx = NULL;
+	struct nb_error err;
+	int w, ht;
+	if (!nb_parser_find_file(p, name, path, sizeof path))
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open %s file %s.",
+					pot ? "POT" : "GIF", name);
+	memset(&err, 0, sizeof err);
+	if (nb_gif_read_indices(path, &w, &ht, &idx, &err) != NB_OK)
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "%s", err.message);
+	if (pot && (w & 1)) {
+		free(idx);
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Invalid width for POT file");
+	}
+	h->nx = pot ? w / 2 : w;
+	h->nz = ht;
+	if (!(h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v))) {
+		free(idx);
+		return nb_grammar_nomem(p);
+	}
+	for (int z = 0; z < h->nz; z++) {
+		const unsigned char *row = idx + (size_t)(h->nz - 1 - z) * (size_t)w;
+		for (int x = 0; x < h->nx; x++) {
+			uint16_t v;
+			if (pot) {
+				float g = (float)(row[x] << 8 | row[x + h->nx]) / 65535.0f;
+				v = (uint16_t)(g * 65535.0f);
+			} else {
+				v = (uint16_t)(row[x] * 256);
+			}
+			h->v[(size_t)z * h->nx + x] = v;
+		}
+	}
+	free(idx);
+	return NB_OK;
 }
 
 static int load_png(struct nb_parser *p, const struct nb_token *at, const char *name,
@@ -246,15 +289,19 @@ static int load_heights(struct nb_parser *p, struct heights *h)
 	if (nb_tok_is_kw(&t, "function"))
 		return load_function(p, &t, h);
 	if (nb_grammar_kw_in(&t, hf_types)) {
-		if (!nb_tok_is_kw(&t, "png"))
+		if (!nb_tok_is_kw(&t, "png") && !nb_tok_is_kw(&t, "gif") && !nb_tok_is_kw(&t, "pot"))
 			return nb_grammar_unsupported(p, &t);
-		typed = 1;
+		typed = nb_tok_is_kw(&t, "png") ? 1 : nb_tok_is_kw(&t, "gif") ? 2 : 3;
 	} else {
 		nb_parser_unget(p, &t);
 	}
 	if ((rc = nb_parser_peek(p, &t)) || (rc = nb_expr_string(p, &name)))
 		return rc;
-	if (!typed && !has_suffix(name, ".png")) {
+	if (!typed)
+		typed = has_suffix(name, ".png") ? 1 : has_suffix(name, ".gif") ? 2 : has_suffix(name, ".pot") ? 3 : 0;
+	if (typed >= 2)
+		return load_gif(p, &t, name, typed == 3, h);
+	if (!typed) {
 		const char *dot = strrchr(name, '.');
 		return nb_grammar_error(p, &t, NB_ERR_UNSUPPORTED, "%s images are not supported yet",
 					dot ? dot + 1 : name);
