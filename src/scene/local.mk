@@ -15,6 +15,8 @@ libnimbus_core_la_SOURCES += src/scene/julia.c src/scene/julia_math.c
 noinst_HEADERS += src/scene/julia.h
 libnimbus_core_la_SOURCES += src/scene/sphere_sweep.c src/scene/ovus.c \
 	src/scene/parametric.c
+libnimbus_core_la_SOURCES += src/scene/hfield.c src/scene/hfield_ray.c
+noinst_HEADERS += src/scene/hfield.h
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
 	src/scene/glyph.h
@@ -59,3 +61,6 @@ tests_test_sphere_sweep_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_parametric
 TESTS += tests/test_parametric
 tests_test_parametric_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_hfield
+TESTS += tests/test_hfield
+tests_test_hfield_LDADD = $(TEST_LIBS)

@@ -50,6 +50,7 @@ struct nb_mesh;         /* mesh.c */
 struct nb_cone_frame;   /* cone.c */
 struct nb_disc_frame;   /* disc.c */
 struct nb_glyph;        /* glyph.c */
+struct nb_hfield;       /* scene/hfield.h */
 struct nb_function; /* pattern/function.h */
 
 /* julia_fractal's functions, in POV-Ray's order (its STYPE numbers). */
@@ -93,7 +94,8 @@ enum nb_shape_kind {
 	NB_SHAPE_JULIA,           /* julia_fractal (julia.c, julia_math.c) */
 	NB_SHAPE_SPHERE_SWEEP,    /* sphere_sweep.c */
 	NB_SHAPE_OVUS,            /* ovus.c */
-	NB_SHAPE_PARAMETRIC       /* parametric.c */
+	NB_SHAPE_PARAMETRIC,      /* parametric.c */
+	NB_SHAPE_HFIELD           /* height_field (hfield.c, hfield_ray.c, scene/hfield.h) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -218,6 +220,8 @@ struct nb_object {
 			double radius, accuracy, max_gradient;
 			const void *pre;
 		} param;
+		/* scene/hfield.h: the grid (shared by copies); trans starts with its scale */
+		struct { const struct nb_hfield *data; int hierarchy; } hfield;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

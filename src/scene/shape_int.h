@@ -153,6 +153,10 @@ void nb_csg_update_bbox(struct nb_object *o);
 /* Bounds of an object's solid (where its inside test can be true), with inversion flip;
  * the object's own bbox must be up to date. Used for intersections and clipping. */
 struct nb_bbox nb_csg_solid_bounds(const struct nb_object *c, int flip);
+/* The bounds a clip object puts on what it clips: its solid's, but a height field's box
+ * (its solid reaches down without end, but POV-Ray gives a clipped object the
+ * intersection of its box and the clip's, which its bounding hierarchy culls rays with). */
+struct nb_bbox nb_csg_clip_bounds(const struct nb_object *clip);
 
 /* The `flip` of the _flip functions carries the inversion inherited from enclosing CSG in
  * bit 0 and the ray's kind above it: with NB_FLIP_SHADOW (a shadow ray) bounded_by is
@@ -389,5 +393,13 @@ int nb_parametric_intersect(const struct nb_object *o, const struct nb_ray *r, d
 			    struct nb_isect_stack *st);
 nb_vec3 nb_parametric_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_parametric_bbox(const struct nb_object *o);
+/* Height fields (hfield.c, hfield_ray.c): `flip` as for blobs (a height field that is
+ * not a CSG child stops at the first grid cell with a hit, as POV-Ray's does). A hit's
+ * elem is its grid cell (z * nx + x) and its face 0 or 1 the triangle. */
+int nb_hfield_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			int flip, struct nb_isect_stack *st);
+int nb_hfield_inside(const struct nb_object *o, nb_vec3 p, int inv);
+nb_vec3 nb_hfield_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_hfield_bbox(const struct nb_object *o);
 
 #endif
