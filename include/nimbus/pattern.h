@@ -56,7 +56,13 @@ enum nb_pattern_kind {
 	 * `function {}`, density trees inside `density {}`), and `average` (a pigment, normal or
 	 * texture averaging its map entries). nb_pattern_new does not make these. */
 	NB_PAT_CALLBACK,
-	NB_PAT_AVERAGE
+	NB_PAT_AVERAGE,
+	/* Added after the library's own kinds (nb_pattern_new does not make these yet):
+	 * magnet fractals, the block patterns cubic (6 blocks), square (4) and triangular
+	 * (6), and the tilings `tiling N` and `pavement` (values in [0, 1]). */
+	NB_PAT_MAGNET,
+	NB_PAT_CUBIC, NB_PAT_SQUARE, NB_PAT_TRIANGULAR,
+	NB_PAT_TILING, NB_PAT_PAVEMENT
 };
 
 enum nb_wave_kind {

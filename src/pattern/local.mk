@@ -4,6 +4,7 @@ libnimbus_core_la_SOURCES += src/pattern/noise.c src/pattern/pattern.c src/patte
 noinst_HEADERS += src/pattern/noise.h src/pattern/pattern.h src/pattern/pattern_int.h \
 	src/pattern/function.h
 EXTRA_DIST += src/pattern/README
+libnimbus_core_la_SOURCES += src/pattern/fractal.c src/pattern/blocks.c src/pattern/tiling.c
 
 # Unit tests; pattern_probe and the function tests print values beside povray's own
 # (test_pattern_pov.sh, test_function_pov.sh), which compare them.
@@ -24,3 +25,8 @@ tests_test_noise_scalar_LDADD = $(TEST_LIBS)
 tests_test_pattern_scalar_SOURCES = tests/test_pattern.c $(SCALAR_SOURCES)
 tests_test_pattern_scalar_CFLAGS = $(SCALAR_CFLAGS)
 tests_test_pattern_scalar_LDADD = $(TEST_LIBS)
+# The fractal, block and tiling patterns (fractal.c, blocks.c, tiling.c).
+check_PROGRAMS += tests/test_fractal tests/test_tiling
+TESTS += tests/test_fractal tests/test_tiling
+tests_test_fractal_LDADD = $(TEST_LIBS)
+tests_test_tiling_LDADD = $(TEST_LIBS)

@@ -41,6 +41,9 @@ void nb_pattern_init(struct nb_pattern *pat, enum nb_pattern_kind kind, int nois
 	case NB_PAT_CHECKER:
 	case NB_PAT_BRICK:
 	case NB_PAT_HEXAGON:
+	case NB_PAT_CUBIC:
+	case NB_PAT_SQUARE:
+	case NB_PAT_TRIANGULAR:
 		pat->frequency = 0.0f;
 		if (kind == NB_PAT_BRICK) {
 			pat->u.brick.size = nb_v3(8.0, 3.0, 4.5);
@@ -60,6 +63,7 @@ void nb_pattern_init(struct nb_pattern *pat, enum nb_pattern_kind kind, int nois
 		break;
 	case NB_PAT_MANDEL:
 	case NB_PAT_JULIA:
+	case NB_PAT_MAGNET:
 		pat->u.fractal.exponent = 2;
 		pat->u.fractal.interior_type = 0;
 		pat->u.fractal.exterior_type = 1;
@@ -90,6 +94,9 @@ static const char *const kind_names[] = {
 	[NB_PAT_WAVES] = "waves", [NB_PAT_QUILTED] = "quilted", [NB_PAT_CELLS] = "cells",
 	[NB_PAT_CRACKLE] = "crackle", [NB_PAT_MANDEL] = "mandel", [NB_PAT_JULIA] = "julia",
 	[NB_PAT_CHECKER] = "checker", [NB_PAT_BRICK] = "brick", [NB_PAT_HEXAGON] = "hexagon",
+	[NB_PAT_MAGNET] = "magnet", [NB_PAT_CUBIC] = "cubic", [NB_PAT_SQUARE] = "square",
+	[NB_PAT_TRIANGULAR] = "triangular", [NB_PAT_TILING] = "tiling",
+	[NB_PAT_PAVEMENT] = "pavement",
 };
 
 const char *nb_pattern_kind_name(enum nb_pattern_kind kind)
@@ -119,6 +126,11 @@ int nb_pattern_blocks(enum nb_pattern_kind kind)
 		return 2;
 	case NB_PAT_HEXAGON:
 		return 3;
+	case NB_PAT_SQUARE:
+		return 4;
+	case NB_PAT_CUBIC:
+	case NB_PAT_TRIANGULAR:
+		return 6;
 	default:
 		return 0;
 	}

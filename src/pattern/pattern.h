@@ -108,6 +108,10 @@ struct nb_pattern {
 			double complex_re, complex_im; /* julia */
 			int interior_type, exterior_type;  /* defaults 0 and 1 */
 			double interior_factor, exterior_factor; /* defaults 1, 1 */
+			/* NB_PAT_MAGNET: POV-Ray's magnet formula 1 or 2, and whether it is
+			 * the julia form (c = complex_re + i complex_im) or the mandel form
+			 * (c is the point); exponent is unused. */
+			int magnet_type, magnet_julia;
 		} fractal;
 		struct {                   /* NB_PAT_CALLBACK */
 			nb_pattern_fn fn;
@@ -116,6 +120,13 @@ struct nb_pattern {
 			const void *data;
 			enum nb_callback_rules rules;
 		} callback;
+		int tiling;                /* NB_PAT_TILING: 1..27 (others: 1) */
+		struct {                   /* NB_PAT_PAVEMENT, defaults 3, 1, 1, 0, 0, 0 */
+			int sides;         /* number_of_sides 3, 4 or 6 */
+			int tiles;         /* number_of_tiles: polygons per paving piece */
+			int pattern;       /* which of the pieces of that many polygons */
+			int exterior, interior, form; /* corner shapes */
+		} pavement;
 	} u;
 };
 

@@ -16,4 +16,11 @@ double nb_pattern_triangle(double v);
  * and is displaced as well). */
 int nb_pattern_turb_in_formula(enum nb_pattern_kind kind);
 
+/* The raw value of mandel, julia and magnet (fractal.c). */
+double nb_pattern_fractal(const struct nb_pattern *pat, nb_vec3 q);
+/* The raw value of cubic, square and triangular (blocks.c). */
+double nb_pattern_block(const struct nb_pattern *pat, nb_vec3 q);
+/* The raw value of `tiling N` and `pavement` (tiling.c, pavement.c). */
+double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q);
+
 #endif

@@ -15,7 +15,6 @@
 /* For the patterns with loops or many temporaries: kept out of nb_pattern_raw, whose
  * switch then needs no registers saved and reaches each of them by a jump. */
 #define NOINLINE __attribute__((noinline))
-#define FRACTAL_MAX_EXPONENT 33
 
 /* POV-Ray's FLOOR: unlike floor(), a negative integer maps to the integer below it. */
 static double pov_floor(double x)
@@ -587,136 +586,6 @@ static NOINLINE double crackle(const struct nb_pattern *pat, nb_vec3 p)
 	return t > 1.0 ? 1.0 : t > 0.0 ? t : 0.0;
 }
 
-/* ---- fractals ---- */
-
-/* Binomial coefficients of (a + bi)^n with the signs of i^k folded in, row n at
- * n(n+1)/2. */
-static int binomial[(FRACTAL_MAX_EXPONENT + 1) * (FRACTAL_MAX_EXPONENT + 2) / 2];
-static pthread_once_t binomial_once = PTHREAD_ONCE_INIT;
-
-static void build_binomial(void)
-{
-	for (int n = 0; n <= FRACTAL_MAX_EXPONENT; n++) {
-		int *row = binomial + n * (n + 1) / 2, *prev = binomial + (n - 1) * n / 2;
-		row[0] = row[n] = 1;
-		for (int k = 1; k < n; k++)
-			row[k] = prev[k - 1] + prev[k];
-	}
-	for (int n = 1; n <= FRACTAL_MAX_EXPONENT; n++)
-		for (int k = 1; k <= n; k++)
-			if (k & 2)
-				binomial[n * (n + 1) / 2 + k] = -binomial[n * (n + 1) / 2 + k];
-}
-
-static double exterior(const struct nb_pattern *pat, int iters, double a, double b)
-{
-	double f = pat->u.fractal.exterior_factor;
-	switch (pat->u.fractal.exterior_type) {
-	case 0:
-		return f;
-	case 1:
-		return (double)iters / (double)pat->u.fractal.iterations;
-	case 2:
-		return a * f;
-	case 3:
-		return b * f;
-	case 4:
-		return a * a * f;
-	case 5:
-		return b * b * f;
-	case 6:
-		return sqrt(a * a + b * b) * f;
-	case 7:
-		return (double)((unsigned)iters % (unsigned)f) / f;
-	case 8:
-		return (double)((unsigned)iters % (unsigned)(1 + f)) / f;
-	}
-	return 0.0;
-}
-
-static double interior(const struct nb_pattern *pat, double a, double b, double mindist2)
-{
-	double f = pat->u.fractal.interior_factor;
-	switch (pat->u.fractal.interior_type) {
-	case 0:
-		return f;
-	case 1:
-		return sqrt(mindist2) * f;
-	case 2:
-		return a * f;
-	case 3:
-		return b * f;
-	case 4:
-		return a * a * f;
-	case 5:
-		return b * b * f;
-	case 6:
-		return a * a + b * b * f; /* sic: POV-Ray scales only b^2 */
-	}
-	return 0.0;
-}
-
-/* One step z <- z^n + c for n = 2, 3, 4 (POV-Ray's closed forms) or any n up to 33. */
-static void fractal_step(int n, double *a, double *b, double a2, double b2, double cr,
-			 double ci)
-{
-	double na, nb;
-	switch (n) {
-	case 2:
-		nb = 2.0 * *a * *b + ci;
-		na = a2 - b2 + cr;
-		break;
-	case 3:
-		nb = 3.0 * a2 * *b - b2 * *b + ci;
-		na = a2 * *a - 3.0 * *a * b2 + cr;
-		break;
-	case 4:
-		nb = 4.0 * (a2 * *a * *b - *a * b2 * *b) + ci;
-		na = a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + cr;
-		break;
-	default: {
-		const int *c = binomial + (n + 1) * n / 2;
-		na = pow(*a, n);
-		for (int k = 2; k <= n; k += 2)
-			na += c[k] * pow(*a, n - k) * pow(*b, k);
-		nb = 0.0;
-		for (int k = 1; k <= n; k += 2)
-			nb += c[k] * pow(*a, n - k) * pow(*b, k);
-		na += cr;
-		nb += ci;
-		break;
-	}
-	}
-	*a = na;
-	*b = nb;
-}
-
-static NOINLINE double fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
-{
-	int n = pat->u.fractal.exponent, it_max = pat->u.fractal.iterations, col;
-	double a = p.x, b = p.y;
-	double cr = julia ? pat->u.fractal.complex_re : p.x;
-	double ci = julia ? pat->u.fractal.complex_im : p.y;
-	if (n < 2)
-		n = 2;
-	if (n > FRACTAL_MAX_EXPONENT)
-		n = FRACTAL_MAX_EXPONENT;
-	if (n > 4)
-		pthread_once(&binomial_once, build_binomial);
-	double a2 = a * a, b2 = b * b, mindist2 = a2 + b2;
-	for (col = 0; col < it_max; col++) {
-		fractal_step(n, &a, &b, a2, b2, cr, ci);
-		a2 = a * a;
-		b2 = b * b;
-		double d2 = a2 + b2;
-		if (d2 < mindist2)
-			mindist2 = d2;
-		if (d2 > 4.0)
-			return exterior(pat, col, a, b);
-	}
-	return interior(pat, a, b, mindist2);
-}
-
 /* ---- block patterns ---- */
 
 static double checker(nb_vec3 p)
@@ -833,15 +702,22 @@ double nb_pattern_raw(const struct nb_pattern *pat, nb_vec3 q)
 	case NB_PAT_CRACKLE:
 		return crackle(pat, q);
 	case NB_PAT_MANDEL:
-		return fractal(pat, q, 0);
 	case NB_PAT_JULIA:
-		return fractal(pat, q, 1);
+	case NB_PAT_MAGNET:
+		return nb_pattern_fractal(pat, q);
 	case NB_PAT_CHECKER:
 		return checker(q);
 	case NB_PAT_BRICK:
 		return brick(pat, q);
 	case NB_PAT_HEXAGON:
 		return hexagon(q);
+	case NB_PAT_CUBIC:
+	case NB_PAT_SQUARE:
+	case NB_PAT_TRIANGULAR:
+		return nb_pattern_block(pat, q);
+	case NB_PAT_TILING:
+	case NB_PAT_PAVEMENT:
+		return nb_pattern_tiling(pat, q);
 	case NB_PAT_CALLBACK: {
 		double v = pat->u.callback.fn ? pat->u.callback.fn(pat->u.callback.data, q) : 0.0;
 		/* POV-Ray's function pattern wraps values above 1 in its raw value; 1 stays. */

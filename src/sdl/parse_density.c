@@ -563,7 +563,10 @@ static const struct nb_transfer *map_transfer(struct nb_parser *p, struct nb_gra
 	int plain = 1;
 
 	if (d->map == DMAP_DEFAULT) {
-		const struct nb_transfer *tf = nb_transfer_pov_default(pool, d->name ? d->name : "");
+		/* "": the grey ramp, for the patterns whose default map is not their name's */
+		int grey = d->kind == DENS_PATTERN && nb_map_default_kind(&d->pattern) == NB_PAT_NONE;
+		const char *name = grey || !d->name ? "" : d->name;
+		const struct nb_transfer *tf = nb_transfer_pov_default(pool, name);
 		if (!tf)
 			nb_grammar_nomem(p);
 		return tf;

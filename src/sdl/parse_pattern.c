@@ -20,8 +20,8 @@
 
 /* Pattern keywords of POV-Ray 3.7 that nimbus does not evaluate yet. */
 static const char *const pattern_unsupported[] = {
-	"aoi", "cubic", "density_file", "facets", "magnet", "object",
-	"pavement", "slope", "square", "tiling", "triangular", "uv_mapping",
+	"aoi", "density_file", "facets", "object",
+	"pavement", "slope", "tiling", "uv_mapping",
 	NULL
 };
 
@@ -60,12 +60,16 @@ static void set_kind(struct nb_pattern *pat, enum nb_pattern_kind kind)
 		pat->u.brick.mortar = 0.5;
 		break;
 	case NB_PAT_QUILTED: pat->u.quilted.c0 = pat->u.quilted.c1 = 1.0f; break;
-	case NB_PAT_MANDEL: case NB_PAT_JULIA:
+	case NB_PAT_MANDEL: case NB_PAT_JULIA: case NB_PAT_MAGNET:
 		pat->u.fractal.exponent = 2;
 		pat->u.fractal.exterior_type = 1;
 		pat->u.fractal.interior_factor = pat->u.fractal.exterior_factor = 1;
 		break;
 	case NB_PAT_GRADIENT: pat->u.gradient = nb_v3(1, 0, 0); break;
+	case NB_PAT_PAVEMENT:
+		pat->u.pavement.sides = 3;
+		pat->u.pavement.tiles = pat->u.pavement.pattern = 1;
+		break;
 	case NB_PAT_RIPPLES: case NB_PAT_WAVES:
 		pat->u.number_of_waves = 10; /* global_settings { number_of_waves } default */
 		break;
@@ -80,6 +84,8 @@ int nb_grammar_pattern_blocks(enum nb_pattern_kind kind)
 	switch (kind) {
 	case NB_PAT_CHECKER: case NB_PAT_BRICK: return 2;
 	case NB_PAT_HEXAGON: return 3;
+	case NB_PAT_SQUARE: return 4;
+	case NB_PAT_CUBIC: case NB_PAT_TRIANGULAR: return 6;
 	default: return 0;
 	}
 }
@@ -151,6 +157,41 @@ static int parse_julia(struct nb_parser *p, struct nb_pattern *pat)
 	return NB_OK;
 }
 
+/* `magnet 1|2 mandel N` or `magnet 1|2 julia <c>, N` (POV-Ray's magnet fractals). */
+static int parse_magnet(struct nb_parser *p, struct nb_pattern *pat)
+{
+	struct nb_token t;
+	int type, rc = nb_expr_int(p, &type);
+	if (rc || (rc = nb_parser_next(p, &t)))
+		return rc;
+	int julia = nb_tok_is_kw(&t, "julia");
+	if (!julia && !nb_tok_is_kw(&t, "mandel"))
+		return nb_grammar_error(p, &t, NB_ERR_PARSE, "Invalid magnet pattern found. Valid "
+					"types are 'mandel' and 'julia'.");
+	if (type != 1 && type != 2)
+		return nb_grammar_error(p, &t, NB_ERR_PARSE, "Invalid magnet-%s pattern type found. "
+					"Valid types are 1 and 2.", t.text);
+	pat->u.fractal.magnet_type = type;
+	pat->u.fractal.magnet_julia = julia;
+	if (julia)
+		return parse_julia(p, pat);
+	return nb_expr_int(p, &pat->u.fractal.iterations);
+}
+
+/* `tiling N`: POV-Ray keeps N as an unsigned char and wants 1 to 27. */
+static int parse_tiling(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat)
+{
+	double v;
+	int rc = nb_expr_float(p, &v);
+	if (rc)
+		return rc;
+	int n = (int)(unsigned char)(int)v;
+	if (n < 1 || n > 27)
+		return nb_grammar_error(p, t, NB_ERR_PARSE, "Tiling number must be between 1 and 27.");
+	pat->u.tiling = n;
+	return NB_OK;
+}
+
 static int kind_of(const struct nb_token *t, enum nb_pattern_kind *kind)
 {
 	return t->kind == NB_TOK_KEYWORD && nb_pattern_kind_of(t->text, kind) == NB_OK;
@@ -204,6 +245,12 @@ int nb_grammar_pattern_keyword(struct nb_parser *p, const struct nb_token *t, st
 		break;
 	case NB_PAT_JULIA:
 		rc = parse_julia(p, pat);
+		break;
+	case NB_PAT_MAGNET:
+		rc = parse_magnet(p, pat);
+		break;
+	case NB_PAT_TILING:
+		rc = parse_tiling(p, t, pat);
 		break;
 	default:
 		break;
@@ -409,6 +456,31 @@ static int fractal_type(struct nb_parser *p, int *type, double *factor)
 	return nb_expr_float(p, factor);
 }
 
+/* pavement's modifiers, each a float POV-Ray keeps as an unsigned char. */
+static int pavement_mod(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat,
+			int *hit)
+{
+	static const char *const kw[] = {
+		"number_of_sides", "number_of_tiles", "pattern", "exterior", "interior", "form"
+	};
+	int *field[] = {
+		&pat->u.pavement.sides, &pat->u.pavement.tiles, &pat->u.pavement.pattern,
+		&pat->u.pavement.exterior, &pat->u.pavement.interior, &pat->u.pavement.form
+	};
+	*hit = 0;
+	for (int i = 0; i < 6; i++) {
+		if (!nb_tok_is_kw(t, kw[i]))
+			continue;
+		double v;
+		int rc = nb_expr_float(p, &v);
+		*hit = 1;
+		if (!rc)
+			*field[i] = (int)(unsigned char)(int)fmax(fmin(v, 1e9), -1e9);
+		return rc;
+	}
+	return NB_OK;
+}
+
 /* Modifiers that only mean something for one pattern kind. POV-Ray reads them for any
  * pattern; the value is dropped when the kind does not use it. */
 static int kind_mod(struct nb_parser *p, const struct nb_token *t, struct nb_pattern *pat, int *hit)
@@ -417,8 +489,13 @@ static int kind_mod(struct nb_parser *p, const struct nb_token *t, struct nb_pat
 	nb_vec3 vec;
 	int n, rc = NB_OK;
 	enum nb_pattern_kind k = pat->kind;
-	int fractal = k == NB_PAT_MANDEL || k == NB_PAT_JULIA;
+	int fractal = k == NB_PAT_MANDEL || k == NB_PAT_JULIA || k == NB_PAT_MAGNET;
 	*hit = 1;
+	if (k == NB_PAT_PAVEMENT) {
+		if ((rc = pavement_mod(p, t, pat, hit)) || *hit)
+			return rc;
+		*hit = 1;
+	}
 	if (nb_tok_is_kw(t, "agate_turb")) {
 		if (!(rc = nb_expr_float(p, &v)) && k == NB_PAT_AGATE)
 			pat->u.agate_turb = v;
@@ -447,7 +524,7 @@ static int kind_mod(struct nb_parser *p, const struct nb_token *t, struct nb_pat
 			else
 				pat->u.quilted.c1 = (float)v;
 		}
-	} else if (nb_tok_is_kw(t, "exponent") && fractal) {
+	} else if (nb_tok_is_kw(t, "exponent") && fractal && k != NB_PAT_MAGNET) {
 		if (!(rc = nb_expr_int(p, &n))) {
 			if (n < 2 || n > 33) {
 				nb_parser_warning(p, t, "Invalid %s pattern exponent found. Supported "
@@ -736,9 +813,15 @@ static struct nb_color block_default(enum nb_pattern_kind kind, int i)
 	static const struct nb_color hexagon[3] = {
 		{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {1, 0, 0, 0, 0}
 	};
+	/* Cubic_Default_Map; square takes its first 4, triangular all 6 */
+	static const struct nb_color cubic[6] = {
+		{1, 0, 0, 0, 0}, {0, 1, 0, 0, 0}, {0, 0, 1, 0, 0}, {1, 1, 0, 0, 0}, {0, 1, 1, 0, 0},
+		{1, 0, 1, 0, 0}
+	};
 	switch (kind) {
 	case NB_PAT_BRICK: return brick[i];
 	case NB_PAT_HEXAGON: return hexagon[i];
+	case NB_PAT_CUBIC: case NB_PAT_SQUARE: case NB_PAT_TRIANGULAR: return cubic[i];
 	default: return checker[i];
 	}
 }

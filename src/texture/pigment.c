@@ -40,7 +40,7 @@ static struct nb_color average(const struct nb_map *map, nb_vec3 q, int quick)
 static struct nb_color eval_pattern(const struct nb_pigment *pg, nb_vec3 world, int quick)
 {
 	const struct nb_pattern *pat = &pg->pattern;
-	const struct nb_map *map = pg->map ? pg->map : nb_map_pov_default(pat->kind);
+	const struct nb_map *map = pg->map ? pg->map : nb_map_pov_default(nb_map_default_kind(pat));
 	nb_vec3 q = nb_pattern_warp(pat, world);
 	if (map->n <= 0)
 		return (struct nb_color){0, 0, 0, 0, 0};

@@ -33,6 +33,11 @@ static struct nb_map_entry checker_entries[] = { ENTRY(0, 0, 0, 1), ENTRY(1, 0, 
 static struct nb_map_entry hexagon_entries[] = {
 	ENTRY(0, 0, 0, 1), ENTRY(1, 0, 1, 0), ENTRY(2, 1, 0, 0)
 };
+/* cubic, and the first 4 of them for square (triangular: all 6). */
+static struct nb_map_entry cubic_entries[] = {
+	ENTRY(0, 1, 0, 0), ENTRY(1, 0, 1, 0), ENTRY(2, 0, 0, 1), ENTRY(3, 1, 1, 0),
+	ENTRY(4, 0, 1, 1), ENTRY(5, 1, 0, 1)
+};
 /* Mortar (0) grey, bricks (1) brick red. */
 static struct nb_map_entry brick_entries[] = {
 	ENTRY(0, 0.5f, 0.5f, 0.5f), ENTRY(1, 0.6f, 0.15f, 0.15f)
@@ -50,6 +55,8 @@ static const struct nb_map mandel_map = MAP(mandel_entries, 0);
 static const struct nb_map checker_map = MAP(checker_entries, 1);
 static const struct nb_map hexagon_map = MAP(hexagon_entries, 1);
 static const struct nb_map brick_map = MAP(brick_entries, 1);
+static const struct nb_map cubic_map = MAP(cubic_entries, 1);
+static const struct nb_map square_map = {NB_MAP_COLOR, 4, cubic_entries, 1};
 
 const struct nb_map *nb_map_pov_default(enum nb_pattern_kind kind)
 {
@@ -63,6 +70,17 @@ const struct nb_map *nb_map_pov_default(enum nb_pattern_kind kind)
 	case NB_PAT_CHECKER: return &checker_map;
 	case NB_PAT_HEXAGON: return &hexagon_map;
 	case NB_PAT_BRICK: return &brick_map;
+	case NB_PAT_CUBIC: case NB_PAT_TRIANGULAR: return &cubic_map;
+	case NB_PAT_SQUARE: return &square_map;
 	default: return &grey_map;
 	}
+}
+
+enum nb_pattern_kind nb_map_default_kind(const struct nb_pattern *pat)
+{
+	/* POV-Ray keeps mandel's own map for exponent 2 only: other exponents make it another
+	 * pattern type, which has the grey ramp (measured: `mandel 33 exponent 6`). */
+	if (pat->kind == NB_PAT_MANDEL && pat->u.fractal.exponent != 2)
+		return NB_PAT_NONE;
+	return pat->kind;
 }

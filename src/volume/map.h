@@ -107,5 +107,8 @@ static inline struct nb_map_pick nb_map_search(const struct nb_map *map, double 
  * maps for bozo, wood, marble, agate, radial and mandel, block colours (a list) for
  * checker, brick and hexagon. A static map: never NULL, never freed. */
 const struct nb_map *nb_map_pov_default(enum nb_pattern_kind kind);
+/* The kind whose default map a pattern without a map gets: its own kind, except mandel with
+ * an exponent other than 2, which has the grey ramp (NB_PAT_NONE's). */
+enum nb_pattern_kind nb_map_default_kind(const struct nb_pattern *pat);
 
 #endif

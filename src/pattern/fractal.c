@@ -1,0 +1,233 @@
+/* fractal.c: the fractal patterns - mandel and julia with exponents 2 to 33, and the magnet
+ * fractals (`magnet 1|2 mandel N`, `magnet 1|2 julia <c>, N`) - and their interior and
+ * exterior colourings, iterated step for step as POV-Ray 3.7 iterates them
+ * (docs/povray-behaviour.md, "Fractal patterns"), so the escape iteration, and with it the
+ * value, is the same to the last bit. */
+#include <math.h>
+#include <pthread.h>
+
+#include "pattern/pattern_int.h"
+
+#define MAX_EXPONENT 33
+/* The magnet fractals stop when |z|^2 exceeds this or z comes this close (squared) to 1. */
+#define MAGNET_BAILOUT 10000.0
+
+/* ---- colourings ---- */
+
+static double exterior(const struct nb_pattern *pat, int iters, double a, double b)
+{
+	double f = pat->u.fractal.exterior_factor;
+	unsigned m;
+	switch (pat->u.fractal.exterior_type) {
+	case 0:
+		return f;
+	case 1:
+		return (double)iters / (double)pat->u.fractal.iterations;
+	case 2:
+		return a * f;
+	case 3:
+		return b * f;
+	case 4:
+		return a * a * f;
+	case 5:
+		return b * b * f;
+	case 6:
+		return sqrt(a * a + b * b) * f;
+	case 7:
+	case 8:
+		/* The iteration count modulo the factor (type 8: factor + 1), over the factor;
+		 * a modulus or a factor of 0 would divide by zero in POV-Ray: 0 here. */
+		m = pat->u.fractal.exterior_type == 7 ? (unsigned)f : (unsigned)(1 + f);
+		return m && f != 0.0 ? (double)((unsigned)iters % m) / f : 0.0;
+	}
+	return 0.0;
+}
+
+static double interior(const struct nb_pattern *pat, double a, double b, double mindist2)
+{
+	double f = pat->u.fractal.interior_factor;
+	switch (pat->u.fractal.interior_type) {
+	case 0:
+		return f;
+	case 1:
+		return sqrt(mindist2) * f;
+	case 2:
+		return a * f;
+	case 3:
+		return b * f;
+	case 4:
+		return a * a * f;
+	case 5:
+		return b * b * f;
+	case 6:
+		return a * a + b * b * f; /* sic: POV-Ray scales only b^2 */
+	}
+	return 0.0;
+}
+
+/* ---- z^n + c ---- */
+
+/* Row n of the binomial coefficients at n(n+1)/2, with the sign of i^k folded into the
+ * k-th: the real part of (a + bi)^n is the sum over even k of row[k] a^(n-k) b^k, the
+ * imaginary part the same sum over odd k. */
+static int binomial[(MAX_EXPONENT + 1) * (MAX_EXPONENT + 2) / 2];
+static pthread_once_t binomial_once = PTHREAD_ONCE_INIT;
+
+static void build_binomial(void)
+{
+	for (int n = 0; n <= MAX_EXPONENT; n++) {
+		int *row = binomial + n * (n + 1) / 2;
+		row[0] = row[n] = 1;
+		for (int k = 1; k < n; k++)
+			row[k] = binomial[(n - 1) * n / 2 + k - 1] + binomial[(n - 1) * n / 2 + k];
+	}
+	for (int n = 1; n <= MAX_EXPONENT; n++)
+		for (int k = 1; k <= n; k++)
+			if (k & 2)
+				binomial[n * (n + 1) / 2 + k] = -binomial[n * (n + 1) / 2 + k];
+}
+
+/* One step z <- z^n + c; a2 and b2 are a^2 and b^2. Exponents 2, 3 and 4 have POV-Ray's
+ * closed forms, the others its binomial sums of pow() terms. */
+static void power_step(int n, double *a, double *b, double a2, double b2, double cr, double ci)
+{
+	double na, nb;
+	switch (n) {
+	case 2:
+		nb = 2.0 * *a * *b + ci;
+		na = a2 - b2 + cr;
+		break;
+	case 3:
+		nb = 3.0 * a2 * *b - b2 * *b + ci;
+		na = a2 * *a - 3.0 * *a * b2 + cr;
+		break;
+	case 4:
+		nb = 4.0 * (a2 * *a * *b - *a * b2 * *b) + ci;
+		na = a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + cr;
+		break;
+	default: {
+		const int *c = binomial + (n + 1) * n / 2;
+		na = pow(*a, n);
+		for (int k = 2; k <= n; k += 2)
+			na += c[k] * pow(*a, n - k) * pow(*b, k);
+		nb = 0.0;
+		for (int k = 1; k <= n; k += 2)
+			nb += c[k] * pow(*a, n - k) * pow(*b, k);
+		na += cr;
+		nb += ci;
+		break;
+	}
+	}
+	*a = na;
+	*b = nb;
+}
+
+static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
+{
+	int n = pat->u.fractal.exponent, it_max = pat->u.fractal.iterations;
+	double a = p.x, b = p.y;
+	double cr = julia ? pat->u.fractal.complex_re : p.x;
+	double ci = julia ? pat->u.fractal.complex_im : p.y;
+	if (n < 2 || n > MAX_EXPONENT)
+		n = 2;
+	if (n > 4)
+		pthread_once(&binomial_once, build_binomial);
+	double a2 = a * a, b2 = b * b, mindist2 = a2 + b2;
+	for (int col = 0; col < it_max; col++) {
+		power_step(n, &a, &b, a2, b2, cr, ci);
+		a2 = a * a;
+		b2 = b * b;
+		double d2 = a2 + b2;
+		if (d2 < mindist2)
+			mindist2 = d2;
+		if (d2 > 4.0)
+			return exterior(pat, col, a, b);
+	}
+	return interior(pat, a, b, mindist2);
+}
+
+/* ---- magnet ---- */
+
+/* The numerator (*nr, *ni) and denominator (*dr, *di) of the magnet map before it is
+ * squared: type 1 is (z^2 + c - 1) / (2z + c - 2), type 2 is
+ * (z^3 + 3(c - 1)z + (c - 1)(c - 2)) / (3z^2 + 3(c - 2)z + (c - 1)(c - 2) + 1). */
+struct magnet_c {
+	double cr, ci;
+	double c1r, c2r, c12r, c12i; /* type 2: Re(c) - 1, Re(c) - 2 and (c - 1)(c - 2) */
+};
+
+static void magnet_parts(int type, const struct magnet_c *c, double a, double b, double a2,
+			 double b2, double *nr, double *ni, double *dr, double *di)
+{
+	if (type == 1) {
+		*nr = a2 - b2 + c->cr - 1;
+		*ni = 2 * a * b + c->ci;
+		*dr = 2 * a + c->cr - 2;
+		*di = 2 * b + c->ci;
+		return;
+	}
+	double y = c->ci;
+	*nr = a2 * a - 3 * a * b2 + 3 * (a * c->c1r - b * y) + c->c12r;
+	*ni = 3 * a2 * b - b2 * b + 3 * (a * y + b * c->c1r) + c->c12i;
+	*dr = 3 * (a2 - b2) + 3 * (a * c->c2r - b * y) + c->c12r + 1;
+	*di = 6 * a * b + 3 * (a * y + b * c->c2r) + c->c12i;
+}
+
+static double magnet(const struct nb_pattern *pat, nb_vec3 p)
+{
+	const int type = pat->u.fractal.magnet_type, julia = pat->u.fractal.magnet_julia;
+	const int it_max = pat->u.fractal.iterations;
+	struct magnet_c c;
+	double a, b, a2, b2, mindist2;
+	c.cr = julia ? pat->u.fractal.complex_re : p.x;
+	c.ci = julia ? pat->u.fractal.complex_im : p.y;
+	c.c1r = c.cr - 1;
+	c.c2r = c.cr - 2;
+	c.c12r = c.c1r * c.c2r - c.ci * c.ci;
+	c.c12i = (c.c1r + c.c2r) * c.ci;
+	if (julia) {
+		/* z starts at the point */
+		a = p.x;
+		b = p.y;
+		a2 = a * a;
+		b2 = b * b;
+		mindist2 = a2 + b2;
+	} else {
+		/* z starts at 0, and the nearest approach starts at the bailout */
+		a = b = a2 = b2 = 0.0;
+		mindist2 = MAGNET_BAILOUT;
+	}
+	for (int col = 0; col < it_max; col++) {
+		double nr, ni, dr, di;
+		magnet_parts(type, &c, a, b, a2, b2, &nr, &ni, &dr, &di);
+		double den = dr * dr + di * di;
+		double qa = (nr * dr + ni * di) / den, qb = (ni * dr - nr * di) / den;
+		/* z <- q^2 */
+		double qb2 = qb * qb;
+		b = 2 * qa * qb;
+		a = qa * qa - qb2;
+		a2 = a * a;
+		b2 = b * b;
+		double d2 = a2 + b2;
+		if (d2 < mindist2)
+			mindist2 = d2;
+		double am1 = a - 1;
+		if (d2 > MAGNET_BAILOUT || am1 * am1 + b2 < 1 / MAGNET_BAILOUT)
+			return exterior(pat, col, a, b);
+	}
+	return interior(pat, a, b, mindist2);
+}
+
+double nb_pattern_fractal(const struct nb_pattern *pat, nb_vec3 q)
+{
+	switch (pat->kind) {
+	case NB_PAT_MANDEL:
+		return power_fractal(pat, q, 0);
+	case NB_PAT_JULIA:
+		return power_fractal(pat, q, 1);
+	case NB_PAT_MAGNET:
+		return magnet(pat, q);
+	default:
+		return 0.0;
+	}
+}

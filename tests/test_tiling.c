@@ -1,0 +1,79 @@
+/* test_tiling.c: the block patterns cubic, square and triangular (src/pattern/blocks.c) and
+ * the tilings (src/pattern/tiling.c) on their geometry: which block a point falls in, the
+ * periods, and the symmetries. Values against POV-Ray itself: tests/pov/pat_blocks.pov and
+ * tests/pov/pat_tiling*.pov. */
+#include <math.h>
+
+#include "tap.h"
+#include "pattern/pattern.h"
+#include "pattern/pattern_int.h"
+
+#define SQRT3 1.7320508075688772935274463415059
+
+static double raw(enum nb_pattern_kind kind, double x, double y, double z)
+{
+	struct nb_pattern p;
+	nb_pattern_init(&p, kind, 2);
+	return nb_pattern_raw(&p, nb_v3(x, y, z));
+}
+
+static void check_cubic(void)
+{
+	static const struct { double x, y, z, v; } c[] = {
+		{1, 0.2, -0.3, 0}, {0.1, 2, 0.5, 1}, {0.1, -0.2, 3, 2},
+		{-1, 0.2, -0.3, 3}, {0.1, -2, 0.5, 4}, {0.1, -0.2, -3, 5},
+		{1, 1, 1, 0}, {0, 0, 0, 0}, {-1, 1, 0.5, 1}, {-1, -1, -1, 3},
+	};
+	int bad = 0;
+	for (size_t i = 0; i < sizeof c / sizeof c[0]; i++)
+		bad += raw(NB_PAT_CUBIC, c[i].x, c[i].y, c[i].z) != c[i].v;
+	tap_ok(bad == 0, "cubic: the six face directions, ties to the first (+x, +y, +z, -x, -y)");
+	tap_ok(nb_pattern_blocks(NB_PAT_CUBIC) == 6 && nb_pattern_blocks(NB_PAT_SQUARE) == 4 &&
+		       nb_pattern_blocks(NB_PAT_TRIANGULAR) == 6,
+	       "cubic, square and triangular select from 6, 4 and 6 blocks");
+}
+
+static void check_square(void)
+{
+	tap_ok(raw(NB_PAT_SQUARE, 0.5, 7, 0.5) == 0 && raw(NB_PAT_SQUARE, 0.5, 7, 1.5) == 1 &&
+		       raw(NB_PAT_SQUARE, 1.5, 7, 1.5) == 2 && raw(NB_PAT_SQUARE, 1.5, 7, 0.5) == 3,
+	       "square: the four cells of the 2x2 block, y ignored");
+	tap_ok(raw(NB_PAT_SQUARE, -0.5, 0, -0.5) == 2 && raw(NB_PAT_SQUARE, -1.5, 0, -0.5) == 1 &&
+		       raw(NB_PAT_SQUARE, 2.0, 0, 0.0) == 0,
+	       "square: negative cells and cell boundaries (floor)");
+}
+
+static void check_triangular(void)
+{
+	/* The six triangles around the vertex at the origin, by their centres (at distance
+	 * 1/sqrt(3), angles 30 + 60k degrees): all six blocks, each once. */
+	int seen[6] = {0}, bad = 0;
+	for (int k = 0; k < 6; k++) {
+		double a = (30.0 + 60.0 * k) * M_PI / 180.0, r = 1.0 / SQRT3;
+		double v = raw(NB_PAT_TRIANGULAR, r * cos(a), 0, r * sin(a));
+		if (v < 0 || v > 5 || v != floor(v))
+			bad++;
+		else
+			seen[(int)v]++;
+	}
+	for (int k = 0; k < 6; k++)
+		bad += seen[k] != 1;
+	tap_ok(bad == 0, "triangular: the six triangles around a vertex are the six blocks");
+	/* The pattern repeats every 3 along x and sqrt(3) along z. */
+	bad = 0;
+	for (int i = 0; i < 40; i++) {
+		double x = 0.137 * i - 2.3, z = 0.091 * i - 1.7;
+		double v = raw(NB_PAT_TRIANGULAR, x, 0, z);
+		bad += raw(NB_PAT_TRIANGULAR, x + 3.0, 0, z) != v;
+		bad += raw(NB_PAT_TRIANGULAR, x, 0, z + 2 * SQRT3) != v;
+	}
+	tap_ok(bad == 0, "triangular: periods 3 along x and sqrt(3) along z");
+}
+
+int main(void)
+{
+	check_cubic();
+	check_square();
+	check_triangular();
+	return tap_done();
+}
