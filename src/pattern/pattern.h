@@ -169,6 +169,9 @@ const double *nb_pattern_wave_frequencies(void);
  * and an LCG jump ahead: for the sources past the table). */
 void nb_pattern_wave_at(int i, nb_vec3 *src, double *freq);
 
+/* Whether nimbus evaluates `tiling n` (tiling.c; the others are reported unsupported). */
+int nb_pattern_tiling_supported(int n);
+
 /* The number of map entries a block pattern selects from (checker and brick 2, hexagon 3),
  * 0 for patterns whose value is looked up in a continuous map. */
 int nb_pattern_blocks(enum nb_pattern_kind kind);

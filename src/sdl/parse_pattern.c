@@ -21,7 +21,7 @@
 /* Pattern keywords of POV-Ray 3.7 that nimbus does not evaluate yet. */
 static const char *const pattern_unsupported[] = {
 	"aoi", "density_file", "facets", "object",
-	"pavement", "slope", "tiling", "uv_mapping",
+	"pavement", "slope", "uv_mapping",
 	NULL
 };
 
@@ -188,6 +188,8 @@ static int parse_tiling(struct nb_parser *p, const struct nb_token *t, struct nb
 	int n = (int)(unsigned char)(int)v;
 	if (n < 1 || n > 27)
 		return nb_grammar_error(p, t, NB_ERR_PARSE, "Tiling number must be between 1 and 27.");
+	if (!nb_pattern_tiling_supported(n))
+		return nb_grammar_error(p, t, NB_ERR_UNSUPPORTED, "tiling %d is not supported yet", n);
 	pat->u.tiling = n;
 	return NB_OK;
 }
