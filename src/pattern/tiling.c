@@ -4,8 +4,8 @@
  * the tile's centre (or centre line) and 1 on its edges; with k kinds the range is split
  * into k bands, kind i taking [i/k, (i+1)/k].
  *
- * nimbus has tilings 1 (squares), 2 (hexagons), 3 (triangles), 4 (lozenges), 6
- * (rectangles) and 7 (octagons and squares); nb_pattern_tiling_supported says which. */
+ * nimbus has tilings 1 (squares), 2 (hexagons), 3 (triangles), 4 (lozenges), 5 (rhombi),
+ * 6 (rectangles) and 7 (octagons and squares); nb_pattern_tiling_supported says which. */
 #include <math.h>
 
 #include "pattern/pattern_int.h"
@@ -84,6 +84,39 @@ static double lozenges(nb_vec3 p)
 	return fmax(fabs(2.0 * s - 1.0), fabs(2.0 * t - 1.0));
 }
 
+/* 5: the rhombi of 4 in three orientations, three to a hexagon (the "tumbling blocks"):
+ * each rhombus is two triangles of the lattice of 3 joined across one edge. Which edge
+ * goes by the triangle's cell (i, j) and k = (i - j) mod 3: upward triangles join across
+ * their sloping 120-degree edge for k = 0 (the rhombi of tiling 4, first band), across
+ * their bottom edge for k = 1 (rhombi upright along z, second band) and across their
+ * 60-degree edge for k = 2 (third band); downward triangles take the partner's choice.
+ * Within a rhombus, as in 4: 1 minus the distance to its nearest edge over sqrt(3)/4,
+ * computed from the triangle's two barycentric coordinates of the edges kept. */
+static double rhombi(nb_vec3 p)
+{
+	double ss = p.x - p.z / SQRT3, tt = p.z / (SQRT3 / 2);
+	double fi = floor(ss), fj = floor(tt), s = ss - fi, t = tt - fj;
+	int k = (int)fmod(fi - fj, 3.0);
+	k = k < 0 ? k + 3 : k;
+	double b1, b2; /* the barycentric coordinates of the two edges not shared */
+	int band;
+	if (s + t < 1.0) {
+		/* upward: edges bottom (t), left (s), sloping (1 - s - t) */
+		band = k == 0 ? 0 : k == 1 ? 1 : 2;
+		b1 = k == 1 ? s : t;
+		b2 = k == 2 ? 1.0 - s - t : k == 0 ? s : 1.0 - s - t;
+	} else {
+		/* downward: edges top (1 - t), right (1 - s), sloping (s + t - 1); its partner
+		 * across the top is the upward triangle of cell (i, j + 1), k one more; across
+		 * the right edge the one of cell (i + 1, j), k one less */
+		band = k == 0 ? 0 : k == 2 ? 1 : 2;
+		b1 = k == 2 ? 1.0 - s : 1.0 - t;
+		b2 = k == 1 ? s + t - 1.0 : k == 0 ? 1.0 - s : s + t - 1.0;
+	}
+	double v = fmax(fabs(2.0 * b1 - 1.0), fabs(2.0 * b2 - 1.0));
+	return fmin(1.0, fmax(0.0, (v + band) / 3.0));
+}
+
 /* 6: 2x1 rectangles in a 4x4 block, two across (first band) and two along z (second band)
  * in every row and column. Each unit cell of the block names its rectangle: whether it runs
  * along z, and its centre. */
@@ -137,7 +170,7 @@ static double octagons(nb_vec3 p)
 
 int nb_pattern_tiling_supported(int n)
 {
-	return n == 1 || n == 2 || n == 3 || n == 4 || n == 6 || n == 7;
+	return n >= 1 && n <= 7;
 }
 
 double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q)
@@ -151,6 +184,8 @@ double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q)
 		return triangles(q);
 	case 4:
 		return lozenges(q);
+	case 5:
+		return rhombi(q);
 	case 6:
 		return rectangles(q);
 	case 7:

@@ -1,4 +1,4 @@
-// tiling 1, 2, 3, 4, 6 and 7 on panels seen straight on (the x-z plane turned to face the camera), with colour maps, scales and a rotation.
+// tiling 1 to 7 on panels seen straight on (the x-z plane turned to face the camera), with colour maps, scales, rotations, a wave type and turbulence.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { orthographic location <0, 0, -10> look_at 0 right 8*x up 6*y }
@@ -15,7 +15,7 @@ Panel(2, 0, pigment { tiling 3 color_map { M } scale 0.4 rotate -90*x })
 Panel(3, 0, pigment { tiling 4 color_map { M } scale 0.4 rotate -90*x })
 Panel(0, 1, pigment { tiling 6 color_map { M } scale 0.3 rotate -90*x })
 Panel(1, 1, pigment { tiling 7 color_map { M } scale 0.3 rotate -90*x })
-Panel(2, 1, pigment { tiling 1 scale 0.3 rotate <-90, 0, 25> })
+Panel(2, 1, pigment { tiling 5 color_map { M } scale 0.3 rotate <-90, 0, 25> })
 Panel(3, 1, pigment { tiling 2 color_map { M } frequency 2 scale 0.5 rotate <-90, 0, 10> translate 0.3*x })
 Panel(0, 2, pigment { tiling 3 color_map { M } sine_wave scale 0.5 rotate <-90, 0, -15> })
 Panel(1, 2, pigment { tiling 4 color_map { M } turbulence 0.1 scale 0.5 rotate -90*x })
