@@ -391,6 +391,9 @@ int nb_grammar_parse_texture(struct nb_parser *p, const struct nb_token *kw, str
 int nb_grammar_parse_interior(struct nb_parser *p, const struct nb_token *kw, struct nb_interior **in);
 /* Puts `top` (a new texture, possibly layered) over *old, as POV-Ray's Link_Textures. */
 void nb_grammar_texture_link(struct nb_texture **old, struct nb_texture *top);
+/* `tiles { texture {} ... tile2 texture {} ... }` just after its keyword kw, made into tex
+ * as a checker texture (parse_tiles.c). */
+int nb_grammar_parse_tiles(struct nb_parser *p, const struct nb_token *kw, struct nb_texture *tex);
 
 /* ---- blobs (parse_blob.c) ---- */
 

@@ -16,7 +16,7 @@
 #define MAX_PIGMENT_DEPTH 100
 
 static const char *const texture_unsupported[] = {
-	"tiles", "material_map", NULL
+	"material_map", NULL
 };
 
 static const char *const finish_unsupported[] = {
@@ -873,6 +873,13 @@ static int texture_body(struct nb_parser *p, const struct nb_token *kw, struct n
 		if (!(tex = nb_grammar_texture_copy(p, t.value->ptr, &rc)))
 			return rc ? rc : nb_grammar_nomem(p);
 		modified = 1;
+	} else if (nb_tok_is_kw(&t, "tiles")) {
+		if (!(tex = nb_grammar_texture_new(p)))
+			return nb_grammar_nomem(p);
+		*out = tex;
+		if ((rc = nb_grammar_parse_tiles(p, &t, tex)))
+			return rc;
+		return texture_pattern_mods(p, kw, tex, term);
 	} else {
 		if (nb_grammar_kw_in(&t, texture_unsupported))
 			return nb_grammar_unsupported(p, &t);
