@@ -9,6 +9,7 @@
 #include "pattern/pattern_int.h"
 
 #define SQRT3 1.7320508075688772935274463415059
+#define SQRT2_ 1.4142135623730950488016887242097
 
 static double raw(enum nb_pattern_kind kind, double x, double y, double z)
 {
@@ -70,8 +71,55 @@ static void check_triangular(void)
 	tap_ok(bad == 0, "triangular: periods 3 along x and sqrt(3) along z");
 }
 
+static double tiling(int n, double x, double z)
+{
+	struct nb_pattern p;
+	nb_pattern_init(&p, NB_PAT_TILING, 2);
+	p.u.tiling = n;
+	return nb_pattern_raw(&p, nb_v3(x, 5.0, z));
+}
+
+static void check_tilings(void)
+{
+	tap_near(tiling(1, 0.5, 0.5), 0.0, 1e-15, "tiling 1: 0 at a square's centre");
+	tap_near(tiling(1, 0.5, 1.0), 1.0, 1e-15, "tiling 1: 1 on its edge");
+	tap_near(tiling(1, -0.25, 0.5), 0.5, 1e-15, "tiling 1: halfway out, on the negative side");
+	tap_near(tiling(2, 0.5, SQRT3 / 2), 0.0, 1e-12, "tiling 2: 0 at a hexagon's centre");
+	tap_near(tiling(2, 0.5, 0.0), 1.0, 1e-12, "tiling 2: 1 on its lower edge");
+	tap_near(tiling(2, 2.0, 0.0), 0.0, 1e-12, "tiling 2: the next column's centre");
+	tap_near(tiling(3, 0.5, SQRT3 / 6), 0.0, 1e-12, "tiling 3: 0 at an upward triangle's centre");
+	tap_near(tiling(3, 1.0, SQRT3 / 3), 0.5, 1e-12, "tiling 3: 0.5 at a downward one's centre");
+	tap_near(tiling(3, 0.5, 0.0), 0.5, 1e-12, "tiling 3: 0.5 on an upward triangle's edge");
+	tap_near(tiling(4, 0.75, SQRT3 / 4), 0.0, 1e-12, "tiling 4: 0 at a rhombus's centre");
+	tap_near(tiling(4, 0.5, 0.0), 1.0, 1e-12, "tiling 4: 1 on its edge");
+	tap_near(tiling(5, 0.75, SQRT3 / 4), 0.0, 1e-12, "tiling 5: 0 at a first-band rhombus's centre");
+	tap_near(tiling(5, 0.0, SQRT3 / 2), 1.0 / 3.0, 1e-12,
+		 "tiling 5: 1/3 at the centre of the upright rhombus above the origin");
+	tap_near(tiling(6, 0.5, 1.0), 0.5, 1e-12, "tiling 6: 0.5 on the centre line of a rectangle along z");
+	tap_near(tiling(6, 2.0, 0.5), 0.0, 1e-12, "tiling 6: 0 on the centre line of one across");
+	tap_near(tiling(7, (SQRT2_ + 1) / 2, (SQRT2_ + 1) / 2), 0.0, 1e-12, "tiling 7: 0 at a square's centre");
+	tap_near(tiling(7, 0.0, 0.0), 0.500000000001, 1e-15, "tiling 7: an octagon's centre");
+	/* every tiling: values in [0, 1] and the same after a period */
+	static const struct { int n; double px, pz; } period[] = {
+		{1, 1, 1}, {2, 3, SQRT3}, {3, 1, SQRT3}, {4, 1, SQRT3}, {5, 3, SQRT3}, {6, 4, 4},
+		{7, SQRT2_ + 1, SQRT2_ + 1},
+	};
+	int bad = 0;
+	for (size_t k = 0; k < sizeof period / sizeof period[0]; k++)
+		for (int i = 0; i < 50; i++) {
+			double x = 0.1237 * i - 3.1, z = 0.0931 * i - 2.2, v = tiling(period[k].n, x, z);
+			bad += !(v >= 0.0 && v <= 1.0);
+			bad += fabs(tiling(period[k].n, x + 2 * period[k].px, z) - v) > 1e-9;
+			bad += fabs(tiling(period[k].n, x, z + 2 * period[k].pz) - v) > 1e-9;
+		}
+	tap_ok(bad == 0, "tilings 1-7: values in [0, 1], periodic along x and z (%d bad)", bad);
+	tap_ok(nb_pattern_tiling_supported(7) && !nb_pattern_tiling_supported(8) &&
+		       !nb_pattern_tiling_supported(0), "tilings 1-7 supported, others not yet");
+}
+
 int main(void)
 {
+	check_tilings();
 	check_cubic();
 	check_square();
 	check_triangular();
