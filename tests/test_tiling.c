@@ -99,10 +99,21 @@ static void check_tilings(void)
 	tap_near(tiling(6, 2.0, 0.5), 0.0, 1e-12, "tiling 6: 0 on the centre line of one across");
 	tap_near(tiling(7, (SQRT2_ + 1) / 2, (SQRT2_ + 1) / 2), 0.0, 1e-12, "tiling 7: 0 at a square's centre");
 	tap_near(tiling(7, 0.0, 0.0), 0.500000000001, 1e-15, "tiling 7: an octagon's centre");
+	tap_near(tiling(8, 0.5, 0.5), 2.0000001 / 3.0, 1e-12, "tiling 8: a square's flat middle");
+	tap_near(tiling(8, 0.5, 1.0 + SQRT3 / 6), 0.0, 1e-12, "tiling 8: an upward triangle's centre");
+	tap_near(tiling(9, 0.5, SQRT3 / 2), 2.0000001 / 3.0, 1e-12, "tiling 9: a hexagon's centre");
+	tap_near(tiling(9, -0.5, SQRT3 / 6), 0.0, 1e-12, "tiling 9: an upward triangle's centre");
+	tap_near(tiling(10, 1.0, 1.5), 0.0, 1e-12, "tiling 10: a shifted square's centre");
+	tap_near(tiling(11, 1.5, 1.5), 0.0, 1e-12, "tiling 11: the middle square's centre");
+	tap_near(tiling(11, 2.0, 0.5), 1.0 / 3.0, 1e-12, "tiling 11: a rectangle along x, middle");
+	tap_near(tiling(12, 4.5, 4.5), 0.0, 1e-12, "tiling 12: the mirrored block's square");
+	tap_near(tiling(15, 2.5, 1.5), 0.0, 1e-12, "tiling 15: a small square's centre");
+	tap_near(tiling(15, 3.0, 3.0), 0.50000001, 1e-12, "tiling 15: a big square's centre");
 	/* every tiling: values in [0, 1] and the same after a period */
 	static const struct { int n; double px, pz; } period[] = {
 		{1, 1, 1}, {2, 3, SQRT3}, {3, 1, SQRT3}, {4, 1, SQRT3}, {5, 3, SQRT3}, {6, 4, 4},
-		{7, SQRT2_ + 1, SQRT2_ + 1},
+		{7, SQRT2_ + 1, SQRT2_ + 1}, {8, 1, 2 + SQRT3}, {9, 2, 2 * SQRT3}, {10, 1, 2},
+		{11, 3, 3}, {12, 6, 6}, {15, 5, 5},
 	};
 	int bad = 0;
 	for (size_t k = 0; k < sizeof period / sizeof period[0]; k++)
@@ -112,9 +123,10 @@ static void check_tilings(void)
 			bad += fabs(tiling(period[k].n, x + 2 * period[k].px, z) - v) > 1e-9;
 			bad += fabs(tiling(period[k].n, x, z + 2 * period[k].pz) - v) > 1e-9;
 		}
-	tap_ok(bad == 0, "tilings 1-7: values in [0, 1], periodic along x and z (%d bad)", bad);
-	tap_ok(nb_pattern_tiling_supported(7) && !nb_pattern_tiling_supported(8) &&
-		       !nb_pattern_tiling_supported(0), "tilings 1-7 supported, others not yet");
+	tap_ok(bad == 0, "tilings 1-12, 15: values in [0, 1], periodic along x and z (%d bad)", bad);
+	tap_ok(nb_pattern_tiling_supported(12) && !nb_pattern_tiling_supported(13) &&
+		       nb_pattern_tiling_supported(15) && !nb_pattern_tiling_supported(0),
+	       "tilings 1-12 and 15 supported, others not yet");
 }
 
 int main(void)

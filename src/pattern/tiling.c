@@ -168,9 +168,175 @@ static double octagons(nb_vec3 p)
 	return fmax(0.500000000001, fmax(straight, slanted));
 }
 
+/* The value of a point in a unit triangle (barycentric coordinates of the lattice cell,
+ * b the smallest) of band `band` out of `bands`: 1 at the edges, 0 at the centre. */
+static double triangle_band(double b, int band, int bands)
+{
+	return ((double)band + 1.0 - 3.0 * b) / (double)bands;
+}
+
+/* The smallest barycentric coordinate of the lattice point (s, t) in its triangle, and
+ * whether that triangle points up. */
+static double smallest_bary(double s, double t, int *up)
+{
+	*up = s + t < 1.0;
+	if (*up)
+		return fmin(fmin(s, t), 1.0 - s - t);
+	return fmin(fmin(1.0 - s, 1.0 - t), s + t - 1.0);
+}
+
+/* 8: rows of unit squares and rows of triangles of side 1 (upward ones the first band,
+ * downward ones the second), every other pair of rows shifted by half a square; the squares
+ * are the third band. */
+static double squares_triangles(nb_vec3 p)
+{
+	const double h = 1.0 + SQRT3 / 2;
+	double x = p.x - floor(p.x), z = wrap(p.z, 2 * h);
+	if (z > h) {
+		z -= h;
+		x = x > 0.5 ? x - 0.5 : x + 0.5;
+	}
+	if (z <= 1.0) {
+		double d = fmin(fmin(x, 1.0 - x), fmin(z, 1.0 - z)) * (2 * SQRT3);
+		/* POV-Ray's square values start a little above 1 at the edges */
+		return (5.0000001 - fmin(2.0 + d, 3.0)) / 3.0;
+	}
+	z -= 1.0;
+	double ss = x - z / SQRT3, tt = z / (SQRT3 / 2);
+	int up;
+	double b = smallest_bary(ss - floor(ss), tt - floor(tt), &up);
+	return triangle_band(b, up ? 0 : 1, 3);
+}
+
+/* 9: hexagons and triangles of side 1 (the trihexagonal tiling). In the triangle lattice
+ * with its origin moved to (0.5, sqrt(3)/2), the hexagons are centred on the vertices
+ * (i, j) with i and j even, the six triangles around each; the triangles left over, upward
+ * in cells with i and j odd (first band) and downward in cells with both even (second
+ * band), are the tiling's triangles. Hexagons are the third band, by their distance to the
+ * nearest edge (the barycentric coordinate of the centre in the sub-triangle). */
+static double hexagons_triangles(nb_vec3 p)
+{
+	double px = p.x - 0.5, pz = p.z - SQRT3 / 2;
+	double ss = px - pz / SQRT3, tt = pz / (SQRT3 / 2);
+	double fi = floor(ss), fj = floor(tt), s = ss - fi, t = tt - fj;
+	int oi = (int)fmod(fabs(fi), 2.0), oj = (int)fmod(fabs(fj), 2.0), up;
+	double b = smallest_bary(s, t, &up);
+	if (up && oi && oj)
+		return triangle_band(b, 0, 3);
+	if (!up && !oi && !oj)
+		return triangle_band(b, 1, 3);
+	/* the hexagon's centre is the triangle's vertex with both indices even; its
+	 * barycentric coordinate is the one of the opposite edge */
+	double bc;
+	if (up)
+		bc = !oi && !oj ? 1.0 - s - t : oi && !oj ? s : t;
+	else
+		bc = oi && !oj ? 1.0 - t : !oi && oj ? 1.0 - s : s + t - 1.0;
+	return fmax(3.0 - 3.0 * bc, 2.0000001) / 3.0;
+}
+
+/* 10: unit squares in rows along x, every other row shifted by half a square. */
+static double squares_offset(nb_vec3 p)
+{
+	double z = wrap(p.z, 2.0), x = p.x;
+	if (z > 1.0) {
+		x += 0.5;
+		z -= 1.0;
+	}
+	x -= floor(x);
+	return fmax(2 * fabs(x - 0.5), 2 * fabs(z - 0.5));
+}
+
+/* ---- tilings of unit cells: squares and 2x1 rectangles ---- */
+
+/* How a tile measures distance from its centre (dx, dz): a unit square (1 at its edges);
+ * a 2x1 rectangle along x or along z (across: over the half width; along: beyond the
+ * middle unit, over the half unit); a 2x2 square (beyond the middle unit on both axes). */
+enum cell_shape { UNIT, ALONG_X, ALONG_Z, DOUBLE };
+
+struct cell {
+	unsigned char shape, band;
+	float cx, cz; /* the tile's centre in block coordinates */
+};
+
+static double cell_measure(int shape, double dx, double dz)
+{
+	double ax = fabs(dx), az = fabs(dz);
+	switch (shape) {
+	case ALONG_X:
+		return fmax(2 * (fmax(ax, 0.5) - 0.5), 2 * az);
+	case ALONG_Z:
+		return fmax(2 * ax, 2 * (fmax(az, 0.5) - 0.5));
+	case DOUBLE:
+		return fmax(2 * (fmax(ax, 0.5) - 0.5), 2 * (fmax(az, 0.5) - 0.5));
+	default:
+		return fmax(2 * ax, 2 * az);
+	}
+}
+
+/* 11 and 12 share one 3x3 block: a unit square in the middle (first band) and four 2x1
+ * rectangles around it, those along x the second band, those along z the third; cells
+ * indexed [z][x]. */
+static const struct cell pinwheel[3][3] = {
+	{{ALONG_Z, 2, 0.5f, 1.0f}, {ALONG_X, 1, 2.0f, 0.5f}, {ALONG_X, 1, 2.0f, 0.5f}},
+	{{ALONG_Z, 2, 0.5f, 1.0f}, {UNIT, 0, 1.5f, 1.5f}, {ALONG_Z, 2, 2.5f, 2.0f}},
+	{{ALONG_X, 1, 1.0f, 2.5f}, {ALONG_X, 1, 1.0f, 2.5f}, {ALONG_Z, 2, 2.5f, 2.0f}},
+};
+
+static double pinwheel_at(double x, double z)
+{
+	/* x or z is 3 only on the fold's far edge (12); POV-Ray's cell index x + 3z then
+	 * names another cell, or beyond the block none (measured from its origin as a
+	 * rectangle along z) */
+	int k = (int)x + 3 * (int)z;
+	if (k > 8)
+		return (cell_measure(ALONG_Z, x - 0.5, z) + 2.0) / 3.0;
+	const struct cell *c = &pinwheel[k / 3][k % 3];
+	return (cell_measure(c->shape, x - c->cx, z - c->cz) + c->band) / 3.0;
+}
+
+/* 11: the pinwheel block repeated every 3 units. */
+static double square_rectangles(nb_vec3 p)
+{
+	return pinwheel_at(wrap(p.x, 3.0), wrap(p.z, 3.0));
+}
+
+/* 12: the pinwheel block mirrored both ways about the centre of every 6x6 block, so the
+ * rectangles turn one way in two quadrants and the other way in the others. */
+static double rectangle_squares(nb_vec3 p)
+{
+	return pinwheel_at(fabs(wrap(p.x, 6.0) - 3.0), fabs(wrap(p.z, 6.0) - 3.0));
+}
+
+/* 15: unit squares and 2x2 squares in a 5x5 block; the small ones take [0, 0.5], the big
+ * ones a hair above 0.5 to 1. Cells indexed [z][x]. */
+static const struct cell double_squares[5][5] = {
+	{{UNIT, 0, 0.5f, 0.5f}, {DOUBLE, 1, 2, 0}, {DOUBLE, 1, 2, 0}, {DOUBLE, 1, 4, 1},
+	 {DOUBLE, 1, 4, 1}},
+	{{DOUBLE, 1, 1, 2}, {DOUBLE, 1, 1, 2}, {UNIT, 0, 2.5f, 1.5f}, {DOUBLE, 1, 4, 1},
+	 {DOUBLE, 1, 4, 1}},
+	{{DOUBLE, 1, 1, 2}, {DOUBLE, 1, 1, 2}, {DOUBLE, 1, 3, 3}, {DOUBLE, 1, 3, 3},
+	 {UNIT, 0, 4.5f, 2.5f}},
+	{{DOUBLE, 1, 0, 4}, {UNIT, 0, 1.5f, 3.5f}, {DOUBLE, 1, 3, 3}, {DOUBLE, 1, 3, 3},
+	 {DOUBLE, 1, 5, 4}},
+	{{DOUBLE, 1, 0, 4}, {DOUBLE, 1, 2, 5}, {DOUBLE, 1, 2, 5}, {UNIT, 0, 3.5f, 4.5f},
+	 {DOUBLE, 1, 5, 4}},
+};
+
+static double square_double(nb_vec3 p)
+{
+	double x = wrap(p.x, 5.0), z = wrap(p.z, 5.0);
+	int ix = (int)x, iz = (int)z;
+	ix = ix > 4 ? 4 : ix;
+	iz = iz > 4 ? 4 : iz;
+	const struct cell *c = &double_squares[iz][ix];
+	double m = cell_measure(c->shape, x - c->cx, z - c->cz);
+	return fabs(m / 2.0 + (c->band ? 0.50000001 : 0.0));
+}
+
 int nb_pattern_tiling_supported(int n)
 {
-	return n >= 1 && n <= 7;
+	return (n >= 1 && n <= 12) || n == 15;
 }
 
 double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q)
@@ -190,6 +356,18 @@ double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q)
 		return rectangles(q);
 	case 7:
 		return octagons(q);
+	case 8:
+		return squares_triangles(q);
+	case 9:
+		return hexagons_triangles(q);
+	case 10:
+		return squares_offset(q);
+	case 11:
+		return square_rectangles(q);
+	case 12:
+		return rectangle_squares(q);
+	case 15:
+		return square_double(q);
 	default:
 		return squares(q);
 	}
