@@ -202,6 +202,9 @@ int nb_grammar_normal_transform(struct nb_parser *p, struct nb_normal *n, const 
 
 /* image_map { } and bump_map { } (parse_image.c): after the keyword, the block with its
  * file, read into the scene arena. */
+/* The file and the image options of a block whose opening brace is already read (for
+ * material_map), into *im (cleared first), up to the first token that is neither. */
+int nb_grammar_parse_image_head(struct nb_parser *p, struct nb_image_map *im);
 int nb_grammar_parse_image_map(struct nb_parser *p, const struct nb_token *kw,
 			       struct nb_image_map **out, int *bump_use_index, double *bump_size);
 
@@ -394,6 +397,10 @@ void nb_grammar_texture_link(struct nb_texture **old, struct nb_texture *top);
 /* `tiles { texture {} ... tile2 texture {} ... }` just after its keyword kw, made into tex
  * as a checker texture (parse_tiles.c). */
 int nb_grammar_parse_tiles(struct nb_parser *p, const struct nb_token *kw, struct nb_texture *tex);
+/* `material_map { png "file" options texture {} ... }` just after its keyword kw, into tex
+ * (parse_tiles.c). */
+int nb_grammar_parse_material_map(struct nb_parser *p, const struct nb_token *kw,
+				  struct nb_texture *tex);
 
 /* ---- blobs (parse_blob.c) ---- */
 

@@ -219,3 +219,23 @@ int nb_grammar_parse_image_map(struct nb_parser *p, const struct nb_token *kw,
 	*out = im;
 	return NB_OK;
 }
+
+int nb_grammar_parse_image_head(struct nb_parser *p, struct nb_image_map *im)
+{
+	int use_index = 0, rc;
+	memset(im, 0, sizeof *im);
+	if ((rc = image_file(p, im)))
+		return rc;
+	for (;;) {
+		struct nb_token t;
+		int hit;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if ((rc = image_option(p, &t, im, &use_index, NULL, &hit)))
+			return rc;
+		if (!hit) {
+			nb_parser_unget(p, &t);
+			return NB_OK;
+		}
+	}
+}

@@ -16,7 +16,7 @@
 #define MAX_PIGMENT_DEPTH 100
 
 static const char *const texture_unsupported[] = {
-	"material_map", NULL
+	NULL
 };
 
 static const char *const finish_unsupported[] = {
@@ -873,11 +873,13 @@ static int texture_body(struct nb_parser *p, const struct nb_token *kw, struct n
 		if (!(tex = nb_grammar_texture_copy(p, t.value->ptr, &rc)))
 			return rc ? rc : nb_grammar_nomem(p);
 		modified = 1;
-	} else if (nb_tok_is_kw(&t, "tiles")) {
+	} else if (nb_tok_is_kw(&t, "tiles") || nb_tok_is_kw(&t, "material_map")) {
 		if (!(tex = nb_grammar_texture_new(p)))
 			return nb_grammar_nomem(p);
 		*out = tex;
-		if ((rc = nb_grammar_parse_tiles(p, &t, tex)))
+		rc = t.text[0] == 't' ? nb_grammar_parse_tiles(p, &t, tex)
+				      : nb_grammar_parse_material_map(p, &t, tex);
+		if (rc)
 			return rc;
 		return texture_pattern_mods(p, kw, tex, term);
 	} else {
