@@ -109,11 +109,13 @@ static void check_tilings(void)
 	tap_near(tiling(12, 4.5, 4.5), 0.0, 1e-12, "tiling 12: the mirrored block's square");
 	tap_near(tiling(15, 2.5, 1.5), 0.0, 1e-12, "tiling 15: a small square's centre");
 	tap_near(tiling(15, 3.0, 3.0), 0.50000001, 1e-12, "tiling 15: a big square's centre");
+	tap_near(tiling(18, 3.0, 0.5), 0.0, 1e-12, "tiling 18: a rectangle across, on its centre line");
+	tap_near(tiling(18, 0.5, 1.0), 0.5, 1e-12, "tiling 18: a rectangle along z, centre line");
 	/* every tiling: values in [0, 1] and the same after a period */
 	static const struct { int n; double px, pz; } period[] = {
 		{1, 1, 1}, {2, 3, SQRT3}, {3, 1, SQRT3}, {4, 1, SQRT3}, {5, 3, SQRT3}, {6, 4, 4},
 		{7, SQRT2_ + 1, SQRT2_ + 1}, {8, 1, 2 + SQRT3}, {9, 2, 2 * SQRT3}, {10, 1, 2},
-		{11, 3, 3}, {12, 6, 6}, {15, 5, 5},
+		{11, 3, 3}, {12, 6, 6}, {15, 5, 5}, {18, 4, 4},
 	};
 	int bad = 0;
 	for (size_t k = 0; k < sizeof period / sizeof period[0]; k++)
@@ -123,10 +125,11 @@ static void check_tilings(void)
 			bad += fabs(tiling(period[k].n, x + 2 * period[k].px, z) - v) > 1e-9;
 			bad += fabs(tiling(period[k].n, x, z + 2 * period[k].pz) - v) > 1e-9;
 		}
-	tap_ok(bad == 0, "tilings 1-12, 15: values in [0, 1], periodic along x and z (%d bad)", bad);
+	tap_ok(bad == 0, "tilings 1-12, 15, 18: values in [0, 1], periodic along x and z (%d bad)", bad);
 	tap_ok(nb_pattern_tiling_supported(12) && !nb_pattern_tiling_supported(13) &&
-		       nb_pattern_tiling_supported(15) && !nb_pattern_tiling_supported(0),
-	       "tilings 1-12 and 15 supported, others not yet");
+		       nb_pattern_tiling_supported(15) && nb_pattern_tiling_supported(18) &&
+		       !nb_pattern_tiling_supported(17) && !nb_pattern_tiling_supported(0),
+	       "tilings 1-12, 15 and 18 supported, others not yet");
 }
 
 int main(void)

@@ -334,9 +334,28 @@ static double square_double(nb_vec3 p)
 	return fabs(m / 2.0 + (c->band ? 0.50000001 : 0.0));
 }
 
+/* 18: pairs of 2x1 rectangles making 2x2 squares, the pairs along z (second band) and
+ * across (first band) alternating in a 4x4 block. Cells indexed [z][x]. */
+static const struct cell rectangle_pairs[4][4] = {
+	{{ALONG_Z, 1, 0.5f, 1}, {ALONG_Z, 1, 1.5f, 1}, {ALONG_X, 0, 3, 0.5f}, {ALONG_X, 0, 3, 0.5f}},
+	{{ALONG_Z, 1, 0.5f, 1}, {ALONG_Z, 1, 1.5f, 1}, {ALONG_X, 0, 3, 1.5f}, {ALONG_X, 0, 3, 1.5f}},
+	{{ALONG_X, 0, 1, 2.5f}, {ALONG_X, 0, 1, 2.5f}, {ALONG_Z, 1, 2.5f, 3}, {ALONG_Z, 1, 3.5f, 3}},
+	{{ALONG_X, 0, 1, 3.5f}, {ALONG_X, 0, 1, 3.5f}, {ALONG_Z, 1, 2.5f, 3}, {ALONG_Z, 1, 3.5f, 3}},
+};
+
+static double rectangle_pair(nb_vec3 p)
+{
+	double x = wrap(p.x, 4.0), z = wrap(p.z, 4.0);
+	int ix = (int)x, iz = (int)z;
+	ix = ix > 3 ? 3 : ix;
+	iz = iz > 3 ? 3 : iz;
+	const struct cell *c = &rectangle_pairs[iz][ix];
+	return fabs((cell_measure(c->shape, x - c->cx, z - c->cz) + c->band) / 2.0);
+}
+
 int nb_pattern_tiling_supported(int n)
 {
-	return (n >= 1 && n <= 12) || n == 15;
+	return (n >= 1 && n <= 12) || n == 15 || n == 18;
 }
 
 double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q)
@@ -368,6 +387,8 @@ double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q)
 		return rectangle_squares(q);
 	case 15:
 		return square_double(q);
+	case 18:
+		return rectangle_pair(q);
 	default:
 		return squares(q);
 	}
