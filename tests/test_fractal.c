@@ -129,8 +129,41 @@ static void check_magnet(void)
 	tap_ok(v > 100.0, "magnet 2 julia: a far point escapes with |z| > 100 (%g)", v);
 }
 
+/* The interior shortcut (fractal.c's trap) changes nothing: with interior type 0 (where it
+ * applies) a point escapes exactly when it does with interior type 3 (where it does not),
+ * for mandel and julia, n = 2..33, on a grid that crosses the sets' boundaries. */
+static void check_trap(void)
+{
+	struct nb_pattern p;
+	int bad = 0, inside = 0;
+	for (int julia = 0; julia <= 1; julia++) {
+		fractal_init(&p, julia ? NB_PAT_JULIA : NB_PAT_MANDEL, 60);
+		p.u.fractal.exterior_type = 0;
+		p.u.fractal.exterior_factor = 0.75;
+		p.u.fractal.complex_re = 0.05;
+		p.u.fractal.complex_im = -0.1;
+		for (int n = 2; n <= 33; n++) {
+			p.u.fractal.exponent = n;
+			for (int i = 0; i < 1600; i++) {
+				double x = -1.3 + 2.6 * (i % 40) / 39.0, y = -1.3 + 2.6 * (i / 40) / 39.0;
+				p.u.fractal.interior_type = 0;
+				p.u.fractal.interior_factor = 0.25;
+				double v0 = raw(&p, x, y);
+				p.u.fractal.interior_type = 3;
+				p.u.fractal.interior_factor = 1e-300;
+				double v3 = raw(&p, x, y);
+				inside += v0 == 0.25;
+				bad += (v0 == 0.75) != (v3 == 0.75) || (v0 != 0.75 && v0 != 0.25);
+			}
+		}
+	}
+	tap_ok(bad == 0 && inside > 10000, "interior 0 and its shortcut: the same points escape "
+	       "(%d inside, %d different)", inside, bad);
+}
+
 int main(void)
 {
+	check_trap();
 	check_powers();
 	check_mandel();
 	check_julia();

@@ -122,6 +122,23 @@ static void power_step(int n, double *a, double *b, double a2, double b2, double
 	*b = nb;
 }
 
+/* For |c| at most R - R^n (R = n^(-1/(n-1)), where that is largest) an orbit that is ever
+ * within R of 0 stays there: |z^n + c| <= R^n + |c| <= R. Such an orbit never escapes, so
+ * with interior type 0 (the value is the factor, whatever the orbit) the iteration can
+ * stop. The bound is shrunk by a thousandth so that rounding cannot carry an orbit out;
+ * a point it accepts has the value the full iteration gives. Squared radii, per exponent. */
+static double trap_r2[MAX_EXPONENT + 1], trap_c2[MAX_EXPONENT + 1];
+static pthread_once_t trap_once = PTHREAD_ONCE_INIT;
+
+static void build_trap(void)
+{
+	for (int n = 2; n <= MAX_EXPONENT; n++) {
+		double r = pow((double)n, -1.0 / (double)(n - 1)), c = (r - pow(r, n)) * 0.999;
+		trap_r2[n] = r * r * 0.999;
+		trap_c2[n] = c * c;
+	}
+}
+
 static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 {
 	int n = pat->u.fractal.exponent, it_max = pat->u.fractal.iterations;
@@ -133,7 +150,16 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 	if (n > 4)
 		pthread_once(&binomial_once, build_binomial);
 	double a2 = a * a, b2 = b * b, mindist2 = a2 + b2;
+	/* the trap (see build_trap) only when the value does not depend on the orbit */
+	double trap = -1.0;
+	if (pat->u.fractal.interior_type == 0) {
+		pthread_once(&trap_once, build_trap);
+		if (cr * cr + ci * ci <= trap_c2[n])
+			trap = trap_r2[n];
+	}
 	for (int col = 0; col < it_max; col++) {
+		if (a2 + b2 <= trap)
+			return pat->u.fractal.interior_factor;
 		power_step(n, &a, &b, a2, b2, cr, ci);
 		a2 = a * a;
 		b2 = b * b;
