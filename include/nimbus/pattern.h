@@ -60,7 +60,13 @@ enum nb_pattern_kind {
 	/* The scene language's patterns of a surface (src/pattern/pattern_surface.c): slope and
 	 * aoi read the intersection's normal and ray, object tests a point against an object
 	 * (2 blocks), facets is a normal only. As densities their value is 0. */
-	NB_PAT_SLOPE, NB_PAT_AOI, NB_PAT_OBJECT, NB_PAT_FACETS
+	NB_PAT_SLOPE, NB_PAT_AOI, NB_PAT_OBJECT, NB_PAT_FACETS,
+	/* Added after the library's own kinds (nb_pattern_new does not make these yet):
+	 * magnet fractals, the block patterns cubic (6 blocks), square (4) and triangular
+	 * (6), and the tilings `tiling N` and `pavement` (values in [0, 1]). */
+	NB_PAT_MAGNET,
+	NB_PAT_CUBIC, NB_PAT_SQUARE, NB_PAT_TRIANGULAR,
+	NB_PAT_TILING, NB_PAT_PAVEMENT
 };
 
 enum nb_wave_kind {

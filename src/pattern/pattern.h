@@ -108,6 +108,10 @@ struct nb_pattern {
 			double complex_re, complex_im; /* julia */
 			int interior_type, exterior_type;  /* defaults 0 and 1 */
 			double interior_factor, exterior_factor; /* defaults 1, 1 */
+			/* NB_PAT_MAGNET: POV-Ray's magnet formula 1 or 2, and whether it is
+			 * the julia form (c = complex_re + i complex_im) or the mandel form
+			 * (c is the point); exponent is unused. */
+			int magnet_type, magnet_julia;
 		} fractal;
 		struct {                   /* NB_PAT_CALLBACK */
 			nb_pattern_fn fn;
@@ -128,6 +132,13 @@ struct nb_pattern {
 		/* NB_PAT_FACETS: `coords` (0: the normal's facets), `size` (default 0.1),
 		 * `metric` (default 2). */
 		struct { double coords, size, metric; } facets;
+		int tiling;                /* NB_PAT_TILING: 1..27 (others: 1) */
+		struct {                   /* NB_PAT_PAVEMENT, defaults 3, 1, 1, 0, 0, 0 */
+			int sides;         /* number_of_sides 3, 4 or 6 */
+			int tiles;         /* number_of_tiles: polygons per paving piece */
+			int pattern;       /* which of the pieces of that many polygons */
+			int exterior, interior, form; /* corner shapes */
+		} pavement;
 	} u;
 };
 
@@ -169,6 +180,9 @@ const double *nb_pattern_wave_frequencies(void);
 /* Source i and its frequency for any i >= 0, computed as the table is (a noise evaluation
  * and an LCG jump ahead: for the sources past the table). */
 void nb_pattern_wave_at(int i, nb_vec3 *src, double *freq);
+
+/* Whether nimbus evaluates `tiling n` (tiling.c; the others are reported unsupported). */
+int nb_pattern_tiling_supported(int n);
 
 /* The number of map entries a block pattern selects from (checker and brick 2, hexagon 3),
  * 0 for patterns whose value is looked up in a continuous map. */
