@@ -15,20 +15,23 @@
 #include <stdlib.h>
 
 /* Orbits up to this length live on the C stack; longer ones are allocated per ray. */
-#define ORBIT_ON_STACK 256
+#define ORBIT_ON_STACK 128
 
 struct orbit_buf {
 	struct nb_julia_stack s;
-	double local[4 * (ORBIT_ON_STACK + 1)];
+	double local[8 * (ORBIT_ON_STACK + 1)];
 	double *heap;
 };
 
-static int orbit_init(struct orbit_buf *b, int n)
+/* The orbit stack for n iterations, with room for the function values when the object
+ * iterates a function (julia_math.c keeps them there). */
+static int orbit_init(struct orbit_buf *b, const struct nb_object *o)
 {
+	int n = o->u.julia.iterations;
 	double *m = b->local;
 	b->heap = NULL;
 	if (n > ORBIT_ON_STACK) {
-		b->heap = malloc(4 * (size_t)(n + 1) * sizeof *m);
+		b->heap = malloc(8 * (size_t)(n + 1) * sizeof *m);
 		if (!b->heap)
 			return -1;
 		m = b->heap;
@@ -37,6 +40,14 @@ static int orbit_init(struct orbit_buf *b, int n)
 	b->s.y = m + (n + 1);
 	b->s.z = m + 2 * (n + 1);
 	b->s.w = m + 3 * (n + 1);
+	b->s.fx = b->s.fy = b->s.fz = b->s.fw = NULL;
+	b->s.nf = 0;
+	if (nb_julia_keeps_f(o)) {
+		b->s.fx = m + 4 * (n + 1);
+		b->s.fy = m + 5 * (n + 1);
+		b->s.fz = m + 6 * (n + 1);
+		b->s.fw = m + 7 * (n + 1);
+	}
 	return 0;
 }
 
@@ -175,7 +186,7 @@ int nb_julia_intersect(const struct nb_object *o, const struct nb_ray *r, double
 	if (t0 < NB_JULIA_TOLERANCE)
 		t0 = NB_JULIA_TOLERANCE;
 	struct orbit_buf b;
-	if (orbit_init(&b, o->u.julia.iterations))
+	if (orbit_init(&b, o))
 		return -1;
 	int inv = o->inverse ^ NB_FLIP_INV(flip);
 	struct search w = {o, r, tmax, scale, inv ? NB_PART_INVERTED : 0,
@@ -188,7 +199,7 @@ int nb_julia_intersect(const struct nb_object *o, const struct nb_ray *r, double
 int nb_julia_inside(const struct nb_object *o, nb_vec3 p, int inv)
 {
 	struct orbit_buf b;
-	if (orbit_init(&b, o->u.julia.iterations))
+	if (orbit_init(&b, o))
 		return 0;
 	int in = nb_julia_iterate(o, nb_shape_local_point(o, p), &b.s);
 	free(b.heap);

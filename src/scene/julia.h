@@ -14,6 +14,10 @@
 
 struct nb_julia_stack {
 	double *x, *y, *z, *w; /* iterations + 1 values each */
+	/* the function iteration's f(z) of entries 0 .. nf - 1, kept for the step estimate's
+	 * normal (which would compute them again); NULL when not kept */
+	double *fx, *fy, *fz, *fw;
+	int nf;
 };
 
 /* POV-Ray's root tolerance of the ray search (fractal.cpp) and the separate one of the
@@ -29,6 +33,9 @@ int nb_julia_d_iterate(const struct nb_object *o, nb_vec3 p, nb_vec3 d, double *
 		       struct nb_julia_stack *s);
 /* The (unnormalised) local normal from the orbit of the last nb_julia_iterate. */
 nb_vec3 nb_julia_orbit_normal(const struct nb_object *o, const struct nb_julia_stack *s);
+
+/* Whether o iterates a function, whose values the stack's f arrays then keep. */
+int nb_julia_keeps_f(const struct nb_object *o);
 
 /* Sets exit_value and radius2 from the algebra and the parameter, as POV-Ray's
  * Compute_BBox does. */

@@ -264,11 +264,17 @@ static inline void stack_put(struct nb_julia_stack *s, int i, struct hc v)
 	s->w[i] = v.w;
 }
 
-/* The 4-D start for (x, y, z): w from the slice plane. */
-static struct hc start(const struct nb_object *o, double x, double y, double z)
+#define HOT static inline __attribute__((always_inline))
+
+/* The 4-D start for (x, y, z): w from the slice plane. The division by the slice's w is
+ * skipped when that is 1 (the default slice and most given ones), where it is exact. */
+HOT struct hc start(const struct nb_object *o, double x, double y, double z)
 {
 	const double *sl = o->u.julia.slice;
-	struct hc v = {x, y, z, (o->u.julia.slice_dist - sl[0] * x - sl[1] * y - sl[2] * z) / sl[3]};
+	double w = o->u.julia.slice_dist - sl[0] * x - sl[1] * y - sl[2] * z;
+	if (sl[3] != 1.0)
+		w /= sl[3];
+	struct hc v = {x, y, z, w};
 	return v;
 }
 
@@ -289,7 +295,6 @@ static enum rule rule_of(const struct nb_object *o)
 
 /* The squared norm POV-Ray tests before step i: quaternions and hypercomplex `sqr` sum
  * their parts in their own orders. */
-#define HOT static inline __attribute__((always_inline))
 
 HOT double norm2(enum rule r, struct hc v)
 {
@@ -349,21 +354,32 @@ HOT int orbit_rule(const struct nb_object *o, enum rule r, struct hc v, struct n
 	int n = o->u.julia.iterations;
 	double exit = o->u.julia.exit_value;
 	struct hc raw = {0, 0, 0, 0};
+	int keep = r == H_FUNC && s->fx;
 	stack_put(s, 0, v);
 	for (int i = 1; i <= n; i++) {
 		double m = norm2(r, v);
 		if (m > exit) {
 			*norm = m;
+			if (keep)
+				s->nf = i - 1;
 			return i;
 		}
 		v = step(o, r, v, &raw);
+		if (keep) {
+			s->fx[i - 1] = raw.x;
+			s->fy[i - 1] = raw.y;
+			s->fz[i - 1] = raw.z;
+			s->fw[i - 1] = raw.w;
+		}
 		stack_put(s, i, v);
 	}
+	if (keep)
+		s->nf = n;
 	return 0;
 }
 
 /* orbit_rule specialised for each rule (the hot loop of the search). */
-static int orbit(const struct nb_object *o, enum rule r, struct hc v, struct nb_julia_stack *s,
+HOT int orbit(const struct nb_object *o, enum rule r, struct hc v, struct nb_julia_stack *s,
 		 double *norm)
 {
 	switch (r) {
@@ -456,7 +472,17 @@ static nb_vec3 hc_normal(const struct nb_object *o, enum rule r, const struct nb
 			q.w = -q.w;
 			a = hmul(a, q);
 		} else if (r == H_FUNC) {
-			a = hmul(hfunc(o, b), a);
+			/* f(b) as the orbit computed it, where it is kept */
+			struct hc f;
+			if (i < s->nf) {
+				f.x = s->fx[i];
+				f.y = s->fy[i];
+				f.z = s->fz[i];
+				f.w = s->fw[i];
+			} else {
+				f = hfunc(o, b);
+			}
+			a = hmul(f, a);
 		} else {
 			a = hmul(b, a);
 			pw *= 2.0;
@@ -513,6 +539,11 @@ nb_vec3 nb_julia_orbit_normal(const struct nb_object *o, const struct nb_julia_s
 	if (r == Q_SQR || r == Q_CUBE)
 		return quat_normal(o, r, s);
 	return hc_normal(o, r, s, o->u.julia.iterations);
+}
+
+int nb_julia_keeps_f(const struct nb_object *o)
+{
+	return rule_of(o) == H_FUNC;
 }
 
 void nb_julia_setup(struct nb_object *o)
