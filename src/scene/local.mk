@@ -13,6 +13,8 @@ libnimbus_core_la_SOURCES += src/scene/mesh_camera.c
 noinst_HEADERS += src/scene/mesh_camera.h
 libnimbus_core_la_SOURCES += src/scene/julia.c src/scene/julia_math.c
 noinst_HEADERS += src/scene/julia.h
+libnimbus_core_la_SOURCES += src/scene/bicubic.c
+noinst_HEADERS += src/scene/bicubic.h
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
 	src/scene/glyph.h
@@ -51,3 +53,6 @@ tests_test_poly_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_julia
 TESTS += tests/test_julia
 tests_test_julia_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_bicubic
+TESTS += tests/test_bicubic
+tests_test_bicubic_LDADD = $(TEST_LIBS)

@@ -32,6 +32,10 @@ int nb_object_move(struct nb_object *obj, const struct nb_transform *t,
 		/* POV-Ray moves a triangle's vertices (triangle.c). */
 		if ((rc = nb_triangle_move(obj, t)))
 			return rc;
+	} else if (obj->kind == NB_SHAPE_BICUBIC) {
+		/* ... and a patch's control points (bicubic.c). */
+		if ((rc = nb_bicubic_move(obj, t)))
+			return rc;
 	} else {
 		struct nb_transform *r = nb_arena_alloc(&obj->scene->arena, sizeof *r);
 		if (!r)

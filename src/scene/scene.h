@@ -49,6 +49,7 @@ struct nb_triangle {
 struct nb_mesh;         /* mesh.c */
 struct nb_glyph;        /* glyph.c */
 struct nb_function; /* pattern/function.h */
+struct nb_bicubic;  /* scene/bicubic.h */
 
 /* julia_fractal's functions, in POV-Ray's order (its STYPE numbers). */
 enum nb_julia_func {
@@ -88,7 +89,8 @@ enum nb_shape_kind {
 	NB_SHAPE_GLYPH,           /* one character of `text` (glyph.c) */
 	NB_SHAPE_POLY,            /* poly, cubic and quartic (poly.c) */
 	NB_SHAPE_SUPERELLIPSOID,  /* superellipsoid.c */
-	NB_SHAPE_JULIA            /* julia_fractal (julia.c, julia_math.c) */
+	NB_SHAPE_JULIA,           /* julia_fractal (julia.c, julia_math.c) */
+	NB_SHAPE_BICUBIC          /* bicubic_patch (bicubic.c) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -182,6 +184,9 @@ struct nb_object {
 			int hypercomplex;     /* 0 quaternion, 1 hypercomplex */
 			int func;             /* enum nb_julia_func */
 		} julia;
+		/* scene/bicubic.h: world-space control points and their subdivision (shared by
+		 * copies, never changed: moving an object replaces it with a moved copy) */
+		struct { const struct nb_bicubic *data; } bicubic;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

@@ -153,6 +153,7 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_POLY: return nb_poly_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_SUPERELLIPSOID: return nb_superellipsoid_intersect(obj, ray, tmax, flip, st);
 	case NB_SHAPE_JULIA: return nb_julia_intersect(obj, ray, tmax, flip, st);
+	case NB_SHAPE_BICUBIC: return nb_bicubic_intersect(obj, ray, tmax, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -192,6 +193,7 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_POLY: return nb_poly_inside(obj, p, inv);
 	case NB_SHAPE_SUPERELLIPSOID: return nb_superellipsoid_inside(obj, p, inv);
 	case NB_SHAPE_JULIA: return nb_julia_inside(obj, p, inv);
+	case NB_SHAPE_BICUBIC: return 0; /* POV-Ray: a patch is not a solid */
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -229,6 +231,7 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_POLY: n = nb_poly_normal(o, hit); break;
 	case NB_SHAPE_SUPERELLIPSOID: n = nb_superellipsoid_normal(o, hit); break;
 	case NB_SHAPE_JULIA: n = nb_julia_normal(o, hit); break;
+	case NB_SHAPE_BICUBIC: n = nb_bicubic_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -311,6 +314,7 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_POLY: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_SUPERELLIPSOID: b = nb_superellipsoid_bbox(obj); break;
 	case NB_SHAPE_JULIA: b = nb_julia_bbox(obj); break;
+	case NB_SHAPE_BICUBIC: b = nb_bicubic_bbox(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

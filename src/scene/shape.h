@@ -21,8 +21,9 @@ struct nb_isect {
 	int elem;                    /* a mesh's triangle (set by mesh.c only) */
 	double w;                    /* a lathe's spline parameter (set by lathe.c only) */
 	/* Set only by the primitives that find their normal with the hit (unit, world space):
-	 * julia_fractal. */
+	 * julia_fractal, bicubic_patch. */
 	nb_vec3 n;
+	double uv[2];                /* a bicubic_patch's texture (u, v) (bicubic.c only) */
 };
 
 struct nb_iso_state;
@@ -154,6 +155,9 @@ int nb_triangle_setup(struct nb_triangle *t);
 /* Moves a triangle object by tr (nb_object_move does it instead of composing a
  * transform): a moved copy of its data from the scene's arena. NB_ERR_NOMEM. */
 int nb_triangle_move(struct nb_object *o, const struct nb_transform *tr);
+/* The same for a bicubic_patch: its control points moved and subdivided again (bicubic.c,
+ * as POV-Ray does on every transform). NB_ERR_NOMEM. */
+int nb_bicubic_move(struct nb_object *o, const struct nb_transform *tr);
 
 /* One face of a mesh as read: vertex, normal (-1: flat) and uv indices, and the texture
  * index (-1: the object's texture). */

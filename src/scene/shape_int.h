@@ -365,4 +365,12 @@ int nb_julia_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_julia_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_julia_bbox(const struct nb_object *o);
 
+/* bicubic_patch (bicubic.c, scene/bicubic.h): never inside, and not changed by `inverse`
+ * (POV-Ray's Invert does nothing to a patch). Its normal and (u, v) are found with the hit
+ * (h->n, h->uv). */
+int nb_bicubic_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			 struct nb_isect_stack *st);
+nb_vec3 nb_bicubic_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_bicubic_bbox(const struct nb_object *o);
+
 #endif

@@ -445,6 +445,8 @@ int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token 
 
 /* The parameters of julia_fractal (parse_julia.c). */
 int nb_grammar_julia_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
+/* The parameters and 16 control points of bicubic_patch (parse_bicubic.c). */
+int nb_grammar_bicubic_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 

@@ -14,6 +14,7 @@ libnimbus_core_la_SOURCES += src/sdl/parse_camera.c src/sdl/parse_csg.c \
 	src/sdl/parse_texture.c src/sdl/parse_text.c
 libnimbus_core_la_SOURCES += src/sdl/parse_lathe.c src/sdl/parse_poly.c src/sdl/parse_julia.c
 libnimbus_core_la_SOURCES += src/sdl/parse_mesh_camera.c
+libnimbus_core_la_SOURCES += src/sdl/parse_bicubic.c
 noinst_HEADERS += src/sdl/grammar.h src/sdl/language.h src/sdl/lexer.h src/sdl/parser.h \
 	src/sdl/spline.h src/sdl/symtab.h
 EXTRA_DIST += src/sdl/README

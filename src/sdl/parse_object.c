@@ -19,7 +19,7 @@
 
 /* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const object_unsupported[] = {
-	"bicubic_patch", "height_field", "light_group", "ovus", "parametric",
+	"height_field", "light_group", "ovus", "parametric",
 	"polynom", "sphere_sweep", NULL
 };
 

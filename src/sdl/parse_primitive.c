@@ -364,6 +364,7 @@ int nb_grammar_parse_primitive(struct nb_parser *p, const struct nb_token *t, st
 		{ "polynomial", NB_SHAPE_POLY, nb_grammar_polynomial_params },
 		{ "superellipsoid", NB_SHAPE_SUPERELLIPSOID, nb_grammar_superellipsoid_params },
 		{ "julia_fractal", NB_SHAPE_JULIA, nb_grammar_julia_params },
+		{ "bicubic_patch", NB_SHAPE_BICUBIC, nb_grammar_bicubic_params },
 	};
 	*hit = 1;
 	for (size_t i = 0; i < sizeof prims / sizeof prims[0]; i++)
