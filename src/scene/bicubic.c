@@ -12,9 +12,10 @@
  *
  * POV-Ray's type 0 redoes the subdivision for every ray and type 1 keeps it as a tree; the
  * pieces, spheres and triangles are the same, so both are traced here through the tree,
- * built once with each triangle's inverse matrix and corner normals precomputed (the same
- * arithmetic as POV-Ray's per-ray code, only done once). A tree that would pass MAX_NODES
- * is not built and rays then subdivide on the fly, as type 0 does.
+ * built once when the scene is prepared (after every transform) with each triangle's
+ * inverse matrix and corner normals precomputed (the same arithmetic as POV-Ray's per-ray
+ * code, only done once). Without a tree - not yet built, or one that would pass MAX_NODES
+ * - rays subdivide on the fly, as type 0 does.
  */
 #include "scene/bicubic.h"
 
@@ -394,6 +395,7 @@ int nb_bicubic_setup(struct nb_bicubic *b, struct nb_arena *arena)
 	b->nodes = NULL;
 	b->tris = NULL;
 	b->n_nodes = b->n_tris = 0;
+	b->tried = 1;
 	struct builder w = {b, malloc(MAX_NODES * sizeof *w.nodes), NULL, 1, 0, 0, 0, 0};
 	if (!w.nodes)
 		return -1;
@@ -425,7 +427,11 @@ struct nb_bicubic *nb_bicubic_moved(const struct nb_bicubic *src, const struct n
 	for (int i = 0; i < 4; i++)
 		for (int j = 0; j < 4; j++)
 			b->cp[i][j] = nb_transform_point(t, b->cp[i][j]);
-	return nb_bicubic_setup(b, arena) ? NULL : b;
+	b->nodes = NULL;
+	b->tris = NULL;
+	b->n_nodes = b->n_tris = 0;
+	b->tried = 0;
+	return b;
 }
 
 /* ---- tracing ---- */
@@ -538,9 +544,18 @@ struct nb_bbox nb_bicubic_bbox(const struct nb_object *o)
 	return nb_bbox_pad(box);
 }
 
+struct nb_bbox nb_bicubic_prepare(struct nb_object *o)
+{
+	struct nb_bicubic *b = o->u.bicubic.data;
+	/* Out of memory leaves no tree: rays then subdivide on the fly. */
+	if (!b->tried && o->scene)
+		nb_bicubic_setup(b, &o->scene->arena);
+	return nb_bicubic_bbox(o);
+}
+
 int nb_bicubic_move(struct nb_object *o, const struct nb_transform *t)
 {
-	const struct nb_bicubic *b = nb_bicubic_moved(o->u.bicubic.data, t, &o->scene->arena);
+	struct nb_bicubic *b = nb_bicubic_moved(o->u.bicubic.data, t, &o->scene->arena);
 	if (!b)
 		return NB_ERR_NOMEM;
 	o->u.bicubic.data = b;

@@ -44,11 +44,13 @@ struct nb_bicubic {
 	nb_vec3 cp[4][4];      /* world space */
 	double st[4][2];       /* uv_vectors: texture (u, v) at the corners (0,0) (1,0) (1,1)
 	                          (0,1) of (v, u); default the unit square */
-	/* The subdivision, nodes[0] the root; NULL when it would be too large, and then rays
-	 * subdivide on the fly (the same pieces). */
+	/* The subdivision, nodes[0] the root; NULL until built (nb_bicubic_setup, which
+	 * nb_scene_prepare calls through nb_bicubic_prepare) or when it would be too large.
+	 * Without it rays subdivide on the fly, which gives the same hits. */
 	struct nb_bicubic_node *nodes;
 	struct nb_bicubic_tri *tris;
 	int n_nodes, n_tris;
+	int tried;             /* nb_bicubic_setup ran for these control points */
 };
 
 /* Defaults of a new patch (POV-Ray's: type -1, which the parser must replace, steps 0,
@@ -57,7 +59,7 @@ void nb_bicubic_init(struct nb_bicubic *b);
 /* Subdivides b (type, steps, flatness and cp set) into its tree, in `arena`. Returns 0, or
  * -1 when out of memory. */
 int nb_bicubic_setup(struct nb_bicubic *b, struct nb_arena *arena);
-/* A copy of b in `arena` with its control points moved by t and subdivided again; NULL
+/* A copy of b in `arena` with its control points moved by t, not yet subdivided; NULL
  * when out of memory. */
 struct nb_bicubic *nb_bicubic_moved(const struct nb_bicubic *b, const struct nb_transform *t,
 				    struct nb_arena *arena);

@@ -184,9 +184,10 @@ struct nb_object {
 			int hypercomplex;     /* 0 quaternion, 1 hypercomplex */
 			int func;             /* enum nb_julia_func */
 		} julia;
-		/* scene/bicubic.h: world-space control points and their subdivision (shared by
-		 * copies, never changed: moving an object replaces it with a moved copy) */
-		struct { const struct nb_bicubic *data; } bicubic;
+		/* scene/bicubic.h: world-space control points (shared by copies; moving an
+		 * object replaces them with a moved copy) and their subdivision, which
+		 * nb_scene_prepare builds once */
+		struct { struct nb_bicubic *data; } bicubic;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

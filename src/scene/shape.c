@@ -314,7 +314,7 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_POLY: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_SUPERELLIPSOID: b = nb_superellipsoid_bbox(obj); break;
 	case NB_SHAPE_JULIA: b = nb_julia_bbox(obj); break;
-	case NB_SHAPE_BICUBIC: b = nb_bicubic_bbox(obj); break;
+	case NB_SHAPE_BICUBIC: b = nb_bicubic_prepare(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

@@ -372,5 +372,7 @@ int nb_bicubic_intersect(const struct nb_object *o, const struct nb_ray *r, doub
 			 struct nb_isect_stack *st);
 nb_vec3 nb_bicubic_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_bicubic_bbox(const struct nb_object *o);
+/* The bounds, after building the patch's tree if it has none yet (nb_scene_prepare). */
+struct nb_bbox nb_bicubic_prepare(struct nb_object *o);
 
 #endif

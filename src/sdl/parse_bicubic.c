@@ -93,8 +93,6 @@ int nb_grammar_bicubic_params(struct nb_parser *p, const struct nb_token *kw, st
 			if ((i < 3 || j < 3) && (rc = nb_grammar_comma(p)))
 				return rc;
 		}
-	if (nb_bicubic_setup(b, p->arena))
-		return nb_grammar_nomem(p);
-	o->u.bicubic.data = b;
+	o->u.bicubic.data = b; /* subdivided when the scene is prepared */
 	return NB_OK;
 }

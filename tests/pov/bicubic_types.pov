@@ -19,7 +19,7 @@ background { rgb <0.1, 0.1, 0.15> }
 #end
 bicubic_patch { type 0 flatness 0 u_steps 0 v_steps 0 Pts() Place(-9, 5) }
 bicubic_patch { type 0 flatness 0.1 u_steps 3 v_steps 3 Pts() Place(-3, 5) }
-bicubic_patch { type 0 flatness 0.01 u_steps 5 v_steps 2 Pts() Place(3, 5) }
+bicubic_patch { type 0 flatness 0.01 u_steps 4 v_steps 3 Pts() Place(3, 5) }
 bicubic_patch { type 0 u_steps 2 v_steps 6 Pts() Place(9, 5) }
 bicubic_patch { type 1 flatness 0 u_steps 1 v_steps 1 Pts() Place(-9, -1) }
 bicubic_patch { type 1 flatness 0.2 u_steps 4 v_steps 4 Pts() Place(-3, -1) }
