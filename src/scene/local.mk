@@ -17,6 +17,8 @@ libnimbus_core_la_SOURCES += src/scene/sphere_sweep.c src/scene/ovus.c \
 	src/scene/parametric.c
 libnimbus_core_la_SOURCES += src/scene/hfield.c src/scene/hfield_ray.c
 noinst_HEADERS += src/scene/hfield.h
+libnimbus_core_la_SOURCES += src/scene/bicubic.c
+noinst_HEADERS += src/scene/bicubic.h
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \
 	src/scene/glyph.h
@@ -64,3 +66,6 @@ tests_test_parametric_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_hfield
 TESTS += tests/test_hfield
 tests_test_hfield_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_bicubic
+TESTS += tests/test_bicubic
+tests_test_bicubic_LDADD = $(TEST_LIBS)

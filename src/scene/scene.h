@@ -52,6 +52,7 @@ struct nb_disc_frame;   /* disc.c */
 struct nb_glyph;        /* glyph.c */
 struct nb_hfield;       /* scene/hfield.h */
 struct nb_function; /* pattern/function.h */
+struct nb_bicubic;  /* scene/bicubic.h */
 
 /* julia_fractal's functions, in POV-Ray's order (its STYPE numbers). */
 enum nb_julia_func {
@@ -95,7 +96,8 @@ enum nb_shape_kind {
 	NB_SHAPE_SPHERE_SWEEP,    /* sphere_sweep.c */
 	NB_SHAPE_OVUS,            /* ovus.c */
 	NB_SHAPE_PARAMETRIC,      /* parametric.c */
-	NB_SHAPE_HFIELD           /* height_field (hfield.c, hfield_ray.c, scene/hfield.h) */
+	NB_SHAPE_HFIELD,          /* height_field (hfield.c, hfield_ray.c, scene/hfield.h) */
+	NB_SHAPE_BICUBIC          /* bicubic_patch (bicubic.c) */
 	/* `difference { A B C }` is stored as intersection { A, inverse B, inverse C }. */
 };
 
@@ -222,6 +224,10 @@ struct nb_object {
 		} param;
 		/* scene/hfield.h: the grid (shared by copies); trans starts with its scale */
 		struct { const struct nb_hfield *data; int hierarchy; } hfield;
+		/* scene/bicubic.h: world-space control points (shared by copies; moving an
+		 * object replaces them with a moved copy) and their subdivision, which
+		 * nb_scene_prepare builds once */
+		struct { struct nb_bicubic *data; } bicubic;
 	} u;
 	const struct nb_transform *trans; /* object to world; NULL = identity */
 	int inverse;   /* inside and outside swapped */

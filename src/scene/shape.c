@@ -157,6 +157,7 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_OVUS: return nb_ovus_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_PARAMETRIC: return nb_parametric_intersect(obj, ray, tmax, st);
 	case NB_SHAPE_HFIELD: return nb_hfield_intersect(obj, ray, tmax, flip, st);
+	case NB_SHAPE_BICUBIC: return nb_bicubic_intersect(obj, ray, tmax, st);
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_intersect(obj, ray, tmax, flip, st);
@@ -200,6 +201,7 @@ int nb_object_inside_flip(const struct nb_object *obj, nb_vec3 p, int flip)
 	case NB_SHAPE_OVUS: return nb_ovus_inside(obj, p, inv);
 	case NB_SHAPE_PARAMETRIC: return 0; /* POV-Ray: never inside, inverted or not */
 	case NB_SHAPE_HFIELD: return nb_hfield_inside(obj, p, inv);
+	case NB_SHAPE_BICUBIC: return 0; /* POV-Ray: a patch is not a solid */
 	case NB_SHAPE_UNION:
 	case NB_SHAPE_MERGE:
 	case NB_SHAPE_INTERSECTION: return nb_csg_inside(obj, p, flip);
@@ -241,6 +243,7 @@ nb_vec3 nb_object_normal(const struct nb_isect *hit)
 	case NB_SHAPE_OVUS: n = nb_ovus_normal(o, hit); break;
 	case NB_SHAPE_PARAMETRIC: n = nb_parametric_normal(o, hit); break;
 	case NB_SHAPE_HFIELD: n = nb_hfield_normal(o, hit); break;
+	case NB_SHAPE_BICUBIC: n = nb_bicubic_normal(o, hit); break;
 	default: break; /* hits never name a CSG node */
 	}
 	/* POV-Ray flips an inverted primitive's normal where it shades (and an inverted plane
@@ -333,6 +336,7 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_OVUS: b = nb_ovus_bbox(obj); break;
 	case NB_SHAPE_PARAMETRIC: b = nb_parametric_bbox(obj); break;
 	case NB_SHAPE_HFIELD: b = nb_hfield_bbox(obj); break;
+	case NB_SHAPE_BICUBIC: b = nb_bicubic_prepare(obj); break;
 	default:
 		if (is_csg(obj->kind)) {
 			nb_csg_update_bbox(obj);

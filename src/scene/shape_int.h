@@ -401,5 +401,14 @@ int nb_hfield_intersect(const struct nb_object *o, const struct nb_ray *r, doubl
 int nb_hfield_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_hfield_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_hfield_bbox(const struct nb_object *o);
+/* bicubic_patch (bicubic.c, scene/bicubic.h): never inside, and not changed by `inverse`
+ * (POV-Ray's Invert does nothing to a patch). Its normal and (u, v) are found with the hit
+ * (h->n, h->uv). */
+int nb_bicubic_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			 struct nb_isect_stack *st);
+nb_vec3 nb_bicubic_normal(const struct nb_object *o, const struct nb_isect *h);
+struct nb_bbox nb_bicubic_bbox(const struct nb_object *o);
+/* The bounds, after building the patch's tree if it has none yet (nb_scene_prepare). */
+struct nb_bbox nb_bicubic_prepare(struct nb_object *o);
 
 #endif

@@ -467,6 +467,8 @@ int nb_grammar_sphere_sweep_params(struct nb_parser *p, const struct nb_token *k
 int nb_grammar_ovus_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 int nb_grammar_parametric_params(struct nb_parser *p, const struct nb_token *kw,
 				 struct nb_object *o);
+/* The parameters and 16 control points of bicubic_patch (parse_bicubic.c). */
+int nb_grammar_bicubic_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 
 /* ---- CSG, clips and bounds (parse_csg.c) ---- */
 

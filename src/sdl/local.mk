@@ -16,6 +16,7 @@ libnimbus_core_la_SOURCES += src/sdl/parse_lathe.c src/sdl/parse_poly.c src/sdl/
 libnimbus_core_la_SOURCES += src/sdl/parse_mesh_camera.c
 libnimbus_core_la_SOURCES += src/sdl/parse_sweep.c
 libnimbus_core_la_SOURCES += src/sdl/parse_hfield.c
+libnimbus_core_la_SOURCES += src/sdl/parse_bicubic.c
 noinst_HEADERS += src/sdl/grammar.h src/sdl/language.h src/sdl/lexer.h src/sdl/parser.h \
 	src/sdl/spline.h src/sdl/symtab.h
 EXTRA_DIST += src/sdl/README
