@@ -145,3 +145,22 @@ struct nb_bbox nb_box_bbox(const struct nb_object *o)
 		b = nb_transform_bbox(o->trans, b);
 	return nb_bbox_pad(b);
 }
+
+/* POV-Ray's Box::UVCoord: the point scaled to the unit cube, then each face placed on a
+ * 4 x 3 grid like an unfolded cube, none mirrored when seen from outside. */
+void nb_box_uv(const struct nb_object *o, const struct nb_isect *h, double uv[2])
+{
+	nb_vec3 q = h->p, lo, hi;
+	if (!frame(o, &lo, &hi))
+		q = nb_shape_local_point(o, h->p);
+	double x = (q.x - lo.x) / (hi.x - lo.x), y = (q.y - lo.y) / (hi.y - lo.y),
+	       z = (q.z - lo.z) / (hi.z - lo.z);
+	switch (NB_PART_FACE(h->part)) {
+	case X0: uv[0] = z / 4.0; uv[1] = 1.0 / 3.0 + y / 3.0; break;
+	case X1: uv[0] = 3.0 / 4.0 - z / 4.0; uv[1] = 1.0 / 3.0 + y / 3.0; break;
+	case Y0: uv[0] = 1.0 / 4.0 + x / 4.0; uv[1] = z / 3.0; break;
+	case Y1: uv[0] = 1.0 / 4.0 + x / 4.0; uv[1] = 3.0 / 3.0 - z / 3.0; break;
+	case Z0: uv[0] = 1.0 - x / 4.0; uv[1] = 1.0 / 3.0 + y / 3.0; break;
+	default: uv[0] = 1.0 / 4.0 + x / 4.0; uv[1] = 1.0 / 3.0 + y / 3.0; break;
+	}
+}

@@ -310,3 +310,14 @@ struct nb_bbox nb_lathe_bbox(const struct nb_object *o)
 		b = nb_transform_bbox(o->trans, b);
 	return nb_bbox_pad(b);
 }
+
+/* POV-Ray's Lathe::UVCoord v: the hit's segment plus its spline parameter, over the
+ * number of segments, at most 1. */
+double nb_lathe_hit_v(const struct nb_object *o, const struct nb_isect *h)
+{
+	const struct lathe_data *ld = o->u.lathe.data;
+	if (!ld || ld->n == 0)
+		return 0.0;
+	double v = (h->w + (double)(h->part >> PART_SEGMENT_SHIFT)) / ld->n;
+	return v > 1.0 ? 1.0 : v;
+}

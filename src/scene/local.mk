@@ -17,7 +17,7 @@ libnimbus_core_la_SOURCES += src/scene/sphere_sweep.c src/scene/ovus.c \
 	src/scene/parametric.c
 libnimbus_core_la_SOURCES += src/scene/hfield.c src/scene/hfield_ray.c
 noinst_HEADERS += src/scene/hfield.h
-libnimbus_core_la_SOURCES += src/scene/bicubic.c
+libnimbus_core_la_SOURCES += src/scene/bicubic.c src/scene/uv.c
 noinst_HEADERS += src/scene/bicubic.h
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \

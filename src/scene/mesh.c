@@ -293,19 +293,9 @@ static double weight(const double *a, const double *b, const double *c, nb_vec3 
 	return 1.0 + nb_v3_dot(va, vb) / nb_v3_dot(vb, vb);
 }
 
-void nb_object_hit_uv(const struct nb_isect *h, double uv[2])
+void nb_mesh_hit_uv(const struct nb_isect *h, double uv[2])
 {
 	const struct nb_object *o = h->obj;
-	if (o->kind == NB_SHAPE_BICUBIC) {
-		uv[0] = h->uv[0];
-		uv[1] = h->uv[1];
-		return;
-	}
-	if (o->kind != NB_SHAPE_MESH) {
-		uv[0] = h->p.x;
-		uv[1] = h->p.y;
-		return;
-	}
 	const struct nb_mesh *m = o->u.mesh.data;
 	if (!m->uvi) {
 		uv[0] = m->uv0[0];

@@ -207,7 +207,7 @@ struct nb_mesh_input {
 struct nb_mesh *nb_mesh_new(struct nb_arena *arena, const struct nb_mesh_input *in);
 int nb_mesh_triangle_count(const struct nb_mesh *m);
 /* The texture of the triangle a hit found (NULL: the object's own), and POV-Ray's UV
- * coordinates of the hit (for other objects: the point's x and y). */
+ * coordinates of the hit (uv.c; for objects without their own: the point's x and y). */
 const struct nb_texture *nb_object_hit_texture(const struct nb_isect *h);
 void nb_object_hit_uv(const struct nb_isect *h, double uv[2]);
 

@@ -63,6 +63,15 @@ struct nb_bbox nb_cone_bbox(const struct nb_object *o);
 void nb_cone_prepare(struct nb_object *o);
 void nb_disc_prepare(struct nb_object *o);
 
+/* The uv of a hit on a mesh (mesh.c), on a box (box.c: POV-Ray's unfolded cube) and the v
+ * of a hit on a lathe (lathe.c: the segment and spline parameter over the segment count),
+ * for uv.c's nb_object_hit_uv. */
+void nb_mesh_hit_uv(const struct nb_isect *h, double uv[2]);
+void nb_box_uv(const struct nb_object *o, const struct nb_isect *h, double uv[2]);
+double nb_lathe_hit_v(const struct nb_object *o, const struct nb_isect *h);
+/* The v of a hit on a sor (sor.c), q the hit in the sor's local space. */
+double nb_sor_hit_v(const struct nb_object *o, const struct nb_isect *h, nb_vec3 q);
+
 int nb_disc_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		      int inv, struct nb_isect_stack *st);
 int nb_disc_inside(const struct nb_object *o, nb_vec3 p, int inv);

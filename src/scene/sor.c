@@ -283,3 +283,24 @@ struct nb_bbox nb_sor_bbox(const struct nb_object *o)
 		b = nb_transform_bbox(o->trans, b);
 	return nb_bbox_pad(b);
 }
+
+/* POV-Ray's Sor::UVCoord v: on segment i (of n) its height fraction, (i + f) / n; on the
+ * caps the distance from the rim as a fraction of the cap's radius, below 0 at the base
+ * and above 1 at the top. */
+double nb_sor_hit_v(const struct nb_object *o, const struct nb_isect *h, nb_vec3 q)
+{
+	const struct sor_data *sd = o->u.sor.data;
+	if (!sd || sd->n == 0)
+		return 0.0;
+	double rr = sqrt(q.x * q.x + q.z * q.z);
+	switch (NB_PART_FACE(h->part)) {
+	case BASE_PLANE: return rr / sqrt(sd->base_r2) - 1.0;
+	case CAP_PLANE: return -rr / sqrt(sd->cap_r2) + 2.0;
+	default: {
+		int i = h->part >> PART_SEGMENT_SHIFT;
+		const struct sor_segment *s = &sd->seg[i];
+		double per = 1.0 / sd->n;
+		return (q.y - s->h1) / (s->h2 - s->h1) * per + i * per;
+	}
+	}
+}
