@@ -387,7 +387,7 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 static void surface_texture(struct surface *sf, const struct nb_texture *tex)
 {
 	if (tex && nb_texture_is_plain(tex)) {
-		const struct nb_texture_leaf leaf = {1.0, tex, sf->at, NULL, 0};
+		const struct nb_texture_leaf leaf = {1.0, tex, sf->at, NULL, 0, sf->ps};
 		lighted_texture(&leaf, sf);
 	} else {
 		nb_texture_leaves_surface(tex, sf->at, sf->ps, lighted_texture, sf);

@@ -163,6 +163,14 @@ static int normal_body(struct nb_parser *p, const struct nb_token *kw, struct nb
 			return rc;
 	}
 	g->surface_depth++;
+	if (nb_tok_is_kw(&t, "uv_mapping")) {
+		/* The rest of the block is the normal used at the hit's uv point. */
+		struct nb_normal *inner = NULL;
+		rc = normal_body(p, kw, &inner, term);
+		(*n)->uv = inner;
+		g->surface_depth--;
+		return rc;
+	}
 	if (!(rc = normal_pattern(p, &t, *n, &hit))) {
 		if (!hit)
 			nb_parser_unget(p, &t);
@@ -500,6 +508,8 @@ static void finish_normal(struct nb_normal *n, const struct nb_global_settings *
 		return;
 	finish_pattern(&n->pattern, g);
 	finish_map(n->map, g, depth);
+	if (n->uv)
+		finish_normal(n->uv, g, depth + 1);
 }
 
 static void finish_texture(const struct nb_texture *t, const struct nb_global_settings *g, int depth)
@@ -510,6 +520,8 @@ static void finish_texture(const struct nb_texture *t, const struct nb_global_se
 		if (t->pattern)
 			finish_pattern(t->pattern, g);
 		finish_map(t->map, g, depth);
+		if (t->uv)
+			finish_texture(t->uv, g, depth + 1);
 	}
 }
 

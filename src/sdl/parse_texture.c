@@ -903,6 +903,26 @@ static int texture_body(struct nb_parser *p, const struct nb_token *kw, struct n
 		if (rc)
 			return rc;
 		return texture_pattern_mods(p, kw, tex, term);
+	} else if (nb_tok_is_kw(&t, "uv_mapping")) {
+		/* The rest of the block is the texture used at the hit's uv point (POV-Ray's
+		 * UV_MAP_PATTERN texture). */
+		struct nb_texture *inner = NULL;
+		struct nb_pattern *pat = nb_arena_alloc(p->arena, sizeof *pat);
+		if (!pat || !(tex = nb_grammar_texture_new(p)))
+			return nb_grammar_nomem(p);
+		/* Its own pattern record only collects the transforms applied to it later
+		 * (the object's): normals are perturbed through them, as POV-Ray's texture
+		 * warps are. */
+		nb_grammar_pattern_init(p, pat, NB_PAT_NONE);
+		tex->pattern = pat;
+		tex->pigment = NULL;
+		tex->normal = NULL;
+		tex->finish = NULL;
+		tex->map = NULL;
+		*out = tex;
+		rc = texture_body(p, kw, &inner, term);
+		tex->uv = inner;
+		return rc;
 	} else {
 		if (nb_grammar_kw_in(&t, texture_unsupported))
 			return nb_grammar_unsupported(p, &t);

@@ -27,6 +27,9 @@ struct nb_normal {
 	int is_bump_map;      /* bump_map { png ... }: `image` holds the picture */
 	const struct nb_image_map *image;
 	int bump_use_index;   /* bump_map use_color/use_index */
+	/* `uv_mapping NORMAL`: the normal to use instead, at the hit's uv point (u, v, 0)
+	 * (POV-Ray's UV_MAP_PATTERN); NULL for none. Never transformed (as in POV-Ray). */
+	struct nb_normal *uv;
 };
 
 /* The shading normal `n` (unit, world space) perturbed by `nm` at world point p (POV-Ray's

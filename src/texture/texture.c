@@ -36,7 +36,7 @@ static inline void walk(const struct walk *w, const struct nb_texture *tex, nb_v
 	if (!tex || weight == 0.0)
 		return;
 	if (nb_texture_is_plain(tex)) {
-		const struct nb_texture_leaf leaf = {weight, tex, p, parents, n_parents};
+		const struct nb_texture_leaf leaf = {weight, tex, p, parents, n_parents, w->surface};
 		w->visit(&leaf, w->user);
 	} else {
 		walk_patterned(w, tex, p, weight, parents, n_parents);
@@ -47,6 +47,17 @@ static inline void walk(const struct walk *w, const struct nb_texture *tex, nb_v
 static void walk_patterned(const struct walk *w, const struct nb_texture *tex, nb_vec3 p,
 			   double weight, const struct nb_texture_parent *parents, int n_parents)
 {
+	if (tex->uv) {
+		/* uv_mapping: the texture inside, at the hit's (u, v, 0), its normals through
+		 * the transforms given to the uv texture (ComputeOneTextureColour's warps). */
+		const struct nb_texture_parent up = {tex->pattern, parents};
+		nb_vec3 uv = nb_pattern_surface_uv(w->surface, p);
+		if (tex->pattern)
+			walk(w, tex->uv, uv, weight, &up, n_parents + 1);
+		else
+			walk(w, tex->uv, uv, weight, parents, n_parents);
+		return;
+	}
 	const struct nb_map *map = tex->map;
 	const struct nb_pattern *pat = tex->pattern;
 	nb_vec3 q = nb_pattern_warp(pat, p);
@@ -95,9 +106,19 @@ nb_vec3 nb_texture_layer_normal(const struct nb_texture_leaf *leaf,
 {
 	if (!layer->normal)
 		return n;
+	/* uv_mapping normals perturb by the normal inside, evaluated at the hit's uv point. */
+	const struct nb_normal *nm = layer->normal;
+	nb_vec3 at = leaf->p;
+	for (int depth = 0; nm->uv && depth < 64; depth++) {
+		at = nb_pattern_surface_uv(leaf->surface, at);
+		nm = nm->uv;
+	}
 	n = warp_in(leaf->parents, n);
-	n = nb_normal_perturb(layer->normal, n, leaf->p);
-	if (layer->normal->no_bump_scale)
+	n = nb_normal_perturb(nm, n, at);
+	/* POV-Ray's Perturb_Normal normalises again after a uv_mapping normal. */
+	if (nm != layer->normal)
+		n = nb_v3_norm(n);
+	if (nm->no_bump_scale)
 		n = nb_v3_norm(n);
 	for (const struct nb_texture_parent *pa = leaf->parents; pa; pa = pa->up)
 		n = nb_normal_unwarp(pa->pattern, n, 0);
@@ -134,7 +155,7 @@ static void add_through(const struct nb_texture_leaf *leaf, void *user)
 
 struct nb_rgb nb_texture_through(const struct nb_texture *tex, nb_vec3 p, int quality)
 {
-	if (!tex || !tex->pattern)
+	if (!tex || nb_texture_is_plain(tex))
 		return layers_through(tex, p, quality);
 	struct through_sum ts = {nb_rgb_make(0, 0, 0), quality};
 	nb_texture_leaves(tex, p, add_through, &ts);

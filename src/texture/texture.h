@@ -33,8 +33,12 @@ struct nb_texture {
 	struct nb_pattern *pattern; /* non-NULL: a patterned texture */
 	const struct nb_map *map;   /* its NB_MAP_TEXTURE entries */
 	struct nb_texture *next;    /* next layer below; NULL */
+	/* `texture { uv_mapping ... }`: the texture to use instead, at the hit's uv point
+	 * (u, v, 0) (POV-Ray's UV_MAP_PATTERN); NULL for none. Never transformed. */
+	const struct nb_texture *uv;
 };
 
+struct nb_pattern_surface;
 /* A patterned texture above a leaf, linked innermost first. */
 struct nb_texture_parent {
 	const struct nb_pattern *pattern;
@@ -50,12 +54,13 @@ struct nb_texture_leaf {
 	nb_vec3 p;
 	const struct nb_texture_parent *parents; /* innermost first; NULL for none */
 	int n_parents;
+	const struct nb_pattern_surface *surface; /* the hit (uv_mapping normals), or NULL */
 };
 
 /* Whether `tex` is plain (a chain of layers, its own only leaf) rather than patterned. */
 static inline int nb_texture_is_plain(const struct nb_texture *tex)
 {
-	return !tex->pattern || !tex->map || tex->map->n <= 0;
+	return !tex->uv && (!tex->pattern || !tex->map || tex->map->n <= 0);
 }
 
 /* What nb_texture_leaves calls for each leaf; the leaf and its parents live only during the
@@ -71,7 +76,6 @@ typedef void nb_texture_visit(const struct nb_texture_leaf *leaf, void *user);
 void nb_texture_leaves(const struct nb_texture *tex, nb_vec3 p, nb_texture_visit *visit, void *user);
 /* nb_texture_leaves at a surface hit: patterns that read the intersection (slope, aoi;
  * pattern/pattern_surface.h) select entries from `surface` (NULL: as nb_texture_leaves). */
-struct nb_pattern_surface;
 void nb_texture_leaves_surface(const struct nb_texture *tex, nb_vec3 p,
 			       const struct nb_pattern_surface *surface, nb_texture_visit *visit,
 			       void *user);
