@@ -4,11 +4,12 @@
  * the tile's centre (or centre line) and 1 on its edges; with k kinds the range is split
  * into k bands, kind i taking [i/k, (i+1)/k].
  *
- * nimbus has tilings 1 (squares), 2 (hexagons), 3 (triangles), 4 (lozenges), 5 (rhombi),
- * 6 (rectangles) and 7 (octagons and squares); nb_pattern_tiling_supported says which. */
+ * This file has tilings 1 to 12, 15 and 18; tiling_archi.c the other periodic ones (13, 14,
+ * 16, 17, 19 to 24) and penrose.c the Penrose tilings 25 to 27. */
 #include <math.h>
 
 #include "pattern/pattern_int.h"
+#include "pattern/tiling_int.h"
 
 #define SQRT2 1.4142135623730950488016887242097
 #define SQRT3 1.7320508075688772935274463415059
@@ -355,7 +356,7 @@ static double rectangle_pair(nb_vec3 p)
 
 int nb_pattern_tiling_supported(int n)
 {
-	return (n >= 1 && n <= 12) || n == 15 || n == 18;
+	return n >= 1 && n <= 27;
 }
 
 double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q)
@@ -389,6 +390,21 @@ double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q)
 		return square_double(q);
 	case 18:
 		return rectangle_pair(q);
+	case 13:
+	case 14:
+	case 16:
+	case 17:
+	case 19:
+	case 20:
+	case 21:
+	case 22:
+	case 23:
+	case 24:
+		return nb_tiling_archimedean(pat->u.tiling, q.x, q.z);
+	case 25:
+	case 26:
+	case 27:
+		return nb_tiling_penrose(pat->u.tiling, q.x, q.z);
 	default:
 		return squares(q);
 	}
