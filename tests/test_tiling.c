@@ -1,7 +1,7 @@
 /* test_tiling.c: the block patterns cubic, square and triangular (src/pattern/blocks.c) and
  * the tilings (src/pattern/tiling.c) on their geometry: which block a point falls in, the
  * periods, and the symmetries. Values against POV-Ray itself: tests/pov/pat_blocks.pov and
- * tests/pov/pat_tiling*.pov. */
+ * tests/pov/pat_tiling*.pov (tiling 13-27: pat_tiling3.pov and pat_tiling4.pov). */
 #include <math.h>
 
 #include "tap.h"
@@ -126,15 +126,93 @@ static void check_tilings(void)
 			bad += fabs(tiling(period[k].n, x, z + 2 * period[k].pz) - v) > 1e-9;
 		}
 	tap_ok(bad == 0, "tilings 1-12, 15, 18: values in [0, 1], periodic along x and z (%d bad)", bad);
-	tap_ok(nb_pattern_tiling_supported(12) && !nb_pattern_tiling_supported(13) &&
-		       nb_pattern_tiling_supported(15) && nb_pattern_tiling_supported(18) &&
-		       !nb_pattern_tiling_supported(17) && !nb_pattern_tiling_supported(0),
-	       "tilings 1-12, 15 and 18 supported, others not yet");
+	int all = 1;
+	for (int n = 1; n <= 27; n++)
+		all &= nb_pattern_tiling_supported(n);
+	tap_ok(all && !nb_pattern_tiling_supported(0) && !nb_pattern_tiling_supported(28),
+	       "tilings 1 to 27 supported");
+}
+
+/* 13, 14, 16, 17, 19-24 (tiling_archi.c): tile centres and the lattices of translations. */
+static void check_archimedean(void)
+{
+	const double r = SQRT2_;
+	tap_near(tiling(13, r, r), 0.0, 1e-12, "tiling 13: 0 at a square's centre");
+	tap_near(tiling(13, 3.5 / r, r), 2.0 / 3.0, 1e-12, "tiling 13: a trapezoid beyond it along x");
+	tap_near(tiling(13, r, 3.5 / r), 1.0 / 3.0, 1e-12, "tiling 13: and along z");
+	tap_near(tiling(14, r, r), 4.000001 / 5.0, 1e-12, "tiling 14: a square's centre, last band");
+	tap_near(tiling(14, 3.5 / r, r), 0.0, 1e-12, "tiling 14: the trapezoid on +x, first band");
+	tap_near(tiling(14, 0.5 / r, r), 0.2, 1e-12, "tiling 14: on -x, second band");
+	tap_near(tiling(14, r, 0.5 / r), 0.4, 1e-12, "tiling 14: on -z, third band");
+	tap_near(tiling(14, r, 3.5 / r), 0.6, 1e-12, "tiling 14: on +z, fourth band");
+	/* the translations of each: two lattice vectors */
+	static const struct { int n; double ax, az, bx, bz; } lat[] = {
+		{13, 2 * SQRT2_, 0, 0, 2 * SQRT2_}, {14, 2 * SQRT2_, 0, 0, 2 * SQRT2_},
+		{16, 3 + SQRT3, 0, 0, 2 + 2 * SQRT3}, {17, 3 + SQRT3, 0, 0, 2 + 2 * SQRT3},
+		{19, 7, 0, -0.5, 1.5 * SQRT3}, {20, 7, 0, 0.5, 1.5 * SQRT3},
+		{21, 1 + SQRT3, 0, 0, 1 + SQRT3}, {22, 2 + SQRT3, 0, 0, 3 + 2 * SQRT3},
+		{23, 3 + SQRT3, 0, 0, 3 + 3 * SQRT3}, {24, 3 + SQRT3, 0, 0, 3 + 3 * SQRT3},
+	};
+	int bad = 0;
+	for (size_t k = 0; k < sizeof lat / sizeof lat[0]; k++)
+		for (int i = 0; i < 60; i++) {
+			double x = 0.1237 * i - 3.1, z = 0.0931 * i - 2.2;
+			double v = tiling(lat[k].n, x, z);
+			bad += !(v >= 0.0 && v <= 1.0);
+			bad += fabs(tiling(lat[k].n, x + lat[k].ax, z + lat[k].az) - v) > 1e-9;
+			bad += fabs(tiling(lat[k].n, x + 2 * lat[k].bx, z + 2 * lat[k].bz) - v) > 1e-9;
+		}
+	tap_ok(bad == 0, "tilings 13, 14, 16, 17, 19-24: values in [0, 1] and their translations (%d bad)",
+	       bad);
+	/* every band of each tiling occurs */
+	static const struct { int n, bands; } nb[] = {
+		{13, 3}, {14, 5}, {16, 3}, {17, 6}, {19, 3}, {20, 3}, {21, 6}, {22, 3}, {23, 3}, {24, 5},
+		{25, 6}, {26, 2}, {27, 2},
+	};
+	bad = 0;
+	for (size_t k = 0; k < sizeof nb / sizeof nb[0]; k++) {
+		int seen[6] = {0};
+		for (int i = 0; i < 200; i++)
+			for (int j = 0; j < 200; j++) {
+				int b = (int)(tiling(nb[k].n, -7.0 + 0.0713 * i, -6.0 + 0.0671 * j) * nb[k].bands);
+				seen[b < nb[k].bands ? b : nb[k].bands - 1]++;
+			}
+		for (int b = 0; b < nb[k].bands; b++)
+			bad += seen[b] == 0;
+	}
+	tap_ok(bad == 0, "tilings 13-27: every band is some tile's (%d missing)", bad);
+}
+
+/* 25-27 (penrose.c): centred on the origin with its tenfold symmetry. */
+static void check_penrose(void)
+{
+	int bad = 0;
+	for (int n = 25; n <= 27; n++) {
+		bad += tiling(n, 0, 0) != 1.0;
+		for (int i = 0; i < 80; i++) {
+			double x = 0.2137 * i - 8.1, z = 0.1931 * i - 7.3, v = tiling(n, x, z);
+			double c = cos(72 * M_PI / 180), s = sin(72 * M_PI / 180);
+			bad += !(v >= 0.0 && v <= 1.0);
+			bad += tiling(n, x, -z) != v;
+			bad += fabs(tiling(n, x * c - z * s, z * c + x * s) - v) > 1e-9;
+		}
+	}
+	tap_ok(bad == 0, "tilings 25-27: 1 at the origin, mirrored in z, five-fold turns (%d bad)", bad);
+	/* P2: kites below one half, darts above (along x: a kite from the centre to 1, then
+	 * kites to 2, a dart); P3 likewise thin and thick rhombs; P1: the centre pentagon */
+	tap_ok(tiling(26, 0.2, 0.01) < 0.5 && tiling(26, 0.9, 0.01) < 0.5 &&
+		       tiling(26, 2.5, 0.01) > 0.5,
+	       "tiling 26: kites at the centre, a dart beyond");
+	tap_ok(tiling(27, 0.5, 0.01) < 0.5 && tiling(27, 1.2, 0.01) > 0.5,
+	       "tiling 27: thin rhombs at the centre, a thick one beyond");
+	tap_ok(tiling(25, 0.05, 0.02) < 1.0 / 6.0, "tiling 25: a pentagon (first band) at the centre");
 }
 
 int main(void)
 {
 	check_tilings();
+	check_archimedean();
+	check_penrose();
 	check_cubic();
 	check_square();
 	check_triangular();
