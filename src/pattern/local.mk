@@ -5,6 +5,7 @@ noinst_HEADERS += src/pattern/noise.h src/pattern/pattern.h src/pattern/pattern_
 	src/pattern/function.h
 EXTRA_DIST += src/pattern/README
 libnimbus_core_la_SOURCES += src/pattern/fractal.c src/pattern/blocks.c src/pattern/tiling.c
+libnimbus_core_la_SOURCES += src/pattern/pavement.c
 
 # Unit tests; pattern_probe and the function tests print values beside povray's own
 # (test_pattern_pov.sh, test_function_pov.sh), which compare them.

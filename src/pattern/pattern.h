@@ -183,6 +183,8 @@ void nb_pattern_wave_at(int i, nb_vec3 *src, double *freq);
 
 /* Whether nimbus evaluates `tiling n` (tiling.c; the others are reported unsupported). */
 int nb_pattern_tiling_supported(int n);
+/* Whether nimbus evaluates pavements of number_of_sides `sides` (pavement.c). */
+int nb_pattern_pavement_supported(int sides);
 
 /* The number of map entries a block pattern selects from (checker and brick 2, hexagon 3),
  * 0 for patterns whose value is looked up in a continuous map. */

@@ -22,5 +22,6 @@ double nb_pattern_fractal(const struct nb_pattern *pat, nb_vec3 q);
 double nb_pattern_block(const struct nb_pattern *pat, nb_vec3 q);
 /* The raw value of `tiling N` and `pavement` (tiling.c, pavement.c). */
 double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q);
+double nb_pattern_pavement(const struct nb_pattern *pat, nb_vec3 q);
 
 #endif

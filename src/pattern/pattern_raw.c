@@ -716,8 +716,9 @@ double nb_pattern_raw(const struct nb_pattern *pat, nb_vec3 q)
 	case NB_PAT_TRIANGULAR:
 		return nb_pattern_block(pat, q);
 	case NB_PAT_TILING:
-	case NB_PAT_PAVEMENT:
 		return nb_pattern_tiling(pat, q);
+	case NB_PAT_PAVEMENT:
+		return nb_pattern_pavement(pat, q);
 	case NB_PAT_CALLBACK: {
 		double v = pat->u.callback.fn ? pat->u.callback.fn(pat->u.callback.data, q) : 0.0;
 		/* POV-Ray's function pattern wraps values above 1 in its raw value; 1 stays. */

@@ -20,7 +20,6 @@
 
 /* Pattern keywords of POV-Ray 3.7 that nimbus does not evaluate yet. */
 static const char *const pattern_unsupported[] = {
-	"pavement",
 	NULL
 };
 
@@ -477,9 +476,17 @@ static int pavement_mod(struct nb_parser *p, const struct nb_token *t, struct nb
 		double v;
 		int rc = nb_expr_float(p, &v);
 		*hit = 1;
-		if (!rc)
-			*field[i] = (int)(unsigned char)(int)fmax(fmin(v, 1e9), -1e9);
-		return rc;
+		if (rc)
+			return rc;
+		*field[i] = (int)(unsigned char)(int)fmax(fmin(v, 1e9), -1e9);
+		if (i == 0 && *field[i] != 3 && *field[i] != 4 && *field[i] != 6)
+			return nb_grammar_error(p, t, NB_ERR_PARSE,
+						"number_of_sides of pavement must be 3, 4 or 6.");
+		if (i == 0 && !nb_pattern_pavement_supported(*field[i]))
+			return nb_grammar_error(p, t, NB_ERR_UNSUPPORTED,
+						"pavement with number_of_sides %d is not supported yet",
+						*field[i]);
+		return NB_OK;
 	}
 	return NB_OK;
 }
