@@ -38,3 +38,7 @@ check_PROGRAMS += tests/test_fractal tests/test_tiling
 TESTS += tests/test_fractal tests/test_tiling
 tests_test_fractal_LDADD = $(TEST_LIBS)
 tests_test_tiling_LDADD = $(TEST_LIBS)
+# The pavement pattern (pavement.c).
+check_PROGRAMS += tests/test_pavement
+TESTS += tests/test_pavement
+tests_test_pavement_LDADD = $(TEST_LIBS)
