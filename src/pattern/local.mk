@@ -7,6 +7,7 @@ EXTRA_DIST += src/pattern/README
 libnimbus_core_la_SOURCES += src/pattern/fractal.c src/pattern/blocks.c src/pattern/tiling.c
 libnimbus_core_la_SOURCES += src/pattern/tiling_archi.c src/pattern/penrose.c
 noinst_HEADERS += src/pattern/tiling_int.h
+libnimbus_core_la_SOURCES += src/pattern/pavement.c
 
 # Unit tests; pattern_probe and the function tests print values beside povray's own
 # (test_pattern_pov.sh, test_function_pov.sh), which compare them.
@@ -39,3 +40,7 @@ check_PROGRAMS += tests/test_fractal tests/test_tiling
 TESTS += tests/test_fractal tests/test_tiling
 tests_test_fractal_LDADD = $(TEST_LIBS)
 tests_test_tiling_LDADD = $(TEST_LIBS)
+# The pavement pattern (pavement.c).
+check_PROGRAMS += tests/test_pavement
+TESTS += tests/test_pavement
+tests_test_pavement_LDADD = $(TEST_LIBS)
