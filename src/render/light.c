@@ -398,15 +398,30 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 		return;
 	/* The geometry ignores hits within NB_SMALL_TOLERANCE of the start. */
 	while (nb_trace_hit(t, &ray, depth - beyond, 1, &hit)) {
-		const struct nb_texture *tex = nb_shade_texture(
-			sc, &hit, hit.obj->interior_texture && nb_v3_dot(nb_object_normal(&hit), dir) > 0.0);
+		int back = hit.obj->interior_texture && nb_v3_dot(nb_object_normal(&hit), dir) > 0.0;
+		const struct nb_texture *tex = nb_shade_texture(sc, &hit, back);
 		nb_vec3 at = hit.p;
 		if (hit.obj->uv_mapping) {
 			double uv[2];
 			nb_object_hit_uv(&hit, uv);
 			at = nb_v3(uv[0], uv[1], 0.0);
 		}
-		struct nb_rgb through = surface_through(t, &hit, tex, at);
+		const struct nb_texture *three[3];
+		float w3[3];
+		struct nb_rgb through;
+		if (nb_shade_textures3(&hit, back, three, w3)) {
+			/* ComputeShadowColour: the three textures' filters summed by weight. */
+			through = nb_rgb_make(0, 0, 0);
+			for (int i = 0; i < 3; i++)
+				if (!(w3[i] < t->adc_bailout) && three[i]) {
+					struct nb_rgb c = surface_through(t, &hit, three[i], at);
+					through.r += w3[i] * c.r;
+					through.g += w3[i] * c.g;
+					through.b += w3[i] * c.b;
+				}
+		} else {
+			through = surface_through(t, &hit, tex, at);
+		}
 
 		struct nb_interior_ref ref = nb_interior_of(hit.obj);
 		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&

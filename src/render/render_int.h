@@ -169,6 +169,10 @@ int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmax, int
 /* The texture a hit shows: the object's interior_texture where the ray meets the surface
  * from `inside` (the normal, after inverse, pointing along the ray), else a mesh triangle's
  * own texture, else the object's (or the scene's default). */
+/* A mesh face's three textures and their weights at the hit (3), or 0 (one texture, or the
+ * interior texture applies). */
+int nb_shade_textures3(const struct nb_isect *hit, int inside, const struct nb_texture *tex[3],
+		       float w[3]);
 const struct nb_texture *nb_shade_texture(const struct nb_scene *sc, const struct nb_isect *hit,
 					  int inside);
 

@@ -419,6 +419,14 @@ const struct nb_texture *nb_shade_texture(const struct nb_scene *sc, const struc
 	return tex ? tex : texture_of(sc, o);
 }
 
+int nb_shade_textures3(const struct nb_isect *hit, int inside, const struct nb_texture *tex[3],
+		       float w[3])
+{
+	if (inside && hit->obj->interior_texture)
+		return 0;
+	return nb_object_hit_textures3(hit, tex, w);
+}
+
 void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const struct nb_isect *hit,
 		      double weight, struct nb_rgb *col, double *transm)
 {
@@ -442,10 +450,19 @@ void nb_shade_surface(struct nb_tracer *t, const struct nb_path *path, const str
 	/* POV-Ray's PNormal: the raw normal turned to the ray, before any perturbation. */
 	const struct nb_pattern_surface ps = {hit->p, n, path->ray.d, hit_uv, hit};
 	struct surface sf = {t, path, hit, n, weight, nb_rgb_make(0, 0, 0), 0.0, at, &ps};
-	if (hit->obj->kind == NB_SHAPE_BLOB && hit->obj->u.blob.textures)
+	const struct nb_texture *three[3];
+	float w3[3];
+	if (hit->obj->kind == NB_SHAPE_BLOB && hit->obj->u.blob.textures) {
 		nb_blob_textures(hit->obj, hit->p, tex, t->adc_bailout, blob_texture, &sf);
-	else
+	} else if (nb_shade_textures3(hit, inside, three, w3)) {
+		/* A mesh face with a texture per vertex: each shaded on its own, summed by the
+		 * vertex weights; weights below adc_bailout skipped (Trace::ComputeTextureColour). */
+		for (int i = 0; i < 3; i++)
+			if (!(w3[i] < t->adc_bailout) && three[i])
+				blob_texture(three[i], w3[i], &sf);
+	} else {
 		surface_texture(&sf, tex);
+	}
 	*col = sf.col;
 	*transm = sf.transm;
 }

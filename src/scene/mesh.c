@@ -116,10 +116,11 @@ struct nb_mesh *nb_mesh_new(struct nb_arena *arena, const struct nb_mesh_input *
 		if (!m->nrm || !m->smooth)
 			return NULL;
 	}
-	int has_uv = 0, has_tex = 0;
+	int has_uv = 0, has_tex = 0, has_three = 0;
 	for (int i = 0; i < in->n_faces; i++) {
 		has_uv |= in->faces[i].uv[0] | in->faces[i].uv[1] | in->faces[i].uv[2];
 		has_tex |= in->faces[i].tex >= 0;
+		has_three |= in->faces[i].three;
 	}
 	if (in->n_uvs > 0 && has_uv) {
 		m->uv = nb_arena_dup(arena, in->uv, (size_t)in->n_uvs * sizeof *m->uv);
@@ -136,6 +137,16 @@ struct nb_mesh *nb_mesh_new(struct nb_arena *arena, const struct nb_mesh_input *
 			return NULL;
 		for (int i = 0; i < in->n_faces; i++)
 			m->tex[i] = in->faces[i].tex;
+	}
+	if (has_tex && has_three) {
+		m->tex23 = nb_arena_alloc(arena, (size_t)in->n_faces * sizeof *m->tex23);
+		if (!m->tex23)
+			return NULL;
+		for (int i = 0; i < in->n_faces; i++) {
+			const struct nb_mesh_face *f = &in->faces[i];
+			m->tex23[i][0] = f->three ? f->tex23[0] : -1;
+			m->tex23[i][1] = f->three ? f->tex23[1] : -1;
+		}
 	}
 	for (int i = 0; i < in->n_faces; i++)
 		setup_face(m, in, i);
@@ -291,6 +302,33 @@ static double weight(const double *a, const double *b, const double *c, nb_vec3 
 	double t1 = nb_v3_dot(side2, side1), t2 = nb_v3_dot(side1, side1);
 	nb_vec3 vb = nb_v3_sub(nb_v3_scale(side1, t1 / t2), side2);
 	return 1.0 + nb_v3_dot(va, vb) / nb_v3_dot(vb, vb);
+}
+
+int nb_object_hit_textures3(const struct nb_isect *h, const struct nb_texture *tex[3], float w[3])
+{
+	const struct nb_object *o = h->obj;
+	if (o->kind != NB_SHAPE_MESH || !o->u.mesh.data->tex23)
+		return 0;
+	const struct nb_mesh *m = o->u.mesh.data;
+	const int *k23 = m->tex23[h->elem];
+	int k[3] = {m->tex[h->elem], k23[0], k23[1]};
+	if (k23[0] < 0)
+		return 0;
+	for (int i = 0; i < 3; i++)
+		tex[i] = k[i] >= 0 && k[i] < o->u.mesh.n_textures ? o->u.mesh.textures[k[i]] : NULL;
+	const struct nb_mesh_tri *t = &m->tri[h->elem];
+	nb_vec3 p = o->trans ? nb_transform_inv_point(o->trans, h->p) : h->p;
+	double p1[3], p2[3], p3[3];
+	vert3(m, t->v[0], p1);
+	vert3(m, t->v[1], p2);
+	vert3(m, t->v[2], p3);
+	w[0] = (float)weight(p1, p2, p3, p);
+	w[1] = (float)weight(p2, p3, p1, p);
+	w[2] = (float)weight(p3, p1, p2, p);
+	float sum = (float)(1.0 / (w[0] + w[1] + w[2]));
+	for (int i = 0; i < 3; i++)
+		w[i] *= sum;
+	return 3;
 }
 
 void nb_mesh_hit_uv(const struct nb_isect *h, double uv[2])

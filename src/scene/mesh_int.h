@@ -36,6 +36,7 @@ struct nb_mesh {
 	int (*uvi)[3];
 	double uv0[2];
 	int *tex;                     /* per face texture index (-1: none), or NULL */
+	int (*tex23)[2];              /* per face 2nd and 3rd (-1: one texture), or NULL */
 	int has_inside;
 	nb_vec3 inside;               /* unit */
 	struct nb_mesh_node *nodes;

@@ -186,6 +186,10 @@ int nb_bicubic_move(struct nb_object *o, const struct nb_transform *tr);
 struct nb_mesh_face {
 	int v[3], n[3], uv[3];
 	int tex;
+	/* three: the face has a texture per vertex (tex, tex23[0], tex23[1]), blended by the
+	 * hit's barycentric weights (POV-Ray's ThreeTex); 0 for one texture. */
+	int three;
+	int tex23[2];
 };
 /* What nb_mesh_new builds a mesh from. Vertices and normals are single precision, as
  * POV-Ray stores them; normals must be unit length. `inside` of length < NB_EPSILON per
@@ -209,6 +213,10 @@ int nb_mesh_triangle_count(const struct nb_mesh *m);
 /* The texture of the triangle a hit found (NULL: the object's own), and POV-Ray's UV
  * coordinates of the hit (uv.c; for objects without their own: the point's x and y). */
 const struct nb_texture *nb_object_hit_texture(const struct nb_isect *h);
+/* The textures a mesh face with three of them blends at the hit, with their weights
+ * (POV-Ray's Mesh::Determine_Textures: the barycentric weights in single precision,
+ * normalised by their sum). Returns 3, or 0 when the face has one texture or none. */
+int nb_object_hit_textures3(const struct nb_isect *h, const struct nb_texture *tex[3], float w[3]);
 void nb_object_hit_uv(const struct nb_isect *h, double uv[2]);
 
 #endif

@@ -206,29 +206,19 @@ static int uv_vectors(struct nb_parser *p, double uv[3][2])
 	return rc;
 }
 
-/* `texture { T }` after a mesh triangle: its index in the object's list, or -1. */
-static int mesh_texture(struct nb_parser *p, struct mesh_parse *m, int *index)
+/* A texture identifier's index in the object's list, added when new. */
+static int texture_index(struct nb_parser *p, struct mesh_parse *m, const struct nb_token *id,
+			 int *index)
 {
-	struct nb_token t, id;
-	int rc = nb_parser_next(p, &t);
+	int rc;
 	*index = -1;
-	if (rc)
-		return rc;
-	if (nb_tok_is_kw(&t, "texture_list"))
-		return nb_grammar_unsupported(p, &t);
-	if (!nb_tok_is_kw(&t, "texture")) {
-		nb_parser_unget(p, &t);
-		return NB_OK;
-	}
-	if ((rc = nb_grammar_begin(p, &t)) || (rc = nb_parser_next(p, &id)))
-		return rc;
-	if (id.kind != NB_TOK_IDENT || !id.value || id.value->kind != NB_VAL_TEXTURE)
-		return nb_parser_expected(p, &id, "texture identifier");
+	if (id->kind != NB_TOK_IDENT || !id->value || id->value->kind != NB_VAL_TEXTURE)
+		return nb_parser_expected(p, id, "texture identifier");
 	for (int i = 0; i < m->n_tex; i++)
-		if (m->tex_src[i] == id.value->ptr)
+		if (m->tex_src[i] == id->value->ptr)
 			*index = i;
 	if (*index < 0) {
-		struct nb_texture *copy = nb_grammar_texture_copy(p, id.value->ptr, &rc);
+		struct nb_texture *copy = nb_grammar_texture_copy(p, id->value->ptr, &rc);
 		if (!copy)
 			return rc ? rc : nb_grammar_nomem(p);
 		if ((rc = nb_grammar_push_ptr(p, (void ***)&m->tex, &m->n_tex, copy)))
@@ -237,9 +227,41 @@ static int mesh_texture(struct nb_parser *p, struct mesh_parse *m, int *index)
 		if (!src)
 			return nb_grammar_nomem(p);
 		m->tex_src = src;
-		src[m->n_tex - 1] = id.value->ptr;
+		src[m->n_tex - 1] = id->value->ptr;
 		*index = m->n_tex - 1;
 	}
+	return NB_OK;
+}
+
+/* `texture { T }` after a mesh triangle (its index in the object's list, or -1), or
+ * `texture_list { T1, T2, T3 }`: one per vertex (POV-Ray's Parse_Mesh_Texture). */
+static int mesh_texture(struct nb_parser *p, struct mesh_parse *m, int idx[3], int *three)
+{
+	struct nb_token t, id;
+	int rc = nb_parser_next(p, &t);
+	idx[0] = idx[1] = idx[2] = -1;
+	*three = 0;
+	if (rc)
+		return rc;
+	if (nb_tok_is_kw(&t, "texture_list")) {
+		if ((rc = nb_grammar_begin(p, &t)))
+			return rc;
+		for (int k = 0; k < 3; k++) {
+			if ((rc = nb_parser_next(p, &id)) || (rc = texture_index(p, m, &id, &idx[k])))
+				return rc;
+			if (k < 2 && (rc = nb_grammar_comma(p)))
+				return rc;
+		}
+		*three = 1;
+		return nb_grammar_end(p, &t);
+	}
+	if (!nb_tok_is_kw(&t, "texture")) {
+		nb_parser_unget(p, &t);
+		return NB_OK;
+	}
+	if ((rc = nb_grammar_begin(p, &t)) || (rc = nb_parser_next(p, &id)) ||
+	    (rc = texture_index(p, m, &id, &idx[0])))
+		return rc;
 	return nb_grammar_end(p, &t);
 }
 
@@ -268,7 +290,7 @@ static int mesh_triangle(struct nb_parser *p, const struct nb_token *kw, struct 
 {
 	nb_vec3 v[6];
 	double uv[3][2];
-	int tex, rc = nb_grammar_begin(p, kw);
+	int tex[3], three, rc = nb_grammar_begin(p, kw);
 	if (rc || (rc = vectors(p, v, smooth ? 6 : 3)))
 		return rc;
 	nb_vec3 pt[3], nm[3];
@@ -283,13 +305,16 @@ static int mesh_triangle(struct nb_parser *p, const struct nb_token *kw, struct 
 			*warned = 1;
 		}
 	}
-	if ((rc = uv_vectors(p, uv)) || (rc = mesh_texture(p, m, &tex)))
+	if ((rc = uv_vectors(p, uv)) || (rc = mesh_texture(p, m, tex, &three)))
 		return rc;
 	if (!degenerate3(pt[0], pt[1], pt[2])) {
 		struct nb_mesh_face *f = buf_add(&m->face);
 		if (!f)
 			return nb_grammar_nomem(p);
-		f->tex = tex;
+		f->tex = tex[0];
+		f->three = three;
+		f->tex23[0] = tex[1];
+		f->tex23[1] = tex[2];
 		for (int k = 0; k < 3; k++) {
 			float fv[3];
 			to_float(pt[k], fv);
@@ -428,12 +453,14 @@ static int indices(struct nb_parser *p, const struct nb_token *kw, int limit, co
 	return NB_OK;
 }
 
-/* The optional texture indices after a face: one is the face's, three are POV-Ray's
- * interpolated textures, which nimbus does not render yet. */
+/* The optional texture indices after a face: one is the face's, three one per vertex,
+ * blended across the face (POV-Ray's ThreeTex). */
 static int face_textures(struct nb_parser *p, const struct nb_token *kw, struct mesh_parse *m,
-			 int *tex)
+			 struct nb_mesh_face *f)
 {
+	int *tex = &f->tex;
 	*tex = -1;
+	f->three = 0;
 	for (int k = 0; k < 3; k++) {
 		int yes, rc = nb_grammar_peek_float(p, &yes);
 		double v;
@@ -443,11 +470,12 @@ static int face_textures(struct nb_parser *p, const struct nb_token *kw, struct 
 			return rc;
 		if (!(v > -1.0 && v < (double)m->n_tex))
 			return nb_grammar_error(p, kw, NB_ERR_PARSE, "Texture index out of range in mesh2.");
-		if (k == 0)
+		if (k == 0) {
 			*tex = (int)v;
-		else
-			return nb_grammar_error(p, kw, NB_ERR_UNSUPPORTED,
-						"three textures per face (interpolated) are not supported yet");
+		} else {
+			f->tex23[k - 1] = (int)v;
+			f->three = k == 2;
+		}
 	}
 	return NB_OK;
 }
@@ -464,7 +492,7 @@ static int face_indices(struct nb_parser *p, const struct nb_token *kw, struct m
 		if (!f)
 			return nb_grammar_nomem(p);
 		if ((rc = indices(p, kw, m->vert.n, "Mesh face index out of range.", f->v)) ||
-		    (rc = face_textures(p, kw, m, &f->tex)))
+		    (rc = face_textures(p, kw, m, f)))
 			return rc;
 		for (int k = 0; k < 3; k++)
 			f->n[k] = f->uv[k] = -1;
