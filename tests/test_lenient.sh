@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_lenient.sh: nimbus render --lenient. An unsupported object, object modifier or block
+# test_lenient.sh: nimbus render --lenient. An unsupported object modifier or block
 # (photons {} in global_settings, an object and a light; radiosity {}) is skipped, nested
 # braces and all, with one located warning per keyword, and the rest renders (exit 0, the
 # same image as the scene without them); without --lenient the first one is a located
@@ -22,9 +22,9 @@ global_settings { assumed_gamma 1.0
 	photons { spacing 0.01 media 100 { } } radiosity { brightness 1 } }
 camera { location <0, 1, -4> look_at 0 }
 light_source { <2, 4, -3> rgb 1 photons { reflection on } }
-light_group { sphere { 0, 1 pigment { rgb 1 } } }
+// (line 6: no object keyword is unsupported any more; light_group was the example)
 union { sphere { 0, 1 photons { target } pigment { rgb x } }
-	light_group { sphere { 0, 0.5 } } }
+	sphere { 0, 0.5 cutaway_textures } }
 sphere { x, 0.5 cutaway_textures pigment { rgb y } photons { collect off } }
 SCENE
 cat >plain.pov <<'SCENE'
@@ -32,7 +32,7 @@ cat >plain.pov <<'SCENE'
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 1, -4> look_at 0 }
 light_source { <2, 4, -3> rgb 1 }
-union { sphere { 0, 1 pigment { rgb x } } }
+union { sphere { 0, 1 pigment { rgb x } } sphere { 0, 0.5 } }
 sphere { x, 0.5 pigment { rgb y } }
 SCENE
 
@@ -42,13 +42,11 @@ check "a located warning for the photons block in global_settings" \
 	'grep -qx "full.pov:3:2: warning: photons is not supported; skipped" err'
 check "a located warning for radiosity" \
 	'grep -qx "full.pov:3:41: warning: radiosity is not supported; skipped" err'
-check "a located warning for the unsupported object" \
-	'grep -qx "full.pov:6:1: warning: light_group is not supported; skipped" err'
-check "a located warning for the unsupported modifier" \
-	'grep -qx "full.pov:9:17: warning: cutaway_textures is not supported; skipped" err'
+check "a located warning for the unsupported modifier (in a CSG: the first one)" \
+	'grep -qx "full.pov:8:18: warning: cutaway_textures is not supported; skipped" err'
 check "one warning per keyword, no error" \
-	'[ "$(grep -c "warning: photons" err)" -eq 1 ] && [ "$(grep -c "warning: light_group" err)" -eq 1 ] &&
-	 [ "$(wc -l <err)" -eq 4 ]'
+	'[ "$(grep -c "warning: photons" err)" -eq 1 ] && [ "$(grep -c "warning: cutaway_textures" err)" -eq 1 ] &&
+	 [ "$(wc -l <err)" -eq 3 ]'
 run render plain.pov -o plain.png -W 40 -H 30 -q
 run compare plain.png full.png
 check "the same image as the scene without the unsupported parts" 'grep -q "PSNR inf dB" out'

@@ -484,8 +484,8 @@ static void test_settings(void)
 
 static void test_errors(void)
 {
-	fails("sphere { 0, 1 }\nlight_group { sphere { 0, 1 } }\n", NB_ERR_UNSUPPORTED, 2, 1,
-	      "light_group is not supported yet");
+	fails("sphere { 0, 1 }\nglobal_settings { photons { } }\n", NB_ERR_UNSUPPORTED, 2, 19,
+	      "photons is not supported yet");
 	fails("sphere { 0, 1\n  interior_texture { pigment { rgb 1 } } }\n", NB_ERR_PARSE, 2, 42,
 	      "Interior texture requires an exterior texture.");
 	fails("sphere { 0, 1 photons { } }\n", NB_ERR_UNSUPPORTED, 1, 15, "photons is not supported yet");
@@ -493,8 +493,8 @@ static void test_errors(void)
 	      "photons is not supported yet");
 	fails("global_settings { radiosity { } }\n", NB_ERR_UNSUPPORTED, 1, 19, "radiosity is not supported yet");
 	fails("rainbow { angle 42 }\n", NB_ERR_UNSUPPORTED, 1, 1, "rainbow is not supported yet");
-	fails("union { sphere { 0, 1 } light_group { sphere { 0, 1 } } }\n", NB_ERR_UNSUPPORTED, 1, 25,
-	      "light_group is not supported yet");
+	fails("union { sphere { 0, 1 } sphere { 0, 1 radiosity { } } }\n", NB_ERR_UNSUPPORTED, 1, 39,
+	      "radiosity is not supported yet");
 	fails("blob { threshold 1 }\n", NB_ERR_PARSE, 1, 20, "Need at least one component in a blob.");
 	fails("blob { cylinder { 0, 0, 1, 1 } }\n", NB_ERR_PARSE, 1, 8,
 	      "Degenerate cylindrical component in blob.");

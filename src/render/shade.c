@@ -141,14 +141,19 @@ static double crand_number(nb_vec3 p, int light, int lightlet)
  * area_illumination (from +Q5) are shadowed once and then lit lightlet by lightlet
  * (ComputeFullAreaDiffuseLight), each lightlet with its own back-face test. */
 static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p, nb_vec3 n,
-		       const struct nb_finish *f, struct nb_rgb pigment, double att, int both,
-		       struct nb_rgb *out)
+		       const struct nb_finish *f, struct nb_rgb pigment, double att,
+		       const struct nb_object *obj, struct nb_rgb *out)
 {
 	const struct nb_scene *sc = t->scene;
 	nb_vec3 d = eye->ray.d;
+	const int both = obj->double_illuminate;
+	/* The scene's lights (unless a light_group turned them off for obj), then obj's
+	 * light_group lights (POV-Ray's ComputeDiffuseLight). */
+	const int first = obj->no_global_lights ? sc->n_lights : 0;
 
-	for (int i = 0; i < sc->n_lights; i++) {
-		const struct nb_light *light = sc->lights[i];
+	for (int i = first; i < sc->n_lights + obj->n_local_lights; i++) {
+		const struct nb_light *light = i < sc->n_lights ? sc->lights[i]
+								: obj->local_lights[i - sc->n_lights];
 		nb_vec3 dir;
 		double depth;
 		if (!nb_light_ray(light, p, &dir, &depth))
@@ -339,7 +344,7 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 		struct nb_rgb own = rgb_scale(rgb_mul(rgb_mul(pig, f->ambient), sc->global.ambient_light), att);
 		rgb_add_to(&own, rgb_scale(rgb_mul(pig, f->emission), att));
 		if (f->diffuse != 0.0 || f->specular != 0.0 || f->phong != 0.0)
-			add_lights(t, path, hit->p, n, f, pig, att, hit->obj->double_illuminate, &own);
+			add_lights(t, path, hit->p, n, f, pig, att, hit->obj, &own);
 		rgb_add_to(&result, rgb_mul(own, filter));
 
 		filter = rgb_mul(filter, color_through(pc));

@@ -48,8 +48,9 @@ struct nb_scene *nb_scene_new(void)
 int nb_scene_prepare(struct nb_scene *scene, struct nb_error *err)
 {
 	scene->prepared = 0;
-	for (int i = 0; i < scene->n_lights; i++) {
-		struct nb_light *l = scene->lights[i];
+	for (int i = 0; i < scene->n_lights + scene->n_group_lights; i++) {
+		struct nb_light *l = i < scene->n_lights ? scene->lights[i]
+							 : scene->group_lights[i - scene->n_lights];
 		l->cos_radius = cos(l->radius * M_PI / 180.0);
 		l->cos_falloff = cos(l->falloff * M_PI / 180.0);
 		/* The arithmetic of light.c's light_axis, which uses this once trig_ready is set. */

@@ -261,6 +261,12 @@ struct nb_object {
 	/* `interior_texture`: the texture where a ray meets the surface from inside (its
 	 * normal, after `inverse`, pointing away from the viewer); NULL = the texture. */
 	struct nb_texture *interior_texture;
+	/* light_group: the group's lights, which light this primitive besides the scene's
+	 * (POV-Ray's LLights; shared arrays, never changed once set), and whether the scene's
+	 * lights light it at all (0 in a group with `global_lights off`, the default). */
+	struct nb_light *const *local_lights;
+	int n_local_lights;
+	int no_global_lights;
 };
 
 /* ---- lights and camera ---- */
@@ -379,6 +385,10 @@ struct nb_scene {
 	/* Isosurfaces made for this scene (copies share their original's index): the size of
 	 * a thread's struct nb_iso_state (shape.h). */
 	int n_isosurfaces;
+	/* The lights of every light_group (they light only the group's objects, through
+	 * nb_object.local_lights), for nb_scene_prepare; not in `lights`. */
+	struct nb_light **group_lights;
+	int n_group_lights;
 	int prepared;               /* nb_scene_prepare succeeded and nothing changed since (the
 	                               C builder clears it on every change): nb_render checks */
 };

@@ -34,6 +34,11 @@ struct nb_grammar_object {
 	 * (and obj.u.csg.children) grow by doubling with no stored capacity: see grow_array. */
 	struct nb_light **lights;
 	int n_lights;
+	/* light_group (parse_light_group.c): the group's own light sources, which light only
+	 * its objects (obj.local_lights) and move and copy with it. */
+	int light_group;
+	struct nb_light **group_lights;
+	int n_group_lights;
 };
 
 /* A material (`material { texture {} interior {} }`, NB_VAL_MATERIAL): what it gives an
@@ -488,6 +493,27 @@ int nb_grammar_parse_light_item(struct nb_parser *p, const struct nb_token *kw, 
 int nb_grammar_light_mods(struct nb_parser *p, const struct nb_token *kw, struct nb_light *l);
 struct nb_light *nb_grammar_light_copy(struct nb_parser *p, const struct nb_light *src);
 void nb_grammar_light_transform(struct nb_light *l, const struct nb_transform *t);
+
+/* ---- light_group (parse_light_group.c) ---- */
+
+/* After `light_group` (kw): { objects light_sources modifiers }, a union in it->obj whose
+ * primitives are lit by its own lights (obj.local_lights) and, with `global_lights on`,
+ * the scene's. */
+int nb_grammar_parse_light_group(struct nb_parser *p, const struct nb_token *kw,
+				 struct nb_grammar_item *it, int depth);
+/* For nb_grammar_object_copy, after o (a copy, children copied already) was made: o forgets
+ * its local lights and, when it is a group, gets copies of the group's lights and hands them
+ * to its children again. */
+int nb_grammar_light_group_copied(struct nb_parser *p, struct nb_grammar_object *o);
+/* Moves a group's own lights (move_attached, parse_object.c). */
+void nb_grammar_light_group_transform(struct nb_grammar_object *o, const struct nb_transform *t);
+/* Calls add(p, light, group) for every group light in o's tree (parse_scene.c). */
+int nb_grammar_light_group_collect(struct nb_parser *p, struct nb_object *o,
+				   int (*add)(struct nb_parser *p, struct nb_light *l,
+					      const struct nb_object *group));
+/* A group light's looks_like object (its copy in the scene) is lit by the group's lights. */
+int nb_grammar_light_group_looks_like(struct nb_parser *p, struct nb_object *o,
+				      const struct nb_object *group);
 
 /* ---- camera and settings (parse_camera.c) ---- */
 

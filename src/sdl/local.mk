@@ -17,6 +17,7 @@ libnimbus_core_la_SOURCES += src/sdl/parse_mesh_camera.c
 libnimbus_core_la_SOURCES += src/sdl/parse_sweep.c
 libnimbus_core_la_SOURCES += src/sdl/parse_hfield.c
 libnimbus_core_la_SOURCES += src/sdl/parse_bicubic.c
+libnimbus_core_la_SOURCES += src/sdl/parse_light_group.c
 noinst_HEADERS += src/sdl/grammar.h src/sdl/language.h src/sdl/lexer.h src/sdl/parser.h \
 	src/sdl/spline.h src/sdl/symtab.h
 EXTRA_DIST += src/sdl/README
@@ -41,4 +42,7 @@ tests_test_parse_LDADD = $(TEST_LIBS)
 tests_test_parse_texture_LDADD = $(TEST_LIBS)
 tests_test_parse_media_LDADD = $(TEST_LIBS)
 tests_test_fileio_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_light_group
+TESTS += tests/test_light_group
+tests_test_light_group_LDADD = $(TEST_LIBS)
 EXTRA_DIST += tests/data/parse/decl.pov tests/data/parse/objects.inc

@@ -17,9 +17,10 @@
 /* Bounds the recursion of nested objects and pigments on hostile input. */
 #define MAX_DEPTH 500
 
-/* Object keywords of POV-Ray 3.7 that nimbus does not implement yet. */
+/* Object keywords of POV-Ray 3.7 that nimbus does not implement yet (none now; POV-Ray's
+ * keyword for its POLYNOM_TOKEN is `polynomial`, parse_primitive.c's). */
 static const char *const object_unsupported[] = {
-	"light_group", "polynom", NULL
+	NULL
 };
 
 /* Object modifiers of POV-Ray 3.7 that nimbus does not implement yet. */
@@ -167,6 +168,8 @@ struct nb_grammar_object *nb_grammar_object_copy(struct nb_parser *p, const stru
 			if (!(o->lights[i] = nb_grammar_light_copy(p, src->lights[i])))
 				goto nomem;
 	}
+	if ((*rc = nb_grammar_light_group_copied(p, o)))
+		return NULL;
 	return o;
 nomem:
 	*rc = nb_grammar_nomem(p);
@@ -180,9 +183,11 @@ static int move_attached(struct nb_object *obj, const struct nb_transform *t, vo
 	struct nb_parser *p = user;
 	struct nb_grammar_object *o = nb_grammar_object_of(obj);
 	int rc;
-	if (nb_object_is_csg(obj))
+	if (nb_object_is_csg(obj)) {
 		for (int i = 0; i < o->n_lights; i++)
 			nb_grammar_light_transform(o->lights[i], t);
+		nb_grammar_light_group_transform(o, t);
+	}
 	if (obj->interior && (rc = nb_grammar_interior_transform(p, obj->interior, t)))
 		return rc;
 	if (obj->kind == NB_SHAPE_BLOB && (rc = nb_grammar_blob_transform(p, obj, t)))
@@ -530,6 +535,8 @@ static int parse_shape_kw(struct nb_parser *p, const struct nb_token *t, struct 
 		return parse_object_block(p, t, out, depth);
 	if (nb_tok_is_kw(t, "light_source"))
 		return nb_grammar_parse_light_item(p, t, out);
+	if (nb_tok_is_kw(t, "light_group"))
+		return nb_grammar_parse_light_group(p, t, out, depth);
 	*hit = 0;
 	return NB_OK;
 }

@@ -82,6 +82,22 @@ static int add_light(struct nb_parser *p, struct nb_light *l)
 	return link_object(p, o);
 }
 
+/* A light_group's light: kept for nb_scene_prepare (it lights only the group's objects);
+ * its looks_like object joins the objects, lit by the group's lights as well. */
+static int add_group_light(struct nb_parser *p, struct nb_light *l, const struct nb_object *group)
+{
+	struct nb_scene *s = p->scene;
+	int rc = nb_grammar_push_light(p, &s->group_lights, &s->n_group_lights, l);
+	if (rc || !l->looks_like)
+		return rc;
+	struct nb_grammar_object *o = nb_grammar_object_copy(p, nb_grammar_object_of(l->looks_like), &rc);
+	if (!o || (rc = nb_grammar_object_transform(p, o, &l->looks_like_trans)) ||
+	    (rc = nb_grammar_light_group_looks_like(p, &o->obj, group)))
+		return rc;
+	nb_object_inherit(&o->obj, NULL);
+	return link_object(p, o);
+}
+
 static int add_item(struct nb_parser *p, struct nb_grammar_item *it)
 {
 	int rc = NB_OK;
@@ -90,6 +106,8 @@ static int add_item(struct nb_parser *p, struct nb_grammar_item *it)
 	nb_object_inherit(&it->obj->obj, NULL);
 	for (int i = 0; rc == NB_OK && i < it->obj->n_lights; i++)
 		rc = add_light(p, it->obj->lights[i]);
+	if (rc == NB_OK)
+		rc = nb_grammar_light_group_collect(p, &it->obj->obj, add_group_light);
 	return rc ? rc : link_object(p, it->obj);
 }
 
