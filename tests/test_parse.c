@@ -478,8 +478,8 @@ static void test_settings(void)
 	/* Flags and finishes the renderer does not honour yet are refused, never ignored. */
 	fails("sphere { 0, 1 cutaway_textures }\n", NB_ERR_UNSUPPORTED, 1, 15,
 	      "cutaway_textures is not supported yet");
-	fails("sphere { 0, 1 finish { irid { 0.3 } } }\n", NB_ERR_UNSUPPORTED, 1, 24,
-	      "irid is not supported yet");
+	fails("sphere { 0, 1 finish { subsurface { translucency 0.3 } } }\n", NB_ERR_UNSUPPORTED, 1, 24,
+	      "subsurface is not supported yet");
 }
 
 static void test_errors(void)

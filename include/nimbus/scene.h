@@ -295,6 +295,10 @@ struct nb_finish {
 	int reflection_fresnel;       /* `reflection { fresnel on }` */
 	int conserve_energy;
 	double crand;
+	/* `irid { amount thickness t turbulence u }`: thin-film interference tinting the light
+	 * and mirror rays of the layer (render/irid.c); amount 0 = none. POV-Ray keeps them as
+	 * floats, and so do the values here (rounded to float when read). */
+	double irid, irid_thickness, irid_turbulence;
 };
 /* Fills f with POV-Ray's default finish. */
 NB_API void nb_finish_init(struct nb_finish *f);

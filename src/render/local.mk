@@ -6,6 +6,7 @@ libnimbus_core_la_SOURCES += src/render/trace.c src/render/shade.c \
 noinst_HEADERS += src/render/render_int.h src/render/media.h src/render/media_int.h \
 	src/render/fog.h src/render/supersample.h
 libnimbus_core_la_SOURCES += src/render/focal_blur.c
+libnimbus_core_la_SOURCES += src/render/irid.c
 noinst_HEADERS += src/render/focal_blur.h
 EXTRA_DIST += src/render/README
 
@@ -16,5 +17,8 @@ TESTS += tests/test_render tests/test_camera tests/test_light tests/test_media t
 tests_test_render_LDADD = $(TEST_LIBS)
 tests_test_camera_LDADD = $(TEST_LIBS)
 tests_test_light_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_irid
+TESTS += tests/test_irid
+tests_test_irid_LDADD = $(TEST_LIBS)
 tests_test_media_LDADD = $(TEST_LIBS)
 tests_test_fog_LDADD = $(TEST_LIBS)

@@ -70,6 +70,7 @@ struct nb_layer_reflection {
 	double weight;
 	nb_vec3 normal;
 	struct nb_rgb reflec;
+	const struct nb_finish *finish; /* the layer's (its irid tints the mirror ray) */
 };
 
 /* Per-thread tracing state. No allocation happens per ray: the intersection stack, the layer
@@ -258,6 +259,19 @@ nb_vec3 nb_light_area_sample(const struct nb_light *light, nb_vec3 p, nb_vec3 a1
  * back-face test. */
 int nb_light_lightlet(const struct nb_light *light, nb_vec3 p, int i, nb_vec3 *dir, double *depth,
 		      double *weight);
+
+/* ---- irid.c ---- */
+
+/* The factor irid (f->irid > 0) scales light by, per channel, for light travelling along
+ * unit l (towards the light, or a mirror ray's direction) seen along unit e at the point p
+ * (world space) of a surface with unit normal n: 1 + amount cos(2 pi t (|n.l| + |n.e|) /
+ * lambda) with the scene's irid_wavelength lambda and f's thickness t, varied by its
+ * turbulence. */
+struct nb_rgb nb_irid_factor(const struct nb_scene *sc, const struct nb_finish *f, nb_vec3 l,
+			     nb_vec3 e, nb_vec3 n, nb_vec3 p);
+
+/* The direction (not normalised) of the mirror ray nb_trace_reflect traces. */
+nb_vec3 nb_trace_reflect_dir(nb_vec3 d, nb_vec3 normal, nb_vec3 raw);
 
 /* ---- shade.c ---- */
 

@@ -136,6 +136,21 @@ static double crand_number(nb_vec3 p, int light, int lightlet)
 	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
 }
 
+/* light_contribution for the light along `dir`, tinted by the finish's irid, which sees the
+ * light along `irid_dir` (POV-Ray's ComputeIridColour after the diffuse and highlights). */
+static void lit(const struct nb_tracer *t, const struct nb_finish *f, nb_vec3 d, nb_vec3 n,
+		nb_vec3 dir, nb_vec3 irid_dir, nb_vec3 p, struct nb_rgb lc, struct nb_rgb pigment,
+		double att, int shadowless, double crand_u, struct nb_rgb *out)
+{
+	if (!(f->irid > 0.0)) {
+		light_contribution(f, d, n, dir, lc, pigment, att, shadowless, crand_u, out);
+		return;
+	}
+	struct nb_rgb own = nb_rgb_make(0, 0, 0);
+	light_contribution(f, d, n, dir, lc, pigment, att, shadowless, crand_u, &own);
+	rgb_add_to(out, rgb_mul(own, nb_irid_factor(t->scene, f, irid_dir, d, n, p)));
+}
+
 /* Diffuse, phong and specular light from every light source onto a surface point
  * (POV-Ray's ComputeDiffuseLight and ComputeOneDiffuseLight). Area lights with
  * area_illumination (from +Q5) are shadowed once and then lit lightlet by lightlet
@@ -174,8 +189,8 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 		if (rgb_near_zero(lc))
 			continue;
 		if (!full) {
-			light_contribution(f, d, n, dir, lc, pigment, att, light->shadowless,
-					   f->crand > 0.0 ? crand_number(p, i, -1) : 0.0, out);
+			lit(t, f, d, n, dir, dir, p, lc, pigment, att, light->shadowless,
+			    f->crand > 0.0 ? crand_number(p, i, -1) : 0.0, out);
 			continue;
 		}
 		for (int k = 0; k < light->size1 * light->size2; k++) {
@@ -185,9 +200,10 @@ static void add_lights(struct nb_tracer *t, const struct nb_path *eye, nb_vec3 p
 				continue;
 			if (!both && nb_v3_dot(n, ldir) < NB_EPSILON)
 				continue;
-			light_contribution(f, d, n, ldir, rgb_scale(lc, w), pigment, att,
-					   light->shadowless,
-					   f->crand > 0.0 ? crand_number(p, i, k) : 0.0, out);
+			/* irid takes the direction to the light's centre (as POV-Ray's
+			 * ComputeFullAreaDiffuseLight does). */
+			lit(t, f, d, n, ldir, dir, p, rgb_scale(lc, w), pigment, att, light->shadowless,
+			    f->crand > 0.0 ? crand_number(p, i, k) : 0.0, out);
 		}
 	}
 }
@@ -247,10 +263,20 @@ static struct nb_rgb reflectivity(const struct nb_finish *f, struct nb_rgb pigme
 	return r;
 }
 
+/* irid's tint of a mirror ray (and of total internal reflection) about `normal`: it sees
+ * the light along the ray's direction (POV-Ray's ComputeReflection). */
+static struct nb_rgb reflect_irid(const struct nb_scene *sc, const struct nb_finish *f, nb_vec3 d,
+				  nb_vec3 normal, nb_vec3 raw, nb_vec3 p)
+{
+	nb_vec3 r = nb_v3_norm(nb_trace_reflect_dir(d, normal, raw));
+	return nb_irid_factor(sc, f, r, d, normal, p);
+}
+
 /* Remembers a layer's mirror ray on top of the tracer's layer stack (grown by doubling when
  * full; out of memory sets t->status and forgets it). Entries are addressed by index: the
  * stack may move while the rays of deeper surfaces are traced. */
-static int push_layer(struct nb_tracer *t, double weight, nb_vec3 normal, struct nb_rgb reflec)
+static int push_layer(struct nb_tracer *t, double weight, nb_vec3 normal, struct nb_rgb reflec,
+		      const struct nb_finish *f)
 {
 	if (t->n_layers == t->cap_layers) {
 		int cap = t->cap_layers > 0 ? 2 * t->cap_layers : 16;
@@ -262,7 +288,7 @@ static int push_layer(struct nb_tracer *t, double weight, nb_vec3 normal, struct
 		t->layers = v;
 		t->cap_layers = cap;
 	}
-	t->layers[t->n_layers++] = (struct nb_layer_reflection){weight, normal, reflec};
+	t->layers[t->n_layers++] = (struct nb_layer_reflection){weight, normal, reflec, f};
 	return 1;
 }
 
@@ -309,6 +335,7 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 	const int base = t->n_layers;
 	int n_mirrors = 0, n_layers = 0;
 	nb_vec3 top = raw;
+	const struct nb_finish *top_f = finish_of(sc, leaf->tex);
 	struct nb_rgb result = nb_rgb_make(0, 0, 0);
 	/* What the layers so far let through to the layers below and to the transmitted ray. */
 	struct nb_rgb filter = nb_rgb_make(1, 1, 1);
@@ -319,8 +346,10 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 		const struct nb_finish *f = finish_of(sc, layer);
 		/* POV-Ray perturbs normals from +Q8 up (measured: bumps at +Q7 render as none). */
 		nb_vec3 n = t->quality >= 8 ? nb_texture_layer_normal(leaf, layer, raw) : raw;
-		if (n_layers == 0)
+		if (n_layers == 0) {
 			top = n;
+			top_f = f;
+		}
 		struct nb_color pc = nb_pigment_eval_surface(layer->pigment, leaf->p, t->quality, sf->ps);
 		struct nb_rgb pig = color_rgb(pc);
 
@@ -337,7 +366,7 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 		double w = weight * trans;
 		const struct nb_rgb reflec = reflectivity(f, pig, -nb_v3_dot(d, n), ior, &w);
 		if (reflec.r != 0.0 || reflec.g != 0.0 || reflec.b != 0.0)
-			n_mirrors += push_layer(t, w, n, reflec);
+			n_mirrors += push_layer(t, w, n, reflec, f);
 
 		/* A transparent layer's own light is dimmed by its opacity (3.7: 1 - f - t). */
 		double att = legacy ? 1.0 - (pc.f * max3(pc.r, pc.g, pc.b) + pc.t) : 1.0 - pc.f - pc.t;
@@ -366,6 +395,8 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 		struct nb_rgb fade = nb_rgb_make(1, 1, 1);
 		if (nb_interiors_has(&path->inside, ref.key) && fabs(ref.in->fade_distance) > NB_EPSILON)
 			fade = nb_interior_fade(ref.in, hit->t);
+		if (tir && top_f->irid > 0.0)
+			through = rgb_mul(through, reflect_irid(sc, top_f, d, top, raw, hit->p));
 		if (tir) {
 			/* Totally reflected light is not filtered by the surface. */
 			rgb_add_to(&result, rgb_mul(fade, through));
@@ -381,6 +412,8 @@ static void lighted_texture(const struct nb_texture_leaf *leaf, void *user)
 		const struct nb_layer_reflection lr = t->layers[base + i];
 		struct nb_rgb mirror;
 		nb_trace_reflect(t, path, hit->p, lr.normal, raw, lr.weight, &mirror);
+		if (lr.finish->irid > 0.0)
+			mirror = rgb_mul(mirror, reflect_irid(sc, lr.finish, d, lr.normal, raw, hit->p));
 		rgb_add_to(&result, rgb_mul(lr.reflec, mirror));
 	}
 	t->n_layers = base;

@@ -315,10 +315,8 @@ double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weig
 	return found ? hit.t : INFINITY;
 }
 
-void nb_trace_reflect(struct nb_tracer *t, const struct nb_path *path, nb_vec3 p, nb_vec3 normal,
-		      nb_vec3 raw, double weight, struct nb_rgb *col)
+nb_vec3 nb_trace_reflect_dir(nb_vec3 d, nb_vec3 normal, nb_vec3 raw)
 {
-	nb_vec3 d = path->ray.d;
 	nb_vec3 r = nb_v3_madd(d, normal, -2.0 * nb_v3_dot(d, normal));
 
 	/* A perturbed normal can send the mirror ray below the true surface; POV-Ray then
@@ -330,7 +328,13 @@ void nb_trace_reflect(struct nb_tracer *t, const struct nb_path *path, nb_vec3 p
 		else
 			r = nb_v3_madd(r, raw, -2.0 * below);
 	}
+	return r;
+}
 
+void nb_trace_reflect(struct nb_tracer *t, const struct nb_path *path, nb_vec3 p, nb_vec3 normal,
+		      nb_vec3 raw, double weight, struct nb_rgb *col)
+{
+	nb_vec3 r = nb_trace_reflect_dir(path->ray.d, normal, raw);
 	struct nb_path next;
 	*col = nb_rgb_make(0, 0, 0);
 	if (nb_path_init(&next, t, path) != NB_OK)

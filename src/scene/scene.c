@@ -29,6 +29,7 @@ struct nb_scene *nb_scene_new(void)
 	s->global.adc_bailout = 1.0 / 255.0;
 	s->global.noise_generator = 2;
 	s->global.number_of_waves = 10;
+	s->global.irid_wavelength = nb_rgb_make((float)0.70, (float)0.52, (float)0.48);
 
 	struct nb_texture *t = nb_arena_alloc(&s->arena, sizeof *t);
 	struct nb_pigment *p = nb_arena_alloc(&s->arena, sizeof *p);

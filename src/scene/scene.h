@@ -346,6 +346,8 @@ struct nb_global_settings {
 	int number_of_waves;    /* wave sources of ripples and waves, default 10; 1 or more,
 	                           no upper limit. POV-Ray reads it when rendering:
 	                           the last global_settings counts, wherever it stands */
+	struct nb_rgb irid_wavelength; /* irid's wavelengths of red, green and blue, default
+	                                  <0.70, 0.52, 0.48> (rounded to float, as POV-Ray's) */
 };
 
 struct nb_scene {

@@ -494,6 +494,11 @@ int nb_grammar_light_mods(struct nb_parser *p, const struct nb_token *kw, struct
 struct nb_light *nb_grammar_light_copy(struct nb_parser *p, const struct nb_light *src);
 void nb_grammar_light_transform(struct nb_light *l, const struct nb_transform *t);
 
+/* ---- irid (parse_irid.c) ---- */
+
+/* After `irid` (kw) in a finish: { amount [thickness t] [turbulence <u>] }. */
+int nb_grammar_parse_irid(struct nb_parser *p, const struct nb_token *kw, struct nb_finish *f);
+
 /* ---- light_group (parse_light_group.c) ---- */
 
 /* After `light_group` (kw): { objects light_sources modifiers }, a union in it->obj whose

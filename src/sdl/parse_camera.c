@@ -649,14 +649,11 @@ static int read_assumed_gamma(struct nb_parser *p, const struct nb_token *t)
  * would ignore them in a scene without those features. */
 static int read_ignored_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
 {
-	struct nb_color c;
 	struct nb_token next;
 	double v;
 	int rc = NB_OK;
 	*hit = 1;
-	if (nb_tok_is_kw(t, "irid_wavelength")) {
-		rc = nb_expr_color(p, &c);
-	} else if (nb_tok_is_kw(t, "mm_per_unit")) {
+	if (nb_tok_is_kw(t, "mm_per_unit")) {
 		rc = nb_expr_float(p, &v);
 	} else if (nb_tok_is_kw(t, "max_intersections")) {
 		if (!(rc = nb_expr_float(p, &v)))
@@ -702,6 +699,9 @@ static int read_setting(struct nb_parser *p, const struct nb_token *t, int *hit)
 		if (!(v < 2147483648.0))
 			return nb_grammar_error(p, t, NB_ERR_PARSE, "number_of_waves %g is too large", v);
 		g->number_of_waves = v < 1 ? 1 : (int)v;
+	} else if (nb_tok_is_kw(t, "irid_wavelength")) {
+		if (!(rc = nb_expr_color(p, &c)))
+			g->irid_wavelength = nb_rgb_make((float)c.r, (float)c.g, (float)c.b);
 	} else if (nb_tok_is_kw(t, "noise_generator")) {
 		int gen;
 		if ((rc = nb_expr_int(p, &gen)))

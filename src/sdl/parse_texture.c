@@ -20,7 +20,7 @@ static const char *const texture_unsupported[] = {
 };
 
 static const char *const finish_unsupported[] = {
-	"caustics", "fresnel", "ior", "irid", "reflection_exponent", "refraction", "subsurface",
+	"caustics", "fresnel", "ior", "reflection_exponent", "refraction", "subsurface",
 	NULL
 };
 
@@ -714,6 +714,8 @@ static int parse_finish_item(struct nb_parser *p, const struct nb_token *t, stru
 		rc = parse_reflection(p, t, f);
 	} else if (nb_tok_is_kw(t, "conserve_energy")) {
 		f->conserve_energy = 1;
+	} else if (nb_tok_is_kw(t, "irid")) {
+		rc = nb_grammar_parse_irid(p, t, f);
 	} else if (nb_tok_is_kw(t, "crand")) {
 		/* Stored for the renderer (the include files' stones and textures use it). */
 		rc = nb_expr_float(p, &f->crand);
