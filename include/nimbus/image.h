@@ -52,6 +52,9 @@ struct nb_image {
 	                        0 for images made in memory */
 	int has_alpha;       /* the values include an alpha channel (PNG colour types 4 and 6 or
 	                        a tRNS chunk, an EXR A channel, every image made in memory) */
+	int grey;            /* 1: the file holds one grey channel (PNG colour type 0, grey JPEG,
+	                        PGM), 2: grey and alpha (PNG colour type 4); R, G and B are then
+	                        equal. 0 for colour files and images made in memory. */
 };
 
 /* Allocates a width x height image cleared to 0 (with a depth channel when with_depth, also

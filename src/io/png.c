@@ -183,7 +183,7 @@ int nb_image_write_png(const struct nb_image *img, const char *path, int bits, i
  * each, unpacked from 1, 2, 4 or 8 bits) with the palette and its tRNS alphas. */
 struct decoded {
 	uint32_t w, h;
-	int bits, has_alpha;
+	int bits, has_alpha, grey;
 	enum nb_values values;
 	double decode_gamma;
 	uint16_t *rgba16;
@@ -255,6 +255,8 @@ static int decode_png(FILE *fp, struct decoded *d)
 		d->w = ihdr.width;
 		d->h = ihdr.height;
 		d->bits = ihdr.bit_depth;
+		d->grey = ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE ? 1
+			  : ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ? 2 : 0;
 		struct spng_trns trns;
 		d->has_alpha = ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA ||
 			       ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA ||
@@ -338,6 +340,7 @@ int nb_image_read_png(const char *path, struct nb_image **out, struct nb_error *
 	img->decode_gamma = d.decode_gamma;
 	img->bits = d.bits;
 	img->has_alpha = d.has_alpha;
+	img->grey = d.grey;
 	if (d.rgba16) {
 		/* libspng widens every depth to 16 bits by bit replication (v*257 for 8 bits), so
 		 * v16/65535 equals v/(2^bits - 1) exactly, for any bit depth. */

@@ -6,6 +6,7 @@
  * something else. A palette PNG keeps its indices, so `filter N, f` and `transmit N, t`
  * give palette entry N its own filter and transmit, as in POV-Ray.
  */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -56,6 +57,10 @@ static int load_png(struct nb_parser *p, const struct nb_token *at, const char *
 					    (size_t)img->n_palette * 4 * sizeof *img->palette, &ok);
 		copy->n_palette = img->n_palette;
 		copy->has_alpha = img->has_alpha;
+		copy->values = img->values;
+		copy->decode_gamma = img->decode_gamma;
+		copy->bits = img->bits;
+		copy->grey = img->grey;
 	}
 	nb_image_free(img);
 	if (!copy || !ok)
@@ -216,6 +221,13 @@ int nb_grammar_parse_image_map(struct nb_parser *p, const struct nb_token *kw,
 	 * assumed_gamma says; 3.7 decodes it with the sRGB curve to 0.0908). */
 	if (im->gamma == 0.0f && nb_parser_version(p) < 3.7)
 		im->gamma = 1.0f;
+	/* An image_map pigment (no bump_size: bump maps and image patterns are read without
+	 * gamma correction) of a 3.7 scene is transcoded into the working space; POV-Ray takes
+	 * a working gamma within 0.01 of 1 as linear (PowerLawGammaCurve::IsNeutral). */
+	const struct nb_global_settings *g = &p->scene->global;
+	if (!bump_size && nb_parser_version(p) >= 3.7 && g->have_assumed_gamma &&
+	    fabs(1.0 - 1.0 / g->assumed_gamma) > 0.01)
+		im->working_gamma = (float)g->assumed_gamma;
 	*out = im;
 	return NB_OK;
 }

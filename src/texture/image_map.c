@@ -112,15 +112,22 @@ static void build_srgb8(void)
 	atomic_store_explicit(&srgb8_ready, 1, memory_order_release);
 }
 
-static double decode(const struct nb_image_map *im, float v)
+/* The file's value as linear light, by the file's curve: `gamma g` (v^g), the value as it
+ * is (gamma 1, which scenes before #version 3.7 get), a PNG's gAMA power, or the sRGB curve
+ * (PNG with an sRGB chunk or no gamma information). */
+static double file_decode(const struct nb_image_map *im, float v)
 {
 	double x = v;
 	/* pow(x, 1) is x for every value an image holds (v16 / 65535; test_texture checks all
-	 * 65536 against libm), and gamma 1 is what scenes before #version 3.7 get. */
+	 * 65536 against libm). */
 	if (im->gamma == 1.0f)
 		return x;
 	if (im->gamma > 0.0f)
 		return pow(x, (double)im->gamma);
+	if (im->image->values == NB_VALUES_LINEAR)
+		return x;
+	if (im->image->values == NB_VALUES_GAMMA)
+		return pow(x, im->image->decode_gamma);
 	float s = v * 255.0f;
 	if (s >= 0.0f && s <= 255.0f) {
 		if (!atomic_load_explicit(&srgb8_ready, memory_order_acquire))
@@ -130,6 +137,25 @@ static double decode(const struct nb_image_map *im, float v)
 			return srgb8.value[k];
 	}
 	return srgb_decode(x);
+}
+
+/* A file value in the scene's working space. POV-Ray 3.7 transcodes image_map colours from
+ * the file's curve to assumed_gamma's power curve (linear^(1/assumed_gamma), in single
+ * precision as it computes it). A grey PNG of 8 bits or fewer it reads as a palette of
+ * such values stored into an 8-bit grey picture through its RGB-to-grey weights, in single
+ * precision and truncated, so 85/255 reads back as 84/255 even untranscoded
+ * (docs/povray-behaviour.md, "Image files and gamma"). */
+static double decode(const struct nb_image_map *im, float v)
+{
+	double x = file_decode(im, v);
+	if (im->working_gamma > 0.0f)
+		x = powf(fmaxf((float)x, 0.0f), 1.0f / im->working_gamma);
+	if (im->image->grey == 1 && im->image->bits <= 8 && !im->image->index) {
+		float g = fminf(fmaxf((float)x, 0.0f), 1.0f);
+		float grey = g * 0.297f + g * 0.589f + g * 0.114f;
+		x = (double)((float)(unsigned char)(grey * 255.0f) / 255.0f);
+	}
+	return x;
 }
 
 /* Pixel (ix, iy), row 0 at the top, decoded to linear, with alpha as transmit and the

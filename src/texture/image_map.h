@@ -29,6 +29,10 @@ struct nb_image_map {
 	 * other images. */
 	float *palette_ft;
 	float gamma;           /* 0 = the file's own / POV-Ray's default rule */
+	/* image_map pigments of #version 3.7 scenes: the scene's assumed_gamma, to which the
+	 * decoded colours are re-encoded (POV-Ray's working gamma); 0 for a linear working
+	 * space and for bump maps, image patterns and older scenes, which take no gamma. */
+	float working_gamma;
 };
 
 /* Colour of image map `im` at pattern-space point q (after the pigment's warps): POV-Ray's
