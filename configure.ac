@@ -21,6 +21,8 @@ AC_CHECK_LIB([m], [sqrt])
 AC_SEARCH_LIBS([pthread_create], [pthread])
 
 PKG_CHECK_MODULES([SPNG], [spng])
+# giflib decodes GIF (and POV-Ray's pot) height fields.
+PKG_CHECK_MODULES([GIF], [libgif])
 # cairo draws the command line's annotated images (compare's heat maps and their scales);
 # its text goes through fontconfig, which the command shuts down at exit (no leak reports).
 PKG_CHECK_MODULES([CAIRO], [cairo])

@@ -1,12 +1,15 @@
-# io: image files (PNG as POV-Ray 3.7 writes them, OpenEXR) and atomic file writing.
+# io: image files (PNG as POV-Ray 3.7 writes them, OpenEXR, GIF through giflib) and atomic file writing.
 libnimbus_core_la_SOURCES += src/io/image.c src/io/png.c src/io/exr.c src/io/atomic.c
 noinst_HEADERS += src/io/atomic.h
 libnimbus_core_la_SOURCES += src/io/gif.c
 noinst_HEADERS += src/io/gif.h
 EXTRA_DIST += src/io/README
 
-check_PROGRAMS += tests/test_png tests/test_exr
-TESTS += tests/test_png tests/test_exr
+check_PROGRAMS += tests/test_png tests/test_exr tests/test_gif
+TESTS += tests/test_png tests/test_exr tests/test_gif
+# test_gif writes its GIFs with giflib's encoder.
+tests_test_gif_CFLAGS = $(AM_CFLAGS) $(GIF_CFLAGS)
+tests_test_gif_LDADD = $(TEST_LIBS) $(GIF_LIBS)
 tests_test_png_LDADD = $(TEST_LIBS)
 # test_exr also writes and inspects files with OpenEXRCore directly.
 tests_test_exr_CFLAGS = $(AM_CFLAGS) $(OPENEXR_CFLAGS)
