@@ -12,8 +12,8 @@ lib_LTLIBRARIES = libnimbus.la
 noinst_LTLIBRARIES = libnimbus_core.la
 libnimbus_core_la_SOURCES =
 # Hidden by default: only NB_API functions (include/nimbus/) leave the shared library.
-libnimbus_core_la_CFLAGS = $(AM_CFLAGS) -fvisibility=hidden $(SPNG_CFLAGS) $(GIF_CFLAGS) $(OPENEXR_CFLAGS) $(FREETYPE_CFLAGS)
-libnimbus_core_la_LIBADD = $(SPNG_LIBS) $(GIF_LIBS) $(OPENEXR_LIBS) $(FREETYPE_LIBS) -lm
+libnimbus_core_la_CFLAGS = $(AM_CFLAGS) -fvisibility=hidden $(SPNG_CFLAGS) $(GIF_CFLAGS) $(JPEG_CFLAGS) $(OPENEXR_CFLAGS) $(FREETYPE_CFLAGS)
+libnimbus_core_la_LIBADD = $(SPNG_LIBS) $(GIF_LIBS) $(JPEG_LIBS) $(OPENEXR_LIBS) $(FREETYPE_LIBS) -lm
 libnimbus_la_SOURCES =
 libnimbus_la_LIBADD = libnimbus_core.la
 libnimbus_la_LDFLAGS = $(AM_LDFLAGS) -version-info 0:0:0

@@ -23,6 +23,8 @@ AC_SEARCH_LIBS([pthread_create], [pthread])
 PKG_CHECK_MODULES([SPNG], [spng])
 # giflib decodes GIF (and POV-Ray's pot) height fields.
 PKG_CHECK_MODULES([GIF], [libgif])
+# libjpeg (libjpeg62-turbo) decodes JPEG height fields.
+PKG_CHECK_MODULES([JPEG], [libjpeg])
 # cairo draws the command line's annotated images (compare's heat maps and their scales);
 # its text goes through fontconfig, which the command shuts down at exit (no leak reports).
 PKG_CHECK_MODULES([CAIRO], [cairo])

@@ -1,8 +1,8 @@
 # io: image files (PNG as POV-Ray 3.7 writes them, OpenEXR, GIF through giflib) and atomic file writing.
 libnimbus_core_la_SOURCES += src/io/image.c src/io/png.c src/io/exr.c src/io/atomic.c
 noinst_HEADERS += src/io/atomic.h
-libnimbus_core_la_SOURCES += src/io/gif.c
-noinst_HEADERS += src/io/gif.h
+libnimbus_core_la_SOURCES += src/io/gif.c src/io/jpeg.c
+noinst_HEADERS += src/io/gif.h src/io/jpeg.h
 EXTRA_DIST += src/io/README
 
 check_PROGRAMS += tests/test_png tests/test_exr tests/test_gif

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "io/gif.h"
+#include "io/jpeg.h"
 #include "pattern/function.h"
 #include "scene/hfield.h"
 #include "sdl/grammar.h"
@@ -130,19 +131,22 @@ static int load_gif(struct nb_parser *p, const struct nb_token *at, const char *
 	return NB_OK;
 }
 
-static int load_png(struct nb_parser *p, const struct nb_token *at, const char *name,
+/* A PNG, or (jpeg) a JPEG, whose 8-bit RGB or grey values POV-Ray takes as it takes an
+ * 8-bit PNG's of the same colour type. */
+static int load_png(struct nb_parser *p, const struct nb_token *at, const char *name, int jpeg,
 		    struct heights *h)
 {
+	const char *kind = jpeg ? "JPEG" : "PNG";
 	char path[4096];
 	struct nb_image *img = NULL;
 	struct nb_error err;
 	if (!nb_parser_find_file(p, name, path, sizeof path))
-		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open PNG file %s.", name);
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open %s file %s.", kind, name);
 	memset(&err, 0, sizeof err);
-	if (nb_image_read_png(path, &img, &err) != NB_OK)
-		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read PNG file %s: %s", name,
+	if ((jpeg ? nb_image_read_jpeg(path, &img, &err) : nb_image_read_png(path, &img, &err)) != NB_OK)
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read %s file %s: %s", kind, name,
 					err.message);
-	int ct = png_colour_type(path);
+	int ct = jpeg ? (img->grey ? 0 : 2) : png_colour_type(path);
 	h->nx = img->width;
 	h->nz = img->height;
 	h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v);
@@ -289,16 +293,21 @@ static int load_heights(struct nb_parser *p, struct heights *h)
 	if (nb_tok_is_kw(&t, "function"))
 		return load_function(p, &t, h);
 	if (nb_grammar_kw_in(&t, hf_types)) {
-		if (!nb_tok_is_kw(&t, "png") && !nb_tok_is_kw(&t, "gif") && !nb_tok_is_kw(&t, "pot"))
+		if (!nb_tok_is_kw(&t, "png") && !nb_tok_is_kw(&t, "gif") && !nb_tok_is_kw(&t, "pot") &&
+		    !nb_tok_is_kw(&t, "jpeg"))
 			return nb_grammar_unsupported(p, &t);
-		typed = nb_tok_is_kw(&t, "png") ? 1 : nb_tok_is_kw(&t, "gif") ? 2 : 3;
+		typed = nb_tok_is_kw(&t, "png") ? 1 : nb_tok_is_kw(&t, "gif") ? 2
+			: nb_tok_is_kw(&t, "pot") ? 3 : 4;
 	} else {
 		nb_parser_unget(p, &t);
 	}
 	if ((rc = nb_parser_peek(p, &t)) || (rc = nb_expr_string(p, &name)))
 		return rc;
 	if (!typed)
-		typed = has_suffix(name, ".png") ? 1 : has_suffix(name, ".gif") ? 2 : has_suffix(name, ".pot") ? 3 : 0;
+		typed = has_suffix(name, ".png") ? 1 : has_suffix(name, ".gif") ? 2 : has_suffix(name, ".pot") ? 3
+			: has_suffix(name, ".jpg") || has_suffix(name, ".jpeg") ? 4 : 0;
+	if (typed == 4)
+		return load_png(p, &t, name, 1, h);
 	if (typed >= 2)
 		return load_gif(p, &t, name, typed == 3, h);
 	if (!typed) {
@@ -306,7 +315,7 @@ static int load_heights(struct nb_parser *p, struct heights *h)
 		return nb_grammar_error(p, &t, NB_ERR_UNSUPPORTED, "%s images are not supported yet",
 					dot ? dot + 1 : name);
 	}
-	return load_png(p, &t, name, h);
+	return load_png(p, &t, name, 0, h);
 }
 
 int nb_grammar_hfield_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
