@@ -136,7 +136,7 @@ static void test_image_map(void)
 	/* 2x2, row 0 at the top: red, green / blue, grey 0.5 with alpha 0.5, as
 	 * nb_image_read_png returns file values (straight alpha, not decoded). */
 	float px[16] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 0.5f, 0.5f, 0.5f, 0.5f};
-	struct nb_image img = {.width = 2, .height = 2, .rgba = px};
+	struct nb_image img = {.width = 2, .height = 2, .rgba = px, .values = NB_VALUES_SRGB};
 	struct nb_image_map im = {.image = &img};
 	struct nb_color c;
 	nb_image_map_eval(&im, nb_v3(0.25, 0.25, 0), &c);
@@ -155,7 +155,7 @@ static void test_image_map(void)
 		 * through the map, bit for bit what the curve gives, with gamma 1 and with the sRGB
 		 * table of 8-bit values (the fast paths of image_map.c's decode). */
 		float one[4] = {0, 0, 0, 1};
-		struct nb_image img1 = {.width = 1, .height = 1, .rgba = one};
+		struct nb_image img1 = {.width = 1, .height = 1, .rgba = one, .values = NB_VALUES_SRGB};
 		struct nb_image_map m1 = {.image = &img1};
 		int ok1 = 1, ok2 = 1;
 		volatile double p1 = 1.0;
@@ -268,7 +268,7 @@ static void test_bump_map(void)
 		px[4 * i] = px[4 * i + 1] = px[4 * i + 2] = 0.25f;
 		px[4 * i + 3] = 1.0f;
 	}
-	struct nb_image img = {.width = 3, .height = 3, .rgba = px};
+	struct nb_image img = {.width = 3, .height = 3, .rgba = px, .values = NB_VALUES_SRGB};
 	struct nb_image_map im = {.image = &img};
 	struct nb_normal nm = {0};
 	nb_pattern_init(&nm.pattern, NB_PAT_NONE, 2);
