@@ -8,7 +8,9 @@
 # or `make compatibility`. Environment: NIMBUS (default ./nimbus), POVRAY (default: povray on
 # PATH), NB_COMPAT_JOBS (parallel scenes, default 2), NB_COMPAT_TIMEOUT (seconds per render,
 # default 120), NB_COMPAT_OUT (work folder, default tests/out/compat), NB_COMPAT_DOC (the
-# file written, default docs/compatibility.md next to this script). Scenes are rendered at
+# file written, default docs/compatibility.md next to this script), NB_COMPAT_POV_CACHE
+# (folder keeping POV-Ray's images between runs, default tests/out/compat-povray; the sample
+# scenes and POV-Ray do not change between runs; `off` renders them again). Scenes are rendered at
 # 160x120 with POV-Ray's defaults otherwise (clock 0, no antialiasing), each from its own
 # folder so its relative #include and image files resolve as they do for POV-Ray users.
 set -u
@@ -20,12 +22,18 @@ here=$(cd "$(dirname "$0")" && pwd)
 : "${NB_COMPAT_OUT:=$(pwd)/tests/out/compat}"
 : "${NB_COMPAT_DOC:=$here/compatibility.md}"
 : "${NB_COMPAT_MIN_PSNR:=40}"
+: "${NB_COMPAT_POV_CACHE:=$(pwd)/tests/out/compat-povray}"
 SCENES_ROOT=/usr/share/povray-3.7/scenes
 
 [ -x "$NIMBUS" ] || { echo "compatibility.sh: no nimbus binary at $NIMBUS (run make first)" >&2; exit 2; }
 [ -n "$POVRAY" ] || { echo "compatibility.sh: povray is not installed" >&2; exit 2; }
 NIMBUS=$(cd "$(dirname "$NIMBUS")" && pwd)/$(basename "$NIMBUS")
 mkdir -p "$NB_COMPAT_OUT" || exit 2
+if [ "$NB_COMPAT_POV_CACHE" != off ] && [ "${1:-}" != --one ]; then
+	# Keyed by POV-Ray's version: another POV-Ray renders the scenes again.
+	NB_COMPAT_POV_CACHE=$NB_COMPAT_POV_CACHE/$("$POVRAY" --version 2>&1 | sed -n 's/^POV-Ray \([^ ,]*\).*/\1/p' | head -n 1)
+	mkdir -p "$NB_COMPAT_POV_CACHE" || exit 2
+fi
 
 # One scene: prints a tab-separated result line "scene<TAB>status<TAB>detail".
 # status is pass, psnr (below the threshold), nimbus (nimbus failed), povray (POV-Ray failed),
@@ -38,8 +46,19 @@ one() {
 	nb=$NB_COMPAT_OUT/$base.nimbus.png
 	pv=$NB_COMPAT_OUT/$base.povray.png
 	rm -f "$nb" "$pv"
-	(cd "$dir" && timeout "$NB_COMPAT_TIMEOUT" "$POVRAY" -D "+I$s" "+O$pv" +W160 +H120 +FN8 -GA +WT1 \
-		>/dev/null 2>&1)
+	cached=
+	[ "$NB_COMPAT_POV_CACHE" != off ] && cached=$NB_COMPAT_POV_CACHE/$base
+	if [ -n "$cached" ] && [ -f "$cached.none" ]; then
+		:
+	elif [ -n "$cached" ] && [ -s "$cached.png" ]; then
+		cp "$cached.png" "$pv"
+	else
+		(cd "$dir" && timeout "$NB_COMPAT_TIMEOUT" "$POVRAY" -D "+I$s" "+O$pv" +W160 +H120 +FN8 -GA \
+			+WT1 >/dev/null 2>&1)
+		if [ -n "$cached" ]; then
+			if [ -s "$pv" ]; then cp "$pv" "$cached.png"; else : > "$cached.none"; fi
+		fi
+	fi
 	pov_ok=0
 	[ -s "$pv" ] && pov_ok=1
 	if ! (cd "$dir" && timeout "$NB_COMPAT_TIMEOUT" "$NIMBUS" render "$s" -o "$nb" -W 160 -H 120 \
@@ -89,7 +108,7 @@ for arg in "$@"; do
 done | sort > "$list"
 
 results=$NB_COMPAT_OUT/results.tsv
-export NIMBUS POVRAY NB_COMPAT_OUT NB_COMPAT_TIMEOUT NB_COMPAT_MIN_PSNR
+export NIMBUS POVRAY NB_COMPAT_OUT NB_COMPAT_TIMEOUT NB_COMPAT_MIN_PSNR NB_COMPAT_POV_CACHE
 # Each scene runs in a copy of this script (`--one`), NB_COMPAT_JOBS at a time.
 xargs -r -P "$NB_COMPAT_JOBS" -n 1 sh "$here/compatibility.sh" --one < "$list" | sort > "$results"
 
