@@ -182,11 +182,23 @@ int nb_grammar_text_params(struct nb_parser *p, const struct nb_token *kw, struc
 	int rc = nb_parser_next(p, &t);
 	if (rc)
 		return rc;
-	if (nb_tok_is_kw(&t, "internal"))
-		return nb_grammar_unsupported(p, &t);
-	if (!nb_tok_is_kw(&t, "ttf"))
+	if (nb_tok_is_kw(&t, "internal")) {
+		/* POV-Ray's built-in fonts are copies of the fonts povray-includes installs:
+		 * 1 timrom, 2 cyrvetic, 3 crystal, any other number povlogo (3.7.0.10's
+		 * IMemStream). They are read from the include folders like named fonts. */
+		static const char *const builtin[] = {"povlogo.ttf", "timrom.ttf", "cyrvetic.ttf",
+						      "crystal.ttf"};
+		double id;
+		if ((rc = nb_expr_float(p, &id)))
+			return rc;
+		int k = (int)id;
+		font = builtin[k >= 1 && k <= 3 ? k : 0];
+	} else if (!nb_tok_is_kw(&t, "ttf")) {
 		return nb_grammar_error(p, &t, NB_ERR_PARSE, "Expected 'ttf or internal'");
-	if ((rc = nb_expr_string(p, &font)) || (rc = nb_grammar_comma(p)) ||
+	} else if ((rc = nb_expr_string(p, &font))) {
+		return rc;
+	}
+	if ((rc = nb_grammar_comma(p)) ||
 	    (rc = nb_expr_string(p, &s)) || (rc = nb_grammar_comma(p)) ||
 	    (rc = nb_expr_float(p, &depth)) || (rc = nb_grammar_comma(p)) ||
 	    (rc = nb_expr_vector(p, &offset)))
