@@ -297,6 +297,29 @@ static void test_parse(void)
 		tap_ok(o->u.iso.max_trace == 10, "all_intersections is max_trace 10");
 		nb_scene_free(s);
 	}
+	/* nimbus: a density tree as the function; its value is compared with the threshold
+	 * as a function's is (inside where it is below). */
+	o = iso("density { emitter { sphere { 0, 1 strength 1 } } translate x*0.5 } threshold 0.5 open", &s);
+	if (o) {
+		tap_ok(o->u.iso.density != NULL, "density { } as the function");
+		tap_ok(!nb_object_inside(o, nb_v3(0.5, 0, 0)), "the emitter's centre (value 1) is outside");
+		tap_ok(nb_object_inside(o, nb_v3(-0.45, 0, 0)), "0.95 from it (value %.4g) is inside",
+		       (1 - 0.95 * 0.95) * (1 - 0.95 * 0.95));
+		struct nb_ray r = {nb_v3(-3, 0, 0), nb_v3(1, 0, 0)};
+		struct nb_isect_stack st;
+		nb_isect_stack_init(&st);
+		int n = nb_object_intersect(o, &r, 1e30, &st);
+		/* (1 - d^2)^2 = 0.5 at d^2 = 1 - sqrt(0.5): the surface 0.5412 from the centre. */
+		double want = 3 + 0.5 - sqrt(1 - sqrt(0.5));
+		double got = 1e30;
+		for (int i = 0; i < st.n; i++)
+			got = fmin(got, st.v[i].t);
+		tap_ok(n > 0 && fabs(got - want) < 2e-3, "the first hit where the emitter is 0.5 (%.6f, want %.6f)",
+		       got, want);
+		nb_isect_stack_release(&st);
+		nb_scene_free(s);
+	}
+	fails("#version 3.7;\nisosurface { density { bozo } }\n", NB_ERR_PARSE, 2, 0, "density tree");
 	fails("#version 3.7;\nisosurface { sphere { 0, 1 } }\n", NB_ERR_PARSE, 2, 0, "function");
 	fails("#version 3.7;\nisosurface { function { x } translate x threshold 1 }\n", NB_ERR_PARSE, 2, 0,
 	      "threshold");

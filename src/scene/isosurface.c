@@ -46,6 +46,8 @@ enum { SIDE_NONE, SIDE_X0, SIDE_X1, SIDE_Y0, SIDE_Y1, SIDE_Z0, SIDE_Z1 };
 /* The function at local point v (further parameters 0). */
 static double eval_fn(const struct nb_object *o, nb_vec3 v)
 {
+	if (o->u.iso.density)
+		return nb_density_eval(o->u.iso.density, v.x, v.y, v.z);
 	return nb_function_eval_xyz(o->u.iso.fn, v.x, v.y, v.z);
 }
 

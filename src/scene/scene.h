@@ -157,6 +157,8 @@ struct nb_object {
 		/* f(x, y, z) - threshold = 0 inside the container (isosurface.c) */
 		struct {
 			const struct nb_function *fn; /* compiled float function of x, y, z */
+			/* nimbus: a density tree instead of fn (NULL: fn), its value the function's */
+			const struct nb_density *density;
 			int sphere;        /* container: 0 box lo..hi (sorted), 1 sphere */
 			nb_vec3 lo, hi;    /* default <-1,-1,-1>, <1,1,1> */
 			nb_vec3 center;

@@ -4,6 +4,10 @@
  * max_trace, all_intersections, evaluate P0, P1, P2 and open, then the object modifiers
  * (after which these words are no longer read). 3.7 has no `polarity` (3.8 added it).
  * Out-of-range values get POV-Ray's warnings and defaults.
+ *
+ * nimbus also takes `density { TREE [transforms] }` in place of the function (keep it inside
+ * `#ifdef (nimbus_version)`): a density tree (emitters, df3 files, arithmetic, patterns,
+ * functions; parse_density_tree.c) whose value is the function's.
  */
 #include "pattern/function.h"
 #include "sdl/grammar.h"
@@ -101,6 +105,44 @@ static void check_values(struct nb_parser *p, struct nb_object *o)
 	}
 }
 
+/* `density { TREE [transforms] }` after `isosurface {`: kw is `density`. */
+static int density_function(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
+{
+	struct nb_token t;
+	const struct nb_density *d;
+	struct nb_transform all;
+	int moved = 0, rc = nb_grammar_begin(p, kw);
+	if (rc || (rc = nb_parser_next(p, &t)))
+		return rc;
+	if (!nb_grammar_starts_tree(&t))
+		return nb_parser_expected(p, &t, "density tree (emitter, pattern, function, "
+					  "density_file or an arithmetic node)");
+	if ((rc = nb_grammar_parse_tree(p, &t, 0, &d)))
+		return rc;
+	nb_transform_identity(&all);
+	for (;;) {
+		struct nb_transform tr;
+		int hit;
+		if ((rc = nb_parser_next(p, &t)))
+			return rc;
+		if (nb_tok_is_punct(&t, '}'))
+			break;
+		if ((rc = nb_grammar_transform_mod(p, &t, &tr, &hit)))
+			return rc;
+		if (!hit)
+			return nb_grammar_end_error(p, kw, &t);
+		nb_transform_compose(&all, &all, &tr);
+		moved = 1;
+	}
+	if (moved) {
+		struct nb_density_pool *pool = nb_grammar_density_pool(p);
+		if (!pool || !(d = nb_density_transform(pool, d, &all)))
+			return nb_grammar_nomem(p);
+	}
+	o->u.iso.density = d;
+	return NB_OK;
+}
+
 int nb_grammar_isosurface_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
 {
 	struct nb_token t;
@@ -115,17 +157,22 @@ int nb_grammar_isosurface_params(struct nb_parser *p, const struct nb_token *kw,
 	o->u.iso.index = p->scene->n_isosurfaces++;
 	if ((rc = nb_parser_next(p, &t)))
 		return rc;
-	if (!nb_tok_is_kw(&t, "function"))
-		return nb_parser_expected(p, &t, "function");
 	o->u.iso.file = t.pos.file ? nb_arena_strdup(p->arena, t.pos.file) : NULL;
 	o->u.iso.line = t.pos.line;
-	if ((rc = nb_function_parse(p, &t, &sf)))
-		return rc;
-	const struct nb_function *fn = nb_function_of(sf);
-	if (fn->dim != 1)
-		return nb_grammar_error(p, &t, NB_ERR_PARSE, "Float function expected, not a "
-					"vector function, in isosurface.");
-	o->u.iso.fn = fn;
+	if (nb_tok_is_kw(&t, "density")) {
+		if ((rc = density_function(p, &t, o)))
+			return rc;
+	} else if (!nb_tok_is_kw(&t, "function")) {
+		return nb_parser_expected(p, &t, "function");
+	} else {
+		if ((rc = nb_function_parse(p, &t, &sf)))
+			return rc;
+		const struct nb_function *fn = nb_function_of(sf);
+		if (fn->dim != 1)
+			return nb_grammar_error(p, &t, NB_ERR_PARSE, "Float function expected, not a "
+						"vector function, in isosurface.");
+		o->u.iso.fn = fn;
+	}
 	for (;;) {
 		if ((rc = nb_parser_next(p, &t)))
 			return rc;
