@@ -8,6 +8,7 @@ libnimbus_core_la_SOURCES += src/pattern/fractal.c src/pattern/blocks.c src/patt
 libnimbus_core_la_SOURCES += src/pattern/tiling_archi.c src/pattern/penrose.c
 noinst_HEADERS += src/pattern/tiling_int.h
 libnimbus_core_la_SOURCES += src/pattern/pavement.c
+libnimbus_core_la_SOURCES += src/pattern/pavement_tri.c
 
 # Unit tests; pattern_probe and the function tests print values beside povray's own
 # (test_pattern_pov.sh, test_function_pov.sh), which compare them.

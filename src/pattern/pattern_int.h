@@ -23,5 +23,7 @@ double nb_pattern_block(const struct nb_pattern *pat, nb_vec3 q);
 /* The raw value of `tiling N` and `pavement` (tiling.c, pavement.c). */
 double nb_pattern_tiling(const struct nb_pattern *pat, nb_vec3 q);
 double nb_pattern_pavement(const struct nb_pattern *pat, nb_vec3 q);
+/* The raw value of `pavement` with number_of_sides 3 or 6 (pavement_tri.c). */
+double nb_pattern_pavement_tri(const struct nb_pattern *pat, nb_vec3 q);
 
 #endif

@@ -233,7 +233,7 @@ static double square_pavement(const struct nb_pattern *pat, nb_vec3 q)
 
 int nb_pattern_pavement_supported(int sides)
 {
-	return sides == 4;
+	return sides == 3 || sides == 4 || sides == 6;
 }
 
 double nb_pattern_pavement(const struct nb_pattern *pat, nb_vec3 q)
@@ -241,7 +241,7 @@ double nb_pattern_pavement(const struct nb_pattern *pat, nb_vec3 q)
 	switch (pat->u.pavement.sides) {
 	case 4:
 		return square_pavement(pat, q);
-	default:
-		return 0.0;
+	default: /* 3 and 6: pavement_tri.c */
+		return nb_pattern_pavement_tri(pat, q);
 	}
 }
