@@ -36,6 +36,7 @@ struct tri_layout {
 	const char *cells;
 };
 
+/* The triangle kinds of the polyiamond pavements, then their arrangements. */
 static const struct tri_kind iamonds_kinds[] = {
 	{7, 0, {-1, -1, -1}}, /* a */
 	{6, 0, {2, -1, 0}}, /* b */
@@ -63,22 +64,22 @@ static const struct tri_kind iamonds_kinds[] = {
 };
 
 static const struct tri_layout iamonds[] = {
-	/* 1 */
+	/* 1 triangle */
 	{2, 1, 1, "aa"}, /* 1 */
-	/* 2 */
+	/* 2 triangles */
 	{2, 1, 1, "bb"}, /* 1 */
-	/* 3 */
+	/* 3 triangles */
 	{6, 1, 3, "cdeedc"}, /* 1 */
-	/* 4 */
+	/* 4 triangles */
 	{4, 1, 3, "eeff"}, /* 1 */
 	{4, 1, 3, "gdeh"}, /* 2 */
 	{4, 2, 2, "ijkl ilkj"}, /* 3 */
-	/* 5 */
+	/* 5 triangles */
 	{10, 1, 5, "cmnfeefnmc"}, /* 1 */
 	{10, 1, 5, "cmmggmmchh"}, /* 2 */
 	{10, 1, 5, "oedggdeopp"}, /* 3 */
 	{10, 1, 7, "ijmcllcmji"}, /* 4 */
-	/* 6 */
+	/* 6 triangles */
 	{6, 1, 1, "cmnnmc"}, /* 1 */
 	{6, 1, 1, "qpfnmc"}, /* 2 */
 	{6, 1, 3, "lefjmc"}, /* 3 */
@@ -93,6 +94,7 @@ static const struct tri_layout iamonds[] = {
 	{6, 1, 3, "uvwwvu"}, /* 12 */
 };
 
+/* The same for the polyhex pavements. */
 static const struct tri_kind hexes_kinds[] = {
 	{1, 0, {1, -1, 1}}, /* a */
 	{4, 0, {2, 2, -1}}, /* b */
@@ -116,15 +118,15 @@ static const struct tri_kind hexes_kinds[] = {
 };
 
 static const struct tri_layout hexes_layouts[] = {
-	/* 1 */
+	/* 1 hexagon */
 	{6, 1, 3, "abccba"}, /* 1 */
-	/* 2 */
+	/* 2 hexagons */
 	{6, 2, 0, "abddba ceffec"}, /* 1 */
-	/* 3 */
+	/* 3 hexagons */
 	{6, 6, 0, "abccba cbaghi ghiihg ihgghi ghiihg ihgabc"}, /* 1 */
 	{18, 2, 12, "abddbaajkllggllkja cekmmicbnnbcimmkec"}, /* 2 */
 	{18, 1, 9, "abddbnnbcceffoppja"}, /* 3 */
-	/* 4 */
+	/* 4 hexagons */
 	{6, 8, 0, "abccba cbaghi ghiihg ihgghi ghiihg ihgghi ghiihg ihgabc"}, /* 1 */
 	{12, 2, 6, "ajklqmkecdbn kjanbdcekmql"}, /* 2 */
 	{12, 2, 0, "ajppoffoppja cbnnbddbnnbc"}, /* 3 */
@@ -132,7 +134,7 @@ static const struct tri_layout hexes_layouts[] = {
 	{24, 2, 6, "abdceffecrhgajppjanbcihs pjaghrceffecdbashicbnajp"}, /* 5 */
 	{24, 2, 6, "abcrhgghrcbagllkjaajkllg cekmmiihgghiimmkeccbnnbc"}, /* 6 */
 	{12, 2, 6, "abcdbashrcbn poffecihgajp"}, /* 7 */
-	/* 5 */
+	/* 5 hexagons */
 	{6, 10, 0,
 	 "abccba cbaghi ghiihg ihgghi ghiihg ihgghi ghiihg ihgghi ghii"
 	 "hg ihgabc"}, /* 1 */
