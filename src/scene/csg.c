@@ -21,17 +21,28 @@ static enum nb_shape_kind effective_kind(enum nb_shape_kind k, int inv)
 	return k == NB_SHAPE_INTERSECTION ? NB_SHAPE_MERGE : NB_SHAPE_INTERSECTION;
 }
 
-/* Whether hit point p of child `self` survives in a node of kind `kind`. */
+/* Whether hit point p of child `self` survives in a node of kind `kind`. The tests are
+ * pure, so their order does not change the answer: the child that rejected the previous
+ * hit (*hint, -1 for none) is asked first, since along one ray the same few children
+ * (the faces of a polyhedron, say) reject most hits. */
 static int survives(const struct nb_object *o, enum nb_shape_kind kind, int self, nb_vec3 p,
-		    int flip)
+		    int flip, int *hint)
 {
 	int n = o->u.csg.n;
-	for (int j = 0; j < n; j++) {
-		if (j == self)
-			continue;
-		int in = nb_object_inside_flip(o->u.csg.children[j], p, flip);
+	int first = *hint;
+	if (first >= 0 && first != self) {
+		int in = nb_object_inside_flip(o->u.csg.children[first], p, flip);
 		if (kind == NB_SHAPE_INTERSECTION ? !in : in)
 			return 0;
+	}
+	for (int j = 0; j < n; j++) {
+		if (j == self || j == first)
+			continue;
+		int in = nb_object_inside_flip(o->u.csg.children[j], p, flip);
+		if (kind == NB_SHAPE_INTERSECTION ? !in : in) {
+			*hint = j;
+			return 0;
+		}
 	}
 	return 1;
 }
@@ -41,9 +52,11 @@ int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double t
 {
 	int inv = o->inverse ^ NB_FLIP_INV(flip);
 	enum nb_shape_kind kind = effective_kind(o->kind, inv);
+	if (kind == NB_SHAPE_INTERSECTION && o->u.csg.n <= NB_CSG_PLANES_MAX)
+		return nb_csg_intersect_planes(o, r, tmax, flip, inv, st);
 	int mode = flip & ~1; /* the ray's kind passes down with the inversion */
 	nb_vec3 inv_d = nb_shape_inv_dir(r->d);
-	int total = 0;
+	int total = 0, hint = -1;
 	for (int i = 0; i < o->u.csg.n; i++) {
 		const struct nb_object *c = o->u.csg.children[i];
 		if (!nb_bbox_hit(nb_cull_box(c, flip), r->o, inv_d, 0.0, tmax))
@@ -55,7 +68,7 @@ int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double t
 		if (kind != NB_SHAPE_UNION) {
 			int keep = start;
 			for (int h = start; h < st->n; h++)
-				if (survives(o, kind, i, st->v[h].p, inv))
+				if (survives(o, kind, i, st->v[h].p, inv, &hint))
 					st->v[keep++] = st->v[h];
 			st->n = keep;
 		}
@@ -130,6 +143,8 @@ static struct nb_bbox own_solid_bounds(const struct nb_object *c, int flip)
 			struct nb_bbox k = nb_csg_solid_bounds(c->u.csg.children[i], inv);
 			b = all ? nb_bbox_intersect(b, k) : nb_bbox_union(b, k);
 		}
+		if (all && nb_bbox_is_infinite(b))
+			b = nb_bbox_intersect(b, nb_csg_hull_bounds(c, inv));
 		return b;
 	}
 	case NB_SHAPE_HFIELD: /* inside below its whole surface, however deep */
@@ -161,6 +176,8 @@ void nb_csg_update_bbox(struct nb_object *o)
 		if (o->kind == NB_SHAPE_INTERSECTION)
 			solid = nb_bbox_intersect(solid, nb_csg_solid_bounds(c, 0));
 	}
+	if (o->kind == NB_SHAPE_INTERSECTION && nb_bbox_is_infinite(solid))
+		solid = nb_bbox_intersect(solid, nb_csg_hull_bounds(o, 0));
 	o->bbox = canonical(nb_bbox_intersect(surf, solid));
 	o->shadow_bbox = canonical(nb_bbox_intersect(shadow, solid));
 }

@@ -69,3 +69,7 @@ tests_test_hfield_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_bicubic
 TESTS += tests/test_bicubic
 tests_test_bicubic_LDADD = $(TEST_LIBS)
+libnimbus_core_la_SOURCES += src/scene/csg_hull.c src/scene/csg_planes.c
+check_PROGRAMS += tests/test_csg_planes
+TESTS += tests/test_csg_planes
+tests_test_csg_planes_LDADD = $(TEST_LIBS)

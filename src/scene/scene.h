@@ -106,7 +106,9 @@ struct nb_object {
 	union {
 		struct { nb_vec3 center; double radius; } sphere;
 		struct { nb_vec3 lo, hi; } box;              /* corners sorted lo <= hi */
-		struct { nb_vec3 normal; double distance; } plane; /* normal . p = distance */
+		struct { nb_vec3 normal; double distance;
+			 nb_vec3 world_normal; double world_distance, err_a, err_b; } plane;
+			 /* normal . p = distance; the world_ fields and err_ (plane.c) */
 		/* frame: cone.c's canonical frame, cached by nb_scene_prepare (NULL: built
 		 * per call); it records the trans it was built for. */
 		struct {

@@ -308,7 +308,10 @@ static void update_kind_bbox(struct nb_object *obj)
 	switch (obj->kind) {
 	case NB_SHAPE_SPHERE: b = nb_sphere_bbox(obj); break;
 	case NB_SHAPE_BOX: b = nb_box_bbox(obj); break;
-	case NB_SHAPE_PLANE: b = nb_bbox_infinite(); break;
+	case NB_SHAPE_PLANE:
+		nb_plane_prepare(obj);
+		b = nb_bbox_infinite();
+		break;
 	case NB_SHAPE_CYLINDER:
 	case NB_SHAPE_CONE:
 		nb_cone_prepare(obj);

@@ -50,6 +50,13 @@ struct nb_bbox nb_box_bbox(const struct nb_object *o);
 int nb_plane_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		       int inv, struct nb_isect_stack *st);
 int nb_plane_inside(const struct nb_object *o, nb_vec3 p, int inv);
+/* Fills the plane's world form, world_normal . x - world_distance (its local signed
+ * distance, up to rounding), and err_a, err_b: a bound on the rounding of both forms at x
+ * is err_b + err_a |x| (largest coordinate), widened 1e8 times (csg_planes.c). */
+void nb_plane_prepare(struct nb_object *o);
+/* nb_plane_intersect with the ray already in the plane's local space (p, d). */
+int nb_plane_intersect_local(const struct nb_object *o, const struct nb_ray *r, nb_vec3 p,
+			     nb_vec3 d, double tmax, int inv, struct nb_isect_stack *st);
 nb_vec3 nb_plane_normal(const struct nb_object *o, const struct nb_isect *h);
 
 /* Cylinders and cones share one file and one canonical frame. */
@@ -146,6 +153,14 @@ struct nb_bbox nb_glyph_bbox(const struct nb_object *o);
 int nb_shape_in_clip(const struct nb_object *o, nb_vec3 p);
 
 /* CSG (csg.c). `flip` is the inversion inherited from enclosing CSG nodes. */
+/* An intersection (effective kind) of at most NB_CSG_PLANES_MAX children, with the
+ * inversion inv it is traced with; faster when children are planes (csg_planes.c). */
+#define NB_CSG_PLANES_MAX 64
+int nb_csg_intersect_planes(const struct nb_object *o, const struct nb_ray *r, double tmax,
+			    int flip, int inv, struct nb_isect_stack *st);
+/* The box of an intersection's solid from its plane children's half-spaces and the other
+ * children's solid boxes taken together (csg_hull.c); infinite when they leave it open. */
+struct nb_bbox nb_csg_hull_bounds(const struct nb_object *o, int inv);
 int nb_csg_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		     int flip, struct nb_isect_stack *st);
 int nb_csg_inside(const struct nb_object *o, nb_vec3 p, int flip);
