@@ -618,9 +618,93 @@ static void run(const struct nb_function *fn, double *R, int lanes, int stride)
 	run_lanes(fn, R, lanes, stride);
 }
 
+/* The one-point program, with threaded dispatch (GCC's labels as values): each handler
+ * jumps straight to the next one's, so the branch predictor learns the program's sequence
+ * instead of one shared switch. Every operation is the one run_lanes does on one lane. */
 static void run1(const struct nb_function *fn, double *R)
 {
+#if defined(__GNUC__)
+	static const void *const go[] = {
+		[OP_CONST] = &&l_const, [OP_MOV] = &&l_mov, [OP_NEG] = &&l_neg,
+		[OP_ADD] = &&l_add, [OP_SUB] = &&l_sub, [OP_MUL] = &&l_mul, [OP_DIV] = &&l_div,
+		[OP_LT] = &&l_bin, [OP_LE] = &&l_bin, [OP_GT] = &&l_bin, [OP_GE] = &&l_bin,
+		[OP_EQ] = &&l_bin, [OP_NE] = &&l_bin, [OP_AND] = &&l_bin, [OP_OR] = &&l_bin,
+		[OP_ABS] = &&l_abs, [OP_ACOS] = &&l_un, [OP_ACOSH] = &&l_un, [OP_ASIN] = &&l_un,
+		[OP_ASINH] = &&l_un, [OP_ATAN] = &&l_un, [OP_ATANH] = &&l_un, [OP_CEIL] = &&l_un,
+		[OP_COS] = &&l_cos, [OP_COSH] = &&l_un, [OP_DEGREES] = &&l_un, [OP_EXP] = &&l_exp,
+		[OP_FLOOR] = &&l_floor, [OP_INT] = &&l_un, [OP_LN] = &&l_un, [OP_LOG] = &&l_un,
+		[OP_RADIANS] = &&l_un, [OP_SIN] = &&l_sin, [OP_SINH] = &&l_un, [OP_SQRT] = &&l_sqrt,
+		[OP_TAN] = &&l_un, [OP_TANH] = &&l_un,
+		[OP_ATAN2] = &&l_bin, [OP_MOD] = &&l_bin, [OP_POW] = &&l_pow, [OP_MIN] = &&l_min,
+		[OP_MAX] = &&l_max, [OP_SELECT3] = &&l_sel3, [OP_SELECT4] = &&l_sel4,
+		[OP_INTERNAL] = &&l_internal, [OP_PATTERN] = &&l_pattern, [OP_VECTOR] = &&l_vector,
+		[OP_LOOP_TEST] = &&l_loop_test, [OP_LOOP_SUM] = &&l_loop, [OP_LOOP_PROD] = &&l_loop,
+		[OP_ADDK] = &&l_addk, [OP_MULK] = &&l_mulk, [OP_SUBK] = &&l_subk, [OP_KSUB] = &&l_ksub,
+		[OP_DIVK] = &&l_divk, [OP_KDIV] = &&l_kdiv,
+	};
+	const struct nb_fn_insn *code = fn->code, *in = code, *end = code + fn->n_code;
+#define A R[in->a]
+#define B R[in->b]
+#define D R[in->dst]
+#define NEXT                           \
+	do {                           \
+		if (++in == end)       \
+			return;        \
+		goto *go[in->op];      \
+	} while (0)
+	if (in == end)
+		return;
+	goto *go[in->op];
+l_const: D = in->u.k; NEXT;
+l_mov: D = A; NEXT;
+l_neg: D = -A; NEXT;
+l_add: D = A + B; NEXT;
+l_sub: D = A - B; NEXT;
+l_mul: D = A * B; NEXT;
+l_div: D = A / B; NEXT;
+l_addk: D = A + in->u.k; NEXT;
+l_mulk: D = A * in->u.k; NEXT;
+l_subk: D = A - in->u.k; NEXT;
+l_ksub: D = in->u.k - A; NEXT;
+l_divk: D = A / in->u.k; NEXT;
+l_kdiv: D = in->u.k / A; NEXT;
+l_sqrt: D = sqrt(A); NEXT;
+l_sin: D = sin(A); NEXT;
+l_cos: D = cos(A); NEXT;
+l_abs: D = fabs(A); NEXT;
+l_exp: D = exp(A); NEXT;
+l_floor: D = floor(A); NEXT;
+l_pow: D = pow(A, B); NEXT;
+l_min: { double a = A, b = B; D = a < b ? a : b; } NEXT;
+l_max: { double a = A, b = B; D = a > b ? a : b; } NEXT;
+l_sel3: D = select_of(A, B, R[in->c], R[in->c], 0); NEXT;
+l_sel4: D = select_of(A, B, R[in->c], R[in->d], 1); NEXT;
+l_un: D = builtin1(in->op, A); NEXT;
+l_bin: D = builtin2(in->op, A, B); NEXT;
+l_internal: run_internal(fn, in, R, 1, 1); NEXT;
+l_pattern: run_pattern(in, R, 1, 1); NEXT;
+l_vector: run_vector(in, R, 1, 1); NEXT;
+l_loop_test:
+	if (!(A <= B)) {
+		in = code + in->u.target;
+		if (in == end)
+			return;
+		goto *go[in->op];
+	}
+	NEXT;
+l_loop:
+	if (A <= B)
+		D = in->op == OP_LOOP_SUM ? D + R[in->c] : D * R[in->c];
+	A += 1.0;
+	in = code + in->u.target;
+	goto *go[in->op];
+#undef A
+#undef B
+#undef D
+#undef NEXT
+#else
 	run_lanes(fn, R, 1, 1);
+#endif
 }
 
 static int lanes_for(const struct nb_function *fn)
