@@ -188,8 +188,8 @@ static void test_focal_blur(void)
 static void test_mesh_camera(void)
 {
 	static const float vert[4][3] = { { 0, 0, 0 }, { 3, 0, 0 }, { 0, 3, 0 }, { 3, 3, 1 } };
-	struct nb_mesh_face faces[2] = { { { 0, 1, 2 }, { -1, -1, -1 }, { 0, 0, 0 }, -1 },
-					  { { 1, 3, 2 }, { -1, -1, -1 }, { 0, 0, 0 }, -1 } };
+	struct nb_mesh_face faces[2] = { { { 0, 1, 2 }, { -1, -1, -1 }, { 0, 0, 0 }, -1, 0, { -1, -1 } },
+					  { { 1, 3, 2 }, { -1, -1, -1 }, { 0, 0, 0 }, -1, 0, { -1, -1 } } };
 	struct nb_mesh_input in = { .vert = vert, .n_verts = 4, .faces = faces, .n_faces = 2 };
 	struct nb_arena arena;
 	nb_arena_init(&arena);
