@@ -406,9 +406,18 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 			nb_object_hit_uv(&hit, uv);
 			at = nb_v3(uv[0], uv[1], 0.0);
 		}
-		struct nb_rgb through = surface_through(t, &hit, tex, at);
-
 		struct nb_interior_ref ref = nb_interior_of(hit.obj);
+		struct nb_rgb through;
+		if (ref.in && ref.in->caustics != 0.0 && hit.obj->kind != NB_SHAPE_BLOB) {
+			nb_vec3 n = nb_object_normal(&hit);
+			if (nb_v3_dot(n, dir) > 0.0)
+				n = nb_v3_scale(n, -1.0);
+			through = nb_texture_through_caustics(tex, at, t->quality, n, dir,
+							      ref.in->caustics);
+		} else {
+			through = surface_through(t, &hit, tex, at);
+		}
+
 		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&
 		    fabs(ref.in->fade_distance) > NB_EPSILON)
 			through = rgb_mul(through, nb_interior_fade(ref.in, hit.t));

@@ -30,6 +30,8 @@ struct nb_interior {
 	 * densities already carry the object's transforms that followed the interior. */
 	struct nb_medium **media;
 	int n_media;
+	/* Fake caustics: the exponent POV-Ray uses, 45 times the `caustics` written (0 = none). */
+	double caustics;
 };
 
 /* ---- objects ---- */

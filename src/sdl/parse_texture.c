@@ -940,8 +940,8 @@ int nb_grammar_parse_texture(struct nb_parser *p, const struct nb_token *kw, str
 
 /* ---- interior ---- */
 
-/* glass.inc declares dispersive interiors and fake caustics: they are read, and rendered
- * without the effect (a warning says so) rather than stopping the include file. */
+/* glass.inc declares dispersive interiors: they are read, and rendered without the effect (a
+ * warning says so) rather than stopping the include file. */
 static int interior_unrendered(struct nb_parser *p, const struct nb_token *t)
 {
 	double v;
@@ -981,8 +981,10 @@ int nb_grammar_parse_interior(struct nb_parser *p, const struct nb_token *kw, st
 			rc = nb_expr_float(p, &(*in)->fade_power);
 		else if (nb_tok_is_kw(&t, "fade_color") || nb_tok_is_kw(&t, "fade_colour"))
 			rc = read_rgb(p, &(*in)->fade_color);
-		else if (nb_tok_is_kw(&t, "dispersion") || nb_tok_is_kw(&t, "dispersion_samples") ||
-			 nb_tok_is_kw(&t, "caustics"))
+		else if (nb_tok_is_kw(&t, "caustics")) {
+			rc = nb_expr_float(p, &(*in)->caustics);
+			(*in)->caustics *= 45.0;
+		} else if (nb_tok_is_kw(&t, "dispersion") || nb_tok_is_kw(&t, "dispersion_samples"))
 			rc = interior_unrendered(p, &t);
 		else if (nb_tok_is_kw(&t, "media"))
 			rc = nb_grammar_interior_media(p, &t, *in);

@@ -121,12 +121,30 @@ static struct nb_rgb layers_through(const struct nb_texture *tex, nb_vec3 p, int
 struct through_sum {
 	struct nb_rgb sum;
 	int quality;
+	nb_vec3 raw, dir;
+	double power; /* fake caustics' exponent, 0 for none */
 };
+
+/* One plain texture's layers with fake caustics. */
+static struct nb_rgb leaf_caustics(const struct nb_texture_leaf *leaf, const struct through_sum *ts)
+{
+	struct nb_rgb through = nb_rgb_make(1, 1, 1);
+	for (const struct nb_texture *layer = leaf->tex; layer; layer = layer->next) {
+		struct nb_color c = nb_pigment_eval_quality(layer->pigment, leaf->p, ts->quality);
+		nb_vec3 n = ts->quality >= 8 ? nb_texture_layer_normal(leaf, layer, ts->raw) : ts->raw;
+		double k = 1.0 + pow(fabs(nb_v3_dot(n, ts->dir)), ts->power);
+		through.r *= (c.r * c.f + c.t) * k;
+		through.g *= (c.g * c.f + c.t) * k;
+		through.b *= (c.b * c.f + c.t) * k;
+	}
+	return through;
+}
 
 static void add_through(const struct nb_texture_leaf *leaf, void *user)
 {
 	struct through_sum *ts = user;
-	struct nb_rgb c = layers_through(leaf->tex, leaf->p, ts->quality);
+	struct nb_rgb c = ts->power != 0.0 ? leaf_caustics(leaf, ts)
+					    : layers_through(leaf->tex, leaf->p, ts->quality);
 	ts->sum.r += leaf->weight * c.r;
 	ts->sum.g += leaf->weight * c.g;
 	ts->sum.b += leaf->weight * c.b;
@@ -136,7 +154,17 @@ struct nb_rgb nb_texture_through(const struct nb_texture *tex, nb_vec3 p, int qu
 {
 	if (!tex || !tex->pattern)
 		return layers_through(tex, p, quality);
-	struct through_sum ts = {nb_rgb_make(0, 0, 0), quality};
+	struct through_sum ts = {nb_rgb_make(0, 0, 0), quality, {0, 0, 0}, {0, 0, 0}, 0.0};
+	nb_texture_leaves(tex, p, add_through, &ts);
+	return ts.sum;
+}
+
+struct nb_rgb nb_texture_through_caustics(const struct nb_texture *tex, nb_vec3 p, int quality,
+					  nb_vec3 raw, nb_vec3 dir, double power)
+{
+	struct through_sum ts = {nb_rgb_make(0, 0, 0), quality, raw, dir, power};
+	if (!tex)
+		return layers_through(tex, p, quality);
 	nb_texture_leaves(tex, p, add_through, &ts);
 	return ts.sum;
 }

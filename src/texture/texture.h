@@ -87,4 +87,11 @@ nb_vec3 nb_texture_layer_normal(const struct nb_texture_leaf *leaf,
  * +Q (quick colours below +Q6). */
 struct nb_rgb nb_texture_through(const struct nb_texture *tex, nb_vec3 p, int quality);
 
+/* The same for an interior with fake caustics (POV-Ray's ComputeShadowTexture): every layer
+ * also multiplies by 1 + |n . dir|^power, n the layer's normal (perturbed from +Q8 up) from
+ * `raw`, the surface normal turned against dir, the shadow ray's unit direction; power is
+ * nb_interior's caustics. */
+struct nb_rgb nb_texture_through_caustics(const struct nb_texture *tex, nb_vec3 p, int quality,
+					  nb_vec3 raw, nb_vec3 dir, double power);
+
 #endif
