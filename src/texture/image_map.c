@@ -227,6 +227,54 @@ struct nb_color nb_image_map_sample(const struct nb_image_map *im, double x, dou
 	return pixel(im, (int)x, (int)y);
 }
 
+/* The palette index of pixel (ix, iy), wrapped or clamped as pixel() does. */
+static int pixel_index(const struct nb_image_map *im, int ix, int iy)
+{
+	const struct nb_image *img = im->image;
+	if (im->once) {
+		ix = ix < 0 ? 0 : ix >= img->width ? img->width - 1 : ix;
+		iy = iy < 0 ? 0 : iy >= img->height ? img->height - 1 : iy;
+	} else {
+		ix %= img->width;
+		iy %= img->height;
+		if (ix < 0)
+			ix += img->width;
+		if (iy < 0)
+			iy += img->height;
+	}
+	return img->index[(size_t)iy * (size_t)img->width + (size_t)ix];
+}
+
+int nb_image_map_sample_index(const struct nb_image_map *im, double x, double y)
+{
+	if (!im->image->index)
+		return -1;
+	if (im->interpolate != 2 && im->interpolate != 4)
+		return pixel_index(im, (int)x, (int)y);
+	/* The corners' indices weighted as interpolate() weights their colours, truncated. */
+	x += 0.5;
+	y += 0.5;
+	int ix = (int)x, iy = (int)y;
+	double p = x - ix, q = y - iy, f[4];
+	if (im->interpolate == 4) {
+		double w[4] = {1.0 / ((1 - p) * (1 - p) + (1 - q) * (1 - q)),
+			       1.0 / (p * p + (1 - q) * (1 - q)),
+			       1.0 / ((1 - p) * (1 - p) + q * q),
+			       1.0 / (p * p + q * q)};
+		double sum = w[0] + w[1] + w[2] + w[3];
+		for (int i = 0; i < 4; i++)
+			f[i] = w[i] / sum;
+	} else {
+		f[0] = p * q;
+		f[1] = (1 - p) * q;
+		f[2] = p * (1 - q);
+		f[3] = (1 - p) * (1 - q);
+	}
+	double v = pixel_index(im, ix, iy) * f[0] + pixel_index(im, ix - 1, iy) * f[1] +
+		   pixel_index(im, ix, iy - 1) * f[2] + pixel_index(im, ix - 1, iy - 1) * f[3];
+	return (int)v;
+}
+
 int nb_image_map_eval(const struct nb_image_map *im, nb_vec3 q, struct nb_color *out)
 {
 	double x, y;

@@ -45,5 +45,8 @@ int nb_image_map_eval(const struct nb_image_map *im, nb_vec3 q, struct nb_color 
  * the decoded colour there with the map's interpolation. */
 int nb_image_map_locate(const struct nb_image_map *im, nb_vec3 q, double *x, double *y);
 struct nb_color nb_image_map_sample(const struct nb_image_map *im, double x, double y);
+/* The palette index there (bump_map use_index), interpolated as the colour is and truncated
+ * (POV-Ray's Interp); -1 for an image without a palette. */
+int nb_image_map_sample_index(const struct nb_image_map *im, double x, double y);
 
 #endif

@@ -143,9 +143,9 @@ static double wrap_to(double v, double size)
 }
 
 /* The normal of the triangle through the heights of the pixel at q and of its neighbours
- * one pixel left-down and right-down, turned into the frame of `n` (y along n). Palette
- * images use the greyscale of their colours (POV-Ray uses the index unless use_color is
- * given: not available here). */
+ * one pixel left-down and right-down, turned into the frame of `n` (y along n). The heights
+ * are the pixels' greyscale, or with use_index on a palette image their palette indices
+ * (POV-Ray's default is use_color). */
 static nb_vec3 bump_map(const struct nb_normal *nm, nb_vec3 q, nb_vec3 n)
 {
 	/* Heights are the file's values: POV-Ray 3.7 does not gamma-decode bump maps (measured:
@@ -157,12 +157,24 @@ static nb_vec3 bump_map(const struct nb_normal *nm, nb_vec3 q, nb_vec3 n)
 	if (!nb_image_map_locate(im, q, &x, &y))
 		return n;
 	const double w = im->image->width, h = im->image->height;
-	double g1 = greyscale(nb_image_map_sample(im, x, y));
-	x = wrap_to(x - 1.0, w);
-	y = wrap_to(y + 1.0, h);
-	double g2 = greyscale(nb_image_map_sample(im, x, y));
-	x = wrap_to(x + 2.0, w);
-	double g3 = greyscale(nb_image_map_sample(im, x, y));
+	double x2 = wrap_to(x - 1.0, w), y2 = wrap_to(y + 1.0, h), x3 = wrap_to(x2 + 2.0, w);
+	double g1, g2, g3;
+	int i1 = -1, i2 = -1, i3 = -1;
+	if (nm->bump_use_index) {
+		i1 = nb_image_map_sample_index(im, x, y);
+		i2 = nb_image_map_sample_index(im, x2, y2);
+		i3 = nb_image_map_sample_index(im, x3, y2);
+	}
+	if (i1 >= 0 && i2 >= 0 && i3 >= 0) {
+		/* use_index on a palette image: the heights are the indices themselves. */
+		g1 = i1;
+		g2 = i2;
+		g3 = i3;
+	} else {
+		g1 = greyscale(nb_image_map_sample(im, x, y));
+		g2 = greyscale(nb_image_map_sample(im, x2, y2));
+		g3 = greyscale(nb_image_map_sample(im, x3, y2));
+	}
 	nb_vec3 p1 = nb_v3(0, nm->amount * g1, 0), p2 = nb_v3(-1, nm->amount * g2, 1),
 		p3 = nb_v3(1, nm->amount * g3, 1);
 	nb_vec3 b = nb_v3_norm(nb_v3_cross(nb_v3_sub(p3, p2), nb_v3_sub(p1, p2)));
