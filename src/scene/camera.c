@@ -292,17 +292,20 @@ int nb_camera_ray_lens(const struct nb_camera *cam, int width, int height, doubl
 	}
 	double u = px / width - 0.5;
 	double v = ((height - 1) - py) / height - 0.5;
-	nb_vec3 offset = nb_v3_add(nb_v3_scale(cam->right, u), nb_v3_scale(cam->up, v));
+	/* Summed left to right as POV-Ray's VLinComb3 does: (base + u right) + v up; the other
+	 * grouping differs in the last bits, which decides pixels on surfaces where a
+	 * pattern jumps (an onion ring on a unit sphere). */
+	nb_vec3 ur = nb_v3_scale(cam->right, u), vu = nb_v3_scale(cam->up, v);
 
 	switch (cam->kind) {
 	case NB_CAMERA_ORTHOGRAPHIC:
-		out->o = nb_v3_add(cam->location, offset);
+		out->o = nb_v3_add(nb_v3_add(cam->location, ur), vu);
 		out->d = cam->direction;
 		break;
 	case NB_CAMERA_PERSPECTIVE:
 	default:
 		out->o = cam->location;
-		out->d = nb_v3_add(cam->direction, offset);
+		out->d = nb_v3_add(nb_v3_add(cam->direction, ur), vu);
 		break;
 	}
 	finish_ray(cam, lens, u, v, out);

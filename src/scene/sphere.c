@@ -77,7 +77,10 @@ int nb_sphere_intersect(const struct nb_object *o, const struct nb_ray *r, doubl
 	nb_vec3 c;
 	if (world_sphere(o, &c, &rad)) {
 		double a = nb_v3_dot(r->d, r->d);
-		if (a == 1.0) {
+		/* POV-Ray takes world rays as unit without checking; a normalised direction's
+		 * squared length is 1 only to the last bits, and normalising it again would move
+		 * the depth by an ulp (which decides an onion ring's pixels on a unit sphere). */
+		if (fabs(a - 1.0) < 1e-9) {
 			if (!unit_roots(r->o, r->d, c, rad * rad, &t1, &t2))
 				return 0;
 			return push_pair(st, o, r, t1, t2, 1.0, tmax, part);
