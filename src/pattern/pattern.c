@@ -292,23 +292,31 @@ static nb_vec3 warp_repeat(const struct nb_warp *w, nb_vec3 p)
 	return nb_v3_add(p, nb_v3_scale(w->u.repeat.offset, (double)blk));
 }
 
-/* One axis of a repeated black hole's centre in block b: POV-Ray 3.7.0 (measured) clamps
- * the centre to at least the radius on every axis and the repeat to at least twice the
- * radius; in blocks below 0 the uncertainty moves the centre down instead of up. */
-static double hole_axis(double c, double r, double u, double pr, int b, double radius)
+/* One axis of a repeated black hole as POV-Ray 3.7.0's parser leaves it (Check_BH_Parameters):
+ * on an axis with a positive repeat the centre is raised to at least the radius and the
+ * repeat to at least centre + radius + uncertainty; other axes are left alone and are not
+ * repeated. Returns the axis's repeat (0: not repeated); *c is the centre. */
+static double hole_repeat(double *c, double r, double u, double radius)
 {
-	c = fmax(c, radius);
-	if (r < NB_PATTERN_EPSILON)
+	if (!(r > 0.0))
+		return 0.0;
+	*c = fmax(*c, radius);
+	r = fmax(r, *c + radius + u);
+	return r < NB_PATTERN_EPSILON ? 0.0 : r;
+}
+
+/* The centre on that axis in block b: moved by the uncertainty times the random number pr
+ * (in blocks below 0 down instead of up: measured) and then by b repeats. */
+static double hole_axis(double c, double r, double u, double pr, int b)
+{
+	if (r == 0.0)
 		return c + pr * u;
-	r = fmax(r, 2 * radius);
-	if (b < 0)
-		pr -= 1.0;
 	return c + pr * u + r * b;
 }
 
-static int hole_block(double p, double r, double radius)
+static int hole_block(double p, double r)
 {
-	return r >= NB_PATTERN_EPSILON ? nb_noise_cell(p / fmax(r, 2 * radius)) : 0;
+	return r != 0.0 ? nb_noise_cell(p / r) : 0;
 }
 
 static nb_vec3 warp_black_hole(const struct nb_warp *w, nb_vec3 p)
@@ -319,8 +327,9 @@ static nb_vec3 warp_black_hole(const struct nb_warp *w, nb_vec3 p)
 		nb_vec3 r = w->u.black_hole.repeat_dir, u = w->u.black_hole.uncertainty;
 		if (w->u.black_hole.has_turb)
 			u = w->u.black_hole.turb;
-		int bx = hole_block(p.x, r.x, radius), by = hole_block(p.y, r.y, radius);
-		int bz = hole_block(p.z, r.z, radius);
+		r = nb_v3(hole_repeat(&c.x, r.x, u.x, radius), hole_repeat(&c.y, r.y, u.y, radius),
+			  hole_repeat(&c.z, r.z, u.z, radius));
+		int bx = hole_block(p.x, r.x), by = hole_block(p.y, r.y), bz = hole_block(p.z, r.z);
 		double px = 0.0, py = 0.0, pz = 0.0;
 		if (u.x != 0.0 || u.y != 0.0 || u.z != 0.0) {
 			unsigned seed = nb_noise_hash3(bx, by, bz);
@@ -328,8 +337,8 @@ static nb_vec3 warp_black_hole(const struct nb_warp *w, nb_vec3 p)
 			py = nb_noise_pattern_random(seed + 1);
 			pz = nb_noise_pattern_random(seed + 2);
 		}
-		c = nb_v3(hole_axis(c.x, r.x, u.x, px, bx, radius), hole_axis(c.y, r.y, u.y, py, by, radius),
-			  hole_axis(c.z, r.z, u.z, pz, bz, radius));
+		c = nb_v3(hole_axis(c.x, r.x, u.x, px, bx), hole_axis(c.y, r.y, u.y, py, by),
+			  hole_axis(c.z, r.z, u.z, pz, bz));
 	}
 	nb_vec3 d = nb_v3_sub(p, c);
 	double len = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
