@@ -69,6 +69,11 @@ int nb_scene_prepare(struct nb_scene *scene, struct nb_error *err)
 	}
 	for (int i = 0; i < scene->n_objects; i++)
 		nb_object_update_bbox(scene->objects[i]);
+	/* A projected_through object is kept as parsed, outside the object list: its CSG
+	 * children cull rays by their boxes too. */
+	for (int i = 0; i < scene->n_lights; i++)
+		if (scene->lights[i]->projected_through)
+			nb_object_update_bbox(scene->lights[i]->projected_through);
 	nb_bvh_free(scene->bvh);
 	scene->bvh = nb_bvh_build(scene->objects, scene->n_objects);
 	if (!scene->bvh) {
