@@ -158,7 +158,14 @@ void nb_csg_update_bbox(struct nb_object *o)
 		nb_object_update_bbox(c);
 		surf = nb_bbox_union(surf, c->bbox);
 		shadow = nb_bbox_union(shadow, c->shadow_bbox);
-		if (o->kind == NB_SHAPE_INTERSECTION)
+		/* POV-Ray intersects an intersection's box with each non-inverted child's box, a
+		 * disc's thin slab included (CSG::Compute_BBox): rays that miss the slab miss
+		 * the whole object, however much of it lies outside the slab. Matched for discs;
+		 * elsewhere the solid's bounds, which never cut surfaces away. */
+		if (o->kind == NB_SHAPE_INTERSECTION && c->kind == NB_SHAPE_DISC && !c->inverse &&
+		    c->n_clip == 0 && c->n_bound == 0)
+			solid = nb_bbox_intersect(solid, nb_disc_povray_bbox(c));
+		else if (o->kind == NB_SHAPE_INTERSECTION)
 			solid = nb_bbox_intersect(solid, nb_csg_solid_bounds(c, 0));
 	}
 	o->bbox = canonical(nb_bbox_intersect(surf, solid));

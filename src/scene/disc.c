@@ -91,3 +91,12 @@ struct nb_bbox nb_disc_bbox(const struct nb_object *o)
 {
 	return nb_shape_disc_bounds(o->trans, o->u.disc.center, unit_normal(o), o->u.disc.radius);
 }
+
+struct nb_bbox nb_disc_povray_bbox(const struct nb_object *o)
+{
+	struct nb_disc_frame tmp;
+	const struct nb_disc_frame *f = frame_of(o, &tmp);
+	double r = o->u.disc.radius;
+	struct nb_bbox local = {nb_v3(-r, -r, -NB_SMALL_TOLERANCE), nb_v3(r, r, NB_SMALL_TOLERANCE)};
+	return nb_transform_bbox(&f->t, local);
+}

@@ -68,6 +68,9 @@ int nb_disc_intersect(const struct nb_object *o, const struct nb_ray *r, double 
 int nb_disc_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_disc_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_disc_bbox(const struct nb_object *o);
+/* POV-Ray's box of a disc (Disc::Compute_BBox): the square of its radius, SMALL_TOLERANCE
+ * thick, through its frame; what POV-Ray intersects an intersection's box with. */
+struct nb_bbox nb_disc_povray_bbox(const struct nb_object *o);
 
 int nb_torus_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
 		       int inv, struct nb_isect_stack *st);
