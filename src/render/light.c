@@ -368,6 +368,21 @@ static struct nb_rgb surface_through(const struct nb_tracer *t, const struct nb_
 	return bt.sum;
 }
 
+/* What one texture of the surface a shadow ray crosses lets through, with the interior's
+ * fake caustics (POV-Ray's ComputeShadowTexture). */
+static struct nb_rgb texture_through(const struct nb_tracer *t, const struct nb_isect *hit,
+				     struct nb_interior_ref ref, const struct nb_texture *tex,
+				     nb_vec3 at, nb_vec3 dir)
+{
+	if (ref.in && ref.in->caustics != 0.0 && hit->obj->kind != NB_SHAPE_BLOB) {
+		nb_vec3 n = nb_object_normal(hit);
+		if (nb_v3_dot(n, dir) > 0.0)
+			n = nb_v3_scale(n, -1.0);
+		return nb_texture_through_caustics(tex, at, t->quality, n, dir, ref.in->caustics);
+	}
+	return surface_through(t, hit, tex, at);
+}
+
 /* Filters *light by everything between p and the light. The shadow ray walks from surface to
  * surface: each surface multiplies the light by what its pigment lets through (rgb*filter +
  * transmit, over all layers) and, when the ray travelled inside that object, by its fade; an
@@ -406,6 +421,7 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 			nb_object_hit_uv(&hit, uv);
 			at = nb_v3(uv[0], uv[1], 0.0);
 		}
+		struct nb_interior_ref ref = nb_interior_of(hit.obj);
 		const struct nb_texture *three[3];
 		float w3[3];
 		struct nb_rgb through;
@@ -414,16 +430,15 @@ static void filter_shadow(struct nb_tracer *t, const struct nb_path *eye, const 
 			through = nb_rgb_make(0, 0, 0);
 			for (int i = 0; i < 3; i++)
 				if (!(w3[i] < t->adc_bailout) && three[i]) {
-					struct nb_rgb c = surface_through(t, &hit, three[i], at);
+					struct nb_rgb c = texture_through(t, &hit, ref, three[i], at, dir);
 					through.r += w3[i] * c.r;
 					through.g += w3[i] * c.g;
 					through.b += w3[i] * c.b;
 				}
 		} else {
-			through = surface_through(t, &hit, tex, at);
+			through = texture_through(t, &hit, ref, tex, at, dir);
 		}
 
-		struct nb_interior_ref ref = nb_interior_of(hit.obj);
 		if (nb_interiors_has(&inside, ref.key) && ref.in->fade_power > 0.0 &&
 		    fabs(ref.in->fade_distance) > NB_EPSILON)
 			through = rgb_mul(through, nb_interior_fade(ref.in, hit.t));
