@@ -7,6 +7,8 @@ noinst_HEADERS += src/render/render_int.h src/render/media.h src/render/media_in
 	src/render/fog.h src/render/supersample.h
 libnimbus_core_la_SOURCES += src/render/focal_blur.c
 libnimbus_core_la_SOURCES += src/render/irid.c
+libnimbus_core_la_SOURCES += src/render/rainbow.c
+noinst_HEADERS += src/render/rainbow.h
 noinst_HEADERS += src/render/focal_blur.h
 EXTRA_DIST += src/render/README
 
@@ -22,3 +24,6 @@ TESTS += tests/test_irid
 tests_test_irid_LDADD = $(TEST_LIBS)
 tests_test_media_LDADD = $(TEST_LIBS)
 tests_test_fog_LDADD = $(TEST_LIBS)
+check_PROGRAMS += tests/test_rainbow
+TESTS += tests/test_rainbow
+tests_test_rainbow_LDADD = $(TEST_LIBS)

@@ -7,6 +7,7 @@
 
 #include "render/fog.h"
 #include "render/media.h"
+#include "render/rainbow.h"
 #include "texture/texture.h"
 
 /* The interior of objects that have none; read-only, so sharing it between threads is safe. */
@@ -307,7 +308,8 @@ double nb_trace_ray(struct nb_tracer *t, const struct nb_path *path, double weig
 	else
 		sky(t, path, col, transm);
 	/* Trace::TraceRay's order: the surface (with its contained media) or the sky, then
-	 * atmospheric media, then fog. */
+	 * rainbows, atmospheric media, then fog. */
+	nb_rainbow_apply(t, &path->inside, &path->ray, found ? hit.t : NB_BOUND_HUGE, col, transm);
 	nb_media_eye(t, path, found, found ? hit.t : NB_BOUND_HUGE, col, transm);
 	nb_fog_apply(t, &path->inside, &path->ray, found ? hit.t : NB_BOUND_HUGE, col, transm);
 	if (!continued)

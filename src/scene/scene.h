@@ -336,6 +336,23 @@ struct nb_fog {
 	double turb_depth;        /* default 0.5 */
 };
 
+/* `rainbow {}` (POV-Ray 3.7's RAINBOW; render/rainbow.c colours eye and reflected rays by
+ * their angle to `antisolar`, before atmospheric media and fog). All vectors are unit;
+ * `up` has been made perpendicular to `antisolar` and right = up x antisolar. Angles are
+ * in radians as POV-Ray keeps them: `angle` is the band's inner edge (angle - width/2),
+ * arc_angle and falloff_angle are half the given angles, measured from `up` around the
+ * antisolar direction; an arc_angle not given keeps POV-Ray's raw default 180 (radians,
+ * so every direction passes), and so does a falloff_angle not given unless arc_angle
+ * was. falloff_width = arc_angle - falloff_angle. */
+struct nb_rainbow {
+	nb_vec3 antisolar, up, right;
+	double angle, width;      /* radians */
+	double distance;          /* default 1e7 (POV-Ray's MAX_DISTANCE) */
+	double jitter;            /* added to the colour-map index, times a number in [-1, 1) */
+	double arc_angle, falloff_angle, falloff_width;
+	const struct nb_pigment *pigment; /* gradient x with the colour_map; NULL: no effect */
+};
+
 struct nb_global_settings {
 	double assumed_gamma;   /* valid when have_assumed_gamma */
 	int have_assumed_gamma;
@@ -377,6 +394,8 @@ struct nb_scene {
 	int n_media;
 	struct nb_fog *fogs;
 	int n_fogs;
+	struct nb_rainbow *rainbows; /* in the order written */
+	int n_rainbows;
 	struct nb_density_pool *density_pool;
 	/* Every medium the parser made for this scene (atmospheric, in interiors, declared):
 	 * nb_scene_prepare runs nb_medium_prepare on each, nb_scene_free releases them. The

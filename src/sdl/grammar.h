@@ -237,6 +237,16 @@ int nb_grammar_parse_fog(struct nb_parser *p, const struct nb_token *kw);
 int nb_grammar_declare_fog(struct nb_parser *p, const struct nb_token *t, struct nb_value *out,
 			   int *hit);
 
+/* ---- rainbows (parse_rainbow.c) ---- */
+
+/* The top-level `rainbow { }` statement (POV-Ray's Parse_Rainbow): appends the rainbow to
+ * p->scene->rainbows. */
+int nb_grammar_parse_rainbow(struct nb_parser *p, const struct nb_token *kw);
+/* #declare of `rainbow { }` or a copy of a rainbow identifier (NB_VAL_RAINBOW); *hit = 0
+ * for others. */
+int nb_grammar_declare_rainbow(struct nb_parser *p, const struct nb_token *t,
+			       struct nb_value *out, int *hit);
+
 /* ---- media and densities (parse_media.c, parse_density.c) ---- */
 
 /* POV-Ray parses a `density {}` block as a pigment (Parse_Media_Density_Pattern): the

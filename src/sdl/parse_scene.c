@@ -10,13 +10,13 @@
 
 /* Scene-level statements of POV-Ray 3.7 that nimbus does not implement yet. */
 static const char *const statement_unsupported[] = {
-	"default", "media", "rainbow", NULL
+	"default", "media", NULL
 };
 
 /* Declarable values that nimbus does not implement yet. */
 static const char *const declare_unsupported[] = {
 	"array", "color_map", "colour_map", "density", "density_map", "function",
-	"media", "normal", "normal_map", "pigment_map", "rainbow",
+	"media", "normal", "normal_map", "pigment_map",
 	"slope_map", "spline", "texture_map", NULL
 };
 
@@ -179,6 +179,8 @@ int nb_grammar_statement(struct nb_parser *p, const struct nb_token *t)
 		return nb_grammar_parse_fog(p, t);
 	if (nb_tok_is_kw(t, "media"))
 		return nb_grammar_scene_media(p, t);
+	if (nb_tok_is_kw(t, "rainbow"))
+		return nb_grammar_parse_rainbow(p, t);
 	if (nb_grammar_kw_in(t, statement_unsupported))
 		return nb_grammar_skip_unsupported(p, t, 0);
 	if ((rc = nb_grammar_parse_item(p, t, &it, &hit, 0)))
@@ -221,6 +223,8 @@ static int declare_keyword(struct nb_parser *p, const struct nb_token *t, struct
 	if ((rc = nb_grammar_declare_fog(p, t, out, hit)) || *hit)
 		return rc;
 	if ((rc = nb_grammar_declare_media(p, t, out, hit)) || *hit)
+		return rc;
+	if ((rc = nb_grammar_declare_rainbow(p, t, out, hit)) || *hit)
 		return rc;
 	*hit = 1;
 	if (nb_tok_is_kw(t, "pigment")) {

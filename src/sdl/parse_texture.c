@@ -110,6 +110,7 @@ static const char *value_name(const struct nb_value *v)
 	case NB_VAL_FOG: return "fog identifier";
 	case NB_VAL_MEDIA: return "media identifier";
 	case NB_VAL_DENSITY: return "density identifier";
+	case NB_VAL_RAINBOW: return "rainbow identifier";
 	}
 	return "identifier";
 }

@@ -64,6 +64,7 @@ enum nb_value_kind {
 	NB_VAL_MEDIA,     /* struct nb_medium * (parse_media.c; its parse form, struct
 	                     nb_grammar_medium, begins with it) */
 	NB_VAL_DENSITY,   /* struct nb_grammar_density * (parse_density.c: a density {} block) */
+	NB_VAL_RAINBOW,   /* struct nb_rainbow * (parse_rainbow.c) */
 	/* media, density, fog and the rest arrive with the media issue */
 };
 

@@ -457,6 +457,7 @@ void nb_lang_describe(const struct nb_token *t, char *buf, size_t n)
 	case NB_VAL_FOG: what = "fog identifier"; break;
 	case NB_VAL_MEDIA: what = "media identifier"; break;
 	case NB_VAL_DENSITY: what = "density identifier"; break;
+	case NB_VAL_RAINBOW: what = "rainbow identifier"; break;
 	}
 	snprintf(buf, n, "%s", what);
 }
