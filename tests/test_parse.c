@@ -492,7 +492,6 @@ static void test_errors(void)
 	fails("light_source { 0, 1 photons { } }\n", NB_ERR_UNSUPPORTED, 1, 21,
 	      "photons is not supported yet");
 	fails("global_settings { radiosity { } }\n", NB_ERR_UNSUPPORTED, 1, 19, "radiosity is not supported yet");
-	fails("default { finish { ambient 0 } }\n", NB_ERR_UNSUPPORTED, 1, 1, "default is not supported yet");
 	fails("rainbow { angle 42 }\n", NB_ERR_PARSE, 1, 20, "Rainbow's direction vector is zero.");
 	fails("union { sphere { 0, 1 } sphere { 0, 1 radiosity { } } }\n", NB_ERR_UNSUPPORTED, 1, 39,
 	      "radiosity is not supported yet");
