@@ -44,8 +44,11 @@ struct nb_image {
 		NB_VALUES_LINEAR, /* linear light, colour premultiplied by alpha (renders, EXR) */
 		NB_VALUES_SRGB,   /* file values under the sRGB curve, straight alpha: a PNG with
 		                     an sRGB chunk, or with no gamma information at all */
-		NB_VALUES_GAMMA   /* file values under a power curve, straight alpha: a PNG with
+		NB_VALUES_GAMMA,  /* file values under a power curve, straight alpha: a PNG with
 		                     only a gAMA chunk; linear = value ^ decode_gamma */
+		NB_VALUES_WORKING /* values meant as the scene's working-space values as they are,
+		                     straight alpha (PPM, PGM: POV-Ray decodes them only when the
+		                     scene gives `gamma`); linearised as if linear */
 	} values;
 	double decode_gamma; /* NB_VALUES_GAMMA: 100000 / the file's gAMA (2.2 for 45455) */
 	int bits;            /* the file's bits per channel (PNG 1-16, EXR 16 half or 32 float);

@@ -3,6 +3,8 @@ libnimbus_core_la_SOURCES += src/io/image.c src/io/png.c src/io/exr.c src/io/ato
 noinst_HEADERS += src/io/atomic.h
 libnimbus_core_la_SOURCES += src/io/gif.c src/io/jpeg.c
 noinst_HEADERS += src/io/gif.h src/io/jpeg.h
+libnimbus_core_la_SOURCES += src/io/bytes.c src/io/tga.c src/io/pnm.c src/io/hdr.c src/io/exr_rgba.c
+noinst_HEADERS += src/io/bytes.h src/io/readers.h
 EXTRA_DIST += src/io/README
 
 check_PROGRAMS += tests/test_png tests/test_exr tests/test_gif
@@ -16,6 +18,7 @@ tests_test_exr_CFLAGS = $(AM_CFLAGS) $(OPENEXR_CFLAGS)
 tests_test_exr_LDADD = $(TEST_LIBS) $(OPENEXR_LIBS)
 EXTRA_DIST += tests/data/io/README tests/data/io/make-ref.sh tests/data/io/make-kinds.py \
 	tests/data/io/ramp.pov tests/data/io/alpha.pov \
+	tests/data/io/make-formats.py tests/data/io/make-jpeg.c \
 	tests/data/io/ramp8.png tests/data/io/ramp16.png tests/data/io/ramp16_ag22.png \
 	tests/data/io/ramp16_v36.png tests/data/io/ramp16_clip.png \
 	tests/data/io/ramp16_fg18_ag22.png tests/data/io/alpha16_bt05.png \

@@ -2,14 +2,17 @@
  * Parse_Bump_Map): the file, found on the #include search path (nb_parser_find_file), read
  * once into the scene arena, and the mapping options.
  *
- * Only PNG is read: other formats fail with "X is not supported yet" rather than render
- * something else. A palette PNG keeps its indices, so `filter N, f` and `transmit N, t`
- * give palette entry N its own filter and transmit, as in POV-Ray.
+ * PNG, GIF, JPEG, Targa, PPM, PGM, OpenEXR and Radiance HDR are read (src/io); TIFF, IFF,
+ * BMP and sys fail with "X is not supported yet" rather than render something else. A
+ * palette image (PNG, GIF, colour-mapped Targa) keeps its indices, so `filter N, f` and
+ * `transmit N, t` give palette entry N its own filter and transmit, as in POV-Ray.
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "io/jpeg.h"
+#include "io/readers.h"
 #include "sdl/grammar.h"
 
 static const char *const bitmap_types[] = {
@@ -27,24 +30,56 @@ static void *dup_or_null(struct nb_parser *p, const void *src, size_t n, int *ok
 	return d;
 }
 
-/* Reads the PNG into an image that lives in the scene arena, a palette image with its
- * indices and palette. */
-static int load_png(struct nb_parser *p, const struct nb_token *at, const char *name,
-		    const struct nb_image **out)
+/* The image file types nimbus reads, by POV-Ray's type keyword. */
+static const struct {
+	const char *keyword, *label;
+	int (*read)(const char *path, struct nb_image **out, struct nb_error *err);
+} readers[] = {
+	{"png", "PNG", nb_image_read_png},   {"gif", "GIF", nb_image_read_gif},
+	{"jpeg", "JPEG", nb_image_read_jpeg}, {"tga", "Targa", nb_image_read_tga},
+	{"ppm", "PPM", nb_image_read_pnm},   {"pgm", "PGM", nb_image_read_pnm},
+	{"exr", "EXR", nb_image_read_exr_rgba},   {"hdr", "HDR", nb_image_read_hdr},
+};
+
+/* The type keyword POV-Ray infers from a file name's extension (InferFileTypeFromExt,
+ * case-insensitive), or NULL. */
+static const char *type_of_name(const char *name)
+{
+	static const char *const ext[][2] = {
+		{"tga", "tga"}, {"png", "png"}, {"ppm", "ppm"}, {"pgm", "pgm"}, {"gif", "gif"},
+		{"iff", "iff"}, {"jpg", "jpeg"}, {"jpeg", "jpeg"}, {"tif", "tiff"},
+		{"tiff", "tiff"}, {"bmp", "bmp"}, {"exr", "exr"}, {"hdr", "hdr"},
+	};
+	const char *dot = strrchr(name, '.');
+	if (!dot)
+		return NULL;
+	for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++)
+		if (strcasecmp(dot + 1, ext[i][0]) == 0)
+			return ext[i][1];
+	return NULL;
+}
+
+/* Reads the file of type `type` (a keyword of readers[]) into an image that lives in the
+ * scene arena, a palette image with its indices and palette. */
+static int load_image(struct nb_parser *p, const struct nb_token *at, const char *type,
+		      const char *name, const struct nb_image **out)
 {
 	char path[4096];
 	struct nb_image *img = NULL, *copy;
 	struct nb_error err;
-	size_t px;
+	size_t px, r = 0;
 	int ok = 1;
 
+	while (strcmp(readers[r].keyword, type) != 0)
+		r++;
 	/* Found the way #include files are, so -L folders hold images too. */
 	if (!nb_parser_find_file(p, name, path, sizeof path))
-		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open PNG file %s.", name);
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open %s file %s.",
+					readers[r].label, name);
 	memset(&err, 0, sizeof err);
-	if (nb_image_read_png(path, &img, &err) != NB_OK)
-		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read PNG file %s: %s", name,
-					err.message);
+	if (readers[r].read(path, &img, &err) != NB_OK)
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read %s file %s: %s",
+					readers[r].label, name, err.message);
 	px = (size_t)img->width * (size_t)img->height;
 	copy = nb_arena_alloc(p->arena, sizeof *copy);
 	if (copy) {
@@ -86,36 +121,45 @@ static int palette_init(struct nb_parser *p, struct nb_image_map *im)
 	return NB_OK;
 }
 
-static int has_suffix(const char *s, const char *suffix)
+static int readable(const char *type)
 {
-	size_t n = strlen(s), m = strlen(suffix);
-	return n >= m && strcasecmp(s + n - m, suffix) == 0;
+	for (size_t i = 0; i < sizeof readers / sizeof readers[0]; i++)
+		if (strcmp(readers[i].keyword, type) == 0)
+			return 1;
+	return 0;
 }
 
 /* [type] "file": the type keyword, or the file's extension when none is given. */
 static int image_file(struct nb_parser *p, struct nb_image_map *im)
 {
 	struct nb_token t;
-	const char *name;
-	int rc = nb_parser_next(p, &t), typed = 0;
+	const char *name, *type = NULL;
+	int rc = nb_parser_next(p, &t);
 	if (rc)
 		return rc;
 	if (nb_grammar_kw_in(&t, bitmap_types)) {
-		if (!nb_tok_is_kw(&t, "png"))
+		for (size_t i = 0; bitmap_types[i]; i++)
+			if (nb_tok_is_kw(&t, bitmap_types[i]))
+				type = bitmap_types[i];
+		if (!readable(type))
 			return nb_grammar_unsupported(p, &t);
-		typed = 1;
 	} else {
 		nb_parser_unget(p, &t);
 	}
 	if ((rc = nb_parser_peek(p, &t)) || (rc = nb_expr_string(p, &name)))
 		return rc;
-	if (!typed && !has_suffix(name, ".png")) {
-		const char *dot = strrchr(name, '.');
+	if (!type && !(type = type_of_name(name)))
+		return nb_grammar_error(p, &t, NB_ERR_PARSE,
+					"Could not determine valid image file type from extension.");
+	if (!readable(type))
 		return nb_grammar_error(p, &t, NB_ERR_UNSUPPORTED, "%s images are not supported yet",
-					dot ? dot + 1 : name);
-	}
-	if ((rc = load_png(p, &t, name, &im->image)))
+					type);
+	if ((rc = load_image(p, &t, type, name, &im->image)))
 		return rc;
+	/* POV-Ray's PNG reader stores 8-bit greys as a palette written into a grey picture. */
+	const struct nb_image *img = im->image;
+	im->grey_store8 = strcmp(type, "png") == 0 && img->grey == 1 && img->bits <= 8 &&
+			  !img->index;
 	return palette_init(p, im);
 }
 

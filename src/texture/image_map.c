@@ -124,7 +124,7 @@ static double file_decode(const struct nb_image_map *im, float v)
 		return x;
 	if (im->gamma > 0.0f)
 		return pow(x, (double)im->gamma);
-	if (im->image->values == NB_VALUES_LINEAR)
+	if (im->image->values == NB_VALUES_LINEAR || im->image->values == NB_VALUES_WORKING)
 		return x;
 	if (im->image->values == NB_VALUES_GAMMA)
 		return pow(x, im->image->decode_gamma);
@@ -147,10 +147,13 @@ static double file_decode(const struct nb_image_map *im, float v)
  * (docs/povray-behaviour.md, "Image files and gamma"). */
 static double decode(const struct nb_image_map *im, float v)
 {
+	/* PPM and PGM values are working-space values unless `gamma` says otherwise. */
+	if (im->image->values == NB_VALUES_WORKING && im->gamma == 0.0f)
+		return v;
 	double x = file_decode(im, v);
 	if (im->working_gamma > 0.0f)
 		x = powf(fmaxf((float)x, 0.0f), 1.0f / im->working_gamma);
-	if (im->image->grey == 1 && im->image->bits <= 8 && !im->image->index) {
+	if (im->grey_store8) {
 		float g = fminf(fmaxf((float)x, 0.0f), 1.0f);
 		float grey = g * 0.297f + g * 0.589f + g * 0.114f;
 		x = (double)((float)(unsigned char)(grey * 255.0f) / 255.0f);

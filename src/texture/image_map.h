@@ -33,6 +33,9 @@ struct nb_image_map {
 	 * decoded colours are re-encoded (POV-Ray's working gamma); 0 for a linear working
 	 * space and for bump maps, image patterns and older scenes, which take no gamma. */
 	float working_gamma;
+	/* A grey PNG of 8 bits or fewer, which POV-Ray stores as truncated 8-bit greys after
+	 * transcoding (set by the parser; other grey files, JPEG and PGM, are not). */
+	int grey_store8;
 };
 
 /* Colour of image map `im` at pattern-space point q (after the pigment's warps): POV-Ray's
