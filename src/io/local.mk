@@ -7,8 +7,9 @@ libnimbus_core_la_SOURCES += src/io/bytes.c src/io/tga.c src/io/pnm.c src/io/hdr
 noinst_HEADERS += src/io/bytes.h src/io/readers.h
 EXTRA_DIST += src/io/README
 
-check_PROGRAMS += tests/test_png tests/test_exr tests/test_gif
-TESTS += tests/test_png tests/test_exr tests/test_gif
+check_PROGRAMS += tests/test_png tests/test_exr tests/test_gif tests/test_readers
+TESTS += tests/test_png tests/test_exr tests/test_gif tests/test_readers
+tests_test_readers_LDADD = $(TEST_LIBS)
 # test_gif writes its GIFs with giflib's encoder.
 tests_test_gif_CFLAGS = $(AM_CFLAGS) $(GIF_CFLAGS)
 tests_test_gif_LDADD = $(TEST_LIBS) $(GIF_LIBS)

@@ -56,6 +56,7 @@ static void put(float *dst, const unsigned char rgba[4])
 struct tga {
 	struct nb_image *img;
 	int w, h, bits, top_down, mapped;
+	int has_alpha_px; /* 16- and 32-bit pixels */
 };
 
 /* Stores one pixel read at c into column x of image row `line`; returns 0 on bad data. */
@@ -161,7 +162,7 @@ static int decode(const unsigned char *d, size_t n, struct nb_image **out, struc
 		return nb_error_set(err, NB_ERR_FORMAT, "'%s': cannot read the targa header", path);
 	int type = d[2], map_len = d[5] | d[6] << 8, map_bits = d[7];
 	struct tga t = {NULL, d[12] | d[13] << 8, d[14] | d[15] << 8, d[16], (d[17] & 0x20) != 0,
-			map_len > 0};
+			map_len > 0, d[16] == 16 || d[16] == 32};
 	if (type < 1 || type > 11 || (type > 3 && type < 9))
 		return nb_error_set(err, NB_ERR_FORMAT, "'%s': unsupported targa type %d", path, type);
 	if (t.bits != 8 && t.bits != 15 && t.bits != 16 && t.bits != 24 && t.bits != 32)
@@ -175,6 +176,10 @@ static int decode(const unsigned char *d, size_t n, struct nb_image **out, struc
 	struct cursor c = {d + 18 + d[0], d + n};
 	int ok = c.p <= c.end;
 	t.img->has_alpha = t.bits == 16 || t.bits == 32;
+	/* Pixels a file leaves unwritten (see the run quirk above) stay 0, opaque unless the
+	 * pixels carry alpha, as in POV-Ray's RGB container. */
+	for (size_t i = 0; !t.has_alpha_px && i < (size_t)t.w * (size_t)t.h; i++)
+		t.img->rgba[4 * i + 3] = 1.0f;
 	if (ok && t.mapped) {
 		ok = read_map(t.img, &c, map_len, map_bits);
 		if (ok > 0 && !(t.img->index = calloc((size_t)t.w * (size_t)t.h, 1)))

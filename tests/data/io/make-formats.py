@@ -20,6 +20,7 @@ PAL = np.array([[(i * 53) % 256, (i * 97 + 30) % 256, (255 - i * 16)] for i in r
 IDX = ((y // 4) * 4 + (x // 4)).astype(np.uint8)
 # wide runs that cross rows, for RLE
 BLOCKS = np.stack([(y * 40) % 256, (y * 13 + x // 6 * 90) % 256, 200 - y * 8], -1).astype(np.uint8)
+BLOCKS[8:] = BLOCKS[8:, :1] // 2 * 0 + BLOCKS[8::2, :1].repeat(2, 0)  # pairs of equal rows
 
 
 def tga(name, kind, pix, bits, top_down=False, cmap=None, rle=False):
