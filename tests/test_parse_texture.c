@@ -560,9 +560,11 @@ static void test_image_map(void)
 	image_search(dir);
 	unlink(path);
 	rmdir(dir);
-	fails(PLANE "pigment { image_map { gif \"a.gif\" } } }", NB_ERR_UNSUPPORTED, 2, 36, "gif is not supported yet");
-	fails(PLANE "pigment { image_map { \"a.tga\" } } }", NB_ERR_UNSUPPORTED, 2, 36,
-	      "tga images are not supported yet");
+	fails(PLANE "pigment { image_map { tiff \"a.tif\" } } }", NB_ERR_UNSUPPORTED, 2, 36, "tiff is not supported yet");
+	fails(PLANE "pigment { image_map { \"a.tif\" } } }", NB_ERR_UNSUPPORTED, 2, 36,
+	      "tiff images are not supported yet");
+	fails(PLANE "pigment { image_map { \"a.xyz\" } } }", NB_ERR_PARSE, 2, 36,
+	      "Could not determine valid image file type from extension.");
 }
 
 static void test_function_pigment(void)
