@@ -22,6 +22,7 @@
 
 #include "io/gif.h"
 #include "io/jpeg.h"
+#include "io/readers.h"
 #include "pattern/function.h"
 #include "scene/hfield.h"
 #include "sdl/grammar.h"
@@ -162,6 +163,38 @@ static int load_png(struct nb_parser *p, const struct nb_token *at, const char *
 	return NB_OK;
 }
 
+/* A Targa, PPM or PGM picture (src/io/readers.h) as POV-Ray's image_height_at takes its
+ * container: a colour-mapped Targa's index * 256, a PGM's grey value scaled to 0..65535, a
+ * 16-bit PPM's grey, an 8-bit colour picture's red as high and green as low byte. */
+static int load_other(struct nb_parser *p, const struct nb_token *at, const char *name, int tga,
+		      struct heights *h)
+{
+	const char *kind = tga ? "Targa" : "PPM/PGM";
+	char path[4096];
+	struct nb_image *img = NULL;
+	struct nb_error err;
+	if (!nb_parser_find_file(p, name, path, sizeof path))
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open %s file %s.", kind, name);
+	memset(&err, 0, sizeof err);
+	if ((tga ? nb_image_read_tga(path, &img, &err) : nb_image_read_pnm(path, &img, &err)) != NB_OK)
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read %s file %s: %s", kind, name,
+					err.message);
+	h->nx = img->width;
+	h->nz = img->height;
+	if (!(h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v))) {
+		nb_image_free(img);
+		return nb_grammar_nomem(p);
+	}
+	for (int z = 0; z < h->nz; z++)
+		for (int x = 0; x < h->nx; x++) {
+			size_t i = (size_t)(h->nz - 1 - z) * h->nx + x;
+			h->v[(size_t)z * h->nx + x] = img->grey && !img->index
+				? (uint16_t)(img->rgba[4 * i] * 65535.0f) : png_height(img, 2, i);
+		}
+	nb_image_free(img);
+	return NB_OK;
+}
+
 /* Sampling a function over the picture, rows shared out among threads (a 2048 by 2048
  * field is four million evaluations; the functions are thread-safe). */
 struct sampler {
@@ -294,10 +327,12 @@ static int load_heights(struct nb_parser *p, struct heights *h)
 		return load_function(p, &t, h);
 	if (nb_grammar_kw_in(&t, hf_types)) {
 		if (!nb_tok_is_kw(&t, "png") && !nb_tok_is_kw(&t, "gif") && !nb_tok_is_kw(&t, "pot") &&
-		    !nb_tok_is_kw(&t, "jpeg"))
+		    !nb_tok_is_kw(&t, "jpeg") && !nb_tok_is_kw(&t, "tga") && !nb_tok_is_kw(&t, "ppm") &&
+		    !nb_tok_is_kw(&t, "pgm"))
 			return nb_grammar_unsupported(p, &t);
 		typed = nb_tok_is_kw(&t, "png") ? 1 : nb_tok_is_kw(&t, "gif") ? 2
-			: nb_tok_is_kw(&t, "pot") ? 3 : 4;
+			: nb_tok_is_kw(&t, "pot") ? 3 : nb_tok_is_kw(&t, "jpeg") ? 4
+			: nb_tok_is_kw(&t, "tga") ? 5 : 6;
 	} else {
 		nb_parser_unget(p, &t);
 	}
@@ -305,7 +340,10 @@ static int load_heights(struct nb_parser *p, struct heights *h)
 		return rc;
 	if (!typed)
 		typed = has_suffix(name, ".png") ? 1 : has_suffix(name, ".gif") ? 2 : has_suffix(name, ".pot") ? 3
-			: has_suffix(name, ".jpg") || has_suffix(name, ".jpeg") ? 4 : 0;
+			: has_suffix(name, ".jpg") || has_suffix(name, ".jpeg") ? 4
+			: has_suffix(name, ".tga") ? 5 : has_suffix(name, ".ppm") || has_suffix(name, ".pgm") ? 6 : 0;
+	if (typed >= 5)
+		return load_other(p, &t, name, typed == 5, h);
 	if (typed == 4)
 		return load_png(p, &t, name, 1, h);
 	if (typed >= 2)
