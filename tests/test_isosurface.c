@@ -306,17 +306,17 @@ static void test_parse(void)
 		tap_ok(nb_object_inside(o, nb_v3(-0.45, 0, 0)), "0.95 from it (value %.4g) is inside",
 		       (1 - 0.95 * 0.95) * (1 - 0.95 * 0.95));
 		struct nb_ray r = {nb_v3(-3, 0, 0), nb_v3(1, 0, 0)};
-		struct nb_isect_stack st;
-		nb_isect_stack_init(&st);
-		int n = nb_object_intersect(o, &r, 1e30, &st);
+		struct nb_isect_stack hits;
+		nb_isect_stack_init(&hits);
+		int n = nb_object_intersect(o, &r, 1e30, &hits);
 		/* (1 - d^2)^2 = 0.5 at d^2 = 1 - sqrt(0.5): the surface 0.5412 from the centre. */
 		double want = 3 + 0.5 - sqrt(1 - sqrt(0.5));
 		double got = 1e30;
-		for (int i = 0; i < st.n; i++)
-			got = fmin(got, st.v[i].t);
+		for (int i = 0; i < hits.n; i++)
+			got = fmin(got, hits.v[i].t);
 		tap_ok(n > 0 && fabs(got - want) < 2e-3, "the first hit where the emitter is 0.5 (%.6f, want %.6f)",
 		       got, want);
-		nb_isect_stack_release(&st);
+		nb_isect_stack_release(&hits);
 		nb_scene_free(s);
 	}
 	fails("#version 3.7;\nisosurface { density { bozo } }\n", NB_ERR_PARSE, 2, 0, "density tree");

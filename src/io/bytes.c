@@ -42,3 +42,16 @@ int nb_bytes_read_file(const char *path, unsigned char **data, size_t *size,
 	*size = n;
 	return NB_OK;
 }
+
+int nb_bytes_decode_file(const char *path, nb_bytes_decoder *decode, struct nb_image **out,
+			 struct nb_error *err)
+{
+	unsigned char *d;
+	size_t n;
+	*out = NULL;
+	int rc = nb_bytes_read_file(path, &d, &n, err);
+	if (rc == NB_OK)
+		rc = decode(d, n, out, err, path);
+	free(d);
+	return rc;
+}

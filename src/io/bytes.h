@@ -13,4 +13,12 @@
 int nb_bytes_read_file(const char *path, unsigned char **data, size_t *size,
 		       struct nb_error *err);
 
+struct nb_image;
+/* A reader's decoder: the file's bytes (d, n) into *out, or an error naming `path`. */
+typedef int nb_bytes_decoder(const unsigned char *d, size_t n, struct nb_image **out,
+			     struct nb_error *err, const char *path);
+/* Reads the file at path and decodes it with `decode`; *out is NULL on failure. */
+int nb_bytes_decode_file(const char *path, nb_bytes_decoder *decode, struct nb_image **out,
+			 struct nb_error *err);
+
 #endif

@@ -142,12 +142,5 @@ static int decode(const unsigned char *d, size_t n, struct nb_image **out, struc
 
 int nb_image_read_hdr(const char *path, struct nb_image **out, struct nb_error *err)
 {
-	unsigned char *d;
-	size_t n;
-	*out = NULL;
-	int rc = nb_bytes_read_file(path, &d, &n, err);
-	if (rc == NB_OK)
-		rc = decode(d, n, out, err, path);
-	free(d);
-	return rc;
+	return nb_bytes_decode_file(path, decode, out, err);
 }
