@@ -118,7 +118,12 @@ static struct nb_object *csg_of(enum nb_shape_kind k, int n, nb_vec3 c, double s
 	o->u.csg.children = &kids[n_kids];
 	o->u.csg.n = n;
 	for (int i = 0; i < n; i++) {
-		struct nb_object *p = primitive(nb_v3_add(c, rnd_vec(-0.5 * size, 0.5 * size)), size);
+		struct nb_object *p;
+		/* No discs in intersections: POV-Ray bounds those by the disc's thin box, which
+		 * drops hits a brute-force test finds (tests/pov/csg_disc_bbox.pov covers it). */
+		do
+			p = primitive(nb_v3_add(c, rnd_vec(-0.5 * size, 0.5 * size)), size);
+		while (k == NB_SHAPE_INTERSECTION && p->kind == NB_SHAPE_DISC);
 		p->inverse = i > 0 && rnd() < 0.4;
 		kids[n_kids++] = p;
 	}

@@ -22,67 +22,6 @@
 
 enum { BASE_HIT = 1, CAP_HIT = 2, SIDE_HIT = 3 };
 
-struct geometry {
-	nb_vec3 origin, axis; /* canonical z = 0 and unit z direction, local space */
-	double radius, length; /* canonical unit x (and y) and unit z, in local units */
-	double dist;           /* canonical z of the small end (0 for cylinders) */
-	int cylinder, closed;
-};
-
-/* The shape's axis, radii and extent in local space, for its bounds. Returns 0 for
- * degenerate input (coincident ends, zero radius): such a shape has no surface. */
-static int geometry_init(struct geometry *f, const struct nb_object *o)
-{
-	nb_vec3 base, cap;
-	double rb, rc;
-	if (o->kind == NB_SHAPE_CYLINDER) {
-		base = o->u.cylinder.base;
-		cap = o->u.cylinder.cap;
-		rb = rc = o->u.cylinder.radius;
-		f->closed = !o->u.cylinder.open;
-	} else {
-		base = o->u.cone.base;
-		cap = o->u.cone.cap;
-		rb = o->u.cone.base_radius;
-		rc = o->u.cone.cap_radius;
-		f->closed = !o->u.cone.open;
-	}
-	nb_vec3 axis = nb_v3_sub(cap, base);
-	double len = nb_v3_len(axis);
-	if (!(len >= NB_EPSILON))
-		return 0;
-	axis = nb_v3_scale(axis, 1.0 / len);
-	f->cylinder = 1;
-	f->dist = 0.0;
-	f->origin = base;
-	f->axis = axis;
-	f->radius = rc;
-	f->length = len;
-	if (fabs(rc - rb) >= NB_EPSILON) {
-		if (rc < rb) {
-			nb_vec3 t = base;
-			base = cap;
-			cap = t;
-			double s = rb;
-			rb = rc;
-			rc = s;
-			axis = nb_v3_neg(axis);
-		}
-		double apex = rb * len / (rc - rb); /* from the small end back to the apex */
-		double tlen = apex + len;
-		f->origin = base;
-		f->axis = axis;
-		f->radius = rc;
-		if ((rc - rb) * len / tlen >= NB_EPSILON) {
-			f->cylinder = 0;
-			f->origin = nb_v3_madd(base, axis, -apex);
-			f->length = tlen;
-			f->dist = apex / tlen;
-		}
-	}
-	return f->radius > 0 && isfinite(f->radius) && isfinite(f->length);
-}
-
 struct nb_cone_frame {
 	struct nb_transform t; /* canonical space to world space (object transform included) */
 	const struct nb_transform *for_trans; /* the object's trans when built */
@@ -311,14 +250,16 @@ nb_vec3 nb_cone_normal(const struct nb_object *o, const struct nb_isect *h)
 	return nb_v3_norm(nb_transform_normal(&f->t, n));
 }
 
+/* The boxes of the two end discs, carried to world space by the frame (any affine
+ * transform keeps a disc flat, so its box is exact). */
 struct nb_bbox nb_cone_bbox(const struct nb_object *o)
 {
-	struct geometry f;
-	if (!geometry_init(&f, o))
+	struct nb_cone_frame tmp;
+	const struct nb_cone_frame *f = frame_of(o, &tmp);
+	if (!f->valid)
 		return nb_bbox_empty();
-	nb_vec3 small = nb_v3_madd(f.origin, f.axis, f.dist * f.length);
-	nb_vec3 big = nb_v3_madd(f.origin, f.axis, f.length);
-	double small_radius = f.cylinder ? f.radius : f.dist * f.radius;
-	return nb_bbox_union(nb_shape_disc_bounds(o->trans, small, f.axis, small_radius),
-			     nb_shape_disc_bounds(o->trans, big, f.axis, f.radius));
+	nb_vec3 z = nb_v3(0, 0, 1);
+	double small_radius = f->cylinder ? 1.0 : f->dist;
+	return nb_bbox_union(nb_shape_disc_bounds(&f->t, nb_v3(0, 0, f->dist), z, small_radius),
+			     nb_shape_disc_bounds(&f->t, z, z, 1.0));
 }
