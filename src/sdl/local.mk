@@ -11,7 +11,7 @@ libnimbus_core_la_SOURCES += src/sdl/parse_camera.c src/sdl/parse_csg.c \
 	src/sdl/parse_light.c src/sdl/parse_media.c src/sdl/parse_blob.c src/sdl/parse_object.c \
 	src/sdl/parse_pattern.c src/sdl/parse_pattern_source.c src/sdl/parse_pattern_surface.c src/sdl/parse_lenient.c \
 	src/sdl/parse_primitive.c src/sdl/parse_mesh.c src/sdl/parse_scene.c src/sdl/parse_surface.c \
-	src/sdl/parse_texture.c src/sdl/parse_text.c src/sdl/parse_tiles.c
+	src/sdl/parse_texture.c src/sdl/parse_text.c src/sdl/parse_tiles.c src/sdl/grammar_util.c
 libnimbus_core_la_SOURCES += src/sdl/parse_lathe.c src/sdl/parse_poly.c src/sdl/parse_julia.c
 libnimbus_core_la_SOURCES += src/sdl/parse_mesh_camera.c
 libnimbus_core_la_SOURCES += src/sdl/parse_sweep.c
