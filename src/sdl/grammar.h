@@ -474,6 +474,16 @@ int nb_grammar_superellipsoid_params(struct nb_parser *p, const struct nb_token 
 /* The parameters of height_field (parse_hfield.c). */
 int nb_grammar_hfield_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 
+/* `contained_by { box { a, b } | sphere { c, r } }` of isosurfaces and parametrics
+ * (parse_isosurface.c): the box corners sorted; an empty block keeps *c as it was. */
+struct nb_grammar_container {
+	int sphere;
+	nb_vec3 lo, hi, center;
+	double radius;
+};
+int nb_grammar_container(struct nb_parser *p, const struct nb_token *kw,
+			 struct nb_grammar_container *c);
+
 /* The parameters of julia_fractal (parse_julia.c). */
 int nb_grammar_julia_params(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o);
 /* The parameters of sphere_sweep and ovus (parse_sweep.c). */

@@ -14,7 +14,8 @@
 
 #define ISO_MAX_TRACE 10
 
-static int container(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
+int nb_grammar_container(struct nb_parser *p, const struct nb_token *kw,
+			 struct nb_grammar_container *c)
 {
 	struct nb_token t;
 	int rc = nb_grammar_begin(p, kw);
@@ -26,20 +27,33 @@ static int container(struct nb_parser *p, const struct nb_token *kw, struct nb_o
 		    (rc = nb_grammar_comma(p)) || (rc = nb_expr_vector(p, &b)) ||
 		    (rc = nb_grammar_end(p, &t)))
 			return rc;
-		o->u.iso.sphere = 0;
-		o->u.iso.lo = nb_v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
-		o->u.iso.hi = nb_v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
+		c->sphere = 0;
+		c->lo = nb_v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
+		c->hi = nb_v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
 	} else if (nb_tok_is_kw(&t, "sphere")) {
-		if ((rc = nb_grammar_begin(p, &t)) || (rc = nb_expr_vector(p, &o->u.iso.center)) ||
-		    (rc = nb_grammar_comma(p)) || (rc = nb_expr_float(p, &o->u.iso.radius)) ||
+		if ((rc = nb_grammar_begin(p, &t)) || (rc = nb_expr_vector(p, &c->center)) ||
+		    (rc = nb_grammar_comma(p)) || (rc = nb_expr_float(p, &c->radius)) ||
 		    (rc = nb_grammar_end(p, &t)))
 			return rc;
-		o->u.iso.sphere = 1;
+		c->sphere = 1;
 	} else {
 		/* `contained_by { }` keeps the container it had. */
 		nb_parser_unget(p, &t);
 	}
 	return nb_grammar_end(p, kw);
+}
+
+static int container(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
+{
+	struct nb_grammar_container c = {o->u.iso.sphere, o->u.iso.lo, o->u.iso.hi,
+					 o->u.iso.center, o->u.iso.radius};
+	int rc = nb_grammar_container(p, kw, &c);
+	o->u.iso.sphere = c.sphere;
+	o->u.iso.lo = c.lo;
+	o->u.iso.hi = c.hi;
+	o->u.iso.center = c.center;
+	o->u.iso.radius = c.radius;
+	return rc;
 }
 
 /* POV-Ray stores max_trace as a C short: the float is truncated. */

@@ -75,29 +75,15 @@ int nb_grammar_ovus_params(struct nb_parser *p, const struct nb_token *kw, struc
 /* `contained_by { box { a, b } | sphere { c, r } }` (an empty block keeps the default). */
 static int param_container(struct nb_parser *p, const struct nb_token *kw, struct nb_object *o)
 {
-	struct nb_token t;
-	int rc = nb_grammar_begin(p, kw);
-	if (rc || (rc = nb_parser_next(p, &t)))
-		return rc;
-	if (nb_tok_is_kw(&t, "box")) {
-		nb_vec3 a, b;
-		if ((rc = nb_grammar_begin(p, &t)) || (rc = nb_expr_vector(p, &a)) ||
-		    (rc = nb_grammar_comma(p)) || (rc = nb_expr_vector(p, &b)) ||
-		    (rc = nb_grammar_end(p, &t)))
-			return rc;
-		o->u.param.sphere = 0;
-		o->u.param.lo = nb_v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
-		o->u.param.hi = nb_v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
-	} else if (nb_tok_is_kw(&t, "sphere")) {
-		if ((rc = nb_grammar_begin(p, &t)) || (rc = nb_expr_vector(p, &o->u.param.center)) ||
-		    (rc = nb_grammar_comma(p)) || (rc = nb_expr_float(p, &o->u.param.radius)) ||
-		    (rc = nb_grammar_end(p, &t)))
-			return rc;
-		o->u.param.sphere = 1;
-	} else {
-		nb_parser_unget(p, &t);
-	}
-	return nb_grammar_end(p, kw);
+	struct nb_grammar_container c = {o->u.param.sphere, o->u.param.lo, o->u.param.hi,
+					 o->u.param.center, o->u.param.radius};
+	int rc = nb_grammar_container(p, kw, &c);
+	o->u.param.sphere = c.sphere;
+	o->u.param.lo = c.lo;
+	o->u.param.hi = c.hi;
+	o->u.param.center = c.center;
+	o->u.param.radius = c.radius;
+	return rc;
 }
 
 /* `precompute depth [,] [x] [,] [y] [,] [z]`: *axes gets the bits 1 x, 2 y, 4 z. */
