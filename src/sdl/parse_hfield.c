@@ -132,29 +132,44 @@ static int load_gif(struct nb_parser *p, const struct nb_token *at, const char *
 	return NB_OK;
 }
 
+typedef int picture_reader(const char *path, struct nb_image **out, struct nb_error *err);
+
+/* Finds (into path, n bytes) and reads picture `name` of `kind` with `read`, and sizes h's
+ * grid for it (to be filled from the picture's rows, bottom first). */
+static int open_picture(struct nb_parser *p, const struct nb_token *at, const char *name,
+			const char *kind, picture_reader *read, struct nb_image **img,
+			struct heights *h, char *path, size_t n)
+{
+	struct nb_error err;
+	*img = NULL;
+	if (!nb_parser_find_file(p, name, path, n))
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open %s file %s.", kind, name);
+	memset(&err, 0, sizeof err);
+	if (read(path, img, &err) != NB_OK)
+		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read %s file %s: %s", kind, name,
+					err.message);
+	h->nx = (*img)->width;
+	h->nz = (*img)->height;
+	if (!(h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v))) {
+		nb_image_free(*img);
+		*img = NULL;
+		return nb_grammar_nomem(p);
+	}
+	return NB_OK;
+}
+
 /* A PNG, or (jpeg) a JPEG, whose 8-bit RGB or grey values POV-Ray takes as it takes an
  * 8-bit PNG's of the same colour type. */
 static int load_png(struct nb_parser *p, const struct nb_token *at, const char *name, int jpeg,
 		    struct heights *h)
 {
-	const char *kind = jpeg ? "JPEG" : "PNG";
+	struct nb_image *img;
 	char path[4096];
-	struct nb_image *img = NULL;
-	struct nb_error err;
-	if (!nb_parser_find_file(p, name, path, sizeof path))
-		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open %s file %s.", kind, name);
-	memset(&err, 0, sizeof err);
-	if ((jpeg ? nb_image_read_jpeg(path, &img, &err) : nb_image_read_png(path, &img, &err)) != NB_OK)
-		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read %s file %s: %s", kind, name,
-					err.message);
+	int rc = open_picture(p, at, name, jpeg ? "JPEG" : "PNG",
+			      jpeg ? nb_image_read_jpeg : nb_image_read_png, &img, h, path, sizeof path);
+	if (rc)
+		return rc;
 	int ct = jpeg ? (img->grey ? 0 : 2) : png_colour_type(path);
-	h->nx = img->width;
-	h->nz = img->height;
-	h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v);
-	if (!h->v) {
-		nb_image_free(img);
-		return nb_grammar_nomem(p);
-	}
 	for (int z = 0; z < h->nz; z++)
 		for (int x = 0; x < h->nx; x++)
 			h->v[(size_t)z * h->nx + x] =
@@ -169,22 +184,12 @@ static int load_png(struct nb_parser *p, const struct nb_token *at, const char *
 static int load_other(struct nb_parser *p, const struct nb_token *at, const char *name, int tga,
 		      struct heights *h)
 {
-	const char *kind = tga ? "Targa" : "PPM/PGM";
+	struct nb_image *img;
 	char path[4096];
-	struct nb_image *img = NULL;
-	struct nb_error err;
-	if (!nb_parser_find_file(p, name, path, sizeof path))
-		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot open %s file %s.", kind, name);
-	memset(&err, 0, sizeof err);
-	if ((tga ? nb_image_read_tga(path, &img, &err) : nb_image_read_pnm(path, &img, &err)) != NB_OK)
-		return nb_grammar_error(p, at, NB_ERR_PARSE, "Cannot read %s file %s: %s", kind, name,
-					err.message);
-	h->nx = img->width;
-	h->nz = img->height;
-	if (!(h->v = malloc((size_t)h->nx * (size_t)h->nz * sizeof *h->v))) {
-		nb_image_free(img);
-		return nb_grammar_nomem(p);
-	}
+	int rc = open_picture(p, at, name, tga ? "Targa" : "PPM/PGM",
+			      tga ? nb_image_read_tga : nb_image_read_pnm, &img, h, path, sizeof path);
+	if (rc)
+		return rc;
 	for (int z = 0; z < h->nz; z++)
 		for (int x = 0; x < h->nx; x++) {
 			size_t i = (size_t)(h->nz - 1 - z) * h->nx + x;
