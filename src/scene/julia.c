@@ -51,22 +51,6 @@ static int orbit_init(struct orbit_buf *b, const struct nb_object *o)
 	return 0;
 }
 
-/* POV-Ray's Sphere::Intersect about the origin for a unit direction. */
-static int bound(nb_vec3 o, nb_vec3 d, double r2, double *t0, double *t1)
-{
-	nb_vec3 oc = nb_v3(-o.x, -o.y, -o.z);
-	double oc2 = nb_v3_dot(oc, oc), tca = nb_v3_dot(oc, d);
-	if (oc2 >= r2 && tca < NB_EPSILON)
-		return 0;
-	double h2 = r2 - oc2 + tca * tca;
-	if (!(h2 > NB_EPSILON))
-		return 0;
-	double h = sqrt(h2);
-	*t0 = tca - h;
-	*t1 = tca + h;
-	return 1;
-}
-
 struct search {
 	const struct nb_object *o;
 	const struct nb_ray *r;
@@ -181,7 +165,7 @@ int nb_julia_intersect(const struct nb_object *o, const struct nb_ray *r, double
 		}
 	}
 	double t0, t1;
-	if (!bound(p, d, o->u.julia.radius2, &t0, &t1) || t1 < NB_JULIA_TOLERANCE)
+	if (!nb_sphere_unit_roots(p, d, nb_v3(0, 0, 0), o->u.julia.radius2, &t0, &t1) || t1 < NB_JULIA_TOLERANCE)
 		return 0;
 	if (t0 < NB_JULIA_TOLERANCE)
 		t0 = NB_JULIA_TOLERANCE;

@@ -68,6 +68,10 @@ struct nb_bbox nb_cone_bbox(const struct nb_object *o);
 /* Caches the canonical frame for the object's current trans (nb_scene_prepare); without
  * it, or when out of memory, each call builds the frame itself. */
 void nb_cone_prepare(struct nb_object *o);
+/* POV-Ray's Sphere::Intersect for a unit direction d from o against centre c and squared
+ * radius r2, with its early outs (centre behind an outside origin, a grazing chord): 0 for
+ * none, else 1 with the two roots t1 <= t2 (sphere.c; julia.c's bounding sphere too). */
+int nb_sphere_unit_roots(nb_vec3 o, nb_vec3 d, nb_vec3 c, double r2, double *t1, double *t2);
 void nb_disc_prepare(struct nb_object *o);
 
 /* The uv of a hit on a mesh (mesh.c), on a box (box.c: POV-Ray's unfolded cube) and the v

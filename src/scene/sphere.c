@@ -12,7 +12,7 @@
 
 /* Roots of |o + t d - c|^2 = r2 for unit d, with POV-Ray's early outs: no hit when the
  * origin is outside and the centre is behind, or when the ray only grazes. */
-static int unit_roots(nb_vec3 o, nb_vec3 d, nb_vec3 c, double r2, double *t1, double *t2)
+int nb_sphere_unit_roots(nb_vec3 o, nb_vec3 d, nb_vec3 c, double r2, double *t1, double *t2)
 {
 	nb_vec3 oc = nb_v3_sub(c, o);
 	double oc2 = nb_v3_dot(oc, oc);
@@ -81,7 +81,7 @@ int nb_sphere_intersect(const struct nb_object *o, const struct nb_ray *r, doubl
 		 * squared length is 1 only to the last bits, and normalising it again would move
 		 * the depth by an ulp (which decides an onion ring's pixels on a unit sphere). */
 		if (fabs(a - 1.0) < 1e-9) {
-			if (!unit_roots(r->o, r->d, c, rad * rad, &t1, &t2))
+			if (!nb_sphere_unit_roots(r->o, r->d, c, rad * rad, &t1, &t2))
 				return 0;
 			return push_pair(st, o, r, t1, t2, 1.0, tmax, part);
 		}
@@ -90,7 +90,7 @@ int nb_sphere_intersect(const struct nb_object *o, const struct nb_ray *r, doubl
 		if (!(len > 0))
 			return 0;
 		nb_vec3 d = nb_v3_scale(r->d, 1.0 / len);
-		if (!unit_roots(r->o, d, c, rad * rad, &t1, &t2))
+		if (!nb_sphere_unit_roots(r->o, d, c, rad * rad, &t1, &t2))
 			return 0;
 		return push_pair(st, o, r, t1, t2, len, tmax, part);
 	}
@@ -107,7 +107,7 @@ int nb_sphere_intersect(const struct nb_object *o, const struct nb_ray *r, doubl
 	if (!(len > 0))
 		return 0;
 	d = nb_v3_scale(d, 1.0 / len);
-	if (!unit_roots(p, d, nb_v3(0, 0, 0), 1.0, &t1, &t2))
+	if (!nb_sphere_unit_roots(p, d, nb_v3(0, 0, 0), 1.0, &t1, &t2))
 		return 0;
 	return push_pair(st, o, r, t1, t2, len, tmax, part);
 }

@@ -201,16 +201,12 @@ static struct nb_color weighted(struct nb_color sum, struct nb_color c, double w
 				 sum.f + c.f * w, sum.t + c.t * w};
 }
 
-/* POV-Ray's Interp: the four pixels around (x, y) shifted by half a pixel, weighted
- * bilinearly (2) or by normalised inverse squared distance (4). */
-static struct nb_color interpolate(const struct nb_image_map *im, double x, double y)
+/* The weights of the four pixels around a point at fractions (p, q) between them, in the
+ * order (ix, iy), (ix - 1, iy), (ix, iy - 1), (ix - 1, iy - 1): bilinear, or (4) normalised
+ * inverse squared distance. */
+static void corner_weights(int interpolate, double p, double q, double f[4])
 {
-	x += 0.5;
-	y += 0.5;
-	int ix = (int)x, iy = (int)y;
-	double p = x - ix, q = y - iy;
-	double f[4];
-	if (im->interpolate == 4) {
+	if (interpolate == 4) {
 		double w[4] = {1.0 / ((1 - p) * (1 - p) + (1 - q) * (1 - q)),
 			       1.0 / (p * p + (1 - q) * (1 - q)),
 			       1.0 / ((1 - p) * (1 - p) + q * q),
@@ -224,6 +220,18 @@ static struct nb_color interpolate(const struct nb_image_map *im, double x, doub
 		f[2] = p * (1 - q);
 		f[3] = (1 - p) * (1 - q);
 	}
+}
+
+/* POV-Ray's Interp: the four pixels around (x, y) shifted by half a pixel, weighted
+ * bilinearly (2) or by normalised inverse squared distance (4). */
+static struct nb_color interpolate(const struct nb_image_map *im, double x, double y)
+{
+	x += 0.5;
+	y += 0.5;
+	int ix = (int)x, iy = (int)y;
+	double p = x - ix, q = y - iy;
+	double f[4];
+	corner_weights(im->interpolate, p, q, f);
 	struct nb_color c = {0, 0, 0, 0, 0};
 	c = weighted(c, pixel(im, ix, iy), f[0]);
 	c = weighted(c, pixel(im, ix - 1, iy), f[1]);
@@ -285,20 +293,7 @@ int nb_image_map_sample_index(const struct nb_image_map *im, double x, double y)
 	y += 0.5;
 	int ix = (int)x, iy = (int)y;
 	double p = x - ix, q = y - iy, f[4];
-	if (im->interpolate == 4) {
-		double w[4] = {1.0 / ((1 - p) * (1 - p) + (1 - q) * (1 - q)),
-			       1.0 / (p * p + (1 - q) * (1 - q)),
-			       1.0 / ((1 - p) * (1 - p) + q * q),
-			       1.0 / (p * p + q * q)};
-		double sum = w[0] + w[1] + w[2] + w[3];
-		for (int i = 0; i < 4; i++)
-			f[i] = w[i] / sum;
-	} else {
-		f[0] = p * q;
-		f[1] = (1 - p) * q;
-		f[2] = p * (1 - q);
-		f[3] = (1 - p) * (1 - q);
-	}
+	corner_weights(im->interpolate, p, q, f);
 	double v = pixel_index(im, ix, iy) * f[0] + pixel_index(im, ix - 1, iy) * f[1] +
 		   pixel_index(im, ix, iy - 1) * f[2] + pixel_index(im, ix - 1, iy - 1) * f[3];
 	return (int)v;
