@@ -150,12 +150,32 @@ struct search {
 	double fmax;
 	int inv3;
 	double maxg;      /* the max_gradient of this ray (changes only with evaluate) */
+	double *grad;     /* where the largest gradient seen goes */
+	double acc;       /* the object's accuracy */
+	int evaluate;     /* the object's evaluate flag */
+	double memo_t[2], memo_v[2]; /* the last two values at the segment's ends, by depth */
+	int memo_next;
 };
 
 /* POV-Ray's Float_Function: the sign-adjusted value at depth t. */
 static double at(const struct search *s, double t)
 {
 	return (double)s->inv3 * value(s->o, nb_v3_madd(s->pg, s->dg, t));
+}
+
+/* The value at depth t of this ray, remembered for the two depths last asked for: the
+ * segment's ends are evaluated by the container tests and again by each search from
+ * there, always at the same point (p and d do not change), so they are computed once. */
+static double end_value(struct search *s, double t)
+{
+	for (int i = 0; i < 2; i++)
+		if (s->memo_t[i] == t && signbit(s->memo_t[i]) == signbit(t))
+			return s->memo_v[i];
+	double v = value(s->o, nb_v3_madd(s->pg, s->dg, t));
+	s->memo_t[s->memo_next] = t;
+	s->memo_v[s->memo_next] = v;
+	s->memo_next ^= 1;
+	return v;
 }
 
 struct pair {
@@ -165,16 +185,15 @@ struct pair {
 static int find_root_r(struct search *s, const struct pair *e1, const struct pair *e2, double dt,
 		       double t21, double len)
 {
-	const struct nb_object *o = s->o;
 	double temp = fabs((e2->f - e1->f) * len);
-	double *grad = s->slot ? &s->slot->gradient : &s->gradient;
+	double *grad = s->grad;
 	if (*grad < temp)
 		*grad = temp;
-	if (o->u.iso.evaluate && s->maxg < temp * o->u.iso.eval[1]) {
-		s->maxg = temp * o->u.iso.eval[1] * o->u.iso.eval[1];
+	if (s->evaluate && s->maxg < temp * s->o->u.iso.eval[1]) {
+		s->maxg = temp * s->o->u.iso.eval[1] * s->o->u.iso.eval[1];
 		dt = s->maxg * s->vlength * t21;
 	}
-	if (t21 < o->u.iso.accuracy) {
+	if (t21 < s->acc) {
 		if (e2->f < 0) {
 			s->tl = e2->t;
 			return 1;
@@ -210,14 +229,14 @@ static int find_root(struct search *s, nb_vec3 p, nb_vec3 d, double *t1, double 
 	s->dg = d;
 	if (st)
 		st->cache = 0;
-	struct pair e1 = {*t1, at(s, *t1)}, e2;
+	struct pair e1 = {*t1, (double)s->inv3 * end_value(s, *t1)}, e2;
 	s->fmax = e1.f;
 	if (!o->u.iso.closed && e1.f < 0.0) {
 		s->inv3 = -s->inv3;
 		e1.f = -e1.f;
 	}
 	e2.t = *t2;
-	e2.f = at(s, *t2);
+	e2.f = (double)s->inv3 * end_value(s, *t2);
 	s->fmax = min2(e2.f, s->fmax);
 	double oldmg = s->maxg, t21 = *t2 - *t1;
 	if (o->u.iso.evaluate && oldmg > o->u.iso.eval[0])
@@ -278,14 +297,21 @@ int nb_isosurface_intersect(const struct nb_object *o, const struct nb_ray *r, d
 	s.st = st->iso;
 	s.slot = (st->iso && o->u.iso.index < st->iso->n) ? &st->iso->slot[o->u.iso.index] : NULL;
 	s.gradient = 0.0;
+	s.grad = s.slot ? &s.slot->gradient : &s.gradient;
+	s.acc = o->u.iso.accuracy;
+	s.evaluate = o->u.iso.evaluate;
 	s.inv3 = 1;
+	s.pg = p;
+	s.dg = d;
+	s.memo_t[0] = s.memo_t[1] = NAN;
+	s.memo_next = 0;
 	s.maxg = s.slot ? s.slot->max_gradient : o->u.iso.max_gradient;
 	double maxg = s.maxg;
 	int part = inv ? NB_PART_INVERTED : 0;
 	int found = 0, last_pushed = 0, itrace = 0, pushed, k;
 
 	if (o->u.iso.closed) {
-		double f = value(o, nb_v3_madd(p, d, d1));
+		double f = end_value(&s, d1);
 		if (d1 > acc) {
 			if (f < 0.0) {
 				if ((k = hit(st, o, r, d1, tmax, sp.s1 | part, &pushed)) < 0)
@@ -300,10 +326,10 @@ int nb_isosurface_intersect(const struct nb_object *o, const struct nb_ray *r, d
 		} else {
 			if (f < maxg * acc * 4.0) {
 				d1 = acc * 5.0;
-				if (value(o, nb_v3_madd(p, d, d1)) < 0)
+				if (end_value(&s, d1) < 0)
 					s.inv3 = -1;
 			}
-			if (value(o, nb_v3_madd(p, d, d2)) < 0.0) {
+			if (end_value(&s, d2) < 0.0) {
 				if ((k = hit(st, o, r, d2, tmax, sp.s2 | part, &pushed)) < 0)
 					return -1;
 				if (k) {
@@ -324,9 +350,9 @@ int nb_isosurface_intersect(const struct nb_object *o, const struct nb_ray *r, d
 	}
 	int n = found ? last_pushed : 0;
 	if (d1 < acc && s.inv3 == 1) {
-		if (fabs(value(o, nb_v3_madd(p, d, t1))) < maxg * acc * 4.0) {
+		if (fabs(end_value(&s, t1)) < maxg * acc * 4.0) {
 			t1 = acc * 5.0;
-			if (value(o, nb_v3_madd(p, d, t1)) < 0)
+			if (end_value(&s, t1) < 0)
 				s.inv3 = -1;
 		}
 	}
