@@ -25,10 +25,12 @@ void nb_camera_default(struct nb_camera *c)
 					   .focal_distance = 1.0 };
 	c->normal = NULL;
 	c->mesh = NULL;
+	c->lens_ready = 0;
 }
 
 void nb_camera_angle(struct nb_camera *c, double angle)
 {
+	c->lens_ready = 0;
 	double rl = nb_v3_len(c->right);
 	c->direction = nb_v3_scale(nb_v3_norm(c->direction), rl / tan(angle * M_PI / 360.0) / 2.0);
 }
@@ -40,6 +42,7 @@ int nb_camera_look_at(struct nb_camera *c, nb_vec3 sky, nb_vec3 at, int *degener
 	nb_vec3 d = nb_v3_sub(at, c->location), saved = c->right;
 
 	*degenerate = 0;
+	c->lens_ready = 0;
 	if (nb_v3_dot(d, d) < CAMERA_EPSILON)
 		return NB_ERR_INVALID;
 	d = nb_v3_norm(d);
@@ -59,6 +62,7 @@ int nb_camera_look_at(struct nb_camera *c, nb_vec3 sky, nb_vec3 at, int *degener
 
 void nb_camera_ortho_resize(struct nb_camera *c, nb_vec3 at)
 {
+	c->lens_ready = 0;
 	double k1 = nb_v3_len(nb_v3_sub(at, c->location));
 	double k2 = nb_v3_len(c->direction);
 	if (k1 > CAMERA_EPSILON && k2 > CAMERA_EPSILON) {
@@ -69,6 +73,7 @@ void nb_camera_ortho_resize(struct nb_camera *c, nb_vec3 at)
 
 void nb_camera_transform(struct nb_camera *c, const struct nb_transform *t)
 {
+	c->lens_ready = 0;
 	c->location = nb_transform_point(t, c->location);
 	c->direction = nb_transform_direction(t, c->direction);
 	c->up = nb_transform_direction(t, c->up);
@@ -239,12 +244,27 @@ int nb_camera_has_blur(const struct nb_camera *cam)
  * location perpendicular to the view ("+" of up x direction and direction x that), and
  * the direction turns back by as much, so the ray still passes where the unblurred one
  * is at the focal distance (measured along the direction). */
+static void lens_frame(const struct nb_camera *cam, nb_vec3 *xperp, nb_vec3 *yperp,
+		       double *focal)
+{
+	*xperp = nb_v3_norm(nb_v3_cross(cam->up, cam->direction));
+	*yperp = nb_v3_norm(nb_v3_cross(cam->direction, *xperp));
+	*focal = cam->blur.focal_distance / nb_v3_len(cam->direction);
+}
+
+void nb_camera_prepare(struct nb_camera *cam)
+{
+	lens_frame(cam, &cam->lens_xperp, &cam->lens_yperp, &cam->lens_focal);
+	cam->lens_ready = 1;
+}
+
 static void through_lens(const struct nb_camera *cam, const double *lens, struct nb_ray *r)
 {
 	double radius = cam->blur.aperture * 0.5;
-	nb_vec3 xperp = nb_v3_norm(nb_v3_cross(cam->up, cam->direction));
-	nb_vec3 yperp = nb_v3_norm(nb_v3_cross(cam->direction, xperp));
-	double focal = cam->blur.focal_distance / nb_v3_len(cam->direction);
+	nb_vec3 xperp = cam->lens_xperp, yperp = cam->lens_yperp;
+	double focal = cam->lens_focal;
+	if (!cam->lens_ready)
+		lens_frame(cam, &xperp, &yperp, &focal);
 	double xlen = radius * lens[0], ylen = radius * lens[1];
 	nb_vec3 deflection = nb_v3_sub(nb_v3_scale(xperp, xlen), nb_v3_scale(yperp, ylen));
 	/* POV-Ray sets the origin from the location for every camera type, orthographic

@@ -41,6 +41,12 @@ struct nb_camera {
 	const struct nb_normal *normal;
 	/* mesh_camera's meshes and settings (NULL unless kind is NB_CAMERA_MESH). */
 	const struct nb_mesh_camera *mesh;
+	/* The lens frame focal blur uses for every sample (the two unit vectors perpendicular
+	 * to the view and the focal distance in direction lengths), filled by
+	 * nb_camera_prepare; lens_ready 0: through_lens works them out per ray. */
+	nb_vec3 lens_xperp, lens_yperp;
+	double lens_focal;
+	int lens_ready;
 };
 
 /* POV-Ray's default camera: at the origin looking along +z, direction <0,0,1>, up y and
@@ -75,6 +81,10 @@ int nb_camera_ray(const struct nb_camera *cam, int width, int height, double x, 
  * distance (TracePixel::JitterCameraRay). ray_number picks a mesh camera's mesh. */
 int nb_camera_ray_lens(const struct nb_camera *cam, int width, int height, double x, double y,
 		       const double *lens, int ray_number, struct nb_ray *out);
+
+/* Works out the camera's per-render constants (the lens frame above); nb_scene_prepare
+ * calls it after the camera's last change. */
+void nb_camera_prepare(struct nb_camera *cam);
 
 /* Whether focal blur is on. */
 int nb_camera_has_blur(const struct nb_camera *cam);

@@ -69,6 +69,7 @@ int nb_scene_prepare(struct nb_scene *scene, struct nb_error *err)
 		if (status != NB_OK)
 			return status;
 	}
+	nb_camera_prepare(&scene->camera);
 	for (int i = 0; i < scene->n_objects; i++)
 		nb_object_update_bbox(scene->objects[i]);
 	/* A projected_through object is kept as parsed, outside the object list: its CSG
