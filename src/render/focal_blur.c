@@ -159,6 +159,23 @@ void nb_focal_blur_release(struct nb_focal_blur *fb)
 	fb->threshold = NULL;
 }
 
+struct nb_bbox nb_focal_blur_origin_box(const struct nb_focal_blur *fb,
+					const struct nb_camera *cam)
+{
+	/* nb_focal_blur_lens adds at most max_jitter to each grid coordinate (the jitter
+	 * table lies in [-0.5, 0.5]); the perpendiculars are unit vectors. */
+	double reach = 0.0;
+	for (int i = 0; i < fb->samples; i++) {
+		double r = fabs(fb->grid[i][0]) + fabs(fb->grid[i][1]) + 2.0 * fb->max_jitter;
+		if (r > reach)
+			reach = r;
+	}
+	nb_vec3 c = cam->location;
+	double big = fmax(fabs(c.x), fmax(fabs(c.y), fabs(c.z)));
+	double e = fabs(cam->blur.aperture * 0.5) * reach * (1.0 + 1e-6) + 1e-6 * (1.0 + big);
+	return (struct nb_bbox){ nb_v3(c.x - e, c.y - e, c.z - e), nb_v3(c.x + e, c.y + e, c.z + e) };
+}
+
 void nb_focal_blur_lens(const struct nb_focal_blur *fb, int i, double x, double y,
 			double lens[2])
 {

@@ -21,6 +21,11 @@ struct nb_focal_blur {
  * release with nb_focal_blur_release either way. */
 int nb_focal_blur_init(struct nb_focal_blur *fb, const struct nb_camera *cam);
 void nb_focal_blur_release(struct nb_focal_blur *fb);
+/* A box holding every ray origin the plan's lens positions give the camera (location plus
+ * up to the aperture's radius times the largest |lens x| + |lens y| along each axis),
+ * widened a little. */
+struct nb_bbox nb_focal_blur_origin_box(const struct nb_focal_blur *fb,
+					const struct nb_camera *cam);
 
 /* Lens position of sample i at image position (x, y) (already moved to the pixel centre as
  * the camera does), in units of the radius, as nb_camera_ray_lens takes it. */

@@ -254,13 +254,20 @@ int nb_render(const struct nb_scene *scene, const struct nb_render_options *opts
 	struct nb_tracer origin;
 	struct nb_interiors camera_inside;
 	int shared_origin = nb_camera_shared_origin(&scene->camera);
+	struct nb_focal_blur blur = { 0 };
+	int has_blur = nb_camera_has_blur(&scene->camera);
+	int blur_status = has_blur ? nb_focal_blur_init(&blur, &scene->camera) : NB_OK;
+	/* Focal blur moves the origin across the lens; when no object's solid reaches the box
+	 * around the lens, every ray starts in no interior, as the location does. */
+	if (has_blur && blur_status == NB_OK && scene->camera.kind != NB_CAMERA_MESH &&
+	    nb_interiors_none_in(scene, nb_focal_blur_origin_box(&blur, &scene->camera)))
+		shared_origin = 1;
 	nb_tracer_init(&origin, scene, 0);
 	if (shared_origin && nb_interiors_init(&camera_inside, &origin, NULL) == NB_OK)
 		nb_interiors_at(&origin, scene->camera.location, &camera_inside);
 	nb_view_init(&job.view, scene, opts, shared_origin ? &camera_inside : NULL);
-	struct nb_focal_blur blur = { 0 };
-	if (nb_camera_has_blur(&scene->camera)) {
-		if (nb_focal_blur_init(&blur, &scene->camera) != NB_OK)
+	if (has_blur) {
+		if (blur_status != NB_OK)
 			origin.status = NB_ERR_NOMEM;
 		job.view.blur = &blur;
 	}

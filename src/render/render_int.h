@@ -199,6 +199,8 @@ int nb_interiors_remove(struct nb_interiors *list, const void *key);
 /* Sets `out` (made by nb_interiors_init) to the interiors of every top-level object of t's
  * scene that contains p, in scene order. */
 void nb_interiors_at(struct nb_tracer *t, nb_vec3 p, struct nb_interiors *out);
+/* Whether no object contains any point of box (nb_interiors_at finds nothing there). */
+int nb_interiors_none_in(const struct nb_scene *scene, struct nb_bbox box);
 /* The interior of a hit primitive (the default interior when it has none). */
 struct nb_interior_ref nb_interior_of(const struct nb_object *obj);
 

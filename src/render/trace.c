@@ -173,6 +173,14 @@ void nb_interiors_at(struct nb_tracer *t, nb_vec3 p, struct nb_interiors *out)
 	}
 }
 
+int nb_interiors_none_in(const struct nb_scene *scene, struct nb_bbox box)
+{
+	for (int i = 0; i < scene->n_objects; i++)
+		if (nb_object_may_contain(scene->objects[i], box))
+			return 0;
+	return 1;
+}
+
 /* ---- intersection ---- */
 
 int nb_trace_hit(struct nb_tracer *t, const struct nb_ray *ray, double tmax, int shadow,

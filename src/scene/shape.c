@@ -214,6 +214,11 @@ int nb_object_inside(const struct nb_object *obj, nb_vec3 p)
 	return nb_object_inside_flip(obj, p, 0);
 }
 
+int nb_object_may_contain(const struct nb_object *obj, struct nb_bbox box)
+{
+	return !nb_bbox_is_empty(nb_bbox_intersect(nb_csg_solid_bounds(obj, 0), box));
+}
+
 nb_vec3 nb_object_normal(const struct nb_isect *hit)
 {
 	const struct nb_object *o = hit->obj;

@@ -51,6 +51,9 @@ int nb_object_intersect(const struct nb_object *obj, const struct nb_ray *ray, d
 
 /* Whether world point p is inside obj (honouring `inverse` and CSG). */
 int nb_object_inside(const struct nb_object *obj, nb_vec3 p);
+/* 0 when the object's inside test is false at every point of box (its solid's bounds,
+ * half-spaces and inversion included, miss the box); 1 when it may be true somewhere. */
+int nb_object_may_contain(const struct nb_object *obj, struct nb_bbox box);
 
 /* Unit world-space surface normal at an intersection, pointing out of the primitive (into
  * the primitive when it is effectively inverted: its own `inverse`, or a subtracted child of
