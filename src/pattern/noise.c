@@ -699,6 +699,11 @@ unsigned nb_noise_hash1(unsigned i)
 	return tables()->hash[i & 0xFFFu];
 }
 
+const unsigned short *nb_noise_hash_table(void)
+{
+	return tables()->hash;
+}
+
 unsigned nb_noise_hash3(int a, int b, int c)
 {
 	const unsigned short *h = tables()->hash;

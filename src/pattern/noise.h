@@ -69,6 +69,9 @@ unsigned nb_noise_hash3(int a, int b, int c);
 /* Entry i & 4095 of the same hash table (a permutation of 0..4095): POV-Ray's anti-aliasing
  * jitter reads it too. Thread-safe. */
 unsigned nb_noise_hash1(unsigned i);
+/* The table itself (4096 entries; built on the first call, thread-safe), for callers
+ * hashing several times per sample. */
+const unsigned short *nb_noise_hash_table(void);
 
 /* Entry i (taken modulo 32768) of the pattern random table: the i-th output of MT19937 with
  * its default seed 5489, divided by 2^32, so in [0,1). */

@@ -191,8 +191,9 @@ void nb_focal_blur_offset(double x, double y, int nr, double *dx, double *dy)
 {
 	/* POV-Ray seeds from the sample's own position, so pixels are independent. */
 	int seed = (int)(x * 313.0 + 11.0) + (int)(y * 311.0 + 17.0);
-	int dxi = (int)nb_noise_hash1((unsigned)(seed + nr)) % SUB_PIXEL_GRID;
-	int dyi = (int)nb_noise_hash1((unsigned)(seed + nr + 1)) % SUB_PIXEL_GRID;
+	const unsigned short *h = nb_noise_hash_table(); /* nb_noise_hash1's lookups */
+	int dxi = (int)h[(unsigned)(seed + nr) & 0xFFFu] % SUB_PIXEL_GRID;
+	int dyi = (int)h[(unsigned)(seed + nr + 1) & 0xFFFu] % SUB_PIXEL_GRID;
 	double rx, ry;
 	*dx = (double)(2 * dxi + 1) / (double)(2 * SUB_PIXEL_GRID) - 0.5;
 	*dy = (double)(2 * dyi + 1) / (double)(2 * SUB_PIXEL_GRID) - 0.5;

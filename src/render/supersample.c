@@ -9,6 +9,7 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -20,6 +21,10 @@
 /* The hash is the noise's own table (nb_noise_hash1), as in POV-Ray. */
 static float jitter_table[256];
 static pthread_once_t tables_once = PTHREAD_ONCE_INIT;
+/* nb_noise_hash_table, and set once both tables are ready (then nb_aa_jitter skips
+ * pthread_once). */
+static const unsigned short *hash_table;
+static _Atomic int jitter_ready;
 
 /* POV-Ray's jitter table is a digital (0,1)-sequence in 15 bits: bit k of the index
  * contributes the generator 0x4001 ^ (0xC0 << k) by exclusive or. Its source lists the
@@ -36,6 +41,8 @@ static void build_jitter(void)
 		double v = bits / 32768.0 - 0.5;
 		jitter_table[i] = (float)(round(v * 1e6) / 1e6);
 	}
+	hash_table = nb_noise_hash_table();
+	atomic_store_explicit(&jitter_ready, 1, memory_order_release);
 }
 
 float nb_aa_jitter_table(int i)
@@ -46,13 +53,16 @@ float nb_aa_jitter_table(int i)
 
 void nb_aa_jitter(double x, double y, double *jx, double *jy)
 {
-	pthread_once(&tables_once, build_jitter);
+	if (!atomic_load_explicit(&jitter_ready, memory_order_acquire))
+		pthread_once(&tables_once, build_jitter);
 	/* The multipliers 1021 and 1019 are primes, swapped between the two offsets so they
-	 * come out uncorrelated; the int conversions truncate towards zero as in C++. */
+	 * come out uncorrelated; the int conversions truncate towards zero as in C++. The
+	 * lookups are nb_noise_hash1's, on its table. */
+	const unsigned short *h = hash_table;
 	int ax = (int)(x * 1021.0), ay = (int)(y * 1019.0);
 	int bx = (int)(x * 1019.0), by = (int)(y * 1021.0);
-	*jx = jitter_table[nb_noise_hash1(nb_noise_hash1((unsigned)ax) ^ (unsigned)ay) & 0xFF];
-	*jy = jitter_table[nb_noise_hash1(nb_noise_hash1((unsigned)bx) ^ (unsigned)by) & 0xFF];
+	*jx = jitter_table[h[(h[(unsigned)ax & 0xFFFu] ^ (unsigned)ay) & 0xFFFu] & 0xFF];
+	*jy = jitter_table[h[(h[(unsigned)bx & 0xFFFu] ^ (unsigned)by) & 0xFFFu] & 0xFF];
 }
 
 /* ---- the view ---- */
