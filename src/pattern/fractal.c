@@ -128,6 +128,8 @@ static void power_step(int n, double *a, double *b, double a2, double b2, double
  * stop. The bound is shrunk by a thousandth so that rounding cannot carry an orbit out;
  * a point it accepts has the value the full iteration gives. Squared radii, per exponent. */
 static double trap_r2[MAX_EXPONENT + 1], trap_c2[MAX_EXPONENT + 1];
+/* R, R^2 and R - R^n per exponent, for the trap around the orbit (see orbit_trapped) */
+static double trap_rr[MAX_EXPONENT + 1], trap_rr2[MAX_EXPONENT + 1], trap_k[MAX_EXPONENT + 1];
 static pthread_once_t trap_once = PTHREAD_ONCE_INIT;
 
 static void build_trap(void)
@@ -136,7 +138,27 @@ static void build_trap(void)
 		double r = pow((double)n, -1.0 / (double)(n - 1)), c = (r - pow(r, n)) * 0.999;
 		trap_r2[n] = r * r * 0.999;
 		trap_c2[n] = c * c;
+		trap_rr[n] = r;
+		trap_rr2[n] = r * r;
+		trap_k[n] = r - pow(r, n);
 	}
+}
+
+/* Whether the orbit is caught by an attracting fixed point: with z the current point, at
+ * distance r = |z| < R from 0, and d = |z^n + c - z| the step just taken, the disk of radius
+ * p = R - r around z maps into itself when d + (r + p)^n - r^n <= p, because
+ * |f(z + w) - z| <= d + (r + |w|)^n - r^n; that is d <= R - R^n - r + r^n. The disk lies
+ * within |z| < R < 2, so an orbit that enters it never escapes. The margin of 1e-6 is far
+ * larger than the rounding of a step with |z| < 1 (under 1e-9 even at exponent 33), so the
+ * computed orbit stays in the disk too, and the value is the one the full iteration gives. */
+static int orbit_trapped(int n, double r2, double da, double db)
+{
+	if (r2 >= trap_rr2[n])
+		return 0;
+	double r = sqrt(r2), rn = r;
+	for (int k = 1; k < n; k++)
+		rn *= r;
+	return sqrt(da * da + db * db) + 1e-6 <= trap_k[n] - r + rn;
 }
 
 static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
@@ -157,8 +179,10 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 		if (cr * cr + ci * ci <= trap_c2[n])
 			trap = trap_r2[n];
 	}
+	int fixed_trap = pat->u.fractal.interior_type == 0;
 	for (int col = 0; col < it_max; col++) {
-		if (a2 + b2 <= trap)
+		double r2 = a2 + b2, oa = a, ob = b;
+		if (r2 <= trap)
 			return pat->u.fractal.interior_factor;
 		power_step(n, &a, &b, a2, b2, cr, ci);
 		a2 = a * a;
@@ -168,6 +192,8 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 			mindist2 = d2;
 		if (d2 > 4.0)
 			return exterior(pat, col, a, b);
+		if (fixed_trap && orbit_trapped(n, r2, a - oa, b - ob))
+			return pat->u.fractal.interior_factor;
 	}
 	return interior(pat, a, b, mindist2);
 }
