@@ -172,6 +172,39 @@ static int orbit_trapped(int n, double r2, double da, double db)
 	return sqrt(da * da + db * db) + 1e-6 <= trap_k[n] - r + rn;
 }
 
+static double ipow(double x, int n)
+{
+	double y = x;
+	for (int k = 1; k < n; k++)
+		y *= x;
+	return y;
+}
+
+/* The same for a cycle of period 2: with z0, z1 = f(z0), z2 = f(z1) the last three points
+ * (all within the unit disk), the disk of radius p around z0 is mapped by f into the disk
+ * of radius s = (|z0| + p)^n - |z0|^n around z1, and that into the disk of radius
+ * |z2 - z0| + (|z1| + s)^n - |z1|^n around z0; when that is p less the margin, and both
+ * disks stay in the unit disk (where a step rounds by under 1e-9), the orbit is caught.
+ * p is taken from the cycle's multiplier l = n^2 |z0 z1|^(n-1): 2 |z2 - z0| / (1 - l). */
+static int cycle2_trapped(int n, double a0, double b0, double a1, double b1, double a2,
+			  double b2)
+{
+	double r0 = sqrt(a0 * a0 + b0 * b0), r1 = sqrt(a1 * a1 + b1 * b1);
+	if (r0 >= 1.0 || r1 >= 1.0)
+		return 0;
+	double l = (double)n * n * ipow(r0 * r1, n - 1);
+	if (l >= 0.9)
+		return 0;
+	double d = sqrt((a2 - a0) * (a2 - a0) + (b2 - b0) * (b2 - b0));
+	double p = 2.0 * d / (1.0 - l) + 4e-6;
+	if (r0 + p > 1.0)
+		return 0;
+	double s = ipow(r0 + p, n) - ipow(r0, n);
+	if (r1 + s > 1.0)
+		return 0;
+	return d + ipow(r1 + s, n) - ipow(r1, n) + 1e-6 <= p;
+}
+
 static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 {
 	int n = pat->u.fractal.exponent, it_max = pat->u.fractal.iterations;
@@ -190,7 +223,8 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 		if (cr * cr + ci * ci <= trap_c2[n])
 			trap = trap_r2[n];
 	}
-	int fixed_trap = pat->u.fractal.interior_type == 0;
+	int fixed_trap = pat->u.fractal.interior_type == 0, cycle_trap = fixed_trap && n > 4;
+	double pa = 0.0, pb = 0.0; /* the point before (oa, ob) */
 	for (int col = 0; col < it_max; col++) {
 		double r2 = a2 + b2, oa = a, ob = b;
 		if (r2 <= trap)
@@ -205,6 +239,10 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 			return exterior(pat, col, a, b);
 		if (fixed_trap && orbit_trapped(n, r2, a - oa, b - ob))
 			return pat->u.fractal.interior_factor;
+		if (cycle_trap && col > 0 && cycle2_trapped(n, pa, pb, oa, ob, a, b))
+			return pat->u.fractal.interior_factor;
+		pa = oa;
+		pb = ob;
 	}
 	return interior(pat, a, b, mindist2);
 }
