@@ -180,29 +180,88 @@ static double ipow(double x, int n)
 	return y;
 }
 
-/* The same for a cycle of period 2: with z0, z1 = f(z0), z2 = f(z1) the last three points
- * (all within the unit disk), the disk of radius p around z0 is mapped by f into the disk
- * of radius s = (|z0| + p)^n - |z0|^n around z1, and that into the disk of radius
- * |z2 - z0| + (|z1| + s)^n - |z1|^n around z0; when that is p less the margin, and both
- * disks stay in the unit disk (where a step rounds by under 1e-9), the orbit is caught.
- * p is taken from the cycle's multiplier l = n^2 |z0 z1|^(n-1): 2 |z2 - z0| / (1 - l). */
-static int cycle2_trapped(int n, double a0, double b0, double a1, double b1, double a2,
-			  double b2)
+/* w <- w^n + c by repeated complex multiplication (a bound, not the orbit's own step) */
+static void cstep(int n, double *wr, double *wi, double cr, double ci)
 {
-	double r0 = sqrt(a0 * a0 + b0 * b0), r1 = sqrt(a1 * a1 + b1 * b1);
-	if (r0 >= 1.0 || r1 >= 1.0)
-		return 0;
-	double l = (double)n * n * ipow(r0 * r1, n - 1);
-	if (l >= 0.9)
-		return 0;
-	double d = sqrt((a2 - a0) * (a2 - a0) + (b2 - b0) * (b2 - b0));
-	double p = 2.0 * d / (1.0 - l) + 4e-6;
-	if (r0 + p > 1.0)
-		return 0;
-	double s = ipow(r0 + p, n) - ipow(r0, n);
-	if (r1 + s > 1.0)
-		return 0;
-	return d + ipow(r1 + s, n) - ipow(r1, n) + 1e-6 <= p;
+	double pr = *wr, pi = *wi;
+	for (int k = 1; k < n; k++) {
+		double t = pr * *wr - pi * *wi;
+		pi = pr * *wi + pi * *wr;
+		pr = t;
+	}
+	*wr = pr + cr;
+	*wi = pi + ci;
+}
+
+#define CYCLE_MAX 6
+/* A step of the orbit, for |z| <= 1, rounds by less than this (each term of the binomial
+ * sum is at most (|a| + |b|)^n <= 2^16.5 and rounds by a few ulp), and so does cstep. */
+#define STEP_ERR 1e-8
+
+/* Whether the orbit, now at z, is caught by an attracting cycle of period p <= CYCLE_MAX.
+ * For each p a centre w0 near a point of the cycle is taken (one Newton step on
+ * f^p(z) - z from z) and the images of the disk D of radius rho around it followed:
+ * if |x - w_j| <= s_j then |f(x) - w_{j+1}| <= (|w_j| + s_j)^n - |w_j|^n + rounding,
+ * with w_{j+1} = f(w_j). When every image lies in the unit disk (no escape, small rounding)
+ * and the p-th is within rho less a margin of w0, D is mapped into itself by p steps of the
+ * computed orbit too; z lies in D, so the orbit never escapes. */
+static int cycle_trapped(int n, double zr, double zi, double cr, double ci, const double *hr,
+			 const double *hi, int col)
+{
+	for (int p = 1; p <= CYCLE_MAX && p <= col; p++) {
+		/* only where the orbit came back near z after p steps */
+		int h = (col - p) % (CYCLE_MAX + 1);
+		double qr = hr[h] - zr, qi = hi[h] - zi;
+		if (qr * qr + qi * qi > 1e-4)
+			continue;
+		double wr = zr, wi = zi, lr = 1.0, li = 0.0;
+		for (int j = 0; j < p; j++) {
+			/* l *= n w^(n-1) */
+			double dr = n, di = 0.0;
+			for (int k = 1; k < n; k++) {
+				double t = dr * wr - di * wi;
+				di = dr * wi + di * wr;
+				dr = t;
+			}
+			double t = lr * dr - li * di;
+			li = lr * di + li * dr;
+			lr = t;
+			cstep(n, &wr, &wi, cr, ci);
+		}
+		double fr = wr - zr, fi = wi - zi;
+		if (fr * fr + fi * fi > 0.01)
+			continue;
+		/* Newton: w0 = z + (f^p(z) - z) / (1 - l) */
+		double er = 1.0 - lr, ei = -li, e2 = er * er + ei * ei;
+		if (e2 < 1e-6)
+			continue;
+		double w0r = zr + (fr * er + fi * ei) / e2, w0i = zi + (fi * er - fr * ei) / e2;
+		/* the multiplier's size along the cycle from w0, and the cycle's residual */
+		double ur = w0r, ui = w0i, lm = 1.0;
+		for (int j = 0; j < p; j++) {
+			lm *= n * ipow(sqrt(ur * ur + ui * ui), n - 1);
+			cstep(n, &ur, &ui, cr, ci);
+		}
+		if (lm >= 0.95)
+			continue;
+		double res = sqrt((ur - w0r) * (ur - w0r) + (ui - w0i) * (ui - w0i));
+		double off = sqrt((zr - w0r) * (zr - w0r) + (zi - w0i) * (zi - w0i));
+		double rho = 2.0 * res / (1.0 - lm) + 1e-5;
+		if (rho < off * 1.01 + 1e-7)
+			rho = off * 1.01 + 1e-7;
+		double sr = rho, vr = w0r, vi = w0i;
+		int ok = 1;
+		for (int j = 0; j < p && ok; j++) {
+			double r = sqrt(vr * vr + vi * vi);
+			if (r + sr > 1.0)
+				ok = 0;
+			sr = ipow(r + sr, n) - ipow(r, n) + 2 * STEP_ERR;
+			cstep(n, &vr, &vi, cr, ci);
+		}
+		if (ok && res + sr + 1e-6 <= rho)
+			return 1;
+	}
+	return 0;
 }
 
 static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
@@ -224,7 +283,7 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 			trap = trap_r2[n];
 	}
 	int fixed_trap = pat->u.fractal.interior_type == 0, cycle_trap = fixed_trap && n > 4;
-	double pa = 0.0, pb = 0.0; /* the point before (oa, ob) */
+	double hr[CYCLE_MAX + 1], hi[CYCLE_MAX + 1];
 	for (int col = 0; col < it_max; col++) {
 		double r2 = a2 + b2, oa = a, ob = b;
 		if (r2 <= trap)
@@ -239,10 +298,13 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 			return exterior(pat, col, a, b);
 		if (fixed_trap && orbit_trapped(n, r2, a - oa, b - ob))
 			return pat->u.fractal.interior_factor;
-		if (cycle_trap && col > 0 && cycle2_trapped(n, pa, pb, oa, ob, a, b))
-			return pat->u.fractal.interior_factor;
-		pa = oa;
-		pb = ob;
+		if (cycle_trap) {
+			/* the orbit's last points, z after step col at col % (CYCLE_MAX + 1) */
+			if (col >= 2 && cycle_trapped(n, a, b, cr, ci, hr, hi, col))
+				return pat->u.fractal.interior_factor;
+			hr[col % (CYCLE_MAX + 1)] = a;
+			hi[col % (CYCLE_MAX + 1)] = b;
+		}
 	}
 	return interior(pat, a, b, mindist2);
 }
