@@ -106,13 +106,24 @@ static void power_step(int n, double *a, double *b, double a2, double b2, double
 		na = a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + cr;
 		break;
 	default: {
+		/* pow(x, 0) is 1 by the C standard, and pow(x, 1) is x (glibc's pow is within
+		 * 0.52 ulp, and no other double is that close to x: checked on 2e7 values), so
+		 * only the powers 2 to n are called for, once each, as the sums use them. */
 		const int *c = binomial + (n + 1) * n / 2;
-		na = pow(*a, n);
+		double pa[MAX_EXPONENT + 1], pb[MAX_EXPONENT + 1];
+		pa[0] = 1.0;
+		pa[1] = *a;
+		pb[1] = *b;
+		for (int k = 2; k <= n; k++) {
+			pa[k] = pow(*a, k);
+			pb[k] = pow(*b, k);
+		}
+		na = pa[n];
 		for (int k = 2; k <= n; k += 2)
-			na += c[k] * pow(*a, n - k) * pow(*b, k);
+			na += c[k] * pa[n - k] * pb[k];
 		nb = 0.0;
 		for (int k = 1; k <= n; k += 2)
-			nb += c[k] * pow(*a, n - k) * pow(*b, k);
+			nb += c[k] * pa[n - k] * pb[k];
 		na += cr;
 		nb += ci;
 		break;
@@ -128,6 +139,8 @@ static void power_step(int n, double *a, double *b, double a2, double b2, double
  * stop. The bound is shrunk by a thousandth so that rounding cannot carry an orbit out;
  * a point it accepts has the value the full iteration gives. Squared radii, per exponent. */
 static double trap_r2[MAX_EXPONENT + 1], trap_c2[MAX_EXPONENT + 1];
+/* R, R^2 and R - R^n per exponent, for the trap around the orbit (see orbit_trapped) */
+static double trap_rr[MAX_EXPONENT + 1], trap_rr2[MAX_EXPONENT + 1], trap_k[MAX_EXPONENT + 1];
 static pthread_once_t trap_once = PTHREAD_ONCE_INIT;
 
 static void build_trap(void)
@@ -136,7 +149,119 @@ static void build_trap(void)
 		double r = pow((double)n, -1.0 / (double)(n - 1)), c = (r - pow(r, n)) * 0.999;
 		trap_r2[n] = r * r * 0.999;
 		trap_c2[n] = c * c;
+		trap_rr[n] = r;
+		trap_rr2[n] = r * r;
+		trap_k[n] = r - pow(r, n);
 	}
+}
+
+/* Whether the orbit is caught by an attracting fixed point: with z the current point, at
+ * distance r = |z| < R from 0, and d = |z^n + c - z| the step just taken, the disk of radius
+ * p = R - r around z maps into itself when d + (r + p)^n - r^n <= p, because
+ * |f(z + w) - z| <= d + (r + |w|)^n - r^n; that is d <= R - R^n - r + r^n. The disk lies
+ * within |z| < R < 2, so an orbit that enters it never escapes. The margin of 1e-6 is far
+ * larger than the rounding of a step with |z| < 1 (under 1e-9 even at exponent 33), so the
+ * computed orbit stays in the disk too, and the value is the one the full iteration gives. */
+static int orbit_trapped(int n, double r2, double da, double db)
+{
+	if (r2 >= trap_rr2[n])
+		return 0;
+	double r = sqrt(r2), rn = r;
+	for (int k = 1; k < n; k++)
+		rn *= r;
+	return sqrt(da * da + db * db) + 1e-6 <= trap_k[n] - r + rn;
+}
+
+static double ipow(double x, int n)
+{
+	double y = x;
+	for (int k = 1; k < n; k++)
+		y *= x;
+	return y;
+}
+
+/* w <- w^n + c by repeated complex multiplication (a bound, not the orbit's own step) */
+static void cstep(int n, double *wr, double *wi, double cr, double ci)
+{
+	double pr = *wr, pi = *wi;
+	for (int k = 1; k < n; k++) {
+		double t = pr * *wr - pi * *wi;
+		pi = pr * *wi + pi * *wr;
+		pr = t;
+	}
+	*wr = pr + cr;
+	*wi = pi + ci;
+}
+
+#define CYCLE_MAX 6
+/* A step of the orbit, for |z| <= 1, rounds by less than this (each term of the binomial
+ * sum is at most (|a| + |b|)^n <= 2^16.5 and rounds by a few ulp), and so does cstep. */
+#define STEP_ERR 1e-8
+
+/* Whether the orbit, now at z, is caught by an attracting cycle of period p <= CYCLE_MAX.
+ * For each p a centre w0 near a point of the cycle is taken (one Newton step on
+ * f^p(z) - z from z) and the images of the disk D of radius rho around it followed:
+ * if |x - w_j| <= s_j then |f(x) - w_{j+1}| <= (|w_j| + s_j)^n - |w_j|^n + rounding,
+ * with w_{j+1} = f(w_j). When every image lies in the unit disk (no escape, small rounding)
+ * and the p-th is within rho less a margin of w0, D is mapped into itself by p steps of the
+ * computed orbit too; z lies in D, so the orbit never escapes. */
+static int cycle_trapped(int n, double zr, double zi, double cr, double ci, const double *hr,
+			 const double *hi, int col)
+{
+	for (int p = 1; p <= CYCLE_MAX && p <= col; p++) {
+		/* only where the orbit came back near z after p steps */
+		int h = (col - p) % (CYCLE_MAX + 1);
+		double qr = hr[h] - zr, qi = hi[h] - zi;
+		if (qr * qr + qi * qi > 1e-4)
+			continue;
+		double wr = zr, wi = zi, lr = 1.0, li = 0.0;
+		for (int j = 0; j < p; j++) {
+			/* l *= n w^(n-1) */
+			double dr = n, di = 0.0;
+			for (int k = 1; k < n; k++) {
+				double t = dr * wr - di * wi;
+				di = dr * wi + di * wr;
+				dr = t;
+			}
+			double t = lr * dr - li * di;
+			li = lr * di + li * dr;
+			lr = t;
+			cstep(n, &wr, &wi, cr, ci);
+		}
+		double fr = wr - zr, fi = wi - zi;
+		if (fr * fr + fi * fi > 0.01)
+			continue;
+		/* Newton: w0 = z + (f^p(z) - z) / (1 - l) */
+		double er = 1.0 - lr, ei = -li, e2 = er * er + ei * ei;
+		if (e2 < 1e-6)
+			continue;
+		double w0r = zr + (fr * er + fi * ei) / e2, w0i = zi + (fi * er - fr * ei) / e2;
+		/* the multiplier's size along the cycle from w0, and the cycle's residual */
+		double ur = w0r, ui = w0i, lm = 1.0;
+		for (int j = 0; j < p; j++) {
+			lm *= n * ipow(sqrt(ur * ur + ui * ui), n - 1);
+			cstep(n, &ur, &ui, cr, ci);
+		}
+		if (lm >= 0.95)
+			continue;
+		double res = sqrt((ur - w0r) * (ur - w0r) + (ui - w0i) * (ui - w0i));
+		double off = sqrt((zr - w0r) * (zr - w0r) + (zi - w0i) * (zi - w0i));
+		double rho = 2.0 * res / (1.0 - lm) + 1e-5;
+		if (rho < off * 1.01 + 1e-7)
+			rho = off * 1.01 + 1e-7;
+		double sr = rho, vr = w0r, vi = w0i;
+		int ok = 1;
+		for (int j = 0; j < p && ok; j++) {
+			double r = sqrt(vr * vr + vi * vi);
+			if (r + sr > 1.0)
+				ok = 0;
+			sr = ipow(r + sr, n) - ipow(r, n) + 2 * STEP_ERR;
+			cstep(n, &vr, &vi, cr, ci);
+		}
+		if (ok && res + sr + 1e-6 <= rho)
+			return 1;
+	}
+	return 0;
 }
 
 static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
@@ -157,8 +282,11 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 		if (cr * cr + ci * ci <= trap_c2[n])
 			trap = trap_r2[n];
 	}
+	int fixed_trap = pat->u.fractal.interior_type == 0, cycle_trap = fixed_trap && n > 4;
+	double hr[CYCLE_MAX + 1], hi[CYCLE_MAX + 1];
 	for (int col = 0; col < it_max; col++) {
-		if (a2 + b2 <= trap)
+		double r2 = a2 + b2, oa = a, ob = b;
+		if (r2 <= trap)
 			return pat->u.fractal.interior_factor;
 		power_step(n, &a, &b, a2, b2, cr, ci);
 		a2 = a * a;
@@ -168,6 +296,15 @@ static double power_fractal(const struct nb_pattern *pat, nb_vec3 p, int julia)
 			mindist2 = d2;
 		if (d2 > 4.0)
 			return exterior(pat, col, a, b);
+		if (fixed_trap && orbit_trapped(n, r2, a - oa, b - ob))
+			return pat->u.fractal.interior_factor;
+		if (cycle_trap) {
+			/* the orbit's last points, z after step col at col % (CYCLE_MAX + 1) */
+			if (col >= 2 && cycle_trapped(n, a, b, cr, ci, hr, hi, col))
+				return pat->u.fractal.interior_factor;
+			hr[col % (CYCLE_MAX + 1)] = a;
+			hi[col % (CYCLE_MAX + 1)] = b;
+		}
 	}
 	return interior(pat, a, b, mindist2);
 }
