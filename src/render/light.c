@@ -4,6 +4,7 @@
  * (TracePointLightShadowRay, ComputeShadowColour), one per point light and POV-Ray's
  * adaptive grid of them per area light (TraceAreaLightShadowRay). */
 #include "render/render_int.h"
+#include "render/hash.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -219,20 +220,10 @@ nb_vec3 nb_light_area_offset(const struct nb_light *light, nb_vec3 a1, nb_vec3 a
 static double jitter_random(nb_vec3 p, int u, int v, int dim)
 {
 	uint64_t h = 0x9e3779b97f4a7c15u ^ ((uint64_t)(uint32_t)u << 32) ^ (uint32_t)v;
-	double c[3] = { p.x, p.y, p.z };
-	for (int i = 0; i < 3; i++) {
-		uint64_t bits;
-		memcpy(&bits, &c[i], sizeof bits);
-		h ^= bits + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
-	}
+	/* The three coordinates folded first, mixed once at the end. */
+	h = nb_hash_fold(nb_hash_fold(nb_hash_fold(h, p.x), p.y), p.z);
 	h ^= (uint64_t)dim * 0xbf58476d1ce4e5b9u;
-	/* splitmix64 finaliser */
-	h ^= h >> 30;
-	h *= 0xbf58476d1ce4e5b9u;
-	h ^= h >> 27;
-	h *= 0x94d049bb133111ebu;
-	h ^= h >> 31;
-	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
+	return nb_hash_unit(nb_mix64(h));
 }
 
 nb_vec3 nb_light_area_sample(const struct nb_light *light, nb_vec3 p, nb_vec3 a1, nb_vec3 a2, int u, int v)

@@ -8,7 +8,7 @@ noinst_HEADERS += src/render/render_int.h src/render/media.h src/render/media_in
 libnimbus_core_la_SOURCES += src/render/focal_blur.c
 libnimbus_core_la_SOURCES += src/render/irid.c
 libnimbus_core_la_SOURCES += src/render/rainbow.c
-noinst_HEADERS += src/render/rainbow.h
+noinst_HEADERS += src/render/rainbow.h src/render/hash.h
 noinst_HEADERS += src/render/focal_blur.h
 EXTRA_DIST += src/render/README
 

@@ -10,6 +10,7 @@
 #include "render/media.h"
 #include "render/media_int.h"
 #include "render/fog.h"
+#include "render/hash.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -23,27 +24,11 @@ static double grey(struct nb_rgb c) { return 0.297 * c.r + 0.589 * c.g + 0.114 *
 
 /* ---- random numbers: a hash of the ray and a running index ---- */
 
-static uint64_t mix64(uint64_t h)
-{
-	/* splitmix64's finaliser */
-	h ^= h >> 30;
-	h *= 0xbf58476d1ce4e5b9u;
-	h ^= h >> 27;
-	h *= 0x94d049bb133111ebu;
-	h ^= h >> 31;
-	return h;
-}
 
 static uint64_t ray_seed(nb_vec3 o, nb_vec3 d, int shadow)
 {
 	const double c[6] = {o.x, o.y, o.z, d.x, d.y, d.z};
-	uint64_t h = shadow ? 0x5851f42d4c957f2du : 0x9e3779b97f4a7c15u;
-	for (int i = 0; i < 6; i++) {
-		uint64_t bits;
-		memcpy(&bits, &c[i], sizeof bits);
-		h = mix64(h ^ (bits + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2)));
-	}
-	return h;
+	return nb_hash_doubles(shadow ? 0x5851f42d4c957f2du : 0x9e3779b97f4a7c15u, c, 6);
 }
 
 /* A number in [0, 1): POV-Ray draws these from a per-thread table, which no other renderer
@@ -55,8 +40,7 @@ double nb_media_random(struct segment *sg)
 		sg->seed = ray_seed(sg->o, sg->d, sg->shadow);
 		sg->seeded = 1;
 	}
-	uint64_t h = mix64(sg->seed + 0x9e3779b97f4a7c15u * ++sg->counter);
-	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
+	return nb_hash_unit(nb_mix64(sg->seed + 0x9e3779b97f4a7c15u * ++sg->counter));
 }
 
 /* ---- scratch ---- */

@@ -13,6 +13,7 @@
  * change with the number of threads (measured); nimbus's number depends on the ray alone.
  */
 #include "render/rainbow.h"
+#include "render/hash.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -23,28 +24,12 @@
 #define RAINBOW_EPSILON 1e-10 /* POV-Ray's EPSILON */
 
 
-/* splitmix64's finaliser */
-static uint64_t mix64(uint64_t h)
-{
-	h ^= h >> 30;
-	h *= 0xbf58476d1ce4e5b9u;
-	h ^= h >> 27;
-	h *= 0x94d049bb133111ebu;
-	h ^= h >> 31;
-	return h;
-}
 
 /* A number in [0, 1) from the ray and the rainbow's place in the scene. */
 static double jitter_random(const struct nb_ray *ray, int which)
 {
 	const double c[6] = {ray->o.x, ray->o.y, ray->o.z, ray->d.x, ray->d.y, ray->d.z};
-	uint64_t h = 0x2545f4914f6cdd1du + (uint64_t)which;
-	for (int i = 0; i < 6; i++) {
-		uint64_t bits;
-		memcpy(&bits, &c[i], sizeof bits);
-		h = mix64(h ^ (bits + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2)));
-	}
-	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
+	return nb_hash_unit(nb_hash_doubles(0x2545f4914f6cdd1du + (uint64_t)which, c, 6));
 }
 
 int nb_rainbow_lookup(const struct nb_rainbow *rb, nb_vec3 d, double u, int quality,

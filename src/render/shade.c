@@ -7,6 +7,7 @@
  * reflected and transmitted contributions of each texture layer, and what POV-Ray's +Q
  * levels leave out (Trace::ComputeLightedTexture and the functions it calls). */
 #include "render/render_int.h"
+#include "render/hash.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -122,18 +123,7 @@ static double crand_number(nb_vec3 p, int light, int lightlet)
 {
 	uint64_t h = 0x9e3779b97f4a7c15u * (uint64_t)(light + 1) + (uint64_t)lightlet;
 	const double c[3] = {p.x, p.y, p.z};
-	for (int i = 0; i < 3; i++) {
-		uint64_t bits;
-		memcpy(&bits, &c[i], sizeof bits);
-		h ^= bits + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
-		/* splitmix64's finaliser */
-		h ^= h >> 30;
-		h *= 0xbf58476d1ce4e5b9u;
-		h ^= h >> 27;
-		h *= 0x94d049bb133111ebu;
-		h ^= h >> 31;
-	}
-	return (double)(h >> 11) * (1.0 / 9007199254740992.0);
+	return nb_hash_unit(nb_hash_doubles(h, c, 3));
 }
 
 /* light_contribution for the light along `dir`, tinted by the finish's irid, which sees the
