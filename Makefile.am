@@ -22,7 +22,7 @@ nimbusincludedir = $(includedir)/nimbus
 nimbusinclude_HEADERS = include/nimbus/nimbus.h include/nimbus/vector.h include/nimbus/image.h \
 	include/nimbus/scene.h include/nimbus/render.h include/nimbus/density.h \
 	include/nimbus/pattern.h include/nimbus/transfer.h include/nimbus/phase.h \
-	include/nimbus/material.h include/nimbus/compare.h
+	include/nimbus/material.h include/nimbus/compare.h include/nimbus/volume.h
 
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = nimbus.pc
