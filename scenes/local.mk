@@ -19,3 +19,10 @@ EXTRA_DIST += tests/test_scenes.sh scenes/README scenes/ammonite.df3 \
 # POV-Ray.
 TESTS += tests/test_presets.sh
 EXTRA_DIST += tests/test_presets.sh
+
+# The volume scenes (OpenVDB smoke and fire, a NIfTI head) and their data, made by the
+# scripts in scenes/data/tools (scenes/data/README: provenance and licence).
+EXTRA_DIST += scenes/vdb_plume.pov scenes/vdb_fire.pov scenes/medical_head.pov \
+	scenes/data/README scenes/data/plume.vdb scenes/data/fire.vdb \
+	scenes/data/phantom_head.nii.gz scenes/data/tools/simulate_smoke.py \
+	scenes/data/tools/make_phantom.py scenes/data/tools/preview.py scenes/data/tools/README

@@ -1,0 +1,92 @@
+// vdb_fire.pov: a fire burning in a steel bowl at night, read from an OpenVDB file.
+//
+// Media features: density_file vdb (scenes/data/fire.vdb, a fire simulation made by
+// scenes/data/tools/simulate_smoke.py: the float grids "density" (soot), "temperature"
+// and "flame" (fuel burning, strongest at the source), 64x96x64 voxels, sparse, the file's
+// transform standing the fire on y = 0, 2 units tall, centred on x = z = 0) with
+// trilinear interpolation; two media in one interior of a hollow, transparent box that
+// holds the grids' world bounds: absorption with scattering driven by "density" (the
+// smoke) and emission driven by "flame" through a colour map of heat from black through
+// deep red and orange to yellow-white (Nb_Fire_Map). The fire's light on the ground is a
+// faded point light with media_interaction off. Method 3, no jitter. POV-Ray reads no
+// OpenVDB files: it renders a stand-in flame (Nb_Fire_Density), so its image is not a
+// comparison for this scene.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+
+#include "nimbus_media.inc"
+
+camera { location <0, 2.8, -11> look_at <0, 2.6, 0> angle 44 }
+
+// The fire's light, low in the flames.
+light_source {
+	<0, 0.8, 0>
+	color rgb <1, 0.5, 0.16> * 2
+	fade_distance 2
+	fade_power 2
+	media_interaction off
+}
+// Moonlight, which also lights the smoke faintly.
+light_source { <-30, 40, -20> color rgb <0.05, 0.06, 0.09> }
+
+background { color rgb <0.002, 0.003, 0.008> }
+
+plane {
+	y, 0
+	pigment {
+		granite
+		color_map { [0 rgb <0.2, 0.18, 0.16>] [1 rgb <0.09, 0.08, 0.07>] }
+		scale 2
+	}
+	finish { diffuse 0.8 ambient 0 }
+}
+// The bowl the fuel burns in: a shell of a sphere cut at y = 0.15, its rim (radius 0.55)
+// around the simulation's source disc (radius 7 voxels = 0.44 units after the 3x scale).
+difference {
+	sphere { <0, 0.8, 0>, 0.85 }
+	sphere { <0, 0.8, 0>, 0.81 }
+	plane { y, 0.15 inverse }
+	pigment { color rgb <0.1, 0.1, 0.11> }
+	finish { diffuse 0.5 specular 0.5 roughness 0.02 ambient 0 }
+}
+
+// The fire: the grids span x, z in [-2/3, 2/3] and y in [0, 2] in the file's units; the
+// box holds that and is scaled with the media (Fire_Scale units per file unit).
+#declare Fire_Scale = 3;
+#declare Fire_Glow = 8;
+box {
+	<-0.7, 0, -0.7>, <0.7, 2.02, 0.7>
+	pigment { rgbt 1 }
+	hollow
+	interior {
+		// The smoke: soot that absorbs and scatters a little of the fire's glow.
+		media {
+			Nb_Smoke_Media(8 / Fire_Scale, 2 / Fire_Scale, 8)
+			density {
+#ifdef (nimbus_version)
+				density_file vdb "data/fire.vdb" grid "density" interpolate 1
+#else
+				Nb_Plume_Density(0.2, 0.5, 0, 0.4)
+				scale <1, 2, 1>
+#end
+			}
+		}
+		// The flame: emission only (the smoke medium absorbs), coloured by heat.
+		media {
+			method 3
+			intervals 1
+			samples 8
+			emission rgb Fire_Glow / Fire_Scale
+			density {
+#ifdef (nimbus_version)
+				density_file vdb "data/fire.vdb" grid "flame" interpolate 1
+				color_map { Nb_Fire_Map }
+#else
+				Nb_Fire_Density(0.3)
+				scale <0.45, 1.2, 0.45>
+#end
+			}
+		}
+	}
+	scale Fire_Scale
+}
