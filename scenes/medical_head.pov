@@ -77,22 +77,23 @@ plane {
 #end
 
 // 1. Emission with absorption: the colour map on HU is the transfer function. Air and
-// noise below -300 HU are clear, the scalp and brain (0-80 HU) a faint warm glow that
-// shows the ventricles and the small lesions through it, bone (above 300 HU) bright.
+// noise below -300 HU are clear, the scalp and brain (0-40 HU) a faint warm haze, the
+// lesions (65 HU) glow orange through it, bone (1000 HU) is bright.
 #declare Glow = media {
-	Nb_Glow_Media(1.5, 0.8, 4, 8)
+	Nb_Glow_Media(1.5, 0.8, 12, 16)
 	density {
 #ifdef (nimbus_version)
 		density_file nifti Scan_File interpolate 1
 		color_map {
 			[-1000 rgb 0]
 			[-300 rgb 0]
-			[0 rgb <0.05, 0.025, 0.02>]
-			[20 rgb <0.08, 0.04, 0.03>]
-			[50 rgb <0.12, 0.07, 0.05>]
-			[80 rgb <0.25, 0.12, 0.08>]
-			[300 rgb <0.5, 0.45, 0.4>]
-			[1000 rgb <1.5, 1.45, 1.35>]
+			[0 rgb <0.012, 0.006, 0.004>]
+			[35 rgb <0.02, 0.01, 0.007>]
+			[50 rgb <0.05, 0.03, 0.015>]
+			[65 rgb <0.35, 0.12, 0.04>]
+			[90 rgb <0.05, 0.03, 0.02>]
+			[300 rgb <0.4, 0.38, 0.35>]
+			[1000 rgb <5, 4.8, 4.5>]
 		}
 #else
 		spherical
