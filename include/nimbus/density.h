@@ -135,6 +135,16 @@ NB_API void nb_density_bounds(const struct nb_density *d, const double lo[3], co
 NB_API void nb_density_map_point(const struct nb_density *d, double x, double y, double z,
 				 double q[3]);
 
+/* The gradient of d at (x, y, z) by central differences with step h (> 0) in d's own space:
+ * g[a] = (f(p + h e_a) - f(p - h e_a)) / (2 h), in value per unit length of that space.
+ * Six evaluations; exact (up to rounding) for a field linear over [p - h, p + h]. The
+ * batch form writes g[3*i .. 3*i+2] for point i, bit for bit the one-point form; g must not
+ * alias x, y, z. Thread-safe and allocation-free as eval is. */
+NB_API void nb_density_gradient(const struct nb_density *d, double x, double y, double z,
+				double h, double g[3]);
+NB_API void nb_density_gradient_n(const struct nb_density *d, size_t n, const double *x,
+				  const double *y, const double *z, double h, double *g);
+
 /* ---- emitters ---- */
 
 /* A density emitter: a source whose density is strength * falloff(r), with r the normalised

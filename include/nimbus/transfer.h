@@ -44,7 +44,11 @@ enum nb_transfer_kind {
 	NB_TRANSFER_CONSTANT,
 	NB_TRANSFER_COLOR_MAP,
 	NB_TRANSFER_MAPPED,
-	NB_TRANSFER_GENERAL
+	NB_TRANSFER_GENERAL,
+	NB_TRANSFER_ISOSURFACE, /* Levoy's transfers and shading (nb_transfer_isosurface ...) */
+	NB_TRANSFER_BOUNDARY,
+	NB_TRANSFER_SHADE,
+	NB_TRANSFER_CHANNELS
 };
 
 struct nb_transfer;
@@ -86,6 +90,69 @@ NB_API struct nb_transfer *nb_transfer_new(struct nb_density_pool *pool, enum nb
  * entries). Unknown names get the grey ramp. NULL only when out of memory. */
 NB_API const struct nb_transfer *nb_transfer_pov_default(struct nb_density_pool *pool,
 							 const char *pattern);
+
+/* ---- Levoy's transfers (Levoy 1988, "Display of Surfaces from Volume Data") ----
+ *
+ * These kinds look at the point as well as v: they take the gradient of a density d by
+ * central differences with step h (nb_density_gradient, in d's own space), where v is
+ * meant to be d's value at the point (d is the density of the pair they are the transfer
+ * of). Write g = h |grad d|: the gradient per voxel of size h, as Levoy measures it, so a
+ * width of r voxels is r h units of d's space. Their parameters are private (made only by
+ * these constructors); the struct's public fields are kind, and n = 0, entries = NULL.
+ *
+ * ISOSURFACE  value f_v, width r (> 0, voxels), opacity a_v, colour c:
+ *               alpha = a_v                          where g = 0 and v = f_v,
+ *                       a_v (1 - |f_v - v| / (r g))  where g > 0 and |f_v - v| <= r g,
+ *                       0                            elsewhere;
+ *             rgb = c alpha.
+ * BOUNDARY    entries (f_k, a_k, c_k) with f_1 < f_2 < ... < f_n (n >= 2): for
+ *             f_k <= v <= f_{k+1}, t = (v - f_k) / (f_{k+1} - f_k),
+ *               alpha = g (a_{k+1} t + a_k (1 - t)),  colour = c_{k+1} t + c_k (1 - t),
+ *             rgb = alpha colour; 0 outside [f_1, f_n]. (v on an inner f_k takes the pair
+ *             that starts there; both give the same value.)
+ * SHADE       inner transfer T, Phong shading with the gradient as normal:
+ *               N = -grad d / |grad d| (pointing from dense to empty), L and V the unit
+ *               directions towards the light and the viewer, H = (L + V) / |L + V|,
+ *               s = k_a + k_d |N.L| + k_s |N.H|^n (two-sided: a shell is lit seen from
+ *               either side; H = 0 when L = -V), and s = k_a where grad d = 0;
+ *             rgb = T(v, point) s. T sees the point MAPPED and GENERAL entries see
+ *             (nb_density_map_point of d) when it is one of those, else the point itself.
+ * CHANNELS    three densities: rgb = (d0(p), d1(p), d2(p)), v unused (a vec3 volume's
+ *             components as an RGB density).
+ * Values are computed in double and rounded to float once; alpha is not clamped (it
+ * multiplies a medium's coefficients like any density). */
+struct nb_levoy_entry {
+	double value;   /* f_k */
+	double opacity; /* a_k */
+	float rgb[3];   /* c_k */
+};
+
+struct nb_shade {
+	double light[3], view[3]; /* towards the light and the viewer (normalised here) */
+	double ambient, diffuse, specular, phong_size; /* k_a, k_d, k_s, n */
+};
+
+/* Constructors: the transfer belongs to the pool; d (and inner) must outlive it. NULL with
+ * err filled: NB_ERR_INVALID on a NULL density, a step h that is not finite and > 0, a
+ * width that is not > 0, values or opacities that are not finite, fewer than 2 boundary
+ * entries or entries not strictly increasing (the message names the entry), a zero light
+ * or view direction, a negative phong size; NB_ERR_NOMEM. */
+NB_API struct nb_transfer *nb_transfer_isosurface(struct nb_density_pool *pool,
+						  const struct nb_density *d, double h,
+						  double value, double width, double opacity,
+						  const float rgb[3], struct nb_error *err);
+NB_API struct nb_transfer *nb_transfer_boundary(struct nb_density_pool *pool,
+						const struct nb_density *d, double h,
+						const struct nb_levoy_entry *entries, int n,
+						struct nb_error *err);
+/* inner NULL is the grey ramp. */
+NB_API struct nb_transfer *nb_transfer_shade(struct nb_density_pool *pool,
+					     const struct nb_transfer *inner,
+					     const struct nb_density *d, double h,
+					     const struct nb_shade *shade, struct nb_error *err);
+NB_API struct nb_transfer *nb_transfer_channels(struct nb_density_pool *pool,
+						const struct nb_density *const d[3],
+						struct nb_error *err);
 
 /* The transfer at density value v and point (x, y, z) (used by MAPPED and GENERAL entries,
  * which evaluate their nested pairs there); tf NULL is the grey ramp. */

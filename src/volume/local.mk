@@ -4,6 +4,7 @@
 libnimbus_core_la_SOURCES += src/volume/density.c src/volume/procedural.c src/volume/emitter.c \
 	src/volume/grid.c src/volume/map.c src/volume/transfer.c src/volume/phase.c \
 	src/volume/material.c
+libnimbus_core_la_SOURCES += src/volume/gradient.c src/volume/transfer_levoy.c
 noinst_HEADERS += src/volume/density_int.h src/volume/procedural.h src/volume/map.h \
 	src/volume/transfer_int.h
 EXTRA_DIST += src/volume/README
@@ -35,3 +36,7 @@ tests_test_grid_scalar_LDADD = $(TEST_LIBS)
 tests_test_transfer_scalar_SOURCES = tests/test_transfer.c $(SCALAR_SOURCES)
 tests_test_transfer_scalar_CFLAGS = $(SCALAR_CFLAGS)
 tests_test_transfer_scalar_LDADD = $(TEST_LIBS)
+# Levoy's transfers and the density gradient (transfer_levoy.c, gradient.c).
+check_PROGRAMS += tests/test_levoy
+TESTS += tests/test_levoy
+tests_test_levoy_LDADD = $(TEST_LIBS)

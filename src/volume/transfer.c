@@ -245,6 +245,10 @@ void nb_transfer_eval(const struct nb_transfer *tf, double v, double x, double y
 {
 	if (!tf)
 		tf = &grey_ramp;
+	if (nb_transfer_is_levoy(tf)) {
+		nb_transfer_levoy_eval(tf, v, x, y, z, rgb);
+		return;
+	}
 	if (tf->kind != NB_TRANSFER_CONSTANT && (tf->n < 1 || !tf->entries))
 		tf = &empty; /* hand-built without entries: black */
 	switch (tf->kind) {
@@ -260,6 +264,11 @@ void nb_transfer_eval(const struct nb_transfer *tf, double v, double x, double y
 	case NB_TRANSFER_GENERAL:
 		eval_general(tf, x, y, z, rgb);
 		return;
+	case NB_TRANSFER_ISOSURFACE:
+	case NB_TRANSFER_BOUNDARY:
+	case NB_TRANSFER_SHADE:
+	case NB_TRANSFER_CHANNELS:
+		break; /* transfer_levoy.c, above */
 	}
 	rgb[0] = rgb[1] = rgb[2] = 0.0f;
 }
@@ -293,6 +302,10 @@ static __attribute__((noinline)) void eval_n_other(const struct nb_transfer *tf,
 {
 	if (!tf)
 		tf = &grey_ramp;
+	if (nb_transfer_is_levoy(tf)) {
+		nb_transfer_levoy_eval_n(tf, n, v, x, y, z, rgb);
+		return;
+	}
 	if (tf->kind != NB_TRANSFER_CONSTANT && (tf->n < 1 || !tf->entries))
 		tf = &empty;
 	switch (tf->kind) {
@@ -312,6 +325,11 @@ static __attribute__((noinline)) void eval_n_other(const struct nb_transfer *tf,
 	case NB_TRANSFER_GENERAL:
 		general_n(tf, n, x, y, z, rgb);
 		return;
+	case NB_TRANSFER_ISOSURFACE:
+	case NB_TRANSFER_BOUNDARY:
+	case NB_TRANSFER_SHADE:
+	case NB_TRANSFER_CHANNELS:
+		break; /* transfer_levoy.c, above */
 	}
 	for (size_t i = 0; i < 3 * n; i++)
 		rgb[i] = 0.0f;

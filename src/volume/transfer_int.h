@@ -25,4 +25,12 @@ const struct nb_transfer *nb_transfer_pov_default_kind(struct nb_density_pool *p
 const struct nb_transfer *nb_transfer_from_map(struct nb_density_pool *pool,
 					       const struct nb_map *map, struct nb_error *err);
 
+/* Levoy's kinds (transfer_levoy.c): whether tf is one of ISOSURFACE, BOUNDARY, SHADE,
+ * CHANNELS, and their evaluation, which transfer.c's nb_transfer_eval(_n) hand them. */
+int nb_transfer_is_levoy(const struct nb_transfer *tf);
+void nb_transfer_levoy_eval(const struct nb_transfer *tf, double v, double x, double y,
+			    double z, float rgb[3]);
+void nb_transfer_levoy_eval_n(const struct nb_transfer *tf, size_t n, const double *v,
+			      const double *x, const double *y, const double *z, float *rgb);
+
 #endif
