@@ -313,6 +313,20 @@ int nb_grammar_read_df3(struct nb_parser *p, const struct nb_grid **out);
 /* After `filter` (kw): mean w | gaussian s | laplace s, a filtered copy of *g. */
 int nb_grammar_grid_filter(struct nb_parser *p, const struct nb_token *kw, const struct nb_grid **g);
 
+/* Levoy's transfers in a density {} block (parse_transfer.c): levoy_isosurface,
+ * levoy_boundary and gradient_shade. As a modifier of the block (t just read; *hit = 0 for
+ * other words): `usable` says whether the block has a density of its own (a pattern, tree
+ * or density_file); *l is replaced by an updated copy. At conversion, with out holding the
+ * block's density and its map's transfer: the Levoy transfer replaces the transfer (an
+ * error when the block has a map as well, has_map) and gradient_shade wraps it; the
+ * default gradient step comes from the block's tree, df3 grid and pattern transforms. */
+struct nb_grammar_levoy;
+int nb_grammar_levoy_modifier(struct nb_parser *p, const struct nb_token *t, int usable,
+			      const struct nb_grammar_levoy **l, int *hit);
+int nb_grammar_levoy_convert(struct nb_parser *p, const struct nb_grammar_levoy *l, int has_map,
+			     const struct nb_density *tree, const struct nb_grid *grid,
+			     const struct nb_pattern *pat, struct nb_density_rgb *out);
+
 /* After `media` (kw): { ... }, a new medium (registered). */
 int nb_grammar_parse_media(struct nb_parser *p, const struct nb_token *kw, struct nb_medium **out);
 /* Scene-level `media {}` (atmospheric): appended to scene->media. */

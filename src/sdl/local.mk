@@ -18,6 +18,7 @@ libnimbus_core_la_SOURCES += src/sdl/parse_sweep.c
 libnimbus_core_la_SOURCES += src/sdl/parse_hfield.c
 libnimbus_core_la_SOURCES += src/sdl/parse_bicubic.c
 libnimbus_core_la_SOURCES += src/sdl/parse_light_group.c
+libnimbus_core_la_SOURCES += src/sdl/parse_transfer.c
 libnimbus_core_la_SOURCES += src/sdl/parse_irid.c
 libnimbus_core_la_SOURCES += src/sdl/parse_rainbow.c
 noinst_HEADERS += src/sdl/grammar.h src/sdl/language.h src/sdl/lexer.h src/sdl/parser.h \
@@ -48,3 +49,7 @@ check_PROGRAMS += tests/test_light_group
 TESTS += tests/test_light_group
 tests_test_light_group_LDADD = $(TEST_LIBS)
 EXTRA_DIST += tests/data/parse/decl.pov tests/data/parse/objects.inc
+# Levoy's transfers in density {} blocks (parse_transfer.c).
+check_PROGRAMS += tests/test_parse_levoy
+TESTS += tests/test_parse_levoy
+tests_test_parse_levoy_LDADD = $(TEST_LIBS)

@@ -53,6 +53,7 @@ struct nb_grammar_density {
 	int interpolate;
 	const struct nb_medium *holder; /* made when the block ends (again after changes) */
 	int stale;                     /* interpolate or filter changed since holder was made */
+	const struct nb_grammar_levoy *levoy; /* Levoy's transfers (parse_transfer.c) or NULL */
 };
 
 static int density_body(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_density **dp,
@@ -421,6 +422,13 @@ static int check_map(struct nb_parser *p, const struct nb_token *t, const struct
 	return NB_OK;
 }
 
+/* Whether the block has a density of its own to take a gradient of (Levoy's transfers). */
+static int has_density(const struct nb_grammar_density *d)
+{
+	return d->kind == DENS_TREE ||
+	       (d->kind == DENS_PATTERN && !nb_grammar_pattern_blocks(d->pattern.kind));
+}
+
 static int density_mods(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_density *d,
 			int term, int depth)
 {
@@ -457,6 +465,10 @@ static int density_mods(struct nb_parser *p, const struct nb_token *kw, struct n
 		if (nb_tok_is_kw(&t, "pigment_map") || nb_tok_is_kw(&t, "normal_map") ||
 		    nb_tok_is_kw(&t, "texture_map") || nb_tok_is_kw(&t, "slope_map"))
 			return nb_grammar_error(p, &t, NB_ERR_PARSE, "%s not allowed in a density.", t.text);
+		if ((rc = nb_grammar_levoy_modifier(p, &t, has_density(d), &d->levoy, &hit)))
+			return rc;
+		if (hit)
+			continue;
 		if ((rc = nb_grammar_pattern_modifier(p, &t, &d->pattern, &hit)))
 			return rc;
 		if (hit)
@@ -608,6 +620,9 @@ static int convert(struct nb_parser *p, struct nb_grammar_density *d, struct nb_
 	if (!(out->density = nb_density_pattern(pool, &d->pattern)))
 		return nb_grammar_nomem(p);
 	out->transfer = map_transfer(p, d, depth);
+	if (out->transfer && d->levoy)
+		return nb_grammar_levoy_convert(p, d->levoy, d->map != DMAP_DEFAULT, d->tree, d->grid,
+						&d->pattern, out);
 	return out->transfer ? NB_OK : p->err->status ? p->err->status : NB_ERR_NOMEM;
 }
 
