@@ -40,3 +40,8 @@ tests_test_transfer_scalar_LDADD = $(TEST_LIBS)
 check_PROGRAMS += tests/test_levoy
 TESTS += tests/test_levoy
 tests_test_levoy_LDADD = $(TEST_LIBS)
+# A media render of an isosurface shell, checked by tests/levoy_probe.
+check_PROGRAMS += tests/levoy_probe
+tests_levoy_probe_LDADD = $(TEST_LIBS)
+TESTS += tests/test_levoy_render.sh
+EXTRA_DIST += tests/test_levoy_render.sh tests/data/levoy_shell.pov
