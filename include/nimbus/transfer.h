@@ -16,6 +16,8 @@
  *             nested density {} blocks);
  *   GENERAL   a weighted sum of (density, transfer) pairs, weights normalised by their sum
  *             (POV-Ray's `average`): v is not used.
+ *   ISOSURFACE, BOUNDARY, SHADE, CHANNELS  Levoy's transfers over a density's gradient, and
+ *             RGB channels (below, "Levoy's transfers").
  * Kinds compose to any depth. POV-Ray's default maps are built by nb_transfer_pov_default.
  *
  * A (density, transfer) pair is an RGB density: struct nb_density_rgb, POV-Ray's `density {}`
@@ -109,7 +111,7 @@ NB_API const struct nb_transfer *nb_transfer_pov_default(struct nb_density_pool 
  *             f_k <= v <= f_{k+1}, t = (v - f_k) / (f_{k+1} - f_k),
  *               alpha = g (a_{k+1} t + a_k (1 - t)),  colour = c_{k+1} t + c_k (1 - t),
  *             rgb = alpha colour; 0 outside [f_1, f_n]. (v on an inner f_k takes the pair
- *             that starts there; both give the same value.)
+ *             that ends there; both give the same value.)
  * SHADE       inner transfer T, Phong shading with the gradient as normal:
  *               N = -grad d / |grad d| (pointing from dense to empty), L and V the unit
  *               directions towards the light and the viewer, H = (L + V) / |L + V|,
