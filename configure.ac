@@ -38,6 +38,26 @@ AS_IF([test "x$have_openexr" = xyes], [
   OPENEXR_CFLAGS=`$PKG_CONFIG --cflags-only-I OpenEXR`
 ])
 AM_CONDITIONAL([HAVE_OPENEXR], [test "x$have_openexr" = xyes])
+# libnifti2 (with znzlib and zlib) reads NIfTI-1 and NIfTI-2 headers (src/io/nifti.c); zlib
+# reads and writes the voxels of .nii and .nii.gz files. Required. Debian installs the
+# headers under /usr/include/nifti; NIFTI_CFLAGS and NIFTI_LIBS override the defaults.
+AC_ARG_VAR([NIFTI_CFLAGS], [C compiler flags for libnifti2 (default -I/usr/include/nifti)])
+AC_ARG_VAR([NIFTI_LIBS], [linker flags for libnifti2 (default -lnifti2 -lznz -lz -lm)])
+: ${NIFTI_CFLAGS="-I/usr/include/nifti"}
+: ${NIFTI_LIBS="-lnifti2 -lznz -lz -lm"}
+nb_save_CPPFLAGS=$CPPFLAGS
+nb_save_LIBS=$LIBS
+CPPFLAGS="$CPPFLAGS $NIFTI_CFLAGS"
+LIBS="$NIFTI_LIBS $LIBS"
+AC_CHECK_HEADERS([nifti2_io.h zlib.h], [],
+  [AC_MSG_ERROR([libnifti2 or zlib headers not found (Debian: libnifti2-dev libznz-dev zlib1g-dev)])])
+AC_MSG_CHECKING([for nifti_convert_n2hdr2nim in $NIFTI_LIBS])
+AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <nifti2_io.h>
+#include <zlib.h>]], [[nifti_2_header h; (void)nifti_convert_n2hdr2nim(h, 0); (void)gzopen("", "rb");]])],
+  [AC_MSG_RESULT([yes])],
+  [AC_MSG_RESULT([no]); AC_MSG_ERROR([cannot link libnifti2 (Debian: libnifti2-dev libznz-dev)])])
+CPPFLAGS=$nb_save_CPPFLAGS
+LIBS=$nb_save_LIBS
 
 # GLM (headers only) for the C++ cross-check of the vector and matrix maths.
 AC_LANG_PUSH([C++])

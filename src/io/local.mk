@@ -5,6 +5,11 @@ libnimbus_core_la_SOURCES += src/io/gif.c src/io/jpeg.c
 noinst_HEADERS += src/io/gif.h src/io/jpeg.h
 libnimbus_core_la_SOURCES += src/io/bytes.c src/io/tga.c src/io/pnm.c src/io/hdr.c src/io/exr_rgba.c
 noinst_HEADERS += src/io/bytes.h src/io/readers.h
+# Volume files as dense data: NIfTI through libnifti2 and zlib, raw voxels, df3 output.
+libnimbus_core_la_SOURCES += src/io/nifti.c src/io/raw.c
+noinst_HEADERS += src/io/volume_files.h
+libnimbus_core_la_CFLAGS += $(NIFTI_CFLAGS)
+libnimbus_core_la_LIBADD += $(NIFTI_LIBS)
 EXTRA_DIST += src/io/README
 
 check_PROGRAMS += tests/test_png tests/test_exr tests/test_gif tests/test_readers
@@ -26,3 +31,11 @@ EXTRA_DIST += tests/data/io/README tests/data/io/make-ref.sh tests/data/io/make-
 	tests/data/io/alpha16_bt1.png tests/data/io/grey2.png tests/data/io/grey8.png \
 	tests/data/io/greya16.png tests/data/io/palette.png tests/data/io/rgb16.png \
 	tests/data/io/broken.png
+# test_nifti runs tests/mknifti.py (nibabel) to write its files and to check the written ones.
+check_PROGRAMS += tests/test_nifti tests/test_raw
+TESTS += tests/test_nifti tests/test_raw
+tests_test_nifti_CFLAGS = $(AM_CFLAGS) $(NIFTI_CFLAGS)
+tests_test_nifti_LDADD = $(TEST_LIBS) $(NIFTI_LIBS)
+tests_test_raw_CFLAGS = $(AM_CFLAGS) $(NIFTI_CFLAGS)
+tests_test_raw_LDADD = $(TEST_LIBS) $(NIFTI_LIBS)
+EXTRA_DIST += tests/mknifti.py
