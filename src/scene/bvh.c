@@ -43,6 +43,9 @@ struct entry {
 	nb_vec3 centroid;
 	int skip; /* NB_HIT_* bits of the rays that pass it by: no_shadow (NB_HIT_SHADOW),
 	             no_image, no_reflection, each inherited from enclosing unions */
+	/* NB_FLIP_CHILD when the object is a member of a union kept whole (split_union off),
+	 * which POV-Ray asks as a CSG child, else 0 */
+	int child;
 };
 
 /* The tree as built. Interior nodes (count == 0) have their first child right after them
@@ -85,7 +88,7 @@ static void put_box(double *dst, int child, int stride, struct nb_bbox b)
 		dst[stride * k + child] = v[k];
 }
 
-static void add_entry(struct builder *b, const struct nb_object *o, int skip)
+static void add_entry(struct builder *b, const struct nb_object *o, int skip, int child)
 {
 	if (b->n == b->cap) {
 		int cap = b->cap ? 2 * b->cap : 64;
@@ -105,10 +108,11 @@ static void add_entry(struct builder *b, const struct nb_object *o, int skip)
 	e->box = nb_bbox_union(o->bbox, o->shadow_bbox);
 	e->centroid = nb_v3_scale(nb_v3_add(e->box.lo, e->box.hi), 0.5);
 	e->skip = skip;
+	e->child = child;
 	e->is_leaf_box[0] = e->is_leaf_box[1] = 0;
 }
 
-static void flatten(struct builder *b, const struct nb_object *o, int skip)
+static void flatten(struct builder *b, const struct nb_object *o, int skip, int child)
 {
 	skip |= (o->no_shadow ? NB_HIT_SHADOW : 0) | (o->no_image ? NB_HIT_IMAGE : 0) |
 		(o->no_reflection ? NB_HIT_REFLECTION : 0);
@@ -116,13 +120,13 @@ static void flatten(struct builder *b, const struct nb_object *o, int skip)
 	if (o->kind == NB_SHAPE_UNION && !o->inverse && o->n_clip == 0 && o->n_bound == 0 &&
 	    !o->bound_bbox_only) {
 		for (int i = 0; i < o->u.csg.n; i++)
-			flatten(b, o->u.csg.children[i], skip);
+			flatten(b, o->u.csg.children[i], skip, NB_FLIP_CHILD);
 		return;
 	}
 	/* An empty box has no surface to hit. */
 	if (nb_bbox_is_empty(o->bbox) && nb_bbox_is_empty(o->shadow_bbox))
 		return;
-	add_entry(b, o, skip);
+	add_entry(b, o, skip, child);
 }
 
 static double area(struct nb_bbox b)
@@ -274,7 +278,7 @@ struct nb_bvh *nb_bvh_build(struct nb_object *const *objects, int n)
 		return NULL;
 	struct builder b = {0};
 	for (int i = 0; i < n && !b.failed; i++)
-		flatten(&b, objects[i], 0);
+		flatten(&b, objects[i], 0, 0);
 	if (b.failed) {
 		free(b.e);
 		free(bvh);
@@ -400,11 +404,15 @@ static int test_entry(struct query *q, const struct entry *e, int boxed)
 		return 0;
 	struct nb_isect_stack *st = q->st;
 	int base = st->n;
-	if (nb_object_intersect_flip(e->obj, q->ray, q->best, q->shadow ? NB_FLIP_SHADOW : 0, st) < 0) {
+	if (nb_object_intersect_flip(e->obj, q->ray, q->best,
+				     (q->shadow ? NB_FLIP_SHADOW : 0) | e->child, st) < 0) {
 		st->n = base;
 		return -1;
 	}
-	for (int i = base; i < st->n; i++) {
+	/* POV-Ray's Find_Intersection pops the object's hits off its stack, the last pushed
+	 * first, and keeps a later one only when strictly nearer: of hits at the same depth
+	 * the last pushed wins. */
+	for (int i = st->n - 1; i >= base; i--) {
 		double t = st->v[i].t;
 		int deep = q->shadow ? t > q->min_depth : t >= q->min_depth;
 		if (deep && t < q->best) {

@@ -18,6 +18,10 @@ libnimbus_core_la_SOURCES += src/scene/sphere_sweep.c src/scene/ovus.c \
 libnimbus_core_la_SOURCES += src/scene/hfield.c src/scene/hfield_ray.c
 noinst_HEADERS += src/scene/hfield.h
 libnimbus_core_la_SOURCES += src/scene/bicubic.c src/scene/uv.c
+libnimbus_core_la_SOURCES += src/scene/povbox.c
+check_PROGRAMS += tests/test_povbox
+TESTS += tests/test_povbox
+tests_test_povbox_LDADD = $(TEST_LIBS)
 noinst_HEADERS += src/scene/bicubic.h
 noinst_HEADERS += src/scene/scene.h src/scene/camera.h src/scene/shape.h src/scene/shape_int.h \
 	src/scene/polysolve.h src/scene/blob.h src/scene/mesh_int.h \

@@ -16,8 +16,9 @@
  * equation along the ray is solved with the polynomial solver (sturm on request), roots
  * with w in [0, 1] and a height in [height1, height2] count, the caps (unless `open`) are
  * tested with the even-odd crossing count of a +u ray against the curve, and depths must
- * exceed 1e-4 (this shape's own tolerance). Inside: height1 <= y < height2 and the
- * (scaled) point inside the curve.
+ * exceed 1e-4 (this shape's own tolerance). Before all that, a prism that is not a CSG child
+ * must pass POV-Ray's single-precision box test (povbox.c) or has no hits. Inside: height1 <=
+ * y < height2 and the (scaled) point inside the curve.
  */
 #include "scene/polysolve.h"
 #include "scene/shape_int.h"
@@ -376,12 +377,31 @@ static double root_depth(const struct nb_object *o, const struct segment *s, nb_
 	return fabs(h) > NB_EPSILON ? (kz * p.y - p.z) / h : NAN;
 }
 
+void nb_prism_prepare(struct nb_object *o)
+{
+	const struct prism_data *pd = o->u.prism.data;
+	if (!pd)
+		return;
+	double h1 = o->u.prism.height1, h2 = o->u.prism.height2;
+	nb_pov_box_make(o->trans, nb_v3(pd->x1, h1, pd->y1),
+			nb_v3(pd->x2 - pd->x1, h2 - h1, pd->y2 - pd->y1), o->u.prism.pov_lo,
+			o->u.prism.pov_len);
+	o->u.prism.pov_box = 1;
+}
+
 int nb_prism_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
-		       int inv, struct nb_isect_stack *st)
+		       int flip, struct nb_isect_stack *st)
 {
 	const struct prism_data *pd = o->u.prism.data;
 	if (!pd || pd->n == 0 || pd->degenerate)
 		return 0;
+	/* POV-Ray asks an object that is not a CSG child for its hits only when the ray
+	 * passes its float box; a clipped or bounded object's box may be its clip's or bound's,
+	 * which is not followed here. */
+	if (!(flip & NB_FLIP_CHILD) && o->u.prism.pov_box && o->n_clip == 0 && o->n_bound == 0 &&
+	    !nb_pov_box_hit(o->u.prism.pov_lo, o->u.prism.pov_len, r))
+		return 0;
+	int inv = o->inverse ^ NB_FLIP_INV(flip);
 	nb_vec3 p, d;
 	nb_shape_local_ray(o, r, &p, &d);
 	double len = nb_v3_len(d);

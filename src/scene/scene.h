@@ -140,6 +140,10 @@ struct nb_object {
 			double (*pts)[2]; int n;
 			int open, sturm;
 			void *data;      /* the shape module's precomputed spline segments */
+			/* POV-Ray's float object box (povbox.c), set by nb_prism_prepare (which
+			 * sets pov_box; without it no box test is made) */
+			float pov_lo[3], pov_len[3];
+			int pov_box;
 		} prism;
 		/* scene/blob.h: the components in blob space (shared by copies); textures[i]
 		 * is component i's own texture (as written) or NULL, and the array is NULL

@@ -141,7 +141,7 @@ static int intersect_kind(const struct nb_object *obj, const struct nb_ray *ray,
 	case NB_SHAPE_TORUS: return nb_torus_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_QUADRIC: return nb_quadric_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_POLYGON: return nb_polygon_intersect(obj, ray, tmax, inv, st);
-	case NB_SHAPE_PRISM: return nb_prism_intersect(obj, ray, tmax, inv, st);
+	case NB_SHAPE_PRISM: return nb_prism_intersect(obj, ray, tmax, flip, st);
 	case NB_SHAPE_BLOB: return nb_blob_intersect(obj, ray, tmax, flip, st);
 	case NB_SHAPE_TRIANGLE: return nb_triangle_intersect(obj, ray, tmax, inv, st);
 	case NB_SHAPE_MESH: return nb_mesh_intersect(obj, ray, tmax, inv, st);
@@ -329,7 +329,10 @@ static void update_kind_bbox(struct nb_object *obj)
 	case NB_SHAPE_TORUS: b = nb_torus_bbox(obj); break;
 	case NB_SHAPE_QUADRIC: b = nb_bbox_infinite(); break;
 	case NB_SHAPE_POLYGON: b = nb_polygon_bbox(obj); break;
-	case NB_SHAPE_PRISM: b = nb_prism_bbox(obj); break;
+	case NB_SHAPE_PRISM:
+		nb_prism_prepare(obj);
+		b = nb_prism_bbox(obj);
+		break;
 	case NB_SHAPE_BLOB: b = nb_blob_bbox(obj); break;
 	case NB_SHAPE_TRIANGLE: b = nb_triangle_bbox(obj); break;
 	case NB_SHAPE_MESH: b = nb_mesh_bbox(obj); break;

@@ -114,10 +114,20 @@ int nb_polygon_contains(const double (*pts)[2], int n, double u, double v);
 
 /* The prism's spline segments must have been computed with nb_prism_setup (shape.h). */
 int nb_prism_intersect(const struct nb_object *o, const struct nb_ray *r, double tmax,
-		       int inv, struct nb_isect_stack *st);
+		       int flip, struct nb_isect_stack *st);
+/* Sets the prism's POV-Ray float box from its local box and transform. */
+void nb_prism_prepare(struct nb_object *o);
 int nb_prism_inside(const struct nb_object *o, nb_vec3 p, int inv);
 nb_vec3 nb_prism_normal(const struct nb_object *o, const struct nb_isect *h);
 struct nb_bbox nb_prism_bbox(const struct nb_object *o);
+
+/* POV-Ray's float object box (povbox.c): nb_pov_box_make takes the local box (lower corner
+ * lo, lengths len) through t (NULL: none) as Recompute_BBox does; nb_pov_box_hit is
+ * ObjectBase::Intersect_BBox for a world ray, false when POV-Ray skips the object (a NaN from
+ * an origin on a face with a zero direction component included). */
+void nb_pov_box_make(const struct nb_transform *t, nb_vec3 lo, nb_vec3 len, float box_lo[3],
+		     float box_len[3]);
+int nb_pov_box_hit(const float box_lo[3], const float box_len[3], const struct nb_ray *r);
 
 /* Blobs (blob.c, blob_ray.c) take the `flip` of the _flip functions below rather than
  * `inv`: a blob that is not a CSG child (NB_FLIP_CHILD) stops at its first hits. */
