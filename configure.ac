@@ -45,6 +45,28 @@ AC_CHECK_HEADER([glm/glm.hpp], [have_glm=yes], [have_glm=no])
 AC_LANG_POP([C++])
 AM_CONDITIONAL([HAVE_GLM], [test "x$have_glm" = xyes])
 
+# OpenVDB reads .vdb files (src/io/vdb.cpp, C++17) and NanoVDB holds every volume in memory
+# (sampled from C through PNanoVDB.h); both are required. OpenVDB needs TBB and Imath at link
+# time (Imath's half tables).
+AC_LANG_PUSH([C++])
+nb_save_CXXFLAGS=$CXXFLAGS
+CXXFLAGS="$CXXFLAGS -std=c++17"
+AC_CHECK_HEADER([openvdb/openvdb.h], [], [AC_MSG_ERROR([OpenVDB headers not found (libopenvdb-dev)])])
+AC_CHECK_HEADER([nanovdb/util/OpenToNanoVDB.h], [],
+  [AC_MSG_ERROR([NanoVDB headers not found (libnanovdb-dev)])])
+nb_save_LIBS=$LIBS
+LIBS="-lopenvdb -ltbb -lImath-3_1 $LIBS"
+AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <openvdb/openvdb.h>]], [[openvdb::initialize();]])],
+  [], [AC_MSG_ERROR([cannot link with -lopenvdb -ltbb -lImath-3_1])])
+LIBS=$nb_save_LIBS
+CXXFLAGS=$nb_save_CXXFLAGS
+AC_LANG_POP([C++])
+AC_CHECK_HEADER([nanovdb/PNanoVDB.h], [], [AC_MSG_ERROR([PNanoVDB.h not found (libnanovdb-dev)])],
+  [#define PNANOVDB_C])
+# (-lstdc++: C programs link the library that holds the C++ code.)
+OPENVDB_LIBS="-lopenvdb -ltbb -lImath-3_1 -lstdc++"
+AC_SUBST([OPENVDB_LIBS])
+
 AC_PATH_PROG([POVRAY], [povray], [])
 AC_SUBST([POVRAY])
 

@@ -76,7 +76,8 @@ enum nb_density_kind {
 	NB_DENSITY_POW,
 	NB_DENSITY_CLAMP, /* clamp(a, lo, hi) */
 	NB_DENSITY_ABS,
-	NB_DENSITY_TRANSFORM /* a placed where a transform takes it (nb_density_transform) */
+	NB_DENSITY_TRANSFORM, /* a placed where a transform takes it (nb_density_transform) */
+	NB_DENSITY_VOLUME /* a volume data set (nb_density_volume, volume.h) */
 };
 
 /* A node. Treat it as read-only; ops is what every kind answers through, built-in kinds as

@@ -26,3 +26,16 @@ EXTRA_DIST += tests/data/io/README tests/data/io/make-ref.sh tests/data/io/make-
 	tests/data/io/alpha16_bt1.png tests/data/io/grey2.png tests/data/io/grey8.png \
 	tests/data/io/greya16.png tests/data/io/palette.png tests/data/io/rgb16.png \
 	tests/data/io/broken.png
+# OpenVDB files (the library's one C++ file, behind vdb.h's C interface).
+libnimbus_core_la_SOURCES += src/io/vdb.cpp
+noinst_HEADERS += src/io/vdb.h
+libnimbus_core_la_CXXFLAGS = $(AM_CXXFLAGS) -std=c++17
+# C programs linking the convenience library need the C++ runtime named.
+libnimbus_core_la_LIBADD += $(OPENVDB_LIBS)
+# Linked as C: with the C++ tag libtool would drop -lstdc++ from the dependencies that the
+# C programs linking this convenience library inherit.
+libnimbus_core_la_LINK = $(LIBTOOL) $(AM_V_lt) --tag=CC $(AM_LIBTOOLFLAGS) $(LIBTOOLFLAGS) \
+	--mode=link $(CCLD) $(libnimbus_core_la_CFLAGS) $(CFLAGS) $(libnimbus_core_la_LDFLAGS) \
+	$(LDFLAGS) -o $@
+libnimbus_la_LDFLAGS += -Wl,--version-script=$(top_srcdir)/src/io/exports.map
+EXTRA_DIST += src/io/exports.map

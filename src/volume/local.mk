@@ -7,6 +7,9 @@ libnimbus_core_la_SOURCES += src/volume/density.c src/volume/procedural.c src/vo
 noinst_HEADERS += src/volume/density_int.h src/volume/procedural.h src/volume/map.h \
 	src/volume/transfer_int.h
 EXTRA_DIST += src/volume/README
+# Volumes (OpenVDB, dense data) held as NanoVDB grids, and their density.
+libnimbus_core_la_SOURCES += src/volume/volume.c src/volume/volume_density.c
+noinst_HEADERS += src/volume/volume_int.h
 
 check_PROGRAMS += tests/test_density tests/test_procedural tests/test_grid tests/test_map \
 	tests/test_transfer tests/test_phase tests/test_material
@@ -35,3 +38,10 @@ tests_test_grid_scalar_LDADD = $(TEST_LIBS)
 tests_test_transfer_scalar_SOURCES = tests/test_transfer.c $(SCALAR_SOURCES)
 tests_test_transfer_scalar_CFLAGS = $(SCALAR_CFLAGS)
 tests_test_transfer_scalar_LDADD = $(TEST_LIBS)
+# test_volume reads the OpenVDB files tests/mkvdb (C++, OpenVDB) writes.
+check_PROGRAMS += tests/test_volume tests/mkvdb
+TESTS += tests/test_volume
+tests_test_volume_LDADD = $(TEST_LIBS)
+tests_mkvdb_SOURCES = tests/mkvdb.cpp
+tests_mkvdb_CXXFLAGS = $(AM_CXXFLAGS) -std=c++17
+tests_mkvdb_LDADD = $(OPENVDB_LIBS)

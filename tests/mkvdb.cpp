@@ -1,0 +1,110 @@
+/* mkvdb: writes the small OpenVDB files test_volume reads, with known values, into the
+ * folder given (tests/mkvdb DIR):
+ *   linear.vdb  float "density" = 1 + i/4 + j/2 - k/8 on [-4, 19]^3, voxel 0.5, offset (1, 2, 3)
+ *   quad.vdb    float "density" = (i - 3)^2 / 4 on [-6, 20] x [-4, 4]^2, unit voxels
+ *   affine.vdb  float "density": voxel (2, 3, 4) = 7 alone, the affine map of affine_m below
+ *   types.vdb   density (float), temperature (double), flame (float saved as half),
+ *               velocity (vec3s), veld (vec3d), count (int32), mask (bool) on [0, 7]^3
+ *   sparse.vdb  float "smoke", background 0.1: random voxels in three clusters far apart and
+ *               an active 16^3 tile, for the bounds tests
+ */
+#include <openvdb/openvdb.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+
+/* Index to world, row-major 3x4 (test_volume.c holds the same numbers). */
+static const double affine_m[12] = {0.4, -0.6, 0.1, 10.0, 0.3, 0.8, -0.2, -5.0, 0.05, 0.1, 1.5, 3.0};
+
+static openvdb::math::Transform::Ptr affine()
+{
+	openvdb::Mat4d M = openvdb::Mat4d::identity();
+	for (int r = 0; r < 3; r++) {
+		for (int c = 0; c < 3; c++)
+			M(c, r) = affine_m[4 * r + c];
+		M(3, r) = affine_m[4 * r + 3];
+	}
+	return openvdb::math::Transform::createLinearTransform(M);
+}
+
+template <typename G> static void write(const std::string &path, std::vector<typename G::Ptr> grids)
+{
+	openvdb::GridPtrVec v(grids.begin(), grids.end());
+	openvdb::io::File(path).write(v);
+}
+
+int main(int argc, char **argv)
+{
+	if (argc != 2) {
+		std::fprintf(stderr, "usage: mkvdb DIR\n");
+		return 2;
+	}
+	std::string dir = argv[1];
+	openvdb::initialize();
+	using openvdb::Coord;
+
+	auto lin = openvdb::FloatGrid::create(0.0f);
+	lin->setName("density");
+	lin->setTransform(openvdb::math::Transform::createLinearTransform(0.5));
+	lin->transform().postTranslate(openvdb::Vec3d(1, 2, 3));
+	auto la = lin->getAccessor();
+	for (int i = -4; i <= 19; i++)
+		for (int j = -4; j <= 19; j++)
+			for (int k = -4; k <= 19; k++)
+				la.setValue(Coord(i, j, k), 1.0f + i / 4.0f + j / 2.0f - k / 8.0f);
+	write<openvdb::FloatGrid>(dir + "/linear.vdb", {lin});
+
+	auto quad = openvdb::FloatGrid::create(0.0f);
+	quad->setName("density");
+	auto qa = quad->getAccessor();
+	for (int i = -6; i <= 20; i++)
+		for (int j = -4; j <= 4; j++)
+			for (int k = -4; k <= 4; k++)
+				qa.setValue(Coord(i, j, k), float((i - 3) * (i - 3)) / 4.0f);
+	write<openvdb::FloatGrid>(dir + "/quad.vdb", {quad});
+
+	auto aff = openvdb::FloatGrid::create(0.0f);
+	aff->setName("density");
+	aff->setTransform(affine());
+	aff->getAccessor().setValue(Coord(2, 3, 4), 7.0f);
+	write<openvdb::FloatGrid>(dir + "/affine.vdb", {aff});
+
+	auto den = openvdb::FloatGrid::create(0.0f);
+	auto tem = openvdb::DoubleGrid::create(0.0);
+	auto fla = openvdb::FloatGrid::create(0.0f);
+	auto vel = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+	auto veld = openvdb::Vec3DGrid::create(openvdb::Vec3d(0.0));
+	auto cnt = openvdb::Int32Grid::create(0);
+	auto msk = openvdb::BoolGrid::create(false);
+	den->setName("density"), tem->setName("temperature"), fla->setName("flame");
+	vel->setName("velocity"), veld->setName("veld"), cnt->setName("count"), msk->setName("mask");
+	fla->setSaveFloatAsHalf(true);
+	for (int i = 0; i < 8; i++)
+		for (int j = 0; j < 8; j++)
+			for (int k = 0; k < 8; k++) {
+				Coord q(i, j, k);
+				den->tree().setValue(q, float(i + j + k));
+				tem->tree().setValue(q, 0.5 * i + 1e-9);
+				fla->tree().setValue(q, 0.25f * float(k));
+				vel->tree().setValue(q, openvdb::Vec3s(float(i), float(-j), float(2 * k)));
+				veld->tree().setValue(q, openvdb::Vec3d(i, j, k));
+				cnt->tree().setValue(q, i);
+				msk->tree().setValue(q, true);
+			}
+	openvdb::GridPtrVec all = {tem, den, fla, vel, veld, cnt, msk};
+	openvdb::io::File(dir + "/types.vdb").write(all);
+
+	auto sp = openvdb::FloatGrid::create(0.1f);
+	sp->setName("smoke");
+	std::mt19937 rng(14);
+	std::uniform_real_distribution<float> val(0.0f, 2.0f);
+	std::uniform_int_distribution<int> off(0, 23);
+	const int centre[3][3] = {{0, 0, 0}, {-300, 50, 1000}, {4500, -20, 7}};
+	for (const auto &c : centre)
+		for (int n = 0; n < 3000; n++)
+			sp->tree().setValue(Coord(c[0] + off(rng), c[1] + off(rng), c[2] + off(rng)), val(rng));
+	sp->tree().fill(openvdb::CoordBBox(Coord(64, 64, 64), Coord(79, 79, 79)), 1.5f, true);
+	write<openvdb::FloatGrid>(dir + "/sparse.vdb", {sp});
+	return 0;
+}
