@@ -6,7 +6,7 @@ noinst_HEADERS += src/io/gif.h src/io/jpeg.h
 libnimbus_core_la_SOURCES += src/io/bytes.c src/io/tga.c src/io/pnm.c src/io/hdr.c src/io/exr_rgba.c
 noinst_HEADERS += src/io/bytes.h src/io/readers.h
 # Volume files as dense data: NIfTI through libnifti2 and zlib, raw voxels, df3 output.
-libnimbus_core_la_SOURCES += src/io/nifti.c src/io/raw.c
+libnimbus_core_la_SOURCES += src/io/nifti.c src/io/raw.c src/io/volume_dense.c
 noinst_HEADERS += src/io/volume_files.h
 libnimbus_core_la_CFLAGS += $(NIFTI_CFLAGS)
 libnimbus_core_la_LIBADD += $(NIFTI_LIBS)
@@ -39,3 +39,16 @@ tests_test_nifti_LDADD = $(TEST_LIBS) $(NIFTI_LIBS)
 tests_test_raw_CFLAGS = $(AM_CFLAGS) $(NIFTI_CFLAGS)
 tests_test_raw_LDADD = $(TEST_LIBS) $(NIFTI_LIBS)
 EXTRA_DIST += tests/mknifti.py
+# OpenVDB files (the library's one C++ file, behind vdb.h's C interface).
+libnimbus_core_la_SOURCES += src/io/vdb.cpp
+noinst_HEADERS += src/io/vdb.h
+libnimbus_core_la_CXXFLAGS = $(AM_CXXFLAGS) -std=c++17
+# C programs linking the convenience library need the C++ runtime named.
+libnimbus_core_la_LIBADD += $(OPENVDB_LIBS)
+# Linked as C: with the C++ tag libtool would drop -lstdc++ from the dependencies that the
+# C programs linking this convenience library inherit.
+libnimbus_core_la_LINK = $(LIBTOOL) $(AM_V_lt) --tag=CC $(AM_LIBTOOLFLAGS) $(LIBTOOLFLAGS) \
+	--mode=link $(CCLD) $(libnimbus_core_la_CFLAGS) $(CFLAGS) $(libnimbus_core_la_LDFLAGS) \
+	$(LDFLAGS) -o $@
+libnimbus_la_LDFLAGS += -Wl,--version-script=$(top_srcdir)/src/io/exports.map
+EXTRA_DIST += src/io/exports.map

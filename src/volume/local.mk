@@ -8,6 +8,9 @@ libnimbus_core_la_SOURCES += src/volume/gradient.c src/volume/transfer_levoy.c
 noinst_HEADERS += src/volume/density_int.h src/volume/procedural.h src/volume/map.h \
 	src/volume/transfer_int.h
 EXTRA_DIST += src/volume/README
+# Volumes (OpenVDB, dense data) held as NanoVDB grids, and their density.
+libnimbus_core_la_SOURCES += src/volume/volume.c src/volume/volume_density.c
+noinst_HEADERS += src/volume/volume_int.h
 
 check_PROGRAMS += tests/test_density tests/test_procedural tests/test_grid tests/test_map \
 	tests/test_transfer tests/test_phase tests/test_material
@@ -45,3 +48,10 @@ check_PROGRAMS += tests/levoy_probe
 tests_levoy_probe_LDADD = $(TEST_LIBS)
 TESTS += tests/test_levoy_render.sh
 EXTRA_DIST += tests/test_levoy_render.sh tests/data/levoy_shell.pov
+# test_volume reads the OpenVDB files tests/mkvdb (C++, OpenVDB) writes.
+check_PROGRAMS += tests/test_volume tests/mkvdb
+TESTS += tests/test_volume
+tests_test_volume_LDADD = $(TEST_LIBS)
+tests_mkvdb_SOURCES = tests/mkvdb.cpp
+tests_mkvdb_CXXFLAGS = $(AM_CXXFLAGS) -std=c++17
+tests_mkvdb_LDADD = $(OPENVDB_LIBS)
