@@ -3,7 +3,8 @@
  * 64^3 df3-like grid with interpolate 1 and 2, each point by point (nb_density_eval) and
  * batched through a compiled program (nb_density_program_eval_n, 64 points a call).
  * Emitter points come in runs of 64 along rays, as an integrator's samples do (the batch
- * culls the sources away from the run); grid points are uniform in the unit cube.
+ * culls the sources away from the run); grid points are uniform in the unit cube. The same
+ * grid as a volume (nb_volume_from_dense, NanoVDB) follows.
  * Usage: density_bench [seconds per case, default 0.3]. */
 #include <math.h>
 #include <stdint.h>
@@ -12,6 +13,7 @@
 #include <time.h>
 
 #include "nimbus/density.h"
+#include "nimbus/volume.h"
 
 enum { NPTS = 4096 };
 
@@ -122,6 +124,17 @@ int main(int argc, char **argv)
 	run("df3 64^3 8-bit interpolate 0", nb_density_grid(pool, g, 0), secs);
 	run("df3 64^3 8-bit interpolate 1", nb_density_grid(pool, g, 1), secs);
 	run("df3 64^3 8-bit interpolate 2", nb_density_grid(pool, g, 2), secs);
+	/* the same voxels as a volume (NanoVDB, float), placed on the unit cube */
+	static float fvox[G * G * G];
+	for (int i = 0; i < G * G * G; i++)
+		fvox[i] = (float)(vox[i] / 255.0);
+	double m[12] = {1.0 / G, 0, 0, 0, 0, 1.0 / G, 0, 0, 0, 0, 1.0 / G, 0};
+	struct nb_volume *v;
+	if (nb_volume_from_dense(pool, fvox, 1, G, G, G, m, 0.0, NULL, &v, &err) == NB_OK) {
+		run("vdb 64^3 float interpolate 0", nb_density_volume(pool, v, 0, 0), secs);
+		run("vdb 64^3 float interpolate 1", nb_density_volume(pool, v, 1, 0), secs);
+		run("vdb 64^3 float interpolate 2", nb_density_volume(pool, v, 2, 0), secs);
+	}
 	nb_density_pool_free(pool);
 	return 0;
 }

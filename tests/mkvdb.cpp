@@ -7,6 +7,9 @@
  *               velocity (vec3s), veld (vec3d), count (int32), mask (bool) on [0, 7]^3
  *   sparse.vdb  float "smoke", background 0.1: random voxels in three clusters far apart and
  *               an active 16^3 tile, for the bounds tests
+ *   blob.vdb, blob.df3  one smooth 8-bit blob on 32^3 voxels, the same values (raw / 255)
+ *               in both; the vdb placed on [-1, 1)^3 (voxel 2/32, offset -1), as
+ *               `scale 2 translate -1` places the df3 file (test_volume_scene.sh)
  */
 #include <openvdb/openvdb.h>
 
@@ -32,6 +35,33 @@ template <typename G> static void write(const std::string &path, std::vector<typ
 {
 	openvdb::GridPtrVec v(grids.begin(), grids.end());
 	openvdb::io::File(path).write(v);
+}
+
+static int blob(const std::string &dir)
+{
+	const int n = 32;
+	std::vector<unsigned char> df3 = {0, n, 0, n, 0, n};
+	auto g = openvdb::FloatGrid::create(0.0f);
+	g->setName("density");
+	g->setTransform(openvdb::math::Transform::createLinearTransform(2.0 / n));
+	g->transform().postTranslate(openvdb::Vec3d(-1, -1, -1));
+	auto acc = g->getAccessor();
+	for (int k = 0; k < n; k++)
+		for (int j = 0; j < n; j++)
+			for (int i = 0; i < n; i++) {
+				/* off-centre and stretched, so a misplaced copy shows */
+				double x = (i - 11.0) / 8, y = (j - 17.0) / 11, z = (k - 15.0) / 9;
+				double r2 = x * x + y * y + z * z;
+				int raw = r2 < 1 ? int(255 * (1 - r2) * (1 - r2) + 0.5) : 0;
+				df3.push_back((unsigned char)raw);
+				if (raw)
+					acc.setValue(openvdb::Coord(i, j, k), float(raw / 255.0));
+			}
+	write<openvdb::FloatGrid>(dir + "/blob.vdb", {g});
+	FILE *f = std::fopen((dir + "/blob.df3").c_str(), "wb");
+	if (!f || std::fwrite(df3.data(), 1, df3.size(), f) != df3.size())
+		return 1;
+	return std::fclose(f) != 0;
 }
 
 int main(int argc, char **argv)
@@ -106,5 +136,5 @@ int main(int argc, char **argv)
 			sp->tree().setValue(Coord(c[0] + off(rng), c[1] + off(rng), c[2] + off(rng)), val(rng));
 	sp->tree().fill(openvdb::CoordBBox(Coord(64, 64, 64), Coord(79, 79, 79)), 1.5f, true);
 	write<openvdb::FloatGrid>(dir + "/sparse.vdb", {sp});
-	return 0;
+	return blob(dir);
 }

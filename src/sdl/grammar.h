@@ -259,6 +259,7 @@ int nb_grammar_declare_rainbow(struct nb_parser *p, const struct nb_token *t,
  * nb_grammar_medium (parse_media.c), so interior media can be cast back. */
 struct nb_grammar_density;
 struct nb_grid;
+struct nb_volume;
 
 /* What the media grammar remembers during one parse (behind nb_grammar_state.media). */
 struct nb_grammar_media {
@@ -273,6 +274,9 @@ struct nb_grammar_media {
 	const char **df3_paths;     /* df3 files read so far (resolved paths) and their grids */
 	const struct nb_grid **df3_grids;
 	int n_df3;
+	const char **volume_keys;   /* volumes read so far (path, grid and filters) and theirs */
+	const struct nb_volume **volumes;
+	int n_volumes;
 };
 /* The parse's media state (created on first use); NULL when out of memory. */
 struct nb_grammar_media *nb_grammar_media_of(struct nb_parser *p);
@@ -312,6 +316,11 @@ int nb_grammar_parse_tree(struct nb_parser *p, const struct nb_token *kw, int de
 int nb_grammar_read_df3(struct nb_parser *p, const struct nb_grid **out);
 /* After `filter` (kw): mean w | gaussian s | laplace s, a filtered copy of *g. */
 int nb_grammar_grid_filter(struct nb_parser *p, const struct nb_token *kw, const struct nb_grid **g);
+/* Volume files (parse_volume.c). After `density_file`: whether a volume file kind (vdb)
+ * comes next, and `vdb "name" [grid "g"] [interpolate n] [filter kind v]...` as a density
+ * node (each volume read once per scene; errors at the name). */
+int nb_grammar_volume_next(struct nb_parser *p);
+int nb_grammar_parse_volume_file(struct nb_parser *p, const struct nb_density **out);
 
 /* After `media` (kw): { ... }, a new medium (registered). */
 int nb_grammar_parse_media(struct nb_parser *p, const struct nb_token *kw, struct nb_medium **out);

@@ -20,6 +20,7 @@ libnimbus_core_la_SOURCES += src/sdl/parse_bicubic.c
 libnimbus_core_la_SOURCES += src/sdl/parse_light_group.c
 libnimbus_core_la_SOURCES += src/sdl/parse_irid.c
 libnimbus_core_la_SOURCES += src/sdl/parse_rainbow.c
+libnimbus_core_la_SOURCES += src/sdl/parse_volume.c
 noinst_HEADERS += src/sdl/grammar.h src/sdl/language.h src/sdl/lexer.h src/sdl/parser.h \
 	src/sdl/spline.h src/sdl/symtab.h
 EXTRA_DIST += src/sdl/README

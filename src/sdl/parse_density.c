@@ -393,6 +393,8 @@ static int density_pattern(struct nb_parser *p, const struct nb_token *t, struct
 		d->holder = NULL;
 		d->interpolate = 0;
 		callback_kind(&d->pattern);
+		if (nb_tok_is_kw(t, "density_file") && nb_grammar_volume_next(p))
+			return nb_grammar_parse_volume_file(p, &d->tree);
 		if (nb_tok_is_kw(t, "density_file"))
 			return nb_grammar_read_df3(p, &d->grid);
 		return nb_grammar_parse_tree(p, t, depth, &d->tree);

@@ -214,6 +214,8 @@ static int df3_node(struct nb_parser *p, const struct nb_density **out)
 	int rc, interp = 0;
 	if (!pool)
 		return nb_grammar_nomem(p);
+	if (nb_grammar_volume_next(p))
+		return nb_grammar_parse_volume_file(p, out);
 	if ((rc = nb_grammar_read_df3(p, &g)))
 		return rc;
 	for (;;) {

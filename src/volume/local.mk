@@ -45,3 +45,5 @@ tests_test_volume_LDADD = $(TEST_LIBS)
 tests_mkvdb_SOURCES = tests/mkvdb.cpp
 tests_mkvdb_CXXFLAGS = $(AM_CXXFLAGS) -std=c++17
 tests_mkvdb_LDADD = $(OPENVDB_LIBS)
+TESTS += tests/test_volume_scene.sh
+EXTRA_DIST += tests/test_volume_scene.sh tests/data/volume/blob.pov
