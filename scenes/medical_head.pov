@@ -23,6 +23,7 @@
 global_settings { assumed_gamma 1.0 }
 
 #include "nimbus_media.inc"
+#include "transforms.inc"
 
 // The camera keeps the image's aspect (the three heads want a wide image, e.g. 960x400).
 camera { location <0, 1.1, -7.5> look_at <0, 0.05, 0> right x * image_width / image_height angle 46 }
@@ -63,17 +64,22 @@ plane {
 	}
 #end
 
-// Gradient shading shared by the two surface renders: light from the upper left front,
-// seen from the camera (directions in scene space).
-#ifdef (nimbus_version)
-#declare Shade = gradient_shade {
-	light_direction <-0.5, 0.7, -0.5>
-	view_direction <0, -0.1, -1>
-	ambient 0.15
-	diffuse 0.75
-	specular 0.35
-	phong_size 20
-}
+// Gradient shading shared by the two surface renders: light from the light source's side,
+// seen from the camera. The density is evaluated in the scan's own space (millimetres, RAS)
+// because the media move with their container, so the directions, written in scene space,
+// are taken back through Scan_To_Scene.
+#macro Scan_Direction(V)
+	(vinv_transform(V, Scan_To_Scene) - vinv_transform(<0, 0, 0>, Scan_To_Scene))
+#end
+#macro Shade()
+	gradient_shade {
+		light_direction Scan_Direction(<-6, 8, -10>)
+		view_direction Scan_Direction(<0, 1.1, -7.5>)
+		ambient 0.15
+		diffuse 0.75
+		specular 0.35
+		phong_size 20
+	}
 #end
 
 // 1. Emission with absorption: the colour map on HU is the transfer function. Air and
@@ -111,7 +117,7 @@ plane {
 #ifdef (nimbus_version)
 		density_file nifti Scan_File interpolate 1
 		levoy_isosurface { value 400 width 2 opacity 0.95 color rgb <1, 0.95, 0.85> }
-		gradient_shade { Shade }
+		Shade()
 #else
 		spherical
 		color_map { [0 rgb 0] [0.05 rgb 2] [0.08 rgb 0] [1 rgb 0] }
@@ -133,7 +139,7 @@ plane {
 			[30 opacity 0.25 color rgb <1, 0.72, 0.6>]
 			[1000 opacity 0.95 color rgb <1, 0.97, 0.9>]
 		}
-		gradient_shade { Shade }
+		Shade()
 #else
 		spherical
 		color_map { [0 rgb 0] [0.05 rgb 2] [0.08 rgb 0.2] [1 rgb 0.2] }

@@ -188,7 +188,8 @@ double nb_pattern_wave(const struct nb_pattern *pat, double v)
 {
 	/* Block patterns select map entries by their raw value, untouched (POV-Ray's
 	 * discrete patterns have no wave step at all). */
-	if (nb_pattern_blocks(pat->kind))
+	if (nb_pattern_blocks(pat->kind) ||
+	    (pat->kind == NB_PAT_CALLBACK && pat->u.callback.rules == NB_CALLBACK_DATA))
 		return v;
 	return wave_step(pat, v);
 }
@@ -622,7 +623,8 @@ void nb_pattern_eval_n(const struct nb_pattern *pat, size_t n, const double *xs,
 		if (!raw_noise_n(pat, m, qx, qy, qz, o) && !raw_callback_n(pat, m, qx, qy, qz, o))
 			for (size_t i = 0; i < m; i++)
 				o[i] = nb_pattern_raw(pat, nb_v3(qx[i], qy[i], qz[i]));
-		if (!nb_pattern_blocks(pat->kind))
+		if (!nb_pattern_blocks(pat->kind) &&
+		    !(pat->kind == NB_PAT_CALLBACK && pat->u.callback.rules == NB_CALLBACK_DATA))
 			for (size_t i = 0; i < m; i++)
 				o[i] = wave_step(pat, o[i]);
 	}

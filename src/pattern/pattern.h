@@ -64,7 +64,9 @@ typedef void (*nb_pattern_fn_n)(const void *data, size_t n, const double *xs, co
 
 enum nb_callback_rules {
 	NB_CALLBACK_FUNCTION, /* function {}: > 1 becomes fmod(v, 1), 1 stays 1 */
-	NB_CALLBACK_PLAIN     /* the value as returned (object, image, density_file) */
+	NB_CALLBACK_PLAIN,    /* the value as returned (object, image, density_file) */
+	NB_CALLBACK_DATA      /* the value as returned, and no frequency, phase or wave step:
+	                         volume data in its own units (nimbus's vdb, nifti, raw files) */
 };
 
 /* Wave sources kept in a table (global_settings number_of_waves may ask for more: the ones

@@ -321,6 +321,11 @@ int nb_grammar_grid_filter(struct nb_parser *p, const struct nb_token *kw, const
  * node (each volume read once per scene; errors at the name). */
 int nb_grammar_volume_next(struct nb_parser *p);
 int nb_grammar_parse_volume_file(struct nb_parser *p, const struct nb_density **out);
+/* The same in a density {} block's pattern position; *channels is the RGB (channels)
+ * transfer of a vec3 volume's components, the block's colour when it has no map (NULL for
+ * a float volume). */
+int nb_grammar_parse_volume_block(struct nb_parser *p, const struct nb_density **out,
+				  const struct nb_transfer **channels);
 
 /* Levoy's transfers in a density {} block (parse_transfer.c): levoy_isosurface,
  * levoy_boundary and gradient_shade. As a modifier of the block (t just read; *hit = 0 for

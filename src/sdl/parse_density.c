@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "sdl/grammar.h"
+#include "nimbus/volume.h"
 #include "volume/procedural.h"
 
 /* POV-Ray's MAX_BLEND_MAP_ENTRIES. */
@@ -54,6 +55,7 @@ struct nb_grammar_density {
 	const struct nb_medium *holder; /* made when the block ends (again after changes) */
 	int stale;                     /* interpolate or filter changed since holder was made */
 	const struct nb_grammar_levoy *levoy; /* Levoy's transfers (parse_transfer.c) or NULL */
+	const struct nb_transfer *channels; /* a vec3 volume's colour (parse_volume.c) or NULL */
 };
 
 static int density_body(struct nb_parser *p, const struct nb_token *kw, struct nb_grammar_density **dp,
@@ -159,7 +161,8 @@ static int make_holder(struct nb_parser *p, struct nb_grammar_density *d, const 
 	d->pattern.u.callback.fn = holder_value;
 	d->pattern.u.callback.fn_n = holder_values;
 	d->pattern.u.callback.data = h;
-	d->pattern.u.callback.rules = NB_CALLBACK_PLAIN;
+	/* A volume file's values are data in their own units: maps see them unwrapped. */
+	d->pattern.u.callback.rules = nb_density_volume_of(root) ? NB_CALLBACK_DATA : NB_CALLBACK_PLAIN;
 	return NB_OK;
 }
 
@@ -394,8 +397,9 @@ static int density_pattern(struct nb_parser *p, const struct nb_token *t, struct
 		d->holder = NULL;
 		d->interpolate = 0;
 		callback_kind(&d->pattern);
+		d->channels = NULL;
 		if (nb_tok_is_kw(t, "density_file") && nb_grammar_volume_next(p))
-			return nb_grammar_parse_volume_file(p, &d->tree);
+			return nb_grammar_parse_volume_block(p, &d->tree, &d->channels);
 		if (nb_tok_is_kw(t, "density_file"))
 			return nb_grammar_read_df3(p, &d->grid);
 		return nb_grammar_parse_tree(p, t, depth, &d->tree);
@@ -621,7 +625,9 @@ static int convert(struct nb_parser *p, struct nb_grammar_density *d, struct nb_
 		d->pattern.noise_generator = nb_grammar_noise_generator(p);
 	if (!(out->density = nb_density_pattern(pool, &d->pattern)))
 		return nb_grammar_nomem(p);
-	out->transfer = map_transfer(p, d, depth);
+	out->transfer = d->kind == DENS_TREE && d->channels && d->map == DMAP_DEFAULT && !d->levoy
+				? d->channels
+				: map_transfer(p, d, depth);
 	if (out->transfer && d->levoy)
 		return nb_grammar_levoy_convert(p, d->levoy, d->map != DMAP_DEFAULT, d->tree, d->grid,
 						&d->pattern, out);

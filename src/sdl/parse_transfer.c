@@ -15,6 +15,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "nimbus/volume.h"
 #include "sdl/grammar.h"
 
 #define MAX_BOUNDARY 256
@@ -289,18 +290,17 @@ int nb_grammar_levoy_modifier(struct nb_parser *p, const struct nb_token *t, int
  * an explicit `step`; else, for a block whose pattern is a density_file, one voxel: the
  * shortest of the grid's three voxel edges (1/nx, 1/ny, 1/nz of the unit cube) carried
  * through the block's transforms; else LEVOY_DEFAULT_STEP.
- * TODO(volume merge): a tree whose root is a volume node (nb_density_volume) takes
- * nb_density_volume_step(tree) (include/nimbus/volume.h) carried the same way. */
+ * A tree whose root is a volume node (nb_density_volume) takes the volume's shortest voxel
+ * step in world units (nb_density_volume_step), carried the same way. */
 #define LEVOY_DEFAULT_STEP 0.01
 
-static double grid_step(const struct nb_grid *grid, const struct nb_pattern *pat)
+/* The shortest image of the edges e[a] (a step along axis a) through the block's
+ * transforms, first written first. */
+static double carried_step(const double e3[3], const struct nb_pattern *pat)
 {
-	int n[3];
 	double best = INFINITY;
-	nb_grid_size(grid, &n[0], &n[1], &n[2], NULL);
 	for (int a = 0; a < 3; a++) {
-		/* The edge's image through the block's transforms, first written first. */
-		nb_vec3 e = {a == 0 ? 1.0 / n[0] : 0, a == 1 ? 1.0 / n[1] : 0, a == 2 ? 1.0 / n[2] : 0};
+		nb_vec3 e = {a == 0 ? e3[0] : 0, a == 1 ? e3[1] : 0, a == 2 ? e3[2] : 0};
 		for (int i = 0; pat && i < pat->n_warps; i++)
 			if (pat->warps[i].kind == NB_WARP_TRANSFORM)
 				e = nb_transform_direction(&pat->warps[i].u.trans, e);
@@ -309,14 +309,26 @@ static double grid_step(const struct nb_grid *grid, const struct nb_pattern *pat
 	return best > 0.0 && isfinite(best) ? best : LEVOY_DEFAULT_STEP;
 }
 
+static double grid_step(const struct nb_grid *grid, const struct nb_pattern *pat)
+{
+	int n[3];
+	nb_grid_size(grid, &n[0], &n[1], &n[2], NULL);
+	double e[3] = {1.0 / n[0], 1.0 / n[1], 1.0 / n[2]};
+	return carried_step(e, pat);
+}
+
 static double levoy_step(double step, const struct nb_density *tree, const struct nb_grid *grid,
 			 const struct nb_pattern *pat)
 {
-	(void)tree; /* volume nodes: see above */
 	if (step > 0.0)
 		return step;
 	if (grid)
 		return grid_step(grid, pat);
+	double h = nb_density_volume_step(tree);
+	if (h > 0.0) {
+		double e[3] = {h, h, h};
+		return carried_step(e, pat);
+	}
 	return LEVOY_DEFAULT_STEP;
 }
 

@@ -265,6 +265,11 @@ static void pattern_bounds(const struct nb_density *d, const double lo[3], const
 	} else if (pat->kind == NB_PAT_CALLBACK && pat->u.callback.rules == NB_CALLBACK_FUNCTION) {
 		raw.hi = 1.0;
 	}
+	if (pat->kind == NB_PAT_CALLBACK && pat->u.callback.rules == NB_CALLBACK_DATA) {
+		*vmin = raw.lo; /* no value rules: the raw bounds (infinite: the holder's tree) */
+		*vmax = raw.hi;
+		return;
+	}
 	struct ival r = wave_range(pat, step3_range(pat, raw));
 	*vmin = r.lo;
 	*vmax = r.hi;
