@@ -60,7 +60,8 @@ NB_API int nb_volume_read_vdb(struct nb_density_pool *pool, const char *path,
 			      struct nb_error *err);
 /* NIfTI-1 or NIfTI-2, .nii or .nii.gz, either byte order, any data type from uint8 to
  * float64, scl_slope/scl_inter applied; placed by the sform (else the qform, else the voxel
- * sizes) in millimetres. */
+ * sizes) in millimetres. The background of NIfTI and raw volumes is the data's minimum
+ * (air in a CT scan), the zero vector for RGB data. */
 NB_API int nb_volume_read_nifti(struct nb_density_pool *pool, const char *path,
 				const struct nb_volume_options *opt, struct nb_volume **out,
 				struct nb_error *err);

@@ -1,9 +1,13 @@
 /* volume_dense.c: the NIfTI and raw readers of volume.h - the file read as dense data
- * (volume_files.h), then built into a volume by nb_volume_from_dense, with background 0. */
+ * (volume_files.h), then built into a volume by nb_volume_from_dense. The background - the
+ * value outside the data, and of the voxels left inactive - is the data's minimum: outside
+ * a scan is as empty as the emptiest part of it (air at -1000 HU in a CT, 0 in most MRI and
+ * density data), so a container larger than the scan shows no wall at its edge. */
 #include "nimbus/volume.h"
 #include "io/volume_files.h"
 #include "core/error.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -25,8 +29,15 @@ static int from_dense(struct nb_density_pool *pool, const char *path,
 		      struct nb_dense_volume *d, const struct nb_volume_options *opt,
 		      struct nb_volume **out, struct nb_error *err)
 {
-	int st = nb_volume_from_dense(pool, d->v, d->ncomp, d->nx, d->ny, d->nz, d->m,
-				      0.0 /* background */, opt, out, err);
+	size_t count = (size_t)d->nx * d->ny * d->nz * d->ncomp;
+	double bg = INFINITY;
+	for (size_t i = 0; i < count; i++)
+		if (d->v[i] < bg)
+			bg = d->v[i];
+	if (d->ncomp != 1 || !isfinite(bg))
+		bg = 0.0; /* vectors: the zero vector; all NaN or infinite: 0 */
+	int st = nb_volume_from_dense(pool, d->v, d->ncomp, d->nx, d->ny, d->nz, d->m, bg, opt, out,
+				      err);
 	nb_dense_volume_release(d);
 	return with_path(err, path, st);
 }

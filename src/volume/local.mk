@@ -57,3 +57,6 @@ tests_mkvdb_CXXFLAGS = $(AM_CXXFLAGS) -std=c++17
 tests_mkvdb_LDADD = $(OPENVDB_LIBS)
 TESTS += tests/test_volume_scene.sh
 EXTRA_DIST += tests/test_volume_scene.sh tests/data/volume/blob.pov
+# Every volume file kind in a scene (raw, NIfTI, OpenVDB vec3) against the df3 reference.
+TESTS += tests/test_volume_files.sh
+EXTRA_DIST += tests/test_volume_files.sh tests/data/volume/files.pov tests/data/volume/make_files.py
