@@ -116,6 +116,41 @@ NB_API struct nb_density *nb_density_volume(struct nb_density_pool *pool,
 NB_API const struct nb_volume *nb_density_volume_of(const struct nb_density *d);
 NB_API double nb_density_volume_step(const struct nb_density *d);
 
+/* ---- export (`nimbus convert`) ---- */
+
+/* A volume's values as a dense block, x fastest, with the map of its own voxel indices. */
+struct nb_volume_dense {
+	float *v;          /* malloc'd: n[0] * n[1] * n[2] * ncomp floats */
+	int ncomp;         /* 1, or 3 for a vec3 volume */
+	int n[3];
+	double m[12];      /* this block's index to world, as nb_volume_from_dense takes it */
+};
+
+/* The voxels of the box of v's active voxels grown by pad (>= 0) on every side; or, when
+ * samples is not NULL, samples[0] x samples[1] x samples[2] values (each >= 2) spread evenly
+ * over that box from its first to its last voxel (and pad more steps of the same spacing
+ * beyond), interpolated as nb_density_volume does with `interpolate`. A volume without
+ * active voxels gives one background voxel. NB_ERR_INVALID on bad arguments or a block of
+ * more than 2^31 values, NB_ERR_NOMEM. Release with nb_volume_dense_release. */
+NB_API int nb_volume_to_dense(const struct nb_volume *v, int pad, const int samples[3],
+			      int interpolate, struct nb_volume_dense *out, struct nb_error *err);
+NB_API void nb_volume_dense_release(struct nb_volume_dense *d);
+
+/* Writers, each atomic (a temporary file renamed over the target: a failed write leaves
+ * nothing). df3: the values mapped (v - lo) / (hi - lo), clamped to [0, 1] and rounded to
+ * `bits` 8, 16 or 32 (a vec3 block writes its length); NIfTI-1 float32 (.nii or .nii.gz)
+ * with the block's map as sform and, where it is a rotation and scale, qform; raw: no
+ * header, integers normalised as nb_volume_read_raw reads them; OpenVDB: one grid named
+ * `grid` (NULL: "density"), with the block's map and voxels equal to background inactive. */
+NB_API int nb_volume_write_df3(const char *path, const struct nb_volume_dense *d, int bits,
+			       double lo, double hi, struct nb_error *err);
+NB_API int nb_volume_write_nifti(const char *path, const struct nb_volume_dense *d,
+				 struct nb_error *err);
+NB_API int nb_volume_write_raw(const char *path, const struct nb_volume_dense *d,
+			       enum nb_raw_type type, int big_endian, struct nb_error *err);
+NB_API int nb_volume_write_vdb(const char *path, const struct nb_volume_dense *d,
+			       double background, const char *grid, struct nb_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,7 +1,8 @@
 /* main.c: the nimbus command. A thin layer over the library: parse options, check them,
  * `nimbus render` (render.c). Every message the user sees is printed in src/cli/.
  *
- * `nimbus compare` goes to compare.c at once.
+ * `nimbus compare` goes to compare.c at once, `nimbus study` to study.c, `nimbus convert`
+ * to convert.c.
  *
  * Exit status: 0 success; 1 the scene, the render or the write failed (or compare found
  * the images too different); 2 the command line was wrong or impossible, found before any
@@ -13,6 +14,7 @@
 #include "nimbus/nimbus.h"
 
 #include "cli/compare.h"
+#include "cli/convert.h"
 #include "cli/heatmap.h"
 #include "cli/options.h"
 #include "cli/render.h"
@@ -56,6 +58,22 @@ static int study(int argc, char **argv)
 	return r;
 }
 
+/* `nimbus convert ...` (convert.h). */
+static int convert(int argc, char **argv)
+{
+	for (int i = 0; i < argc; i++) {
+		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+			nb_cli_usage(stdout);
+			return 0;
+		}
+	}
+	struct nb_cli_convert c;
+	char msg[1024];
+	if (nb_cli_convert_parse(&c, argc, argv, msg, sizeof msg) != 0)
+		return nb_cli_usage_error("%s", msg);
+	return nb_cli_convert_run(&c);
+}
+
 int main(int argc, char **argv)
 {
 	struct nb_cli_options o;
@@ -63,6 +81,8 @@ int main(int argc, char **argv)
 	int r;
 	if (argc > 1 && !strcmp(argv[1], "compare"))
 		return compare(argc - 2, argv + 2);
+	if (argc > 1 && !strcmp(argv[1], "convert"))
+		return convert(argc - 2, argv + 2);
 	if (argc > 1 && !strcmp(argv[1], "study"))
 		return study(argc - 2, argv + 2);
 	if (nb_cli_options_parse(&o, argc, argv, msg, sizeof msg) != 0) {
