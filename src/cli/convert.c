@@ -4,7 +4,9 @@
  * cyclic neighbours at the top edge and its zero outside the unit cube both meet the
  * background, and the include file places the unit cube where the block lies in world space:
  * POV-Ray's trilinear df3 sample for voxel m sits at m / n of the cube, nimbus's at index m
- * of the block, so the transform is the block's map after a scale by n.
+ * of the block, so the transform is the block's map after a scale by n. A resampled block
+ * is padded by as many of its steps as the interpolation reaches beyond the data (so that
+ * its outermost samples are the background again).
  */
 #include "cli/convert.h"
 
@@ -15,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli/compare.h"
@@ -240,6 +243,24 @@ static void world(const double m[12], double i, double j, double k, double w[3])
 		w[r] = m[4 * r] * i + m[4 * r + 1] * j + m[4 * r + 2] * k + m[4 * r + 3];
 }
 
+/* x in the fewest significant digits (at most 17) that read back as the same double, and
+ * without an exponent where %g can do without one (200, not 2e+02). */
+struct num {
+	char s[32];
+};
+
+static struct num num(double x)
+{
+	struct num n;
+	for (int digits = 1; digits <= 17; digits++) {
+		snprintf(n.s, sizeof n.s, "%.*g", digits, x);
+		int plain = !strchr(n.s, 'e') || fabs(x) < 1e-4 || fabs(x) >= 1e17;
+		if (strtod(n.s, NULL) == x && plain)
+			break;
+	}
+	return n;
+}
+
 /* OUT.df3 -> OUT.inc (OUT.inc appended when OUT has another ending). */
 static void inc_path(const char *out, char *path, size_t n)
 {
@@ -250,7 +271,7 @@ static void inc_path(const char *out, char *path, size_t n)
 }
 
 static int write_inc(const struct nb_cli_convert *c, const struct nb_volume_dense *d, double lo,
-		     double hi, const char *path)
+		     double hi, double background, const char *path)
 {
 	/* unit cube -> world: the block's map after a scale by its size */
 	double t[12];
@@ -270,6 +291,11 @@ static int write_inc(const struct nb_cli_convert *c, const struct nb_volume_dens
 	char tmp[PATH_MAX + 16];
 	snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
 	int fd = mkstemp(tmp);
+	/* mkstemp makes the file 0600; an include file is as readable as fopen would make it */
+	mode_t mask = umask(0);
+	umask(mask);
+	if (fd >= 0)
+		fchmod(fd, 0666 & ~mask);
 	FILE *f = fd < 0 ? NULL : fdopen(fd, "w");
 	if (!f) {
 		if (fd >= 0) {
@@ -286,11 +312,18 @@ static int write_inc(const struct nb_cli_convert *c, const struct nb_volume_dens
 	/* POV-Ray's matrix takes the columns of the 3x3 part, then the translation. */
 	fprintf(f, "#declare Nb_Volume_Transform = transform { matrix <\n");
 	for (int a = 0; a < 4; a++)
-		fprintf(f, "  %.17g, %.17g, %.17g%s\n", t[a], t[4 + a], t[8 + a], a < 3 ? "," : "");
+		fprintf(f, "  %s, %s, %s%s\n", num(t[a]).s, num(t[4 + a]).s, num(t[8 + a]).s,
+			a < 3 ? "," : "");
 	fprintf(f, "> }\n");
-	fprintf(f, "#declare Nb_Volume_Min = <%.17g, %.17g, %.17g>;\n", wmin[0], wmin[1], wmin[2]);
-	fprintf(f, "#declare Nb_Volume_Max = <%.17g, %.17g, %.17g>;\n", wmax[0], wmax[1], wmax[2]);
-	fprintf(f, "#declare Nb_Volume_Range = <%.17g, %.17g>;\n", lo, hi);
+	fprintf(f, "#declare Nb_Volume_Min = <%s, %s, %s>;\n", num(wmin[0]).s, num(wmin[1]).s,
+		num(wmin[2]).s);
+	fprintf(f, "#declare Nb_Volume_Max = <%s, %s, %s>;\n", num(wmax[0]).s, num(wmax[1]).s,
+		num(wmax[2]).s);
+	fprintf(f, "#declare Nb_Volume_Range = <%s, %s>;\n", num(lo).s, num(hi).s);
+	fprintf(f, "// The source's value outside its data (POV-Ray's df3 is 0, Nb_Volume_Range.u,\n"
+		   "// outside the cube: a container box { 0, 1 transform Nb_Volume_Transform }\n"
+		   "// holds only the cube).\n");
+	fprintf(f, "#declare Nb_Volume_Background = %s;\n", num(background).s);
 	int bad = ferror(f) != 0;
 	bad |= fclose(f) != 0;
 	if (bad || rename(tmp, path) != 0) {
@@ -301,6 +334,27 @@ static int write_inc(const struct nb_cli_convert *c, const struct nb_volume_dens
 }
 
 /* ---- running ---- */
+
+/* The padding of a df3 block: one voxel, or for a resampled block as many of its steps as
+ * the interpolation reaches beyond the last voxel (nearest 0.5 voxels, trilinear 1,
+ * tricubic 2), the largest over the axes: the steps nb_volume_to_dense takes. */
+static int df3_pad(const struct nb_cli_convert *c, const struct nb_volume *v)
+{
+	if (!c->have_resample)
+		return 1;
+	struct nb_volume_info info;
+	nb_volume_get_info(v, &info);
+	double reach = c->interpolate == 0 ? 0.5 : c->interpolate == 1 ? 1.0 : 2.0;
+	int pad = 1;
+	for (int a = 0; a < 3; a++) {
+		double extent = info.index_max[a] - info.index_min[a];
+		double step = extent > 0 ? extent / (c->resample[a] - 1) : 1.0;
+		double need = ceil(reach / step - 1e-9);
+		if (need > pad)
+			pad = need > 1 << 20 ? 1 << 20 : (int)need;
+	}
+	return pad;
+}
 
 static void value_range(const struct nb_volume_dense *d, double *lo, double *hi)
 {
@@ -338,8 +392,9 @@ int nb_cli_convert_run(const struct nb_cli_convert *c)
 		return EXIT_FAILED;
 	}
 	if ((rc = read_volume(c, pool, &v, &err)) ||
-	    (rc = nb_volume_to_dense(v, fo == FMT_DF3 ? 1 : 0, c->have_resample ? c->resample : NULL,
-				     c->interpolate, &d, &err))) {
+	    (rc = nb_volume_to_dense(v, fo == FMT_DF3 ? df3_pad(c, v) : 0,
+				     c->have_resample ? c->resample : NULL, c->interpolate, &d,
+				     &err))) {
 		fprintf(stderr, "nimbus: %s\n", err.message);
 		nb_density_pool_free(pool);
 		return EXIT_FAILED;
@@ -358,7 +413,7 @@ int nb_cli_convert_run(const struct nb_cli_convert *c)
 	char inc[PATH_MAX + 16] = "";
 	if (!rc && fo == FMT_DF3) {
 		inc_path(c->out, inc, sizeof inc);
-		if (write_inc(c, &d, lo, hi, inc)) {
+		if (write_inc(c, &d, lo, hi, info.background, inc)) {
 			fprintf(stderr, "nimbus: convert: cannot write %s: %s\n", inc, strerror(errno));
 			remove(c->out);
 			rc = NB_ERR_IO;

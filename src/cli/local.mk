@@ -21,3 +21,6 @@ EXTRA_DIST += tests/test_lenient.sh
 EXTRA_DIST += tests/test_cli.sh tests/test_animation.sh tests/data/anim/povray_clock.txt \
 	tests/test_compare_cli.sh tests/test_compare_skimage.sh tests/test_report.sh \
 	tests/test_study.sh tests/cli_lib.sh
+# nimbus convert against POV-Ray and back through pyopenvdb and nibabel (tests/mkconvert.py).
+TESTS += tests/test_convert.sh
+EXTRA_DIST += tests/test_convert.sh tests/mkconvert.py

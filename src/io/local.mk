@@ -8,6 +8,8 @@ noinst_HEADERS += src/io/bytes.h src/io/readers.h
 # Volume files as dense data: NIfTI through libnifti2 and zlib, raw voxels, df3 output.
 libnimbus_core_la_SOURCES += src/io/nifti.c src/io/raw.c src/io/volume_dense.c
 noinst_HEADERS += src/io/volume_files.h
+# The public volume writers (df3, NIfTI, raw, OpenVDB) over those formats and vdb.cpp.
+libnimbus_core_la_SOURCES += src/io/volume_write.c
 libnimbus_core_la_CFLAGS += $(NIFTI_CFLAGS)
 libnimbus_core_la_LIBADD += $(NIFTI_LIBS)
 EXTRA_DIST += src/io/README

@@ -361,7 +361,8 @@ int nb_vdb_grid_names(const char *path, char ***names, int *n, struct nb_error *
 	});
 }
 
-int nb_vdb_write(const char *path, const void *buf, size_t size, struct nb_error *err)
+int nb_vdb_write(const char *path, const void *buf, size_t size, const char *name,
+		 struct nb_error *err)
 {
 	return guarded(err, path, [&] {
 		nanovdb::HostBuffer hb = nanovdb::HostBuffer::create(size);
@@ -369,6 +370,19 @@ int nb_vdb_write(const char *path, const void *buf, size_t size, struct nb_error
 		nanovdb::GridHandle<nanovdb::HostBuffer> handle(std::move(hb));
 		openvdb::GridPtrVec grids;
 		grids.push_back(nanovdb::nanoToOpenVDB(handle));
+		/* NanoVDB 10.0.1's nanoToOpenVDB calls the const Mat4::transpose() and drops its
+		 * result, so the grid it returns has the transposed 3x3 map: the transform is
+		 * set again here from the NanoVDB map (index to world for column vectors). */
+		const nanovdb::Map &map = reinterpret_cast<const nanovdb::GridData *>(handle.data())->mMap;
+		openvdb::Mat4d M = openvdb::Mat4d::identity();
+		for (int r = 0; r < 3; r++) {
+			for (int c = 0; c < 3; c++)
+				M(c, r) = map.mMatD[3 * r + c];
+			M(3, r) = map.mVecD[r];
+		}
+		grids.back()->setTransform(openvdb::math::Transform::createLinearTransform(M));
+		if (name)
+			grids.back()->setName(name);
 		FILE *f = std::fopen(path, "wb");
 		if (!f)
 			fail(NB_ERR_IO, std::string("cannot write '") + path + "': " + std::strerror(errno));

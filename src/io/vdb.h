@@ -35,8 +35,11 @@ int nb_vdb_from_dense(const float *v, int ncomp, int nx, int ny, int nz, const d
 		      void **buf, size_t *size, struct nb_error *err);
 /* The names of the file's grids: volume.h's nb_volume_vdb_grids. */
 int nb_vdb_grid_names(const char *path, char ***names, int *n, struct nb_error *err);
-/* Writes the NanoVDB grid buf (size bytes, as nb_vdb_read gives) to an OpenVDB file. */
-int nb_vdb_write(const char *path, const void *buf, size_t size, struct nb_error *err);
+/* Writes the NanoVDB grid buf (size bytes, as nb_vdb_read gives) to an OpenVDB file at
+ * path (created or truncated; not atomic: volume_write.c hands it a temporary), as one grid
+ * named `name` (NULL: the grid's own name). */
+int nb_vdb_write(const char *path, const void *buf, size_t size, const char *name,
+		 struct nb_error *err);
 
 #ifdef __cplusplus
 }

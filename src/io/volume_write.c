@@ -1,11 +1,15 @@
-/* volume_write.c: the writers of volume.h (nb_volume_write_df3, _nifti, _raw) over the
- * file formats of volume_files.h. A vec3 block is written as its length where the format
- * holds one value per voxel (df3, raw); NIfTI takes ncomp 1 only. */
+/* volume_write.c: the writers of volume.h (nb_volume_write_df3, _nifti, _raw, _vdb) over
+ * the file formats of volume_files.h and the OpenVDB files of vdb.h. A vec3 block is
+ * written as its length where the format holds one value per voxel (df3, raw); NIfTI takes
+ * ncomp 1 only; OpenVDB keeps the vectors. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/error.h"
+#include "io/atomic.h"
+#include "io/vdb.h"
 #include "io/volume_files.h"
 #include "nimbus/volume.h"
 
@@ -76,4 +80,49 @@ int nb_volume_write_nifti(const char *path, const struct nb_volume_dense *d, str
 		rc = nb_io_nifti_write(path, &s, err);
 	free(owned);
 	return rc;
+}
+
+/* The block's 3x3 part is invertible (OpenVDB refuses a singular transform). */
+static int invertible(const double m[12])
+{
+	double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+		     m[2] * (m[4] * m[9] - m[5] * m[8]);
+	return isfinite(det) && det != 0.0;
+}
+
+/* The block built into a NanoVDB grid (voxels equal to the background inactive) as
+ * nb_volume_from_dense builds one, converted back to OpenVDB by vdb.cpp and written to a
+ * temporary beside path that is renamed over it once complete. */
+int nb_volume_write_vdb(const char *path, const struct nb_volume_dense *d, double background,
+			const char *grid, struct nb_error *err)
+{
+	if (!d || !d->v || d->n[0] < 1 || d->n[1] < 1 || d->n[2] < 1 ||
+	    (d->ncomp != 1 && d->ncomp != 3))
+		return nb_error_set(err, NB_ERR_INVALID, "%s: an empty or malformed block", path);
+	if (!invertible(d->m))
+		return nb_error_set(err, NB_ERR_INVALID, "%s: a block with a singular index-to-world map",
+				    path);
+	if (!isfinite(background))
+		return nb_error_set(err, NB_ERR_INVALID, "%s: background %g", path, background);
+	void *buf;
+	size_t size;
+	int rc = nb_vdb_from_dense(d->v, d->ncomp, d->n[0], d->n[1], d->n[2], d->m, background,
+				   NULL, 0, &buf, &size, err);
+	if (rc)
+		return rc;
+	struct nb_atomic a;
+	if ((rc = nb_atomic_open(&a, path, err))) {
+		free(buf);
+		return rc;
+	}
+	/* OpenVDB opens the file by its name; the temporary's own stream is not used. */
+	fclose(a.fp);
+	a.fp = NULL;
+	rc = nb_vdb_write(a.tmp, buf, size, grid ? grid : "density", err);
+	free(buf);
+	if (rc) {
+		nb_atomic_abort(&a);
+		return rc;
+	}
+	return nb_atomic_commit(&a, err);
 }
