@@ -320,9 +320,9 @@ static int write_inc(const struct nb_cli_convert *c, const struct nb_volume_dens
 	fprintf(f, "#declare Nb_Volume_Max = <%s, %s, %s>;\n", num(wmax[0]).s, num(wmax[1]).s,
 		num(wmax[2]).s);
 	fprintf(f, "#declare Nb_Volume_Range = <%s, %s>;\n", num(lo).s, num(hi).s);
-	fprintf(f, "// The source's value outside its data (POV-Ray's df3 is 0, Nb_Volume_Range.u,\n"
-		   "// outside the cube: a container box { 0, 1 transform Nb_Volume_Transform }\n"
-		   "// holds only the cube).\n");
+	fprintf(f, "// The source's value outside its data. Outside the cube POV-Ray's df3 is 0,\n"
+		   "// Nb_Volume_Range.u: a container box { 0, 1 } with the object transformed by\n"
+		   "// Nb_Volume_Transform (and the density not) holds only the cube.\n");
 	fprintf(f, "#declare Nb_Volume_Background = %s;\n", num(background).s);
 	int bad = ferror(f) != 0;
 	bad |= fclose(f) != 0;
