@@ -26,3 +26,9 @@ EXTRA_DIST += scenes/vdb_plume.pov scenes/vdb_fire.pov scenes/medical_head.pov \
 	scenes/data/README scenes/data/plume.vdb scenes/data/fire.vdb \
 	scenes/data/phantom_head.nii.gz scenes/data/tools/simulate_smoke.py \
 	scenes/data/tools/make_phantom.py scenes/data/tools/preview.py scenes/data/tools/README
+
+# The volume scenes are not compared with POV-Ray (`// povray-compare: no`): their images
+# at 160x120 are compared with committed ones instead.
+TESTS += tests/test_volume_scenes.sh
+EXTRA_DIST += tests/test_volume_scenes.sh tests/data/volume/golden/vdb_plume.png \
+	tests/data/volume/golden/vdb_fire.png tests/data/volume/golden/medical_head.png

@@ -11,6 +11,7 @@
 // faded point light with media_interaction off. Method 3, no jitter. POV-Ray reads no
 // OpenVDB files: it renders a stand-in flame (Nb_Fire_Density), so its image is not a
 // comparison for this scene.
+// povray-compare: no (POV-Ray reads no OpenVDB files: its image shows a stand-in flame)
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 

@@ -8,6 +8,7 @@
 // bounds, scaled 3x with it; a parallel sun whose shadow rays run through the smoke.
 // Method 3, no jitter. POV-Ray reads no OpenVDB files: it renders a stand-in plume
 // (Nb_Plume_Density), so its image is not a comparison for this scene.
+// povray-compare: no (POV-Ray reads no OpenVDB files: its image shows a stand-in plume)
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 

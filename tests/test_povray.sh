@@ -5,6 +5,9 @@
 # A scene may carry, anywhere in it, the comment lines
 #   // povray-options: +A0.1 +AM2 -J      switches given to both renderers (after +W/+H)
 #   // psnr-min: 30 (reason)              its own threshold instead of NB_POV_MIN_PSNR
+#   // povray-compare: no (reason)        no comparison: the test is skipped with the reason
+#                                         (scenes whose data POV-Ray cannot read, such as
+#                                         OpenVDB or NIfTI volumes, render stand-ins there)
 #
 # Scenes: tests/pov/*.pov and scenes/*.pov. Images and the table of measured values go to
 # $top_builddir/tests/out/povray/ and $top_builddir/tests/out/psnr.md, and are kept so a
@@ -140,6 +143,15 @@ for s in $scenes; do
 	pov_png=$base.povray.png
 	nb_png=$base.nimbus.png
 	rm -f "$out/$pov_png" "$out/$nb_png"
+	# The first "povray-compare: no" line's text after "no" is the reason.
+	no_compare=$(grep -E '^[[:space:]]*//[[:space:]]*povray-compare:[[:space:]]*no([[:space:]]|$)' "$s" |
+		head -n 1)
+	if [ -n "$no_compare" ]; then
+		why=$(echo "$no_compare" | sed 's|^[[:space:]]*//[[:space:]]*povray-compare:[[:space:]]*no[[:space:]]*||')
+		echo "ok $i - $name # SKIP not compared with POV-Ray ${why:-(no reason given)}"
+		echo "| $name | - | skipped: ${why:-not compared} |" >> "$tmp_table"
+		continue
+	fi
 	opts=$(sed -n 's|^[[:space:]]*//[[:space:]]*povray-options:[[:space:]]*||p' "$s" | tr '\n' ' ')
 	min=$(sed -n 's|^[[:space:]]*//[[:space:]]*psnr-min:[[:space:]]*\([0-9.]*\).*|\1|p' "$s" | head -n 1)
 	: "${min:=$NB_POV_MIN_PSNR}"

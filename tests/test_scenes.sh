@@ -44,7 +44,8 @@ fi
 # 3: header comments of the media scenes.
 bad=
 media="cumulus stratocumulus stratus cirrus cumulonimbus candle campfire torch fireball plume
-	wisps steam fog_bank haze smoke ground_fog spotlight_beams df3_volume emitter_cloud"
+	wisps steam fog_bank haze smoke ground_fog spotlight_beams df3_volume emitter_cloud
+	vdb_plume vdb_fire medical_head"
 for n in $media; do
 	f=$top_srcdir/scenes/$n.pov
 	if ! [ -f "$f" ] || ! head -n 15 "$f" | grep -q '^// Media features:' ||
