@@ -7,6 +7,11 @@
  *               velocity (vec3s), veld (vec3d), count (int32), mask (bool) on [0, 7]^3
  *   sparse.vdb  float "smoke", background 0.1: random voxels in three clusters far apart and
  *               an active 16^3 tile, for the bounds tests
+ *   tiles.vdb   float "density", background 0.25: random voxels in [-20, 27]^3, an active
+ *               16^3 region of 1.5 at [8, 23]^3 (leaf-sized tiles) and an active 128^3 tile
+ *               of 0.75 at [128, 255]^3; vec3s "velocity", background (0, 0.5, 0): random
+ *               vectors in [-12, 11]^3 and an active 8^3 tile of (1, -2, 2) at [16, 23]^3 -
+ *               for the block table (test_volume)
  *   blob.vdb, blob.df3  one smooth 8-bit blob on 32^3 voxels, the same values (raw / 255)
  *               in both; the vdb placed on [-1, 1)^3 (voxel 2/32, offset -1), as
  *               `scale 2 translate -1` places the df3 file (test_volume_scene.sh)
@@ -136,5 +141,22 @@ int main(int argc, char **argv)
 			sp->tree().setValue(Coord(c[0] + off(rng), c[1] + off(rng), c[2] + off(rng)), val(rng));
 	sp->tree().fill(openvdb::CoordBBox(Coord(64, 64, 64), Coord(79, 79, 79)), 1.5f, true);
 	write<openvdb::FloatGrid>(dir + "/sparse.vdb", {sp});
+
+	auto ti = openvdb::FloatGrid::create(0.25f);
+	ti->setName("density");
+	std::uniform_int_distribution<int> cube(-20, 27);
+	for (int n = 0; n < 20000; n++)
+		ti->tree().setValue(Coord(cube(rng), cube(rng), cube(rng)), val(rng));
+	ti->tree().fill(openvdb::CoordBBox(Coord(8, 8, 8), Coord(23, 23, 23)), 1.5f, true);
+	ti->tree().fill(openvdb::CoordBBox(Coord(128, 128, 128), Coord(255, 255, 255)), 0.75f, true);
+	auto tv = openvdb::Vec3SGrid::create(openvdb::Vec3s(0, 0.5f, 0));
+	tv->setName("velocity");
+	std::uniform_int_distribution<int> small(-12, 11);
+	for (int n = 0; n < 5000; n++)
+		tv->tree().setValue(Coord(small(rng), small(rng), small(rng)),
+				     openvdb::Vec3s(val(rng) - 1, val(rng) - 1, val(rng) - 1));
+	tv->tree().fill(openvdb::CoordBBox(Coord(16, 16, 16), Coord(23, 23, 23)), openvdb::Vec3s(1, -2, 2), true);
+	openvdb::GridPtrVec tg = {ti, tv};
+	openvdb::io::File(dir + "/tiles.vdb").write(tg);
 	return blob(dir);
 }

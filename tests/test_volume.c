@@ -2,7 +2,8 @@
  * tests/mkvdb with known values - voxel centres, the three interpolations against fields
  * they reproduce exactly, world placement through an affine map, background, value types,
  * grids by name -, bounds at random points in random boxes, eval_n against eval, filters
- * against a direct computation, dense volumes, and the errors. */
+ * against a direct computation, dense volumes, and the errors; the block table
+ * (volume_table.c) against the tree, bit for bit. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -11,6 +12,7 @@
 
 #include "nimbus/volume.h"
 #include "tap.h"
+#include "volume/volume_int.h"
 
 static uint64_t rng_state = 0x5eedu;
 
@@ -423,6 +425,142 @@ static void test_filters(struct nb_density_pool *pool)
 	       "dense: a singular matrix is refused (%s)", err.message);
 }
 
+/* ---- the block table: what the density reads through it is what the tree holds ---- */
+
+/* The density at index point p of v, from nb_volume_voxel (the tree) in volume_density.c's
+ * order of operations. */
+static double voxel_value(const struct nb_volume *v, int i, int j, int k, int comp)
+{
+	if (comp != -1)
+		return nb_volume_voxel(v, i, j, k, comp);
+	double x = nb_volume_voxel(v, i, j, k, 0), y = nb_volume_voxel(v, i, j, k, 1),
+	       z = nb_volume_voxel(v, i, j, k, 2);
+	return sqrt(x * x + y * y + z * z);
+}
+
+static double blend(double a, double b, double u) { return a + u * (b - a); }
+
+static double reference(const struct nb_volume *v, int mode, int comp, const double q[3])
+{
+	double p[3];
+	for (int r = 0; r < 3; r++)
+		p[r] = v->inv[4 * r] * q[0] + v->inv[4 * r + 1] * q[1] + v->inv[4 * r + 2] * q[2] + v->inv[4 * r + 3];
+	if (!(fabs(p[0]) < 1e9 && fabs(p[1]) < 1e9 && fabs(p[2]) < 1e9))
+		return voxel_value(v, 1 << 30, 1 << 30, 1 << 30, comp);
+	if (mode == 0)
+		return voxel_value(v, (int)floor(p[0] + 0.5), (int)floor(p[1] + 0.5), (int)floor(p[2] + 0.5), comp);
+	int i = (int)floor(p[0]), j = (int)floor(p[1]), k = (int)floor(p[2]);
+	double u = p[0] - floor(p[0]), w = p[1] - floor(p[1]), t = p[2] - floor(p[2]);
+	if (mode == 1) {
+		double c[2];
+		for (int dz = 0; dz < 2; dz++) {
+			double a = blend(voxel_value(v, i, j, k + dz, comp), voxel_value(v, i + 1, j, k + dz, comp), u);
+			double b = blend(voxel_value(v, i, j + 1, k + dz, comp),
+					 voxel_value(v, i + 1, j + 1, k + dz, comp), u);
+			c[dz] = blend(a, b, w);
+		}
+		return blend(c[0], c[1], t);
+	}
+	double wt[3][4], s = 0.0, base = voxel_value(v, i, j, k, comp), f[3] = {u, w, t};
+	for (int a = 0; a < 3; a++) {
+		double x = f[a];
+		wt[a][0] = x * ((2.0 - x) * x - 1.0) * 0.5;
+		wt[a][1] = (x * x * (3.0 * x - 5.0) + 2.0) * 0.5;
+		wt[a][2] = x * ((4.0 - 3.0 * x) * x + 1.0) * 0.5;
+		wt[a][3] = (x - 1.0) * x * x * 0.5;
+	}
+	for (int dz = 0; dz < 4; dz++) {
+		double sz = 0.0;
+		for (int dy = 0; dy < 4; dy++) {
+			double sy = 0.0;
+			for (int dx = 0; dx < 4; dx++)
+				sy += wt[0][dx] * (voxel_value(v, i + dx - 1, j + dy - 1, k + dz - 1, comp) - base);
+			sz += wt[1][dy] * sy;
+		}
+		s += wt[2][dz] * sz;
+	}
+	return base + s;
+}
+
+/* n points: random in the index box lo..hi, a quarter of them on whole or half index
+ * coordinates (voxel centres, leaf borders, -0), mapped to world. */
+static void points(const struct nb_volume *v, int n, double lo, double hi, double (*q)[3])
+{
+	for (int i = 0; i < n; i++) {
+		double p[3];
+		for (int c = 0; c < 3; c++) {
+			p[c] = lo + (hi - lo) * uniform();
+			if (i % 4 == 1)
+				p[c] = floor(p[c] * 2) / 2;
+		}
+		if (i % 97 == 0)
+			p[0] = -0.0;
+		for (int r = 0; r < 3; r++)
+			q[i][r] = v->m[4 * r] * p[0] + v->m[4 * r + 1] * p[1] + v->m[4 * r + 2] * p[2] + v->m[4 * r + 3];
+	}
+}
+
+/* Every mode at n points of q: eval and eval_n equal the tree's values bit for bit. */
+static void same_as_tree(struct nb_density_pool *pool, const struct nb_volume *v, int comp, int n,
+			 double (*q)[3], const char *what)
+{
+	static double x[20000], y[20000], z[20000], out[20000];
+	for (int i = 0; i < n; i++)
+		x[i] = q[i][0], y[i] = q[i][1], z[i] = q[i][2];
+	for (int m = 0; m < 3; m++) {
+		struct nb_density *d = nb_density_volume(pool, v, m, comp);
+		nb_density_eval_n(d, (size_t)n, x, y, z, out);
+		int bad = 0, first = -1;
+		for (int i = 0; i < n; i++) {
+			double r = reference(v, m, comp, q[i]), e = nb_density_eval(d, x[i], y[i], z[i]);
+			if (memcmp(&r, &e, sizeof r) != 0 || memcmp(&r, &out[i], sizeof r) != 0) {
+				bad++;
+				first = first < 0 ? i : first;
+			}
+		}
+		tap_ok(bad == 0, "%s, interpolate %d: %d points equal the tree's values bit for bit (%d differ%s)",
+		       what, m, n, bad, first >= 0 ? ", e.g. the first" : "");
+		if (first >= 0)
+			printf("# point %d: %.17g vs tree %.17g\n", first, nb_density_eval(d, x[first], y[first], z[first]),
+			       reference(v, m, comp, q[first]));
+	}
+}
+
+static void test_table(struct nb_density_pool *pool)
+{
+	enum { N = 20000 };
+	static double q[N][3];
+	struct nb_volume *t = read_vdb(pool, "tiles.vdb", "density", NULL, 0);
+	struct nb_volume *vel = read_vdb(pool, "tiles.vdb", "velocity", NULL, 0);
+	struct nb_volume *lin = read_vdb(pool, "linear.vdb", NULL, NULL, 0);
+	struct nb_volume *aff = read_vdb(pool, "affine.vdb", NULL, NULL, 0);
+	struct nb_volume *sp = read_vdb(pool, "sparse.vdb", NULL, NULL, 0);
+	if (!t || !vel || !lin || !aff || !sp) {
+		tap_ok(0, "tiles.vdb, linear.vdb, affine.vdb, sparse.vdb read");
+		return;
+	}
+	tap_ok(t->table && vel->table && lin->table && aff->table, "compact volumes have a block table");
+	tap_ok(!sp->table, "sparse.vdb (clusters 4800 voxels apart) has none: sampled through the tree");
+	struct nb_volume_info in;
+	nb_volume_get_info(t, &in);
+	size_t blocks = (size_t)t->table_n[0] * (size_t)t->table_n[1] * (size_t)t->table_n[2];
+	tap_ok(in.index_min[0] == -20 && in.index_max[0] == 255 && blocks == 37u * 37u * 37u,
+	       "tiles.vdb: the box reaches the active 128^3 tile; 37^3 blocks with the margin (%zu)", blocks);
+	points(t, N / 2, -24, 31, q);
+	points(t, N / 4, 120, 136, q + N / 2);
+	points(t, N / 4, -30, 262, q + 3 * N / 4);
+	same_as_tree(pool, t, 0, N, q, "tiles.vdb density (leaves, tiles, border)");
+	points(vel, N, -16, 26, q);
+	for (int c = -1; c < 3; c++)
+		same_as_tree(pool, vel, c, N / 4, q, c < 0 ? "tiles.vdb velocity length" : "tiles.vdb velocity component");
+	points(lin, N, -7, 23, q);
+	same_as_tree(pool, lin, 0, N, q, "linear.vdb (negative indices)");
+	points(aff, N, -3, 9, q);
+	same_as_tree(pool, aff, 0, N, q, "affine.vdb (rotated, sheared)");
+	points(sp, N, -10, 35, q);
+	same_as_tree(pool, sp, 0, N, q, "sparse.vdb through the tree");
+}
+
 int main(void)
 {
 	const char *tmp = getenv("TMPDIR"), *top = getenv("top_builddir");
@@ -446,6 +584,7 @@ int main(void)
 	test_bounds(pool);
 	test_eval_n(pool);
 	test_filters(pool);
+	test_table(pool);
 	nb_density_pool_free(pool);
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
 	if (system(cmd) != 0)

@@ -10,6 +10,7 @@ noinst_HEADERS += src/volume/density_int.h src/volume/procedural.h src/volume/ma
 EXTRA_DIST += src/volume/README
 # Volumes (OpenVDB, dense data) held as NanoVDB grids, and their density.
 libnimbus_core_la_SOURCES += src/volume/volume.c src/volume/volume_density.c
+libnimbus_core_la_SOURCES += src/volume/volume_table.c
 noinst_HEADERS += src/volume/volume_int.h
 
 check_PROGRAMS += tests/test_density tests/test_procedural tests/test_grid tests/test_map \

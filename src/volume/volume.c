@@ -203,6 +203,7 @@ static int adopt(struct nb_density_pool *pool, void *buf, size_t size, const cha
 	v->info.value_max = w.lo <= w.hi ? w.hi : v->info.background;
 	if (invert(v->m, v->inv))
 		return nb_error_set(err, NB_ERR_FORMAT, "%s: the grid's transform is singular", what);
+	nb_volume_table_build(pool, v, size);
 	*out = v;
 	return NB_OK;
 }

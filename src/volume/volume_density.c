@@ -5,8 +5,12 @@
  * voxel floor(p + 0.5), 1 blends the 8 voxels around p (a + u (b - a) along x, then y, then
  * z), 2 runs Catmull-Rom weights over the 4^3 voxels around p (rows along x, then y, then z,
  * as differences from the voxel below p).
- * Values are read through a PNanoVDB read accessor; every inactive value of a volume is its
- * background, so the background is what inactive and empty space gives.
+ * Values are read through the volume's block table (volume_table.c: one array index to the
+ * leaf's values, or to the one value covering the block), or, for a volume too sparse for a
+ * table, through a PNanoVDB read accessor; both read the same floats. Every inactive value of
+ * a volume is its background, so the background is what inactive and empty space gives; a
+ * stencil wholly outside the active box reads nothing and gives what the blends of the
+ * background give (background + 0.0).
  *
  * Bounds over a world box: the box's 8 corners in index space (the map is affine and each
  * term of it is monotone under rounding, so the corners hold every point's index), widened
@@ -32,6 +36,7 @@ struct vol_density {
 	int comp;  /* float: 0; vec3: 0, 1, 2 or -1 (length) */
 	int vec;
 	double background;
+	double far;     /* what the interpolation gives from background values only */
 };
 
 /* ---- sampling ---- */
@@ -70,13 +75,148 @@ static inline void catmull_rom(double t, double w[4])
 
 static inline double lerp(double a, double b, double u) { return a + u * (b - a); }
 
-static inline double sample(const struct vol_density *d, pnanovdb_readaccessor_t *acc, double x,
-			    double y, double z)
+/* ---- through the block table ---- */
+
+/* floor(x) for |x| < 2^31, bit for bit (-0 stays -0), without a call to libm's. */
+static inline double floor_of(double x)
 {
-	double p[3];
-	to_index(d->v, x, y, z, p);
-	if (!(fabs(p[0]) < FAR && fabs(p[1]) < FAR && fabs(p[2]) < FAR))
-		return d->background;
+	double t = (double)(int)x;
+	return t > x ? t - 1.0 : t < x ? t : x;
+}
+
+/* Inlined into each (mode, value type) case, so that none of them tests what it is. */
+#define HOT static inline __attribute__((always_inline))
+
+/* A value from its floats at p; vec: whether the grid holds vec3 values. */
+HOT double value_at(const struct vol_density *d, const float *p, int vec)
+{
+	if (!vec)
+		return p[0];
+	if (d->comp >= 0)
+		return p[d->comp];
+	double x = p[0], y = p[1], z = p[2];
+	return sqrt(x * x + y * y + z * z);
+}
+
+/* Where a stencil's voxels i0 .. i0 + n - 1 along axis c are: each one's term of the table
+ * index and its offset (in floats) in the block's values. 0 when none is in the active box:
+ * then every voxel of the stencil is background. */
+struct axis {
+	size_t blk[4];
+	unsigned off[4];
+};
+
+HOT int axis_at(const struct nb_volume *v, int c, int i0, int n, int vec, struct axis *a)
+{
+	if (i0 + n - 1 < v->info.index_min[c] || i0 > v->info.index_max[c])
+		return 0;
+	size_t stride = c == 0 ? v->table_sx : c == 1 ? v->table_sy : 1;
+	int shift = c == 0 ? 2 * NB_VOL_LEAF_LOG2 : c == 1 ? NB_VOL_LEAF_LOG2 : 0;
+	for (int q = 0; q < n; q++) {
+		int i = i0 + q;
+		a->blk[q] = (size_t)((i >> NB_VOL_LEAF_LOG2) - v->table_lo[c]) * stride;
+		a->off[q] = ((unsigned)(i & 7) << shift) * (vec ? 3u : 1u);
+	}
+	return 1;
+}
+
+HOT int axes_at(const struct nb_volume *v, int i, int j, int k, int n, int vec, struct axis a[3])
+{
+	return axis_at(v, 0, i, n, vec, &a[0]) && axis_at(v, 1, j, n, vec, &a[1]) &&
+	       axis_at(v, 2, k, n, vec, &a[2]);
+}
+
+/* Stencil voxel (a, b, c); a block of one value gives it at every offset. */
+HOT double tab(const struct vol_density *d, const struct axis s[3], int a, int b, int c, int vec)
+{
+	uintptr_t e = d->v->table[s[0].blk[a] + s[1].blk[b] + s[2].blk[c]];
+	unsigned n = (s[0].off[a] + s[1].off[b] + s[2].off[c]) & ((unsigned)(e & NB_VOL_CONST) - 1u);
+	return value_at(d, (const float *)(e & ~(uintptr_t)NB_VOL_CONST) + n, vec);
+}
+
+/* Trilinear when the 2^3 voxels lie in one block: one table entry, and the values at fixed
+ * steps from the first (no step in a block of one value). */
+HOT double trilinear_block(const struct vol_density *d, const struct axis s[3], double u, double v,
+			   double w, int vec)
+{
+	uintptr_t e = d->v->table[s[0].blk[0] + s[1].blk[0] + s[2].blk[0]];
+	unsigned m = (unsigned)(e & NB_VOL_CONST) - 1u, nc = vec ? 3u : 1u;
+	const float *q = (const float *)(e & ~(uintptr_t)NB_VOL_CONST) + ((s[0].off[0] + s[1].off[0] + s[2].off[0]) & m);
+	unsigned sz = nc & m, sy = (8u * nc) & m, sx = (64u * nc) & m;
+	double c[2];
+	for (int dz = 0; dz < 2; dz++) {
+		const float *r = q + (dz ? sz : 0u);
+		double a = lerp(value_at(d, r, vec), value_at(d, r + sx, vec), u);
+		double b = lerp(value_at(d, r + sy, vec), value_at(d, r + sy + sx, vec), u);
+		c[dz] = lerp(a, b, v);
+	}
+	return lerp(c[0], c[1], w);
+}
+
+/* The same blends as sample_tree below, in the same order. */
+HOT double table_nearest(const struct vol_density *d, const double p[3], int vec)
+{
+	struct axis s[3];
+	if (!axes_at(d->v, (int)floor_of(p[0] + 0.5), (int)floor_of(p[1] + 0.5),
+		     (int)floor_of(p[2] + 0.5), 1, vec, s))
+		return d->far;
+	return tab(d, s, 0, 0, 0, vec);
+}
+
+HOT double table_trilinear(const struct vol_density *d, const double p[3], int vec)
+{
+	struct axis s[3];
+	double f[3] = {floor_of(p[0]), floor_of(p[1]), floor_of(p[2])};
+	double u = p[0] - f[0], v = p[1] - f[1], w = p[2] - f[2];
+	int i = (int)f[0], j = (int)f[1], k = (int)f[2];
+	if (!axes_at(d->v, i, j, k, 2, vec, s))
+		return d->far;
+	if ((i & 7) != 7 && (j & 7) != 7 && (k & 7) != 7)
+		return trilinear_block(d, s, u, v, w, vec);
+	double c[2];
+	for (int dz = 0; dz < 2; dz++) {
+		double a = lerp(tab(d, s, 0, 0, dz, vec), tab(d, s, 1, 0, dz, vec), u);
+		double b = lerp(tab(d, s, 0, 1, dz, vec), tab(d, s, 1, 1, dz, vec), u);
+		c[dz] = lerp(a, b, v);
+	}
+	return lerp(c[0], c[1], w);
+}
+
+HOT double table_tricubic(const struct vol_density *d, const double p[3], int vec)
+{
+	struct axis s[3];
+	double f[3] = {floor_of(p[0]), floor_of(p[1]), floor_of(p[2])};
+	double u = p[0] - f[0], v = p[1] - f[1], w = p[2] - f[2];
+	if (!axes_at(d->v, (int)f[0] - 1, (int)f[1] - 1, (int)f[2] - 1, 4, vec, s))
+		return d->far;
+	double wx[4], wy[4], wz[4], sum = 0.0, base = tab(d, s, 1, 1, 1, vec);
+	catmull_rom(u, wx);
+	catmull_rom(v, wy);
+	catmull_rom(w, wz);
+	for (int dz = 0; dz < 4; dz++) {
+		double sz = 0.0;
+		for (int dy = 0; dy < 4; dy++) {
+			double sy = 0.0;
+			for (int dx = 0; dx < 4; dx++)
+				sy += wx[dx] * (tab(d, s, dx, dy, dz, vec) - base);
+			sz += wy[dy] * sy;
+		}
+		sum += wz[dz] * sz;
+	}
+	return base + sum;
+}
+
+HOT double sample_table(const struct vol_density *d, const double p[3], int vec)
+{
+	return d->mode == 0 ? table_nearest(d, p, vec) : d->mode == 1 ? table_trilinear(d, p, vec)
+								      : table_tricubic(d, p, vec);
+}
+
+/* ---- through the tree ---- */
+
+static inline double sample_tree(const struct vol_density *d, pnanovdb_readaccessor_t *acc,
+				 const double p[3])
+{
 	if (d->mode == 0)
 		return at(d, acc, (int)floor(p[0] + 0.5), (int)floor(p[1] + 0.5), (int)floor(p[2] + 0.5));
 	double f[3] = {floor(p[0]), floor(p[1]), floor(p[2])};
@@ -110,11 +250,25 @@ static inline double sample(const struct vol_density *d, pnanovdb_readaccessor_t
 	return base + s;
 }
 
+/* The density at world (x, y, z); acc is used only by a volume without a table. */
+static inline double sample(const struct vol_density *d, pnanovdb_readaccessor_t *acc, double x,
+			    double y, double z)
+{
+	double p[3];
+	to_index(d->v, x, y, z, p);
+	if (!(fabs(p[0]) < FAR && fabs(p[1]) < FAR && fabs(p[2]) < FAR))
+		return d->background;
+	if (!d->v->table)
+		return sample_tree(d, acc, p);
+	return d->vec ? sample_table(d, p, 1) : sample_table(d, p, 0);
+}
+
 static double vol_eval(const struct nb_density *node, double x, double y, double z)
 {
 	const struct vol_density *d = node->data;
 	pnanovdb_readaccessor_t acc;
-	pnanovdb_readaccessor_init(&acc, d->v->root);
+	if (!d->v->table)
+		pnanovdb_readaccessor_init(&acc, d->v->root);
 	return sample(d, &acc, x, y, z);
 }
 
@@ -124,7 +278,8 @@ static void vol_eval_n(const struct nb_density *node, size_t n, const double *x,
 {
 	const struct vol_density *d = node->data;
 	pnanovdb_readaccessor_t acc;
-	pnanovdb_readaccessor_init(&acc, d->v->root);
+	if (!d->v->table)
+		pnanovdb_readaccessor_init(&acc, d->v->root);
 	for (size_t i = 0; i < n; i++)
 		out[i] = sample(d, &acc, x[i], y[i], z[i]);
 }
@@ -352,6 +507,9 @@ struct nb_density *nb_density_volume(struct nb_density_pool *pool, const struct 
 	d->comp = !d->vec ? 0 : component >= 0 && component <= 2 ? component : -1;
 	d->background = read_value(d, pnanovdb_address_offset(v->root.address,
 							      PNANOVDB_GRID_TYPE_GET(v->type, root_off_background)));
+	/* lerp(b, b, u) = b + u * (b - b) and the tricubic base + sum of w * (b - b) are both
+	 * b + 0.0 * (b - b): b, but +0 for a background of -0 and NaN for an infinite one */
+	d->far = d->mode == 0 ? d->background : d->background + 0.0 * (d->background - d->background);
 	node->ops = &volume_ops;
 	node->kind = NB_DENSITY_VOLUME;
 	node->data = d;

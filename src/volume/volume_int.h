@@ -8,6 +8,8 @@
 #ifndef NB_VOLUME_VOLUME_INT_H
 #define NB_VOLUME_VOLUME_INT_H
 
+#include <stdint.h>
+
 #define PNANOVDB_C
 #include <nanovdb/PNanoVDB.h>
 
@@ -28,9 +30,23 @@ struct nb_volume {
 	pnanovdb_address_t upper_base, lower_base;
 	pnanovdb_uint32_t upper_size, lower_size;
 	const unsigned char *upper_flags, *lower_flags;
+	/* The block table (volume_table.c), NULL when not made: entry
+	 * ((bx - lo[0]) * sx + (by - lo[1]) * sy + bz - lo[2]) for block (bx, by, bz) = index >> 3
+	 * is the address of the block's values (its leaf's 512, z fastest), or of the one value
+	 * covering it, tagged NB_VOL_CONST. It covers the active box and one block more. */
+	const uintptr_t *table;
+	int table_lo[3], table_n[3];
+	size_t table_sx, table_sy;
 };
 
 enum { NB_VOL_SPARSE = 1, NB_VOL_ACTIVE = 2 };
+
+/* The tag of a block table entry whose block holds one value throughout. */
+enum { NB_VOL_CONST = 1 };
+
+/* Makes v's block table (adding it to info.bytes), unless it would exceed
+ * max(4 MiB, grid_bytes / 4) or memory runs out: then v->table stays NULL. */
+void nb_volume_table_build(struct nb_density_pool *pool, struct nb_volume *v, size_t grid_bytes);
 
 /* Node extents in voxels (log2): leaf 8, lower 128, upper 4096. */
 enum { NB_VOL_LEAF_LOG2 = 3, NB_VOL_LOWER_LOG2 = 7, NB_VOL_UPPER_LOG2 = 12 };
