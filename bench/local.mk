@@ -33,3 +33,19 @@ compare: nimbus$(EXEEXT)
 
 .PHONY: bench compare
 EXTRA_DIST += bench/bench.sh bench/compare.sh bench/README
+
+# `make bench-volume` (part of `make bench`): a VDB volume against the same data as a dense
+# df3 file - memory and evaluations (bench/volume_bench), then renders of the plume by
+# nimbus from the VDB, nimbus from the df3 and POV-Ray from the df3 (bench/volume.sh).
+EXTRA_PROGRAMS += bench/volume_bench
+bench_volume_bench_SOURCES = bench/volume_bench.c
+bench_volume_bench_LDADD = $(TEST_LIBS)
+CLEANFILES += bench/volume_bench$(EXEEXT)
+bench: bench-volume
+bench-volume: nimbus$(EXEEXT) bench/volume_bench$(EXEEXT)
+	top_srcdir='$(abs_top_srcdir)' top_builddir='$(abs_top_builddir)' POVRAY='$(POVRAY)' \
+	NIMBUS='$(abs_top_builddir)/nimbus$(EXEEXT)' \
+	VOLUME_BENCH='$(abs_top_builddir)/bench/volume_bench$(EXEEXT)' \
+	$(SHELL) $(top_srcdir)/bench/volume.sh
+.PHONY: bench-volume
+EXTRA_DIST += bench/volume.sh bench/vdb_plume.pov
