@@ -12,6 +12,7 @@ EXTRA_DIST += src/volume/README
 libnimbus_core_la_SOURCES += src/volume/volume.c src/volume/volume_density.c
 # A volume's voxels as a dense block (nb_volume_to_dense, for `nimbus convert`).
 libnimbus_core_la_SOURCES += src/volume/volume_export.c
+libnimbus_core_la_SOURCES += src/volume/volume_table.c
 noinst_HEADERS += src/volume/volume_int.h
 
 check_PROGRAMS += tests/test_density tests/test_procedural tests/test_grid tests/test_map \
