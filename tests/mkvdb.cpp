@@ -12,6 +12,8 @@
  *               of 0.75 at [128, 255]^3; vec3s "velocity", background (0, 0.5, 0): random
  *               vectors in [-12, 11]^3 and an active 8^3 tile of (1, -2, 2) at [16, 23]^3 -
  *               for the block table (test_volume)
+ *   named.vdb   count (int32), color_b (float, 0.25), density (float, 1) at voxel (1, 1, 1);
+ *   nodensity.vdb  count (int32), heat (double, 2), smoke (float, 0.5): the default grid
  *   blob.vdb, blob.df3  one smooth 8-bit blob on 32^3 voxels, the same values (raw / 255)
  *               in both; the vdb placed on [-1, 1)^3 (voxel 2/32, offset -1), as
  *               `scale 2 translate -1` places the df3 file (test_volume_scene.sh)
@@ -158,5 +160,21 @@ int main(int argc, char **argv)
 	tv->tree().fill(openvdb::CoordBBox(Coord(16, 16, 16), Coord(23, 23, 23)), openvdb::Vec3s(1, -2, 2), true);
 	openvdb::GridPtrVec tg = {ti, tv};
 	openvdb::io::File(dir + "/tiles.vdb").write(tg);
+
+	/* OpenVDB lists a file's grids by name, whatever order they were written in */
+	auto nc = openvdb::Int32Grid::create(0);
+	auto nb = openvdb::FloatGrid::create(0.0f);
+	auto nd = openvdb::FloatGrid::create(0.0f);
+	auto nh = openvdb::DoubleGrid::create(0.0);
+	auto ns = openvdb::FloatGrid::create(0.0f);
+	nc->setName("count"), nb->setName("color_b"), nd->setName("density"), nh->setName("heat");
+	ns->setName("smoke");
+	nc->tree().setValue(Coord(1, 1, 1), 3), nb->tree().setValue(Coord(1, 1, 1), 0.25f);
+	nd->tree().setValue(Coord(1, 1, 1), 1.0f), nh->tree().setValue(Coord(1, 1, 1), 2.0);
+	ns->tree().setValue(Coord(1, 1, 1), 0.5f);
+	openvdb::GridPtrVec ng = {nd, nb, nc};
+	openvdb::io::File(dir + "/named.vdb").write(ng);
+	openvdb::GridPtrVec nn = {ns, nh, nc};
+	openvdb::io::File(dir + "/nodensity.vdb").write(nn);
 	return blob(dir);
 }

@@ -141,24 +141,26 @@ static void test_affine(struct nb_density_pool *pool)
 
 static void test_types(struct nb_density_pool *pool)
 {
-	/* the default: the first float or double grid in the file's order */
+	/* the default: the float grid named density (named.vdb lists color_b before it, as
+	 * Blender's caches do), else the first float or double grid in the file's order */
 	char **names = NULL;
 	int count = 0;
-	const char *first = "";
 	struct nb_error err;
-	nb_volume_vdb_grids(file("types.vdb"), &names, &count, &err);
-	for (int i = count - 1; i >= 0; i--)
-		if (!strcmp(names[i], "temperature") || !strcmp(names[i], "density") || !strcmp(names[i], "flame"))
-			first = names[i];
-	struct nb_volume *v = read_vdb(pool, "types.vdb", NULL, NULL, 0);
-	struct nb_volume_info in;
-	tap_ok(v != NULL, "types.vdb reads (the first float grid by default)");
-	if (v) {
-		nb_volume_get_info(v, &in);
-		tap_ok(strcmp(in.name, first) == 0 && in.type == NB_VOLUME_FLOAT,
-		       "default grid: the first float grid, '%s' (%s)", first, in.name);
-	}
+	nb_volume_vdb_grids(file("named.vdb"), &names, &count, &err);
+	tap_ok(count == 3 && strcmp(names[0], "color_b") == 0, "named.vdb lists 'color_b' first (%s)",
+	       count ? names[0] : "none");
 	free(names);
+	struct nb_volume_info in;
+	struct nb_volume *v = read_vdb(pool, "named.vdb", NULL, NULL, 0);
+	if (v)
+		nb_volume_get_info(v, &in);
+	tap_ok(v && strcmp(in.name, "density") == 0 && nb_volume_voxel(v, 1, 1, 1, 0) == 1,
+	       "default grid: 'density', not the first float grid (%s)", v ? in.name : "none");
+	v = read_vdb(pool, "nodensity.vdb", NULL, NULL, 0);
+	if (v)
+		nb_volume_get_info(v, &in);
+	tap_ok(v && strcmp(in.name, "heat") == 0 && nb_volume_voxel(v, 1, 1, 1, 0) == 2,
+	       "without 'density': the first float or double grid, 'heat' (%s)", v ? in.name : "none");
 	v = read_vdb(pool, "types.vdb", "temperature", NULL, 0);
 	tap_ok(v && fabs(nb_volume_voxel(v, 5, 1, 2, 0) - 2.5) < 1e-7, "double grid 'temperature' converted to float");
 	v = read_vdb(pool, "types.vdb", "flame", NULL, 0);

@@ -43,8 +43,8 @@ struct nb_volume_filter {
 
 /* What a reader may be told; a zeroed struct (or NULL) is the default. */
 struct nb_volume_options {
-	const char *grid;  /* OpenVDB: the grid's name; NULL = the first float grid, else the
-	                      first grid */
+	const char *grid;  /* OpenVDB: the grid's name; NULL = a float grid named "density",
+	                      else the first float grid, else the first grid */
 	int volume;        /* NIfTI: which 3-D volume of a 4-D file (0 = the first) */
 	const struct nb_volume_filter *filters; /* applied in order */
 	int n_filters;

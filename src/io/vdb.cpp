@@ -72,7 +72,9 @@ bool is_float_type(const openvdb::GridBase &g)
 	return g.isType<openvdb::FloatGrid>() || g.isType<openvdb::DoubleGrid>();
 }
 
-/* The grid's name among the file's metadata (NULL: the first float grid, else the first). */
+/* The grid's name among the file's metadata (NULL: a float grid named "density", else the
+ * first float grid, else the first). "density" first because simulation caches hold several
+ * float grids and list them in name order: Blender's Mantaflow cache starts with color_b. */
 std::string pick_grid(openvdb::io::File &file, const char *path, const char *want)
 {
 	openvdb::GridPtrVecPtr meta = file.readAllGridMetadata();
@@ -85,6 +87,9 @@ std::string pick_grid(openvdb::io::File &file, const char *path, const char *wan
 		fail(NB_ERR_INVALID, std::string("'") + path + "' has no grid '" + want +
 					     "' (its grids: " + grid_list(meta) + ")");
 	}
+	for (const auto &g : *meta)
+		if (is_float_type(*g) && g->getName() == "density")
+			return g->getName();
 	for (const auto &g : *meta)
 		if (is_float_type(*g))
 			return g->getName();

@@ -23,8 +23,8 @@
 extern "C" {
 #endif
 
-/* Grid `grid` of the file at path (NULL: the first float or double grid, else the first
- * grid), converted to float (float, double and half grids) or vec3f (vec3s, vec3d), with
+/* Grid `grid` of the file at path (NULL: a float or double grid named "density", else the
+ * first float or double grid, else the first grid), converted to float (float, double and half grids) or vec3f (vec3s, vec3d), with
  * the filters applied in order (their parameters already checked). */
 int nb_vdb_read(const char *path, const char *grid, const struct nb_volume_filter *filters,
 		int n_filters, void **buf, size_t *size, struct nb_error *err);
