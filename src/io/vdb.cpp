@@ -96,6 +96,21 @@ std::string pick_grid(openvdb::io::File &file, const char *path, const char *wan
 	return meta->front()->getName();
 }
 
+/* What to do when the OpenVDB library nimbus runs with lacks the file's compression codec
+ * (OpenVDB built without Blosc says "Blosc decoding is not supported"; Blender's caches
+ * are Blosc-compressed by default). */
+std::string codec_hint(const char *what)
+{
+	const char *codec = std::strstr(what, "Blosc decoding is not supported")  ? "Blosc"
+			    : std::strstr(what, "Zip decoding is not supported") ? "Zip"
+										 : nullptr;
+	if (!codec)
+		return "";
+	return std::string(": the OpenVDB library nimbus uses was built without ") + codec +
+	       "; save the file uncompressed or with the other codec (in Blender: the fluid "
+	       "domain's cache Compression setting)";
+}
+
 /* Every inactive value (voxels and tiles) set to the background, so that a value read
  * anywhere is the one the density sees. */
 template <typename GridT> void normalise(GridT &g)
@@ -264,7 +279,7 @@ int nb_vdb_read(const char *path, const char *grid, const struct nb_volume_filte
 			base = file.readGrid(name);
 		} catch (const std::exception &e) {
 			fail(NB_ERR_FORMAT, std::string("'") + path + "': grid '" + name +
-						    "' cannot be read (" + e.what() + ")");
+						    "' cannot be read (" + e.what() + ")" + codec_hint(e.what()));
 		}
 		if (!base->transform().baseMap()->isLinear())
 			fail(NB_ERR_FORMAT, std::string("'") + path + "': grid '" + name +
