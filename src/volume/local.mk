@@ -63,3 +63,8 @@ EXTRA_DIST += tests/test_volume_scene.sh tests/data/volume/blob.pov
 # Every volume file kind in a scene (raw, NIfTI, OpenVDB vec3) against the df3 reference.
 TESTS += tests/test_volume_files.sh
 EXTRA_DIST += tests/test_volume_files.sh tests/data/volume/files.pov tests/data/volume/make_files.py
+# A real Blender (Mantaflow) smoke and fire cache: its grids, render and conversion.
+TESTS += tests/test_blender_vdb.sh
+EXTRA_DIST += tests/test_blender_vdb.sh tests/data/volume/blender_smoke.vdb \
+	tests/data/volume/blender_smoke.pov tests/data/volume/bake_blender_smoke.py \
+	tests/data/volume/README
