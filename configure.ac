@@ -4,7 +4,7 @@ AC_CONFIG_SRCDIR([src/cli/main.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
 AC_REQUIRE_AUX_FILE([tap-driver.sh])
-AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror parallel-tests])
+AM_INIT_AUTOMAKE([1.16 foreign subdir-objects -Wall -Werror -Wno-portability parallel-tests])
 AM_SILENT_RULES([yes])
 # -O3 unless the user chose: the renderer's inner loops (noise, interpolation, the slab tests)
 # gain 3-8% fewer instructions, and with -ffp-contract=off below the images are the same bits.

@@ -54,3 +54,8 @@ libnimbus_core_la_LINK = $(LIBTOOL) $(AM_V_lt) --tag=CC $(AM_LIBTOOLFLAGS) $(LIB
 	$(LDFLAGS) -o $@
 libnimbus_la_LDFLAGS += -Wl,--version-script=$(top_srcdir)/src/io/exports.map
 EXTRA_DIST += src/io/exports.map
+# OpenVDB's templates make vdb.cpp the slowest file to build (about 150 s and 3.6 GB with
+# -g); line tables alone (-g1) cut that by a third. GNU make's target-specific variable,
+# because the user's CXXFLAGS come last on the command line.
+nb_vdb_object = src/io/libnimbus_core_la-vdb.lo
+$(nb_vdb_object): CXXFLAGS += -g1

@@ -68,3 +68,7 @@ TESTS += tests/test_blender_vdb.sh
 EXTRA_DIST += tests/test_blender_vdb.sh tests/data/volume/blender_smoke.vdb \
 	tests/data/volume/blender_smoke.pov tests/data/volume/bake_blender_smoke.py \
 	tests/data/volume/README
+# tests/mkvdb is a test tool: how fast it runs does not matter, how fast it builds does
+# (25 s at -O0 -g0 against 100 s at -O2 -g).
+nb_mkvdb_object = tests/mkvdb-mkvdb.$(OBJEXT)
+$(nb_mkvdb_object): CXXFLAGS += -O0 -g0
