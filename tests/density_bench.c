@@ -14,23 +14,14 @@
 
 #include "nimbus/density.h"
 #include "nimbus/volume.h"
+#include "bench_clock.h"
 
 enum { NPTS = 4096 };
 
-static double now(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); /* CPU time: the machine is shared */
-	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static uint64_t rng = 0x5eedu;
 
-static double uniform(void)
-{
-	rng = rng * 6364136223846793005u + 1442695040888963407u;
-	return (double)(rng >> 11) * 0x1.0p-53;
-}
+static double now(void) { return bench_now(); }
+static double uniform(void) { return bench_uniform(&rng); }
 
 static double xs[NPTS], ys[NPTS], zs[NPTS], out[NPTS];
 static volatile double sink;

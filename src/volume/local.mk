@@ -33,6 +33,7 @@ check_PROGRAMS += tests/grid_probe
 tests_grid_probe_LDADD = $(TEST_LIBS)
 noinst_PROGRAMS += tests/density_bench
 tests_density_bench_LDADD = $(TEST_LIBS)
+noinst_HEADERS += tests/bench_clock.h
 # The same tests with the SSE2 paths compiled out (SCALAR_SOURCES, Makefile.am).
 check_PROGRAMS += tests/test_grid_scalar tests/test_transfer_scalar
 TESTS += tests/test_grid_scalar tests/test_transfer_scalar
